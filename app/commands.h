@@ -1,0 +1,53 @@
+#pragma once
+// The gaitscope subcommands. Each lives in its own cmd_*.cpp and registers itself on the
+// top-level CLI11 app; main.cpp only wires them up and maps errors to exit codes.
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "gaitscope/parameters.h"
+
+namespace gaitscope::app {
+
+/// Exit codes shared by every command.
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitCheckFailed = 1; ///< `check`: the walk misses its limits
+inline constexpr int kExitUsage = 2;       ///< bad flags, config files, keys or values
+inline constexpr int kExitRuntime = 3;     ///< the run failed (reach lost, I/O error)
+
+/// A usage or configuration error: printed as "gaitscope: <message>", exit code 2.
+class UsageError : public std::runtime_error {
+public:
+  using std::runtime_error::runtime_error;
+};
+
+/// A run-time failure (reach lost, unwritable output): exit code 3.
+class RuntimeFailure : public std::runtime_error {
+public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Thrown by `check` after printing, to exit with code 1.
+struct CheckFailed {};
+
+/// `[CONFIG] [--set key=value]…`, shared by every command that runs a walk.
+struct ConfigOptions {
+  std::string configPath;        ///< empty: the built-in defaults (= data/default.json)
+  std::vector<std::string> sets; ///< "key=value", applied after the file, in order
+};
+void addConfigOptions(CLI::App& command, ConfigOptions& options);
+
+/// Reads the configuration file and the --set overrides into parameters and validates
+/// them. Throws UsageError naming the key, the value and what is allowed.
+GaitModel loadModel(const ConfigOptions& options);
+
+void registerSimulateCommand(CLI::App& app);
+void registerCheckCommand(CLI::App& app);
+void registerRenderCommand(CLI::App& app);
+void registerExportCommand(CLI::App& app);
+void registerViewCommand(CLI::App& app);
+
+} // namespace gaitscope::app

@@ -1,0 +1,49 @@
+// gaitscope: command-line entry point. Thin: subcommands live in cmd_*.cpp.
+#include <cstdio>
+#include <exception>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "commands.h"
+#include "gaitscope/version.h"
+
+int main(int argc, char** argv) {
+  using namespace gaitscope::app;
+  CLI::App app{"gaitscope: kinematics of human walking, with its singularities in view.\n"
+               "Run 'gaitscope <command> --help' for a command's options.",
+               "gaitscope"};
+  app.set_version_flag("--version", std::string("gaitscope ") + gaitscope::kVersion);
+  app.require_subcommand(1);
+  registerSimulateCommand(app);
+  registerCheckCommand(app);
+  registerRenderCommand(app);
+  registerExportCommand(app);
+  registerViewCommand(app);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "gaitscope: " << e.what() << "\n"
+              << "Run 'gaitscope --help' for usage.\n";
+    return kExitUsage;
+  } catch (const UsageError& e) {
+    std::cerr << "gaitscope: " << e.what() << "\n";
+    return kExitUsage;
+  } catch (const RuntimeFailure& e) {
+    std::cerr << "gaitscope: " << e.what() << "\n";
+    return kExitRuntime;
+  } catch (const CheckFailed&) {
+    return kExitCheckFailed;
+  } catch (const std::exception& e) {
+    std::cerr << "gaitscope: error: " << e.what() << "\n";
+    return kExitRuntime;
+  }
+  return kExitOk;
+}

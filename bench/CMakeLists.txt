@@ -1,0 +1,5 @@
+find_package(benchmark REQUIRED)
+file(GLOB GAITSCOPE_BENCH_AREAS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cmake)
+foreach(area ${GAITSCOPE_BENCH_AREAS})
+  include(${area})
+endforeach()

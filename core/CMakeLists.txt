@@ -1,0 +1,13 @@
+# The solver: standard library + GLM only (no VTK).
+add_library(gaitscope_core STATIC
+  src/parameters.cpp
+  src/validation.cpp
+  src/kinematics.cpp
+  src/walk.cpp
+  src/metrics.cpp
+  src/csv.cpp
+)
+target_include_directories(gaitscope_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                          PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(gaitscope_core PUBLIC glm::glm)
+target_compile_definitions(gaitscope_core PUBLIC GLM_FORCE_XYZW_ONLY)

@@ -1,0 +1,23 @@
+#pragma once
+/// @file csv.h
+/// The per-frame CSV (`gaitscope simulate --csv`, `angles.csv` of an export). Column order
+/// and names are a stable interface: frame, time, state, cycle_percent, direction,
+/// theta_r_deg, zeta_r_deg, theta_l_deg, zeta_l_deg, detj_r, detj_l, singular_r, singular_l,
+/// branch_r, branch_l, then <joint>_x, <joint>_y, <joint>_z for every joint in kJointNames.
+
+#include <ostream>
+#include <string>
+
+#include "gaitscope/frame.h"
+
+namespace gaitscope {
+
+/// The header row, without the line end.
+std::string csvHeader();
+/// One data row, without the line end; "." decimal point in every locale, full precision.
+std::string csvRow(const FrameData& frame);
+/// Convenience: header + rows, each ending in '\n'.
+void writeCsvHeader(std::ostream& out);
+void writeCsvRow(std::ostream& out, const FrameData& frame);
+
+} // namespace gaitscope

@@ -1,0 +1,105 @@
+#pragma once
+/// @file parameters.h
+/// The immutable model parameters of the walk (metres, seconds, degrees at this edge
+/// because they are the user's numbers; everything inside the solver is radians).
+
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace gaitscope {
+
+/// Lean of the stance leg in States 2/5: α(t) = c2·t² + c1·t + c0, measured from the
+/// ground to the stance leg (90° = upright), t restarting at 0 in each stepping state.
+struct LeanCoefficients {
+  double c0Deg = 90.0;    ///< degrees; must be 90 (the stance leg is vertical when stepping starts)
+  double c1DegPerS = -40.0;   ///< degrees per second
+  double c2DegPerS2 = -520.0; ///< degrees per second squared
+};
+
+/// Sizes of the upper body (metres) and the arm swing; the legs come from GaitParameters.
+struct BodyDimensions {
+  double hipWidth = 0.18;      ///< distance between the two hip joints
+  double torsoLength = 0.52;   ///< pelvis to neck
+  double torsoWidth = 0.34;    ///< torso box, lateral
+  double torsoDepth = 0.20;    ///< torso box, front to back
+  double shoulderWidth = 0.38; ///< distance between the shoulders
+  double armLength = 0.62;     ///< shoulder to hand, straight arm
+  double neckLength = 0.08;    ///< neck joint to the bottom of the head sphere
+  double headRadius = 0.11;    ///< head sphere
+  double armSwingGain = 0.8;   ///< arm angle = gain × the opposite thigh's angle
+};
+
+enum class WalkDirection { Right, Left }; ///< Right walks toward +x, Left toward −x.
+enum class SolverMode { Corrected, Paper };
+
+/// Every parameter of a walk. Plain data: build one, then validate it with GaitModel.
+struct GaitParameters {
+  double upperLegLength = 0.46; ///< u, thigh, metres
+  double lowerLegLength = 0.45; ///< L, shank to the foot point, metres
+  double thetaMaxDeg = 30.0;    ///< thigh angle reached when the leg is lifted (States 1/4)
+  double stepLength = 0.65;     ///< s, stance foot to landing foot, metres
+  LeanCoefficients lean;
+  double timeStep = 0.01;       ///< Δt, seconds per frame
+  int stepsPerState = 18;       ///< frames per state (N)
+  double singularThreshold = 0.1; ///< the knee is singular when |sin ζ| < this
+  double swingDthetaDeg = 1.0;  ///< States 3/6: swing thigh angle added per frame
+  double swingDzetaDeg = 2.5;   ///< States 3/6: swing knee flexion added per frame
+  int cycles = 3;               ///< walking cycles (States 1–6 each), both directions together
+  WalkDirection direction = WalkDirection::Right;
+  std::optional<int> reverseAtCycle; ///< stop, turn 180° and walk back after this many cycles
+  int turnFrames = 30;          ///< frames of the 180° turn
+  SolverMode solver = SolverMode::Corrected;
+  BodyDimensions body;
+};
+
+/// One reason a parameter set is rejected.
+struct ParameterIssue {
+  std::string field;   ///< the configuration key, as a JSON path (e.g. "lean.c2")
+  std::string value;   ///< the offending value as text
+  std::string allowed; ///< what is allowed, with units
+  std::string reason;  ///< why, in a few words
+
+  /// "field = value: reason (allowed: …)".
+  std::string message() const;
+};
+
+/// Thrown when parameters fail validation; carries every issue found.
+class ParameterError : public std::invalid_argument {
+public:
+  explicit ParameterError(std::vector<ParameterIssue> issues);
+  const std::vector<ParameterIssue>& issues() const { return issues_; }
+
+private:
+  std::vector<ParameterIssue> issues_;
+};
+
+/// All issues of a parameter set (empty when the walk is feasible). Checks ranges and the
+/// reachability, ground clearance and joint limits of every planned target, before any
+/// frame is solved.
+std::vector<ParameterIssue> validateParameters(const GaitParameters& parameters);
+
+/// Validated, immutable parameters (the "model" in the Pinocchio sense).
+class GaitModel {
+public:
+  /// Validates; throws ParameterError listing every issue.
+  explicit GaitModel(const GaitParameters& parameters);
+  const GaitParameters& parameters() const { return parameters_; }
+
+  double upperLeg() const { return parameters_.upperLegLength; }
+  double lowerLeg() const { return parameters_.lowerLegLength; }
+  double legLength() const { return upperLeg() + lowerLeg(); }
+  double thetaMaxRad() const;
+  double singularThreshold() const { return parameters_.singularThreshold; }
+  /// Frames per walking cycle (States 1–6).
+  int framesPerCycle() const { return 6 * parameters_.stepsPerState; }
+
+private:
+  GaitParameters parameters_;
+};
+
+const char* toString(WalkDirection direction);
+const char* toString(SolverMode mode);
+
+} // namespace gaitscope

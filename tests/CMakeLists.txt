@@ -1,0 +1,23 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# gaitscope_gtest(NAME src... LIBS lib...): one GoogleTest executable, tests discovered at
+# ctest time (so VTK tests that need the X server never run during the build).
+function(gaitscope_gtest name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE
+    GAITSCOPE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    GAITSCOPE_BINARY_DIR="${PROJECT_BINARY_DIR}"
+    GAITSCOPE_EXE="$<TARGET_FILE:gaitscope>")
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
+                       PROPERTIES TIMEOUT 300)
+endfunction()
+
+# One file per area, so each area registers its own tests.
+file(GLOB GAITSCOPE_TEST_AREAS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cmake)
+foreach(area ${GAITSCOPE_TEST_AREAS})
+  include(${area})
+endforeach()
