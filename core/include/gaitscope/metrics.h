@@ -20,7 +20,7 @@ struct LegMetrics {
   double maxStanceSlip = 0.0;      ///< largest per-stance Σ|Δx| (horizontal, metres)
   double maxPenetration = 0.0;     ///< deepest foot below the ground, metres (≥ 0)
   double maxLandingFloat = 0.0;    ///< largest |y| of the foot at a landing frame, metres
-  double maxLandingError = 0.0;    ///< largest horizontal distance landing vs target, metres
+  double maxLandingError = 0.0;    ///< largest |landing − target| along the heading, metres
   double maxKneeStepInBandDeg = 0.0;  ///< max per-frame |Δζ| inside the singular band
   double maxKneeStepOutBandDeg = 0.0; ///< max per-frame |Δζ| outside it
   double singularEntriesPerCycle = 0.0; ///< entries into the band per walking cycle

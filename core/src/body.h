@@ -1,0 +1,31 @@
+#pragma once
+// Whole-body joint positions from the two legs' sagittal state: the upper body is derived
+// from the legs (never animated on its own), then placed in the world by the heading.
+
+#include <array>
+
+#include <glm/vec2.hpp>
+
+#include "gaitscope/frame.h"
+#include "gaitscope/kinematics.h"
+#include "gaitscope/parameters.h"
+
+namespace gaitscope::body {
+
+/// Where the current walk sits in the world: its origin on the ground and the heading.
+struct Placement {
+  glm::dvec3 pelvisGround{0.0}; ///< world (x, 0, z) of the walk's origin (sagittal forward = 0)
+  double heading = 0.0;         ///< yaw about +y, radians (0 faces +x)
+};
+
+/// World positions of every joint. `hip` is the hip joint (pelvis) in sagittal coordinates
+/// (forward, up) and `legs` the angles of the right and left leg.
+std::array<glm::dvec3, kJointCount> jointPositions(const GaitParameters& p, glm::dvec2 hip,
+                                                   const std::array<LegAngles, 2>& legs,
+                                                   const Placement& placement);
+
+/// Unit vectors of a heading: forward and the walker's right, in world coordinates.
+glm::dvec3 forwardOf(double heading);
+glm::dvec3 rightOf(double heading);
+
+} // namespace gaitscope::body

@@ -1,0 +1,168 @@
+// Validation: ranges first, then the feasibility of every planned target (reach, ground
+// clearance, knee limit), so an infeasible walk is rejected before any frame is solved.
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "gait_plan.h"
+#include "gaitscope/parameters.h"
+
+namespace gaitscope {
+namespace {
+
+std::string formatNumber(double value) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.6g", value);
+  return text;
+}
+
+class Checker {
+public:
+  std::vector<ParameterIssue> issues;
+
+  void add(std::string field, double value, std::string allowed, std::string reason) {
+    issues.push_back({std::move(field), formatNumber(value), std::move(allowed), std::move(reason)});
+  }
+  /// lower < value ≤ upper (or lower ≤ value when lowerInclusive).
+  bool range(const std::string& field, double value, double lower, double upper,
+             const std::string& unit, bool lowerInclusive = false) {
+    const bool ok = std::isfinite(value) && (lowerInclusive ? value >= lower : value > lower) &&
+                    value <= upper;
+    if (!ok) {
+      add(field, value,
+          (lowerInclusive ? formatNumber(lower) + " ≤ value ≤ " : formatNumber(lower) + " < value ≤ ") +
+              formatNumber(upper) + (unit.empty() ? "" : " " + unit),
+          std::isfinite(value) ? "out of range" : "not a finite number");
+    }
+    return ok;
+  }
+  bool integerRange(const std::string& field, int value, int lower, int upper) {
+    if (value < lower || value > upper) {
+      add(field, value, "integer " + std::to_string(lower) + " … " + std::to_string(upper),
+          "out of range");
+      return false;
+    }
+    return true;
+  }
+};
+
+void checkRanges(const GaitParameters& p, Checker& check) {
+  check.range("upper_leg_length", p.upperLegLength, 0.0, 3.0, "m");
+  check.range("lower_leg_length", p.lowerLegLength, 0.0, 3.0, "m");
+  check.range("theta_max_deg", p.thetaMaxDeg, 0.0, 80.0, "degrees");
+  check.range("step_length", p.stepLength, 0.0, 6.0, "m");
+  if (!(p.lean.c0Deg == 90.0)) {
+    check.add("lean.c0_deg", p.lean.c0Deg, "90 degrees",
+              "the stance leg is vertical when a step starts; any other α(0) makes the hip jump");
+  }
+  check.range("lean.c1", p.lean.c1DegPerS, -1e5, 1e5, "degrees/s", true);
+  check.range("lean.c2", p.lean.c2DegPerS2, -1e6, 1e6, "degrees/s²", true);
+  check.range("dt", p.timeStep, 0.0, 1.0, "s");
+  check.integerRange("steps_per_state", p.stepsPerState, 2, 10000);
+  check.range("singular_threshold", p.singularThreshold, 0.0, 0.5, "(on |sin ζ|)");
+  check.range("swing_dtheta_deg", p.swingDthetaDeg, -10.0, 10.0, "degrees per frame", true);
+  check.range("swing_dzeta_deg", p.swingDzetaDeg, 0.0, 10.0,
+              "degrees per frame (the knee bends backward only)", true);
+  check.integerRange("cycles", p.cycles, 1, 1000000);
+  if (p.reverseAtCycle) {
+    check.integerRange("reverse_at_cycle", *p.reverseAtCycle, 1, std::max(1, p.cycles - 1));
+    if (p.cycles < 2) {
+      check.add("cycles", p.cycles, "at least 2 when reverse_at_cycle is set",
+                "there must be a cycle left to walk back");
+    }
+  }
+  check.integerRange("turn_frames", p.turnFrames, 1, 100000);
+  const auto& b = p.body;
+  check.range("body.hip_width", b.hipWidth, 0.0, 2.0, "m", true);
+  check.range("body.torso_length", b.torsoLength, 0.0, 3.0, "m");
+  check.range("body.torso_width", b.torsoWidth, 0.0, 2.0, "m");
+  check.range("body.torso_depth", b.torsoDepth, 0.0, 2.0, "m");
+  check.range("body.shoulder_width", b.shoulderWidth, 0.0, 2.0, "m", true);
+  check.range("body.arm_length", b.armLength, 0.0, 3.0, "m");
+  check.range("body.neck_length", b.neckLength, 0.0, 1.0, "m", true);
+  check.range("body.head_radius", b.headRadius, 0.0, 1.0, "m");
+  check.range("body.arm_swing", b.armSwingGain, 0.0, 3.0, "(arm angle per thigh angle)", true);
+}
+
+/// Reach, lean, clearance and knee limits of every planned target of one cycle.
+void checkFeasibility(const GaitParameters& p, Checker& check) {
+  const LegGeometry leg = plan::legGeometry(p);
+  const double reach = leg.upper + leg.lower;
+  const double innerReach = std::abs(leg.upper - leg.lower);
+  const int n = p.stepsPerState;
+  // Lean: the stance leg must lean forward monotonically and stay above the ground.
+  for (int k = 1; k <= n; ++k) {
+    const double alpha = plan::degrees(plan::leanAngle(p, k));
+    if (alpha > 90.0 + 1e-9 || alpha <= 10.0) {
+      check.add("lean.c2", p.lean.c2DegPerS2,
+                "a lean α(t) = c2·t² + c1·t + c0 between 10° and 90° during the step (t ≤ " +
+                    formatNumber(n * p.timeStep) + " s)",
+                "α reaches " + formatNumber(alpha) + "° at frame " + std::to_string(k) +
+                    " of the step (90° is upright)");
+      return;
+    }
+  }
+  // Step: every target of the stepping foot must be inside the leg's workspace.
+  for (int k = 1; k <= n; ++k) {
+    const glm::dvec2 target = plan::steppingFootOverStanceFoot(p, k) - plan::leaningHipOverFoot(p, k);
+    const double distance = glm::length(target);
+    // Strictly inside the outer ring: a fully straight landing leaves State 3 nothing to do
+    // and puts the solve exactly on the singularity.
+    if (distance > reach * (1.0 - 1e-6) || distance < innerReach) {
+      const double alphaEnd = plan::degrees(plan::leanAngle(p, n));
+      check.add("step_length", p.stepLength,
+                "a target within the leg's reach: |foot − hip| between " + formatNumber(innerReach) +
+                    " and " + formatNumber(reach) + " m",
+                "the stepping foot cannot reach its target at frame " + std::to_string(k) +
+                    " of the step (distance " + formatNumber(distance) + " m with the lean at " +
+                    formatNumber(alphaEnd) +
+                    "° at the end); shorten the step or lean further (lean.c1, lean.c2)");
+      return;
+    }
+  }
+  // Pivot (State 3): the trailing swing leg, pulled forward, must clear the ground.
+  LegAngles landing;
+  plan::landingPose(p, landing); // reachable: checked above
+  const glm::dvec2 pivot(p.stepLength, 0.0);
+  for (int k = 1; k <= n; ++k) {
+    const double tau = static_cast<double>(k) / n;
+    const glm::dvec2 hip = pivot - footRelativeToHip(leg, plan::blend(landing, plan::standingPose(), tau));
+    const glm::dvec2 swingFoot = hip + footRelativeToHip(leg, plan::pulledSwingAngles(p, k));
+    if (swingFoot.y < -1e-9) {
+      check.add("swing_dzeta_deg", p.swingDzetaDeg,
+                "values that keep the swing foot above the ground (more knee flexion per frame, or "
+                "less swing_dtheta_deg)",
+                "the swing foot goes " + formatNumber(-swingFoot.y * 1000.0) +
+                    " mm below the ground at frame " + std::to_string(k) + " of the pivot state");
+      return;
+    }
+  }
+  // Lift (State 4, from the pulled pose): the foot must stay above the ground.
+  const LegAngles pulled = plan::pulledSwingAngles(p, n);
+  const glm::dvec2 hipUpright(0.0, reach);
+  for (int k = 1; k <= n; ++k) {
+    const double tau = static_cast<double>(k) / n;
+    const glm::dvec2 foot = hipUpright + footRelativeToHip(leg, plan::blend(pulled, plan::liftedPose(p), tau));
+    if (foot.y < -1e-9) {
+      check.add("theta_max_deg", p.thetaMaxDeg,
+                "a lift the swing foot reaches without touching the ground",
+                "lifting from the pulled-forward pose drives the foot " +
+                    formatNumber(-foot.y * 1000.0) + " mm into the ground at frame " +
+                    std::to_string(k) + " of the lift");
+      return;
+    }
+  }
+}
+
+} // namespace
+
+std::vector<ParameterIssue> validateParameters(const GaitParameters& parameters) {
+  Checker check;
+  checkRanges(parameters, check);
+  if (check.issues.empty()) {
+    checkFeasibility(parameters, check);
+  }
+  return check.issues;
+}
+
+} // namespace gaitscope
