@@ -1,0 +1,229 @@
+// `[CONFIG] [--set key=value]...`: reads the JSON configuration and the overrides into
+// GaitParameters and validates them with core. Every error is one UsageError naming the key
+// (as a JSON path), the value and what is allowed.
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "commands.h"
+#include "config_schema.h"
+
+namespace gaitscope::app {
+namespace {
+
+using Json = nlohmann::ordered_json;
+using config::KeySpec;
+
+std::string inQuotes(std::string_view text) {
+  return "\"" + std::string(text) + "\"";
+}
+
+std::string joinPath(std::string_view group, std::string_view key) {
+  return group.empty() ? std::string(key) : std::string(group) + "." + std::string(key);
+}
+
+std::string lastSegment(std::string_view path) {
+  const auto dot = path.rfind('.');
+  return std::string(dot == std::string_view::npos ? path : path.substr(dot + 1));
+}
+
+std::size_t editDistance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j)
+    row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1] ? 1 : 0)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+// The closest known path: the same name in another group (e.g. "c2" at the top level ->
+// "lean.c2"), else a near-miss at the same level (a third of the letters wrong at most).
+std::string closestKey(std::string_view group, std::string_view unknownPath) {
+  const std::string name = lastSegment(unknownPath);
+  for (const KeySpec& key : config::configKeys())
+    if (lastSegment(key.path) == name)
+      return std::string(key.path);
+  std::string best;
+  std::size_t bestDistance = std::max<std::size_t>(1, name.size() / 3) + 1;
+  for (const std::string& child : config::childrenOf(group)) {
+    const std::size_t distance = editDistance(name, child);
+    if (distance < bestDistance) {
+      bestDistance = distance;
+      best = joinPath(group, child);
+    }
+  }
+  return best;
+}
+
+[[noreturn]] void unknownKey(const std::string& source, std::string_view group,
+                             std::string_view path, const std::string& valueText) {
+  std::string message = source + ": unknown key " + inQuotes(path);
+  if (!valueText.empty())
+    message += " (value " + valueText + ")";
+  message +=
+      group.empty() ? "; allowed top-level keys: " : "; allowed keys in " + inQuotes(group) + ": ";
+  const auto children = config::childrenOf(group);
+  for (std::size_t i = 0; i < children.size(); ++i)
+    message += (i ? ", " : "") + children[i];
+  if (const std::string suggestion = closestKey(group, path); !suggestion.empty())
+    message += "; did you mean " + inQuotes(suggestion) + "?";
+  throw UsageError(message);
+}
+
+void applyObject(const Json& object, const std::string& group, GaitParameters& parameters,
+                 const std::string& source);
+
+// Stores `value` at `path`, which is a leaf or a group of the key table.
+void applyAt(const std::string& path, const Json& value, GaitParameters& parameters,
+             const std::string& source) {
+  if (const KeySpec* key = config::findKey(path)) {
+    config::assignValue(*key, value, parameters, source);
+    return;
+  }
+  if (!value.is_object()) {
+    std::string keys;
+    for (const std::string& child : config::childrenOf(path))
+      keys += (keys.empty() ? "" : ", ") + child;
+    throw UsageError(source + ": key " + inQuotes(path) + " = " + config::describeValue(value) +
+                     " is not an object; allowed: an object with the keys " + keys);
+  }
+  applyObject(value, path, parameters, source);
+}
+
+void applyObject(const Json& object, const std::string& group, GaitParameters& parameters,
+                 const std::string& source) {
+  for (const auto& [name, value] : object.items()) {
+    const std::string path = joinPath(group, name);
+    if (!config::findKey(path) && !config::isGroup(path))
+      unknownKey(source, group, path, config::describeValue(value));
+    applyAt(path, value, parameters, source);
+  }
+}
+
+std::string readFile(const std::string& path, const std::string& source) {
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error))
+    throw UsageError(source + ": cannot read: it is a directory, expected a JSON file");
+  errno = 0;
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+    throw UsageError(source +
+                     ": cannot read: " + (errno ? std::strerror(errno) : "cannot open the file"));
+  std::ostringstream content;
+  content << in.rdbuf();
+  if (in.bad())
+    throw UsageError(source + ": cannot read: read error");
+  return content.str();
+}
+
+Json parseConfigFile(const std::string& path, const std::string& source) {
+  const std::string text = readFile(path, source);
+  if (text.find_first_not_of(" \t\r\n") == std::string::npos)
+    throw UsageError(source + ": malformed JSON: the file is empty; expected an object {...}");
+  try {
+    return Json::parse(text);
+  } catch (const Json::parse_error& e) {
+    // nlohmann's text: "[json.exception.parse_error.101] parse error at line 3, column 5: ...".
+    std::string detail = e.what();
+    if (const auto at = detail.find("at line"); at != std::string::npos)
+      detail = detail.substr(at);
+    throw UsageError(source + ": malformed JSON " + detail);
+  } catch (const Json::exception& e) {
+    throw UsageError(source + ": malformed JSON: " + e.what());
+  }
+}
+
+void applyConfigFile(const std::string& path, GaitParameters& parameters) {
+  const std::string source = "config file " + inQuotes(path);
+  const Json document = parseConfigFile(path, source);
+  if (!document.is_object())
+    throw UsageError(source + ": the top level is " + config::describeValue(document) +
+                     ", expected an object {...} of configuration keys");
+  applyObject(document, "", parameters, source);
+}
+
+// "key=value": the value is read as JSON when it parses (numbers, null, true, quoted
+// strings, objects for groups), otherwise as a bare word (direction=left).
+void applySetting(const std::string& setting, GaitParameters& parameters) {
+  const std::string source = "--set " + setting;
+  const auto equals = setting.find('=');
+  if (equals == std::string::npos || equals == 0)
+    throw UsageError("--set " + inQuotes(setting) +
+                     ": expected key=value with the key as a JSON path, e.g. --set lean.c2=-500");
+  const std::string path = setting.substr(0, equals);
+  const std::string text = setting.substr(equals + 1);
+  Json value = Json::parse(text, nullptr, /*allow_exceptions=*/false);
+  if (value.is_discarded())
+    value = text;
+
+  // Find the deepest known group on the path, to report the unknown part at its level.
+  std::string group;
+  std::size_t start = 0;
+  while (true) {
+    const auto dot = path.find('.', start);
+    const std::string head = path.substr(0, dot);
+    if (dot == std::string::npos || !config::isGroup(head)) {
+      if (dot != std::string::npos && config::findKey(head))
+        throw UsageError(source + ": key " + inQuotes(head) + " takes a value and has no sub-key " +
+                         inQuotes(path.substr(dot + 1)));
+      break;
+    }
+    group = head;
+    start = dot + 1;
+  }
+  if (!config::findKey(path) && !config::isGroup(path))
+    unknownKey(source, group, path, "");
+  applyAt(path, value, parameters, source);
+}
+
+std::string describeIssues(const std::vector<ParameterIssue>& issues) {
+  std::string message = "the configuration is not a feasible walk (" +
+                        std::to_string(issues.size()) +
+                        (issues.size() == 1 ? " problem):" : " problems):");
+  for (const ParameterIssue& issue : issues)
+    message += "\n  " + issue.message();
+  return message;
+}
+
+} // namespace
+
+void addConfigOptions(CLI::App& command, ConfigOptions& options) {
+  command
+      .add_option("config", options.configPath,
+                  "JSON configuration file; keys left out keep their defaults (the built-in "
+                  "defaults are data/default.json)")
+      ->type_name("CONFIG");
+  command
+      .add_option("--set", options.sets,
+                  "Override one key after CONFIG, by JSON path: --set lean.c2=-500, "
+                  "--set direction=left (repeatable, applied in order)")
+      ->type_name("KEY=VALUE")
+      ->allow_extra_args(false);
+}
+
+GaitModel loadModel(const ConfigOptions& options) {
+  GaitParameters parameters;
+  if (!options.configPath.empty())
+    applyConfigFile(options.configPath, parameters);
+  for (const std::string& setting : options.sets)
+    applySetting(setting, parameters);
+  try {
+    return GaitModel(parameters);
+  } catch (const ParameterError& e) {
+    throw UsageError(describeIssues(e.issues()));
+  }
+}
+
+} // namespace gaitscope::app
