@@ -1,0 +1,216 @@
+// Core solver speed against its peer, KDL: one inverse-Jacobian step, one whole walk frame
+// and one whole gait cycle, with one KDL ChainIkSolverVel_pinv step on the same 2-link
+// chain as the baseline. Target (docs/performance.md): one frame < 0.1 × one KDL step,
+// checked by BM_FrameVsKdlRatio, which times both in the same run.
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <cmath>
+#include <numbers>
+#include <time.h>
+
+#include <kdl/chain.hpp>
+#include <kdl/chainiksolvervel_pinv.hpp>
+#include <kdl/frames.hpp>
+#include <kdl/jntarray.hpp>
+
+#include "gaitscope/kinematics.h"
+#include "gaitscope/parameters.h"
+#include "gaitscope/walk.h"
+
+namespace {
+
+constexpr double kDegree = std::numbers::pi / 180.0;
+
+/// The default leg and a typical bent configuration of the swing leg (regular branch).
+const gaitscope::GaitParameters kDefaults{};
+const gaitscope::LegGeometry kLeg{kDefaults.upperLegLength, kDefaults.lowerLegLength};
+const gaitscope::LegAngles kBent{20.0 * kDegree, 30.0 * kDegree};
+/// A small foot displacement (metres, forward/up), the size of one frame's motion.
+const glm::dvec2 kTipDelta{0.004, 0.002};
+
+/// Ratio target from the project guide: a whole frame costs under a tenth of a KDL step.
+constexpr double kRatioTarget = 0.1;
+
+/// The same leg as a KDL chain: two revolute joints about z, links along −y when straight,
+/// so KDL's q = (θ, −ζ) puts the foot where gaitscope::footRelativeToHip does.
+struct KdlLeg {
+  KDL::Chain chain;
+  KDL::JntArray q{2};
+  KDL::JntArray qdot{2};
+  KDL::Twist twist;
+
+  KdlLeg() {
+    chain.addSegment(
+        KDL::Segment(KDL::Joint(KDL::Joint::RotZ), KDL::Frame(KDL::Vector(0.0, -kLeg.upper, 0.0))));
+    chain.addSegment(
+        KDL::Segment(KDL::Joint(KDL::Joint::RotZ), KDL::Frame(KDL::Vector(0.0, -kLeg.lower, 0.0))));
+    q(0) = kBent.hipAngle;
+    q(1) = -kBent.kneeFlexion;
+    twist = KDL::Twist(KDL::Vector(kTipDelta.x, kTipDelta.y, 0.0), KDL::Vector::Zero());
+  }
+};
+
+/// A default walk past its first cycle, endless so it never finishes.
+gaitscope::WalkSimulator steadyWalk(const gaitscope::GaitModel& model) {
+  gaitscope::WalkSimulator walk(model);
+  walk.setEndless(true);
+  for (int i = 0; i < model.framesPerCycle(); ++i) {
+    walk.advance();
+  }
+  return walk;
+}
+
+/// One frame; DoNotOptimize on the frame keeps its (whole-body) output live.
+void advanceFrame(gaitscope::WalkSimulator& walk) {
+  const gaitscope::FrameData& frame = walk.advance();
+  benchmark::DoNotOptimize(frame.joints.data());
+  benchmark::ClobberMemory();
+}
+
+void kdlStep(KDL::ChainIkSolverVel_pinv& solver, KdlLeg& kdl) {
+  const int status = solver.CartToJnt(kdl.q, kdl.twist, kdl.qdot);
+  benchmark::DoNotOptimize(status);
+  benchmark::DoNotOptimize(kdl.qdot.data.data());
+  benchmark::ClobberMemory();
+}
+
+void BM_KdlPinvStep(benchmark::State& state) {
+  KdlLeg kdl;
+  KDL::ChainIkSolverVel_pinv solver(kdl.chain);
+  for (auto _ : state) {
+    kdlStep(solver, kdl);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_KdlPinvStep);
+
+void BM_IkStep(benchmark::State& state) {
+  gaitscope::LegGeometry leg = kLeg;
+  gaitscope::LegAngles q = kBent;
+  glm::dvec2 tipDelta = kTipDelta;
+  double threshold = kDefaults.singularThreshold;
+  for (auto _ : state) {
+    // Opaque inputs: the compiler may not hoist the step out of the loop.
+    benchmark::DoNotOptimize(leg);
+    benchmark::DoNotOptimize(q);
+    benchmark::DoNotOptimize(tipDelta);
+    benchmark::DoNotOptimize(threshold);
+    gaitscope::IkStep step = gaitscope::inverseJacobianStep(leg, q, tipDelta, threshold);
+    benchmark::DoNotOptimize(step);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_IkStep);
+
+void BM_SolveFootTarget(benchmark::State& state) {
+  gaitscope::LegGeometry leg = kLeg;
+  gaitscope::LegAngles start = kBent;
+  glm::dvec2 target = gaitscope::footRelativeToHip(kLeg, kBent) + kTipDelta;
+  double threshold = kDefaults.singularThreshold;
+  int iterations = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(leg);
+    benchmark::DoNotOptimize(start);
+    benchmark::DoNotOptimize(target);
+    benchmark::DoNotOptimize(threshold);
+    gaitscope::IkSolution solution = gaitscope::solveFootTarget(leg, start, target, threshold);
+    benchmark::DoNotOptimize(solution);
+    iterations = solution.iterations;
+  }
+  state.counters["ik_iterations"] = iterations;
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_SolveFootTarget);
+
+/// One WalkSimulator::advance(): both legs solved, the whole body's 13 joints placed.
+/// Averaged over the states of the cycle (the loop runs through many cycles).
+void BM_WalkFrame(benchmark::State& state) {
+  const gaitscope::GaitModel model{gaitscope::GaitParameters{}};
+  gaitscope::WalkSimulator walk = steadyWalk(model);
+  for (auto _ : state) {
+    advanceFrame(walk);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_WalkFrame);
+
+/// One full gait cycle: States 1–6, 6 × stepsPerState frames.
+void BM_GaitCycle(benchmark::State& state) {
+  const gaitscope::GaitModel model{gaitscope::GaitParameters{}};
+  gaitscope::WalkSimulator walk = steadyWalk(model);
+  const int framesPerCycle = model.framesPerCycle();
+  for (auto _ : state) {
+    for (int i = 0; i < framesPerCycle; ++i) {
+      advanceFrame(walk);
+    }
+  }
+  state.counters["frames_per_cycle"] = framesPerCycle;
+  state.SetItemsProcessed(state.iterations() * framesPerCycle);
+}
+BENCHMARK(BM_GaitCycle)->Unit(benchmark::kMicrosecond);
+
+/// CPU time of this thread, nanoseconds. The ratio uses CPU time rather than wall time so
+/// other work on the shared 2-core VM (compilers, other benchmarks) does not skew it.
+double threadCpuNs() {
+  timespec now{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+  return static_cast<double>(now.tv_sec) * 1e9 + static_cast<double>(now.tv_nsec);
+}
+
+/// The speed target, measured in one run: alternating batches of KDL steps and walk frames
+/// (so both see the same machine state; the order flips every batch so neither always runs
+/// on a warm cache). Counters: CPU nanoseconds per KDL step and per frame, their ratio, the
+/// same ratio from wall time, and target_met (1 when the CPU-time ratio is below 0.1).
+void BM_FrameVsKdlRatio(benchmark::State& state) {
+  using Clock = std::chrono::steady_clock;
+  constexpr int kBatch = 2000; // large enough that the clock reads cost nothing
+  KdlLeg kdl;
+  KDL::ChainIkSolverVel_pinv solver(kdl.chain);
+  const gaitscope::GaitModel model{gaitscope::GaitParameters{}};
+  gaitscope::WalkSimulator walk = steadyWalk(model);
+
+  struct Totals {
+    double cpuNs = 0.0;
+    std::chrono::duration<double, std::nano> wall{0};
+  };
+  Totals kdlTotals, frameTotals;
+  auto timeBatch = [](Totals& totals, auto&& work) {
+    const double cpu0 = threadCpuNs();
+    const auto wall0 = Clock::now();
+    for (int i = 0; i < kBatch; ++i) {
+      work();
+    }
+    totals.wall += Clock::now() - wall0;
+    totals.cpuNs += threadCpuNs() - cpu0;
+  };
+  auto kdlBatch = [&] { timeBatch(kdlTotals, [&] { kdlStep(solver, kdl); }); };
+  auto frameBatch = [&] { timeBatch(frameTotals, [&] { advanceFrame(walk); }); };
+
+  long long batches = 0;
+  for (auto _ : state) {
+    if (batches % 2 == 0) {
+      kdlBatch();
+      frameBatch();
+    } else {
+      frameBatch();
+      kdlBatch();
+    }
+    ++batches;
+  }
+  const double samples = static_cast<double>(batches) * kBatch;
+  const double kdlNs = kdlTotals.cpuNs / samples;
+  const double frameNs = frameTotals.cpuNs / samples;
+  const double ratio = frameNs / kdlNs;
+  state.counters["kdl_step_ns"] = kdlNs;
+  state.counters["frame_ns"] = frameNs;
+  state.counters["ratio_vs_kdl"] = ratio;
+  state.counters["ratio_vs_kdl_wall"] = frameTotals.wall.count() / kdlTotals.wall.count();
+  state.counters["target_ratio"] = kRatioTarget;
+  state.counters["target_met"] = ratio < kRatioTarget ? 1.0 : 0.0;
+}
+BENCHMARK(BM_FrameVsKdlRatio)->Unit(benchmark::kMillisecond);
+
+} // namespace
+
+BENCHMARK_MAIN();
