@@ -4,8 +4,12 @@
 
 namespace gaitscope::body {
 
-glm::dvec3 forwardOf(double heading) { return {std::cos(heading), 0.0, -std::sin(heading)}; }
-glm::dvec3 rightOf(double heading) { return {std::sin(heading), 0.0, std::cos(heading)}; }
+glm::dvec3 forwardOf(double heading) {
+  return {std::cos(heading), 0.0, -std::sin(heading)};
+}
+glm::dvec3 rightOf(double heading) {
+  return {std::sin(heading), 0.0, std::cos(heading)};
+}
 
 std::array<glm::dvec3, kJointCount> jointPositions(const GaitParameters& p, glm::dvec2 hip,
                                                    const std::array<LegAngles, 2>& legs,
@@ -16,8 +20,8 @@ std::array<glm::dvec3, kJointCount> jointPositions(const GaitParameters& p, glm:
   const glm::dvec3 right = rightOf(placement.heading);
   // Local (forward offset from the hip point, height, lateral offset to the right) → world.
   auto place = [&](double forwardOffset, double height, double lateral) {
-    return placement.pelvisGround + (hip.x + forwardOffset) * forward + glm::dvec3(0.0, height, 0.0) +
-           lateral * right;
+    return placement.pelvisGround + (hip.x + forwardOffset) * forward +
+           glm::dvec3(0.0, height, 0.0) + lateral * right;
   };
   std::array<glm::dvec3, kJointCount> joints{};
   auto set = [&](Joint j, glm::dvec3 position) { joints[index(j)] = position; };

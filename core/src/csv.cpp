@@ -20,13 +20,16 @@ void appendInt(std::string& out, long long value) {
   out.append(text, result.ptr);
 }
 
-double toDegrees(double radians) { return radians * 180.0 / std::numbers::pi; }
+double toDegrees(double radians) {
+  return radians * 180.0 / std::numbers::pi;
+}
 
 } // namespace
 
 std::string csvHeader() {
-  std::string header = "frame,time,state,cycle_percent,direction,theta_r_deg,zeta_r_deg,theta_l_deg,"
-                       "zeta_l_deg,detj_r,detj_l,singular_r,singular_l,branch_r,branch_l";
+  std::string header =
+      "frame,time,state,cycle_percent,direction,theta_r_deg,zeta_r_deg,theta_l_deg,"
+      "zeta_l_deg,detj_r,detj_l,singular_r,singular_l,branch_r,branch_l";
   for (const auto name : kJointNames) {
     for (const char* axis : {"_x", "_y", "_z"}) {
       header += ',';
@@ -51,8 +54,9 @@ std::string csvRow(const FrameData& frame) {
   appendNumber(row, frame.cyclePercent);
   row += ',';
   appendInt(row, frame.direction);
-  for (double value : {toDegrees(right.hipAngle), toDegrees(right.kneeFlexion), toDegrees(left.hipAngle),
-                       toDegrees(left.kneeFlexion), right.detJ, left.detJ}) {
+  for (double value :
+       {toDegrees(right.hipAngle), toDegrees(right.kneeFlexion), toDegrees(left.hipAngle),
+        toDegrees(left.kneeFlexion), right.detJ, left.detJ}) {
     row += ',';
     appendNumber(row, value);
   }
@@ -71,7 +75,11 @@ std::string csvRow(const FrameData& frame) {
   return row;
 }
 
-void writeCsvHeader(std::ostream& out) { out << csvHeader() << '\n'; }
-void writeCsvRow(std::ostream& out, const FrameData& frame) { out << csvRow(frame) << '\n'; }
+void writeCsvHeader(std::ostream& out) {
+  out << csvHeader() << '\n';
+}
+void writeCsvRow(std::ostream& out, const FrameData& frame) {
+  out << csvRow(frame) << '\n';
+}
 
 } // namespace gaitscope

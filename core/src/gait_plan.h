@@ -13,8 +13,12 @@
 
 namespace gaitscope::plan {
 
-inline double degrees(double radians) { return radians * 180.0 / std::numbers::pi; }
-inline double radians(double degrees) { return degrees * std::numbers::pi / 180.0; }
+inline double degrees(double radians) {
+  return radians * 180.0 / std::numbers::pi;
+}
+inline double radians(double degrees) {
+  return degrees * std::numbers::pi / 180.0;
+}
 
 inline LegGeometry legGeometry(const GaitParameters& p) {
   return {p.upperLegLength, p.lowerLegLength};
@@ -90,7 +94,9 @@ inline bool landingPose(const GaitParameters& p, LegAngles& out) {
 }
 
 /// The standing pose: thigh vertical, knee straight.
-inline LegAngles standingPose() { return {0.0, 0.0}; }
+inline LegAngles standingPose() {
+  return {0.0, 0.0};
+}
 
 /// Swing leg of States 3/6 after `frameInState` frames: pulled forward by fixed increments
 /// from the straight trailing leg at the end of the lean.

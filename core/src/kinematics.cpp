@@ -11,7 +11,8 @@ glm::dvec2 kneeRelativeToHip(const LegGeometry& leg, const LegAngles& q) {
 
 glm::dvec2 footRelativeToHip(const LegGeometry& leg, const LegAngles& q) {
   const double shank = q.hipAngle - q.kneeFlexion; // shank angle from the vertical
-  return kneeRelativeToHip(leg, q) + glm::dvec2(leg.lower * std::sin(shank), -leg.lower * std::cos(shank));
+  return kneeRelativeToHip(leg, q) +
+         glm::dvec2(leg.lower * std::sin(shank), -leg.lower * std::cos(shank));
 }
 
 glm::dmat2 footJacobian(const LegGeometry& leg, const LegAngles& q) {

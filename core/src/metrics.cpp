@@ -23,7 +23,9 @@ double horizontalDistance(const glm::dvec3& a, const glm::dvec3& b) {
   return std::hypot(a.x - b.x, a.z - b.z);
 }
 
-bool walking(const FrameData& frame) { return frame.state != 0; }
+bool walking(const FrameData& frame) {
+  return frame.state != 0;
+}
 
 } // namespace
 
@@ -77,7 +79,8 @@ GaitMetrics computeMetrics(const GaitModel& model, std::span<const FrameData> fr
       }
       inStance = legFrame.stance;
       // Knee speed inside vs outside the singular band (skip the turn: angles are prescribed).
-      const double kneeStep = plan::degrees(std::abs(legFrame.kneeFlexion - previousLeg.kneeFlexion));
+      const double kneeStep =
+          plan::degrees(std::abs(legFrame.kneeFlexion - previousLeg.kneeFlexion));
       if (legFrame.singular || previousLeg.singular) {
         leg.maxKneeStepInBandDeg = std::max(leg.maxKneeStepInBandDeg, kneeStep);
       } else {
@@ -98,7 +101,8 @@ GaitMetrics computeMetrics(const GaitModel& model, std::span<const FrameData> fr
   for (std::size_t i = 1; i < frames.size(); ++i) {
     if (walking(frames[i])) {
       ++walkingFrames;
-      walkedDistance += horizontalDistance(frames[i].joint(Joint::Pelvis), frames[i - 1].joint(Joint::Pelvis));
+      walkedDistance +=
+          horizontalDistance(frames[i].joint(Joint::Pelvis), frames[i - 1].joint(Joint::Pelvis));
       if (frames[i].state == 6 && frames[i].cyclePercent >= 100.0 - 1e-9) {
         ++cyclesSeen;
       }

@@ -28,12 +28,16 @@ GaitModel::GaitModel(const GaitParameters& parameters) : parameters_(parameters)
   }
 }
 
-double GaitModel::thetaMaxRad() const { return parameters_.thetaMaxDeg * std::numbers::pi / 180.0; }
+double GaitModel::thetaMaxRad() const {
+  return parameters_.thetaMaxDeg * std::numbers::pi / 180.0;
+}
 
 const char* toString(WalkDirection direction) {
   return direction == WalkDirection::Left ? "left" : "right";
 }
 
-const char* toString(SolverMode mode) { return mode == SolverMode::Paper ? "paper" : "corrected"; }
+const char* toString(SolverMode mode) {
+  return mode == SolverMode::Paper ? "paper" : "corrected";
+}
 
 } // namespace gaitscope

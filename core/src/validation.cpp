@@ -21,16 +21,18 @@ public:
   std::vector<ParameterIssue> issues;
 
   void add(std::string field, double value, std::string allowed, std::string reason) {
-    issues.push_back({std::move(field), formatNumber(value), std::move(allowed), std::move(reason)});
+    issues.push_back(
+        {std::move(field), formatNumber(value), std::move(allowed), std::move(reason)});
   }
   /// lower < value ≤ upper (or lower ≤ value when lowerInclusive).
   bool range(const std::string& field, double value, double lower, double upper,
              const std::string& unit, bool lowerInclusive = false) {
-    const bool ok = std::isfinite(value) && (lowerInclusive ? value >= lower : value > lower) &&
-                    value <= upper;
+    const bool ok =
+        std::isfinite(value) && (lowerInclusive ? value >= lower : value > lower) && value <= upper;
     if (!ok) {
       add(field, value,
-          (lowerInclusive ? formatNumber(lower) + " ≤ value ≤ " : formatNumber(lower) + " < value ≤ ") +
+          (lowerInclusive ? formatNumber(lower) + " ≤ value ≤ "
+                          : formatNumber(lower) + " < value ≤ ") +
               formatNumber(upper) + (unit.empty() ? "" : " " + unit),
           std::isfinite(value) ? "out of range" : "not a finite number");
     }
@@ -102,17 +104,28 @@ void checkFeasibility(const GaitParameters& p, Checker& check) {
       return;
     }
   }
+  // Lift: the lifted foot must still be behind the step target, or the "step" goes back.
+  const double liftedAhead = leg.upper * std::sin(plan::radians(p.thetaMaxDeg));
+  if (liftedAhead >= p.stepLength) {
+    check.add("theta_max_deg", p.thetaMaxDeg,
+              "a lift that leaves the foot behind the step target: u·sin θmax < step_length (" +
+                  formatNumber(p.stepLength) + " m)",
+              "the lifted foot would be " + formatNumber(liftedAhead) +
+                  " m ahead, past the step target");
+    return;
+  }
   // Step: every target of the stepping foot must be inside the leg's workspace.
   for (int k = 1; k <= n; ++k) {
-    const glm::dvec2 target = plan::steppingFootOverStanceFoot(p, k) - plan::leaningHipOverFoot(p, k);
+    const glm::dvec2 target =
+        plan::steppingFootOverStanceFoot(p, k) - plan::leaningHipOverFoot(p, k);
     const double distance = glm::length(target);
     // Strictly inside the outer ring: a fully straight landing leaves State 3 nothing to do
     // and puts the solve exactly on the singularity.
     if (distance > reach * (1.0 - 1e-6) || distance < innerReach) {
       const double alphaEnd = plan::degrees(plan::leanAngle(p, n));
       check.add("step_length", p.stepLength,
-                "a target within the leg's reach: |foot − hip| between " + formatNumber(innerReach) +
-                    " and " + formatNumber(reach) + " m",
+                "a target within the leg's reach: |foot − hip| between " +
+                    formatNumber(innerReach) + " and " + formatNumber(reach) + " m",
                 "the stepping foot cannot reach its target at frame " + std::to_string(k) +
                     " of the step (distance " + formatNumber(distance) + " m with the lean at " +
                     formatNumber(alphaEnd) +
@@ -126,7 +139,8 @@ void checkFeasibility(const GaitParameters& p, Checker& check) {
   const glm::dvec2 pivot(p.stepLength, 0.0);
   for (int k = 1; k <= n; ++k) {
     const double tau = static_cast<double>(k) / n;
-    const glm::dvec2 hip = pivot - footRelativeToHip(leg, plan::blend(landing, plan::standingPose(), tau));
+    const glm::dvec2 hip =
+        pivot - footRelativeToHip(leg, plan::blend(landing, plan::standingPose(), tau));
     const glm::dvec2 swingFoot = hip + footRelativeToHip(leg, plan::pulledSwingAngles(p, k));
     if (swingFoot.y < -1e-9) {
       check.add("swing_dzeta_deg", p.swingDzetaDeg,
@@ -142,7 +156,8 @@ void checkFeasibility(const GaitParameters& p, Checker& check) {
   const glm::dvec2 hipUpright(0.0, reach);
   for (int k = 1; k <= n; ++k) {
     const double tau = static_cast<double>(k) / n;
-    const glm::dvec2 foot = hipUpright + footRelativeToHip(leg, plan::blend(pulled, plan::liftedPose(p), tau));
+    const glm::dvec2 foot =
+        hipUpright + footRelativeToHip(leg, plan::blend(pulled, plan::liftedPose(p), tau));
     if (foot.y < -1e-9) {
       check.add("theta_max_deg", p.thetaMaxDeg,
                 "a lift the swing foot reaches without touching the ground",

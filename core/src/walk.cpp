@@ -25,7 +25,9 @@ constexpr double kPaperMaxJointStep = std::numbers::pi / 6.0;
 
 enum class Phase { Rest, Walking, Settling, Turning };
 
-const char* sideName(int side) { return side == R ? "right" : "left"; }
+const char* sideName(int side) {
+  return side == R ? "right" : "left";
+}
 
 } // namespace
 
@@ -58,7 +60,7 @@ struct WalkSimulator::Impl {
   int state = 0;
   int frameInState = 0;
   int frameIndex = 0;
-  int cycle = 0;       ///< cycle of the current walking frames (1-based)
+  int cycle = 0; ///< cycle of the current walking frames (1-based)
   int cyclesDone = 0;
   int settlingLeg = R;
   double turnStartHeading = 0.0;
@@ -167,13 +169,14 @@ struct WalkSimulator::Impl {
     if (!std::isfinite(step.delta.hipAngle) || !std::isfinite(step.delta.kneeFlexion) ||
         std::abs(step.delta.hipAngle) > kPaperMaxJointStep ||
         std::abs(step.delta.kneeFlexion) > kPaperMaxJointStep) {
-      throw ReachLostError(frameIndex, static_cast<Side>(side),
-                           std::string("the paper solver diverged on the ") + sideName(side) +
-                               " leg at frame " + std::to_string(frameIndex) + " (state " +
-                               std::to_string(state) + "): a joint step of " +
-                               std::to_string(plan::degrees(std::max(std::abs(step.delta.hipAngle),
-                                                                     std::abs(step.delta.kneeFlexion)))) +
-                               "° in one frame");
+      throw ReachLostError(
+          frameIndex, static_cast<Side>(side),
+          std::string("the paper solver diverged on the ") + sideName(side) + " leg at frame " +
+              std::to_string(frameIndex) + " (state " + std::to_string(state) +
+              "): a joint step of " +
+              std::to_string(plan::degrees(
+                  std::max(std::abs(step.delta.hipAngle), std::abs(step.delta.kneeFlexion)))) +
+              "° in one frame");
     }
     angles[side].hipAngle += step.delta.hipAngle;
     // The knee bends backward only.
@@ -250,8 +253,9 @@ struct WalkSimulator::Impl {
       hip = feet[stance] - footRelativeToHip(leg, planned);
       trackFoot(stance, feet[stance] - hip);
     }
-    setAngles(swing, {stateStart[swing].hipAngle + frameInState * plan::radians(p.swingDthetaDeg),
-                      stateStart[swing].kneeFlexion + frameInState * plan::radians(p.swingDzetaDeg)});
+    setAngles(swing,
+              {stateStart[swing].hipAngle + frameInState * plan::radians(p.swingDthetaDeg),
+               stateStart[swing].kneeFlexion + frameInState * plan::radians(p.swingDzetaDeg)});
     if (frameInState == n()) {
       feet[stance] = hip + footRelativeToHip(leg, angles[stance]);
     }
@@ -260,7 +264,8 @@ struct WalkSimulator::Impl {
   /// State 0 after a reverse request: put the swing foot down beside the stance foot.
   void settle() {
     const int swing = settlingLeg;
-    trackFoot(swing, footRelativeToHip(leg, plan::blend(stateStart[swing], plan::standingPose(), tau())));
+    trackFoot(swing,
+              footRelativeToHip(leg, plan::blend(stateStart[swing], plan::standingPose(), tau())));
     if (frameInState == n()) {
       feet[swing] = hip + footRelativeToHip(leg, angles[swing]);
     }
@@ -279,13 +284,26 @@ struct WalkSimulator::Impl {
       break;
     case Phase::Walking:
       switch (state) {
-      case 1: lift(R); break;
-      case 2: step(R); break;
-      case 3: pivot(R); break;
-      case 4: lift(L); break;
-      case 5: step(L); break;
-      case 6: pivot(L); break;
-      default: break;
+      case 1:
+        lift(R);
+        break;
+      case 2:
+        step(R);
+        break;
+      case 3:
+        pivot(R);
+        break;
+      case 4:
+        lift(L);
+        break;
+      case 5:
+        step(L);
+        break;
+      case 6:
+        pivot(L);
+        break;
+      default:
+        break;
       }
       break;
     case Phase::Settling:
@@ -302,19 +320,34 @@ struct WalkSimulator::Impl {
     const bool last = frameInState == n();
     bool right = true, left = true;
     switch (phase) {
-    case Phase::Rest: break;
-    case Phase::Turning: right = left = false; break; // feet pivot about the pelvis axis
+    case Phase::Rest:
+      break;
+    case Phase::Turning:
+      right = left = false;
+      break; // feet pivot about the pelvis axis
     case Phase::Settling:
       (settlingLeg == R ? right : left) = last;
       break;
     case Phase::Walking:
       switch (state) {
-      case 1: right = false; break;
-      case 2: right = last; break;
-      case 3: case 4: left = false; break;
-      case 5: left = last; break;
-      case 6: right = false; break;
-      default: break;
+      case 1:
+        right = false;
+        break;
+      case 2:
+        right = last;
+        break;
+      case 3:
+      case 4:
+        left = false;
+        break;
+      case 5:
+        left = last;
+        break;
+      case 6:
+        right = false;
+        break;
+      default:
+        break;
       }
     }
     legFrames[R].stance = right;
@@ -329,8 +362,10 @@ struct WalkSimulator::Impl {
     frame.cyclePercent =
         phase == Phase::Walking ? 100.0 * ((state - 1) * n() + frameInState) / (6.0 * n()) : 0.0;
     frame.heading = placement.heading;
-    const double forwardX = body::forwardOf(
-        phase == Phase::Turning ? turnStartHeading + std::numbers::pi : placement.heading).x;
+    const double forwardX =
+        body::forwardOf(phase == Phase::Turning ? turnStartHeading + std::numbers::pi
+                                                : placement.heading)
+            .x;
     frame.direction = forwardX >= 0.0 ? 1 : -1;
     frame.legs = legFrames;
     frame.joints = body::jointPositions(p, hip, angles, placement);
@@ -366,11 +401,21 @@ WalkSimulator::~WalkSimulator() = default;
 WalkSimulator::WalkSimulator(WalkSimulator&&) noexcept = default;
 WalkSimulator& WalkSimulator::operator=(WalkSimulator&&) noexcept = default;
 
-const GaitModel& WalkSimulator::model() const { return impl_->model; }
-const FrameData& WalkSimulator::current() const { return impl_->frame; }
-bool WalkSimulator::finished() const { return impl_->isFinished; }
-const FrameData& WalkSimulator::advance() { return impl_->advance(); }
-void WalkSimulator::requestReverse() { impl_->reverseRequested = true; }
+const GaitModel& WalkSimulator::model() const {
+  return impl_->model;
+}
+const FrameData& WalkSimulator::current() const {
+  return impl_->frame;
+}
+bool WalkSimulator::finished() const {
+  return impl_->isFinished;
+}
+const FrameData& WalkSimulator::advance() {
+  return impl_->advance();
+}
+void WalkSimulator::requestReverse() {
+  impl_->reverseRequested = true;
+}
 void WalkSimulator::setEndless(bool endless) {
   impl_->endless = endless;
   if (endless) {

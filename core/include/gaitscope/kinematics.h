@@ -41,7 +41,7 @@ double jacobianConditionNumber(const LegGeometry& leg, const LegAngles& q);
 
 /// Result of one inverse-Jacobian step.
 struct IkStep {
-  LegAngles delta;            ///< (Δθ, Δζ)
+  LegAngles delta; ///< (Δθ, Δζ)
   IkBranch branch = IkBranch::Regular;
   glm::dvec2 appliedTipDelta; ///< the tip displacement actually asked for (after eq. 13 projection)
 };

@@ -13,7 +13,7 @@ namespace gaitscope {
 /// Lean of the stance leg in States 2/5: α(t) = c2·t² + c1·t + c0, measured from the
 /// ground to the stance leg (90° = upright), t restarting at 0 in each stepping state.
 struct LeanCoefficients {
-  double c0Deg = 90.0;    ///< degrees; must be 90 (the stance leg is vertical when stepping starts)
+  double c0Deg = 90.0; ///< degrees; must be 90 (the stance leg is vertical when stepping starts)
   double c1DegPerS = -40.0;   ///< degrees per second
   double c2DegPerS2 = -520.0; ///< degrees per second squared
 };
@@ -41,15 +41,15 @@ struct GaitParameters {
   double thetaMaxDeg = 30.0;    ///< thigh angle reached when the leg is lifted (States 1/4)
   double stepLength = 0.65;     ///< s, stance foot to landing foot, metres
   LeanCoefficients lean;
-  double timeStep = 0.01;       ///< Δt, seconds per frame
-  int stepsPerState = 18;       ///< frames per state (N)
+  double timeStep = 0.01;         ///< Δt, seconds per frame
+  int stepsPerState = 18;         ///< frames per state (N)
   double singularThreshold = 0.1; ///< the knee is singular when |sin ζ| < this
-  double swingDthetaDeg = 1.0;  ///< States 3/6: swing thigh angle added per frame
-  double swingDzetaDeg = 2.5;   ///< States 3/6: swing knee flexion added per frame
-  int cycles = 3;               ///< walking cycles (States 1–6 each), both directions together
+  double swingDthetaDeg = 1.0;    ///< States 3/6: swing thigh angle added per frame
+  double swingDzetaDeg = 2.5;     ///< States 3/6: swing knee flexion added per frame
+  int cycles = 3;                 ///< walking cycles (States 1–6 each), both directions together
   WalkDirection direction = WalkDirection::Right;
   std::optional<int> reverseAtCycle; ///< stop, turn 180° and walk back after this many cycles
-  int turnFrames = 30;          ///< frames of the 180° turn
+  int turnFrames = 30;               ///< frames of the 180° turn
   SolverMode solver = SolverMode::Corrected;
   BodyDimensions body;
 };

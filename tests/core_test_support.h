@@ -1,0 +1,17 @@
+#pragma once
+// Small helpers shared by the core tests.
+#include <vector>
+
+#include "gaitscope/frame.h"
+#include "gaitscope/parameters.h"
+
+namespace gaitscope::test_support {
+
+/// Frames of one state of one cycle, in order.
+std::vector<FrameData> framesOf(const std::vector<FrameData>& frames, int cycle, int state);
+/// The last frame of a state in a cycle (fails the test if absent).
+const FrameData& lastFrameOf(const std::vector<FrameData>& frames, int cycle, int state);
+double degrees(double radians);
+double radians(double degrees);
+
+} // namespace gaitscope::test_support

@@ -1,0 +1,134 @@
+// Validation: every range check and every feasibility check names its key, the value and
+// what is allowed, before any frame is solved.
+#include <algorithm>
+
+#include <gtest/gtest.h>
+
+#include "gaitscope/parameters.h"
+#include "gaitscope/walk.h"
+
+using namespace gaitscope;
+
+namespace {
+
+/// The issues of `parameters`, and whether one names `field`.
+const ParameterIssue* findIssue(const std::vector<ParameterIssue>& issues,
+                                const std::string& field) {
+  auto it = std::find_if(issues.begin(), issues.end(),
+                         [&](const ParameterIssue& issue) { return issue.field == field; });
+  return it == issues.end() ? nullptr : &*it;
+}
+
+struct RangeCase {
+  const char* field;
+  void (*apply)(GaitParameters&);
+};
+
+} // namespace
+
+TEST(Validation, DefaultsAreFeasible) {
+  EXPECT_TRUE(validateParameters(GaitParameters{}).empty());
+}
+
+class RangeRejection : public ::testing::TestWithParam<RangeCase> {};
+
+TEST_P(RangeRejection, NamesTheFieldTheValueAndTheAllowedRange) {
+  GaitParameters parameters;
+  GetParam().apply(parameters);
+  const auto issues = validateParameters(parameters);
+  const ParameterIssue* issue = findIssue(issues, GetParam().field);
+  ASSERT_NE(issue, nullptr) << "no issue names " << GetParam().field;
+  EXPECT_FALSE(issue->value.empty());
+  EXPECT_FALSE(issue->allowed.empty());
+  EXPECT_NE(issue->message().find(GetParam().field), std::string::npos);
+  EXPECT_THROW(GaitModel{parameters}, ParameterError);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    EveryRange, RangeRejection,
+    ::testing::Values(
+        RangeCase{"upper_leg_length", [](GaitParameters& p) { p.upperLegLength = 0.0; }},
+        RangeCase{"upper_leg_length", [](GaitParameters& p) { p.upperLegLength = -0.4; }},
+        RangeCase{"lower_leg_length", [](GaitParameters& p) { p.lowerLegLength = 0.0; }},
+        RangeCase{"theta_max_deg", [](GaitParameters& p) { p.thetaMaxDeg = 0.0; }},
+        RangeCase{"theta_max_deg", [](GaitParameters& p) { p.thetaMaxDeg = 95.0; }},
+        RangeCase{"step_length", [](GaitParameters& p) { p.stepLength = -0.1; }},
+        RangeCase{"lean.c0_deg", [](GaitParameters& p) { p.lean.c0Deg = 80.0; }},
+        RangeCase{"lean.c1", [](GaitParameters& p) { p.lean.c1DegPerS = std::nan(""); }},
+        RangeCase{"dt", [](GaitParameters& p) { p.timeStep = 0.0; }},
+        RangeCase{"steps_per_state", [](GaitParameters& p) { p.stepsPerState = 1; }},
+        RangeCase{"singular_threshold", [](GaitParameters& p) { p.singularThreshold = 0.0; }},
+        RangeCase{"singular_threshold", [](GaitParameters& p) { p.singularThreshold = 0.9; }},
+        RangeCase{"swing_dzeta_deg", [](GaitParameters& p) { p.swingDzetaDeg = -1.0; }},
+        RangeCase{"swing_dtheta_deg", [](GaitParameters& p) { p.swingDthetaDeg = 30.0; }},
+        RangeCase{"cycles", [](GaitParameters& p) { p.cycles = 0; }},
+        RangeCase{"reverse_at_cycle", [](GaitParameters& p) { p.reverseAtCycle = 3; }},
+        RangeCase{"reverse_at_cycle", [](GaitParameters& p) { p.reverseAtCycle = 0; }},
+        RangeCase{"turn_frames", [](GaitParameters& p) { p.turnFrames = 0; }},
+        RangeCase{"body.hip_width", [](GaitParameters& p) { p.body.hipWidth = -0.1; }},
+        RangeCase{"body.torso_length", [](GaitParameters& p) { p.body.torsoLength = 0.0; }},
+        RangeCase{"body.torso_width", [](GaitParameters& p) { p.body.torsoWidth = 0.0; }},
+        RangeCase{"body.torso_depth", [](GaitParameters& p) { p.body.torsoDepth = 0.0; }},
+        RangeCase{"body.shoulder_width", [](GaitParameters& p) { p.body.shoulderWidth = -1.0; }},
+        RangeCase{"body.arm_length", [](GaitParameters& p) { p.body.armLength = 0.0; }},
+        RangeCase{"body.neck_length", [](GaitParameters& p) { p.body.neckLength = -0.01; }},
+        RangeCase{"body.head_radius", [](GaitParameters& p) { p.body.headRadius = 0.0; }},
+        RangeCase{"body.arm_swing", [](GaitParameters& p) { p.body.armSwingGain = -1.0; }}));
+
+TEST(Validation, RejectsAStepTheLegCannotReach) {
+  GaitParameters parameters;
+  parameters.stepLength = 1.2; // more than the leaning leg can span
+  const auto issues = validateParameters(parameters);
+  const ParameterIssue* issue = findIssue(issues, "step_length");
+  ASSERT_NE(issue, nullptr);
+  EXPECT_NE(issue->reason.find("cannot reach"), std::string::npos);
+  EXPECT_EQ(issue->value, "1.2");
+}
+
+TEST(Validation, RejectsALeanThatMakesTheTargetUnreachable) {
+  GaitParameters parameters;
+  parameters.lean.c1DegPerS = 0.0;
+  parameters.lean.c2DegPerS2 = -50.0; // barely leans: the hip stays behind, the foot can't reach
+  EXPECT_NE(findIssue(validateParameters(parameters), "step_length"), nullptr);
+}
+
+TEST(Validation, RejectsALeanThatFallsOrLeansBackward) {
+  GaitParameters backward;
+  backward.lean.c1DegPerS = 100.0;
+  backward.lean.c2DegPerS2 = 0.0;
+  EXPECT_NE(findIssue(validateParameters(backward), "lean.c2"), nullptr);
+  GaitParameters falling;
+  falling.lean.c2DegPerS2 = -9000.0;
+  EXPECT_NE(findIssue(validateParameters(falling), "lean.c2"), nullptr);
+}
+
+TEST(Validation, RejectsASwingThatScrapesTheGround) {
+  GaitParameters parameters;
+  parameters.swingDzetaDeg = 0.0; // pulled forward straight: the foot digs in
+  parameters.swingDthetaDeg = 2.0;
+  const ParameterIssue* issue = findIssue(validateParameters(parameters), "swing_dzeta_deg");
+  ASSERT_NE(issue, nullptr);
+  EXPECT_NE(issue->reason.find("below the ground"), std::string::npos);
+}
+
+TEST(Validation, RejectsALiftThatCannotBeReached) {
+  GaitParameters parameters;
+  parameters.thetaMaxDeg = 75.0; // u·sin θmax = 0.44 m: past a 0.4 m step target
+  parameters.stepLength = 0.4;
+  EXPECT_NE(findIssue(validateParameters(parameters), "theta_max_deg"), nullptr);
+  EXPECT_THROW(GaitModel{parameters}, ParameterError);
+}
+
+TEST(Validation, ErrorCarriesEveryIssue) {
+  GaitParameters parameters;
+  parameters.upperLegLength = -1.0;
+  parameters.cycles = 0;
+  try {
+    GaitModel model(parameters);
+    FAIL() << "expected ParameterError";
+  } catch (const ParameterError& error) {
+    EXPECT_EQ(error.issues().size(), 2u);
+    EXPECT_NE(std::string(error.what()).find("upper_leg_length = -1"), std::string::npos);
+    EXPECT_NE(std::string(error.what()).find("cycles = 0"), std::string::npos);
+  }
+}
