@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "leg_trig.h"
+
 namespace gaitscope::body {
 
 glm::dvec3 forwardOf(double heading) {
@@ -13,11 +15,13 @@ glm::dvec3 rightOf(double heading) {
 
 std::array<glm::dvec3, kJointCount> jointPositions(const GaitParameters& p, glm::dvec2 hip,
                                                    const std::array<LegAngles, 2>& legs,
+                                                   const std::array<detail::LegTrig, 2>& trig,
                                                    const Placement& placement) {
   const LegGeometry leg{p.upperLegLength, p.lowerLegLength};
   const BodyDimensions& b = p.body;
-  const glm::dvec3 forward = forwardOf(placement.heading);
-  const glm::dvec3 right = rightOf(placement.heading);
+  const detail::SinCos yaw = detail::sinCos(placement.heading);
+  const glm::dvec3 forward(yaw.cos, 0.0, -yaw.sin);
+  const glm::dvec3 right(yaw.sin, 0.0, yaw.cos);
   // Local (forward offset from the hip point, height, lateral offset to the right) → world.
   auto place = [&](double forwardOffset, double height, double lateral) {
     return placement.pelvisGround + (hip.x + forwardOffset) * forward +
@@ -33,8 +37,8 @@ std::array<glm::dvec3, kJointCount> jointPositions(const GaitParameters& p, glm:
   const std::array<Joint, 2> knees = {Joint::KneeR, Joint::KneeL};
   const std::array<Joint, 2> feet = {Joint::FootR, Joint::FootL};
   for (int side = 0; side < 2; ++side) {
-    const glm::dvec2 knee = kneeRelativeToHip(leg, legs[side]);
-    const glm::dvec2 foot = footRelativeToHip(leg, legs[side]);
+    const glm::dvec2 knee = detail::knee(leg, trig[side]);
+    const glm::dvec2 foot = detail::foot(leg, trig[side]);
     set(hips[side], place(0.0, hip.y, lateral[side]));
     set(knees[side], place(knee.x, hip.y + knee.y, lateral[side]));
     set(feet[side], place(foot.x, hip.y + foot.y, lateral[side]));
@@ -48,10 +52,10 @@ std::array<glm::dvec3, kJointCount> jointPositions(const GaitParameters& p, glm:
   const std::array<Joint, 2> hands = {Joint::HandR, Joint::HandL};
   const std::array<double, 2> shoulderLateral = {halfShoulder, -halfShoulder};
   for (int side = 0; side < 2; ++side) {
-    const double armAngle = b.armSwingGain * legs[1 - side].hipAngle;
+    const detail::SinCos arm = detail::sinCos(b.armSwingGain * legs[1 - side].hipAngle);
     set(shoulders[side], place(0.0, neckHeight, shoulderLateral[side]));
-    set(hands[side], place(b.armLength * std::sin(armAngle),
-                           neckHeight - b.armLength * std::cos(armAngle), shoulderLateral[side]));
+    set(hands[side],
+        place(b.armLength * arm.sin, neckHeight - b.armLength * arm.cos, shoulderLateral[side]));
   }
   return joints;
 }

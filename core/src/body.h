@@ -9,6 +9,7 @@
 #include "gaitscope/frame.h"
 #include "gaitscope/kinematics.h"
 #include "gaitscope/parameters.h"
+#include "leg_trig.h"
 
 namespace gaitscope::body {
 
@@ -20,8 +21,10 @@ struct Placement {
 
 /// World positions of every joint. `hip` is the hip joint (pelvis) in sagittal coordinates
 /// (forward, up) and `legs` the angles of the right and left leg.
+/// `trig` holds each leg's sines and cosines (the per-frame path has them already).
 std::array<glm::dvec3, kJointCount> jointPositions(const GaitParameters& p, glm::dvec2 hip,
                                                    const std::array<LegAngles, 2>& legs,
+                                                   const std::array<detail::LegTrig, 2>& trig,
                                                    const Placement& placement);
 
 /// Unit vectors of a heading: forward and the walker's right, in world coordinates.

@@ -4,10 +4,12 @@
 
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include "body.h"
 #include "gait_plan.h"
 #include "gaitscope/kinematics.h"
+#include "leg_trig.h"
 
 namespace gaitscope {
 
@@ -29,6 +31,10 @@ const char* sideName(int side) {
   return side == R ? "right" : "left";
 }
 
+int directionOf(double heading) {
+  return std::cos(heading) >= 0.0 ? 1 : -1;
+}
+
 } // namespace
 
 struct WalkSimulator::Impl {
@@ -40,6 +46,14 @@ struct WalkSimulator::Impl {
     legFrames[R] = describeLeg(leg, angles[R], p.singularThreshold);
     legFrames[L] = describeLeg(leg, angles[L], p.singularThreshold);
     legFrames[R].stance = legFrames[L].stance = true;
+    // The lean and the stepping path do not depend on where the body is: tabulate them once.
+    for (int k = 0; k <= p.stepsPerState; ++k) {
+      stepHipOverStance.push_back(plan::leaningHipOverFoot(p, k));
+      stepFootOverStance.push_back(plan::steppingFootOverStanceFoot(p, k));
+      stepStanceAngles.push_back(plan::leaningStanceAngles(p, k));
+      stepStanceTrig.emplace_back(stepStanceAngles.back());
+    }
+    liftedFoot = footRelativeToHip(leg, plan::liftedPose(p));
     publish();
   }
 
@@ -52,9 +66,16 @@ struct WalkSimulator::Impl {
   glm::dvec2 hip{0.0};
   std::array<glm::dvec2, 2> feet{}; ///< last planted position of each foot
   std::array<LegAngles, 2> angles{};
+  std::array<detail::LegTrig, 2> trig{}; ///< sines and cosines of `angles`, kept in step
   std::array<LegAngles, 2> stateStart{}; ///< angles when the current state began
   glm::dvec2 stateStartHip{0.0};
   std::array<LegFrame, 2> legFrames{};
+  // Per-model tables of States 2/5, indexed by the frame in the state (0…N).
+  std::vector<glm::dvec2> stepHipOverStance;
+  std::vector<glm::dvec2> stepFootOverStance;
+  std::vector<LegAngles> stepStanceAngles;
+  std::vector<detail::LegTrig> stepStanceTrig;
+  glm::dvec2 liftedFoot{0.0}; ///< foot over hip in the lifted pose
 
   Phase phase = Phase::Rest;
   int state = 0;
@@ -149,8 +170,9 @@ struct WalkSimulator::Impl {
 
   /// Corrected solver: track a foot target (relative to the hip) exactly.
   void trackFoot(int side, glm::dvec2 footOverHip) {
-    const IkSolution solution =
-        solveFootTarget(leg, angles[side], footOverHip, p.singularThreshold);
+    detail::LegTrig solved;
+    const IkSolution solution = detail::solveFootTarget(leg, angles[side], trig[side], footOverHip,
+                                                        p.singularThreshold, 1e-12, solved);
     if (solution.residual > kReachTolerance) {
       throw ReachLostError(frameIndex, static_cast<Side>(side),
                            std::string("the ") + sideName(side) + " leg lost reach at frame " +
@@ -158,7 +180,8 @@ struct WalkSimulator::Impl {
                                "): target missed by " + std::to_string(solution.residual) + " m");
     }
     angles[side] = solution.angles;
-    legFrames[side] = describeLeg(leg, angles[side], p.singularThreshold);
+    trig[side] = solved;
+    legFrames[side] = detail::describeLeg(leg, angles[side], solved, p.singularThreshold);
     legFrames[side].branch = solution.branch;
     legFrames[side].ikResidual = solution.residual;
   }
@@ -181,16 +204,19 @@ struct WalkSimulator::Impl {
     angles[side].hipAngle += step.delta.hipAngle;
     // The knee bends backward only.
     angles[side].kneeFlexion = std::max(0.0, angles[side].kneeFlexion + step.delta.kneeFlexion);
-    legFrames[side] = describeLeg(leg, angles[side], p.singularThreshold);
+    trig[side] = detail::LegTrig(angles[side]);
+    legFrames[side] = detail::describeLeg(leg, angles[side], trig[side], p.singularThreshold);
     legFrames[side].branch = step.branch;
     legFrames[side].ikResidual =
         glm::length(footRelativeToHip(leg, angles[side]) - commandedFootOverHip);
   }
 
   /// A leg whose angles are prescribed (straight stance, pulled swing, standing).
-  void setAngles(int side, LegAngles q) {
+  void setAngles(int side, LegAngles q) { setAngles(side, q, detail::LegTrig(q)); }
+  void setAngles(int side, LegAngles q, const detail::LegTrig& qTrig) {
     angles[side] = q;
-    legFrames[side] = describeLeg(leg, q, p.singularThreshold);
+    trig[side] = qTrig;
+    legFrames[side] = detail::describeLeg(leg, q, qTrig, p.singularThreshold);
   }
 
   bool paper() const { return p.solver == SolverMode::Paper; }
@@ -203,7 +229,7 @@ struct WalkSimulator::Impl {
     if (paper()) {
       // Δx = (x_f − x_0)/N, constant: the paper's straight-line update.
       const glm::dvec2 start = footRelativeToHip(leg, stateStart[swing]);
-      const glm::dvec2 delta = (footRelativeToHip(leg, lifted) - start) / double(n());
+      const glm::dvec2 delta = (liftedFoot - start) / double(n());
       paperStep(swing, delta, start + double(frameInState) * delta);
     } else {
       trackFoot(swing, footRelativeToHip(leg, plan::blend(stateStart[swing], lifted, tau())));
@@ -214,9 +240,9 @@ struct WalkSimulator::Impl {
   void step(int swing) {
     const int stance = 1 - swing;
     const glm::dvec2 previousHip = hip;
-    hip = feet[stance] + plan::leaningHipOverFoot(p, frameInState);
-    setAngles(stance, plan::leaningStanceAngles(p, frameInState));
-    const glm::dvec2 target = feet[stance] + plan::steppingFootOverStanceFoot(p, frameInState);
+    hip = feet[stance] + stepHipOverStance[frameInState];
+    setAngles(stance, stepStanceAngles[frameInState], stepStanceTrig[frameInState]);
+    const glm::dvec2 target = feet[stance] + stepFootOverStance[frameInState];
     if (paper()) {
       // Δx = (final − current)/n with the remaining frames as n; the hip's own motion
       // from α is not compensated (it is not in J).
@@ -362,13 +388,13 @@ struct WalkSimulator::Impl {
     frame.cyclePercent =
         phase == Phase::Walking ? 100.0 * ((state - 1) * n() + frameInState) / (6.0 * n()) : 0.0;
     frame.heading = placement.heading;
-    const double forwardX =
-        body::forwardOf(phase == Phase::Turning ? turnStartHeading + std::numbers::pi
-                                                : placement.heading)
-            .x;
-    frame.direction = forwardX >= 0.0 ? 1 : -1;
+    // Walking toward +x or −x; during a turn, the direction being turned to. Headings are
+    // multiples of π outside turns, so the sign of the cosine is well separated from 0.
+    const double facing =
+        phase == Phase::Turning ? turnStartHeading + std::numbers::pi : placement.heading;
+    frame.direction = directionOf(facing);
     frame.legs = legFrames;
-    frame.joints = body::jointPositions(p, hip, angles, placement);
+    frame.joints = body::jointPositions(p, hip, angles, trig, placement);
   }
 
   const FrameData& advance() {
