@@ -63,14 +63,17 @@ protected:
 
   /// Runs `gaitscope args...` in directory(); arguments are passed verbatim (shell-quoted).
   CommandResult run(const std::vector<std::string>& args) const {
-    std::string command =
-        "cd " + shellQuote(directory_.string()) + " && " + shellQuote(GAITSCOPE_EXE);
+    // Built with append(): GCC 12 warns falsely (-Wrestrict) on chains of operator+ here.
+    std::string command = "cd ";
+    command.append(shellQuote(directory_.string()))
+        .append(" && ")
+        .append(shellQuote(GAITSCOPE_EXE));
     for (const std::string& arg : args)
-      command += " " + shellQuote(arg);
+      command.append(" ").append(shellQuote(arg));
     const auto outPath = directory_ / ".stdout";
     const auto errPath = directory_ / ".stderr";
-    command +=
-        " >" + shellQuote(outPath.string()) + " 2>" + shellQuote(errPath.string()) + " </dev/null";
+    command.append(" >").append(shellQuote(outPath.string()));
+    command.append(" 2>").append(shellQuote(errPath.string())).append(" </dev/null");
     const int status = std::system(command.c_str());
     CommandResult result;
     result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
