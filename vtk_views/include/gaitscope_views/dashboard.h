@@ -1,0 +1,58 @@
+#pragma once
+/// @file dashboard.h
+/// All four views in one window: skeleton (side view) and gait chart on top, the det J field
+/// and the workspace map below, a header with frame/time/state, and a live per-leg readout
+/// of |det J|, |sin ζ|, the condition number and the IK branch.
+
+#include <memory>
+#include <span>
+#include <string>
+
+#include "gaitscope/frame.h"
+#include "gaitscope/parameters.h"
+#include "gaitscope_views/view_options.h"
+
+class vtkRenderWindow;
+
+namespace gaitscope::views {
+
+class SkeletonView;
+class GaitChart;
+class DetJFieldView;
+class WorkspaceView;
+
+/// The dashboard: owns the four views and two text panels, one renderer each.
+class Dashboard {
+public:
+  /// `frames` must outlive the dashboard. Shows frame 0.
+  Dashboard(std::span<const FrameData> frames, const GaitModel& model);
+  ~Dashboard();
+  Dashboard(const Dashboard&) = delete;
+  Dashboard& operator=(const Dashboard&) = delete;
+
+  /// Adds every renderer to `window`, each in its viewport.
+  void addToWindow(vtkRenderWindow* window) const;
+
+  /// Moves every view to frame `index` (clamped) and refreshes the readouts.
+  void setFrame(int index);
+  int frame() const;
+  /// Changes the singular threshold of every view and readout.
+  void setSingularThreshold(double threshold);
+  void setDisplayMode(DisplayMode mode);
+
+  SkeletonView& skeleton() const;
+  GaitChart& chart() const;
+  DetJFieldView& detJField() const;
+  WorkspaceView& workspace() const;
+
+  /// The header line (frame, time, state, cycle) as drawn.
+  std::string headerText() const;
+  /// The per-leg readout as drawn (one line per leg).
+  std::string readoutText() const;
+
+private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+} // namespace gaitscope::views

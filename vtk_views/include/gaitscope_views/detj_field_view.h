@@ -1,0 +1,57 @@
+#pragma once
+/// @file detj_field_view.h
+/// The (θ, ζ) plane coloured by det J = u·L·sin ζ, with the singular band |sin ζ| < threshold
+/// outlined and tinted, and each leg's trajectory (θ(t), ζ(t)) drawn over it.
+
+#include <memory>
+#include <span>
+#include <vector>
+
+#include <glm/vec2.hpp>
+
+#include "gaitscope/frame.h"
+#include "gaitscope/parameters.h"
+
+class vtkRenderer;
+
+namespace gaitscope::views {
+
+/// The det J field view. World coordinates are degrees: x = θ, y = ζ.
+class DetJFieldView {
+public:
+  /// Field extent, degrees (widened when a trajectory leaves it). ζ < 0 is not reachable
+  /// (the knee bends one way) but is drawn so the band around ζ = 0 and the sign change of
+  /// det J are visible.
+  static constexpr double kThetaMinDeg = -60.0, kThetaMaxDeg = 60.0;
+  static constexpr double kZetaMinDeg = -20.0, kZetaMaxDeg = 120.0;
+  static constexpr double kSampleStepDeg = 1.0; ///< grid spacing of the field image
+
+  /// `frames` must outlive the view. Shows frame 0.
+  DetJFieldView(std::span<const FrameData> frames, const GaitModel& model);
+  ~DetJFieldView();
+  DetJFieldView(const DetJFieldView&) = delete;
+  DetJFieldView& operator=(const DetJFieldView&) = delete;
+
+  vtkRenderer* renderer() const;
+  void setFrame(int index);
+  int frame() const;
+  void setSingularThreshold(double threshold);
+
+  // Pipeline facts for tests.
+  /// det J (m²) stored in the field image at the grid sample nearest to (θ, ζ) in degrees.
+  double fieldValueAt(double thetaDeg, double zetaDeg) const;
+  /// Grid points of the field image.
+  int fieldSampleCount() const;
+  /// Points in the trajectory polyline of `side` (one per frame).
+  int trajectoryPointCount(Side side) const;
+  /// The current-point marker of `side`, (θ, ζ) in degrees.
+  glm::dvec2 currentPointDeg(Side side) const;
+  /// ζ (degrees) of every point on the band's contour lines (|sin ζ| = threshold).
+  std::vector<double> bandContourZetaDeg() const;
+
+private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+} // namespace gaitscope::views

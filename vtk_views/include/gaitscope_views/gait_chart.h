@@ -1,0 +1,58 @@
+#pragma once
+/// @file gait_chart.h
+/// θ and ζ of both legs over one gait cycle (x: 0–100 % of States 1–6, y: degrees), with
+/// the state boundaries, the intervals in which each knee is singular shaded, and a cursor.
+
+#include <memory>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "gaitscope/frame.h"
+#include "gaitscope/parameters.h"
+
+class vtkRenderer;
+
+namespace gaitscope::views {
+
+/// A closed interval of the cycle, percent.
+struct PercentInterval {
+  double from = 0.0;
+  double to = 0.0;
+};
+
+/// The gait-cycle chart (a vtkChartXY in a vtkContextActor, so it shares windows with 3D
+/// views). It shows the cycle of the current frame; during a rest or turn (State 0) it shows
+/// the next cycle (or the last one when none follows), without a cursor.
+class GaitChart {
+public:
+  /// `frames` must outlive the chart. Shows frame 0.
+  GaitChart(std::span<const FrameData> frames, const GaitModel& model);
+  ~GaitChart();
+  GaitChart(const GaitChart&) = delete;
+  GaitChart& operator=(const GaitChart&) = delete;
+
+  vtkRenderer* renderer() const;
+  void setFrame(int index);
+  int frame() const;
+  void setSingularThreshold(double threshold);
+
+  // Pipeline facts for tests.
+  /// The cycle (FrameData::cycle) on display, 0 when the walk has no cycle.
+  int displayedCycle() const;
+  /// Frames of the displayed cycle that are plotted (one table row each).
+  int plottedSampleCount() const;
+  /// Cursor x in percent, nullopt when the current frame is not in a walking state.
+  std::optional<double> cursorPercent() const;
+  /// Shaded intervals of `side`: each run of consecutive singular frames, widened by half a
+  /// frame on both sides (so one singular frame is a visible strip), clipped to [0, 100].
+  std::vector<PercentInterval> shadedIntervals(Side side) const;
+  /// The fixed y range of the chart, degrees.
+  std::pair<double, double> angleRangeDeg() const;
+
+private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+} // namespace gaitscope::views

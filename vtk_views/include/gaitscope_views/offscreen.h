@@ -1,0 +1,70 @@
+#pragma once
+/// @file offscreen.h
+/// Offscreen rendering of any view to an image or PNG, with deterministic pixels
+/// (fixed size, no multisampling, back-buffer reads). VTK 9.1 here is X11-only: check
+/// displayAvailable() before creating a scene, VTK aborts the process without a display.
+
+#include <filesystem>
+#include <memory>
+#include <span>
+#include <string>
+
+#include <vtkSmartPointer.h>
+
+#include "gaitscope/frame.h"
+#include "gaitscope/parameters.h"
+#include "gaitscope_views/view_options.h"
+
+class vtkImageData;
+class vtkRenderWindow;
+
+namespace gaitscope::views {
+
+class Dashboard;
+class SkeletonView;
+class GaitChart;
+class DetJFieldView;
+class WorkspaceView;
+
+/// True when an X display can be opened ($DISPLAY set and XOpenDisplay succeeds, probed
+/// through libX11 loaded at run time). Otherwise false, with the reason in `reason`.
+bool displayAvailable(std::string* reason = nullptr);
+
+/// One view (or the dashboard) in its own offscreen window of a fixed size.
+class OffscreenScene {
+public:
+  /// `frames` must outlive the scene. Requires displayAvailable().
+  OffscreenScene(ViewKind kind, std::span<const FrameData> frames, const GaitModel& model,
+                 int width, int height);
+  ~OffscreenScene();
+  OffscreenScene(const OffscreenScene&) = delete;
+  OffscreenScene& operator=(const OffscreenScene&) = delete;
+
+  ViewKind kind() const;
+  void setFrame(int index);
+  void setDisplayMode(DisplayMode mode); ///< skeleton only; ignored by the other views
+  void setSingularThreshold(double threshold);
+
+  /// Renders and returns the pixels (RGB, width × height).
+  vtkSmartPointer<vtkImageData> capture();
+  /// Renders and writes a PNG to `path` directly (callers wanting atomic output write to a
+  /// temporary name and rename). Throws std::runtime_error when the file cannot be written.
+  void writePng(const std::filesystem::path& path);
+
+  vtkRenderWindow* window() const;
+  /// The views inside (null when this kind does not contain them).
+  Dashboard* dashboard() const;
+  SkeletonView* skeleton() const;
+  GaitChart* chart() const;
+  DetJFieldView* detJField() const;
+  WorkspaceView* workspace() const;
+
+private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// Writes an RGB image as PNG; throws std::runtime_error on failure.
+void writePngImage(vtkImageData* image, const std::filesystem::path& path);
+
+} // namespace gaitscope::views

@@ -1,0 +1,61 @@
+#pragma once
+/// @file skeleton_view.h
+/// Side view of the walking figure: joints as sphere glyphs coloured by the knee's |sin ζ|,
+/// bones as tubes, torso box and head, ground line with step marks, foot trails.
+
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "gaitscope/frame.h"
+#include "gaitscope/parameters.h"
+#include "gaitscope_views/view_options.h"
+
+class vtkRenderer;
+
+namespace gaitscope::views {
+
+/// The skeleton pipeline. Actors are built once in the constructor; setFrame() only
+/// rewrites point data in place. The camera looks along −z at the x–y plane (+x to the
+/// right) and follows the pelvis horizontally with a fixed scale, so the figure and its
+/// knees stay large at every frame; the ground's step marks show the progress of the walk.
+class SkeletonView {
+public:
+  /// `frames` must outlive the view (it is not copied). Shows frame 0.
+  SkeletonView(std::span<const FrameData> frames, const GaitModel& model);
+  ~SkeletonView();
+  SkeletonView(const SkeletonView&) = delete;
+  SkeletonView& operator=(const SkeletonView&) = delete;
+
+  /// The renderer holding every actor of this view (put it in any window/viewport).
+  vtkRenderer* renderer() const;
+
+  /// Shows frame `index` (0-based position in `frames`); clamped to the valid range.
+  void setFrame(int index);
+  int frame() const;
+  /// The knee is drawn singular when |sin ζ| < threshold (default: the model's).
+  void setSingularThreshold(double threshold);
+  double singularThreshold() const;
+  void setDisplayMode(DisplayMode mode);
+  DisplayMode displayMode() const;
+  /// Show each foot's path up to the current frame.
+  void setFootTrailsVisible(bool visible);
+
+  // Pipeline facts for tests (no pixels needed).
+  /// Number of joint sphere glyphs drawn (13 full/stick, 7 legs only).
+  int jointGlyphCount() const;
+  /// Number of bone line cells fed to the tube filter.
+  int boneCount() const;
+  /// Joints drawn enlarged as singular at the current frame (the knees in the band).
+  std::vector<Joint> highlightedJoints() const;
+  /// True when the leg's thigh and shank are drawn in the highlight colour.
+  bool legHighlighted(Side side) const;
+  /// Points in the foot trail of `side` (current frame + 1 when trails are on, else 0).
+  int footTrailPointCount(Side side) const;
+
+private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+} // namespace gaitscope::views

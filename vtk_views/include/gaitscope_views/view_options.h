@@ -1,0 +1,31 @@
+#pragma once
+/// @file view_options.h
+/// Names shared by every view: the figure's display mode and which view to show.
+
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace gaitscope::views {
+
+/// How the skeleton is drawn (the paper's three figures).
+enum class DisplayMode {
+  Full,  ///< tubes for the limbs, torso box, head sphere, arms
+  Stick, ///< every joint and bone, thin lines, no volumes
+  Legs,  ///< pelvis and the two legs only
+};
+
+/// Which view a render window shows.
+enum class ViewKind { Dashboard, Skeleton, Chart, DetJ, Workspace };
+
+const char* toString(DisplayMode mode);
+const char* toString(ViewKind kind);
+/// "full", "stick", "legs"; nullopt for anything else.
+std::optional<DisplayMode> parseDisplayMode(std::string_view text);
+/// "dashboard", "skeleton", "chart", "detj", "workspace"; nullopt for anything else.
+std::optional<ViewKind> parseViewKind(std::string_view text);
+/// "full|stick|legs" and "dashboard|skeleton|chart|detj|workspace", for messages.
+std::string allowedDisplayModes();
+std::string allowedViewKinds();
+
+} // namespace gaitscope::views

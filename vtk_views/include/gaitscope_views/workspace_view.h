@@ -1,0 +1,51 @@
+#pragma once
+/// @file workspace_view.h
+/// Where the foot can reach around the hip, coloured by |det J|: the singular rings at
+/// r = u + L (leg straight) and r = |u − L| (leg folded) are where |det J| falls to 0.
+/// Both feet's paths (relative to their hips, in the walker's sagittal plane) are drawn over
+/// it with the current legs and feet.
+
+#include <memory>
+#include <span>
+
+#include <glm/vec2.hpp>
+
+#include "gaitscope/frame.h"
+#include "gaitscope/parameters.h"
+
+class vtkRenderer;
+
+namespace gaitscope::views {
+
+/// The workspace map. World coordinates are metres relative to the hip: x forward, y up.
+class WorkspaceView {
+public:
+  static constexpr double kSampleStep = 0.01; ///< grid spacing of the map, metres
+
+  /// `frames` must outlive the view. Shows frame 0.
+  WorkspaceView(std::span<const FrameData> frames, const GaitModel& model);
+  ~WorkspaceView();
+  WorkspaceView(const WorkspaceView&) = delete;
+  WorkspaceView& operator=(const WorkspaceView&) = delete;
+
+  vtkRenderer* renderer() const;
+  void setFrame(int index);
+  int frame() const;
+  void setSingularThreshold(double threshold);
+
+  // Pipeline facts for tests.
+  /// |det J| (m²) at the map sample nearest to (forward, up) metres; NaN out of reach.
+  double fieldValueAt(double forward, double up) const;
+  /// Points in the foot path of `side` (one per frame).
+  int footPathPointCount(Side side) const;
+  /// The current foot marker of `side`, (forward, up) metres from its hip.
+  glm::dvec2 currentFootPosition(Side side) const;
+  /// Radii of the drawn singular rings, metres: {|u − L|, u + L}.
+  std::pair<double, double> ringRadii() const;
+
+private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+} // namespace gaitscope::views

@@ -1,0 +1,196 @@
+#include "gaitscope_views/dashboard.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include <vtkNew.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkTextActor.h>
+#include <vtkTextProperty.h>
+
+#include "gaitscope_views/detj_field_view.h"
+#include "gaitscope_views/gait_chart.h"
+#include "gaitscope_views/skeleton_view.h"
+#include "gaitscope_views/workspace_view.h"
+#include "view_support.h"
+
+namespace gaitscope::views {
+namespace {
+
+// Viewports (xmin, ymin, xmax, ymax) in the normalized window.
+constexpr double kHeaderBottom = 0.93;
+constexpr double kRowSplit = 0.45;
+constexpr std::array<double, 4> kHeaderViewport{0.0, kHeaderBottom, 1.0, 1.0};
+constexpr std::array<double, 4> kSkeletonViewport{0.0, kRowSplit, 0.5, kHeaderBottom};
+constexpr std::array<double, 4> kChartViewport{0.5, kRowSplit, 1.0, kHeaderBottom};
+constexpr std::array<double, 4> kDetJViewport{0.0, 0.0, 0.36, kRowSplit};
+constexpr std::array<double, 4> kWorkspaceViewport{0.36, 0.0, 0.72, kRowSplit};
+constexpr std::array<double, 4> kReadoutViewport{0.72, 0.0, 1.0, kRowSplit};
+
+std::string formatCondition(double value) {
+  if (!std::isfinite(value))
+    return "inf";
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f", value);
+  return text;
+}
+
+} // namespace
+
+struct Dashboard::Impl {
+  std::span<const FrameData> frames;
+  double threshold = 0.0;
+  int current = 0;
+  int framesPerCycle = 1;
+  std::unique_ptr<SkeletonView> skeleton;
+  std::unique_ptr<GaitChart> chart;
+  std::unique_ptr<DetJFieldView> detJ;
+  std::unique_ptr<WorkspaceView> workspace;
+  vtkNew<vtkRenderer> header;
+  vtkNew<vtkRenderer> readout;
+  vtkSmartPointer<vtkTextActor> headerLine;
+  std::array<vtkSmartPointer<vtkTextActor>, 2> legLines;
+  vtkSmartPointer<vtkTextActor> thresholdLine;
+  std::string headerText, readoutText;
+
+  void updateText();
+};
+
+void Dashboard::Impl::updateText() {
+  if (frames.empty())
+    return;
+  const FrameData& f = frames[static_cast<std::size_t>(current)];
+  char text[256];
+  if (f.state == 0)
+    std::snprintf(
+        text, sizeof text,
+        "gaitscope   frame %d / %d   t = %.2f s   State 0 (rest / turn)   heading %.0f\xc2\xb0",
+        f.frame, static_cast<int>(frames.size()) - 1, f.time,
+        f.heading * 180.0 / 3.14159265358979323846);
+  else
+    std::snprintf(
+        text, sizeof text,
+        "gaitscope   frame %d / %d   t = %.2f s   State %d   cycle %d at %.1f %%   walking %s",
+        f.frame, static_cast<int>(frames.size()) - 1, f.time, f.state, f.cycle, f.cyclePercent,
+        f.direction > 0 ? "+x" : "-x");
+  headerText = text;
+  headerLine->SetInput(text);
+
+  readoutText.clear();
+  for (Side side : detail::kSides) {
+    const LegFrame& leg = f.leg(side);
+    const bool singular = detail::isSingular(f, side, threshold);
+    std::snprintf(
+        text, sizeof text,
+        "%s leg%s\n |det J| = %.4f m\xc2\xb2\n |sin zeta|  = %.4f\n cond J  = %s\n IK branch: %s",
+        side == Side::Right ? "Right" : "Left", singular ? "  SINGULAR" : "", std::abs(leg.detJ),
+        leg.absSinKnee, formatCondition(leg.conditionNumber).c_str(), toString(leg.branch));
+    legLines[static_cast<std::size_t>(side)]->SetInput(text);
+    // The singular leg's block turns the highlight colour (bold), like its bones.
+    vtkTextProperty* property = legLines[static_cast<std::size_t>(side)]->GetTextProperty();
+    const auto& rgb = singular ? detail::kSingularColour : detail::legColour(side);
+    property->SetColor(rgb[0], rgb[1], rgb[2]);
+    property->SetBold(singular);
+    readoutText += std::string(text) + "\n";
+  }
+  std::snprintf(text, sizeof text, "singular: |sin zeta| < %.3g", threshold);
+  thresholdLine->SetInput(text);
+}
+
+Dashboard::Dashboard(std::span<const FrameData> frames, const GaitModel& model)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& d = *impl_;
+  d.frames = frames;
+  d.threshold = model.singularThreshold();
+  d.skeleton = std::make_unique<SkeletonView>(frames, model);
+  d.chart = std::make_unique<GaitChart>(frames, model);
+  d.detJ = std::make_unique<DetJFieldView>(frames, model);
+  d.workspace = std::make_unique<WorkspaceView>(frames, model);
+
+  d.header->SetBackground(0.16, 0.18, 0.22);
+  d.headerLine = detail::makeText(0.01, 0.5, 16, true);
+  d.headerLine->GetTextProperty()->SetVerticalJustificationToCentered();
+  d.headerLine->GetTextProperty()->SetColor(1.0, 1.0, 1.0);
+  d.header->AddActor2D(d.headerLine);
+
+  d.readout->SetBackground(1.0, 1.0, 1.0);
+  d.readout->AddActor2D(detail::makeTitle("Readout per leg"));
+  for (Side side : detail::kSides) {
+    auto line = detail::makeText(0.04, side == Side::Right ? 0.86 : 0.46, 13);
+    line->GetTextProperty()->SetFontFamilyToCourier();
+    line->GetTextProperty()->SetVerticalJustificationToTop();
+    d.readout->AddActor2D(line);
+    d.legLines[static_cast<std::size_t>(side)] = line;
+  }
+  d.thresholdLine = detail::makeText(0.04, 0.03, 12);
+  d.readout->AddActor2D(d.thresholdLine);
+  d.updateText();
+}
+
+Dashboard::~Dashboard() = default;
+
+void Dashboard::addToWindow(vtkRenderWindow* window) const {
+  const Impl& d = *impl_;
+  const std::pair<vtkRenderer*, std::array<double, 4>> layout[] = {
+      {d.header, kHeaderViewport},
+      {d.skeleton->renderer(), kSkeletonViewport},
+      {d.chart->renderer(), kChartViewport},
+      {d.detJ->renderer(), kDetJViewport},
+      {d.workspace->renderer(), kWorkspaceViewport},
+      {d.readout, kReadoutViewport}};
+  for (const auto& [renderer, viewport] : layout) {
+    renderer->SetViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
+    window->AddRenderer(renderer);
+  }
+}
+
+void Dashboard::setFrame(int index) {
+  Impl& d = *impl_;
+  d.skeleton->setFrame(index);
+  d.chart->setFrame(index);
+  d.detJ->setFrame(index);
+  d.workspace->setFrame(index);
+  d.current = d.skeleton->frame(); // the clamped index
+  d.updateText();
+}
+
+int Dashboard::frame() const {
+  return impl_->current;
+}
+
+void Dashboard::setSingularThreshold(double threshold) {
+  Impl& d = *impl_;
+  d.threshold = threshold;
+  d.skeleton->setSingularThreshold(threshold);
+  d.chart->setSingularThreshold(threshold);
+  d.detJ->setSingularThreshold(threshold);
+  d.workspace->setSingularThreshold(threshold);
+  d.updateText();
+}
+
+void Dashboard::setDisplayMode(DisplayMode mode) {
+  impl_->skeleton->setDisplayMode(mode);
+}
+
+SkeletonView& Dashboard::skeleton() const {
+  return *impl_->skeleton;
+}
+GaitChart& Dashboard::chart() const {
+  return *impl_->chart;
+}
+DetJFieldView& Dashboard::detJField() const {
+  return *impl_->detJ;
+}
+WorkspaceView& Dashboard::workspace() const {
+  return *impl_->workspace;
+}
+std::string Dashboard::headerText() const {
+  return impl_->headerText;
+}
+std::string Dashboard::readoutText() const {
+  return impl_->readoutText;
+}
+
+} // namespace gaitscope::views

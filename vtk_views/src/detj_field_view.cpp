@@ -1,0 +1,286 @@
+#include "gaitscope_views/detj_field_view.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <vector>
+
+#include <vtkActor.h>
+#include <vtkCellArray.h>
+#include <vtkColorTransferFunction.h>
+#include <vtkContourFilter.h>
+#include <vtkDataSetMapper.h>
+#include <vtkDoubleArray.h>
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderer.h>
+#include <vtkScalarBarActor.h>
+#include <vtkSphereSource.h>
+#include <vtkTextActor.h>
+
+#include "gaitscope/kinematics.h"
+#include "view_support.h"
+
+namespace gaitscope::views {
+namespace {
+constexpr double kDegPerRad = 180.0 / std::numbers::pi;
+constexpr double kRadPerDeg = std::numbers::pi / 180.0;
+constexpr double kMarkerRadiusDeg = 2.2;
+// Depths (world z) that keep the overlays in front of the field under the −z camera.
+constexpr double kTintZ = 0.2, kContourZ = 0.4, kTrajectoryZ = 0.6, kMarkerZ = 1.0;
+} // namespace
+
+struct DetJFieldView::Impl {
+  std::span<const FrameData> frames;
+  LegGeometry leg;
+  double threshold = 0.0;
+  int current = 0;
+  double thetaMin = kThetaMinDeg, thetaMax = kThetaMaxDeg;
+  double zetaMin = kZetaMinDeg, zetaMax = kZetaMaxDeg;
+
+  vtkNew<vtkRenderer> renderer;
+  vtkNew<vtkImageData> field;
+  vtkNew<vtkContourFilter> bandContour;
+  vtkNew<vtkPolyData> tint;
+  std::array<vtkNew<vtkPolyData>, 2> trajectories;
+  std::array<vtkNew<vtkActor>, 2> markers;
+  vtkSmartPointer<vtkTextActor> bandLabel;
+
+  void build(const GaitModel& model);
+  void buildField();
+  void updateBand();
+  void update();
+};
+
+void DetJFieldView::Impl::build(const GaitModel& model) {
+  leg = {model.upperLeg(), model.lowerLeg()};
+  threshold = model.singularThreshold();
+  for (const FrameData& f : frames)
+    for (const LegFrame& l : f.legs) {
+      // Widen in steps of 20° so the axis labels stay round numbers.
+      thetaMin = std::min(thetaMin, 20.0 * std::floor((l.hipAngle * kDegPerRad - 5.0) / 20.0));
+      thetaMax = std::max(thetaMax, 20.0 * std::ceil((l.hipAngle * kDegPerRad + 5.0) / 20.0));
+      zetaMax = std::max(zetaMax, 20.0 * std::ceil((l.kneeFlexion * kDegPerRad + 5.0) / 20.0));
+    }
+  renderer->SetBackground(detail::kBackground[0], detail::kBackground[1], detail::kBackground[2]);
+  buildField();
+
+  const double extent = leg.upper * leg.lower;
+  auto colours = detail::makeDivergingMap(extent);
+  vtkNew<vtkDataSetMapper> fieldMapper;
+  fieldMapper->SetInputData(field);
+  fieldMapper->SetScalarModeToUsePointFieldData();
+  fieldMapper->SelectColorArray("detJ");
+  fieldMapper->SetLookupTable(colours);
+  fieldMapper->UseLookupTableScalarRangeOn();
+  fieldMapper->InterpolateScalarsBeforeMappingOn();
+  vtkNew<vtkActor> fieldActor;
+  fieldActor->SetMapper(fieldMapper);
+  fieldActor->GetProperty()->LightingOff();
+  renderer->AddActor(fieldActor);
+
+  // The band: contour of |sin ζ| = threshold, and a translucent tint between the contours.
+  bandContour->SetInputData(field);
+  bandContour->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS,
+                                      "absSinKnee");
+  vtkNew<vtkPolyDataMapper> contourMapper;
+  contourMapper->SetInputConnection(bandContour->GetOutputPort());
+  contourMapper->ScalarVisibilityOff();
+  vtkNew<vtkActor> contourActor;
+  contourActor->SetMapper(contourMapper);
+  contourActor->SetPosition(0.0, 0.0, kContourZ);
+  contourActor->GetProperty()->SetColor(detail::kSingularColour[0], detail::kSingularColour[1],
+                                        detail::kSingularColour[2]);
+  contourActor->GetProperty()->SetLineWidth(2.0);
+  contourActor->GetProperty()->LightingOff();
+  renderer->AddActor(contourActor);
+
+  vtkNew<vtkPolyDataMapper> tintMapper;
+  tintMapper->SetInputData(tint);
+  vtkNew<vtkActor> tintActor;
+  tintActor->SetMapper(tintMapper);
+  tintActor->GetProperty()->SetColor(detail::kSingularColour[0], detail::kSingularColour[1],
+                                     detail::kSingularColour[2]);
+  tintActor->GetProperty()->SetOpacity(0.35);
+  tintActor->GetProperty()->LightingOff();
+  renderer->AddActor(tintActor);
+
+  for (Side side : detail::kSides) {
+    const auto s = static_cast<std::size_t>(side);
+    const auto& rgb = detail::legColour(side);
+    vtkNew<vtkPoints> points;
+    vtkNew<vtkCellArray> line;
+    line->InsertNextCell(static_cast<vtkIdType>(frames.size()));
+    for (const FrameData& f : frames) {
+      const LegFrame& l = f.leg(side);
+      line->InsertCellPoint(points->InsertNextPoint(l.hipAngle * kDegPerRad,
+                                                    l.kneeFlexion * kDegPerRad, kTrajectoryZ));
+    }
+    trajectories[s]->SetPoints(points);
+    trajectories[s]->SetLines(line);
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputData(trajectories[s]);
+    vtkNew<vtkActor> actor;
+    actor->SetMapper(mapper);
+    actor->GetProperty()->SetColor(rgb[0], rgb[1], rgb[2]);
+    actor->GetProperty()->SetLineWidth(side == Side::Right ? 2.5 : 1.5);
+    actor->GetProperty()->LightingOff();
+    renderer->AddActor(actor);
+
+    vtkNew<vtkSphereSource> marker;
+    marker->SetRadius(kMarkerRadiusDeg);
+    marker->SetThetaResolution(20);
+    vtkNew<vtkPolyDataMapper> markerMapper;
+    markerMapper->SetInputConnection(marker->GetOutputPort());
+    markers[s]->SetMapper(markerMapper);
+    markers[s]->GetProperty()->SetColor(rgb[0], rgb[1], rgb[2]);
+    markers[s]->GetProperty()->LightingOff();
+    renderer->AddActor(markers[s]);
+  }
+
+  auto bar = detail::makeScalarBar("det J (m\xc2\xb2)");
+  bar->SetLookupTable(colours);
+  renderer->AddActor2D(bar);
+  renderer->AddActor2D(detail::makeHorizontalAxis(
+      zetaMin, thetaMin, thetaMax, static_cast<int>(std::lround((thetaMax - thetaMin) / 20.0)) + 1,
+      "hip theta (degrees)"));
+  renderer->AddActor2D(detail::makeVerticalAxis(
+      thetaMin, zetaMin, zetaMax, static_cast<int>(std::lround((zetaMax - zetaMin) / 20.0)) + 1,
+      "knee zeta (degrees)"));
+  renderer->AddActor2D(detail::makeTitle("det J = u\xc2\xb7L\xc2\xb7sin zeta over (theta, zeta)"));
+  bandLabel = detail::makeText(0.16, 0.90, 11);
+  renderer->AddActor2D(bandLabel);
+  detail::frameRectangleOnEveryRender(renderer, thetaMin, thetaMax, zetaMin, zetaMax, 0.17, 0.17,
+                                      0.17, 0.12);
+}
+
+void DetJFieldView::Impl::buildField() {
+  const int nx = static_cast<int>(std::lround((thetaMax - thetaMin) / kSampleStepDeg)) + 1;
+  const int ny = static_cast<int>(std::lround((zetaMax - zetaMin) / kSampleStepDeg)) + 1;
+  field->SetDimensions(nx, ny, 1);
+  field->SetOrigin(thetaMin, zetaMin, 0.0);
+  field->SetSpacing(kSampleStepDeg, kSampleStepDeg, 1.0);
+  vtkNew<vtkDoubleArray> detJ;
+  detJ->SetName("detJ");
+  detJ->SetNumberOfTuples(static_cast<vtkIdType>(nx) * ny);
+  vtkNew<vtkDoubleArray> absSin;
+  absSin->SetName("absSinKnee");
+  absSin->SetNumberOfTuples(static_cast<vtkIdType>(nx) * ny);
+  for (int j = 0; j < ny; ++j) {
+    const double zeta = (zetaMin + j * kSampleStepDeg) * kRadPerDeg;
+    const double value = jacobianDeterminant(leg, zeta); // independent of θ
+    for (int i = 0; i < nx; ++i) {
+      const vtkIdType id = static_cast<vtkIdType>(j) * nx + i;
+      detJ->SetValue(id, value);
+      absSin->SetValue(id, std::abs(value) / (leg.upper * leg.lower));
+    }
+  }
+  field->GetPointData()->SetScalars(detJ);
+  field->GetPointData()->AddArray(absSin);
+}
+
+void DetJFieldView::Impl::updateBand() {
+  bandContour->SetValue(0, threshold);
+  // Tint every ζ interval inside the field where |sin ζ| < threshold (around 0° and 180°).
+  const double edge = std::asin(std::clamp(threshold, 0.0, 1.0)) * kDegPerRad;
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> quads;
+  for (const auto& [low, high] : {std::pair{-edge, edge}, std::pair{180.0 - edge, 180.0 + edge}}) {
+    const double y0 = std::max(low, zetaMin), y1 = std::min(high, zetaMax);
+    if (y0 >= y1)
+      continue;
+    const vtkIdType ids[4] = {points->InsertNextPoint(thetaMin, y0, kTintZ),
+                              points->InsertNextPoint(thetaMax, y0, kTintZ),
+                              points->InsertNextPoint(thetaMax, y1, kTintZ),
+                              points->InsertNextPoint(thetaMin, y1, kTintZ)};
+    quads->InsertNextCell(4, ids);
+  }
+  tint->SetPoints(points);
+  tint->SetPolys(quads);
+  char text[96];
+  std::snprintf(text, sizeof text, "singular band |sin zeta| < %.3g (|zeta| < %.2f\xc2\xb0)",
+                threshold, edge);
+  bandLabel->SetInput(text);
+}
+
+void DetJFieldView::Impl::update() {
+  if (frames.empty())
+    return;
+  const FrameData& frame = frames[static_cast<std::size_t>(current)];
+  for (Side side : detail::kSides) {
+    const LegFrame& l = frame.leg(side);
+    auto& marker = markers[static_cast<std::size_t>(side)];
+    marker->SetPosition(l.hipAngle * kDegPerRad, l.kneeFlexion * kDegPerRad, kMarkerZ);
+    const bool singular = detail::isSingular(frame, side, threshold);
+    marker->SetScale(singular ? 1.6 : 1.0);
+    const auto& rgb = singular ? detail::kSingularColour : detail::legColour(side);
+    marker->GetProperty()->SetColor(rgb[0], rgb[1], rgb[2]);
+  }
+}
+
+DetJFieldView::DetJFieldView(std::span<const FrameData> frames, const GaitModel& model)
+    : impl_(std::make_unique<Impl>()) {
+  impl_->frames = frames;
+  impl_->build(model);
+  impl_->updateBand();
+  impl_->update();
+}
+
+DetJFieldView::~DetJFieldView() = default;
+
+vtkRenderer* DetJFieldView::renderer() const {
+  return impl_->renderer;
+}
+
+void DetJFieldView::setFrame(int index) {
+  const int last = static_cast<int>(impl_->frames.size()) - 1;
+  impl_->current = std::clamp(index, 0, std::max(last, 0));
+  impl_->update();
+}
+
+int DetJFieldView::frame() const {
+  return impl_->current;
+}
+
+void DetJFieldView::setSingularThreshold(double threshold) {
+  impl_->threshold = threshold;
+  impl_->updateBand();
+  impl_->update();
+}
+
+double DetJFieldView::fieldValueAt(double thetaDeg, double zetaDeg) const {
+  const vtkIdType id = impl_->field->FindPoint(thetaDeg, zetaDeg, 0.0);
+  if (id < 0)
+    return std::nan("");
+  return impl_->field->GetPointData()->GetArray("detJ")->GetTuple1(id);
+}
+
+int DetJFieldView::fieldSampleCount() const {
+  return static_cast<int>(impl_->field->GetNumberOfPoints());
+}
+
+int DetJFieldView::trajectoryPointCount(Side side) const {
+  return static_cast<int>(impl_->trajectories[static_cast<std::size_t>(side)]->GetNumberOfPoints());
+}
+
+glm::dvec2 DetJFieldView::currentPointDeg(Side side) const {
+  const double* p = impl_->markers[static_cast<std::size_t>(side)]->GetPosition();
+  return {p[0], p[1]};
+}
+
+std::vector<double> DetJFieldView::bandContourZetaDeg() const {
+  impl_->bandContour->Update();
+  vtkPolyData* lines = impl_->bandContour->GetOutput();
+  std::vector<double> zetas;
+  for (vtkIdType i = 0; i < lines->GetNumberOfPoints(); ++i)
+    zetas.push_back(lines->GetPoint(i)[1]);
+  return zetas;
+}
+
+} // namespace gaitscope::views

@@ -1,0 +1,40 @@
+#include "gaitscope_views/frame_choice.h"
+
+#include <cmath>
+
+namespace gaitscope::views {
+
+std::optional<int> firstSingularWalkingFrame(std::span<const FrameData> frames, double threshold) {
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    const FrameData& f = frames[i];
+    if (f.state == 0)
+      continue;
+    for (const LegFrame& leg : f.legs)
+      if (leg.absSinKnee < threshold)
+        return static_cast<int>(i);
+  }
+  return std::nullopt;
+}
+
+std::optional<int> frameAtCyclePercent(std::span<const FrameData> frames, double percent) {
+  std::optional<int> best;
+  std::optional<int> firstCycle;
+  double bestDistance = 0.0;
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    const FrameData& f = frames[i];
+    if (f.state == 0)
+      continue;
+    if (!firstCycle)
+      firstCycle = f.cycle;
+    if (f.cycle != *firstCycle)
+      break;
+    const double distance = std::abs(f.cyclePercent - percent);
+    if (!best || distance < bestDistance) {
+      best = static_cast<int>(i);
+      bestDistance = distance;
+    }
+  }
+  return best;
+}
+
+} // namespace gaitscope::views

@@ -1,0 +1,331 @@
+#include "gaitscope_views/gait_chart.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include <vtkAxis.h>
+#include <vtkChartLegend.h>
+#include <vtkChartXY.h>
+#include <vtkContextActor.h>
+#include <vtkContextScene.h>
+#include <vtkDoubleArray.h>
+#include <vtkNew.h>
+#include <vtkPen.h>
+#include <vtkPlot.h>
+#include <vtkPlotArea.h>
+#include <vtkRenderer.h>
+#include <vtkStringArray.h>
+#include <vtkTable.h>
+#include <vtkTextActor.h>
+#include <vtkTextProperty.h>
+
+#include "view_support.h"
+
+namespace gaitscope::views {
+namespace {
+
+constexpr double kDegPerRad = 180.0 / std::numbers::pi;
+
+vtkSmartPointer<vtkTable> makeTable(std::initializer_list<const char*> columns) {
+  auto table = vtkSmartPointer<vtkTable>::New();
+  for (const char* name : columns) {
+    vtkNew<vtkDoubleArray> column;
+    column->SetName(name);
+    table->AddColumn(column);
+  }
+  return table;
+}
+
+void styleAxis(vtkAxis* axis, const std::string& title) {
+  axis->SetTitle(title);
+  axis->GetTitleProperties()->SetFontFamilyToArial();
+  axis->GetTitleProperties()->SetFontSize(12);
+  axis->GetTitleProperties()->BoldOff();
+  axis->GetLabelProperties()->SetFontFamilyToArial();
+  axis->GetLabelProperties()->SetFontSize(11);
+  axis->SetBehavior(vtkAxis::FIXED);
+}
+
+} // namespace
+
+struct GaitChart::Impl {
+  std::span<const FrameData> frames;
+  double threshold = 0.0;
+  double halfFramePercent = 0.0;
+  double yMin = -45.0, yMax = 90.0;
+  int current = 0;
+  int cycle = -1;
+  std::optional<double> cursor;
+  std::array<std::vector<PercentInterval>, 2> shaded;
+
+  vtkNew<vtkRenderer> renderer;
+  vtkNew<vtkContextActor> contextActor;
+  vtkNew<vtkChartXY> chart;
+  vtkSmartPointer<vtkTable> angles =
+      makeTable({"percent", "theta_r", "zeta_r", "theta_l", "zeta_l"});
+  std::array<vtkSmartPointer<vtkTable>, 2> shading = {makeTable({"percent", "low", "high"}),
+                                                      makeTable({"percent", "low", "high"})};
+  vtkSmartPointer<vtkTable> cursorTable = makeTable({"percent", "angle"});
+  vtkPlot* cursorPlot = nullptr;
+
+  void build(const GaitModel& model);
+  int cycleToShow(int index) const;
+  void fillCycle(int showCycle);
+  void fillShading();
+  void update();
+};
+
+void GaitChart::Impl::build(const GaitModel& model) {
+  threshold = model.singularThreshold();
+  halfFramePercent = 0.5 * 100.0 / model.framesPerCycle();
+  // Fixed y range from the whole walk, so the axes do not jump between cycles.
+  double low = 0.0, high = 0.0;
+  for (const FrameData& f : frames)
+    for (const LegFrame& leg : f.legs) {
+      low = std::min({low, leg.hipAngle * kDegPerRad, leg.kneeFlexion * kDegPerRad});
+      high = std::max({high, leg.hipAngle * kDegPerRad, leg.kneeFlexion * kDegPerRad});
+    }
+  yMin = 10.0 * std::floor(low / 10.0 - 0.5);
+  // Headroom above the curves for the legend.
+  yMax = 10.0 * std::ceil((high + 0.45 * (high - yMin)) / 10.0);
+
+  renderer->SetBackground(1.0, 1.0, 1.0);
+  contextActor->GetScene()->AddItem(chart);
+  renderer->AddActor(contextActor);
+  renderer->AddActor2D(detail::makeTitle("Gait cycle: hip theta and knee zeta"));
+
+  chart->SetAutoAxes(false);
+  chart->SetShowLegend(true);
+  chart->GetLegend()->SetHorizontalAlignment(vtkChartLegend::RIGHT);
+  chart->GetLegend()->SetVerticalAlignment(vtkChartLegend::TOP);
+  chart->GetLegend()->GetLabelProperties()->SetFontFamilyToArial();
+  chart->GetLegend()->GetLabelProperties()->SetFontSize(10);
+  chart->GetLegend()->SetInline(true);
+  chart->SetTitle(" ");
+
+  vtkAxis* bottom = chart->GetAxis(vtkAxis::BOTTOM);
+  styleAxis(bottom, "cycle (%); grid lines = state boundaries");
+  bottom->SetRange(0.0, 100.0);
+  vtkNew<vtkDoubleArray> boundaries;
+  vtkNew<vtkStringArray> boundaryLabels;
+  for (int state = 1; state <= 7; ++state) {
+    const double percent = cyclePercentAtStateStart(state);
+    boundaries->InsertNextValue(percent);
+    boundaryLabels->InsertNextValue(std::to_string(static_cast<int>(std::lround(percent))));
+  }
+  bottom->SetCustomTickPositions(boundaries, boundaryLabels);
+
+  vtkAxis* top = chart->GetAxis(vtkAxis::TOP);
+  styleAxis(top, "");
+  top->SetRange(0.0, 100.0);
+  top->SetGridVisible(false);
+  top->SetVisible(true);
+  vtkNew<vtkDoubleArray> middles;
+  vtkNew<vtkStringArray> stateLabels;
+  for (int state = 1; state <= 6; ++state) {
+    middles->InsertNextValue(
+        0.5 * (cyclePercentAtStateStart(state) + cyclePercentAtStateStart(state + 1)));
+    stateLabels->InsertNextValue("State " + std::to_string(state));
+  }
+  top->SetCustomTickPositions(middles, stateLabels);
+
+  vtkAxis* left = chart->GetAxis(vtkAxis::LEFT);
+  styleAxis(left, "angle (degrees)");
+  left->SetRange(yMin, yMax);
+  chart->GetAxis(vtkAxis::RIGHT)->SetVisible(false);
+
+  // Shading first so the curves are drawn over it.
+  for (Side side : detail::kSides) {
+    const auto s = static_cast<std::size_t>(side);
+    vtkPlot* area = chart->AddPlot(vtkChart::AREA);
+    area->SetInputData(shading[s], "percent", "low");
+    area->SetInputArray(2, "high");
+    const auto& rgb = detail::legColour(side);
+    area->SetColor(static_cast<unsigned char>(255 * rgb[0]),
+                   static_cast<unsigned char>(255 * rgb[1]),
+                   static_cast<unsigned char>(255 * rgb[2]), 45);
+    area->GetPen()->SetLineType(vtkPen::NO_PEN);
+    area->SetLabel(std::string(detail::legName(side)) + " knee singular");
+  }
+
+  struct Curve {
+    const char* column;
+    const char* label;
+    Side side;
+    double shade; // ζ drawn lighter than θ
+  };
+  const Curve curves[] = {{"theta_r", "theta right", Side::Right, 0.0},
+                          {"zeta_r", "zeta right", Side::Right, 0.45},
+                          {"theta_l", "theta left", Side::Left, 0.0},
+                          {"zeta_l", "zeta left", Side::Left, 0.45}};
+  for (const Curve& curve : curves) {
+    vtkPlot* line = chart->AddPlot(vtkChart::LINE);
+    line->SetInputData(angles, "percent", curve.column);
+    const auto& rgb = detail::legColour(curve.side);
+    auto channel = [&](double c) {
+      return static_cast<unsigned char>(255 * (c + (1.0 - c) * curve.shade));
+    };
+    line->SetColor(channel(rgb[0]), channel(rgb[1]), channel(rgb[2]), 255);
+    line->SetWidth(2.0);
+    // Right solid, left dashed: legible in grey print too.
+    line->GetPen()->SetLineType(curve.side == Side::Right ? vtkPen::SOLID_LINE : vtkPen::DASH_LINE);
+    line->SetLabel(curve.label);
+  }
+
+  cursorPlot = chart->AddPlot(vtkChart::LINE);
+  cursorPlot->SetInputData(cursorTable, "percent", "angle");
+  cursorPlot->SetColor(0, 0, 0, 255);
+  cursorPlot->SetWidth(1.5);
+  cursorPlot->SetLegendVisibility(false);
+  cursorTable->SetNumberOfRows(2);
+}
+
+int GaitChart::Impl::cycleToShow(int index) const {
+  const FrameData& frame = frames[static_cast<std::size_t>(index)];
+  if (frame.state != 0)
+    return frame.cycle;
+  for (std::size_t i = static_cast<std::size_t>(index); i < frames.size(); ++i)
+    if (frames[i].state != 0)
+      return frames[i].cycle;
+  for (std::size_t i = static_cast<std::size_t>(index) + 1; i-- > 0;)
+    if (frames[i].state != 0)
+      return frames[i].cycle;
+  return 0;
+}
+
+void GaitChart::Impl::fillCycle(int showCycle) {
+  cycle = showCycle;
+  std::vector<const FrameData*> rows;
+  for (const FrameData& f : frames)
+    if (f.state != 0 && f.cycle == showCycle)
+      rows.push_back(&f);
+  angles->SetNumberOfRows(static_cast<vtkIdType>(rows.size()));
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    const auto row = static_cast<vtkIdType>(r);
+    const FrameData& f = *rows[r];
+    angles->SetValue(row, 0, f.cyclePercent);
+    angles->SetValue(row, 1, f.leg(Side::Right).hipAngle * kDegPerRad);
+    angles->SetValue(row, 2, f.leg(Side::Right).kneeFlexion * kDegPerRad);
+    angles->SetValue(row, 3, f.leg(Side::Left).hipAngle * kDegPerRad);
+    angles->SetValue(row, 4, f.leg(Side::Left).kneeFlexion * kDegPerRad);
+  }
+  angles->Modified();
+  fillShading();
+}
+
+void GaitChart::Impl::fillShading() {
+  for (Side side : detail::kSides) {
+    const auto s = static_cast<std::size_t>(side);
+    auto& intervals = shaded[s];
+    intervals.clear();
+    std::optional<PercentInterval> run;
+    for (const FrameData& f : frames) {
+      if (f.state == 0 || f.cycle != cycle)
+        continue;
+      if (detail::isSingular(f, side, threshold)) {
+        if (!run)
+          run = PercentInterval{f.cyclePercent, f.cyclePercent};
+        run->to = f.cyclePercent;
+      } else if (run) {
+        intervals.push_back(*run);
+        run.reset();
+      }
+    }
+    if (run)
+      intervals.push_back(*run);
+    for (auto& interval : intervals) {
+      interval.from = std::max(0.0, interval.from - halfFramePercent);
+      interval.to = std::min(100.0, interval.to + halfFramePercent);
+    }
+    // Zero-height rows between intervals: vtkPlotArea fills only where low < high.
+    vtkTable* table = shading[s];
+    table->SetNumberOfRows(static_cast<vtkIdType>(4 * intervals.size() + 2));
+    vtkIdType row = 0;
+    auto put = [&](double x, double high) {
+      table->SetValue(row, 0, x);
+      table->SetValue(row, 1, yMin);
+      table->SetValue(row, 2, high);
+      ++row;
+    };
+    put(0.0, yMin);
+    for (const auto& interval : intervals) {
+      put(interval.from, yMin);
+      put(interval.from, yMax);
+      put(interval.to, yMax);
+      put(interval.to, yMin);
+    }
+    put(100.0, yMin);
+    table->Modified();
+  }
+}
+
+void GaitChart::Impl::update() {
+  if (frames.empty())
+    return;
+  const int show = cycleToShow(current);
+  if (show != cycle)
+    fillCycle(show);
+  const FrameData& frame = frames[static_cast<std::size_t>(current)];
+  cursor.reset();
+  if (frame.state != 0)
+    cursor = frame.cyclePercent;
+  const double x = cursor.value_or(0.0);
+  cursorTable->SetValue(0, 0, x);
+  cursorTable->SetValue(0, 1, yMin);
+  cursorTable->SetValue(1, 0, x);
+  cursorTable->SetValue(1, 1, yMax);
+  cursorTable->Modified();
+  cursorPlot->SetVisible(cursor.has_value());
+}
+
+GaitChart::GaitChart(std::span<const FrameData> frames, const GaitModel& model)
+    : impl_(std::make_unique<Impl>()) {
+  impl_->frames = frames;
+  impl_->build(model);
+  impl_->update();
+}
+
+GaitChart::~GaitChart() = default;
+
+vtkRenderer* GaitChart::renderer() const {
+  return impl_->renderer;
+}
+
+void GaitChart::setFrame(int index) {
+  const int last = static_cast<int>(impl_->frames.size()) - 1;
+  impl_->current = std::clamp(index, 0, std::max(last, 0));
+  impl_->update();
+}
+
+int GaitChart::frame() const {
+  return impl_->current;
+}
+
+void GaitChart::setSingularThreshold(double threshold) {
+  impl_->threshold = threshold;
+  impl_->fillShading();
+}
+
+int GaitChart::displayedCycle() const {
+  return impl_->cycle;
+}
+
+int GaitChart::plottedSampleCount() const {
+  return static_cast<int>(impl_->angles->GetNumberOfRows());
+}
+
+std::optional<double> GaitChart::cursorPercent() const {
+  return impl_->cursor;
+}
+
+std::vector<PercentInterval> GaitChart::shadedIntervals(Side side) const {
+  return impl_->shaded[static_cast<std::size_t>(side)];
+}
+
+std::pair<double, double> GaitChart::angleRangeDeg() const {
+  return {impl_->yMin, impl_->yMax};
+}
+
+} // namespace gaitscope::views

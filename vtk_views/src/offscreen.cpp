@@ -1,0 +1,198 @@
+#include "gaitscope_views/offscreen.h"
+
+#include <dlfcn.h>
+
+#include <cstdlib>
+#include <stdexcept>
+
+#include <vtkAutoInit.h>
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkPNGWriter.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkWindowToImageFilter.h>
+
+#include "gaitscope_views/dashboard.h"
+#include "gaitscope_views/detj_field_view.h"
+#include "gaitscope_views/gait_chart.h"
+#include "gaitscope_views/skeleton_view.h"
+#include "gaitscope_views/workspace_view.h"
+
+// The object factories that make vtkRenderWindow an OpenGL window and give text, charts
+// and interactors their implementations, registered by the library itself so any program
+// using OffscreenScene works without its own vtk_module_autoinit (the counts make a second
+// registration from a program's autoinit harmless).
+VTK_MODULE_INIT(vtkRenderingOpenGL2);
+VTK_MODULE_INIT(vtkRenderingFreeType);
+VTK_MODULE_INIT(vtkRenderingContextOpenGL2);
+VTK_MODULE_INIT(vtkInteractionStyle);
+
+namespace gaitscope::views {
+
+bool displayAvailable(std::string* reason) {
+  auto fail = [&](const std::string& why) {
+    if (reason)
+      *reason = why;
+    return false;
+  };
+  const char* display = std::getenv("DISPLAY");
+  if (!display || !*display)
+    return fail("DISPLAY is not set");
+  // libX11 is loaded at run time so the library does not need its own X11 link line.
+  void* x11 = dlopen("libX11.so.6", RTLD_NOW | RTLD_LOCAL);
+  if (!x11)
+    return fail("libX11.so.6 cannot be loaded");
+  using OpenDisplay = void* (*)(const char*);
+  using CloseDisplay = int (*)(void*);
+  auto open = reinterpret_cast<OpenDisplay>(dlsym(x11, "XOpenDisplay"));
+  auto close = reinterpret_cast<CloseDisplay>(dlsym(x11, "XCloseDisplay"));
+  bool ok = false;
+  if (open && close) {
+    if (void* connection = open(display)) {
+      close(connection);
+      ok = true;
+    }
+  }
+  dlclose(x11);
+  if (!ok)
+    return fail(std::string("cannot open X display '") + display + "'");
+  return true;
+}
+
+struct OffscreenScene::Impl {
+  ViewKind kind = ViewKind::Dashboard;
+  vtkNew<vtkRenderWindow> window;
+  std::unique_ptr<Dashboard> dashboard;
+  std::unique_ptr<SkeletonView> skeleton;
+  std::unique_ptr<GaitChart> chart;
+  std::unique_ptr<DetJFieldView> detJ;
+  std::unique_ptr<WorkspaceView> workspace;
+};
+
+OffscreenScene::OffscreenScene(ViewKind kind, std::span<const FrameData> frames,
+                               const GaitModel& model, int width, int height)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& s = *impl_;
+  s.kind = kind;
+  s.window->SetOffScreenRendering(1);
+  s.window->SetMultiSamples(0); // deterministic pixels (Linux default is 8 samples)
+  s.window->SetSize(width, height);
+  s.window->SetWindowName("gaitscope");
+  vtkRenderer* single = nullptr;
+  switch (kind) {
+  case ViewKind::Dashboard:
+    s.dashboard = std::make_unique<Dashboard>(frames, model);
+    s.dashboard->addToWindow(s.window);
+    break;
+  case ViewKind::Skeleton:
+    s.skeleton = std::make_unique<SkeletonView>(frames, model);
+    single = s.skeleton->renderer();
+    break;
+  case ViewKind::Chart:
+    s.chart = std::make_unique<GaitChart>(frames, model);
+    single = s.chart->renderer();
+    break;
+  case ViewKind::DetJ:
+    s.detJ = std::make_unique<DetJFieldView>(frames, model);
+    single = s.detJ->renderer();
+    break;
+  case ViewKind::Workspace:
+    s.workspace = std::make_unique<WorkspaceView>(frames, model);
+    single = s.workspace->renderer();
+    break;
+  }
+  if (single) {
+    single->SetViewport(0.0, 0.0, 1.0, 1.0);
+    s.window->AddRenderer(single);
+  }
+}
+
+OffscreenScene::~OffscreenScene() = default;
+
+ViewKind OffscreenScene::kind() const {
+  return impl_->kind;
+}
+
+void OffscreenScene::setFrame(int index) {
+  Impl& s = *impl_;
+  if (s.dashboard)
+    s.dashboard->setFrame(index);
+  if (s.skeleton)
+    s.skeleton->setFrame(index);
+  if (s.chart)
+    s.chart->setFrame(index);
+  if (s.detJ)
+    s.detJ->setFrame(index);
+  if (s.workspace)
+    s.workspace->setFrame(index);
+}
+
+void OffscreenScene::setDisplayMode(DisplayMode mode) {
+  if (impl_->dashboard)
+    impl_->dashboard->setDisplayMode(mode);
+  if (impl_->skeleton)
+    impl_->skeleton->setDisplayMode(mode);
+}
+
+void OffscreenScene::setSingularThreshold(double threshold) {
+  Impl& s = *impl_;
+  if (s.dashboard)
+    s.dashboard->setSingularThreshold(threshold);
+  if (s.skeleton)
+    s.skeleton->setSingularThreshold(threshold);
+  if (s.chart)
+    s.chart->setSingularThreshold(threshold);
+  if (s.detJ)
+    s.detJ->setSingularThreshold(threshold);
+  if (s.workspace)
+    s.workspace->setSingularThreshold(threshold);
+}
+
+vtkSmartPointer<vtkImageData> OffscreenScene::capture() {
+  impl_->window->Render();
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(impl_->window);
+  grab->SetInputBufferTypeToRGB();
+  grab->ReadFrontBufferOff(); // front-buffer reads under Mesa llvmpipe can come back black
+  grab->Update();
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->DeepCopy(grab->GetOutput());
+  return image;
+}
+
+void OffscreenScene::writePng(const std::filesystem::path& path) {
+  writePngImage(capture(), path);
+}
+
+vtkRenderWindow* OffscreenScene::window() const {
+  return impl_->window;
+}
+Dashboard* OffscreenScene::dashboard() const {
+  return impl_->dashboard.get();
+}
+SkeletonView* OffscreenScene::skeleton() const {
+  return impl_->dashboard ? &impl_->dashboard->skeleton() : impl_->skeleton.get();
+}
+GaitChart* OffscreenScene::chart() const {
+  return impl_->dashboard ? &impl_->dashboard->chart() : impl_->chart.get();
+}
+DetJFieldView* OffscreenScene::detJField() const {
+  return impl_->dashboard ? &impl_->dashboard->detJField() : impl_->detJ.get();
+}
+WorkspaceView* OffscreenScene::workspace() const {
+  return impl_->dashboard ? &impl_->dashboard->workspace() : impl_->workspace.get();
+}
+
+void writePngImage(vtkImageData* image, const std::filesystem::path& path) {
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetFileName(path.string().c_str());
+  writer->SetInputData(image);
+  writer->Write();
+  std::error_code error;
+  if (writer->GetErrorCode() != 0 || !std::filesystem::exists(path, error) ||
+      std::filesystem::file_size(path, error) == 0)
+    throw std::runtime_error("cannot write PNG '" + path.string() + "'");
+}
+
+} // namespace gaitscope::views

@@ -1,0 +1,478 @@
+#include "gaitscope_views/skeleton_view.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include <glm/geometric.hpp>
+
+#include <vtkActor.h>
+#include <vtkCamera.h>
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkColorTransferFunction.h>
+#include <vtkCubeSource.h>
+#include <vtkDoubleArray.h>
+#include <vtkGlyph3DMapper.h>
+#include <vtkMatrix4x4.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderer.h>
+#include <vtkScalarBarActor.h>
+#include <vtkSphereSource.h>
+#include <vtkTextActor.h>
+#include <vtkTubeFilter.h>
+#include <vtkUnsignedCharArray.h>
+
+#include "knee_colour_map.h"
+#include "view_support.h"
+
+namespace gaitscope::views {
+namespace {
+using detail::Rgb;
+
+constexpr double kJointRadius = 0.035;     // metres (glyph scale 1)
+constexpr double kSingularKneeScale = 2.2; // a singular knee is drawn this much larger
+constexpr double kFullTubeRadius = 0.03;   // metres
+constexpr double kStickTubeRadius = 0.009; // metres
+
+constexpr std::array<Joint, 7> kLegJoints = {Joint::Pelvis, Joint::HipR, Joint::KneeR,
+                                             Joint::FootR,  Joint::HipL, Joint::KneeL,
+                                             Joint::FootL};
+
+std::vector<Joint> jointsOf(DisplayMode mode) {
+  if (mode == DisplayMode::Legs)
+    return {kLegJoints.begin(), kLegJoints.end()};
+  std::vector<Joint> all;
+  for (std::size_t i = 0; i < kJointCount; ++i)
+    all.push_back(static_cast<Joint>(i));
+  return all;
+}
+
+bool isLegBone(std::size_t bone) {
+  return bone < 6;
+} // kBones lists both legs first
+
+/// Which leg a joint belongs to, if any.
+std::optional<Side> legOf(Joint joint) {
+  switch (joint) {
+  case Joint::HipR:
+  case Joint::KneeR:
+  case Joint::FootR:
+    return Side::Right;
+  case Joint::HipL:
+  case Joint::KneeL:
+  case Joint::FootL:
+    return Side::Left;
+  default:
+    return std::nullopt;
+  }
+}
+
+Joint kneeOf(Side side) {
+  return side == Side::Right ? Joint::KneeR : Joint::KneeL;
+}
+Joint footOf(Side side) {
+  return side == Side::Right ? Joint::FootR : Joint::FootL;
+}
+
+void setRgb(vtkUnsignedCharArray* colours, vtkIdType cell, const Rgb& rgb) {
+  colours->SetTuple3(cell, 255.0 * rgb[0], 255.0 * rgb[1], 255.0 * rgb[2]);
+}
+
+} // namespace
+
+struct SkeletonView::Impl {
+  std::span<const FrameData> frames;
+  BodyDimensions body;
+  double figureHeight = 0.0;
+  double threshold = 0.0;
+  DisplayMode mode = DisplayMode::Full;
+  bool trails = true;
+  int current = 0;
+
+  vtkNew<vtkRenderer> renderer;
+  vtkNew<vtkPolyData> jointCloud; // glyph input: the mode's joints
+  vtkNew<vtkPolyData> bones;      // all 13 joints as points, the mode's bones as lines
+  vtkNew<vtkTubeFilter> tubes;
+  vtkNew<vtkActor> boneActor;
+  vtkNew<vtkActor> jointActor;
+  vtkNew<vtkActor> torsoActor;
+  vtkNew<vtkActor> headActor;
+  std::array<vtkNew<vtkPolyData>, 2> trailData;
+  std::array<vtkNew<vtkActor>, 2> trailActors;
+  vtkSmartPointer<vtkColorTransferFunction> kneeColours;
+  vtkSmartPointer<vtkTextActor> status;
+
+  // Derived per frame (kept for the test accessors).
+  std::vector<Joint> visibleJoints;
+  std::vector<std::size_t> visibleBones;
+  std::vector<Joint> highlighted;
+  std::array<bool, 2> legHighlighted{false, false};
+
+  void build(const GaitModel& model);
+  void buildGround();
+  void buildTrails();
+  void rebuildTopology();
+  void update();
+  void placeTorso(const FrameData& frame);
+};
+
+void SkeletonView::Impl::build(const GaitModel& model) {
+  body = model.parameters().body;
+  threshold = model.singularThreshold();
+  figureHeight = model.legLength() + body.torsoLength + body.neckLength + 2.0 * body.headRadius;
+  renderer->SetBackground(detail::kBackground[0], detail::kBackground[1], detail::kBackground[2]);
+
+  kneeColours = detail::makeKneeColourMap(threshold);
+
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetThetaResolution(16);
+  sphere->SetPhiResolution(12);
+  vtkNew<vtkGlyph3DMapper> glyphs;
+  glyphs->SetInputData(jointCloud);
+  glyphs->SetSourceConnection(sphere->GetOutputPort());
+  glyphs->SetScaleArray("glyphScale");
+  glyphs->SetScaleModeToScaleByMagnitude();
+  glyphs->SetScaleFactor(2.0 * kJointRadius);
+  glyphs->SetLookupTable(kneeColours);
+  glyphs->SetScalarModeToUsePointFieldData();
+  glyphs->SelectColorArray("kneeAbsSin");
+  glyphs->UseLookupTableScalarRangeOn();
+  glyphs->ScalarVisibilityOn();
+  jointActor->SetMapper(glyphs);
+  renderer->AddActor(jointActor);
+
+  tubes->SetInputData(bones);
+  tubes->SetNumberOfSides(10);
+  tubes->CappingOn();
+  vtkNew<vtkPolyDataMapper> boneMapper;
+  boneMapper->SetInputConnection(tubes->GetOutputPort());
+  boneMapper->SetScalarModeToUseCellData();
+  boneMapper->SetColorModeToDirectScalars();
+  boneActor->SetMapper(boneMapper);
+  renderer->AddActor(boneActor);
+
+  vtkNew<vtkCubeSource> torso; // local axes: x forward (depth), y up (length), z lateral (width)
+  torso->SetXLength(body.torsoDepth);
+  torso->SetYLength(body.torsoLength);
+  torso->SetZLength(body.torsoWidth);
+  vtkNew<vtkPolyDataMapper> torsoMapper;
+  torsoMapper->SetInputConnection(torso->GetOutputPort());
+  torsoActor->SetMapper(torsoMapper);
+  torsoActor->GetProperty()->SetColor(detail::kBodyColour[0], detail::kBodyColour[1],
+                                      detail::kBodyColour[2]);
+  torsoActor->GetProperty()->SetOpacity(0.55); // the spine and hips stay visible through it
+  renderer->AddActor(torsoActor);
+
+  vtkNew<vtkSphereSource> head;
+  head->SetRadius(body.headRadius);
+  head->SetThetaResolution(24);
+  head->SetPhiResolution(16);
+  vtkNew<vtkPolyDataMapper> headMapper;
+  headMapper->SetInputConnection(head->GetOutputPort());
+  headActor->SetMapper(headMapper);
+  headActor->GetProperty()->SetColor(0.80, 0.70, 0.60);
+  renderer->AddActor(headActor);
+
+  buildGround();
+  buildTrails();
+
+  auto bar = detail::makeScalarBar("knee |sin zeta|");
+  bar->SetHeight(0.55);
+  bar->SetWidth(0.1);
+  bar->GetPositionCoordinate()->SetValue(0.89, 0.3);
+  bar->SetLookupTable(kneeColours);
+  renderer->AddActor2D(bar);
+  renderer->AddActor2D(detail::makeTitle("Skeleton (side view, camera follows the pelvis)"));
+  status = detail::makeText(0.01, 0.02, 12);
+  renderer->AddActor2D(status);
+
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->ParallelProjectionOn();
+  camera->SetViewUp(0.0, 1.0, 0.0);
+  camera->SetParallelScale(0.5 * figureHeight + 0.2);
+  camera->SetClippingRange(1.0, 40.0);
+}
+
+void SkeletonView::Impl::buildGround() {
+  double xMin = 0.0, xMax = 0.0;
+  for (const FrameData& f : frames)
+    for (const auto& p : f.joints) {
+      xMin = std::min(xMin, p.x);
+      xMax = std::max(xMax, p.x);
+    }
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> lines;
+  vtkNew<vtkUnsignedCharArray> colours;
+  colours->SetNumberOfComponents(3);
+  auto addSegment = [&](double x0, double y0, double x1, double y1, const Rgb& rgb) {
+    const vtkIdType a = points->InsertNextPoint(x0, y0, 0.0);
+    const vtkIdType b = points->InsertNextPoint(x1, y1, 0.0);
+    const vtkIdType ids[2] = {a, b};
+    lines->InsertNextCell(2, ids);
+    colours->InsertNextTuple3(255 * rgb[0], 255 * rgb[1], 255 * rgb[2]);
+  };
+  addSegment(xMin - 2.0, 0.0, xMax + 2.0, 0.0, {0.2, 0.2, 0.2});
+  // A step mark where each foot lands: the first frame of each stance.
+  for (Side side : detail::kSides)
+    for (std::size_t i = 1; i < frames.size(); ++i)
+      if (frames[i].leg(side).stance && !frames[i - 1].leg(side).stance) {
+        const double x = frames[i].joint(footOf(side)).x;
+        addSegment(x, -0.06, x, 0.0, detail::legColour(side));
+      }
+  vtkNew<vtkPolyData> ground;
+  ground->SetPoints(points);
+  ground->SetLines(lines);
+  ground->GetCellData()->SetScalars(colours);
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputData(ground);
+  mapper->SetColorModeToDirectScalars();
+  mapper->SetScalarModeToUseCellData();
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetLineWidth(2.0);
+  actor->GetProperty()->LightingOff();
+  renderer->AddActor(actor);
+}
+
+void SkeletonView::Impl::buildTrails() {
+  for (Side side : detail::kSides) {
+    const int s = static_cast<int>(side);
+    vtkNew<vtkPoints> points;
+    points->SetNumberOfPoints(static_cast<vtkIdType>(frames.size()));
+    for (std::size_t i = 0; i < frames.size(); ++i) {
+      const auto& p = frames[i].joint(footOf(side));
+      points->SetPoint(static_cast<vtkIdType>(i), p.x, p.y, p.z);
+    }
+    trailData[s]->SetPoints(points);
+    trailData[s]->SetLines(vtkNew<vtkCellArray>());
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputData(trailData[s]);
+    trailActors[s]->SetMapper(mapper);
+    trailActors[s]->GetProperty()->SetColor(detail::legColour(side)[0], detail::legColour(side)[1],
+                                            detail::legColour(side)[2]);
+    trailActors[s]->GetProperty()->SetOpacity(0.6);
+    trailActors[s]->GetProperty()->SetLineWidth(1.5);
+    trailActors[s]->GetProperty()->LightingOff();
+    renderer->AddActor(trailActors[s]);
+  }
+}
+
+void SkeletonView::Impl::rebuildTopology() {
+  visibleJoints = jointsOf(mode);
+  visibleBones.clear();
+  vtkNew<vtkCellArray> lines;
+  for (std::size_t b = 0; b < kBoneCount; ++b) {
+    if (mode == DisplayMode::Legs && !isLegBone(b))
+      continue;
+    visibleBones.push_back(b);
+    const vtkIdType ids[2] = {static_cast<vtkIdType>(index(kBones[b][0])),
+                              static_cast<vtkIdType>(index(kBones[b][1]))};
+    lines->InsertNextCell(2, ids);
+  }
+  vtkNew<vtkPoints> bonePoints;
+  bonePoints->SetNumberOfPoints(kJointCount);
+  bones->SetPoints(bonePoints);
+  bones->SetLines(lines);
+  vtkNew<vtkUnsignedCharArray> boneColours;
+  boneColours->SetName("boneColour");
+  boneColours->SetNumberOfComponents(3);
+  boneColours->SetNumberOfTuples(static_cast<vtkIdType>(visibleBones.size()));
+  bones->GetCellData()->SetScalars(boneColours);
+  tubes->SetRadius(mode == DisplayMode::Full ? kFullTubeRadius : kStickTubeRadius);
+
+  vtkNew<vtkPoints> jointPoints;
+  jointPoints->SetNumberOfPoints(static_cast<vtkIdType>(visibleJoints.size()));
+  jointCloud->SetPoints(jointPoints);
+  for (const char* name : {"kneeAbsSin", "glyphScale"}) {
+    vtkNew<vtkDoubleArray> array;
+    array->SetName(name);
+    array->SetNumberOfTuples(static_cast<vtkIdType>(visibleJoints.size()));
+    jointCloud->GetPointData()->AddArray(array);
+  }
+  const bool volumes = mode == DisplayMode::Full;
+  torsoActor->SetVisibility(volumes);
+  headActor->SetVisibility(volumes);
+}
+
+void SkeletonView::Impl::placeTorso(const FrameData& frame) {
+  const glm::dvec3 pelvis = frame.joint(Joint::Pelvis);
+  const glm::dvec3 neck = frame.joint(Joint::Neck);
+  glm::dvec3 up = neck - pelvis;
+  const double length = std::max(glm::length(up), 1e-9);
+  up /= length;
+  const glm::dvec3 heading{std::cos(frame.heading), 0.0, -std::sin(frame.heading)};
+  glm::dvec3 lateral = glm::normalize(glm::cross(heading, up)); // walker's right
+  const glm::dvec3 forward = glm::cross(up, lateral);
+  const glm::dvec3 centre = 0.5 * (pelvis + neck);
+  vtkNew<vtkMatrix4x4> pose;
+  for (int row = 0; row < 3; ++row) {
+    pose->SetElement(row, 0, forward[row]);
+    pose->SetElement(row, 1, up[row]);
+    pose->SetElement(row, 2, lateral[row]);
+    pose->SetElement(row, 3, centre[row]);
+  }
+  torsoActor->SetUserMatrix(pose);
+}
+
+void SkeletonView::Impl::update() {
+  if (frames.empty())
+    return;
+  const FrameData& frame = frames[static_cast<std::size_t>(current)];
+
+  vtkPoints* bonePoints = bones->GetPoints();
+  for (std::size_t j = 0; j < kJointCount; ++j) {
+    const auto& p = frame.joints[j];
+    bonePoints->SetPoint(static_cast<vtkIdType>(j), p.x, p.y, p.z);
+  }
+  bonePoints->Modified();
+
+  highlighted.clear();
+  for (Side side : detail::kSides)
+    legHighlighted[static_cast<int>(side)] = detail::isSingular(frame, side, threshold);
+
+  auto* boneColours = vtkUnsignedCharArray::SafeDownCast(bones->GetCellData()->GetScalars());
+  for (std::size_t c = 0; c < visibleBones.size(); ++c) {
+    const std::size_t b = visibleBones[c];
+    Rgb rgb = detail::kBodyColour;
+    if (isLegBone(b) && b % 3 != 0) { // thigh or shank (not the pelvis–hip link)
+      const Side side = b < 3 ? Side::Right : Side::Left;
+      rgb = legHighlighted[static_cast<int>(side)] ? detail::kSingularColour
+                                                   : detail::legColour(side);
+    }
+    setRgb(boneColours, static_cast<vtkIdType>(c), rgb);
+  }
+  boneColours->Modified();
+  bones->Modified();
+
+  vtkPoints* jointPoints = jointCloud->GetPoints();
+  auto* kneeAbsSin =
+      vtkDoubleArray::SafeDownCast(jointCloud->GetPointData()->GetArray("kneeAbsSin"));
+  auto* glyphScale =
+      vtkDoubleArray::SafeDownCast(jointCloud->GetPointData()->GetArray("glyphScale"));
+  for (std::size_t i = 0; i < visibleJoints.size(); ++i) {
+    const Joint joint = visibleJoints[i];
+    const auto& p = frame.joint(joint);
+    const auto id = static_cast<vtkIdType>(i);
+    jointPoints->SetPoint(id, p.x, p.y, p.z);
+    const auto side = legOf(joint);
+    // Joints off the legs take the regular end of the map (|sin ζ| = 1).
+    kneeAbsSin->SetValue(id, side ? frame.leg(*side).absSinKnee : 1.0);
+    const bool singularKnee =
+        side && joint == kneeOf(*side) && legHighlighted[static_cast<int>(*side)];
+    glyphScale->SetValue(id, singularKnee ? kSingularKneeScale : 1.0);
+    if (singularKnee)
+      highlighted.push_back(joint);
+  }
+  jointPoints->Modified();
+  kneeAbsSin->Modified();
+  glyphScale->Modified();
+  jointCloud->Modified();
+
+  placeTorso(frame);
+  headActor->SetPosition(frame.joint(Joint::Head).x, frame.joint(Joint::Head).y,
+                         frame.joint(Joint::Head).z);
+
+  for (Side side : detail::kSides) {
+    const int s = static_cast<int>(side);
+    vtkNew<vtkCellArray> trail;
+    if (trails && current > 0) {
+      std::vector<vtkIdType> ids(static_cast<std::size_t>(current) + 1);
+      for (std::size_t i = 0; i < ids.size(); ++i)
+        ids[i] = static_cast<vtkIdType>(i);
+      trail->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
+    }
+    trailData[s]->SetLines(trail);
+    trailActors[s]->SetVisibility(trails);
+  }
+
+  char text[160];
+  std::snprintf(text, sizeof text, "frame %d   t = %.2f s   state %d", frame.frame, frame.time,
+                frame.state);
+  status->SetInput(text);
+
+  vtkCamera* camera = renderer->GetActiveCamera();
+  const double focusX = frame.joint(Joint::Pelvis).x;
+  const double focusY = 0.5 * figureHeight - 0.1;
+  camera->SetFocalPoint(focusX, focusY, 0.0);
+  camera->SetPosition(focusX, focusY, 10.0);
+}
+
+SkeletonView::SkeletonView(std::span<const FrameData> frames, const GaitModel& model)
+    : impl_(std::make_unique<Impl>()) {
+  impl_->frames = frames;
+  impl_->build(model);
+  impl_->rebuildTopology();
+  impl_->update();
+}
+
+SkeletonView::~SkeletonView() = default;
+
+vtkRenderer* SkeletonView::renderer() const {
+  return impl_->renderer;
+}
+
+void SkeletonView::setFrame(int index) {
+  const int last = static_cast<int>(impl_->frames.size()) - 1;
+  impl_->current = std::clamp(index, 0, std::max(last, 0));
+  impl_->update();
+}
+
+int SkeletonView::frame() const {
+  return impl_->current;
+}
+
+void SkeletonView::setSingularThreshold(double threshold) {
+  impl_->threshold = threshold;
+  detail::updateKneeColourMap(impl_->kneeColours, threshold);
+  impl_->update();
+}
+
+double SkeletonView::singularThreshold() const {
+  return impl_->threshold;
+}
+
+void SkeletonView::setDisplayMode(DisplayMode mode) {
+  impl_->mode = mode;
+  impl_->rebuildTopology();
+  impl_->update();
+}
+
+DisplayMode SkeletonView::displayMode() const {
+  return impl_->mode;
+}
+
+void SkeletonView::setFootTrailsVisible(bool visible) {
+  impl_->trails = visible;
+  impl_->update();
+}
+
+int SkeletonView::jointGlyphCount() const {
+  return static_cast<int>(impl_->jointCloud->GetNumberOfPoints());
+}
+
+int SkeletonView::boneCount() const {
+  return static_cast<int>(impl_->bones->GetNumberOfLines());
+}
+
+std::vector<Joint> SkeletonView::highlightedJoints() const {
+  return impl_->highlighted;
+}
+
+bool SkeletonView::legHighlighted(Side side) const {
+  return impl_->legHighlighted[static_cast<int>(side)];
+}
+
+int SkeletonView::footTrailPointCount(Side side) const {
+  const auto& trail = impl_->trailData[static_cast<int>(side)];
+  if (trail->GetNumberOfLines() == 0)
+    return 0;
+  return static_cast<int>(trail->GetLines()->GetNumberOfConnectivityIds());
+}
+
+} // namespace gaitscope::views

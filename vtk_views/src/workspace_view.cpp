@@ -1,0 +1,286 @@
+#include "gaitscope_views/workspace_view.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <vtkActor.h>
+#include <vtkCellArray.h>
+#include <vtkColorTransferFunction.h>
+#include <vtkContourFilter.h>
+#include <vtkDataSetMapper.h>
+#include <vtkDoubleArray.h>
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRegularPolygonSource.h>
+#include <vtkRenderer.h>
+#include <vtkScalarBarActor.h>
+#include <vtkSphereSource.h>
+#include <vtkTextActor.h>
+
+#include "gaitscope/kinematics.h"
+#include "view_support.h"
+
+namespace gaitscope::views {
+namespace {
+constexpr double kContourZ = 0.2, kPathZ = 0.4, kLegZ = 0.6, kMarkerZ = 0.8;
+constexpr double kMarkerRadius = 0.025; // metres
+
+/// Knee flexion that puts the foot at distance r from the hip (law of cosines:
+/// r² = u² + L² + 2uL cos ζ); nullopt out of reach.
+std::optional<double> kneeFlexionForReach(const LegGeometry& leg, double r) {
+  const double cosZeta =
+      (r * r - leg.upper * leg.upper - leg.lower * leg.lower) / (2.0 * leg.upper * leg.lower);
+  if (cosZeta > 1.0 || cosZeta < -1.0)
+    return std::nullopt;
+  return std::acos(cosZeta);
+}
+} // namespace
+
+struct WorkspaceView::Impl {
+  std::span<const FrameData> frames;
+  LegGeometry leg;
+  double threshold = 0.0;
+  double extent = 1.0; // half-size of the map, metres
+  int current = 0;
+
+  vtkNew<vtkRenderer> renderer;
+  vtkNew<vtkImageData> field;
+  vtkNew<vtkContourFilter> bandContour;
+  std::array<vtkNew<vtkPolyData>, 2> paths;
+  std::array<vtkNew<vtkPolyData>, 2> legLines;
+  std::array<vtkNew<vtkActor>, 2> markers;
+
+  void build(const GaitModel& model);
+  void buildField();
+  void addRing(double radius);
+  void update();
+};
+
+void WorkspaceView::Impl::build(const GaitModel& model) {
+  leg = {model.upperLeg(), model.lowerLeg()};
+  threshold = model.singularThreshold();
+  extent = 0.25 * std::ceil(4.0 * 1.05 * (leg.upper + leg.lower)); // round axis labels
+  renderer->SetBackground(detail::kBackground[0], detail::kBackground[1], detail::kBackground[2]);
+  buildField();
+
+  // Orange where |det J| = 0 (singular), through pale yellow, to blue (well conditioned).
+  vtkNew<vtkColorTransferFunction> colours;
+  const double top = leg.upper * leg.lower;
+  colours->AddRGBPoint(0.0, detail::kSingularColour[0], detail::kSingularColour[1],
+                       detail::kSingularColour[2]);
+  colours->AddRGBPoint(0.35 * top, 0.98, 0.95, 0.80);
+  colours->AddRGBPoint(top, 0.20, 0.35, 0.70);
+  colours->SetNanColor(0.85, 0.85, 0.85); // out of reach
+  vtkNew<vtkDataSetMapper> fieldMapper;
+  fieldMapper->SetInputData(field);
+  fieldMapper->SetScalarModeToUsePointFieldData();
+  fieldMapper->SelectColorArray("absDetJ");
+  fieldMapper->SetLookupTable(colours);
+  fieldMapper->UseLookupTableScalarRangeOn();
+  fieldMapper->InterpolateScalarsBeforeMappingOn();
+  vtkNew<vtkActor> fieldActor;
+  fieldActor->SetMapper(fieldMapper);
+  fieldActor->GetProperty()->LightingOff();
+  renderer->AddActor(fieldActor);
+
+  bandContour->SetInputData(field);
+  bandContour->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS,
+                                      "absSinKnee");
+  vtkNew<vtkPolyDataMapper> contourMapper;
+  contourMapper->SetInputConnection(bandContour->GetOutputPort());
+  contourMapper->ScalarVisibilityOff();
+  vtkNew<vtkActor> contourActor;
+  contourActor->SetMapper(contourMapper);
+  contourActor->SetPosition(0.0, 0.0, kContourZ);
+  contourActor->GetProperty()->SetColor(detail::kSingularColour[0], detail::kSingularColour[1],
+                                        detail::kSingularColour[2]);
+  contourActor->GetProperty()->SetLineWidth(1.0);
+  contourActor->GetProperty()->LightingOff();
+  renderer->AddActor(contourActor);
+  addRing(leg.upper + leg.lower);
+  addRing(std::abs(leg.upper - leg.lower));
+
+  for (Side side : detail::kSides) {
+    const auto s = static_cast<std::size_t>(side);
+    const auto& rgb = detail::legColour(side);
+    vtkNew<vtkPoints> points;
+    vtkNew<vtkCellArray> line;
+    line->InsertNextCell(static_cast<vtkIdType>(frames.size()));
+    for (const FrameData& f : frames) {
+      const glm::dvec2 foot = detail::footRelativeToHipSagittal(f, side);
+      line->InsertCellPoint(points->InsertNextPoint(foot.x, foot.y, kPathZ));
+    }
+    paths[s]->SetPoints(points);
+    paths[s]->SetLines(line);
+    vtkNew<vtkPolyDataMapper> pathMapper;
+    pathMapper->SetInputData(paths[s]);
+    vtkNew<vtkActor> pathActor;
+    pathActor->SetMapper(pathMapper);
+    pathActor->GetProperty()->SetColor(rgb[0], rgb[1], rgb[2]);
+    pathActor->GetProperty()->SetLineWidth(1.5);
+    pathActor->GetProperty()->LightingOff();
+    renderer->AddActor(pathActor);
+
+    vtkNew<vtkPoints> legPoints;
+    legPoints->SetNumberOfPoints(3);
+    vtkNew<vtkCellArray> legCell;
+    const vtkIdType ids[3] = {0, 1, 2};
+    legCell->InsertNextCell(3, ids);
+    legLines[s]->SetPoints(legPoints);
+    legLines[s]->SetLines(legCell);
+    vtkNew<vtkPolyDataMapper> legMapper;
+    legMapper->SetInputData(legLines[s]);
+    vtkNew<vtkActor> legActor;
+    legActor->SetMapper(legMapper);
+    legActor->GetProperty()->SetColor(rgb[0], rgb[1], rgb[2]);
+    legActor->GetProperty()->SetLineWidth(3.0);
+    legActor->GetProperty()->SetOpacity(0.7);
+    legActor->GetProperty()->LightingOff();
+    renderer->AddActor(legActor);
+
+    vtkNew<vtkSphereSource> marker;
+    marker->SetRadius(kMarkerRadius);
+    marker->SetThetaResolution(20);
+    vtkNew<vtkPolyDataMapper> markerMapper;
+    markerMapper->SetInputConnection(marker->GetOutputPort());
+    markers[s]->SetMapper(markerMapper);
+    markers[s]->GetProperty()->SetColor(rgb[0], rgb[1], rgb[2]);
+    markers[s]->GetProperty()->LightingOff();
+    renderer->AddActor(markers[s]);
+  }
+
+  auto bar = detail::makeScalarBar("|det J| (m\xc2\xb2)");
+  bar->SetLookupTable(colours);
+  renderer->AddActor2D(bar);
+  renderer->AddActor2D(detail::makeHorizontalAxis(-extent, -extent, extent,
+                                                  static_cast<int>(std::lround(4.0 * extent)) + 1,
+                                                  "forward of hip (m)"));
+  renderer->AddActor2D(detail::makeVerticalAxis(-extent, -extent, extent,
+                                                static_cast<int>(std::lround(4.0 * extent)) + 1,
+                                                "up from hip (m)"));
+  renderer->AddActor2D(detail::makeTitle("Foot workspace around the hip, |det J|"));
+  auto note = detail::makeText(0.17, 0.90, 11);
+  note->SetInput("rings: r = u+L (straight), |u-L| (folded): det J = 0");
+  renderer->AddActor2D(note);
+  detail::frameRectangleOnEveryRender(renderer, -extent, extent, -extent, extent, 0.17, 0.17, 0.17,
+                                      0.12);
+}
+
+void WorkspaceView::Impl::buildField() {
+  const int n = static_cast<int>(std::lround(2.0 * extent / kSampleStep)) + 1;
+  field->SetDimensions(n, n, 1);
+  field->SetOrigin(-extent, -extent, 0.0);
+  field->SetSpacing(kSampleStep, kSampleStep, 1.0);
+  vtkNew<vtkDoubleArray> absDetJ;
+  absDetJ->SetName("absDetJ");
+  absDetJ->SetNumberOfTuples(static_cast<vtkIdType>(n) * n);
+  vtkNew<vtkDoubleArray> absSin; // 0 out of reach, so the band contour closes at the rims
+  absSin->SetName("absSinKnee");
+  absSin->SetNumberOfTuples(static_cast<vtkIdType>(n) * n);
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const vtkIdType id = static_cast<vtkIdType>(j) * n + i;
+      const double r = std::hypot(-extent + i * kSampleStep, -extent + j * kSampleStep);
+      const auto zeta = kneeFlexionForReach(leg, r);
+      const double value = zeta ? std::abs(jacobianDeterminant(leg, *zeta))
+                                : std::numeric_limits<double>::quiet_NaN();
+      absDetJ->SetValue(id, value);
+      absSin->SetValue(id, zeta ? value / (leg.upper * leg.lower) : 0.0);
+    }
+  field->GetPointData()->SetScalars(absDetJ);
+  field->GetPointData()->AddArray(absSin);
+}
+
+void WorkspaceView::Impl::addRing(double radius) {
+  vtkNew<vtkRegularPolygonSource> ring;
+  ring->SetNumberOfSides(180);
+  ring->SetRadius(std::max(radius, 0.004)); // u = L folds to a point: keep it visible
+  ring->SetCenter(0.0, 0.0, kContourZ + 0.05);
+  ring->GeneratePolygonOff();
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputConnection(ring->GetOutputPort());
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetColor(0.75, 0.0, 0.0);
+  actor->GetProperty()->SetLineWidth(2.5);
+  actor->GetProperty()->LightingOff();
+  renderer->AddActor(actor);
+}
+
+void WorkspaceView::Impl::update() {
+  bandContour->SetValue(0, threshold);
+  if (frames.empty())
+    return;
+  const FrameData& frame = frames[static_cast<std::size_t>(current)];
+  for (Side side : detail::kSides) {
+    const auto s = static_cast<std::size_t>(side);
+    const glm::dvec2 knee = detail::kneeRelativeToHipSagittal(frame, side);
+    const glm::dvec2 foot = detail::footRelativeToHipSagittal(frame, side);
+    vtkPoints* points = legLines[s]->GetPoints();
+    points->SetPoint(0, 0.0, 0.0, kLegZ);
+    points->SetPoint(1, knee.x, knee.y, kLegZ);
+    points->SetPoint(2, foot.x, foot.y, kLegZ);
+    points->Modified();
+    markers[s]->SetPosition(foot.x, foot.y, kMarkerZ);
+    const bool singular = detail::isSingular(frame, side, threshold);
+    markers[s]->SetScale(singular ? 1.6 : 1.0);
+    const auto& rgb = singular ? detail::kSingularColour : detail::legColour(side);
+    markers[s]->GetProperty()->SetColor(rgb[0], rgb[1], rgb[2]);
+  }
+}
+
+WorkspaceView::WorkspaceView(std::span<const FrameData> frames, const GaitModel& model)
+    : impl_(std::make_unique<Impl>()) {
+  impl_->frames = frames;
+  impl_->build(model);
+  impl_->update();
+}
+
+WorkspaceView::~WorkspaceView() = default;
+
+vtkRenderer* WorkspaceView::renderer() const {
+  return impl_->renderer;
+}
+
+void WorkspaceView::setFrame(int index) {
+  const int last = static_cast<int>(impl_->frames.size()) - 1;
+  impl_->current = std::clamp(index, 0, std::max(last, 0));
+  impl_->update();
+}
+
+int WorkspaceView::frame() const {
+  return impl_->current;
+}
+
+void WorkspaceView::setSingularThreshold(double threshold) {
+  impl_->threshold = threshold;
+  impl_->update();
+}
+
+double WorkspaceView::fieldValueAt(double forward, double up) const {
+  const vtkIdType id = impl_->field->FindPoint(forward, up, 0.0);
+  if (id < 0)
+    return std::numeric_limits<double>::quiet_NaN();
+  return impl_->field->GetPointData()->GetArray("absDetJ")->GetTuple1(id);
+}
+
+int WorkspaceView::footPathPointCount(Side side) const {
+  return static_cast<int>(impl_->paths[static_cast<std::size_t>(side)]->GetNumberOfPoints());
+}
+
+glm::dvec2 WorkspaceView::currentFootPosition(Side side) const {
+  const double* p = impl_->markers[static_cast<std::size_t>(side)]->GetPosition();
+  return {p[0], p[1]};
+}
+
+std::pair<double, double> WorkspaceView::ringRadii() const {
+  return {std::abs(impl_->leg.upper - impl_->leg.lower), impl_->leg.upper + impl_->leg.lower};
+}
+
+} // namespace gaitscope::views
