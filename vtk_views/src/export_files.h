@@ -1,0 +1,16 @@
+#pragma once
+// The small text files of an export: the ParaView script and the README.
+
+#include <filesystem>
+
+#include "gaitscope/parameters.h"
+
+namespace gaitscope::views::exporting {
+
+/// open_in_paraview.py (ParaView 5.11 Python; see docs/export.md for how to run it).
+void writeParaViewScript(const std::filesystem::path& path);
+
+/// README.txt: what each file is, units and conventions, for this model and frame count.
+void writeReadme(const std::filesystem::path& path, const GaitModel& model, int frames, bool ascii);
+
+} // namespace gaitscope::views::exporting
