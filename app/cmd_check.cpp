@@ -91,7 +91,11 @@ void printTable(std::ostream& out, const GaitModel& model, const GaitMetrics& me
   };
 
   out << "gaitscope check: solver " << toString(model.parameters().solver) << ", walking "
-      << toString(model.parameters().direction) << "\n\nWalk\n";
+      << toString(model.parameters().direction) << "\n\nWalk";
+  if (run.stopReason)
+    out << " (stopped early: the numbers cover only the " << run.frames.size()
+        << " frames computed before it stopped)";
+  out << "\n";
   printValue(out, "frames", std::to_string(metrics.frames));
   printValue(out, "cycles", std::to_string(metrics.cycles));
   printValue(out, "cycle duration", format("%.3f s", metrics.cycleDuration));
