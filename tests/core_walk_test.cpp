@@ -136,17 +136,13 @@ TEST_F(DefaultWalk, State2EndsWithTheFootOnTheGroundAtTheStepTarget) {
 
 TEST_F(DefaultWalk, State3EndsWithAStraightStanceLegUnderTheHip) {
   const double leg = p().upperLegLength + p().lowerLegLength;
-  // At full reach the position error is second order in ζ: |Δp| ≈ uLζ²/(2(u+L)), so a 1e-12 m
-  // residual leaves ζ ≈ 3e-6 rad. The position is what is exact.
-  const double straightKnee =
-      2.0 * std::sqrt(2.0 * leg * 1e-12 / (p().upperLegLength * p().lowerLegLength));
   for (int cycle = 1; cycle <= 4; ++cycle) {
     const FrameData& end = lastFrameOf(frames(), cycle, 3);
-    EXPECT_NEAR(end.leg(Side::Right).kneeFlexion, 0.0, straightKnee);
+    EXPECT_EQ(end.leg(Side::Right).kneeFlexion, 0.0);
     EXPECT_NEAR(end.joint(Joint::HipR).x, end.joint(Joint::FootR).x, 1e-9);
     EXPECT_NEAR(end.joint(Joint::HipR).y, leg, 1e-9);
     const FrameData& mirror = lastFrameOf(frames(), cycle, 6);
-    EXPECT_NEAR(mirror.leg(Side::Left).kneeFlexion, 0.0, straightKnee);
+    EXPECT_EQ(mirror.leg(Side::Left).kneeFlexion, 0.0);
     EXPECT_NEAR(mirror.joint(Joint::HipL).x, mirror.joint(Joint::FootL).x, 1e-9);
   }
 }

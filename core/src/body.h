@@ -16,16 +16,20 @@ namespace gaitscope::body {
 /// Where the current walk sits in the world: its origin on the ground and the heading.
 struct Placement {
   glm::dvec3 pelvisGround{0.0}; ///< world (x, 0, z) of the walk's origin (sagittal forward = 0)
-  double heading = 0.0;         ///< yaw about +y, radians (0 faces +x)
+  double heading = 0.0;         ///< yaw about +y, radians (0 faces +x); set with setHeading
+  detail::SinCos yaw{0.0, 1.0}; ///< sin and cos of heading, kept in step
+  void setHeading(double radians) {
+    heading = radians;
+    yaw = detail::sinCos(radians);
+  }
 };
 
 /// World positions of every joint. `hip` is the hip joint (pelvis) in sagittal coordinates
 /// (forward, up) and `legs` the angles of the right and left leg.
 /// `trig` holds each leg's sines and cosines (the per-frame path has them already).
-std::array<glm::dvec3, kJointCount> jointPositions(const GaitParameters& p, glm::dvec2 hip,
-                                                   const std::array<LegAngles, 2>& legs,
-                                                   const std::array<detail::LegTrig, 2>& trig,
-                                                   const Placement& placement);
+void jointPositions(const GaitParameters& p, glm::dvec2 hip, const std::array<LegAngles, 2>& legs,
+                    const std::array<detail::LegTrig, 2>& trig, const Placement& placement,
+                    std::array<glm::dvec3, kJointCount>& joints);
 
 /// Unit vectors of a heading: forward and the walker's right, in world coordinates.
 glm::dvec3 forwardOf(double heading);

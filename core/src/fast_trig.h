@@ -58,4 +58,18 @@ inline SinCos sinCos(double x) {
   }
 }
 
+/// sin and cos of (a + delta) from those of a, for a predictor: a short series for small
+/// steps (error < 1e-14 for |delta| ≤ 0.1), the full evaluation otherwise.
+inline SinCos rotated(SinCos a, double delta) {
+  SinCos d;
+  if (std::abs(delta) <= 0.1) {
+    const double z = delta * delta;
+    d.sin = delta * (1.0 - z / 6.0 * (1.0 - z / 20.0 * (1.0 - z / 42.0)));
+    d.cos = 1.0 - z / 2.0 * (1.0 - z / 12.0 * (1.0 - z / 30.0));
+  } else {
+    d = sinCos(delta);
+  }
+  return {a.sin * d.cos + a.cos * d.sin, a.cos * d.cos - a.sin * d.sin};
+}
+
 } // namespace gaitscope::detail

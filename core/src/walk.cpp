@@ -39,7 +39,7 @@ int directionOf(double heading) {
 
 struct WalkSimulator::Impl {
   explicit Impl(const GaitModel& m) : model(m), p(model.parameters()), leg(plan::legGeometry(p)) {
-    placement.heading = p.direction == WalkDirection::Left ? std::numbers::pi : 0.0;
+    placement.setHeading(p.direction == WalkDirection::Left ? std::numbers::pi : 0.0);
     hip = {0.0, leg.upper + leg.lower};
     feet = {glm::dvec2(0.0), glm::dvec2(0.0)};
     angles = {plan::standingPose(), plan::standingPose()};
@@ -66,8 +66,10 @@ struct WalkSimulator::Impl {
   glm::dvec2 hip{0.0};
   std::array<glm::dvec2, 2> feet{}; ///< last planted position of each foot
   std::array<LegAngles, 2> angles{};
-  std::array<detail::LegTrig, 2> trig{}; ///< sines and cosines of `angles`, kept in step
-  std::array<LegAngles, 2> stateStart{}; ///< angles when the current state began
+  std::array<detail::LegTrig, 2> trig{};      ///< sines and cosines of `angles`, kept in step
+  std::array<LegAngles, 2> stateStart{};      ///< angles when the current state began
+  std::array<LegAngles, 2> lastSolvedStart{}; ///< angles before each leg's last solve
+  std::array<int, 2> lastSolvedFrame{-2, -2};
   glm::dvec2 stateStartHip{0.0};
   std::array<LegFrame, 2> legFrames{};
   // Per-model tables of States 2/5, indexed by the frame in the state (0…N).
@@ -162,7 +164,7 @@ struct WalkSimulator::Impl {
   }
 
   void startNewWalkFrame() {
-    placement.heading = turnStartHeading + std::numbers::pi;
+    placement.setHeading(turnStartHeading + std::numbers::pi);
     feet = {glm::dvec2(0.0), glm::dvec2(0.0)};
   }
 
@@ -170,8 +172,25 @@ struct WalkSimulator::Impl {
 
   /// Corrected solver: track a foot target (relative to the hip) exactly.
   void trackFoot(int side, glm::dvec2 footOverHip) {
+    // Predictor: when the leg was solved on the previous frame of this state, carry its
+    // joint velocity forward, so the corrector starts a second-order step closer.
+    LegAngles start = angles[side];
+    detail::LegTrig startTrig = trig[side];
+    if (lastSolvedFrame[side] == frameIndex - 1 && frameInState > 1) {
+      const double thighStep = angles[side].hipAngle - lastSolvedStart[side].hipAngle;
+      const double kneeStep = angles[side].kneeFlexion - lastSolvedStart[side].kneeFlexion;
+      if (start.kneeFlexion + kneeStep >= 0.0) {
+        start.hipAngle += thighStep;
+        start.kneeFlexion += kneeStep;
+        // A predictor needs no exact trigonometry: rotate the known sines and cosines.
+        startTrig.thigh = detail::rotated(startTrig.thigh, thighStep);
+        startTrig.shank = detail::rotated(startTrig.shank, thighStep - kneeStep);
+      }
+    }
+    lastSolvedStart[side] = angles[side];
+    lastSolvedFrame[side] = frameIndex;
     detail::LegTrig solved;
-    const IkSolution solution = detail::solveFootTarget(leg, angles[side], trig[side], footOverHip,
+    const IkSolution solution = detail::solveFootTarget(leg, start, startTrig, footOverHip,
                                                         p.singularThreshold, 1e-12, solved);
     if (solution.residual > kReachTolerance) {
       throw ReachLostError(frameIndex, static_cast<Side>(side),
@@ -184,6 +203,19 @@ struct WalkSimulator::Impl {
     legFrames[side] = detail::describeLeg(leg, angles[side], solved, p.singularThreshold);
     legFrames[side].branch = solution.branch;
     legFrames[side].ikResidual = solution.residual;
+  }
+
+  /// trackFoot toward the straight standing pose, whose angles are known exactly. At full
+  /// reach the foot position is second order in ζ, so Newton leaves ζ ≈ √residual (~3e-6 rad)
+  /// whichever way it came; once the target is met, take the exact straight leg instead, so
+  /// every straightening ends in the same configuration.
+  void trackFootToStanding(int side, glm::dvec2 footOverHip) {
+    trackFoot(side, footOverHip);
+    const IkBranch branch = legFrames[side].branch;
+    setAngles(side, plan::standingPose());
+    legFrames[side].branch = branch;
+    legFrames[side].ikResidual =
+        glm::length(footRelativeToHip(leg, plan::standingPose()) - footOverHip);
   }
 
   /// Paper solver: one open-loop inverse-Jacobian update, no correction.
@@ -277,7 +309,11 @@ struct WalkSimulator::Impl {
     } else {
       const LegAngles planned = plan::blend(stateStart[stance], plan::standingPose(), tau());
       hip = feet[stance] - footRelativeToHip(leg, planned);
-      trackFoot(stance, feet[stance] - hip);
+      if (frameInState == n()) {
+        trackFootToStanding(stance, feet[stance] - hip);
+      } else {
+        trackFoot(stance, feet[stance] - hip);
+      }
     }
     setAngles(swing,
               {stateStart[swing].hipAngle + frameInState * plan::radians(p.swingDthetaDeg),
@@ -290,15 +326,20 @@ struct WalkSimulator::Impl {
   /// State 0 after a reverse request: put the swing foot down beside the stance foot.
   void settle() {
     const int swing = settlingLeg;
-    trackFoot(swing,
-              footRelativeToHip(leg, plan::blend(stateStart[swing], plan::standingPose(), tau())));
+    const glm::dvec2 target =
+        footRelativeToHip(leg, plan::blend(stateStart[swing], plan::standingPose(), tau()));
+    if (frameInState == n()) {
+      trackFootToStanding(swing, target);
+    } else {
+      trackFoot(swing, target);
+    }
     if (frameInState == n()) {
       feet[swing] = hip + footRelativeToHip(leg, angles[swing]);
     }
   }
 
   void turn() {
-    placement.heading = turnStartHeading + std::numbers::pi * frameInState / p.turnFrames;
+    placement.setHeading(turnStartHeading + std::numbers::pi * frameInState / p.turnFrames);
     setAngles(R, plan::standingPose());
     setAngles(L, plan::standingPose());
   }
@@ -394,7 +435,7 @@ struct WalkSimulator::Impl {
         phase == Phase::Turning ? turnStartHeading + std::numbers::pi : placement.heading;
     frame.direction = directionOf(facing);
     frame.legs = legFrames;
-    frame.joints = body::jointPositions(p, hip, angles, trig, placement);
+    body::jointPositions(p, hip, angles, trig, placement, frame.joints);
   }
 
   const FrameData& advance() {
