@@ -160,5 +160,13 @@ TEST_F(CliTest, UnwritableOutputExitsThreeAndCreatesNothing) {
   EXPECT_EQ(listFiles(), std::vector<std::string>{"plain"});
 }
 
+TEST_F(CliTest, CheckRefusesAWalkTooLongToHoldInMemory) {
+  // check keeps every frame: 10000 cycles of 6 x 18 frames is over its 1,000,000-frame limit.
+  const CommandResult result = run({"check", "--set", "cycles=10000"});
+  EXPECT_EQ(result.exitCode, 2) << result.err;
+  EXPECT_NE(result.err.find("cycles = 10000"), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("1000000 frames"), std::string::npos) << result.err;
+}
+
 } // namespace
 } // namespace gaitscope::testing

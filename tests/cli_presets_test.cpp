@@ -95,6 +95,11 @@ TEST_F(CliTest, PaperCannotWalkIsWalkedByTheCorrectedSolverOnly) {
   EXPECT_NE(simulate.err.find("the walk stopped"), std::string::npos) << simulate.err;
   EXPECT_NE(simulate.err.find("frame"), std::string::npos) << simulate.err;
   EXPECT_EQ(listFiles(), std::vector<std::string>{});
+  const std::string previous = "an earlier run\n";
+  writeText(file("walk.csv"), previous);
+  EXPECT_EQ(run({"simulate", config, "--csv", "walk.csv"}).exitCode, 3);
+  EXPECT_EQ(readText(file("walk.csv")), previous);
+  EXPECT_EQ(listFiles(), std::vector<std::string>{"walk.csv"});
   const CommandResult toStdout = run({"simulate", config, "--csv", "-"});
   EXPECT_EQ(toStdout.exitCode, 3) << toStdout.err;
   EXPECT_EQ(toStdout.out, "");
