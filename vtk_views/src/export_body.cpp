@@ -119,6 +119,7 @@ BodySurfaces::BodySurfaces(const BodyDimensions& body) : body_(body) {
   sphere->SetRadius(1.0);
   sphere->SetThetaResolution(kHeadThetaResolution);
   sphere->SetPhiResolution(kHeadPhiResolution);
+  sphere->SetOutputPointsPrecision(vtkAlgorithm::DOUBLE_PRECISION); // float is 1e-8 off
   sphere->Update();
   vtkPolyData* sphereData = sphere->GetOutput();
   for (vtkIdType i = 0; i < sphereData->GetNumberOfPoints(); ++i) {

@@ -1,0 +1,172 @@
+// `gaitscope export` as a user runs it: the folder appears whole or not at all, --force is
+// needed to replace one, --ascii writes ASCII, errors exit 2 (usage) or 3 (run time).
+#include <cmath>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <vtkPolyData.h>
+
+#include "export_test_support.h"
+#include "gaitscope/walk.h"
+
+namespace fs = std::filesystem;
+using namespace gaitscope;
+using namespace gaitscope::exporttest;
+
+namespace {
+
+class ExportCli : public ::testing::Test {
+protected:
+  void SetUp() override { parent_ = makeScratchFolder("cli"); }
+  void TearDown() override {
+    std::error_code ignored;
+    fs::remove_all(parent_, ignored);
+  }
+
+  /// `gaitscope export --out <parent>/<name> <arguments>` with the working directory parent.
+  CommandResult exportTo(const std::string& name, const std::string& arguments) const {
+    return runShell("cd " + shellQuote(parent_.string()) + " && " + gaitscopeCommand() +
+                    " export --out " + shellQuote(name) + " " + arguments);
+  }
+
+  fs::path parent_;
+};
+
+const char* kSmall = "--set cycles=1";
+
+} // namespace
+
+TEST_F(ExportCli, WritesTheDocumentedFilesQuietlyWhenNotATerminal) {
+  const CommandResult result = exportTo("walk", kSmall);
+  ASSERT_EQ(result.exitCode, 0) << result.err;
+  EXPECT_EQ(result.err, ""); // no progress bar when stderr is not a TTY
+  EXPECT_NE(result.out.find("open_in_paraview.py"), std::string::npos) << result.out;
+  EXPECT_EQ(listFolder(parent_), std::vector<std::string>{"walk"}); // no temporary left
+  const std::vector<std::string> expected = {
+      "README.txt", "angles.csv",          "body",          "detj_field.vti", "frames", "gait.mot",
+      "gait.pvd",   "open_in_paraview.py", "trajectory.vtp"};
+  EXPECT_EQ(listFolder(parent_ / "walk"), expected);
+  GaitParameters parameters;
+  parameters.cycles = 1;
+  const auto frames = static_cast<std::size_t>(expectedFrameCount(GaitModel(parameters)));
+  EXPECT_EQ(listFolder(parent_ / "walk" / "frames").size(), frames);
+  EXPECT_EQ(listFolder(parent_ / "walk" / "body").size(), frames);
+  const std::string xml = readText(parent_ / "walk" / "frames" / "frame_000000.vtp");
+  EXPECT_NE(xml.find("compressor=\"vtkZLibDataCompressor\""), std::string::npos);
+  EXPECT_NE(xml.find("format=\"appended\""), std::string::npos);
+}
+
+TEST_F(ExportCli, QuietPrintsNothing) {
+  const CommandResult result = exportTo("walk", std::string(kSmall) + " --quiet");
+  ASSERT_EQ(result.exitCode, 0) << result.err;
+  EXPECT_EQ(result.out, "");
+  EXPECT_EQ(result.err, "");
+}
+
+TEST_F(ExportCli, AsciiWritesReadableXmlWithTheSameValues) {
+  ASSERT_EQ(exportTo("binary", kSmall).exitCode, 0);
+  const CommandResult result = exportTo("ascii", std::string(kSmall) + " --ascii");
+  ASSERT_EQ(result.exitCode, 0) << result.err;
+  for (const char* file :
+       {"frames/frame_000050.vtp", "body/frame_000050.vtp", "trajectory.vtp", "detj_field.vti"}) {
+    const std::string xml = readText(parent_ / "ascii" / file);
+    EXPECT_NE(xml.find("format=\"ascii\""), std::string::npos) << file;
+    EXPECT_EQ(xml.find("format=\"appended\""), std::string::npos) << file;
+    EXPECT_EQ(xml.find("format=\"binary\""), std::string::npos) << file;
+    EXPECT_EQ(xml.find("AppendedData"), std::string::npos) << file;
+    EXPECT_EQ(xml.find("compressor="), std::string::npos) << file;
+  }
+  auto ascii = readPolyData(parent_ / "ascii" / "frames" / "frame_000050.vtp");
+  auto binary = readPolyData(parent_ / "binary" / "frames" / "frame_000050.vtp");
+  ASSERT_EQ(ascii->GetNumberOfPoints(), binary->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < ascii->GetNumberOfPoints(); ++i) {
+    double a[3], b[3];
+    ascii->GetPoint(i, a);
+    binary->GetPoint(i, b);
+    for (int axis = 0; axis < 3; ++axis) {
+      EXPECT_NEAR(a[axis], b[axis], 1e-9);
+    }
+  }
+  EXPECT_EQ(fieldValue(ascii, "TimeValue"), fieldValue(binary, "TimeValue"));
+}
+
+TEST_F(ExportCli, ExistingFolderIsKeptWithoutForceAndReplacedWithIt) {
+  fs::create_directory(parent_ / "walk");
+  { std::ofstream(parent_ / "walk" / "keep.txt") << "mine"; }
+  const CommandResult refused = exportTo("walk", kSmall);
+  EXPECT_EQ(refused.exitCode, 2);
+  EXPECT_NE(refused.err.find("--force"), std::string::npos) << refused.err;
+  EXPECT_NE(refused.err.find("walk"), std::string::npos) << refused.err;
+  EXPECT_EQ(listFolder(parent_ / "walk"), std::vector<std::string>{"keep.txt"});
+  EXPECT_EQ(readText(parent_ / "walk" / "keep.txt"), "mine");
+  EXPECT_EQ(listFolder(parent_), std::vector<std::string>{"walk"});
+
+  const CommandResult replaced = exportTo("walk", std::string(kSmall) + " --force");
+  ASSERT_EQ(replaced.exitCode, 0) << replaced.err;
+  EXPECT_FALSE(fs::exists(parent_ / "walk" / "keep.txt"));
+  EXPECT_TRUE(fs::is_regular_file(parent_ / "walk" / "gait.pvd"));
+  EXPECT_EQ(listFolder(parent_), std::vector<std::string>{"walk"}); // old copy deleted
+}
+
+TEST_F(ExportCli, InvalidParameterLeavesNothingBehind) {
+  const CommandResult result = exportTo("walk", "--set step_length=5");
+  EXPECT_EQ(result.exitCode, 2);
+  EXPECT_NE(result.err.find("step_length"), std::string::npos) << result.err;
+  EXPECT_TRUE(listFolder(parent_).empty());
+}
+
+TEST_F(ExportCli, MissingOutIsAUsageError) {
+  const CommandResult result = runShell("cd " + shellQuote(parent_.string()) + " && " +
+                                        gaitscopeCommand() + " export --set cycles=1");
+  EXPECT_EQ(result.exitCode, 2);
+  EXPECT_NE(result.err.find("--out"), std::string::npos) << result.err;
+  EXPECT_TRUE(listFolder(parent_).empty());
+}
+
+TEST_F(ExportCli, MissingParentFolderIsAUsageError) {
+  const CommandResult result = exportTo("no/such/parent/walk", kSmall);
+  EXPECT_EQ(result.exitCode, 2);
+  EXPECT_NE(result.err.find("does not exist"), std::string::npos) << result.err;
+  EXPECT_TRUE(listFolder(parent_).empty());
+}
+
+TEST_F(ExportCli, UnwritableParentIsARunTimeErrorAndCreatesNothing) {
+  // /proc refuses new entries even to root, unlike a chmod'ed folder.
+  const CommandResult result =
+      runShell(gaitscopeCommand() + " export --set cycles=1 --out /proc/gaitscope-export-test");
+  EXPECT_EQ(result.exitCode, 3);
+  EXPECT_NE(result.err.find("/proc"), std::string::npos) << result.err;
+  EXPECT_FALSE(fs::exists("/proc/gaitscope-export-test"));
+}
+
+TEST_F(ExportCli, WriteFailurePartWayRemovesTheTemporaryFolder) {
+  // A 16 KiB file-size limit (ulimit -f counts 512-byte blocks in dash and 1 KiB in bash:
+  // both far below angles.csv) makes a write fail with EFBIG part-way through the walk,
+  // like a full disk; SIGXFSZ is ignored so the write returns the error.
+  const CommandResult result =
+      runShell("cd " + shellQuote(parent_.string()) + " && trap '' XFSZ && ulimit -f 32 && " +
+               gaitscopeCommand() + " export --set cycles=1 --out walk");
+  EXPECT_EQ(result.exitCode, 3) << result.err;
+  EXPECT_NE(result.err.find("nothing was written"), std::string::npos) << result.err;
+  EXPECT_TRUE(listFolder(parent_).empty());
+}
+
+TEST_F(ExportCli, WalkThatLosesReachFailsAndLeavesNothingBehind) {
+  // The paper's open-loop solver diverges on this preset part-way through the walk.
+  const std::string preset =
+      (fs::path(GAITSCOPE_SOURCE_DIR) / "data" / "presets" / "paper-cannot-walk.json").string();
+  const CommandResult result = exportTo("walk", shellQuote(preset));
+  EXPECT_EQ(result.exitCode, 3) << result.err;
+  EXPECT_NE(result.err.find("frame"), std::string::npos) << result.err;
+  EXPECT_TRUE(listFolder(parent_).empty());
+}
+
+TEST_F(ExportCli, ExistingFileIsNeverReplaced) {
+  { std::ofstream(parent_ / "walk") << "a file"; }
+  const CommandResult result = exportTo("walk", std::string(kSmall) + " --force");
+  EXPECT_EQ(result.exitCode, 2);
+  EXPECT_NE(result.err.find("not a folder"), std::string::npos) << result.err;
+  EXPECT_EQ(readText(parent_ / "walk"), "a file");
+  EXPECT_EQ(listFolder(parent_), std::vector<std::string>{"walk"});
+}

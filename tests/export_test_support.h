@@ -1,0 +1,80 @@
+#pragma once
+// Shared helpers of the export tests: a small exported walk (written once per test
+// program), VTK readers, text parsing and running the gaitscope executable.
+
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <vtkSmartPointer.h>
+
+#include "gaitscope/frame.h"
+#include "gaitscope/parameters.h"
+
+class vtkDataObject;
+class vtkImageData;
+class vtkPolyData;
+
+namespace gaitscope::exporttest {
+
+/// Parameters of the small walks used by the tests (one cycle; optionally with a turn).
+GaitParameters smallWalk(bool withTurn = false);
+
+/// An export of a walk, written once and shared by the tests of a program, with the
+/// core's frames for the same parameters.
+struct ExportedWalk {
+  std::filesystem::path folder;
+  GaitParameters parameters;
+  std::vector<FrameData> frames;
+};
+const ExportedWalk& exportedWalk(bool withTurn = false);
+
+/// A fresh empty folder under the build tree, removed by the caller's fixture.
+std::filesystem::path makeScratchFolder(const std::string& label);
+
+vtkSmartPointer<vtkPolyData> readPolyData(const std::filesystem::path& path);
+vtkSmartPointer<vtkImageData> readImageData(const std::filesystem::path& path);
+/// Field data value (tuple 0, component 0) of a named array; fails the test if missing.
+double fieldValue(vtkDataObject* data, const char* name);
+
+std::string readText(const std::filesystem::path& path);
+std::vector<std::string> splitLines(const std::string& text);
+std::vector<std::string> split(const std::string& line, char separator);
+/// strtod of the whole string; fails the test on trailing characters.
+double parseNumber(const std::string& text);
+
+/// A table with a header row: column name -> values per row.
+struct Table {
+  std::vector<std::string> columns;
+  std::vector<std::vector<double>> rows;
+  std::size_t column(const std::string& name) const; ///< fails the test when missing
+};
+Table parseCsv(const std::string& text);
+
+/// One <DataSet> of a .pvd, parsed with VTK's XML parser.
+struct PvdEntry {
+  double timestep = 0.0;
+  int part = -1;
+  std::string file;
+};
+std::vector<PvdEntry> parsePvd(const std::filesystem::path& path);
+
+struct CommandResult {
+  int exitCode = -1;
+  std::string out;
+  std::string err;
+};
+/// Runs `command` through /bin/sh with stdout/stderr captured and stdin from /dev/null.
+CommandResult runShell(const std::string& command);
+/// Single-quotes a word for /bin/sh.
+std::string shellQuote(const std::string& text);
+/// The gaitscope executable under test, quoted.
+std::string gaitscopeCommand();
+
+/// Names of the entries of a folder, sorted (hidden ones included).
+std::vector<std::string> listFolder(const std::filesystem::path& folder);
+
+inline constexpr double kDegreesPerRadian = 57.295779513082320876798154814105;
+
+} // namespace gaitscope::exporttest
