@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <exception>
 #include <iostream>
+#include <string>
 
 #include <CLI/CLI.hpp>
 
@@ -21,6 +22,18 @@ int main(int argc, char** argv) {
   registerExportCommand(app);
   registerViewCommand(app);
 
+  // CLI11 would report "A subcommand is required" for a mistyped command: name it instead.
+  std::string commands;
+  bool known = false;
+  for (const auto* command : app.get_subcommands({})) {
+    commands += (commands.empty() ? "" : ", ") + command->get_name();
+    known = known || (argc > 1 && command->check_name(argv[1]));
+  }
+  if (argc > 1 && argv[1][0] != '-' && !known) {
+    std::cerr << "gaitscope: unknown command '" << argv[1] << "' (allowed: " << commands
+              << ")\nRun 'gaitscope --help' for usage.\n";
+    return kExitUsage;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -85,6 +85,20 @@ TEST(Validation, RejectsAStepTheLegCannotReach) {
   EXPECT_EQ(issue->value, "1.2");
 }
 
+TEST(Validation, TheLongestStepItSuggestsIsFeasibleAndTheNextMillimetresAreNot) {
+  GaitParameters parameters;
+  parameters.stepLength = 1.5;
+  const ParameterIssue* issue = findIssue(validateParameters(parameters), "step_length");
+  ASSERT_NE(issue, nullptr);
+  const std::string prefix = "at most ";
+  ASSERT_EQ(issue->allowed.rfind(prefix, 0), 0u) << issue->allowed;
+  const double longest = std::stod(issue->allowed.substr(prefix.size()));
+  parameters.stepLength = longest;
+  EXPECT_TRUE(validateParameters(parameters).empty()) << "suggested " << longest;
+  parameters.stepLength = longest + 0.002;
+  EXPECT_NE(findIssue(validateParameters(parameters), "step_length"), nullptr);
+}
+
 TEST(Validation, RejectsALeanThatMakesTheTargetUnreachable) {
   GaitParameters parameters;
   parameters.lean.c1DegPerS = 0.0;

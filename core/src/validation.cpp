@@ -86,11 +86,43 @@ void checkRanges(const GaitParameters& p, Checker& check) {
   check.range("body.arm_swing", b.armSwingGain, 0.0, 3.0, "(arm angle per thigh angle)", true);
 }
 
+/// First frame (1…N) of the step whose foot target is outside the leg's workspace, 0 if none.
+/// Strictly inside the outer ring: a fully straight landing leaves the pivot nothing to do
+/// and puts the solve exactly on the singularity.
+int firstUnreachableStepFrame(const GaitParameters& p) {
+  const LegGeometry leg = plan::legGeometry(p);
+  const double reach = leg.upper + leg.lower;
+  const double innerReach = std::abs(leg.upper - leg.lower);
+  for (int k = 1; k <= p.stepsPerState; ++k) {
+    const double distance =
+        glm::length(plan::steppingFootOverStanceFoot(p, k) - plan::leaningHipOverFoot(p, k));
+    if (distance > reach * (1.0 - 1e-6) || distance < innerReach) {
+      return k;
+    }
+  }
+  return 0;
+}
+
+/// The longest reachable step for the other parameters (bisection; 0 if none), so the
+/// message can say what would work. Reach grows then shrinks with the step only at its ends.
+double longestReachableStep(GaitParameters p) {
+  const double liftedAhead = p.upperLegLength * std::sin(plan::radians(p.thetaMaxDeg));
+  double low = liftedAhead * 1.0001, high = 2.0 * (p.upperLegLength + p.lowerLegLength);
+  p.stepLength = low;
+  if (firstUnreachableStepFrame(p) > 0) {
+    return 0.0;
+  }
+  for (int i = 0; i < 50; ++i) {
+    p.stepLength = 0.5 * (low + high);
+    (firstUnreachableStepFrame(p) > 0 ? high : low) = p.stepLength;
+  }
+  return std::floor(low * 1000.0) / 1000.0; // millimetres, rounded toward feasible
+}
+
 /// Reach, lean, clearance and knee limits of every planned target of one cycle.
 void checkFeasibility(const GaitParameters& p, Checker& check) {
   const LegGeometry leg = plan::legGeometry(p);
   const double reach = leg.upper + leg.lower;
-  const double innerReach = std::abs(leg.upper - leg.lower);
   const int n = p.stepsPerState;
   // Lean: the stance leg must lean forward monotonically and stay above the ground.
   for (int k = 1; k <= n; ++k) {
@@ -115,23 +147,18 @@ void checkFeasibility(const GaitParameters& p, Checker& check) {
     return;
   }
   // Step: every target of the stepping foot must be inside the leg's workspace.
-  for (int k = 1; k <= n; ++k) {
-    const glm::dvec2 target =
-        plan::steppingFootOverStanceFoot(p, k) - plan::leaningHipOverFoot(p, k);
-    const double distance = glm::length(target);
-    // Strictly inside the outer ring: a fully straight landing leaves State 3 nothing to do
-    // and puts the solve exactly on the singularity.
-    if (distance > reach * (1.0 - 1e-6) || distance < innerReach) {
-      const double alphaEnd = plan::degrees(plan::leanAngle(p, n));
-      check.add("step_length", p.stepLength,
-                "a target within the leg's reach: |foot − hip| between " +
-                    formatNumber(innerReach) + " and " + formatNumber(reach) + " m",
-                "the stepping foot cannot reach its target at frame " + std::to_string(k) +
-                    " of the step (distance " + formatNumber(distance) + " m with the lean at " +
-                    formatNumber(alphaEnd) +
-                    "° at the end); shorten the step or lean further (lean.c1, lean.c2)");
-      return;
-    }
+  if (const int frame = firstUnreachableStepFrame(p); frame > 0) {
+    const double alphaEnd = plan::degrees(plan::leanAngle(p, n));
+    const double longest = longestReachableStep(p);
+    check.add("step_length", p.stepLength,
+              longest > 0.0
+                  ? "at most " + formatNumber(longest) + " m with this lean and these leg lengths"
+                  : "no step is reachable with this lean",
+              "the stepping foot cannot reach its target at frame " + std::to_string(frame) +
+                  " of the step (the lean ends at " + formatNumber(alphaEnd) +
+                  "°, the leg reaches " + formatNumber(leg.upper + leg.lower) +
+                  " m); shorten the step or lean further (lean.c1, lean.c2)");
+    return;
   }
   // Pivot (State 3): the trailing swing leg, pulled forward, must clear the ground.
   LegAngles landing;
