@@ -88,7 +88,8 @@ TEST(Validation, RejectsAStepTheLegCannotReach) {
 TEST(Validation, TheLongestStepItSuggestsIsFeasibleAndTheNextMillimetresAreNot) {
   GaitParameters parameters;
   parameters.stepLength = 1.5;
-  const ParameterIssue* issue = findIssue(validateParameters(parameters), "step_length");
+  const auto issues = validateParameters(parameters);
+  const ParameterIssue* issue = findIssue(issues, "step_length");
   ASSERT_NE(issue, nullptr);
   const std::string prefix = "at most ";
   ASSERT_EQ(issue->allowed.rfind(prefix, 0), 0u) << issue->allowed;
@@ -120,7 +121,8 @@ TEST(Validation, RejectsASwingThatScrapesTheGround) {
   GaitParameters parameters;
   parameters.swingDzetaDeg = 0.0; // pulled forward straight: the foot digs in
   parameters.swingDthetaDeg = 2.0;
-  const ParameterIssue* issue = findIssue(validateParameters(parameters), "swing_dzeta_deg");
+  const auto issues = validateParameters(parameters);
+  const ParameterIssue* issue = findIssue(issues, "swing_dzeta_deg");
   ASSERT_NE(issue, nullptr);
   EXPECT_NE(issue->reason.find("below the ground"), std::string::npos);
 }
