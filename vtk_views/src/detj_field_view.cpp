@@ -23,6 +23,7 @@
 #include <vtkScalarBarActor.h>
 #include <vtkSphereSource.h>
 #include <vtkTextActor.h>
+#include <vtkTextProperty.h>
 
 #include "gaitscope/kinematics.h"
 #include "view_support.h"
@@ -149,15 +150,15 @@ void DetJFieldView::Impl::build(const GaitModel& model) {
   renderer->AddActor2D(bar);
   renderer->AddActor2D(detail::makeHorizontalAxis(
       zetaMin, thetaMin, thetaMax, static_cast<int>(std::lround((thetaMax - thetaMin) / 20.0)) + 1,
-      "hip theta (degrees)"));
+      "hip theta (deg)"));
   renderer->AddActor2D(detail::makeVerticalAxis(
       thetaMin, zetaMin, zetaMax, static_cast<int>(std::lround((zetaMax - zetaMin) / 20.0)) + 1,
-      "knee zeta (degrees)"));
+      "knee zeta (deg)"));
   renderer->AddActor2D(detail::makeTitle("det J = u\xc2\xb7L\xc2\xb7sin zeta over (theta, zeta)"));
-  bandLabel = detail::makeText(0.16, 0.90, 11);
+  bandLabel = detail::makeSubtitle();
   renderer->AddActor2D(bandLabel);
-  detail::frameRectangleOnEveryRender(renderer, thetaMin, thetaMax, zetaMin, zetaMax, 0.17, 0.17,
-                                      0.17, 0.12);
+  detail::frameRectangleOnEveryRender(renderer, thetaMin, thetaMax, zetaMin, zetaMax, 0.23, 0.21,
+                                      0.15, 0.16);
 }
 
 void DetJFieldView::Impl::buildField() {

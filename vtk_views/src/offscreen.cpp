@@ -39,24 +39,26 @@ bool displayAvailable(std::string* reason) {
   const char* display = std::getenv("DISPLAY");
   if (!display || !*display)
     return fail("DISPLAY is not set");
-  // libX11 is loaded at run time so the library does not need its own X11 link line.
+  // The probe connection stays open for the life of the process: Xvfb resets when its last
+  // client disconnects, and a window opened during that reset fails ("bad X server
+  // connection"), which VTK turns into an abort. One idle connection prevents that between
+  // successive windows (tests, --frames). libX11 is loaded at run time so the library needs
+  // no X11 link line of its own.
+  static void* connection = nullptr;
+  static std::string connectedTo;
+  if (connection && connectedTo == display)
+    return true;
   void* x11 = dlopen("libX11.so.6", RTLD_NOW | RTLD_LOCAL);
   if (!x11)
     return fail("libX11.so.6 cannot be loaded");
   using OpenDisplay = void* (*)(const char*);
-  using CloseDisplay = int (*)(void*);
   auto open = reinterpret_cast<OpenDisplay>(dlsym(x11, "XOpenDisplay"));
-  auto close = reinterpret_cast<CloseDisplay>(dlsym(x11, "XCloseDisplay"));
-  bool ok = false;
-  if (open && close) {
-    if (void* connection = open(display)) {
-      close(connection);
-      ok = true;
-    }
-  }
-  dlclose(x11);
-  if (!ok)
+  if (!open)
+    return fail("libX11.so.6 has no XOpenDisplay");
+  connection = open(display);
+  if (!connection)
     return fail(std::string("cannot open X display '") + display + "'");
+  connectedTo = display;
   return true;
 }
 
@@ -75,6 +77,9 @@ OffscreenScene::OffscreenScene(ViewKind kind, std::span<const FrameData> frames,
     : impl_(std::make_unique<Impl>()) {
   Impl& s = *impl_;
   s.kind = kind;
+  std::string why;
+  if (!displayAvailable(&why)) // VTK would abort the process
+    throw std::runtime_error("offscreen rendering needs an X display (" + why + ")");
   s.window->SetOffScreenRendering(1);
   s.window->SetMultiSamples(0); // deterministic pixels (Linux default is 8 samples)
   s.window->SetSize(width, height);

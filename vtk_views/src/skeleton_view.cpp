@@ -182,10 +182,10 @@ void SkeletonView::Impl::build(const GaitModel& model) {
   buildGround();
   buildTrails();
 
-  auto bar = detail::makeScalarBar("knee |sin zeta|");
+  auto bar = detail::makeScalarBar("|sin zeta|");
   bar->SetHeight(0.55);
   bar->SetWidth(0.1);
-  bar->GetPositionCoordinate()->SetValue(0.89, 0.3);
+  bar->GetPositionCoordinate()->SetValue(0.87, 0.25);
   bar->SetLookupTable(kneeColours);
   renderer->AddActor2D(bar);
   renderer->AddActor2D(detail::makeTitle("Skeleton (side view, camera follows the pelvis)"));
@@ -195,7 +195,7 @@ void SkeletonView::Impl::build(const GaitModel& model) {
   vtkCamera* camera = renderer->GetActiveCamera();
   camera->ParallelProjectionOn();
   camera->SetViewUp(0.0, 1.0, 0.0);
-  camera->SetParallelScale(0.5 * figureHeight + 0.2);
+  camera->SetParallelScale(0.5 * figureHeight + 0.4); // room for the title and the ground
   camera->SetClippingRange(1.0, 40.0);
 }
 
@@ -398,7 +398,7 @@ void SkeletonView::Impl::update() {
 
   vtkCamera* camera = renderer->GetActiveCamera();
   const double focusX = frame.joint(Joint::Pelvis).x;
-  const double focusY = 0.5 * figureHeight - 0.1;
+  const double focusY = 0.5 * figureHeight + 0.05;
   camera->SetFocalPoint(focusX, focusY, 0.0);
   camera->SetPosition(focusX, focusY, 10.0);
 }

@@ -113,13 +113,25 @@ vtkSmartPointer<vtkTextActor> makeTitle(const std::string& title) {
   return text;
 }
 
+vtkSmartPointer<vtkTextActor> makeSubtitle() {
+  auto text = makeText(0.0, 0.0, 11);
+  vtkNew<vtkCoordinate> topLeft;
+  topLeft->SetCoordinateSystemToNormalizedViewport();
+  topLeft->SetValue(0.0, 1.0);
+  text->GetPositionCoordinate()->SetCoordinateSystemToViewport();
+  text->GetPositionCoordinate()->SetReferenceCoordinate(topLeft);
+  text->GetPositionCoordinate()->SetValue(6.0, -22.0); // below the 14-pixel title
+  text->GetTextProperty()->SetVerticalJustificationToTop();
+  return text;
+}
+
 vtkSmartPointer<vtkScalarBarActor> makeScalarBar(const std::string& title) {
   auto bar = vtkSmartPointer<vtkScalarBarActor>::New();
   bar->SetTitle(title.c_str());
   bar->SetNumberOfLabels(5);
   bar->SetLabelFormat("%-#5.2g");
   bar->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
-  bar->GetPositionCoordinate()->SetValue(0.86, 0.12);
+  bar->GetPositionCoordinate()->SetValue(0.83, 0.12);
   bar->SetWidth(0.12);
   bar->SetHeight(0.74);
   bar->SetBarRatio(0.3);

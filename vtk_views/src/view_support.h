@@ -54,6 +54,9 @@ glm::dvec2 kneeRelativeToHipSagittal(const FrameData& frame, Side side);
 vtkSmartPointer<vtkTextActor> makeText(double x, double y, int fontSize, bool bold = false);
 /// A view title at the top-left of its viewport.
 vtkSmartPointer<vtkTextActor> makeTitle(const std::string& title);
+/// A smaller note just below the title, placed in pixels from the viewport's top-left
+/// corner so it never overlaps the title whatever the viewport size.
+vtkSmartPointer<vtkTextActor> makeSubtitle();
 
 /// A vertical scalar bar at the right edge of the viewport.
 vtkSmartPointer<vtkScalarBarActor> makeScalarBar(const std::string& title);

@@ -22,6 +22,7 @@
 #include <vtkScalarBarActor.h>
 #include <vtkSphereSource.h>
 #include <vtkTextActor.h>
+#include <vtkTextProperty.h>
 
 #include "gaitscope/kinematics.h"
 #include "view_support.h"
@@ -165,11 +166,11 @@ void WorkspaceView::Impl::build(const GaitModel& model) {
                                                 static_cast<int>(std::lround(4.0 * extent)) + 1,
                                                 "up from hip (m)"));
   renderer->AddActor2D(detail::makeTitle("Foot workspace around the hip, |det J|"));
-  auto note = detail::makeText(0.17, 0.90, 11);
+  auto note = detail::makeSubtitle();
   note->SetInput("rings: r = u+L (straight), |u-L| (folded): det J = 0");
   renderer->AddActor2D(note);
-  detail::frameRectangleOnEveryRender(renderer, -extent, extent, -extent, extent, 0.17, 0.17, 0.17,
-                                      0.12);
+  detail::frameRectangleOnEveryRender(renderer, -extent, extent, -extent, extent, 0.23, 0.21, 0.15,
+                                      0.16);
 }
 
 void WorkspaceView::Impl::buildField() {

@@ -33,7 +33,8 @@ bool displayAvailable(std::string* reason = nullptr);
 /// One view (or the dashboard) in its own offscreen window of a fixed size.
 class OffscreenScene {
 public:
-  /// `frames` must outlive the scene. Requires displayAvailable().
+  /// `frames` must outlive the scene. Throws std::runtime_error when displayAvailable() is
+  /// false (instead of letting VTK abort).
   OffscreenScene(ViewKind kind, std::span<const FrameData> frames, const GaitModel& model,
                  int width, int height);
   ~OffscreenScene();
