@@ -1,8 +1,7 @@
-#VTK views : pipeline facts without pixels, image regression(needs Xvfb), render CLI.
+# VTK views: pipeline facts without pixels, image regression (needs Xvfb), render CLI.
 gaitscope_gtest(views_pipeline_test SOURCES views_pipeline_test.cpp LIBS gaitscope_views)
-    gaitscope_gtest(
-        views_image_test SOURCES views_image_test.cpp image_compare.cpp LIBS gaitscope_views)
-        gaitscope_gtest(views_render_cli_test SOURCES views_render_cli_test.cpp LIBS
-                            gaitscope_views) add_dependencies(views_render_cli_test gaitscope)
-            vtk_module_autoinit(TARGETS views_pipeline_test views_image_test views_render_cli_test
-                                    MODULES ${VTK_LIBRARIES})
+gaitscope_gtest(views_image_test SOURCES views_image_test.cpp image_compare.cpp LIBS gaitscope_views)
+gaitscope_gtest(views_render_cli_test SOURCES views_render_cli_test.cpp LIBS gaitscope_views)
+add_dependencies(views_render_cli_test gaitscope)
+vtk_module_autoinit(TARGETS views_pipeline_test views_image_test views_render_cli_test
+                    MODULES ${VTK_LIBRARIES})

@@ -32,10 +32,9 @@ struct FramingRequest {
 void frameOnRender(vtkObject* caller, unsigned long, void* clientData, void*) {
   auto* renderer = static_cast<vtkRenderer*>(caller);
   const auto& r = *static_cast<FramingRequest*>(clientData);
-  renderer->ComputeAspect();
-  double aspectXY[2];
-  renderer->GetAspect(aspectXY);
-  const double aspect = aspectXY[0] / std::max(aspectXY[1], 1e-9);
+  // The viewport's own pixel size (GetAspect() can be stale at StartEvent).
+  const int* pixels = renderer->GetSize();
+  const double aspect = pixels[1] > 0 ? static_cast<double>(pixels[0]) / pixels[1] : 1.0;
   const double usableX = 1.0 - r.marginLeft - r.marginRight;
   const double usableY = 1.0 - r.marginBottom - r.marginTop;
   const double visibleHeight =
