@@ -37,8 +37,8 @@ class InterruptGuard {
 public:
   InterruptGuard() {
     interruptSignal = 0;
-    oldInt_ = std::signal(SIGINT, onInterrupt);
-    oldTerm_ = std::signal(SIGTERM, onInterrupt);
+    oldInt_ = catchUnlessIgnored(SIGINT);
+    oldTerm_ = catchUnlessIgnored(SIGTERM);
   }
   ~InterruptGuard() {
     std::signal(SIGINT, oldInt_);
@@ -48,6 +48,14 @@ public:
   InterruptGuard& operator=(const InterruptGuard&) = delete;
 
 private:
+  // A signal the parent ignores (nohup, background jobs of a script) stays ignored.
+  static void (*catchUnlessIgnored(int signal))(int) {
+    void (*old)(int) = std::signal(signal, onInterrupt);
+    if (old == SIG_IGN) {
+      std::signal(signal, SIG_IGN);
+    }
+    return old;
+  }
   void (*oldInt_)(int) = SIG_DFL;
   void (*oldTerm_)(int) = SIG_DFL;
 };

@@ -170,3 +170,34 @@ TEST_F(ExportCli, ExistingFileIsNeverReplaced) {
   EXPECT_EQ(readText(parent_ / "walk"), "a file");
   EXPECT_EQ(listFolder(parent_), std::vector<std::string>{"walk"});
 }
+
+TEST_F(ExportCli, TerminationSignalAbortsCleanly) {
+  // A long walk, stopped after a moment with SIGTERM (SIGINT is ignored by background jobs
+  // of a non-interactive shell, and the export keeps an ignored signal ignored).
+  const CommandResult result = runShell(
+      "cd " + shellQuote(parent_.string()) + " && " + gaitscopeCommand() +
+      " export --set cycles=2000 --out walk & pid=$!; sleep 1; kill -TERM $pid; wait $pid");
+  EXPECT_EQ(result.exitCode, 3) << result.err;
+  EXPECT_NE(result.err.find("interrupted"), std::string::npos) << result.err;
+  EXPECT_TRUE(listFolder(parent_).empty());
+}
+
+TEST_F(ExportCli, ProgressBarIsDrawnOnATerminalOnly) {
+  if (runShell("command -v script").exitCode != 0) {
+    GTEST_SKIP() << "util-linux 'script' (to run the export on a pseudo-terminal) is missing";
+  }
+  const fs::path log = parent_ / "tty.log";
+  const auto onTerminal = [&](const std::string& flags) {
+    const std::string command = "cd " + shellQuote(parent_.string()) + " && " + gaitscopeCommand() +
+                                " export --set cycles=1 " + flags;
+    return runShell("script -q -e -c " + shellQuote(command) + " " + shellQuote(log.string()));
+  };
+  ASSERT_EQ(onTerminal("--out walk").exitCode, 0);
+  std::string transcript = readText(log);
+  EXPECT_NE(transcript.find("\rexport ["), std::string::npos) << transcript;
+  EXPECT_NE(transcript.find("100%"), std::string::npos) << transcript;
+
+  ASSERT_EQ(onTerminal("--out quiet --quiet").exitCode, 0);
+  transcript = readText(log);
+  EXPECT_EQ(transcript.find("export ["), std::string::npos) << transcript;
+}
