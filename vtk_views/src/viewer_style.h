@@ -21,9 +21,9 @@ struct ViewerEventHandlers {
 class ViewerInteractorStyle : public vtkInteractorStyle {
 public:
   static ViewerInteractorStyle* New();
-  vtkTypeMacro(ViewerInteractorStyle, vtkInteractorStyle);
+  vtkTypeMacro(ViewerInteractorStyle, vtkInteractorStyle)
 
-  ViewerEventHandlers handlers;
+      ViewerEventHandlers handlers;
 
   void OnKeyPress() override { call(handlers.keyPress); }
   void OnChar() override {} // keys are handled once, on KeyPress, by their key symbol
