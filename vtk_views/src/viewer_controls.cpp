@@ -23,7 +23,7 @@ namespace {
 // across it (and its fonts) in units of the renderer's height; these are pixels, converted
 // with the strip's initial size (the strip scales with the window afterwards).
 constexpr double kTubePixels = 5.0, kKnobLengthPixels = 10.0, kKnobWidthPixels = 16.0;
-constexpr double kCapLengthPixels = 3.0, kTitlePixels = 13.0, kLabelPixels = 12.0;
+constexpr double kCapLengthPixels = 3.0, kTitlePixels = 11.0, kLabelPixels = 11.0;
 
 vtkSmartPointer<vtkSliderWidget> makeSlider(vtkRenderer* strip, vtkRenderWindowInteractor* iren,
                                             double x0, double x1, double y, double stripWidth,
@@ -93,19 +93,20 @@ ViewerControls makeViewerControls(vtkRenderWindow* window, vtkRenderWindowIntera
   const int* size = window->GetSize();
   const double width = std::max(size[0], 100),
                height = kControlStripHeight * std::max(size[1], 100);
-  c.timeSlider = makeSlider(c.strip, iren, 0.02, 0.60, 0.66, width, height, "time (frame)", "%.0f");
+  c.timeSlider = makeSlider(c.strip, iren, 0.02, 0.48, 0.66, width, height, "time (frame)", "%.0f");
   const auto& parameters = viewerParameters();
   for (std::size_t i = 0; i < parameters.size(); ++i) {
-    const double x0 = 0.02 + 0.15 * static_cast<double>(i);
+    const double x0 = 0.02 + 0.12 * static_cast<double>(i);
     c.parameterSliders[i] =
-        makeSlider(c.strip, iren, x0, x0 + 0.13, 0.28, width, height, parameters[i].label, "%.3g");
+        makeSlider(c.strip, iren, x0, x0 + 0.10, 0.28, width, height, parameters[i].label, "%.3g");
     setSliderRange(c.parameterSliders[i], parameters[i].sliderMin, parameters[i].sliderMax);
   }
 
-  c.status = makeText(0.63, 0.94, 13);
+  // Text on the right half: one status line, then the inspector (up to five lines).
+  c.status = makeText(0.52, 0.95, 12);
   c.status->GetTextProperty()->BoldOn();
   c.strip->AddActor2D(c.status);
-  c.inspector = makeText(0.63, 0.76, 12);
+  c.inspector = makeText(0.52, 0.78, 11);
   c.inspector->GetTextProperty()->SetFontFamilyToCourier();
   c.strip->AddActor2D(c.inspector);
 
@@ -116,9 +117,8 @@ ViewerControls makeViewerControls(vtkRenderWindow* window, vtkRenderWindowIntera
   c.banner->GetTextProperty()->SetFrame(1);
   c.overlay->AddActor2D(c.banner);
 
-  c.help = makeText(0.5, 0.88, 14);
+  c.help = makeText(0.1, 0.9, 14);
   c.help->GetTextProperty()->SetFontFamilyToCourier();
-  c.help->GetTextProperty()->SetJustificationToCentered();
   c.help->GetTextProperty()->SetBackgroundColor(1.0, 1.0, 1.0);
   c.help->GetTextProperty()->SetBackgroundOpacity(0.95);
   c.help->GetTextProperty()->SetFrame(1);

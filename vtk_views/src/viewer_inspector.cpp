@@ -43,14 +43,15 @@ std::string legReadout(const FrameData& f, Joint joint, Side side, double thresh
   std::string text = format("%s (%s leg), frame %d, State %d", kJointNames[index(joint)].data(),
                             side == Side::Right ? "right" : "left", f.frame, f.state);
   if (f.state != 0)
-    text += format(", %.1f %% of cycle %d", f.cyclePercent, f.cycle);
-  text += format("\n theta = %.1f\xc2\xb0   zeta = %.1f\xc2\xb0   det J = %.4f m\xc2\xb2",
+    text += format(", %.1f %%", f.cyclePercent);
+  text += format("\n theta = %.1f\xc2\xb0  zeta = %.1f\xc2\xb0  det J = %.4f m\xc2\xb2",
                  leg.hipAngle * kDegPerRad, leg.kneeFlexion * kDegPerRad, leg.detJ);
-  text +=
-      format("\n |sin zeta| = %.4f %s %.2f: %s", leg.absSinKnee, singular ? "<" : ">=", threshold,
-             singular ? "SINGULAR, knee nearly straight (det J = u L sin zeta -> 0)" : "regular");
-  text += format("\n cond J = %s   IK branch: %s   %s", conditionText(leg.conditionNumber).c_str(),
+  text += format("\n |sin zeta| = %.4f %s %.2f: %s", leg.absSinKnee,
+                 singular ? "<" : ">=", threshold, singular ? "SINGULAR" : "regular");
+  text += format("\n cond J = %s  IK branch: %s  %s", conditionText(leg.conditionNumber).c_str(),
                  toString(leg.branch), leg.stance ? "stance" : "swing");
+  if (singular)
+    text += "\n why: knee nearly straight, det J = u L sin zeta -> 0";
   return text;
 }
 
@@ -62,7 +63,8 @@ std::string ViewerState::inspectorText() const {
   const double u = m.upperLeg(), lower = m.lowerLeg();
   switch (selection_.kind) {
   case ViewerSelection::Kind::None:
-    return "Inspector: hover a hip, knee or foot, the det J field or the workspace map;\n"
+    return "Inspector: hover a hip, knee or foot,\n"
+           "the det J field or the workspace map;\n"
            "click the chart to move in the cycle.";
   case ViewerSelection::Kind::Joint: {
     if (const auto side = legOf(selection_.joint))
@@ -77,11 +79,11 @@ std::string ViewerState::inspectorText() const {
     const double detJ = jacobianDeterminant(LegGeometry{u, lower}, zeta);
     const double absSin = std::abs(std::sin(zeta));
     std::string text = format("det J field at theta = %.1f\xc2\xb0, zeta = %.1f\xc2\xb0\n"
-                              " det J = u L sin zeta = %.4f m\xc2\xb2   |sin zeta| = %.4f",
+                              " det J = u L sin zeta = %.4f m\xc2\xb2\n |sin zeta| = %.4f",
                               selection_.thetaDeg, selection_.zetaDeg, detJ, absSin);
     if (absSin < threshold_)
-      text += format("\n inside the singular band (|sin zeta| < %.2f): knee nearly straight%s",
-                     threshold_, selection_.zetaDeg > 90.0 ? " or folded" : "");
+      text += format("\n inside the singular band (|sin zeta| < %.2f):\n knee nearly %s",
+                     threshold_, selection_.zetaDeg > 90.0 ? "folded" : "straight");
     else
       text += format("\n outside the band (|sin zeta| >= %.2f)", threshold_);
     if (selection_.zetaDeg < 0.0)
@@ -92,16 +94,15 @@ std::string ViewerState::inspectorText() const {
     // Law of cosines: |foot − hip|² = u² + L² + 2uL cos ζ.
     const double r = std::hypot(selection_.forward, selection_.up);
     const double cosZeta = (r * r - u * u - lower * lower) / (2.0 * u * lower);
-    std::string text = format("workspace at forward %.2f m, up %.2f m from the hip (r = %.3f m)",
+    std::string text = format("workspace: forward %.2f m, up %.2f m from the hip\n r = %.3f m",
                               selection_.forward, selection_.up, r);
     if (std::abs(cosZeta) > 1.0)
-      return text + format("\n out of reach (reachable: %.2f m <= r <= %.2f m)",
+      return text + format(": out of reach\n (reachable: %.2f m <= r <= %.2f m)",
                            std::abs(u - lower), u + lower);
     const double absDetJ = u * lower * std::sqrt(std::max(0.0, 1.0 - cosZeta * cosZeta));
-    return text +
-           format("\n |det J| = %.4f m\xc2\xb2 (knee at zeta = %.1f\xc2\xb0); 0 on the rings "
-                  "r = u + L and r = |u - L|",
-                  absDetJ, std::acos(cosZeta) * kDegPerRad);
+    return text + format("\n |det J| = %.4f m\xc2\xb2 (knee at zeta = %.1f\xc2\xb0)\n"
+                         " 0 on the rings r = u + L and r = |u - L|",
+                         absDetJ, std::acos(cosZeta) * kDegPerRad);
   }
   }
   return {};

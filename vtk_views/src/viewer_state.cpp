@@ -290,11 +290,10 @@ void ViewerState::setMessage(std::string text, bool error) {
 
 std::string ViewerState::statusText() const {
   const FrameData& f = currentFrame();
-  std::string text = format("%s %gx | %s | singular: |sin zeta| < %.2f | ",
-                            playing_ ? "PLAYING" : "PAUSED", speed_, toString(mode_), threshold_);
-  text += direction() > 0 ? "walking +x" : "walking -x";
+  std::string text = format("%s %gx | %s | walking %s", playing_ ? "PLAYING" : "PAUSED", speed_,
+                            toString(mode_), direction() > 0 ? "+x" : "-x");
   if (reversalPending())
-    text += " (turning at the next double stance)";
+    text += ", turning at the next double stance";
   else if (f.state == 0 && f.frame > 0)
     text += " (stop / turn)";
   return text;

@@ -27,9 +27,8 @@
 #include "gaitscope_views/offscreen.h"
 #include "gaitscope_views/skeleton_view.h"
 #include "gaitscope_views/workspace_view.h"
-#include "viewer_controls.h"
 #include "viewer_picking.h"
-#include "viewer_style.h"
+#include "viewer_window_impl.h"
 
 // The X11 interactor (event loop, timers) is an object-factory override in RenderingUI.
 VTK_MODULE_INIT(vtkRenderingUI);
@@ -37,7 +36,7 @@ VTK_MODULE_INIT(vtkRenderingUI);
 namespace gaitscope::views {
 namespace {
 
-using Clock = std::chrono::steady_clock;
+using Clock = ViewerClock;
 namespace fs = std::filesystem;
 
 constexpr int kTimerMilliseconds = 15;   // the animation clock; frames follow dt, not this
@@ -46,45 +45,30 @@ constexpr double kBannerSeconds = 4.0;   // information messages fade; errors st
 constexpr double kJointPickPixels = 12.0;
 constexpr double kWheelZoom = 1.1;
 
+/// Breaks lines longer than `columns` at spaces, indenting the continuation (the banner
+/// must fit the window).
+std::string wrapLines(const std::string& text, std::size_t columns) {
+  std::string out;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t end = std::min(text.find('\n', start), text.size());
+    std::string rest = text.substr(start, end - start);
+    while (rest.size() > columns) {
+      std::size_t cut = rest.rfind(' ', columns);
+      if (cut == std::string::npos || cut < 8)
+        cut = columns;
+      out += rest.substr(0, cut) + "\n    ";
+      rest = rest.substr(cut < rest.size() && rest[cut] == ' ' ? cut + 1 : cut);
+    }
+    out += rest;
+    if (end >= text.size())
+      return out;
+    out += '\n';
+    start = end + 1;
+  }
+}
+
 } // namespace
-
-struct ViewerWindow::Impl {
-  ViewerState& state;
-  ViewerOptions options;
-  vtkNew<vtkRenderWindow> window;
-  vtkNew<vtkRenderWindowInteractor> interactor;
-  vtkNew<detail::ViewerInteractorStyle> style;
-  detail::ViewerControls controls;
-  std::vector<vtkSmartPointer<detail::FunctionCommand>> commands;
-
-  std::unique_ptr<Dashboard> dashboard;
-  std::vector<vtkRenderer*> dashboardRenderers;
-  std::uint64_t builtRevision = 0;
-  bool built = false;
-  std::optional<DisplayMode> appliedMode;
-  std::optional<double> appliedThreshold;
-  double defaultZoom = 1.0;
-
-  std::string bannerMessage;
-  Clock::time_point bannerSince;
-  bool bannerShown = false;
-  bool scrubbing = false;
-  bool chartDragging = false;
-  std::optional<std::size_t> draggedParameter;
-  bool running = false;
-  std::optional<double> exitAfter;
-  Clock::time_point started, lastTick;
-
-  Impl(ViewerState& s, const ViewerOptions& o) : state(s), options(o) {}
-
-  void rebuildDashboard();
-  void sync();
-  void onKey();
-  bool pick(int x, int y, bool click);
-  void onTimer();
-  void observe(vtkSliderWidget* slider, unsigned long event, std::function<void()> f);
-  vtkCamera* skeletonCamera() const { return dashboard->skeleton().renderer()->GetActiveCamera(); }
-};
 
 void ViewerWindow::Impl::rebuildDashboard() {
   for (vtkRenderer* renderer : dashboardRenderers)
@@ -145,7 +129,9 @@ void ViewerWindow::Impl::sync() {
     bannerSince = Clock::now();
     bannerShown = !bannerMessage.empty();
   }
-  controls.banner->SetInput(bannerMessage.c_str());
+  // About 7 pixels per character of the 13-pixel Arial.
+  const auto columns = static_cast<std::size_t>(std::max(40, window->GetSize()[0] / 7 - 4));
+  controls.banner->SetInput(wrapLines(bannerMessage, columns).c_str());
   const auto& red = state.messageIsError() ? std::array{0.75, 0.0, 0.0} : std::array{0.1, 0.1, 0.1};
   controls.banner->GetTextProperty()->SetColor(red[0], red[1], red[2]);
   controls.banner->GetTextProperty()->SetBold(state.messageIsError());
@@ -246,7 +232,12 @@ void ViewerWindow::Impl::onKey() {
   case KeyResult::Handled:
     break;
   case KeyResult::Screenshot:
-    break; // below, after the state is drawn
+    try {
+      state.setMessage("screenshot saved to " + saveScreenshot().string());
+    } catch (const std::exception& e) {
+      state.setMessage(std::string("screenshot failed: ") + e.what(), true);
+    }
+    break;
   case KeyResult::ResetCamera:
     skeletonCamera()->SetParallelScale(defaultZoom);
     state.setMessage("camera reset (the skeleton view follows the pelvis along x)");
@@ -338,105 +329,6 @@ void ViewerWindow::render() {
 void ViewerWindow::tick(double seconds) {
   if (impl_->state.tick(seconds))
     render();
-}
-
-vtkSmartPointer<vtkImageData> ViewerWindow::capture() {
-  render();
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(impl_->window);
-  grab->SetInputBufferTypeToRGB();
-  grab->ReadFrontBufferOff(); // front-buffer reads under Mesa llvmpipe can come back black
-  grab->Update();
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->DeepCopy(grab->GetOutput());
-  return image;
-}
-
-fs::path ViewerWindow::saveScreenshot() {
-  const std::string name =
-      "gaitscope-" + std::to_string(impl_->state.currentFrame().frame) + ".png";
-  const fs::path target = fs::absolute(impl_->options.screenshotFolder / name);
-  const fs::path temporary =
-      target.parent_path() / ("." + name + ".tmp-" + std::to_string(::getpid()) + ".png");
-  try {
-    writePngImage(capture(), temporary);
-  } catch (...) {
-    std::error_code ignored;
-    fs::remove(temporary, ignored);
-    throw;
-  }
-  std::error_code error;
-  fs::rename(temporary, target, error);
-  if (error) {
-    fs::remove(temporary, error);
-    throw std::runtime_error("cannot write screenshot '" + target.string() + "'");
-  }
-  return target;
-}
-
-vtkRenderWindow* ViewerWindow::window() const {
-  return impl_->window;
-}
-vtkRenderWindowInteractor* ViewerWindow::interactor() const {
-  return impl_->interactor;
-}
-Dashboard& ViewerWindow::dashboard() const {
-  return *impl_->dashboard;
-}
-double ViewerWindow::skeletonZoom() const {
-  return impl_->skeletonCamera()->GetParallelScale();
-}
-double ViewerWindow::skeletonCameraX() const {
-  return impl_->skeletonCamera()->GetFocalPoint()[0];
-}
-
-namespace {
-std::array<int, 2> rounded(const std::array<double, 3>& d) {
-  return {static_cast<int>(std::lround(d[0])), static_cast<int>(std::lround(d[1]))};
-}
-} // namespace
-
-std::array<int, 2> ViewerWindow::displayPositionOf(Joint joint) const {
-  const glm::dvec3& p = impl_->state.currentFrame().joint(joint);
-  return rounded(detail::worldToDisplay(impl_->dashboard->skeleton().renderer(), p.x, p.y, p.z));
-}
-std::array<int, 2> ViewerWindow::displayPositionOfDetJ(double thetaDeg, double zetaDeg) const {
-  return rounded(
-      detail::worldToDisplay(impl_->dashboard->detJField().renderer(), thetaDeg, zetaDeg, 0.0));
-}
-std::array<int, 2> ViewerWindow::displayPositionOfWorkspace(double forward, double up) const {
-  return rounded(
-      detail::worldToDisplay(impl_->dashboard->workspace().renderer(), forward, up, 0.0));
-}
-std::array<int, 2> ViewerWindow::displayPositionOfChartPercent(double percent) const {
-  const auto area = detail::chartPlotArea(impl_->dashboard->chart().renderer());
-  if (!area)
-    throw std::logic_error("the chart is not laid out yet: render() first");
-  return {static_cast<int>(std::lround(area->displayXAt(percent))),
-          static_cast<int>(std::lround(0.5 * (area->bottom + area->top)))};
-}
-std::array<int, 2> ViewerWindow::timeSliderPosition(double fraction) const {
-  return detail::sliderTrackPosition(impl_->controls.timeSlider, impl_->controls.strip, fraction);
-}
-std::array<int, 2> ViewerWindow::parameterSliderPosition(ViewerParameter which,
-                                                         double fraction) const {
-  return detail::sliderTrackPosition(
-      impl_->controls.parameterSliders[static_cast<std::size_t>(which)], impl_->controls.strip,
-      fraction);
-}
-std::string ViewerWindow::statusText() const {
-  const char* text = impl_->controls.status->GetInput();
-  return text ? text : "";
-}
-std::string ViewerWindow::inspectorText() const {
-  const char* text = impl_->controls.inspector->GetInput();
-  return text ? text : "";
-}
-std::string ViewerWindow::bannerText() const {
-  return impl_->bannerShown ? impl_->bannerMessage : std::string();
-}
-bool ViewerWindow::helpShown() const {
-  return impl_->controls.help->GetVisibility() != 0;
 }
 
 } // namespace gaitscope::views

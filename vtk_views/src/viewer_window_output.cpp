@@ -1,0 +1,133 @@
+#include <unistd.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include <vtkCamera.h>
+#include <vtkImageData.h>
+#include <vtkTextActor.h>
+#include <vtkWindowToImageFilter.h>
+
+#include "gaitscope_views/detj_field_view.h"
+#include "gaitscope_views/gait_chart.h"
+#include "gaitscope_views/offscreen.h"
+#include "gaitscope_views/workspace_view.h"
+#include "viewer_picking.h"
+#include "viewer_window_impl.h"
+
+namespace gaitscope::views {
+
+namespace fs = std::filesystem;
+
+vtkCamera* ViewerWindow::Impl::skeletonCamera() const {
+  return dashboard->skeleton().renderer()->GetActiveCamera();
+}
+
+vtkSmartPointer<vtkImageData> ViewerWindow::Impl::capture() {
+  sync();
+  window->Render();
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(window);
+  grab->SetInputBufferTypeToRGB();
+  grab->ReadFrontBufferOff(); // front-buffer reads under Mesa llvmpipe can come back black
+  grab->Update();
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->DeepCopy(grab->GetOutput());
+  return image;
+}
+
+fs::path ViewerWindow::Impl::saveScreenshot() {
+  const std::string name = "gaitscope-" + std::to_string(state.currentFrame().frame) + ".png";
+  const fs::path target = fs::absolute(options.screenshotFolder / name);
+  const fs::path temporary =
+      target.parent_path() / ("." + name + ".tmp-" + std::to_string(::getpid()) + ".png");
+  try {
+    writePngImage(capture(), temporary);
+  } catch (...) {
+    std::error_code ignored;
+    fs::remove(temporary, ignored);
+    throw;
+  }
+  std::error_code error;
+  fs::rename(temporary, target, error);
+  if (error) {
+    fs::remove(temporary, error);
+    throw std::runtime_error("cannot write screenshot '" + target.string() + "'");
+  }
+  return target;
+}
+
+vtkSmartPointer<vtkImageData> ViewerWindow::capture() {
+  return impl_->capture();
+}
+
+fs::path ViewerWindow::saveScreenshot() {
+  return impl_->saveScreenshot();
+}
+
+vtkRenderWindow* ViewerWindow::window() const {
+  return impl_->window;
+}
+vtkRenderWindowInteractor* ViewerWindow::interactor() const {
+  return impl_->interactor;
+}
+Dashboard& ViewerWindow::dashboard() const {
+  return *impl_->dashboard;
+}
+double ViewerWindow::skeletonZoom() const {
+  return impl_->skeletonCamera()->GetParallelScale();
+}
+double ViewerWindow::skeletonCameraX() const {
+  return impl_->skeletonCamera()->GetFocalPoint()[0];
+}
+
+namespace {
+std::array<int, 2> rounded(const std::array<double, 3>& d) {
+  return {static_cast<int>(std::lround(d[0])), static_cast<int>(std::lround(d[1]))};
+}
+} // namespace
+
+std::array<int, 2> ViewerWindow::displayPositionOf(Joint joint) const {
+  const glm::dvec3& p = impl_->state.currentFrame().joint(joint);
+  return rounded(detail::worldToDisplay(impl_->dashboard->skeleton().renderer(), p.x, p.y, p.z));
+}
+std::array<int, 2> ViewerWindow::displayPositionOfDetJ(double thetaDeg, double zetaDeg) const {
+  return rounded(
+      detail::worldToDisplay(impl_->dashboard->detJField().renderer(), thetaDeg, zetaDeg, 0.0));
+}
+std::array<int, 2> ViewerWindow::displayPositionOfWorkspace(double forward, double up) const {
+  return rounded(
+      detail::worldToDisplay(impl_->dashboard->workspace().renderer(), forward, up, 0.0));
+}
+std::array<int, 2> ViewerWindow::displayPositionOfChartPercent(double percent) const {
+  const auto area = detail::chartPlotArea(impl_->dashboard->chart().renderer());
+  if (!area)
+    throw std::logic_error("the chart is not laid out yet: render() first");
+  return {static_cast<int>(std::lround(area->displayXAt(percent))),
+          static_cast<int>(std::lround(0.5 * (area->bottom + area->top)))};
+}
+std::array<int, 2> ViewerWindow::timeSliderPosition(double fraction) const {
+  return detail::sliderTrackPosition(impl_->controls.timeSlider, impl_->controls.strip, fraction);
+}
+std::array<int, 2> ViewerWindow::parameterSliderPosition(ViewerParameter which,
+                                                         double fraction) const {
+  return detail::sliderTrackPosition(
+      impl_->controls.parameterSliders[static_cast<std::size_t>(which)], impl_->controls.strip,
+      fraction);
+}
+std::string ViewerWindow::statusText() const {
+  const char* text = impl_->controls.status->GetInput();
+  return text ? text : "";
+}
+std::string ViewerWindow::inspectorText() const {
+  const char* text = impl_->controls.inspector->GetInput();
+  return text ? text : "";
+}
+std::string ViewerWindow::bannerText() const {
+  return impl_->bannerShown ? impl_->bannerMessage : std::string();
+}
+bool ViewerWindow::helpShown() const {
+  return impl_->controls.help->GetVisibility() != 0;
+}
+
+} // namespace gaitscope::views
