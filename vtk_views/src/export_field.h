@@ -33,6 +33,8 @@ vtkSmartPointer<vtkImageData> makeDetJField(const GaitModel& model, const AngleR
 /// memory an export keeps) and builds the trajectory polylines at the end.
 class TrajectoryRecorder {
 public:
+  /// Reserves room for `frames` samples (no doubling of the buffer on long runs).
+  explicit TrajectoryRecorder(int frames) { samples_.reserve(static_cast<std::size_t>(frames)); }
   void add(const FrameData& frame);
   /// The default field range widened (in steps of 10°) to contain every recorded angle.
   AngleRange coveringRange() const;

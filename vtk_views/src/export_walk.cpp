@@ -74,7 +74,7 @@ ExportSummary exportWalk(const GaitModel& model, const fs::path& target,
   MotWriter mot(folder / "gait.mot", expected);
   CheckedFile csv(folder / "angles.csv");
   csv.write(csvHeader() + "\n");
-  TrajectoryRecorder trajectory;
+  TrajectoryRecorder trajectory(expected);
 
   int written = 0;
   simulateWalk(model, [&](const FrameData& frame) {
