@@ -19,6 +19,7 @@
 #include "gaitscope_views/frame_choice.h"
 #include "gaitscope_views/offscreen.h"
 #include "gaitscope_views/view_options.h"
+#include "gaitscope_views/viewer_animation.h"
 
 namespace gaitscope::app {
 namespace {
@@ -38,6 +39,7 @@ struct RenderOptions {
   std::optional<std::string> frames;
   std::string size = "1280x720";
   std::string mode = "full";
+  std::optional<std::string> animation; ///< --animation FILE.ogv | DIR/ (replaces --out)
 };
 
 std::string quoted(const std::string& text) {
@@ -125,7 +127,65 @@ void checkDisplay() {
                      "gaitscope render ...");
 }
 
+/// `--animation FILE.ogv | DIR/`: every frame (or --frames A:B:STEP) as a video or PNG
+/// sequence at the walk's frame rate; the writer is views::writeAnimation.
+void runAnimation(const RenderOptions& options) {
+  if (!options.out.empty())
+    throw UsageError("--animation cannot be combined with --out: --animation names the output");
+  if (options.frame || options.cyclePercent)
+    throw UsageError("--animation renders a range of frames: use --frames A:B:STEP instead of "
+                     "--frame or --cycle-percent");
+  views::AnimationTarget target;
+  try {
+    target = views::parseAnimationTarget(*options.animation);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+  const auto view = views::parseViewKind(options.view);
+  if (!view)
+    throw UsageError("--view " + quoted(options.view) +
+                     ": unknown view (allowed: " + views::allowedViewKinds() + ")");
+  const auto mode = views::parseDisplayMode(options.mode);
+  if (!mode)
+    throw UsageError("--mode " + quoted(options.mode) +
+                     ": unknown display mode (allowed: " + views::allowedDisplayModes() + ")");
+  const Size size = parseSize(options.size);
+  const std::optional<FrameRange> range =
+      options.frames ? std::optional(parseFrameRange(*options.frames)) : std::nullopt;
+
+  const GaitModel model = loadModel(options.config);
+  const std::vector<FrameData> frames = simulateWalk(model);
+  const int lastFrame = static_cast<int>(frames.size()) - 1;
+  const FrameRange shown = range.value_or(FrameRange{0, lastFrame, 1});
+  if (shown.last > lastFrame)
+    throw UsageError("--frames " + quoted(*options.frames) + ": frames must lie in 0.." +
+                     std::to_string(lastFrame) + " (this walk has " +
+                     std::to_string(frames.size()) + " frames)");
+  std::vector<int> indices;
+  for (int k = shown.first; k <= shown.last; k += shown.step)
+    indices.push_back(k);
+
+  checkDisplay();
+  views::OffscreenScene scene(*view, frames, model, size.width, size.height);
+  scene.setDisplayMode(*mode);
+  const int rate = views::animationFrameRate(model.parameters().timeStep, shown.step);
+  try {
+    views::writeAnimation(scene, indices, target, rate);
+  } catch (const std::runtime_error& e) {
+    throw RuntimeFailure("--animation " + quoted(*options.animation) + ": " + e.what());
+  }
+  std::cout << "gaitscope: wrote " << indices.size() << " frames to " << target.path.string()
+            << " (" << views::toString(*view) << ", frames " << shown.first << ".." << shown.last
+            << " step " << shown.step << ", " << rate << " frames/s, " << size.width << "x"
+            << size.height << ")\n";
+}
+
 void runRender(const RenderOptions& options) {
+  if (options.animation)
+    return runAnimation(options);
+  if (options.out.empty())
+    throw UsageError("--out FILE.png (or DIR/ with --frames) or --animation FILE.ogv|DIR/ is "
+                     "required");
   // 1. Flags that do not need the walk.
   const auto view = views::parseViewKind(options.view);
   if (!view)
@@ -237,8 +297,10 @@ void registerRenderCommand(CLI::App& app) {
   auto* command = app.add_subcommand(
       "render", "Render a view of the walk offscreen to PNG (needs an X display)");
   addConfigOptions(*command, options->config);
-  command->add_option("--out", options->out, "Output FILE.png, or a folder DIR/ with --frames")
-      ->required();
+  command->add_option("--out", options->out, "Output FILE.png, or a folder DIR/ with --frames");
+  command->add_option("--animation", options->animation,
+                      "Write an animation instead: FILE.ogv (Ogg Theora) or DIR/ (PNG sequence), "
+                      "all frames or --frames A:B:STEP, at 1/(dt*STEP) frames/s");
   command->add_option("--view", options->view,
                       "dashboard|skeleton|chart|detj|workspace (default dashboard)");
   auto* frame = command->add_option(

@@ -10,9 +10,10 @@
 #include <vtkCellArray.h>
 #include <vtkColorTransferFunction.h>
 #include <vtkContourFilter.h>
-#include <vtkDataSetMapper.h>
 #include <vtkDoubleArray.h>
+#include <vtkImageActor.h>
 #include <vtkImageData.h>
+#include <vtkImageMapper3D.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
@@ -34,7 +35,7 @@ constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 constexpr double kMarkerRadiusDeg = 2.2;
 // Depths (world z) that keep the overlays in front of the field under the −z camera.
-constexpr double kTintZ = 0.2, kContourZ = 0.4, kTrajectoryZ = 0.6, kMarkerZ = 1.0;
+constexpr double kContourZ = 0.4, kTrajectoryZ = 0.6, kMarkerZ = 1.0;
 } // namespace
 
 struct DetJFieldView::Impl {
@@ -48,7 +49,8 @@ struct DetJFieldView::Impl {
   vtkNew<vtkRenderer> renderer;
   vtkNew<vtkImageData> field;
   vtkNew<vtkContourFilter> bandContour;
-  vtkNew<vtkPolyData> tint;
+  vtkNew<vtkImageData> fieldRgb; // det J through the colour map, band tinted
+  vtkSmartPointer<vtkColorTransferFunction> fieldColourMap;
   std::array<vtkNew<vtkPolyData>, 2> trajectories;
   std::array<vtkNew<vtkActor>, 2> markers;
   vtkSmartPointer<vtkTextActor> bandLabel;
@@ -56,6 +58,7 @@ struct DetJFieldView::Impl {
   void build(const GaitModel& model);
   void buildField();
   void updateBand();
+  void recolour();
   void update();
 };
 
@@ -74,16 +77,16 @@ void DetJFieldView::Impl::build(const GaitModel& model) {
 
   const double extent = leg.upper * leg.lower;
   auto colours = detail::makeDivergingMap(extent);
-  vtkNew<vtkDataSetMapper> fieldMapper;
-  fieldMapper->SetInputData(field);
-  fieldMapper->SetScalarModeToUsePointFieldData();
-  fieldMapper->SelectColorArray("detJ");
-  fieldMapper->SetLookupTable(colours);
-  fieldMapper->UseLookupTableScalarRangeOn();
-  fieldMapper->InterpolateScalarsBeforeMappingOn();
-  vtkNew<vtkActor> fieldActor;
-  fieldActor->SetMapper(fieldMapper);
-  fieldActor->GetProperty()->LightingOff();
+  // One textured quad (bilinear filtering) instead of a mesh of the grid: the field never
+  // changes with the frame, and software GL pays per vertex. The band's tint is blended
+  // into the texture (recolour()), so no translucent geometry forces VTK's
+  // order-independent transparency passes.
+  fieldColourMap = colours;
+  fieldRgb->CopyStructure(field);
+  fieldRgb->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+  vtkNew<vtkImageActor> fieldActor;
+  fieldActor->GetMapper()->SetInputData(fieldRgb);
+  fieldActor->InterpolateOn();
   renderer->AddActor(fieldActor);
 
   // The band: contour of |sin ζ| = threshold, and a translucent tint between the contours.
@@ -101,16 +104,6 @@ void DetJFieldView::Impl::build(const GaitModel& model) {
   contourActor->GetProperty()->SetLineWidth(2.0);
   contourActor->GetProperty()->LightingOff();
   renderer->AddActor(contourActor);
-
-  vtkNew<vtkPolyDataMapper> tintMapper;
-  tintMapper->SetInputData(tint);
-  vtkNew<vtkActor> tintActor;
-  tintActor->SetMapper(tintMapper);
-  tintActor->GetProperty()->SetColor(detail::kSingularColour[0], detail::kSingularColour[1],
-                                     detail::kSingularColour[2]);
-  tintActor->GetProperty()->SetOpacity(0.35);
-  tintActor->GetProperty()->LightingOff();
-  renderer->AddActor(tintActor);
 
   for (Side side : detail::kSides) {
     const auto s = static_cast<std::size_t>(side);
@@ -186,24 +179,28 @@ void DetJFieldView::Impl::buildField() {
   field->GetPointData()->AddArray(absSin);
 }
 
+void DetJFieldView::Impl::recolour() {
+  constexpr double kTint = 0.4; // weight of the band colour inside |sin ζ| < threshold
+  auto* detJ = field->GetPointData()->GetArray("detJ");
+  auto* absSin = field->GetPointData()->GetArray("absSinKnee");
+  auto* rgb = static_cast<unsigned char*>(fieldRgb->GetScalarPointer());
+  for (vtkIdType i = 0; i < field->GetNumberOfPoints(); ++i) {
+    double colour[3];
+    fieldColourMap->GetColor(detJ->GetTuple1(i), colour);
+    const bool inBand = absSin->GetTuple1(i) < threshold;
+    for (int c = 0; c < 3; ++c) {
+      const double value =
+          inBand ? (1.0 - kTint) * colour[c] + kTint * detail::kSingularColour[c] : colour[c];
+      rgb[3 * i + c] = static_cast<unsigned char>(std::lround(255.0 * std::clamp(value, 0.0, 1.0)));
+    }
+  }
+  fieldRgb->Modified();
+}
+
 void DetJFieldView::Impl::updateBand() {
   bandContour->SetValue(0, threshold);
-  // Tint every ζ interval inside the field where |sin ζ| < threshold (around 0° and 180°).
   const double edge = std::asin(std::clamp(threshold, 0.0, 1.0)) * kDegPerRad;
-  vtkNew<vtkPoints> points;
-  vtkNew<vtkCellArray> quads;
-  for (const auto& [low, high] : {std::pair{-edge, edge}, std::pair{180.0 - edge, 180.0 + edge}}) {
-    const double y0 = std::max(low, zetaMin), y1 = std::min(high, zetaMax);
-    if (y0 >= y1)
-      continue;
-    const vtkIdType ids[4] = {points->InsertNextPoint(thetaMin, y0, kTintZ),
-                              points->InsertNextPoint(thetaMax, y0, kTintZ),
-                              points->InsertNextPoint(thetaMax, y1, kTintZ),
-                              points->InsertNextPoint(thetaMin, y1, kTintZ)};
-    quads->InsertNextCell(4, ids);
-  }
-  tint->SetPoints(points);
-  tint->SetPolys(quads);
+  recolour();
   char text[96];
   std::snprintf(text, sizeof text, "singular band |sin zeta| < %.3g (|zeta| < %.2f\xc2\xb0)",
                 threshold, edge);

@@ -166,7 +166,8 @@ void SkeletonView::Impl::build(const GaitModel& model) {
   torsoActor->SetMapper(torsoMapper);
   torsoActor->GetProperty()->SetColor(detail::kBodyColour[0], detail::kBodyColour[1],
                                       detail::kBodyColour[2]);
-  torsoActor->GetProperty()->SetOpacity(0.55); // the spine and hips stay visible through it
+  // Opaque on purpose: any translucent prop makes VTK 9.1 run its order-independent
+  // transparency passes, which cost more than the whole skeleton under software GL.
   renderer->AddActor(torsoActor);
 
   vtkNew<vtkSphereSource> head;
@@ -254,9 +255,10 @@ void SkeletonView::Impl::buildTrails() {
     vtkNew<vtkPolyDataMapper> mapper;
     mapper->SetInputData(trailData[s]);
     trailActors[s]->SetMapper(mapper);
-    trailActors[s]->GetProperty()->SetColor(detail::legColour(side)[0], detail::legColour(side)[1],
-                                            detail::legColour(side)[2]);
-    trailActors[s]->GetProperty()->SetOpacity(0.6);
+    // A lighter shade of the leg colour (opaque, see the torso).
+    const auto& rgb = detail::legColour(side);
+    trailActors[s]->GetProperty()->SetColor(0.4 * rgb[0] + 0.6, 0.4 * rgb[1] + 0.6,
+                                            0.4 * rgb[2] + 0.6);
     trailActors[s]->GetProperty()->SetLineWidth(1.5);
     trailActors[s]->GetProperty()->LightingOff();
     renderer->AddActor(trailActors[s]);

@@ -45,6 +45,10 @@ void frameOnRender(vtkObject* caller, unsigned long, void* clientData, void*) {
   const double centreY =
       0.5 * (r.yMin + r.yMax) - (r.marginBottom + 0.5 * usableY - 0.5) * visibleHeight;
   vtkCamera* camera = renderer->GetActiveCamera();
+  const double* focal = camera->GetFocalPoint();
+  if (camera->GetParallelProjection() && focal[0] == centreX && focal[1] == centreY &&
+      camera->GetParallelScale() == 0.5 * visibleHeight)
+    return; // unchanged: leave the camera's MTime alone so 2D actors keep their layout
   camera->ParallelProjectionOn();
   camera->SetFocalPoint(centreX, centreY, 0.0);
   camera->SetPosition(centreX, centreY, 10.0);

@@ -8,9 +8,11 @@
 #include <vtkCellArray.h>
 #include <vtkColorTransferFunction.h>
 #include <vtkContourFilter.h>
-#include <vtkDataSetMapper.h>
 #include <vtkDoubleArray.h>
+#include <vtkImageActor.h>
 #include <vtkImageData.h>
+#include <vtkImageMapToColors.h>
+#include <vtkImageMapper3D.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
@@ -78,19 +80,19 @@ void WorkspaceView::Impl::build(const GaitModel& model) {
   colours->AddRGBPoint(0.35 * top, 0.98, 0.95, 0.80);
   colours->AddRGBPoint(top, 0.20, 0.35, 0.70);
   colours->SetNanColor(0.85, 0.85, 0.85); // out of reach
-  vtkNew<vtkDataSetMapper> fieldMapper;
-  fieldMapper->SetInputData(field);
-  fieldMapper->SetScalarModeToUsePointFieldData();
-  fieldMapper->SelectColorArray("absDetJ");
-  fieldMapper->SetLookupTable(colours);
-  fieldMapper->UseLookupTableScalarRangeOn();
-  fieldMapper->InterpolateScalarsBeforeMappingOn();
-  vtkNew<vtkActor> fieldActor;
-  fieldActor->SetMapper(fieldMapper);
-  fieldActor->GetProperty()->LightingOff();
+  // One textured quad (colours mapped once, bilinear texture filtering) instead of a mesh
+  // of the grid: the field never changes with the frame, and software GL pays per vertex.
+  vtkNew<vtkImageMapToColors> fieldColours;
+  fieldColours->SetInputData(field);
+  fieldColours->SetLookupTable(colours);
+  fieldColours->SetOutputFormatToRGB();
+  vtkNew<vtkImageActor> fieldActor;
+  fieldActor->GetMapper()->SetInputConnection(fieldColours->GetOutputPort());
+  fieldActor->InterpolateOn();
   renderer->AddActor(fieldActor);
 
   bandContour->SetInputData(field);
+  bandContour->SetValue(0, threshold);
   bandContour->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS,
                                       "absSinKnee");
   vtkNew<vtkPolyDataMapper> contourMapper;
@@ -141,7 +143,6 @@ void WorkspaceView::Impl::build(const GaitModel& model) {
     legActor->SetMapper(legMapper);
     legActor->GetProperty()->SetColor(rgb[0], rgb[1], rgb[2]);
     legActor->GetProperty()->SetLineWidth(3.0);
-    legActor->GetProperty()->SetOpacity(0.7);
     legActor->GetProperty()->LightingOff();
     renderer->AddActor(legActor);
 
@@ -215,7 +216,6 @@ void WorkspaceView::Impl::addRing(double radius) {
 }
 
 void WorkspaceView::Impl::update() {
-  bandContour->SetValue(0, threshold);
   if (frames.empty())
     return;
   const FrameData& frame = frames[static_cast<std::size_t>(current)];
@@ -261,6 +261,7 @@ int WorkspaceView::frame() const {
 
 void WorkspaceView::setSingularThreshold(double threshold) {
   impl_->threshold = threshold;
+  impl_->bandContour->SetValue(0, threshold);
   impl_->update();
 }
 

@@ -1,0 +1,160 @@
+// Per-frame cost of the dashboard at 1280x720 (every view updated in place, then one render
+// of the whole window) against a bare VTK scene drawing the same spheres and tubes in a
+// window of the same size, measured in the same run. Report: docs/performance.md "Views".
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include <benchmark/benchmark.h>
+
+#include <vtkActor.h>
+#include <vtkCellArray.h>
+#include <vtkGlyph3DMapper.h>
+#include <vtkNew.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkSphereSource.h>
+#include <vtkTubeFilter.h>
+
+#include "gaitscope/walk.h"
+#include "gaitscope_views/offscreen.h"
+
+namespace {
+
+constexpr int kWidth = 1280, kHeight = 720;
+// What the dashboard draws as spheres and tubes: 13 joint glyphs, the head, two markers
+// in each of the det J field and the workspace map; 12 bone tubes.
+constexpr int kGlyphSpheres = 13, kActorSpheres = 5, kTubes = 12;
+
+struct Walk {
+  gaitscope::GaitModel model{gaitscope::GaitParameters{}};
+  std::vector<gaitscope::FrameData> frames = gaitscope::simulateWalk(model);
+};
+const Walk& walk() {
+  static const Walk w;
+  return w;
+}
+
+bool haveDisplay(benchmark::State& state) {
+  std::string why;
+  if (gaitscope::views::displayAvailable(&why)) return true;
+  state.SkipWithError(("needs an X display (" + why + "); run under xvfb-run").c_str());
+  return false;
+}
+
+void BM_DashboardFrame(benchmark::State& state) {
+  if (!haveDisplay(state)) return;
+  const Walk& w = walk();
+  gaitscope::views::OffscreenScene scene(gaitscope::views::ViewKind::Dashboard, w.frames, w.model, kWidth, kHeight);
+  scene.window()->Render(); // first render compiles shaders: not part of a frame
+  int frame = 0;
+  for (auto _ : state) {
+    scene.setFrame(frame);
+    scene.window()->Render();
+    scene.window()->WaitForCompletion();
+    frame = (frame + 1) % static_cast<int>(w.frames.size());
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_DashboardFrame)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+
+// Where the dashboard's time goes: each view alone, full window, same update + render.
+void BM_SingleViewFrame(benchmark::State& state) {
+  if (!haveDisplay(state)) return;
+  const Walk& w = walk();
+  const auto kind = static_cast<gaitscope::views::ViewKind>(state.range(0));
+  state.SetLabel(gaitscope::views::toString(kind));
+  gaitscope::views::OffscreenScene scene(kind, w.frames, w.model, kWidth, kHeight);
+  scene.window()->Render();
+  int frame = 0;
+  for (auto _ : state) {
+    scene.setFrame(frame);
+    scene.window()->Render();
+    scene.window()->WaitForCompletion();
+    frame = (frame + 1) % static_cast<int>(w.frames.size());
+  }
+}
+BENCHMARK(BM_SingleViewFrame)
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(2.0)
+    ->DenseRange(static_cast<int>(gaitscope::views::ViewKind::Skeleton),
+                 static_cast<int>(gaitscope::views::ViewKind::Workspace));
+
+void BM_BareSpheresAndTubes(benchmark::State& state) {
+  if (!haveDisplay(state)) return;
+  const Walk& w = walk();
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  window->SetMultiSamples(0);
+  window->SetSize(kWidth, kHeight);
+  vtkNew<vtkRenderer> renderer;
+  window->AddRenderer(renderer);
+
+  vtkNew<vtkPolyData> joints; // the same per-frame joint positions drive glyphs and tubes
+  vtkNew<vtkPoints> points;
+  points->SetNumberOfPoints(kGlyphSpheres);
+  joints->SetPoints(points);
+  vtkNew<vtkCellArray> bones;
+  for (const auto& bone : gaitscope::kBones) {
+    const vtkIdType ids[2] = {static_cast<vtkIdType>(gaitscope::index(bone[0])),
+                              static_cast<vtkIdType>(gaitscope::index(bone[1]))};
+    bones->InsertNextCell(2, ids);
+  }
+  vtkNew<vtkPolyData> skeleton;
+  skeleton->SetPoints(points);
+  skeleton->SetLines(bones);
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetThetaResolution(16);
+  sphere->SetPhiResolution(12);
+  vtkNew<vtkGlyph3DMapper> glyphs;
+  glyphs->SetInputData(joints);
+  glyphs->SetSourceConnection(sphere->GetOutputPort());
+  glyphs->SetScaleFactor(0.07);
+  vtkNew<vtkActor> glyphActor;
+  glyphActor->SetMapper(glyphs);
+  renderer->AddActor(glyphActor);
+  vtkNew<vtkTubeFilter> tubes;
+  tubes->SetInputData(skeleton);
+  tubes->SetRadius(0.03);
+  tubes->SetNumberOfSides(10);
+  vtkNew<vtkPolyDataMapper> tubeMapper;
+  tubeMapper->SetInputConnection(tubes->GetOutputPort());
+  vtkNew<vtkActor> tubeActor;
+  tubeActor->SetMapper(tubeMapper);
+  renderer->AddActor(tubeActor);
+  std::vector<vtkSmartPointer<vtkActor>> markers;
+  for (int i = 0; i < kActorSpheres; ++i) {
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputConnection(sphere->GetOutputPort());
+    auto actor = vtkSmartPointer<vtkActor>::New();
+    actor->SetMapper(mapper);
+    renderer->AddActor(actor);
+    markers.push_back(actor);
+  }
+  auto place = [&](int frame) {
+    const auto& f = w.frames[static_cast<std::size_t>(frame)];
+    for (int j = 0; j < kGlyphSpheres; ++j) points->SetPoint(j, f.joints[j].x, f.joints[j].y, f.joints[j].z);
+    points->Modified();
+    for (int i = 0; i < kActorSpheres; ++i) markers[static_cast<std::size_t>(i)]->SetPosition(f.joints[8].x + 0.2 * i, 0.1, 0.0);
+  };
+  place(0);
+  renderer->ResetCamera();
+  window->Render();
+  int frame = 0;
+  for (auto _ : state) {
+    place(frame);
+    window->Render();
+    window->WaitForCompletion();
+    frame = (frame + 1) % static_cast<int>(w.frames.size());
+  }
+  state.SetItemsProcessed(state.iterations());
+  static_assert(kTubes == static_cast<int>(gaitscope::kBoneCount));
+}
+BENCHMARK(BM_BareSpheresAndTubes)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+
+} // namespace
+
+BENCHMARK_MAIN();
