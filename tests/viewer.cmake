@@ -4,3 +4,6 @@ gaitscope_gtest(viewer_state_test SOURCES viewer_state_test.cpp LIBS gaitscope_v
 gaitscope_gtest(viewer_window_test SOURCES viewer_window_test.cpp image_compare.cpp
                 LIBS gaitscope_views)
 vtk_module_autoinit(TARGETS viewer_window_test MODULES ${VTK_LIBRARIES})
+gaitscope_gtest(viewer_cli_test SOURCES viewer_cli_test.cpp LIBS gaitscope_views)
+add_dependencies(viewer_cli_test gaitscope)
+vtk_module_autoinit(TARGETS viewer_cli_test MODULES ${VTK_LIBRARIES})
