@@ -2,6 +2,8 @@
 // optional tool: the test runs when GAITSCOPE_PARAVIEW_PYTHONPATH names a folder holding
 // paraview/simple.py (e.g. an unpacked python3-paraview .deb, see docs/export.md) or when
 // pvpython is on PATH, and is skipped with the reason otherwise.
+#include <unistd.h>
+
 #include <algorithm>
 #include <cstdlib>
 #include <set>
@@ -55,7 +57,9 @@ TEST(ExportParaView, OpenInParaViewScriptRunsHeadlessAndSavesTheLayout) {
     if (!onPath("xvfb-run")) {
       GTEST_SKIP() << "ParaView needs an X display: no DISPLAY and no xvfb-run";
     }
-    display = "xvfb-run -a -s '-screen 0 1280x1024x24' ";
+    // A start number of our own: concurrent `xvfb-run -a` calls all starting at :99 race.
+    display = "xvfb-run -a -n " + std::to_string(100 + ::getpid() % 800) +
+              " -s '-screen 0 1280x1024x24' ";
   }
   const ExportedWalk& walk = exportedWalk();
   const fs::path screenshot = walk.folder.parent_path() / "paraview.png";
