@@ -4,6 +4,7 @@ add_library(gaitscope_core STATIC
   src/validation.cpp
   src/kinematics.cpp
   src/walk.cpp
+  src/walk_states.cpp
   src/body.cpp
   src/metrics.cpp
   src/csv.cpp
