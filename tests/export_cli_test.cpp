@@ -174,9 +174,12 @@ TEST_F(ExportCli, ExistingFileIsNeverReplaced) {
 TEST_F(ExportCli, TerminationSignalAbortsCleanly) {
   // A long walk, stopped after a moment with SIGTERM (SIGINT is ignored by background jobs
   // of a non-interactive shell, and the export keeps an ignored signal ignored).
-  const CommandResult result = runShell(
-      "cd " + shellQuote(parent_.string()) + " && " + gaitscopeCommand() +
-      " export --set cycles=2000 --out walk & pid=$!; sleep 1; kill -TERM $pid; wait $pid");
+  const CommandResult result =
+      runShell("cd " + shellQuote(parent_.string()) + " && " + gaitscopeCommand() +
+               " export --set cycles=2000 --out walk & pid=$!; "
+               // Signal only once the temporary folder exists (the handlers are installed by then).
+               "n=0; while [ -z \"$(ls -A)\" ] && [ $n -lt 400 ]; do sleep 0.05; n=$((n+1)); done; "
+               "sleep 0.3; kill -TERM $pid; wait $pid");
   EXPECT_EQ(result.exitCode, 3) << result.err;
   EXPECT_NE(result.err.find("interrupted"), std::string::npos) << result.err;
   EXPECT_TRUE(listFolder(parent_).empty());
