@@ -2,8 +2,10 @@
 
 #include <dlfcn.h>
 
+#include <chrono>
 #include <cstdlib>
 #include <stdexcept>
+#include <thread>
 
 #include <vtkAutoInit.h>
 #include <vtkImageData.h>
@@ -55,7 +57,13 @@ bool displayAvailable(std::string* reason) {
   auto open = reinterpret_cast<OpenDisplay>(dlsym(x11, "XOpenDisplay"));
   if (!open)
     return fail("libX11.so.6 has no XOpenDisplay");
-  connection = open(display);
+  // A server that is resetting (its previous last client just left, e.g. the previous test
+  // process) refuses connections for a moment: retry for up to ~2 s before giving up.
+  for (int attempt = 0; attempt < 40 && !connection; ++attempt) {
+    connection = open(display);
+    if (!connection)
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
   if (!connection)
     return fail(std::string("cannot open X display '") + display + "'");
   connectedTo = display;
