@@ -29,6 +29,7 @@
 #include <vtkUnsignedCharArray.h>
 
 #include "knee_colour_map.h"
+#include "skeleton_parts.h"
 #include "view_support.h"
 
 namespace gaitscope::views {
@@ -115,11 +116,9 @@ struct SkeletonView::Impl {
   std::array<bool, 2> legHighlighted{false, false};
 
   void build(const GaitModel& model);
-  void buildGround();
   void buildTrails();
   void rebuildTopology();
   void update();
-  void placeTorso(const FrameData& frame);
 };
 
 void SkeletonView::Impl::build(const GaitModel& model) {
@@ -180,7 +179,7 @@ void SkeletonView::Impl::build(const GaitModel& model) {
   headActor->GetProperty()->SetColor(0.80, 0.70, 0.60);
   renderer->AddActor(headActor);
 
-  buildGround();
+  renderer->AddActor(detail::makeGroundWithStepMarks(frames));
   buildTrails();
 
   auto bar = detail::makeScalarBar("|sin zeta|");
@@ -198,47 +197,6 @@ void SkeletonView::Impl::build(const GaitModel& model) {
   camera->SetViewUp(0.0, 1.0, 0.0);
   camera->SetParallelScale(0.5 * figureHeight + 0.4); // room for the title and the ground
   camera->SetClippingRange(1.0, 40.0);
-}
-
-void SkeletonView::Impl::buildGround() {
-  double xMin = 0.0, xMax = 0.0;
-  for (const FrameData& f : frames)
-    for (const auto& p : f.joints) {
-      xMin = std::min(xMin, p.x);
-      xMax = std::max(xMax, p.x);
-    }
-  vtkNew<vtkPoints> points;
-  vtkNew<vtkCellArray> lines;
-  vtkNew<vtkUnsignedCharArray> colours;
-  colours->SetNumberOfComponents(3);
-  auto addSegment = [&](double x0, double y0, double x1, double y1, const Rgb& rgb) {
-    const vtkIdType a = points->InsertNextPoint(x0, y0, 0.0);
-    const vtkIdType b = points->InsertNextPoint(x1, y1, 0.0);
-    const vtkIdType ids[2] = {a, b};
-    lines->InsertNextCell(2, ids);
-    colours->InsertNextTuple3(255 * rgb[0], 255 * rgb[1], 255 * rgb[2]);
-  };
-  addSegment(xMin - 2.0, 0.0, xMax + 2.0, 0.0, {0.2, 0.2, 0.2});
-  // A step mark where each foot lands: the first frame of each stance.
-  for (Side side : detail::kSides)
-    for (std::size_t i = 1; i < frames.size(); ++i)
-      if (frames[i].leg(side).stance && !frames[i - 1].leg(side).stance) {
-        const double x = frames[i].joint(footOf(side)).x;
-        addSegment(x, -0.06, x, 0.0, detail::legColour(side));
-      }
-  vtkNew<vtkPolyData> ground;
-  ground->SetPoints(points);
-  ground->SetLines(lines);
-  ground->GetCellData()->SetScalars(colours);
-  vtkNew<vtkPolyDataMapper> mapper;
-  mapper->SetInputData(ground);
-  mapper->SetColorModeToDirectScalars();
-  mapper->SetScalarModeToUseCellData();
-  vtkNew<vtkActor> actor;
-  actor->SetMapper(mapper);
-  actor->GetProperty()->SetLineWidth(2.0);
-  actor->GetProperty()->LightingOff();
-  renderer->AddActor(actor);
 }
 
 void SkeletonView::Impl::buildTrails() {
@@ -302,26 +260,6 @@ void SkeletonView::Impl::rebuildTopology() {
   headActor->SetVisibility(volumes);
 }
 
-void SkeletonView::Impl::placeTorso(const FrameData& frame) {
-  const glm::dvec3 pelvis = frame.joint(Joint::Pelvis);
-  const glm::dvec3 neck = frame.joint(Joint::Neck);
-  glm::dvec3 up = neck - pelvis;
-  const double length = std::max(glm::length(up), 1e-9);
-  up /= length;
-  const glm::dvec3 heading{std::cos(frame.heading), 0.0, -std::sin(frame.heading)};
-  glm::dvec3 lateral = glm::normalize(glm::cross(heading, up)); // walker's right
-  const glm::dvec3 forward = glm::cross(up, lateral);
-  const glm::dvec3 centre = 0.5 * (pelvis + neck);
-  vtkNew<vtkMatrix4x4> pose;
-  for (int row = 0; row < 3; ++row) {
-    pose->SetElement(row, 0, forward[row]);
-    pose->SetElement(row, 1, up[row]);
-    pose->SetElement(row, 2, lateral[row]);
-    pose->SetElement(row, 3, centre[row]);
-  }
-  torsoActor->SetUserMatrix(pose);
-}
-
 void SkeletonView::Impl::update() {
   if (frames.empty())
     return;
@@ -376,7 +314,7 @@ void SkeletonView::Impl::update() {
   glyphScale->Modified();
   jointCloud->Modified();
 
-  placeTorso(frame);
+  torsoActor->SetUserMatrix(detail::torsoPose(frame));
   headActor->SetPosition(frame.joint(Joint::Head).x, frame.joint(Joint::Head).y,
                          frame.joint(Joint::Head).z);
 
