@@ -1,6 +1,7 @@
 // Image regression tests of every view and display mode, one table row each (see
 // image_compare.h for the threshold and how to regenerate baselines). They need an X
 // display: run under xvfb-run -a -s "-screen 0 1280x1024x24" (scripts/test does).
+#include <ostream>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -38,6 +39,11 @@ const ImageCase kCases[] = {
     {"DashboardFull", ViewKind::Dashboard, DisplayMode::Full, 55.0, 960, 540},
     {"DashboardLegs", ViewKind::Dashboard, DisplayMode::Legs, 8.0, 960, 540},
 };
+
+// Test listings show the case name, not the struct's bytes.
+void PrintTo(const ImageCase& c, std::ostream* out) {
+  *out << c.name;
+}
 
 class ViewImage : public ::testing::TestWithParam<ImageCase> {};
 
