@@ -257,7 +257,7 @@ void runRender(const RenderOptions& options) {
   } else {
     // Default: where the story is, the first frame with a singular knee while walking.
     toRender.push_back(
-        views::firstSingularWalkingFrame(frames, model.singularThreshold()).value_or(0));
+        views::firstSingularEntryFrame(frames, model.singularThreshold()).value_or(0));
   }
 
   // 3. VTK, only now and only with a display (VTK 9.1 aborts without one).

@@ -307,19 +307,27 @@ TEST(Dashboard, ReadoutNamesTheSingularLegsAndTheFrame) {
   }
 }
 
-TEST(FrameChoice, FirstSingularWalkingFrameAndCyclePercent) {
+TEST(FrameChoice, FirstSingularEntryFrameAndCyclePercent) {
   const auto& walk = defaultWalk();
   const double threshold = walk.model.singularThreshold();
-  const auto first = views::firstSingularWalkingFrame(walk.frames, threshold);
-  ASSERT_TRUE(first);
-  for (int i = 0; i < *first; ++i) {
-    const FrameData& f = walk.frames[static_cast<std::size_t>(i)];
-    EXPECT_TRUE(f.state == 0 || (!f.leg(Side::Right).singular && !f.leg(Side::Left).singular)) << i;
+  const auto entry = views::firstSingularEntryFrame(walk.frames, threshold);
+  ASSERT_TRUE(entry);
+  // Independently: scan for a knee that is singular now and was not on the frame before.
+  int expected = -1;
+  for (std::size_t i = 1; i < walk.frames.size() && expected < 0; ++i) {
+    for (int side = 0; side < 2 && walk.frames[i].state != 0; ++side) {
+      if (walk.frames[i].legs[side].singular && !walk.frames[i - 1].legs[side].singular) {
+        expected = static_cast<int>(i);
+        break;
+      }
+    }
   }
-  const FrameData& chosen = walk.frames[static_cast<std::size_t>(*first)];
+  EXPECT_EQ(*entry, expected);
+  const FrameData& chosen = walk.frames[static_cast<std::size_t>(*entry)];
   EXPECT_NE(chosen.state, 0);
-  EXPECT_TRUE(chosen.leg(Side::Right).singular || chosen.leg(Side::Left).singular);
-  EXPECT_FALSE(views::firstSingularWalkingFrame(walk.frames, 0.0)); // |sin ζ| < 0 never holds
+  // The default walk's first entry is a straightening stance knee while the other swings.
+  EXPECT_NE(chosen.leg(Side::Right).singular, chosen.leg(Side::Left).singular);
+  EXPECT_FALSE(views::firstSingularEntryFrame(walk.frames, 0.0)); // |sin ζ| < 0 never holds
 
   const auto mid = views::frameAtCyclePercent(walk.frames, 50.0);
   ASSERT_TRUE(mid);

@@ -4,16 +4,21 @@
 
 namespace gaitscope::views {
 
-std::optional<int> firstSingularWalkingFrame(std::span<const FrameData> frames, double threshold) {
-  for (std::size_t i = 0; i < frames.size(); ++i) {
+std::optional<int> firstSingularEntryFrame(std::span<const FrameData> frames, double threshold) {
+  std::optional<int> firstSingular;
+  for (std::size_t i = 1; i < frames.size(); ++i) {
     const FrameData& f = frames[i];
     if (f.state == 0)
       continue;
-    for (const LegFrame& leg : f.legs)
-      if (leg.absSinKnee < threshold)
+    for (int side = 0; side < 2; ++side) {
+      const bool now = f.legs[side].absSinKnee < threshold;
+      if (now && !firstSingular)
+        firstSingular = static_cast<int>(i);
+      if (now && !(frames[i - 1].legs[side].absSinKnee < threshold))
         return static_cast<int>(i);
+    }
   }
-  return std::nullopt;
+  return firstSingular;
 }
 
 std::optional<int> frameAtCyclePercent(std::span<const FrameData> frames, double percent) {

@@ -9,9 +9,11 @@
 
 namespace gaitscope::views {
 
-/// First frame (index) in which a knee is singular (|sin ζ| < threshold) while walking
-/// (state ≠ 0); nullopt when there is none.
-std::optional<int> firstSingularWalkingFrame(std::span<const FrameData> frames, double threshold);
+/// First frame (index) in which a knee enters the singular band (|sin ζ| < threshold, and
+/// not on the frame before) while walking (state ≠ 0): the moment a straightening knee goes
+/// singular while the other leg is elsewhere. Falls back to the first singular walking
+/// frame when no knee ever enters the band; nullopt when no knee is ever singular.
+std::optional<int> firstSingularEntryFrame(std::span<const FrameData> frames, double threshold);
 
 /// The frame (index) of the first walking cycle whose cycle percent is closest to
 /// `percent` (0–100); nullopt when the walk has no walking frame.
