@@ -126,30 +126,12 @@ void WalkTimeline::resimulate(int keepThrough, const std::vector<int>& requests)
   requests_ = requests;
 }
 
-std::vector<WalkTimeline::BandEntry> WalkTimeline::singularBandEntries(double threshold) const {
-  std::vector<BandEntry> entries;
-  for (std::size_t i = 1; i < frames_.size(); ++i)
-    for (Side side : {Side::Right, Side::Left})
-      if (frames_[i].leg(side).absSinKnee < threshold &&
-          !(frames_[i - 1].leg(side).absSinKnee < threshold))
-        entries.push_back({static_cast<int>(i), side});
-  return entries;
+std::vector<BandEntry> WalkTimeline::singularBandEntries(double threshold) const {
+  return views::singularBandEntries(frames_, threshold);
 }
 
 std::optional<int> WalkTimeline::frameAtCyclePercent(int cycle, double percent) const {
-  std::optional<int> best;
-  double bestDistance = 0.0;
-  for (std::size_t i = 0; i < frames_.size(); ++i) {
-    const FrameData& f = frames_[i];
-    if (!walking(f) || f.cycle != cycle)
-      continue;
-    const double distance = std::abs(f.cyclePercent - percent);
-    if (!best || distance < bestDistance) {
-      best = static_cast<int>(i);
-      bestDistance = distance;
-    }
-  }
-  return best;
+  return views::frameAtCyclePercent(frames_, cycle, percent);
 }
 
 } // namespace gaitscope::views

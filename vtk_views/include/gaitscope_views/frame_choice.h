@@ -4,10 +4,21 @@
 
 #include <optional>
 #include <span>
+#include <vector>
 
 #include "gaitscope/frame.h"
 
 namespace gaitscope::views {
+
+/// A knee entering the singular band: singular at `frame`, not at `frame` − 1.
+struct BandEntry {
+  int frame = 0;
+  Side side = Side::Right;
+};
+
+/// Every entry of either knee into the band |sin ζ| < threshold, ascending (ties: right
+/// first). The threshold is the caller's, not necessarily the one the frames were solved with.
+std::vector<BandEntry> singularBandEntries(std::span<const FrameData> frames, double threshold);
 
 /// First frame (index) in which a knee enters the singular band (|sin ζ| < threshold, and
 /// not on the frame before) while walking (state ≠ 0): the moment a straightening knee goes
@@ -18,5 +29,10 @@ std::optional<int> firstSingularEntryFrame(std::span<const FrameData> frames, do
 /// The frame (index) of the first walking cycle whose cycle percent is closest to
 /// `percent` (0–100); nullopt when the walk has no walking frame.
 std::optional<int> frameAtCyclePercent(std::span<const FrameData> frames, double percent);
+
+/// The walking frame (index) of `cycle` whose cycle percent is closest to `percent`;
+/// nullopt when that cycle has no walking frame.
+std::optional<int> frameAtCyclePercent(std::span<const FrameData> frames, int cycle,
+                                       double percent);
 
 } // namespace gaitscope::views

@@ -9,6 +9,7 @@
 
 #include "gaitscope/frame.h"
 #include "gaitscope/parameters.h"
+#include "gaitscope_views/frame_choice.h"
 
 namespace gaitscope::views {
 
@@ -53,12 +54,7 @@ public:
   /// the re-simulation loses reach (the timeline is then unchanged).
   Outcome walkToward(int frame, int direction);
 
-  /// Frame indices at which a knee enters the band |sin ζ| < threshold (singular at i, not at
-  /// i − 1), for either leg, ascending, with the leg that entered.
-  struct BandEntry {
-    int frame = 0;
-    Side side = Side::Right;
-  };
+  /// Entries of a knee into the band |sin ζ| < threshold (see singularBandEntries).
   std::vector<BandEntry> singularBandEntries(double threshold) const;
 
   /// The frame of `cycle` whose cycle percent is closest to `percent` (walking frames only);
