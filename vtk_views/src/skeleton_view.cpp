@@ -58,22 +58,6 @@ bool isLegBone(std::size_t bone) {
   return bone < 6;
 } // kBones lists both legs first
 
-/// Which leg a joint belongs to, if any.
-std::optional<Side> legOf(Joint joint) {
-  switch (joint) {
-  case Joint::HipR:
-  case Joint::KneeR:
-  case Joint::FootR:
-    return Side::Right;
-  case Joint::HipL:
-  case Joint::KneeL:
-  case Joint::FootL:
-    return Side::Left;
-  default:
-    return std::nullopt;
-  }
-}
-
 Joint kneeOf(Side side) {
   return side == Side::Right ? Joint::KneeR : Joint::KneeL;
 }

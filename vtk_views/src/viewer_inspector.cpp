@@ -18,21 +18,6 @@ std::string format(const char* pattern, auto... values) {
   return text;
 }
 
-std::optional<Side> legOf(Joint joint) {
-  switch (joint) {
-  case Joint::HipR:
-  case Joint::KneeR:
-  case Joint::FootR:
-    return Side::Right;
-  case Joint::HipL:
-  case Joint::KneeL:
-  case Joint::FootL:
-    return Side::Left;
-  default:
-    return std::nullopt;
-  }
-}
-
 std::string conditionText(double value) {
   return std::isfinite(value) ? format("%.1f", value) : std::string("inf");
 }

@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstddef>
+#include <optional>
 #include <string_view>
 
 #include <glm/geometric.hpp>
@@ -57,6 +58,22 @@ constexpr std::size_t index(Joint joint) {
 }
 
 enum class Side : int { Right = 0, Left = 1 };
+
+/// The leg a joint belongs to (hip, knee, foot), or nullopt for the upper body.
+constexpr std::optional<Side> legOf(Joint joint) {
+  switch (joint) {
+  case Joint::HipR:
+  case Joint::KneeR:
+  case Joint::FootR:
+    return Side::Right;
+  case Joint::HipL:
+  case Joint::KneeL:
+  case Joint::FootL:
+    return Side::Left;
+  default:
+    return std::nullopt;
+  }
+}
 enum class IkBranch { Regular, Singular }; ///< Which inverse-Jacobian formula a leg used.
 const char* toString(IkBranch branch);
 
