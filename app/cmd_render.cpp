@@ -3,7 +3,6 @@
 // numbered PNG sequence. Every flag is checked before the walk is run and before any VTK
 // window exists; each PNG is rendered to a temporary file beside its target and renamed, so
 // a failure never leaves a partial or wrong file behind.
-#include <unistd.h>
 
 #include <charconv>
 #include <cstdio>
@@ -16,6 +15,7 @@
 
 #include "commands.h"
 #include "gaitscope/walk.h"
+#include "gaitscope_views/atomic_file.h"
 #include "gaitscope_views/frame_choice.h"
 #include "gaitscope_views/offscreen.h"
 #include "gaitscope_views/view_options.h"
@@ -100,22 +100,11 @@ bool hasPngExtension(const fs::path& path) {
 
 /// Renders one PNG: to a temporary file beside `target`, then renamed onto it.
 void renderAtomically(views::OffscreenScene& scene, const fs::path& target) {
-  const fs::path temporary = target.parent_path() / ("." + target.filename().string() + ".tmp-" +
-                                                     std::to_string(::getpid()) + ".png");
   try {
-    scene.writePng(temporary);
+    views::writeAtomically(target, ".png",
+                           [&](const fs::path& temporary) { scene.writePng(temporary); });
   } catch (const std::exception& e) {
-    std::error_code ignored;
-    fs::remove(temporary, ignored);
     throw RuntimeFailure("--out " + quoted(target.string()) + ": " + e.what());
-  }
-  std::error_code error;
-  fs::rename(temporary, target, error);
-  if (error) {
-    std::error_code ignored;
-    fs::remove(temporary, ignored);
-    throw RuntimeFailure("--out " + quoted(target.string()) +
-                         ": cannot rename the rendered file onto it: " + error.message());
   }
 }
 

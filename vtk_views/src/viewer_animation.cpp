@@ -1,6 +1,6 @@
 #include "gaitscope_views/viewer_animation.h"
 
-#include <unistd.h>
+#include "gaitscope_views/atomic_file.h"
 
 #include <algorithm>
 #include <cctype>
@@ -28,25 +28,16 @@ std::string lower(std::string text) {
 const std::string kAllowed = "expected FILE.ogv (Ogg Theora video) or a folder DIR/ for a PNG "
                              "sequence";
 
-/// A sibling name for temporary output, hidden and unique to this process.
-fs::path temporaryBeside(const fs::path& target, const std::string& suffix) {
-  // Built with append(): GCC 12 warns falsely (-Wrestrict) on chains of operator+ here.
-  std::string name = ".";
-  name.append(target.filename().string()).append(".tmp-").append(std::to_string(::getpid()));
-  return target.parent_path() / name.append(suffix);
-}
-
 void writeVideo(OffscreenScene& scene, std::span<const int> frames, const fs::path& target,
                 int framesPerSecond) {
   // vtkOggTheoraWriter picks the container from the name: keep the .ogv extension.
-  const fs::path temporary = temporaryBeside(target, ".ogv");
-  vtkNew<vtkOggTheoraWriter> writer;
-  writer->SetFileName(temporary.string().c_str());
-  writer->SetRate(framesPerSecond);
-  writer->SetQuality(2); // the best of 0..2: thin bones and text stay legible
-  writer->SetSubsampling(0);
-  bool started = false;
-  try {
+  writeAtomically(target, ".ogv", [&](const fs::path& temporary) {
+    vtkNew<vtkOggTheoraWriter> writer;
+    writer->SetFileName(temporary.string().c_str());
+    writer->SetRate(framesPerSecond);
+    writer->SetQuality(2); // the best of 0..2: thin bones and text stay legible
+    writer->SetSubsampling(0);
+    bool started = false;
     for (int index : frames) {
       scene.setFrame(index);
       vtkSmartPointer<vtkImageData> image = scene.capture(); // RGB, the same size every frame
@@ -62,17 +53,7 @@ void writeVideo(OffscreenScene& scene, std::span<const int> frames, const fs::pa
     writer->End();
     if (writer->GetError())
       throw std::runtime_error("the Ogg Theora writer failed while finishing the file");
-  } catch (...) {
-    std::error_code ignored;
-    fs::remove(temporary, ignored);
-    throw;
-  }
-  std::error_code error;
-  fs::rename(temporary, target, error);
-  if (error) {
-    fs::remove(temporary, error);
-    throw std::runtime_error("cannot rename the video onto '" + target.string() + "'");
-  }
+  });
 }
 
 void writePngSequence(OffscreenScene& scene, std::span<const int> frames, const fs::path& target) {

@@ -1,4 +1,3 @@
-#include <unistd.h>
 
 #include <cmath>
 #include <stdexcept>
@@ -8,6 +7,7 @@
 #include <vtkTextActor.h>
 #include <vtkWindowToImageFilter.h>
 
+#include "gaitscope_views/atomic_file.h"
 #include "gaitscope_views/detj_field_view.h"
 #include "gaitscope_views/gait_chart.h"
 #include "gaitscope_views/offscreen.h"
@@ -39,21 +39,8 @@ vtkSmartPointer<vtkImageData> ViewerWindow::Impl::capture() {
 fs::path ViewerWindow::Impl::saveScreenshot() {
   const std::string name = "gaitscope-" + std::to_string(state.currentFrame().frame) + ".png";
   const fs::path target = fs::absolute(options.screenshotFolder / name);
-  const fs::path temporary =
-      target.parent_path() / ("." + name + ".tmp-" + std::to_string(::getpid()) + ".png");
-  try {
-    writePngImage(capture(), temporary);
-  } catch (...) {
-    std::error_code ignored;
-    fs::remove(temporary, ignored);
-    throw;
-  }
-  std::error_code error;
-  fs::rename(temporary, target, error);
-  if (error) {
-    fs::remove(temporary, error);
-    throw std::runtime_error("cannot write screenshot '" + target.string() + "'");
-  }
+  writeAtomically(target, ".png",
+                  [&](const fs::path& temporary) { writePngImage(capture(), temporary); });
   return target;
 }
 
