@@ -98,6 +98,23 @@ bool hasPngExtension(const fs::path& path) {
   return extension == ".png";
 }
 
+/// --view and --mode, checked before anything runs.
+views::ViewKind parseView(const std::string& text) {
+  const auto view = views::parseViewKind(text);
+  if (!view)
+    throw UsageError("--view " + quoted(text) +
+                     ": unknown view (allowed: " + views::allowedViewKinds() + ")");
+  return *view;
+}
+
+views::DisplayMode parseMode(const std::string& text) {
+  const auto mode = views::parseDisplayMode(text);
+  if (!mode)
+    throw UsageError("--mode " + quoted(text) +
+                     ": unknown display mode (allowed: " + views::allowedDisplayModes() + ")");
+  return *mode;
+}
+
 /// Renders one PNG: to a temporary file beside `target`, then renamed onto it.
 void renderAtomically(views::OffscreenScene& scene, const fs::path& target) {
   try {
@@ -130,14 +147,8 @@ void runAnimation(const RenderOptions& options) {
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
   }
-  const auto view = views::parseViewKind(options.view);
-  if (!view)
-    throw UsageError("--view " + quoted(options.view) +
-                     ": unknown view (allowed: " + views::allowedViewKinds() + ")");
-  const auto mode = views::parseDisplayMode(options.mode);
-  if (!mode)
-    throw UsageError("--mode " + quoted(options.mode) +
-                     ": unknown display mode (allowed: " + views::allowedDisplayModes() + ")");
+  const views::ViewKind view = parseView(options.view);
+  const views::DisplayMode mode = parseMode(options.mode);
   const Size size = parseSize(options.size);
   const std::optional<FrameRange> range =
       options.frames ? std::optional(parseFrameRange(*options.frames)) : std::nullopt;
@@ -155,8 +166,8 @@ void runAnimation(const RenderOptions& options) {
     indices.push_back(k);
 
   checkDisplay();
-  views::OffscreenScene scene(*view, frames, model, size.width, size.height);
-  scene.setDisplayMode(*mode);
+  views::OffscreenScene scene(view, frames, model, size.width, size.height);
+  scene.setDisplayMode(mode);
   const int rate = views::animationFrameRate(model.parameters().timeStep, shown.step);
   try {
     views::writeAnimation(scene, indices, target, rate);
@@ -164,7 +175,7 @@ void runAnimation(const RenderOptions& options) {
     throw RuntimeFailure("--animation " + quoted(*options.animation) + ": " + e.what());
   }
   std::cout << "gaitscope: wrote " << indices.size() << " frames to " << target.path.string()
-            << " (" << views::toString(*view) << ", frames " << shown.first << ".." << shown.last
+            << " (" << views::toString(view) << ", frames " << shown.first << ".." << shown.last
             << " step " << shown.step << ", " << rate << " frames/s, " << size.width << "x"
             << size.height << ")\n";
 }
@@ -176,14 +187,8 @@ void runRender(const RenderOptions& options) {
     throw UsageError("--out FILE.png (or DIR/ with --frames) or --animation FILE.ogv|DIR/ is "
                      "required");
   // 1. Flags that do not need the walk.
-  const auto view = views::parseViewKind(options.view);
-  if (!view)
-    throw UsageError("--view " + quoted(options.view) +
-                     ": unknown view (allowed: " + views::allowedViewKinds() + ")");
-  const auto mode = views::parseDisplayMode(options.mode);
-  if (!mode)
-    throw UsageError("--mode " + quoted(options.mode) +
-                     ": unknown display mode (allowed: " + views::allowedDisplayModes() + ")");
+  const views::ViewKind view = parseView(options.view);
+  const views::DisplayMode mode = parseMode(options.mode);
   const Size size = parseSize(options.size);
   std::optional<FrameRange> range;
   if (options.frames) {
@@ -257,8 +262,8 @@ void runRender(const RenderOptions& options) {
       throw RuntimeFailure("--out " + quoted(options.out) +
                            ": cannot create the folder: " + error.message());
   }
-  views::OffscreenScene scene(*view, frames, model, size.width, size.height);
-  scene.setDisplayMode(*mode);
+  views::OffscreenScene scene(view, frames, model, size.width, size.height);
+  scene.setDisplayMode(mode);
   const int digits = static_cast<int>(std::to_string(lastFrame).size());
   for (int k : toRender) {
     scene.setFrame(k);
@@ -270,12 +275,12 @@ void runRender(const RenderOptions& options) {
     }
     renderAtomically(scene, target);
     if (!range)
-      std::cout << "gaitscope: wrote " << target.string() << " (" << views::toString(*view)
+      std::cout << "gaitscope: wrote " << target.string() << " (" << views::toString(view)
                 << ", frame " << k << ", " << size.width << "x" << size.height << ")\n";
   }
   if (range)
     std::cout << "gaitscope: wrote " << toRender.size() << " PNG files to " << out.string() << " ("
-              << views::toString(*view) << ", frames " << range->first << ".." << range->last
+              << views::toString(view) << ", frames " << range->first << ".." << range->last
               << " step " << range->step << ", " << size.width << "x" << size.height << ")\n";
 }
 
