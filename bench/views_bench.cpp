@@ -1,6 +1,7 @@
 // Per-frame cost of the dashboard at 1280x720 (every view updated in place, then one render
 // of the whole window) against a bare VTK scene drawing the same spheres and tubes in a
 // window of the same size, measured in the same run. Report: docs/performance.md "Views".
+#include <chrono>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -8,6 +9,7 @@
 #include <benchmark/benchmark.h>
 
 #include <vtkActor.h>
+#include <vtkCallbackCommand.h>
 #include <vtkCellArray.h>
 #include <vtkGlyph3DMapper.h>
 #include <vtkNew.h>
@@ -16,6 +18,7 @@
 #include <vtkPolyDataMapper.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
+#include <vtkRendererCollection.h>
 #include <vtkSphereSource.h>
 #include <vtkTubeFilter.h>
 
@@ -40,16 +43,64 @@ const Walk& walk() {
 
 bool haveDisplay(benchmark::State& state) {
   std::string why;
-  if (gaitscope::views::displayAvailable(&why)) return true;
+  if (gaitscope::views::displayAvailable(&why))
+    return true;
   state.SkipWithError(("needs an X display (" + why + "); run under xvfb-run").c_str());
   return false;
 }
 
+// Wall time spent inside each renderer's Render() (from its StartEvent to its EndEvent),
+// summed over the run: where a dashboard frame goes. Software GL rasterises lazily, so the
+// remainder (swap, WaitForCompletion) is reported separately by the caller.
+class RendererClock {
+public:
+  explicit RendererClock(vtkRenderWindow* window) {
+    vtkRendererCollection* renderers = window->GetRenderers();
+    renderers->InitTraversal();
+    while (vtkRenderer* renderer = renderers->GetNextItem()) {
+      const std::size_t slot = totals_.size();
+      totals_.push_back(0.0);
+      for (unsigned long event : {vtkCommand::StartEvent, vtkCommand::EndEvent}) {
+        vtkNew<vtkCallbackCommand> command;
+        command->SetClientData(this);
+        command->SetCallback(event == vtkCommand::StartEvent ? &RendererClock::start
+                                                             : &RendererClock::stop);
+        renderer->AddObserver(event, command);
+      }
+      slots_.push_back({renderer, slot});
+    }
+  }
+  /// Mean milliseconds per frame inside renderer `slot` (window order).
+  double meanMs(std::size_t slot, double frames) const {
+    return frames > 0 ? 1e3 * totals_[slot] / frames : 0.0;
+  }
+  std::size_t size() const { return totals_.size(); }
+  void reset() { std::fill(totals_.begin(), totals_.end(), 0.0); }
+
+private:
+  using Clock = std::chrono::steady_clock;
+  static void start(vtkObject*, unsigned long, void* self, void*) {
+    static_cast<RendererClock*>(self)->began_ = Clock::now();
+  }
+  static void stop(vtkObject* caller, unsigned long, void* self, void*) {
+    auto& clock = *static_cast<RendererClock*>(self);
+    for (const auto& [renderer, slot] : clock.slots_)
+      if (renderer == caller)
+        clock.totals_[slot] += std::chrono::duration<double>(Clock::now() - clock.began_).count();
+  }
+  std::vector<std::pair<vtkObject*, std::size_t>> slots_;
+  std::vector<double> totals_;
+  Clock::time_point began_;
+};
+
 void BM_DashboardFrame(benchmark::State& state) {
-  if (!haveDisplay(state)) return;
+  if (!haveDisplay(state))
+    return;
   const Walk& w = walk();
-  gaitscope::views::OffscreenScene scene(gaitscope::views::ViewKind::Dashboard, w.frames, w.model, kWidth, kHeight);
+  gaitscope::views::OffscreenScene scene(gaitscope::views::ViewKind::Dashboard, w.frames, w.model,
+                                         kWidth, kHeight);
   scene.window()->Render(); // first render compiles shaders: not part of a frame
+  RendererClock clock(scene.window());
   int frame = 0;
   for (auto _ : state) {
     scene.setFrame(frame);
@@ -58,12 +109,18 @@ void BM_DashboardFrame(benchmark::State& state) {
     frame = (frame + 1) % static_cast<int>(w.frames.size());
   }
   state.SetItemsProcessed(state.iterations());
+  // Window order: header, skeleton, chart, det J field, workspace, readout.
+  const char* names[] = {"header_ms", "skeleton_ms",  "chart_ms",
+                         "detj_ms",   "workspace_ms", "readout_ms"};
+  for (std::size_t i = 0; i < clock.size() && i < std::size(names); ++i)
+    state.counters[names[i]] = clock.meanMs(i, static_cast<double>(state.iterations()));
 }
 BENCHMARK(BM_DashboardFrame)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 
 // Where the dashboard's time goes: each view alone, full window, same update + render.
 void BM_SingleViewFrame(benchmark::State& state) {
-  if (!haveDisplay(state)) return;
+  if (!haveDisplay(state))
+    return;
   const Walk& w = walk();
   const auto kind = static_cast<gaitscope::views::ViewKind>(state.range(0));
   state.SetLabel(gaitscope::views::toString(kind));
@@ -84,7 +141,8 @@ BENCHMARK(BM_SingleViewFrame)
                  static_cast<int>(gaitscope::views::ViewKind::Workspace));
 
 void BM_BareSpheresAndTubes(benchmark::State& state) {
-  if (!haveDisplay(state)) return;
+  if (!haveDisplay(state))
+    return;
   const Walk& w = walk();
   vtkNew<vtkRenderWindow> window;
   window->SetOffScreenRendering(1);
@@ -136,9 +194,11 @@ void BM_BareSpheresAndTubes(benchmark::State& state) {
   }
   auto place = [&](int frame) {
     const auto& f = w.frames[static_cast<std::size_t>(frame)];
-    for (int j = 0; j < kGlyphSpheres; ++j) points->SetPoint(j, f.joints[j].x, f.joints[j].y, f.joints[j].z);
+    for (int j = 0; j < kGlyphSpheres; ++j)
+      points->SetPoint(j, f.joints[j].x, f.joints[j].y, f.joints[j].z);
     points->Modified();
-    for (int i = 0; i < kActorSpheres; ++i) markers[static_cast<std::size_t>(i)]->SetPosition(f.joints[8].x + 0.2 * i, 0.1, 0.0);
+    for (int i = 0; i < kActorSpheres; ++i)
+      markers[static_cast<std::size_t>(i)]->SetPosition(f.joints[8].x + 0.2 * i, 0.1, 0.0);
   };
   place(0);
   renderer->ResetCamera();
