@@ -7,6 +7,9 @@
 #include <gtest/gtest.h>
 
 #include <vtkImageData.h>
+#include <vtkImageDifference.h>
+#include <vtkNew.h>
+#include <vtkRenderWindow.h>
 
 #include "gaitscope_views/frame_choice.h"
 #include "gaitscope_views/offscreen.h"
@@ -71,6 +74,74 @@ INSTANTIATE_TEST_SUITE_P(Views, ViewImage, ::testing::ValuesIn(kCases),
                          [](const ::testing::TestParamInfo<ImageCase>& info) {
                            return std::string(info.param.name);
                          });
+
+// The chart is painted once per cycle, threshold and size and then drawn from a snapshot
+// with only the cursor moving (gait_chart.cpp). A scene that has already shown earlier
+// frames of the cycle must still match the same baselines as a first render.
+class ViewImageAnimated : public ::testing::TestWithParam<ImageCase> {};
+
+TEST_P(ViewImageAnimated, MatchesBaselineFromTheChartSnapshot) {
+  const ImageCase& c = GetParam();
+  std::string why;
+  ASSERT_TRUE(views::displayAvailable(&why)) << "needs an X display (" << why << ")";
+  const DefaultWalk& walk = defaultWalk();
+  const auto frame = views::frameAtCyclePercent(walk.frames, c.cyclePercent);
+  ASSERT_TRUE(frame.has_value());
+  ASSERT_GE(*frame, 3);
+  ASSERT_EQ(walk.frames[*frame - 3].cycle, walk.frames[*frame].cycle);
+  views::OffscreenScene scene(c.view, walk.frames, walk.model, c.width, c.height);
+  scene.setDisplayMode(c.mode);
+  for (int earlier : {*frame - 3, *frame - 1}) { // the first paints live, the second snapshots
+    scene.setFrame(earlier);
+    scene.window()->Render();
+  }
+  scene.setFrame(*frame);
+  EXPECT_TRUE(matchesBaseline(scene.capture(), c.name));
+}
+
+const ImageCase kChartCases[] = {kCases[3], kCases[6], kCases[7]};
+INSTANTIATE_TEST_SUITE_P(Views, ViewImageAnimated, ::testing::ValuesIn(kChartCases),
+                         [](const ::testing::TestParamInfo<ImageCase>& info) {
+                           return std::string(info.param.name);
+                         });
+
+// A threshold change after the snapshot repaints the shading: the image equals a fresh
+// chart built at that threshold.
+TEST(ViewImageThreshold, ChartSnapshotFollowsAThresholdChange) {
+  std::string why;
+  ASSERT_TRUE(views::displayAvailable(&why)) << "needs an X display (" << why << ")";
+  const DefaultWalk& walk = defaultWalk();
+  const auto frame = views::frameAtCyclePercent(walk.frames, 55.0);
+  ASSERT_TRUE(frame.has_value());
+  const double wider = 3.0 * walk.model.singularThreshold();
+  views::OffscreenScene animated(ViewKind::Chart, walk.frames, walk.model, 400, 300);
+  animated.setFrame(*frame - 1);
+  animated.window()->Render();
+  animated.window()->Render(); // now drawn from the snapshot
+  animated.setSingularThreshold(wider);
+  animated.setFrame(*frame);
+  animated.window()->Render(); // repainted at the new threshold, new snapshot
+  const auto fromSnapshot = animated.capture();
+  views::OffscreenScene fresh(ViewKind::Chart, walk.frames, walk.model, 400, 300);
+  fresh.setSingularThreshold(wider);
+  fresh.setFrame(*frame);
+  const auto live = fresh.capture();
+  vtkNew<vtkImageDifference> difference;
+  difference->SetInputData(fromSnapshot);
+  difference->SetImageData(live);
+  difference->SetThreshold(kChannelTolerance);
+  difference->Update();
+  EXPECT_LE(difference->GetThresholdedError(), kMaxThresholdedError);
+  // And the wider band really changed the picture (the shading is wider).
+  views::OffscreenScene regular(ViewKind::Chart, walk.frames, walk.model, 400, 300);
+  regular.setFrame(*frame);
+  vtkNew<vtkImageDifference> changed;
+  changed->SetInputData(regular.capture());
+  changed->SetImageData(live);
+  changed->SetThreshold(kChannelTolerance);
+  changed->Update();
+  EXPECT_GT(changed->GetThresholdedError(), kMaxThresholdedError);
+}
 
 } // namespace
 } // namespace gaitscope::testing

@@ -2,24 +2,38 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <numbers>
 #include <string>
 
+#include <vtkActor2D.h>
 #include <vtkAxis.h>
+#include <vtkCallbackCommand.h>
+#include <vtkCellArray.h>
 #include <vtkChartLegend.h>
 #include <vtkChartXY.h>
 #include <vtkContextActor.h>
 #include <vtkContextScene.h>
 #include <vtkDoubleArray.h>
+#include <vtkImageData.h>
 #include <vtkNew.h>
+#include <vtkObjectFactory.h>
 #include <vtkPen.h>
 #include <vtkPlot.h>
 #include <vtkPlotArea.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper2D.h>
+#include <vtkProperty2D.h>
+#include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkStringArray.h>
 #include <vtkTable.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
+#include <vtkTexture.h>
+#include <vtkUnsignedCharArray.h>
 
 #include "view_support.h"
 
@@ -48,6 +62,30 @@ void styleAxis(vtkAxis* axis, const std::string& title) {
   axis->SetBehavior(vtkAxis::FIXED);
 }
 
+/// Placed after the chart and its title in the renderer's overlay order, it runs a callback
+/// once they are painted (the chart snapshot is taken there, before the cursor is drawn).
+class AfterChartPainted : public vtkProp {
+public:
+  static AfterChartPainted* New();
+  vtkTypeMacro(AfterChartPainted, vtkProp) std::function<void(vtkRenderer*)> callback;
+  int RenderOverlay(vtkViewport* viewport) override {
+    if (callback)
+      if (auto* renderer = vtkRenderer::SafeDownCast(viewport))
+        callback(renderer);
+    return 0;
+  }
+};
+vtkStandardNewMacro(AfterChartPainted);
+
+/// What the chart's pixels depend on besides the cursor: when it changes, the chart is
+/// painted again and a new snapshot taken.
+struct SnapshotKey {
+  int width = 0, height = 0;
+  int cycle = -1;
+  unsigned content = 0; // bumped on every change of the plotted data (cycle, threshold)
+  bool operator==(const SnapshotKey&) const = default;
+};
+
 } // namespace
 
 struct GaitChart::Impl {
@@ -67,10 +105,27 @@ struct GaitChart::Impl {
       makeTable({"percent", "theta_r", "zeta_r", "theta_l", "zeta_l"});
   std::array<vtkSmartPointer<vtkTable>, 2> shading = {makeTable({"percent", "low", "high"}),
                                                       makeTable({"percent", "low", "high"})};
-  vtkSmartPointer<vtkTable> cursorTable = makeTable({"percent", "angle"});
-  vtkPlot* cursorPlot = nullptr;
+
+  // vtkChartXY lays out and paints everything (axes, labels measured by FreeType, legend,
+  // curves, shading) on every render, which was most of a dashboard frame under software
+  // GL. Only the cursor moves from frame to frame, so the chart is painted once per content
+  // or size change, its pixels become the renderer's background texture, and the cursor is
+  // a 2D line actor over it.
+  vtkSmartPointer<vtkTextActor> title;
+  vtkNew<AfterChartPainted> snapshotHook;
+  vtkNew<vtkTexture> snapshot;
+  vtkNew<vtkPolyData> cursorLine;
+  vtkNew<vtkActor2D> cursorActor;
+  SnapshotKey snapshotKey; // what the snapshot shows
+  SnapshotKey paintingKey; // what the chart is being painted for (live frame)
+  unsigned content = 0;
+  bool haveSnapshot = false;
+  std::array<double, 4> plotArea{0, 0, 0, 0}; // left, right, bottom, top: viewport pixels
 
   void build(const GaitModel& model);
+  void beforeRender();
+  void takeSnapshot(vtkRenderer* target);
+  void placeCursor();
   int cycleToShow(int index) const;
   void fillCycle(int showCycle);
   void fillShading();
@@ -94,7 +149,8 @@ void GaitChart::Impl::build(const GaitModel& model) {
   renderer->SetBackground(1.0, 1.0, 1.0);
   contextActor->GetScene()->AddItem(chart);
   renderer->AddActor(contextActor);
-  renderer->AddActor2D(detail::makeTitle("Gait cycle: hip theta and knee zeta"));
+  title = detail::makeTitle("Gait cycle: hip theta and knee zeta");
+  renderer->AddActor2D(title);
 
   chart->SetAutoAxes(false);
   chart->SetShowLegend(true);
@@ -174,12 +230,32 @@ void GaitChart::Impl::build(const GaitModel& model) {
     line->SetLabel(curve.label);
   }
 
-  cursorPlot = chart->AddPlot(vtkChart::LINE);
-  cursorPlot->SetInputData(cursorTable, "percent", "angle");
-  cursorPlot->SetColor(0, 0, 0, 255);
-  cursorPlot->SetWidth(1.5);
-  cursorPlot->SetLegendVisibility(false);
-  cursorTable->SetNumberOfRows(2);
+  // The cursor: a black line over the plot area, drawn after the snapshot is taken.
+  snapshotHook->callback = [this](vtkRenderer* target) { takeSnapshot(target); };
+  renderer->AddViewProp(snapshotHook);
+  vtkNew<vtkPoints> ends;
+  ends->SetNumberOfPoints(2);
+  cursorLine->SetPoints(ends);
+  vtkNew<vtkCellArray> segment;
+  const vtkIdType ids[2] = {0, 1};
+  segment->InsertNextCell(2, ids);
+  cursorLine->SetLines(segment);
+  vtkNew<vtkPolyDataMapper2D> cursorMapper; // points in viewport pixels
+  cursorMapper->SetInputData(cursorLine);
+  cursorActor->SetMapper(cursorMapper);
+  cursorActor->GetProperty()->SetColor(0.0, 0.0, 0.0);
+  cursorActor->GetProperty()->SetLineWidth(1.5);
+  renderer->AddActor2D(cursorActor);
+
+  snapshot->InterpolateOff(); // one texel per pixel: the snapshot is the chart, unfiltered
+  snapshot->RepeatOff();
+  snapshot->EdgeClampOn();
+  vtkNew<vtkCallbackCommand> onStart;
+  onStart->SetClientData(this);
+  onStart->SetCallback([](vtkObject*, unsigned long, void* self, void*) {
+    static_cast<Impl*>(self)->beforeRender();
+  });
+  renderer->AddObserver(vtkCommand::StartEvent, onStart);
 }
 
 int GaitChart::Impl::cycleToShow(int index) const {
@@ -215,7 +291,61 @@ void GaitChart::Impl::fillCycle(int showCycle) {
   fillShading();
 }
 
+void GaitChart::Impl::beforeRender() {
+  const int* size = renderer->GetSize();
+  SnapshotKey key{size[0], size[1], cycle, content};
+  vtkRenderWindow* window = renderer->GetRenderWindow();
+  // Multisampled windows would need a resolve before the read-back: paint live there.
+  const bool cacheable = window && window->GetMultiSamples() == 0 && size[0] > 0 && size[1] > 0;
+  const bool useSnapshot = cacheable && haveSnapshot && key == snapshotKey;
+  contextActor->SetVisibility(!useSnapshot);
+  title->SetVisibility(!useSnapshot);
+  renderer->SetTexturedBackground(useSnapshot);
+  paintingKey = key;
+  snapshotHook->callback = nullptr;
+  if (!useSnapshot && cacheable)
+    snapshotHook->callback = [this](vtkRenderer* target) { takeSnapshot(target); };
+  placeCursor();
+}
+
+void GaitChart::Impl::takeSnapshot(vtkRenderer* target) {
+  // The chart was just painted for paintingKey: its axes give the plot area, and the
+  // viewport's pixels (read back from the frame being drawn) become the snapshot.
+  vtkAxis* bottom = chart->GetAxis(vtkAxis::BOTTOM);
+  vtkAxis* left = chart->GetAxis(vtkAxis::LEFT);
+  plotArea = {bottom->GetPoint1()[0], bottom->GetPoint2()[0], left->GetPoint1()[1],
+              left->GetPoint2()[1]};
+  const int* origin = target->GetOrigin();
+  const int* size = target->GetSize();
+  vtkNew<vtkUnsignedCharArray> pixels;
+  if (target->GetRenderWindow()->GetRGBACharPixelData(origin[0], origin[1], origin[0] + size[0] - 1,
+                                                      origin[1] + size[1] - 1, 0, pixels) == 0)
+    return; // read failed: stay live
+  for (vtkIdType i = 0; i < pixels->GetNumberOfTuples(); ++i)
+    pixels->SetComponent(i, 3, 255); // an opaque background, whatever the blending left in alpha
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(size[0], size[1], 1);
+  image->GetPointData()->SetScalars(pixels);
+  snapshot->SetInputData(image);
+  renderer->SetBackgroundTexture(snapshot);
+  snapshotKey = paintingKey;
+  haveSnapshot = true;
+  placeCursor();
+}
+
+void GaitChart::Impl::placeCursor() {
+  cursorActor->SetVisibility(cursor.has_value() && plotArea[1] > plotArea[0]);
+  if (!cursor)
+    return;
+  const double x = plotArea[0] + (*cursor / 100.0) * (plotArea[1] - plotArea[0]);
+  vtkPoints* ends = cursorLine->GetPoints();
+  ends->SetPoint(0, x, plotArea[2], 0.0);
+  ends->SetPoint(1, x, plotArea[3], 0.0);
+  ends->Modified();
+}
+
 void GaitChart::Impl::fillShading() {
+  ++content;
   for (Side side : detail::kSides) {
     const auto s = static_cast<std::size_t>(side);
     auto& intervals = shaded[s];
@@ -271,13 +401,7 @@ void GaitChart::Impl::update() {
   cursor.reset();
   if (frame.state != 0)
     cursor = frame.cyclePercent;
-  const double x = cursor.value_or(0.0);
-  cursorTable->SetValue(0, 0, x);
-  cursorTable->SetValue(0, 1, yMin);
-  cursorTable->SetValue(1, 0, x);
-  cursorTable->SetValue(1, 1, yMax);
-  cursorTable->Modified();
-  cursorPlot->SetVisible(cursor.has_value());
+  placeCursor();
 }
 
 GaitChart::GaitChart(std::span<const FrameData> frames, const GaitModel& model)
