@@ -162,16 +162,20 @@ void OffscreenScene::setSingularThreshold(double threshold) {
     s.workspace->setSingularThreshold(threshold);
 }
 
-vtkSmartPointer<vtkImageData> OffscreenScene::capture() {
-  impl_->window->Render();
+vtkSmartPointer<vtkImageData> captureWindow(vtkRenderWindow* window) {
+  window->Render();
   vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(impl_->window);
+  grab->SetInput(window);
   grab->SetInputBufferTypeToRGB();
   grab->ReadFrontBufferOff(); // front-buffer reads under Mesa llvmpipe can come back black
   grab->Update();
   auto image = vtkSmartPointer<vtkImageData>::New();
   image->DeepCopy(grab->GetOutput());
   return image;
+}
+
+vtkSmartPointer<vtkImageData> OffscreenScene::capture() {
+  return captureWindow(impl_->window);
 }
 
 void OffscreenScene::writePng(const std::filesystem::path& path) {

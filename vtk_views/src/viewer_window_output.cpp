@@ -5,7 +5,6 @@
 #include <vtkCamera.h>
 #include <vtkImageData.h>
 #include <vtkTextActor.h>
-#include <vtkWindowToImageFilter.h>
 
 #include "gaitscope_views/atomic_file.h"
 #include "gaitscope_views/detj_field_view.h"
@@ -25,15 +24,7 @@ vtkCamera* ViewerWindow::Impl::skeletonCamera() const {
 
 vtkSmartPointer<vtkImageData> ViewerWindow::Impl::capture() {
   sync();
-  window->Render();
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(window);
-  grab->SetInputBufferTypeToRGB();
-  grab->ReadFrontBufferOff(); // front-buffer reads under Mesa llvmpipe can come back black
-  grab->Update();
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->DeepCopy(grab->GetOutput());
-  return image;
+  return captureWindow(window);
 }
 
 fs::path ViewerWindow::Impl::saveScreenshot() {

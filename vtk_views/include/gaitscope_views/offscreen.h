@@ -68,4 +68,8 @@ private:
 /// Writes an RGB image as PNG; throws std::runtime_error on failure.
 void writePngImage(vtkImageData* image, const std::filesystem::path& path);
 
+/// Renders `window` and copies its back buffer as an RGB image (front-buffer reads under
+/// Mesa llvmpipe can come back black).
+vtkSmartPointer<vtkImageData> captureWindow(vtkRenderWindow* window);
+
 } // namespace gaitscope::views
