@@ -2,7 +2,9 @@
 // Private helpers shared by the view pipelines: colours, text, camera framing, and the
 // few per-frame facts the views derive from FrameData (never kinematics).
 
+#include <algorithm>
 #include <array>
+#include <cstddef>
 #include <span>
 #include <string>
 
@@ -52,6 +54,11 @@ glm::dvec2 kneeRelativeToHipSagittal(const FrameData& frame, Side side);
 
 /// A text actor with VTK's compiled-in Arial, placed in normalized viewport coordinates.
 vtkSmartPointer<vtkTextActor> makeText(double x, double y, int fontSize, bool bold = false);
+
+/// A frame index clamped into 0…frameCount − 1 (0 for an empty walk): every view's setFrame.
+inline int clampFrame(int index, std::size_t frameCount) {
+  return std::clamp(index, 0, std::max(static_cast<int>(frameCount) - 1, 0));
+}
 /// A view title at the top-left of its viewport.
 vtkSmartPointer<vtkTextActor> makeTitle(const std::string& title);
 /// A smaller note just below the title, placed in pixels from the viewport's top-left

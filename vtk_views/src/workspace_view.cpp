@@ -250,8 +250,7 @@ vtkRenderer* WorkspaceView::renderer() const {
 }
 
 void WorkspaceView::setFrame(int index) {
-  const int last = static_cast<int>(impl_->frames.size()) - 1;
-  impl_->current = std::clamp(index, 0, std::max(last, 0));
+  impl_->current = detail::clampFrame(index, impl_->frames.size());
   impl_->update();
 }
 
