@@ -109,13 +109,42 @@ void BM_DashboardFrame(benchmark::State& state) {
     frame = (frame + 1) % static_cast<int>(w.frames.size());
   }
   state.SetItemsProcessed(state.iterations());
-  // Window order: header, skeleton, chart, det J field, workspace, readout.
-  const char* names[] = {"header_ms", "skeleton_ms",  "chart_ms",
-                         "detj_ms",   "workspace_ms", "readout_ms"};
+  // Window order (Dashboard::addToWindow): chart, det J field, workspace, header, skeleton,
+  // readout.
+  const char* names[] = {"chart_ms",  "detj_ms",     "workspace_ms",
+                         "header_ms", "skeleton_ms", "readout_ms"};
   for (std::size_t i = 0; i < clock.size() && i < std::size(names); ++i)
     state.counters[names[i]] = clock.meanMs(i, static_cast<double>(state.iterations()));
 }
 BENCHMARK(BM_DashboardFrame)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+
+// Marginal wall cost of each dashboard viewport: the same frame loop with renderer `range(0)`
+// (window order) not drawn. Unlike the *_ms counters this includes the software
+// rasteriser's share, which runs on its own threads and is paid in WaitForCompletion().
+void BM_DashboardWithoutRenderer(benchmark::State& state) {
+  if (!haveDisplay(state))
+    return;
+  const Walk& w = walk();
+  gaitscope::views::OffscreenScene scene(gaitscope::views::ViewKind::Dashboard, w.frames, w.model,
+                                         kWidth, kHeight);
+  const char* names[] = {"chart", "detj", "workspace", "header", "skeleton", "readout"};
+  const auto skipped = static_cast<int>(state.range(0));
+  state.SetLabel(std::string("without ") + names[skipped]);
+  vtkRendererCollection* renderers = scene.window()->GetRenderers();
+  static_cast<vtkRenderer*>(renderers->GetItemAsObject(skipped))->DrawOff();
+  scene.window()->Render();
+  int frame = 0;
+  for (auto _ : state) {
+    scene.setFrame(frame);
+    scene.window()->Render();
+    scene.window()->WaitForCompletion();
+    frame = (frame + 1) % static_cast<int>(w.frames.size());
+  }
+}
+BENCHMARK(BM_DashboardWithoutRenderer)
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(2.0)
+    ->DenseRange(0, 5);
 
 // Where the dashboard's time goes: each view alone, full window, same update + render.
 void BM_SingleViewFrame(benchmark::State& state) {
@@ -139,6 +168,25 @@ BENCHMARK(BM_SingleViewFrame)
     ->MinTime(2.0)
     ->DenseRange(static_cast<int>(gaitscope::views::ViewKind::Skeleton),
                  static_cast<int>(gaitscope::views::ViewKind::Workspace));
+
+// The fixed cost of a frame: a window of the same size with one empty renderer (clear, blit,
+// WaitForCompletion). Both the dashboard and the bare scene pay it.
+void BM_EmptyWindow(benchmark::State& state) {
+  if (!haveDisplay(state))
+    return;
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  window->SetMultiSamples(0);
+  window->SetSize(kWidth, kHeight);
+  vtkNew<vtkRenderer> renderer;
+  window->AddRenderer(renderer);
+  window->Render();
+  for (auto _ : state) {
+    window->Render();
+    window->WaitForCompletion();
+  }
+}
+BENCHMARK(BM_EmptyWindow)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 void BM_BareSpheresAndTubes(benchmark::State& state) {
   if (!haveDisplay(state))

@@ -75,12 +75,13 @@ INSTANTIATE_TEST_SUITE_P(Views, ViewImage, ::testing::ValuesIn(kCases),
                            return std::string(info.param.name);
                          });
 
-// The chart is painted once per cycle, threshold and size and then drawn from a snapshot
-// with only the cursor moving (gait_chart.cpp). A scene that has already shown earlier
-// frames of the cycle must still match the same baselines as a first render.
+// The chart, the det J field and the workspace map paint their static layer once per
+// content and size change, then restore it from a snapshot with only the cursor or markers
+// drawn live (viewport_snapshot.h). A scene that has already shown earlier frames must still
+// match the same baselines as a first render.
 class ViewImageAnimated : public ::testing::TestWithParam<ImageCase> {};
 
-TEST_P(ViewImageAnimated, MatchesBaselineFromTheChartSnapshot) {
+TEST_P(ViewImageAnimated, MatchesBaselineFromTheSnapshot) {
   const ImageCase& c = GetParam();
   std::string why;
   ASSERT_TRUE(views::displayAvailable(&why)) << "needs an X display (" << why << ")";
@@ -91,7 +92,7 @@ TEST_P(ViewImageAnimated, MatchesBaselineFromTheChartSnapshot) {
   ASSERT_EQ(walk.frames[*frame - 3].cycle, walk.frames[*frame].cycle);
   views::OffscreenScene scene(c.view, walk.frames, walk.model, c.width, c.height);
   scene.setDisplayMode(c.mode);
-  for (int earlier : {*frame - 3, *frame - 1}) { // the first paints live, the second snapshots
+  for (int earlier : {*frame - 3, *frame - 1}) { // paints live and snapshots, then restores
     scene.setFrame(earlier);
     scene.window()->Render();
   }
@@ -99,22 +100,25 @@ TEST_P(ViewImageAnimated, MatchesBaselineFromTheChartSnapshot) {
   EXPECT_TRUE(matchesBaseline(scene.capture(), c.name));
 }
 
-const ImageCase kChartCases[] = {kCases[3], kCases[6], kCases[7]};
-INSTANTIATE_TEST_SUITE_P(Views, ViewImageAnimated, ::testing::ValuesIn(kChartCases),
+const ImageCase kSnapshotCases[] = {kCases[3], kCases[4], kCases[5], kCases[6], kCases[7]};
+INSTANTIATE_TEST_SUITE_P(Views, ViewImageAnimated, ::testing::ValuesIn(kSnapshotCases),
                          [](const ::testing::TestParamInfo<ImageCase>& info) {
                            return std::string(info.param.name);
                          });
 
-// A threshold change after the snapshot repaints the shading: the image equals a fresh
-// chart built at that threshold.
-TEST(ViewImageThreshold, ChartSnapshotFollowsAThresholdChange) {
+// A threshold change after the snapshot repaints the band: the image equals a fresh view
+// built at that threshold, and differs from the view at the old threshold.
+class SnapshotThreshold : public ::testing::TestWithParam<ViewKind> {};
+
+TEST_P(SnapshotThreshold, FollowsAThresholdChange) {
+  const ViewKind kind = GetParam();
   std::string why;
   ASSERT_TRUE(views::displayAvailable(&why)) << "needs an X display (" << why << ")";
   const DefaultWalk& walk = defaultWalk();
   const auto frame = views::frameAtCyclePercent(walk.frames, 55.0);
   ASSERT_TRUE(frame.has_value());
-  const double wider = 3.0 * walk.model.singularThreshold();
-  views::OffscreenScene animated(ViewKind::Chart, walk.frames, walk.model, 400, 300);
+  const double wider = 5.0 * walk.model.singularThreshold();
+  views::OffscreenScene animated(kind, walk.frames, walk.model, 400, 300);
   animated.setFrame(*frame - 1);
   animated.window()->Render();
   animated.window()->Render(); // now drawn from the snapshot
@@ -122,7 +126,7 @@ TEST(ViewImageThreshold, ChartSnapshotFollowsAThresholdChange) {
   animated.setFrame(*frame);
   animated.window()->Render(); // repainted at the new threshold, new snapshot
   const auto fromSnapshot = animated.capture();
-  views::OffscreenScene fresh(ViewKind::Chart, walk.frames, walk.model, 400, 300);
+  views::OffscreenScene fresh(kind, walk.frames, walk.model, 400, 300);
   fresh.setSingularThreshold(wider);
   fresh.setFrame(*frame);
   const auto live = fresh.capture();
@@ -132,8 +136,8 @@ TEST(ViewImageThreshold, ChartSnapshotFollowsAThresholdChange) {
   difference->SetThreshold(kChannelTolerance);
   difference->Update();
   EXPECT_LE(difference->GetThresholdedError(), kMaxThresholdedError);
-  // And the wider band really changed the picture (the shading is wider).
-  views::OffscreenScene regular(ViewKind::Chart, walk.frames, walk.model, 400, 300);
+  // And the wider band really changed the picture.
+  views::OffscreenScene regular(kind, walk.frames, walk.model, 400, 300);
   regular.setFrame(*frame);
   vtkNew<vtkImageDifference> changed;
   changed->SetInputData(regular.capture());
@@ -142,6 +146,12 @@ TEST(ViewImageThreshold, ChartSnapshotFollowsAThresholdChange) {
   changed->Update();
   EXPECT_GT(changed->GetThresholdedError(), kMaxThresholdedError);
 }
+
+INSTANTIATE_TEST_SUITE_P(Views, SnapshotThreshold,
+                         ::testing::Values(ViewKind::Chart, ViewKind::DetJ, ViewKind::Workspace),
+                         [](const ::testing::TestParamInfo<ViewKind>& info) {
+                           return std::string(views::toString(info.param));
+                         });
 
 } // namespace
 } // namespace gaitscope::testing

@@ -10,6 +10,7 @@
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 
+#include "fixed_pitch_text.h"
 #include "gaitscope_views/detj_field_view.h"
 #include "gaitscope_views/gait_chart.h"
 #include "gaitscope_views/skeleton_view.h"
@@ -50,8 +51,9 @@ struct Dashboard::Impl {
   std::unique_ptr<WorkspaceView> workspace;
   vtkNew<vtkRenderer> header;
   vtkNew<vtkRenderer> readout;
-  vtkSmartPointer<vtkTextActor> headerLine;
-  std::array<vtkSmartPointer<vtkTextActor>, 2> legLines;
+  // Live text: drawn from glyph atlases, no FreeType per frame (see fixed_pitch_text.h).
+  std::unique_ptr<detail::FixedPitchText> headerLine;
+  std::array<std::unique_ptr<detail::FixedPitchText>, 2> legLines;
   vtkSmartPointer<vtkTextActor> thresholdLine;
   std::string headerText, readoutText;
 
@@ -76,7 +78,7 @@ void Dashboard::Impl::updateText() {
         f.frame, static_cast<int>(frames.size()) - 1, f.time, f.state, f.cycle, f.cyclePercent,
         f.direction > 0 ? "+x" : "-x");
   headerText = text;
-  headerLine->SetInput(text);
+  headerLine->setText(text);
 
   readoutText.clear();
   for (Side side : detail::kSides) {
@@ -87,12 +89,10 @@ void Dashboard::Impl::updateText() {
         "%s leg%s\n |det J| = %.4f m\xc2\xb2\n |sin zeta|  = %.4f\n cond J  = %s\n IK branch: %s",
         side == Side::Right ? "Right" : "Left", singular ? "  SINGULAR" : "", std::abs(leg.detJ),
         leg.absSinKnee, formatCondition(leg.conditionNumber).c_str(), toString(leg.branch));
-    legLines[static_cast<std::size_t>(side)]->SetInput(text);
     // The singular leg's block turns the highlight colour (bold), like its bones.
-    vtkTextProperty* property = legLines[static_cast<std::size_t>(side)]->GetTextProperty();
-    const auto& rgb = singular ? detail::kSingularColour : detail::legColour(side);
-    property->SetColor(rgb[0], rgb[1], rgb[2]);
-    property->SetBold(singular);
+    auto& line = *legLines[static_cast<std::size_t>(side)];
+    line.setStyle({singular ? detail::kSingularColour : detail::legColour(side), singular});
+    line.setText(text);
     readoutText += std::string(text) + "\n";
   }
   std::snprintf(text, sizeof text, "singular: |sin zeta| < %.3g", threshold);
@@ -110,19 +110,18 @@ Dashboard::Dashboard(std::span<const FrameData> frames, const GaitModel& model)
   d.workspace = std::make_unique<WorkspaceView>(frames, model);
 
   d.header->SetBackground(0.16, 0.18, 0.22);
-  d.headerLine = detail::makeText(0.01, 0.5, 16, true);
-  d.headerLine->GetTextProperty()->SetVerticalJustificationToCentered();
-  d.headerLine->GetTextProperty()->SetColor(1.0, 1.0, 1.0);
-  d.header->AddActor2D(d.headerLine);
+  d.headerLine = std::make_unique<detail::FixedPitchText>(14, 0.01, 0.5,
+                                                          detail::FixedPitchText::Anchor::Middle);
+  d.headerLine->setStyle({{1.0, 1.0, 1.0}, true});
+  d.header->AddActor2D(d.headerLine->actor());
 
   d.readout->SetBackground(1.0, 1.0, 1.0);
   d.readout->AddActor2D(detail::makeTitle("Readout per leg"));
   for (Side side : detail::kSides) {
-    auto line = detail::makeText(0.04, side == Side::Right ? 0.86 : 0.46, 13);
-    line->GetTextProperty()->SetFontFamilyToCourier();
-    line->GetTextProperty()->SetVerticalJustificationToTop();
-    d.readout->AddActor2D(line);
-    d.legLines[static_cast<std::size_t>(side)] = line;
+    auto line = std::make_unique<detail::FixedPitchText>(
+        13, 0.04, side == Side::Right ? 0.86 : 0.46, detail::FixedPitchText::Anchor::Top);
+    d.readout->AddActor2D(line->actor());
+    d.legLines[static_cast<std::size_t>(side)] = std::move(line);
   }
   d.thresholdLine = detail::makeText(0.04, 0.03, 12);
   d.readout->AddActor2D(d.thresholdLine);
@@ -133,13 +132,12 @@ Dashboard::~Dashboard() = default;
 
 void Dashboard::addToWindow(vtkRenderWindow* window) const {
   const Impl& d = *impl_;
+  // The views drawn from snapshots come first: copying a snapshot into the window waits
+  // for everything already drawn in this frame (software GL copies synchronously).
   const std::pair<vtkRenderer*, std::array<double, 4>> layout[] = {
-      {d.header, kHeaderViewport},
-      {d.skeleton->renderer(), kSkeletonViewport},
-      {d.chart->renderer(), kChartViewport},
-      {d.detJ->renderer(), kDetJViewport},
-      {d.workspace->renderer(), kWorkspaceViewport},
-      {d.readout, kReadoutViewport}};
+      {d.chart->renderer(), kChartViewport},         {d.detJ->renderer(), kDetJViewport},
+      {d.workspace->renderer(), kWorkspaceViewport}, {d.header, kHeaderViewport},
+      {d.skeleton->renderer(), kSkeletonViewport},   {d.readout, kReadoutViewport}};
   for (const auto& [renderer, viewport] : layout) {
     renderer->SetViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
     window->AddRenderer(renderer);

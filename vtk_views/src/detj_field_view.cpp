@@ -19,15 +19,17 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
+#include <vtkPropCollection.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
 #include <vtkScalarBarActor.h>
-#include <vtkSphereSource.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 
 #include "gaitscope/kinematics.h"
 #include "view_support.h"
+#include "viewport_snapshot.h"
+#include "world_overlay.h"
 
 namespace gaitscope::views {
 namespace {
@@ -35,7 +37,7 @@ constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 constexpr double kMarkerRadiusDeg = 2.2;
 // Depths (world z) that keep the overlays in front of the field under the −z camera.
-constexpr double kContourZ = 0.4, kTrajectoryZ = 0.6, kMarkerZ = 1.0;
+constexpr double kContourZ = 0.4, kTrajectoryZ = 0.6;
 } // namespace
 
 struct DetJFieldView::Impl {
@@ -52,8 +54,11 @@ struct DetJFieldView::Impl {
   vtkNew<vtkImageData> fieldRgb; // det J through the colour map, band tinted
   vtkSmartPointer<vtkColorTransferFunction> fieldColourMap;
   std::array<vtkNew<vtkPolyData>, 2> trajectories;
-  std::array<vtkNew<vtkActor>, 2> markers;
   vtkSmartPointer<vtkTextActor> bandLabel;
+  // Everything but the current points is the same picture from frame to frame: drawn once,
+  // then restored from a snapshot; the points are overlays drawn over it.
+  std::unique_ptr<detail::ViewportSnapshot> snapshot;
+  std::array<std::unique_ptr<detail::WorldDisc>, 2> markers;
 
   void build(const GaitModel& model);
   void buildField();
@@ -126,16 +131,6 @@ void DetJFieldView::Impl::build(const GaitModel& model) {
     actor->GetProperty()->SetLineWidth(side == Side::Right ? 2.5 : 1.5);
     actor->GetProperty()->LightingOff();
     renderer->AddActor(actor);
-
-    vtkNew<vtkSphereSource> marker;
-    marker->SetRadius(kMarkerRadiusDeg);
-    marker->SetThetaResolution(20);
-    vtkNew<vtkPolyDataMapper> markerMapper;
-    markerMapper->SetInputConnection(marker->GetOutputPort());
-    markers[s]->SetMapper(markerMapper);
-    markers[s]->GetProperty()->SetColor(rgb[0], rgb[1], rgb[2]);
-    markers[s]->GetProperty()->LightingOff();
-    renderer->AddActor(markers[s]);
   }
 
   auto bar = detail::makeScalarBar("det J (m\xc2\xb2)");
@@ -152,6 +147,17 @@ void DetJFieldView::Impl::build(const GaitModel& model) {
   renderer->AddActor2D(bandLabel);
   detail::frameRectangleOnEveryRender(renderer, thetaMin, thetaMax, zetaMin, zetaMax, 0.23, 0.21,
                                       0.15, 0.16);
+
+  snapshot = std::make_unique<detail::ViewportSnapshot>(renderer);
+  vtkPropCollection* layer = renderer->GetViewProps();
+  layer->InitTraversal();
+  while (vtkProp* prop = layer->GetNextProp())
+    snapshot->addStaticProp(prop);
+  for (Side side : detail::kSides) {
+    auto& marker = markers[static_cast<std::size_t>(side)];
+    marker = std::make_unique<detail::WorldDisc>(kMarkerRadiusDeg);
+    renderer->AddActor2D(marker->actor());
+  }
 }
 
 void DetJFieldView::Impl::buildField() {
@@ -198,6 +204,8 @@ void DetJFieldView::Impl::recolour() {
 }
 
 void DetJFieldView::Impl::updateBand() {
+  if (snapshot)
+    snapshot->invalidate();
   bandContour->SetValue(0, threshold);
   const double edge = std::asin(std::clamp(threshold, 0.0, 1.0)) * kDegPerRad;
   recolour();
@@ -213,12 +221,10 @@ void DetJFieldView::Impl::update() {
   const FrameData& frame = frames[static_cast<std::size_t>(current)];
   for (Side side : detail::kSides) {
     const LegFrame& l = frame.leg(side);
-    auto& marker = markers[static_cast<std::size_t>(side)];
-    marker->SetPosition(l.hipAngle * kDegPerRad, l.kneeFlexion * kDegPerRad, kMarkerZ);
     const bool singular = detail::isSingular(frame, side, threshold);
-    marker->SetScale(singular ? 1.6 : 1.0);
-    const auto& rgb = singular ? detail::kSingularColour : detail::legColour(side);
-    marker->GetProperty()->SetColor(rgb[0], rgb[1], rgb[2]);
+    markers[static_cast<std::size_t>(side)]->place(
+        {l.hipAngle * kDegPerRad, l.kneeFlexion * kDegPerRad}, singular ? 1.6 : 1.0,
+        singular ? detail::kSingularColour : detail::legColour(side));
   }
 }
 
@@ -251,6 +257,12 @@ void DetJFieldView::setSingularThreshold(double threshold) {
   impl_->update();
 }
 
+bool DetJFieldView::fieldCovers(double x, double y) const {
+  double bounds[6];
+  impl_->field->GetBounds(bounds);
+  return x >= bounds[0] && x <= bounds[1] && y >= bounds[2] && y <= bounds[3];
+}
+
 double DetJFieldView::fieldValueAt(double thetaDeg, double zetaDeg) const {
   const vtkIdType id = impl_->field->FindPoint(thetaDeg, zetaDeg, 0.0);
   if (id < 0)
@@ -267,8 +279,7 @@ int DetJFieldView::trajectoryPointCount(Side side) const {
 }
 
 glm::dvec2 DetJFieldView::currentPointDeg(Side side) const {
-  const double* p = impl_->markers[static_cast<std::size_t>(side)]->GetPosition();
-  return {p[0], p[1]};
+  return impl_->markers[static_cast<std::size_t>(side)]->centre();
 }
 
 std::vector<double> DetJFieldView::bandContourZetaDeg() const {

@@ -8,16 +8,13 @@
 
 #include <vtkActor2D.h>
 #include <vtkAxis.h>
-#include <vtkCallbackCommand.h>
 #include <vtkCellArray.h>
 #include <vtkChartLegend.h>
 #include <vtkChartXY.h>
 #include <vtkContextActor.h>
 #include <vtkContextScene.h>
 #include <vtkDoubleArray.h>
-#include <vtkImageData.h>
 #include <vtkNew.h>
-#include <vtkObjectFactory.h>
 #include <vtkPen.h>
 #include <vtkPlot.h>
 #include <vtkPlotArea.h>
@@ -26,16 +23,14 @@
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper2D.h>
 #include <vtkProperty2D.h>
-#include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkStringArray.h>
 #include <vtkTable.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
-#include <vtkTexture.h>
-#include <vtkUnsignedCharArray.h>
 
 #include "view_support.h"
+#include "viewport_snapshot.h"
 
 namespace gaitscope::views {
 namespace {
@@ -62,30 +57,6 @@ void styleAxis(vtkAxis* axis, const std::string& title) {
   axis->SetBehavior(vtkAxis::FIXED);
 }
 
-/// Placed after the chart and its title in the renderer's overlay order, it runs a callback
-/// once they are painted (the chart snapshot is taken there, before the cursor is drawn).
-class AfterChartPainted : public vtkProp {
-public:
-  static AfterChartPainted* New();
-  vtkTypeMacro(AfterChartPainted, vtkProp) std::function<void(vtkRenderer*)> callback;
-  int RenderOverlay(vtkViewport* viewport) override {
-    if (callback)
-      if (auto* renderer = vtkRenderer::SafeDownCast(viewport))
-        callback(renderer);
-    return 0;
-  }
-};
-vtkStandardNewMacro(AfterChartPainted);
-
-/// What the chart's pixels depend on besides the cursor: when it changes, the chart is
-/// painted again and a new snapshot taken.
-struct SnapshotKey {
-  int width = 0, height = 0;
-  int cycle = -1;
-  unsigned content = 0; // bumped on every change of the plotted data (cycle, threshold)
-  bool operator==(const SnapshotKey&) const = default;
-};
-
 } // namespace
 
 struct GaitChart::Impl {
@@ -109,22 +80,16 @@ struct GaitChart::Impl {
   // vtkChartXY lays out and paints everything (axes, labels measured by FreeType, legend,
   // curves, shading) on every render, which was most of a dashboard frame under software
   // GL. Only the cursor moves from frame to frame, so the chart is painted once per content
-  // or size change, its pixels become the renderer's background texture, and the cursor is
-  // a 2D line actor over it.
+  // or size change and then copied back from a snapshot (viewport_snapshot.h); the cursor
+  // is a 2D line actor over it.
   vtkSmartPointer<vtkTextActor> title;
-  vtkNew<AfterChartPainted> snapshotHook;
-  vtkNew<vtkTexture> snapshot;
+  std::unique_ptr<detail::ViewportSnapshot> snapshot;
   vtkNew<vtkPolyData> cursorLine;
   vtkNew<vtkActor2D> cursorActor;
-  SnapshotKey snapshotKey; // what the snapshot shows
-  SnapshotKey paintingKey; // what the chart is being painted for (live frame)
-  unsigned content = 0;
-  bool haveSnapshot = false;
   std::array<double, 4> plotArea{0, 0, 0, 0}; // left, right, bottom, top: viewport pixels
 
   void build(const GaitModel& model);
-  void beforeRender();
-  void takeSnapshot(vtkRenderer* target);
+  void readPlotArea();
   void placeCursor();
   int cycleToShow(int index) const;
   void fillCycle(int showCycle);
@@ -230,9 +195,12 @@ void GaitChart::Impl::build(const GaitModel& model) {
     line->SetLabel(curve.label);
   }
 
-  // The cursor: a black line over the plot area, drawn after the snapshot is taken.
-  snapshotHook->callback = [this](vtkRenderer* target) { takeSnapshot(target); };
-  renderer->AddViewProp(snapshotHook);
+  snapshot = std::make_unique<detail::ViewportSnapshot>(renderer);
+  snapshot->addStaticProp(contextActor);
+  snapshot->addStaticProp(title);
+  snapshot->onPaintedLive([this] { readPlotArea(); });
+
+  // The cursor: a black line over the plot area, drawn over the snapshot.
   vtkNew<vtkPoints> ends;
   ends->SetNumberOfPoints(2);
   cursorLine->SetPoints(ends);
@@ -246,16 +214,6 @@ void GaitChart::Impl::build(const GaitModel& model) {
   cursorActor->GetProperty()->SetColor(0.0, 0.0, 0.0);
   cursorActor->GetProperty()->SetLineWidth(1.5);
   renderer->AddActor2D(cursorActor);
-
-  snapshot->InterpolateOff(); // one texel per pixel: the snapshot is the chart, unfiltered
-  snapshot->RepeatOff();
-  snapshot->EdgeClampOn();
-  vtkNew<vtkCallbackCommand> onStart;
-  onStart->SetClientData(this);
-  onStart->SetCallback([](vtkObject*, unsigned long, void* self, void*) {
-    static_cast<Impl*>(self)->beforeRender();
-  });
-  renderer->AddObserver(vtkCommand::StartEvent, onStart);
 }
 
 int GaitChart::Impl::cycleToShow(int index) const {
@@ -291,45 +249,12 @@ void GaitChart::Impl::fillCycle(int showCycle) {
   fillShading();
 }
 
-void GaitChart::Impl::beforeRender() {
-  const int* size = renderer->GetSize();
-  SnapshotKey key{size[0], size[1], cycle, content};
-  vtkRenderWindow* window = renderer->GetRenderWindow();
-  // Multisampled windows would need a resolve before the read-back: paint live there.
-  const bool cacheable = window && window->GetMultiSamples() == 0 && size[0] > 0 && size[1] > 0;
-  const bool useSnapshot = cacheable && haveSnapshot && key == snapshotKey;
-  contextActor->SetVisibility(!useSnapshot);
-  title->SetVisibility(!useSnapshot);
-  renderer->SetTexturedBackground(useSnapshot);
-  paintingKey = key;
-  snapshotHook->callback = nullptr;
-  if (!useSnapshot && cacheable)
-    snapshotHook->callback = [this](vtkRenderer* target) { takeSnapshot(target); };
-  placeCursor();
-}
-
-void GaitChart::Impl::takeSnapshot(vtkRenderer* target) {
-  // The chart was just painted for paintingKey: its axes give the plot area, and the
-  // viewport's pixels (read back from the frame being drawn) become the snapshot.
+void GaitChart::Impl::readPlotArea() {
+  // The chart was just laid out and painted: its axes give the plot area in viewport pixels.
   vtkAxis* bottom = chart->GetAxis(vtkAxis::BOTTOM);
   vtkAxis* left = chart->GetAxis(vtkAxis::LEFT);
   plotArea = {bottom->GetPoint1()[0], bottom->GetPoint2()[0], left->GetPoint1()[1],
               left->GetPoint2()[1]};
-  const int* origin = target->GetOrigin();
-  const int* size = target->GetSize();
-  vtkNew<vtkUnsignedCharArray> pixels;
-  if (target->GetRenderWindow()->GetRGBACharPixelData(origin[0], origin[1], origin[0] + size[0] - 1,
-                                                      origin[1] + size[1] - 1, 0, pixels) == 0)
-    return; // read failed: stay live
-  for (vtkIdType i = 0; i < pixels->GetNumberOfTuples(); ++i)
-    pixels->SetComponent(i, 3, 255); // an opaque background, whatever the blending left in alpha
-  vtkNew<vtkImageData> image;
-  image->SetDimensions(size[0], size[1], 1);
-  image->GetPointData()->SetScalars(pixels);
-  snapshot->SetInputData(image);
-  renderer->SetBackgroundTexture(snapshot);
-  snapshotKey = paintingKey;
-  haveSnapshot = true;
   placeCursor();
 }
 
@@ -345,7 +270,8 @@ void GaitChart::Impl::placeCursor() {
 }
 
 void GaitChart::Impl::fillShading() {
-  ++content;
+  if (snapshot)
+    snapshot->invalidate();
   for (Side side : detail::kSides) {
     const auto s = static_cast<std::size_t>(side);
     auto& intervals = shaded[s];

@@ -28,6 +28,7 @@
 #include <vtkTubeFilter.h>
 #include <vtkUnsignedCharArray.h>
 
+#include "fixed_pitch_text.h"
 #include "knee_colour_map.h"
 #include "skeleton_parts.h"
 #include "view_support.h"
@@ -91,7 +92,7 @@ struct SkeletonView::Impl {
   std::array<vtkNew<vtkPolyData>, 2> trailData;
   std::array<vtkNew<vtkActor>, 2> trailActors;
   vtkSmartPointer<vtkColorTransferFunction> kneeColours;
-  vtkSmartPointer<vtkTextActor> status;
+  std::unique_ptr<detail::FixedPitchText> status; // changes every frame: atlas text
 
   // Derived per frame (kept for the test accessors).
   std::vector<Joint> visibleJoints;
@@ -173,8 +174,8 @@ void SkeletonView::Impl::build(const GaitModel& model) {
   bar->SetLookupTable(kneeColours);
   renderer->AddActor2D(bar);
   renderer->AddActor2D(detail::makeTitle("Skeleton (side view, camera follows the pelvis)"));
-  status = detail::makeText(0.01, 0.02, 12);
-  renderer->AddActor2D(status);
+  status = std::make_unique<detail::FixedPitchText>(12, 0.01, 0.02);
+  renderer->AddActor2D(status->actor());
 
   vtkCamera* camera = renderer->GetActiveCamera();
   camera->ParallelProjectionOn();
@@ -318,7 +319,7 @@ void SkeletonView::Impl::update() {
   char text[160];
   std::snprintf(text, sizeof text, "frame %d   t = %.2f s   state %d", frame.frame, frame.time,
                 frame.state);
-  status->SetInput(text);
+  status->setText(text);
 
   vtkCamera* camera = renderer->GetActiveCamera();
   const double focusX = frame.joint(Joint::Pelvis).x;

@@ -31,13 +31,6 @@ std::optional<std::array<double, 2>> displayToWorldXY(vtkRenderer* renderer, int
   return std::array<double, 2>{w[0] / w[3], w[1] / w[3]};
 }
 
-bool insideVisibleBounds(vtkRenderer* renderer, double x, double y) {
-  double bounds[6];
-  renderer->ComputeVisiblePropBounds(bounds);
-  return bounds[0] <= bounds[1] && x >= bounds[0] && x <= bounds[1] && y >= bounds[2] &&
-         y <= bounds[3];
-}
-
 std::optional<Joint> nearestJoint(vtkRenderer* skeleton, const FrameData& frame, DisplayMode mode,
                                   int x, int y, double maxPixels) {
   if (!skeleton->IsInViewport(x, y))

@@ -15,8 +15,6 @@ namespace gaitscope::views::detail {
 std::array<double, 3> worldToDisplay(vtkRenderer* renderer, double x, double y, double z);
 /// World (x, y) on the z = 0 plane under display pixel (x, y); nullopt outside the viewport.
 std::optional<std::array<double, 2>> displayToWorldXY(vtkRenderer* renderer, int x, int y);
-/// True when (x, y) lies inside the bounds of the renderer's visible 3D props.
-bool insideVisibleBounds(vtkRenderer* renderer, double x, double y);
 
 /// The joint drawn nearest to display pixel (x, y) within `maxPixels`, among those the
 /// display mode shows; overlapping joints (both hips in a side view) go to the nearer one.

@@ -270,12 +270,10 @@ bool ViewerWindow::Impl::pick(int x, int y, bool click) {
                                state.displayMode(), x, y, kJointPickPixels)) {
     state.selectJoint(*joint);
   } else if (const auto w = detail::displayToWorldXY(dashboard->detJField().renderer(), x, y);
-             w &&
-             detail::insideVisibleBounds(dashboard->detJField().renderer(), (*w)[0], (*w)[1])) {
+             w && dashboard->detJField().fieldCovers((*w)[0], (*w)[1])) {
     state.selectDetJPoint((*w)[0], (*w)[1]);
   } else if (const auto m = detail::displayToWorldXY(dashboard->workspace().renderer(), x, y);
-             m &&
-             detail::insideVisibleBounds(dashboard->workspace().renderer(), (*m)[0], (*m)[1])) {
+             m && dashboard->workspace().fieldCovers((*m)[0], (*m)[1])) {
     state.selectWorkspacePoint((*m)[0], (*m)[1]);
   } else {
     return false; // nothing under the cursor: keep showing the last selection

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include <vtkActor.h>
+#include <vtkActor2D.h>
 #include <vtkCellArray.h>
 #include <vtkColorTransferFunction.h>
 #include <vtkContourFilter.h>
@@ -18,20 +19,23 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
+#include <vtkPropCollection.h>
 #include <vtkProperty.h>
+#include <vtkProperty2D.h>
 #include <vtkRegularPolygonSource.h>
 #include <vtkRenderer.h>
 #include <vtkScalarBarActor.h>
-#include <vtkSphereSource.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 
 #include "gaitscope/kinematics.h"
 #include "view_support.h"
+#include "viewport_snapshot.h"
+#include "world_overlay.h"
 
 namespace gaitscope::views {
 namespace {
-constexpr double kContourZ = 0.2, kPathZ = 0.4, kLegZ = 0.6, kMarkerZ = 0.8;
+constexpr double kContourZ = 0.2, kPathZ = 0.4;
 constexpr double kMarkerRadius = 0.025; // metres
 
 /// Knee flexion that puts the foot at distance r from the hip (law of cosines:
@@ -57,7 +61,10 @@ struct WorkspaceView::Impl {
   vtkNew<vtkContourFilter> bandContour;
   std::array<vtkNew<vtkPolyData>, 2> paths;
   std::array<vtkNew<vtkPolyData>, 2> legLines;
-  std::array<vtkNew<vtkActor>, 2> markers;
+  // The field, rings, paths, axes and labels are the same picture from frame to frame:
+  // drawn once, then restored from a snapshot; the legs and feet are overlays over it.
+  std::unique_ptr<detail::ViewportSnapshot> snapshot;
+  std::array<std::unique_ptr<detail::WorldDisc>, 2> markers;
 
   void build(const GaitModel& model);
   void buildField();
@@ -129,32 +136,6 @@ void WorkspaceView::Impl::build(const GaitModel& model) {
     pathActor->GetProperty()->SetLineWidth(1.5);
     pathActor->GetProperty()->LightingOff();
     renderer->AddActor(pathActor);
-
-    vtkNew<vtkPoints> legPoints;
-    legPoints->SetNumberOfPoints(3);
-    vtkNew<vtkCellArray> legCell;
-    const vtkIdType ids[3] = {0, 1, 2};
-    legCell->InsertNextCell(3, ids);
-    legLines[s]->SetPoints(legPoints);
-    legLines[s]->SetLines(legCell);
-    vtkNew<vtkPolyDataMapper> legMapper;
-    legMapper->SetInputData(legLines[s]);
-    vtkNew<vtkActor> legActor;
-    legActor->SetMapper(legMapper);
-    legActor->GetProperty()->SetColor(rgb[0], rgb[1], rgb[2]);
-    legActor->GetProperty()->SetLineWidth(3.0);
-    legActor->GetProperty()->LightingOff();
-    renderer->AddActor(legActor);
-
-    vtkNew<vtkSphereSource> marker;
-    marker->SetRadius(kMarkerRadius);
-    marker->SetThetaResolution(20);
-    vtkNew<vtkPolyDataMapper> markerMapper;
-    markerMapper->SetInputConnection(marker->GetOutputPort());
-    markers[s]->SetMapper(markerMapper);
-    markers[s]->GetProperty()->SetColor(rgb[0], rgb[1], rgb[2]);
-    markers[s]->GetProperty()->LightingOff();
-    renderer->AddActor(markers[s]);
   }
 
   auto bar = detail::makeScalarBar("|det J| (m\xc2\xb2)");
@@ -172,6 +153,32 @@ void WorkspaceView::Impl::build(const GaitModel& model) {
   renderer->AddActor2D(note);
   detail::frameRectangleOnEveryRender(renderer, -extent, extent, -extent, extent, 0.23, 0.21, 0.15,
                                       0.16);
+
+  snapshot = std::make_unique<detail::ViewportSnapshot>(renderer);
+  vtkPropCollection* layer = renderer->GetViewProps();
+  layer->InitTraversal();
+  while (vtkProp* prop = layer->GetNextProp())
+    snapshot->addStaticProp(prop);
+  for (Side side : detail::kSides) {
+    const auto s = static_cast<std::size_t>(side);
+    const auto& rgb = detail::legColour(side);
+    vtkNew<vtkPoints> legPoints;
+    legPoints->SetNumberOfPoints(3);
+    vtkNew<vtkCellArray> legCell;
+    const vtkIdType ids[3] = {0, 1, 2};
+    legCell->InsertNextCell(3, ids);
+    legLines[s]->SetPoints(legPoints);
+    legLines[s]->SetLines(legCell);
+    auto legActor = detail::makeWorldOverlay(legLines[s]);
+    legActor->GetProperty()->SetColor(rgb[0], rgb[1], rgb[2]);
+    legActor->GetProperty()->SetLineWidth(3.0);
+    renderer->AddActor2D(legActor);
+  }
+  for (Side side : detail::kSides) {
+    auto& marker = markers[static_cast<std::size_t>(side)];
+    marker = std::make_unique<detail::WorldDisc>(kMarkerRadius);
+    renderer->AddActor2D(marker->actor());
+  }
 }
 
 void WorkspaceView::Impl::buildField() {
@@ -224,15 +231,14 @@ void WorkspaceView::Impl::update() {
     const glm::dvec2 knee = detail::kneeRelativeToHipSagittal(frame, side);
     const glm::dvec2 foot = detail::footRelativeToHipSagittal(frame, side);
     vtkPoints* points = legLines[s]->GetPoints();
-    points->SetPoint(0, 0.0, 0.0, kLegZ);
-    points->SetPoint(1, knee.x, knee.y, kLegZ);
-    points->SetPoint(2, foot.x, foot.y, kLegZ);
+    points->SetPoint(0, 0.0, 0.0, 0.0);
+    points->SetPoint(1, knee.x, knee.y, 0.0);
+    points->SetPoint(2, foot.x, foot.y, 0.0);
     points->Modified();
-    markers[s]->SetPosition(foot.x, foot.y, kMarkerZ);
+    legLines[s]->Modified();
     const bool singular = detail::isSingular(frame, side, threshold);
-    markers[s]->SetScale(singular ? 1.6 : 1.0);
-    const auto& rgb = singular ? detail::kSingularColour : detail::legColour(side);
-    markers[s]->GetProperty()->SetColor(rgb[0], rgb[1], rgb[2]);
+    markers[s]->place(foot, singular ? 1.6 : 1.0,
+                      singular ? detail::kSingularColour : detail::legColour(side));
   }
 }
 
@@ -261,7 +267,14 @@ int WorkspaceView::frame() const {
 void WorkspaceView::setSingularThreshold(double threshold) {
   impl_->threshold = threshold;
   impl_->bandContour->SetValue(0, threshold);
+  impl_->snapshot->invalidate();
   impl_->update();
+}
+
+bool WorkspaceView::fieldCovers(double x, double y) const {
+  double bounds[6];
+  impl_->field->GetBounds(bounds);
+  return x >= bounds[0] && x <= bounds[1] && y >= bounds[2] && y <= bounds[3];
 }
 
 double WorkspaceView::fieldValueAt(double forward, double up) const {
@@ -276,8 +289,7 @@ int WorkspaceView::footPathPointCount(Side side) const {
 }
 
 glm::dvec2 WorkspaceView::currentFootPosition(Side side) const {
-  const double* p = impl_->markers[static_cast<std::size_t>(side)]->GetPosition();
-  return {p[0], p[1]};
+  return impl_->markers[static_cast<std::size_t>(side)]->centre();
 }
 
 std::pair<double, double> WorkspaceView::ringRadii() const {

@@ -36,6 +36,8 @@ public:
   void setFrame(int index);
   int frame() const;
   void setSingularThreshold(double threshold);
+  /// Whether (θ, ζ) in degrees lies on the drawn field (picking in the viewer).
+  bool fieldCovers(double thetaDeg, double zetaDeg) const;
 
   // Pipeline facts for tests.
   /// det J (m²) stored in the field image at the grid sample nearest to (θ, ζ) in degrees.

@@ -32,6 +32,8 @@ public:
   void setFrame(int index);
   int frame() const;
   void setSingularThreshold(double threshold);
+  /// Whether (forward, up) metres from the hip lies on the drawn map (picking in the viewer).
+  bool fieldCovers(double forward, double up) const;
 
   // Pipeline facts for tests.
   /// |det J| (m²) at the map sample nearest to (forward, up) metres; NaN out of reach.
