@@ -109,13 +109,16 @@ Dashboard::Dashboard(std::span<const FrameData> frames, const GaitModel& model)
   d.detJ = std::make_unique<DetJFieldView>(frames, model);
   d.workspace = std::make_unique<WorkspaceView>(frames, model);
 
+  // Text only: no depth to clear (a scissored clear is a full pass in software GL).
   d.header->SetBackground(0.16, 0.18, 0.22);
+  d.header->PreserveDepthBufferOn();
   d.headerLine = std::make_unique<detail::FixedPitchText>(14, 0.01, 0.5,
                                                           detail::FixedPitchText::Anchor::Middle);
   d.headerLine->setStyle({{1.0, 1.0, 1.0}, true});
   d.header->AddActor2D(d.headerLine->actor());
 
   d.readout->SetBackground(1.0, 1.0, 1.0);
+  d.readout->PreserveDepthBufferOn();
   d.readout->AddActor2D(detail::makeTitle("Readout per leg"));
   for (Side side : detail::kSides) {
     auto line = std::make_unique<detail::FixedPitchText>(

@@ -89,9 +89,10 @@ void ViewportSnapshot::Impl::beforeRender() {
   for (vtkProp* staticProp : staticProps)
     staticProp->SetVisibility(mode != Mode::Restore);
   usedSnapshot = mode == Mode::Restore;
-  // The copy covers the whole viewport: clearing it first would only be more work (and,
-  // for software GL, more rendering to finish before the copy can start).
+  // The copy covers the whole viewport and only overlays follow it, so neither buffer needs
+  // clearing: a scissored clear is one more full pass over the viewport in software GL.
   renderer->SetPreserveColorBuffer(mode == Mode::Restore);
+  renderer->SetPreserveDepthBuffer(mode == Mode::Restore);
 }
 
 void ViewportSnapshot::Impl::atOverlay() {
