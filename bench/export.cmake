@@ -1,8 +1,8 @@
 # Export throughput (frames/s) against a bare vtkXMLPolyDataWriter loop on the same
 # polydata in the same run, and the peak memory of 1 000- vs 100 000-frame exports
-# (measured in a child process). Run: bench/export_bench (see docs/performance.md).
-add_executable(export_bench ${CMAKE_CURRENT_SOURCE_DIR}/export_bench.cpp)
-target_include_directories(export_bench PRIVATE ${PROJECT_SOURCE_DIR}/vtk_views/src)
-target_link_libraries(export_bench PRIVATE gaitscope_views gaitscope_core benchmark::benchmark)
-set_target_properties(export_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-vtk_module_autoinit(TARGETS export_bench MODULES ${VTK_LIBRARIES})
+# (measured in a child process). Run: bench/bench_export (see docs/performance.md).
+add_executable(bench_export ${CMAKE_CURRENT_SOURCE_DIR}/export_bench.cpp)
+target_include_directories(bench_export PRIVATE ${PROJECT_SOURCE_DIR}/vtk_views/src)
+target_link_libraries(bench_export PRIVATE gaitscope_views gaitscope_core benchmark::benchmark)
+set_target_properties(bench_export PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+vtk_module_autoinit(TARGETS bench_export MODULES ${VTK_LIBRARIES})

@@ -93,6 +93,18 @@ private:
   Clock::time_point began_;
 };
 
+// The timed loop of every scene benchmark: the next frame, one render, wait for the GL.
+void renderEveryFrame(benchmark::State& state, gaitscope::views::OffscreenScene& scene) {
+  const auto frames = static_cast<int>(walk().frames.size());
+  int frame = 0;
+  for (auto _ : state) {
+    scene.setFrame(frame);
+    scene.window()->Render();
+    scene.window()->WaitForCompletion();
+    frame = (frame + 1) % frames;
+  }
+}
+
 void BM_DashboardFrame(benchmark::State& state) {
   if (!haveDisplay(state))
     return;
@@ -101,13 +113,7 @@ void BM_DashboardFrame(benchmark::State& state) {
                                          kWidth, kHeight);
   scene.window()->Render(); // first render compiles shaders: not part of a frame
   RendererClock clock(scene.window());
-  int frame = 0;
-  for (auto _ : state) {
-    scene.setFrame(frame);
-    scene.window()->Render();
-    scene.window()->WaitForCompletion();
-    frame = (frame + 1) % static_cast<int>(w.frames.size());
-  }
+  renderEveryFrame(state, scene);
   state.SetItemsProcessed(state.iterations());
   // Window order (Dashboard::addToWindow): chart, det J field, workspace, header, skeleton,
   // readout.
@@ -133,13 +139,7 @@ void BM_DashboardWithoutRenderer(benchmark::State& state) {
   vtkRendererCollection* renderers = scene.window()->GetRenderers();
   static_cast<vtkRenderer*>(renderers->GetItemAsObject(skipped))->DrawOff();
   scene.window()->Render();
-  int frame = 0;
-  for (auto _ : state) {
-    scene.setFrame(frame);
-    scene.window()->Render();
-    scene.window()->WaitForCompletion();
-    frame = (frame + 1) % static_cast<int>(w.frames.size());
-  }
+  renderEveryFrame(state, scene);
 }
 BENCHMARK(BM_DashboardWithoutRenderer)
     ->Unit(benchmark::kMillisecond)
@@ -155,13 +155,7 @@ void BM_SingleViewFrame(benchmark::State& state) {
   state.SetLabel(gaitscope::views::toString(kind));
   gaitscope::views::OffscreenScene scene(kind, w.frames, w.model, kWidth, kHeight);
   scene.window()->Render();
-  int frame = 0;
-  for (auto _ : state) {
-    scene.setFrame(frame);
-    scene.window()->Render();
-    scene.window()->WaitForCompletion();
-    frame = (frame + 1) % static_cast<int>(w.frames.size());
-  }
+  renderEveryFrame(state, scene);
 }
 BENCHMARK(BM_SingleViewFrame)
     ->Unit(benchmark::kMillisecond)

@@ -19,7 +19,6 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
-#include <vtkPropCollection.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
 #include <vtkScalarBarActor.h>
@@ -149,10 +148,7 @@ void DetJFieldView::Impl::build(const GaitModel& model) {
                                       0.15, 0.16);
 
   snapshot = std::make_unique<detail::ViewportSnapshot>(renderer);
-  vtkPropCollection* layer = renderer->GetViewProps();
-  layer->InitTraversal();
-  while (vtkProp* prop = layer->GetNextProp())
-    snapshot->addStaticProp(prop);
+  snapshot->addStaticPropsSoFar();
   for (Side side : detail::kSides) {
     auto& marker = markers[static_cast<std::size_t>(side)];
     marker = std::make_unique<detail::WorldDisc>(kMarkerRadiusDeg);

@@ -12,6 +12,7 @@
 #include <vtkOpenGLRenderWindow.h>
 #include <vtkOpenGLState.h>
 #include <vtkProp.h>
+#include <vtkPropCollection.h>
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
 #include <vtkTextureObject.h>
@@ -199,6 +200,13 @@ ViewportSnapshot::~ViewportSnapshot() {
 void ViewportSnapshot::addStaticProp(vtkProp* prop) {
   if (prop != impl_->prop.Get()) // the snapshot's own prop is never hidden
     impl_->staticProps.emplace_back(prop);
+}
+
+void ViewportSnapshot::addStaticPropsSoFar() {
+  vtkPropCollection* props = impl_->renderer->GetViewProps();
+  props->InitTraversal();
+  while (vtkProp* prop = props->GetNextProp())
+    addStaticProp(prop);
 }
 
 void ViewportSnapshot::invalidate() {

@@ -31,6 +31,8 @@ public:
 
   /// A prop of the static layer: hidden while the snapshot stands in for it.
   void addStaticProp(vtkProp* prop);
+  /// Every prop the renderer holds so far joins the static layer.
+  void addStaticPropsSoFar();
   /// The static layer changed: the next render paints it live and takes a new snapshot.
   void invalidate();
   /// Called right after the static layer was painted live and copied (the chart reads its

@@ -19,7 +19,6 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
-#include <vtkPropCollection.h>
 #include <vtkProperty.h>
 #include <vtkProperty2D.h>
 #include <vtkRegularPolygonSource.h>
@@ -155,10 +154,7 @@ void WorkspaceView::Impl::build(const GaitModel& model) {
                                       0.16);
 
   snapshot = std::make_unique<detail::ViewportSnapshot>(renderer);
-  vtkPropCollection* layer = renderer->GetViewProps();
-  layer->InitTraversal();
-  while (vtkProp* prop = layer->GetNextProp())
-    snapshot->addStaticProp(prop);
+  snapshot->addStaticPropsSoFar();
   for (Side side : detail::kSides) {
     const auto s = static_cast<std::size_t>(side);
     const auto& rgb = detail::legColour(side);
