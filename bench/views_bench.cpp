@@ -31,6 +31,9 @@ constexpr int kWidth = 1280, kHeight = 720;
 // What the dashboard draws as spheres and tubes: 13 joint glyphs, the head, two markers
 // in each of the det J field and the workspace map; 12 bone tubes.
 constexpr int kGlyphSpheres = 13, kActorSpheres = 5, kTubes = 12;
+// The dashboard's renderers in window order (Dashboard::addToWindow).
+constexpr const char* kRendererNames[] = {"chart",  "detj",     "workspace",
+                                          "header", "skeleton", "readout"};
 
 struct Walk {
   gaitscope::GaitModel model{gaitscope::GaitParameters{}};
@@ -115,12 +118,9 @@ void BM_DashboardFrame(benchmark::State& state) {
   RendererClock clock(scene.window());
   renderEveryFrame(state, scene);
   state.SetItemsProcessed(state.iterations());
-  // Window order (Dashboard::addToWindow): chart, det J field, workspace, header, skeleton,
-  // readout.
-  const char* names[] = {"chart_ms",  "detj_ms",     "workspace_ms",
-                         "header_ms", "skeleton_ms", "readout_ms"};
-  for (std::size_t i = 0; i < clock.size() && i < std::size(names); ++i)
-    state.counters[names[i]] = clock.meanMs(i, static_cast<double>(state.iterations()));
+  for (std::size_t i = 0; i < clock.size() && i < std::size(kRendererNames); ++i)
+    state.counters[std::string(kRendererNames[i]) + "_ms"] =
+        clock.meanMs(i, static_cast<double>(state.iterations()));
 }
 BENCHMARK(BM_DashboardFrame)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 
@@ -133,9 +133,8 @@ void BM_DashboardWithoutRenderer(benchmark::State& state) {
   const Walk& w = walk();
   gaitscope::views::OffscreenScene scene(gaitscope::views::ViewKind::Dashboard, w.frames, w.model,
                                          kWidth, kHeight);
-  const char* names[] = {"chart", "detj", "workspace", "header", "skeleton", "readout"};
   const auto skipped = static_cast<int>(state.range(0));
-  state.SetLabel(std::string("without ") + names[skipped]);
+  state.SetLabel(std::string("without ") + kRendererNames[skipped]);
   vtkRendererCollection* renderers = scene.window()->GetRenderers();
   static_cast<vtkRenderer*>(renderers->GetItemAsObject(skipped))->DrawOff();
   scene.window()->Render();

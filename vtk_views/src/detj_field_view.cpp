@@ -254,9 +254,7 @@ void DetJFieldView::setSingularThreshold(double threshold) {
 }
 
 bool DetJFieldView::fieldCovers(double x, double y) const {
-  double bounds[6];
-  impl_->field->GetBounds(bounds);
-  return x >= bounds[0] && x <= bounds[1] && y >= bounds[2] && y <= bounds[3];
+  return detail::imageCovers(impl_->field, x, y);
 }
 
 double DetJFieldView::fieldValueAt(double thetaDeg, double zetaDeg) const {

@@ -8,6 +8,7 @@
 #include <vtkCamera.h>
 #include <vtkColorTransferFunction.h>
 #include <vtkCoordinate.h>
+#include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkProperty2D.h>
 #include <vtkRenderer.h>
@@ -83,6 +84,12 @@ vtkSmartPointer<vtkAxisActor2D> makeAxis(double x1, double y1, double x2, double
 }
 
 } // namespace
+
+bool imageCovers(vtkImageData* image, double x, double y) {
+  double bounds[6];
+  image->GetBounds(bounds);
+  return x >= bounds[0] && x <= bounds[1] && y >= bounds[2] && y <= bounds[3];
+}
 
 glm::dvec2 footRelativeToHipSagittal(const FrameData& frame, Side side) {
   const Joint hip = side == Side::Right ? Joint::HipR : Joint::HipL;

@@ -16,6 +16,7 @@
 
 class vtkActor2D;
 class vtkColorTransferFunction;
+class vtkImageData;
 class vtkRenderer;
 class vtkScalarBarActor;
 class vtkTextActor;
@@ -51,6 +52,9 @@ inline bool isSingular(const FrameData& frame, Side side, double threshold) {
 glm::dvec2 footRelativeToHipSagittal(const FrameData& frame, Side side);
 /// Knee minus hip, same plane.
 glm::dvec2 kneeRelativeToHipSagittal(const FrameData& frame, Side side);
+
+/// Whether world (x, y) lies within the bounds of a 2D image (the fields' picking test).
+bool imageCovers(vtkImageData* image, double x, double y);
 
 /// A text actor with VTK's compiled-in Arial, placed in normalized viewport coordinates.
 vtkSmartPointer<vtkTextActor> makeText(double x, double y, int fontSize, bool bold = false);

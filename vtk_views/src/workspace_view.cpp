@@ -268,9 +268,7 @@ void WorkspaceView::setSingularThreshold(double threshold) {
 }
 
 bool WorkspaceView::fieldCovers(double x, double y) const {
-  double bounds[6];
-  impl_->field->GetBounds(bounds);
-  return x >= bounds[0] && x <= bounds[1] && y >= bounds[2] && y <= bounds[3];
+  return detail::imageCovers(impl_->field, x, y);
 }
 
 double WorkspaceView::fieldValueAt(double forward, double up) const {
