@@ -14,7 +14,7 @@
 
 #include "commands.h"
 #include "gaitscope/walk.h"
-#include "gaitscope_views/export.h"
+#include "gaitscope_export/export.h"
 
 namespace gaitscope::app {
 namespace {

@@ -19,7 +19,7 @@
 #include "gaitscope_views/frame_choice.h"
 #include "gaitscope_views/offscreen.h"
 #include "gaitscope_views/view_options.h"
-#include "gaitscope_views/viewer_animation.h"
+#include "gaitscope_viewer/viewer_animation.h"
 
 namespace gaitscope::app {
 namespace {

@@ -10,8 +10,8 @@
 #include "commands.h"
 #include "gaitscope/walk.h"
 #include "gaitscope_views/offscreen.h"
-#include "gaitscope_views/viewer_state.h"
-#include "gaitscope_views/viewer_window.h"
+#include "gaitscope_viewer/viewer_state.h"
+#include "gaitscope_viewer/viewer_window.h"
 
 namespace gaitscope::app {
 namespace {

@@ -4,7 +4,7 @@ find_package(orocos_kdl REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE) # KDL's public headers include Eigen
 
 # orocos_kdl 1.5 exports only variables (no imported target).
-add_executable(bench_core ${CMAKE_CURRENT_SOURCE_DIR}/core_solver.cpp)
+add_executable(bench_core ${CMAKE_CURRENT_SOURCE_DIR}/core_bench.cpp)
 target_include_directories(bench_core SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
 target_link_libraries(bench_core PRIVATE gaitscope_core benchmark::benchmark
                                          ${orocos_kdl_LIBRARIES} Eigen3::Eigen)

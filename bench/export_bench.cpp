@@ -28,7 +28,7 @@
 #include "export_body.h"
 #include "export_skeleton.h"
 #include "gaitscope/walk.h"
-#include "gaitscope_views/export.h"
+#include "gaitscope_export/export.h"
 
 extern char** environ;
 

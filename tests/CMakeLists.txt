@@ -7,7 +7,8 @@ function(gaitscope_gtest name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+                                             ${PROJECT_SOURCE_DIR}/tests/support)
   target_compile_definitions(${name} PRIVATE
     GAITSCOPE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     GAITSCOPE_BINARY_DIR="${PROJECT_BINARY_DIR}"
@@ -16,8 +17,11 @@ function(gaitscope_gtest name)
                        PROPERTIES TIMEOUT 300)
 endfunction()
 
-# One file per area, so each area registers its own tests.
-file(GLOB GAITSCOPE_TEST_AREAS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cmake)
-foreach(area ${GAITSCOPE_TEST_AREAS})
-  include(${area})
-endforeach()
+# Tests mirror the modules: each folder registers its own tests.
+add_subdirectory(support)
+add_subdirectory(core)
+add_subdirectory(views)
+add_subdirectory(export)
+add_subdirectory(viewer)
+add_subdirectory(cli)
+add_subdirectory(architecture)

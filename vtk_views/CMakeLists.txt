@@ -1,6 +1,7 @@
-# VTK pipelines built from core output. Public headers in include/gaitscope_views/.
-file(GLOB GAITSCOPE_VIEWS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-add_library(gaitscope_views STATIC ${GAITSCOPE_VIEWS_SOURCES})
-target_include_directories(gaitscope_views PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
-                                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(gaitscope_views PUBLIC gaitscope_core ${VTK_LIBRARIES})
+# VTK code built on core output, as three libraries (docs/architecture.md):
+#   views  - pipelines, offscreen rendering, the dashboard (depends on core)
+#   export - ParaView/OpenSim/CSV writers (depends on core; never on the viewer)
+#   viewer - the interactive inspector (depends on views)
+add_subdirectory(views)
+add_subdirectory(export)
+add_subdirectory(viewer)

@@ -2,7 +2,7 @@
 // sin and cos together, for the per-frame path. glibc's sin/cos are correctly rounded over
 // the whole double range and dominate a frame's cost (callgrind: ~64%); joint angles are
 // small, so a Cody–Waite reduction by π/2 and the Cephes minimax polynomials on [−π/4, π/4]
-// give the same values to a few ulp at a fraction of the cost (tests/core_trig_test.cpp).
+// give the same values to a few ulp at a fraction of the cost (tests/core/core_trig_test.cpp).
 
 #include <cmath>
 

@@ -1,0 +1,11 @@
+# The module graph (docs/architecture.md): no source includes across a forbidden edge.
+add_test(NAME architecture_includes
+         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P
+                 ${CMAKE_CURRENT_SOURCE_DIR}/check_includes.cmake)
+# The check itself must catch each kind of violation (a fixture tree with one of each).
+add_test(NAME architecture_includes_detects_violations
+         COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/fixture -P
+                 ${CMAKE_CURRENT_SOURCE_DIR}/check_includes.cmake)
+set_tests_properties(architecture_includes_detects_violations PROPERTIES
+  PASS_REGULAR_EXPRESSION
+  "core/src/uses_vtk.cpp.*vtk_views/views/src/uses_export.cpp.*vtk_views/export/src/uses_viewer.cpp")

@@ -1,0 +1,374 @@
+#include "gaitscope_viewer/viewer_state.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include "gaitscope/walk.h"
+
+namespace gaitscope::views {
+namespace {
+
+constexpr double kMinSpeed = 1.0 / 16.0, kMaxSpeed = 8.0;
+
+std::string format(const char* pattern, auto... values) {
+  char text[512];
+  std::snprintf(text, sizeof text, pattern, values...);
+  return text;
+}
+
+double& field(GaitParameters& p, ViewerParameter which) {
+  switch (which) {
+  case ViewerParameter::ThetaMax:
+    return p.thetaMaxDeg;
+  case ViewerParameter::StepLength:
+    return p.stepLength;
+  case ViewerParameter::LeanC1:
+    return p.lean.c1DegPerS;
+  case ViewerParameter::LeanC2:
+    break;
+  }
+  return p.lean.c2DegPerS2;
+}
+
+const ViewerParameterInfo& info(ViewerParameter which) {
+  return viewerParameters()[static_cast<std::size_t>(which)];
+}
+
+} // namespace
+
+const std::array<ViewerParameterInfo, 4>& viewerParameters() {
+  static const std::array<ViewerParameterInfo, 4> table{{
+      {ViewerParameter::ThetaMax, "theta_max_deg", "theta max (deg)", 5.0, 60.0},
+      {ViewerParameter::StepLength, "step_length", "step length (m)", 0.2, 1.2},
+      {ViewerParameter::LeanC1, "lean.c1", "lean c1 (deg/s)", -300.0, 300.0},
+      {ViewerParameter::LeanC2, "lean.c2", "lean c2 (deg/s^2)", -2000.0, 500.0},
+  }};
+  return table;
+}
+
+ViewerState::ViewerState(const GaitModel& model)
+    : timeline_(std::make_unique<WalkTimeline>(model)), threshold_(model.singularThreshold()) {}
+
+ViewerState::~ViewerState() = default;
+
+const GaitModel& ViewerState::model() const {
+  return timeline_->model();
+}
+std::span<const FrameData> ViewerState::frames() const {
+  return timeline_->frames();
+}
+int ViewerState::frameCount() const {
+  return timeline_->frameCount();
+}
+const FrameData& ViewerState::currentFrame() const {
+  return frames()[static_cast<std::size_t>(frame_)];
+}
+
+bool ViewerState::setFrame(int index) {
+  const int clamped = std::clamp(index, 0, timeline_->lastFrame());
+  const bool changed = clamped != frame_;
+  frame_ = clamped;
+  return changed;
+}
+
+void ViewerState::togglePlaying() {
+  if (!playing_ && frame_ == timeline_->lastFrame())
+    frame_ = 0; // replay
+  playing_ = !playing_;
+  pendingSeconds_ = 0.0;
+  setMessage(playing_ ? "playing" : "paused");
+}
+
+void ViewerState::setPlaying(bool playing) {
+  playing_ = playing;
+  pendingSeconds_ = 0.0;
+}
+
+void ViewerState::faster() {
+  speed_ = std::min(kMaxSpeed, speed_ * 2.0);
+  setMessage(format("speed %gx real time", speed_));
+}
+
+void ViewerState::slower() {
+  speed_ = std::max(kMinSpeed, speed_ / 2.0);
+  setMessage(format("speed %gx real time", speed_));
+}
+
+bool ViewerState::tick(double seconds) {
+  if (!playing_ || !(seconds > 0.0))
+    return false;
+  pendingSeconds_ += seconds * speed_;
+  const double dt = model().parameters().timeStep;
+  const auto steps = static_cast<long long>(std::floor(pendingSeconds_ / dt + 1e-9));
+  if (steps <= 0)
+    return false;
+  pendingSeconds_ = std::max(0.0, pendingSeconds_ - static_cast<double>(steps) * dt);
+  const long long target = std::min<long long>(frame_ + steps, timeline_->lastFrame());
+  const bool changed = setFrame(static_cast<int>(target));
+  if (frame_ == timeline_->lastFrame()) {
+    playing_ = false;
+    pendingSeconds_ = 0.0;
+    setMessage("end of the walk: Left/Right walks on, space replays from the start");
+  }
+  return changed;
+}
+
+void ViewerState::stepForward() {
+  playing_ = false;
+  setFrame(frame_ + 1);
+}
+
+void ViewerState::stepBack() {
+  playing_ = false;
+  setFrame(frame_ - 1);
+}
+
+bool ViewerState::jumpToNextBandEntry() {
+  for (const auto& entry : timeline_->singularBandEntries(threshold_))
+    if (entry.frame > frame_) {
+      playing_ = false;
+      setFrame(entry.frame);
+      selectJoint(entry.side == Side::Right ? Joint::KneeR : Joint::KneeL);
+      setMessage(format("frame %d: the %s knee enters the singular band", entry.frame,
+                        entry.side == Side::Right ? "right" : "left"));
+      return true;
+    }
+  setMessage(format("no entry into the singular band (|sin zeta| < %.2f) after frame %d",
+                    threshold_, frame_));
+  return false;
+}
+
+bool ViewerState::jumpToPreviousBandEntry() {
+  const auto entries = timeline_->singularBandEntries(threshold_);
+  for (auto it = entries.rbegin(); it != entries.rend(); ++it)
+    if (it->frame < frame_) {
+      playing_ = false;
+      setFrame(it->frame);
+      selectJoint(it->side == Side::Right ? Joint::KneeR : Joint::KneeL);
+      setMessage(format("frame %d: the %s knee enters the singular band", it->frame,
+                        it->side == Side::Right ? "right" : "left"));
+      return true;
+    }
+  setMessage(format("no entry into the singular band (|sin zeta| < %.2f) before frame %d",
+                    threshold_, frame_));
+  return false;
+}
+
+bool ViewerState::setFrameAtCyclePercent(int cycle, double percent) {
+  const auto index = timeline_->frameAtCyclePercent(cycle, percent);
+  if (!index)
+    return false;
+  playing_ = false;
+  setFrame(*index);
+  return true;
+}
+
+void ViewerState::toggleStick() {
+  mode_ = mode_ == DisplayMode::Stick ? DisplayMode::Full : DisplayMode::Stick;
+  setMessage(std::string("display: ") + toString(mode_));
+}
+
+void ViewerState::toggleLegs() {
+  mode_ = mode_ == DisplayMode::Legs ? DisplayMode::Full : DisplayMode::Legs;
+  setMessage(std::string("display: ") + toString(mode_));
+}
+
+void ViewerState::raiseThreshold() {
+  const double steps = std::round(threshold_ / kThresholdStep) + 1.0;
+  threshold_ = std::min(kMaxThreshold, steps * kThresholdStep);
+  setMessage(format("singular threshold: |sin zeta| < %.2f", threshold_));
+}
+
+void ViewerState::lowerThreshold() {
+  const double steps = std::round(threshold_ / kThresholdStep) - 1.0;
+  threshold_ = std::max(kThresholdStep, steps * kThresholdStep);
+  setMessage(format("singular threshold: |sin zeta| < %.2f", threshold_));
+}
+
+void ViewerState::toggleHelp() {
+  help_ = !help_;
+}
+
+int ViewerState::direction() const {
+  return timeline_->committedDirection(frame_);
+}
+
+bool ViewerState::reversalPending() const {
+  return timeline_->reversalPending(frame_);
+}
+
+void ViewerState::walkToward(int direction) {
+  const char* name = direction > 0 ? "right (+x)" : "left (-x)";
+  try {
+    switch (timeline_->walkToward(frame_, direction)) {
+    case WalkTimeline::Outcome::Unchanged:
+      setMessage(std::string("already walking ") + name);
+      return;
+    case WalkTimeline::Outcome::Reversing:
+      setMessage(std::string("turning around: stop at the next double stance, turn 180") +
+                 "\xc2\xb0" + ", walk " + name);
+      break;
+    case WalkTimeline::Outcome::Cancelled:
+      setMessage(std::string("keeps walking ") + name + " (reversal cancelled)");
+      break;
+    case WalkTimeline::Outcome::Extended:
+      setMessage(std::string("walking on ") + name);
+      playing_ = true;
+      break;
+    }
+  } catch (const ReachLostError& e) {
+    setMessage(std::string("cannot turn: ") + e.what(), true);
+    return;
+  }
+  replaceWalk();
+}
+
+double ViewerState::parameter(ViewerParameter which) const {
+  GaitParameters p = model().parameters();
+  return field(p, which);
+}
+
+bool ViewerState::setParameter(ViewerParameter which, double value) {
+  GaitParameters candidate = model().parameters();
+  field(candidate, which) = value;
+  try {
+    const GaitModel model(candidate);
+    auto timeline = std::make_unique<WalkTimeline>(model);
+    timeline_ = std::move(timeline);
+  } catch (const ParameterError& e) {
+    std::string text = format("%s = %g rejected, the walk is unchanged:", info(which).key, value);
+    for (const ParameterIssue& issue : e.issues())
+      text += "\n  " + issue.message();
+    setMessage(text, true);
+    return false;
+  } catch (const ReachLostError& e) {
+    setMessage(format("%s = %g: the walk loses reach (%s); the walk is unchanged", info(which).key,
+                      value, e.what()),
+               true);
+    return false;
+  }
+  setMessage(format("%s = %g: walk recomputed (%d frames)", info(which).key, value, frameCount()));
+  replaceWalk();
+  return true;
+}
+
+void ViewerState::replaceWalk() {
+  ++revision_;
+  setFrame(frame_);
+}
+
+void ViewerState::selectJoint(Joint joint) {
+  selection_ = {};
+  selection_.kind = ViewerSelection::Kind::Joint;
+  selection_.joint = joint;
+}
+
+void ViewerState::selectDetJPoint(double thetaDeg, double zetaDeg) {
+  selection_ = {};
+  selection_.kind = ViewerSelection::Kind::DetJField;
+  selection_.thetaDeg = thetaDeg;
+  selection_.zetaDeg = zetaDeg;
+}
+
+void ViewerState::selectWorkspacePoint(double forward, double up) {
+  selection_ = {};
+  selection_.kind = ViewerSelection::Kind::Workspace;
+  selection_.forward = forward;
+  selection_.up = up;
+}
+
+void ViewerState::clearSelection() {
+  selection_ = {};
+}
+
+void ViewerState::setMessage(std::string text, bool error) {
+  message_ = std::move(text);
+  messageIsError_ = error;
+}
+
+std::string ViewerState::statusText() const {
+  const FrameData& f = currentFrame();
+  std::string text = format("%s %gx | %s | walking %s", playing_ ? "PLAYING" : "PAUSED", speed_,
+                            toString(mode_), direction() > 0 ? "+x" : "-x");
+  if (reversalPending())
+    text += ", turning at the next double stance";
+  else if (f.state == 0 && f.frame > 0)
+    text += " (stop / turn)";
+  return text;
+}
+
+KeyResult ViewerState::handleKey(std::string_view key) {
+  if (key == "F1")
+    toggleStick();
+  else if (key == "F2")
+    toggleLegs();
+  else if (key == "Left" || key == "KP_Left")
+    walkToward(-1);
+  else if (key == "Right" || key == "KP_Right")
+    walkToward(+1);
+  else if (key == "space")
+    togglePlaying();
+  else if (key == "period")
+    stepForward();
+  else if (key == "comma")
+    stepBack();
+  else if (key == "bracketright")
+    jumpToNextBandEntry();
+  else if (key == "bracketleft")
+    jumpToPreviousBandEntry();
+  else if (key == "plus" || key == "equal" || key == "KP_Add")
+    raiseThreshold();
+  else if (key == "minus" || key == "KP_Subtract")
+    lowerThreshold();
+  else if (key == "greater")
+    faster();
+  else if (key == "less")
+    slower();
+  else if (key == "Home") {
+    playing_ = false;
+    setFrame(0);
+  } else if (key == "End") {
+    playing_ = false;
+    setFrame(timeline_->lastFrame());
+  } else if (key == "h" || key == "H" || key == "question")
+    toggleHelp();
+  else if (key == "s" || key == "S")
+    return KeyResult::Screenshot;
+  else if (key == "r" || key == "R")
+    return KeyResult::ResetCamera;
+  else if (key == "q" || key == "Q" || key == "Escape") {
+    quit_ = true;
+    return KeyResult::Quit;
+  } else
+    return KeyResult::Ignored;
+  return KeyResult::Handled;
+}
+
+std::string viewerHelpText() {
+  return "gaitscope view: keys\n"
+         "  F1          stick figure (again: full figure)\n"
+         "  F2          legs only (again: full figure)\n"
+         "  Left/Right  walk toward -x/+x; the opposite arrow stops, turns 180 deg\n"
+         "              and walks back (the same arrow again, before the stop: cancel)\n"
+         "  space       play / pause (at the end: replay)\n"
+         "  . / ,       one frame forward / back (pauses)\n"
+         "  ] / [       next / previous entry of a knee into the singular band\n"
+         "  + / -       singular threshold up / down by 0.01 (also = and keypad +/-)\n"
+         "  > / <       playback speed x2 / x0.5\n"
+         "  Home / End  first / last frame\n"
+         "  s           screenshot gaitscope-<frame>.png in the current folder\n"
+         "  r           reset the skeleton camera (zoom)\n"
+         "  h           this help\n"
+         "  q / Esc     quit\n"
+         "mouse\n"
+         "  joint (skeleton)   that leg's theta, zeta, det J, |sin zeta|, cond J, IK branch\n"
+         "  det J field        (theta, zeta) under the cursor and its det J\n"
+         "  workspace map      |det J| where the foot would be\n"
+         "  chart (click/drag) move to that cycle percent\n"
+         "  wheel on skeleton  zoom\n"
+         "  sliders            time; theta max, step length, lean c1, c2 (recomputes)";
+}
+
+} // namespace gaitscope::views

@@ -1,0 +1,137 @@
+#include "gaitscope_viewer/viewer_timeline.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "gaitscope/walk.h"
+
+namespace gaitscope::views {
+namespace {
+
+bool walking(const FrameData& frame) {
+  return frame.state != 0;
+}
+
+/// The last frame of a cycle: end of State 6 (cycle percent 100).
+bool endsCycle(const FrameData& frame) {
+  return frame.state == 6 && frame.cyclePercent >= 100.0 - 1e-9;
+}
+
+} // namespace
+
+WalkTimeline::WalkTimeline(const GaitModel& model) : model_(model), frames_(simulateWalk(model)) {}
+
+std::optional<int> WalkTimeline::reversalStartAfter(int after, int through) const {
+  for (int s = std::max(after + 1, 1); s <= std::min(through, lastFrame()); ++s)
+    if (!walking(frames_[static_cast<std::size_t>(s)]) &&
+        walking(frames_[static_cast<std::size_t>(s - 1)]))
+      return s;
+  return std::nullopt;
+}
+
+namespace {
+
+/// A request made during a stop or turn would be cleared by the simulator when the turn ends
+/// (it resets its reverse flag then), and the rest at frame 0 ends in the first step: either
+/// way the request is anchored at the last State 0 frame of the run, where it survives.
+int anchorFor(std::span<const FrameData> frames, int frame) {
+  int anchor = frame;
+  while (frames[static_cast<std::size_t>(anchor)].state == 0 &&
+         anchor + 1 < static_cast<int>(frames.size()) &&
+         frames[static_cast<std::size_t>(anchor) + 1].state == 0)
+    ++anchor;
+  return anchor;
+}
+
+} // namespace
+
+int WalkTimeline::committedDirection(int frame) const {
+  frame = std::clamp(frame, 0, lastFrame());
+  for (int j = frame; j <= lastFrame(); ++j)
+    if (walking(frames_[static_cast<std::size_t>(j)]))
+      return frames_[static_cast<std::size_t>(j)].direction;
+  return frames_[static_cast<std::size_t>(frame)].direction;
+}
+
+bool WalkTimeline::reversalPending(int frame) const {
+  const int anchor = anchorFor(frames_, std::clamp(frame, 0, lastFrame()));
+  return std::any_of(requests_.begin(), requests_.end(),
+                     [&](int r) { return r <= anchor && !reversalStartAfter(r, anchor); });
+}
+
+WalkTimeline::Outcome WalkTimeline::walkToward(int frame, int direction) {
+  const int anchor = anchorFor(frames_, std::clamp(frame, 0, lastFrame()));
+  // Requests that still matter at the anchor: made before it and already turned into a stop.
+  std::vector<int> wanted;
+  bool droppedSome = false;
+  for (int r : requests_) {
+    if (r <= anchor && reversalStartAfter(r, anchor))
+      wanted.push_back(r);
+    else
+      droppedSome = true; // pending (not begun) or in the future of the anchor
+  }
+  const int walkingNow = committedDirection(anchor);
+  const bool reverse = direction != walkingNow;
+  if (reverse)
+    wanted.push_back(anchor);
+  const bool atEnd = anchor == lastFrame();
+  if (wanted == requests_ && !atEnd)
+    return Outcome::Unchanged;
+  // The future may also hold a reversal the configuration asked for (reverse_at_cycle): the
+  // re-simulation replays it, as the core does.
+  resimulate(anchor, wanted);
+  if (reverse)
+    return Outcome::Reversing;
+  if (droppedSome)
+    return Outcome::Cancelled;
+  return Outcome::Extended;
+}
+
+void WalkTimeline::resimulate(int keepThrough, const std::vector<int>& requests) {
+  WalkSimulator simulator(model_);
+  simulator.setEndless(true);
+  std::vector<FrameData> out;
+  out.reserve(frames_.size() + static_cast<std::size_t>(model_.framesPerCycle()));
+  out.push_back(simulator.current());
+
+  std::size_t nextRequest = 0;
+  bool unfulfilled = false; // a request has not started its stop yet
+  auto produced = [&](int index) {
+    if (index > 0 && !walking(out.back()) && walking(out[out.size() - 2]))
+      unfulfilled = false;
+    while (nextRequest < requests.size() && requests[nextRequest] == index) {
+      simulator.requestReverse();
+      unfulfilled = true;
+      ++nextRequest;
+    }
+  };
+  produced(0);
+  for (int i = 1; i <= keepThrough; ++i) {
+    out.push_back(simulator.advance());
+    produced(i);
+  }
+  // Walk on: until every request has turned the figure, then to the end of a cycle at least
+  // one configured walk (cycles × frames per cycle) after the kept frames.
+  const int walkOn = model_.parameters().cycles * model_.framesPerCycle();
+  for (int i = keepThrough + 1; static_cast<int>(out.size()) < kMaxFrames; ++i) {
+    if (i - keepThrough > walkOn && !unfulfilled && endsCycle(out.back()))
+      break;
+    out.push_back(simulator.advance());
+    produced(i);
+  }
+  // The replayed frames are the kept frames (the simulator is deterministic); keep the
+  // originals so nothing already shown changes by a rounding.
+  std::copy(frames_.begin(), frames_.begin() + keepThrough + 1, out.begin());
+  frames_ = std::move(out);
+  requests_ = requests;
+}
+
+std::vector<BandEntry> WalkTimeline::singularBandEntries(double threshold) const {
+  return views::singularBandEntries(frames_, threshold);
+}
+
+std::optional<int> WalkTimeline::frameAtCyclePercent(int cycle, double percent) const {
+  return views::frameAtCyclePercent(frames_, cycle, percent);
+}
+
+} // namespace gaitscope::views

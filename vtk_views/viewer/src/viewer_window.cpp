@@ -1,0 +1,332 @@
+#include "gaitscope_viewer/viewer_window.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <set>
+#include <stdexcept>
+
+#include <vtkAutoInit.h>
+#include <vtkCamera.h>
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderWindowInteractor.h>
+#include <vtkRenderer.h>
+#include <vtkRendererCollection.h>
+#include <vtkSliderWidget.h>
+#include <vtkTextActor.h>
+#include <vtkTextProperty.h>
+#include <vtkWindowToImageFilter.h>
+
+#include "gaitscope_views/dashboard.h"
+#include "gaitscope_views/detj_field_view.h"
+#include "gaitscope_views/gait_chart.h"
+#include "gaitscope_views/offscreen.h"
+#include "gaitscope_views/skeleton_view.h"
+#include "gaitscope_views/workspace_view.h"
+#include "viewer_picking.h"
+#include "viewer_window_impl.h"
+
+// The X11 interactor (event loop, timers) is an object-factory override in RenderingUI.
+VTK_MODULE_INIT(vtkRenderingUI);
+
+namespace gaitscope::views {
+namespace {
+
+using Clock = ViewerClock;
+namespace fs = std::filesystem;
+
+constexpr int kTimerMilliseconds = 15;   // the animation clock; frames follow dt, not this
+constexpr double kMaxTickSeconds = 0.25; // after a stall, do not jump ahead more than this
+constexpr double kBannerSeconds = 4.0;   // information messages fade; errors stay
+constexpr double kJointPickPixels = 12.0;
+constexpr double kWheelZoom = 1.1;
+
+/// Breaks lines longer than `columns` at spaces, indenting the continuation (the banner
+/// must fit the window).
+std::string wrapLines(const std::string& text, std::size_t columns) {
+  std::string out;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t end = std::min(text.find('\n', start), text.size());
+    std::string rest = text.substr(start, end - start);
+    while (rest.size() > columns) {
+      std::size_t cut = rest.rfind(' ', columns);
+      if (cut == std::string::npos || cut < 8)
+        cut = columns;
+      out += rest.substr(0, cut) + "\n    ";
+      rest = rest.substr(cut < rest.size() && rest[cut] == ' ' ? cut + 1 : cut);
+    }
+    out += rest;
+    if (end >= text.size())
+      return out;
+    out += '\n';
+    start = end + 1;
+  }
+}
+
+} // namespace
+
+void ViewerWindow::Impl::rebuildDashboard() {
+  for (vtkRenderer* renderer : dashboardRenderers)
+    window->RemoveRenderer(renderer);
+  dashboardRenderers.clear();
+  dashboard.reset(); // its spans point into frames the state has replaced
+  dashboard = std::make_unique<Dashboard>(state.frames(), state.model());
+
+  std::set<vtkRenderer*> before;
+  vtkRendererCollection* all = window->GetRenderers();
+  all->InitTraversal();
+  while (vtkRenderer* r = all->GetNextItem())
+    before.insert(r);
+  dashboard->addToWindow(window);
+  all->InitTraversal();
+  while (vtkRenderer* r = all->GetNextItem()) {
+    if (before.count(r))
+      continue;
+    // Squeeze the dashboard's layout into the space above the control strip.
+    double* v = r->GetViewport();
+    const double k = detail::kControlStripHeight;
+    r->SetViewport(v[0], k + v[1] * (1.0 - k), v[2], k + v[3] * (1.0 - k));
+    dashboardRenderers.push_back(r);
+  }
+  defaultZoom = skeletonCamera()->GetParallelScale();
+  appliedMode.reset();
+  appliedThreshold.reset();
+  detail::setSliderRange(controls.timeSlider, 0.0, std::max(1, state.frameCount() - 1));
+  builtRevision = state.walkRevision();
+  built = true;
+}
+
+void ViewerWindow::Impl::sync() {
+  if (!built || builtRevision != state.walkRevision())
+    rebuildDashboard();
+  if (appliedMode != state.displayMode()) {
+    dashboard->setDisplayMode(state.displayMode());
+    appliedMode = state.displayMode();
+  }
+  if (appliedThreshold != state.singularThreshold()) {
+    dashboard->setSingularThreshold(state.singularThreshold());
+    appliedThreshold = state.singularThreshold();
+  }
+  dashboard->setFrame(state.frame());
+
+  if (!scrubbing)
+    detail::setSliderValue(controls.timeSlider, state.frame());
+  const auto& parameters = viewerParameters();
+  for (std::size_t i = 0; i < parameters.size(); ++i)
+    if (draggedParameter != i) // a rejected value snaps back to the walk's value
+      detail::setSliderValue(controls.parameterSliders[i],
+                             state.parameter(parameters[i].parameter));
+
+  controls.status->SetInput(state.statusText().c_str());
+  controls.inspector->SetInput(state.inspectorText().c_str());
+  if (state.message() != bannerMessage) {
+    bannerMessage = state.message();
+    bannerSince = Clock::now();
+    bannerShown = !bannerMessage.empty();
+  }
+  // About 7 pixels per character of the 13-pixel Arial.
+  const auto columns = static_cast<std::size_t>(std::max(40, window->GetSize()[0] / 7 - 4));
+  controls.banner->SetInput(wrapLines(bannerMessage, columns).c_str());
+  const auto& red = state.messageIsError() ? std::array{0.75, 0.0, 0.0} : std::array{0.1, 0.1, 0.1};
+  controls.banner->GetTextProperty()->SetColor(red[0], red[1], red[2]);
+  controls.banner->GetTextProperty()->SetBold(state.messageIsError());
+  controls.banner->SetVisibility(bannerShown);
+  controls.help->SetVisibility(state.helpVisible());
+}
+
+void ViewerWindow::Impl::observe(vtkSliderWidget* slider, unsigned long event,
+                                 std::function<void()> f) {
+  auto command = vtkSmartPointer<detail::FunctionCommand>::New();
+  command->function = std::move(f);
+  slider->AddObserver(event, command);
+  commands.push_back(command);
+}
+
+ViewerWindow::ViewerWindow(ViewerState& state, const ViewerOptions& options)
+    : impl_(std::make_unique<Impl>(state, options)) {
+  Impl& d = *impl_;
+  d.window->SetMultiSamples(0); // the same pixels on every machine (tests compare images)
+  if (options.offscreen)
+    d.window->SetOffScreenRendering(1);
+  d.window->SetSize(options.width, options.height);
+  d.window->SetWindowName("gaitscope view");
+  d.interactor->SetRenderWindow(d.window);
+  d.interactor->SetInteractorStyle(d.style);
+  d.controls = detail::makeViewerControls(d.window, d.interactor);
+  d.rebuildDashboard();
+
+  d.style->handlers.keyPress = [&d] { d.onKey(); };
+  d.style->handlers.mouseMove = [&d] {
+    const int* p = d.interactor->GetEventPosition();
+    if (d.pick(p[0], p[1], d.chartDragging))
+      d.window->Render();
+  };
+  d.style->handlers.leftButtonDown = [&d] {
+    const int* p = d.interactor->GetEventPosition();
+    d.chartDragging = d.dashboard->chart().renderer()->IsInViewport(p[0], p[1]);
+    if (d.pick(p[0], p[1], true))
+      d.window->Render();
+  };
+  d.style->handlers.leftButtonUp = [&d] { d.chartDragging = false; };
+  d.style->handlers.wheel = [&d](bool forward) {
+    const int* p = d.interactor->GetEventPosition();
+    if (!d.dashboard->skeleton().renderer()->IsInViewport(p[0], p[1]))
+      return;
+    vtkCamera* camera = d.skeletonCamera();
+    camera->SetParallelScale(camera->GetParallelScale() *
+                             (forward ? 1.0 / kWheelZoom : kWheelZoom));
+    d.window->Render();
+  };
+  d.style->handlers.timer = [&d] { d.onTimer(); };
+
+  vtkSliderWidget* time = d.controls.timeSlider;
+  d.observe(time, vtkCommand::StartInteractionEvent, [&d] {
+    d.scrubbing = true;
+    d.state.setPlaying(false);
+  });
+  d.observe(time, vtkCommand::InteractionEvent, [&d, time] {
+    d.state.setFrame(static_cast<int>(std::lround(detail::sliderValue(time))));
+    d.sync();
+    d.window->Render();
+  });
+  d.observe(time, vtkCommand::EndInteractionEvent, [&d] {
+    d.scrubbing = false;
+    d.sync();
+    d.window->Render();
+  });
+  const auto& parameters = viewerParameters();
+  for (std::size_t i = 0; i < parameters.size(); ++i) {
+    vtkSliderWidget* slider = d.controls.parameterSliders[i];
+    d.observe(slider, vtkCommand::StartInteractionEvent, [&d, i] { d.draggedParameter = i; });
+    // Recompute once, on release: a walk per mouse move would make dragging choppy.
+    d.observe(slider, vtkCommand::EndInteractionEvent, [&d, i, slider] {
+      d.draggedParameter.reset();
+      d.state.setParameter(viewerParameters()[i].parameter, detail::sliderValue(slider));
+      d.sync();
+      d.window->Render();
+    });
+  }
+  d.sync();
+}
+
+ViewerWindow::~ViewerWindow() {
+  Impl& d = *impl_;
+  // Widgets observe the interactor; switch them off before it goes.
+  d.controls.timeSlider->EnabledOff();
+  for (auto& slider : d.controls.parameterSliders)
+    slider->EnabledOff();
+}
+
+void ViewerWindow::Impl::onKey() {
+  const char* symbol = interactor->GetKeySym();
+  if (!symbol)
+    return;
+  switch (state.handleKey(symbol)) {
+  case KeyResult::Ignored:
+    return;
+  case KeyResult::Handled:
+    break;
+  case KeyResult::Screenshot:
+    try {
+      state.setMessage("screenshot saved to " + saveScreenshot().string());
+    } catch (const std::exception& e) {
+      state.setMessage(std::string("screenshot failed: ") + e.what(), true);
+    }
+    break;
+  case KeyResult::ResetCamera:
+    skeletonCamera()->SetParallelScale(defaultZoom);
+    state.setMessage("camera reset (the skeleton view follows the pelvis along x)");
+    break;
+  case KeyResult::Quit:
+    if (running)
+      interactor->TerminateApp();
+    return;
+  }
+  sync();
+  window->Render();
+}
+
+bool ViewerWindow::Impl::pick(int x, int y, bool click) {
+  const ViewerSelection before = state.selection();
+  vtkRenderer* chart = dashboard->chart().renderer();
+  if (click && chart->IsInViewport(x, y)) {
+    const auto area = detail::chartPlotArea(chart);
+    if (!area || !area->contains(x, y))
+      return false;
+    const double percent = std::clamp(area->percentAt(x), 0.0, 100.0);
+    const int cycle = dashboard->chart().displayedCycle();
+    if (!state.setFrameAtCyclePercent(cycle, percent))
+      return false;
+    sync();
+    return true;
+  }
+  if (const auto joint =
+          detail::nearestJoint(dashboard->skeleton().renderer(), state.currentFrame(),
+                               state.displayMode(), x, y, kJointPickPixels)) {
+    state.selectJoint(*joint);
+  } else if (const auto w = detail::displayToWorldXY(dashboard->detJField().renderer(), x, y);
+             w && dashboard->detJField().fieldCovers((*w)[0], (*w)[1])) {
+    state.selectDetJPoint((*w)[0], (*w)[1]);
+  } else if (const auto m = detail::displayToWorldXY(dashboard->workspace().renderer(), x, y);
+             m && dashboard->workspace().fieldCovers((*m)[0], (*m)[1])) {
+    state.selectWorkspacePoint((*m)[0], (*m)[1]);
+  } else {
+    return false; // nothing under the cursor: keep showing the last selection
+  }
+  const ViewerSelection& after = state.selection();
+  const bool changed = after.kind != before.kind || after.joint != before.joint ||
+                       after.thetaDeg != before.thetaDeg || after.zetaDeg != before.zetaDeg ||
+                       after.forward != before.forward || after.up != before.up;
+  if (changed)
+    controls.inspector->SetInput(state.inspectorText().c_str());
+  return changed;
+}
+
+void ViewerWindow::Impl::onTimer() {
+  const Clock::time_point now = Clock::now();
+  const double seconds = std::chrono::duration<double>(now - lastTick).count();
+  lastTick = now;
+  if (exitAfter && std::chrono::duration<double>(now - started).count() >= *exitAfter) {
+    interactor->TerminateApp();
+    return;
+  }
+  bool redraw = state.tick(std::min(seconds, kMaxTickSeconds));
+  if (bannerShown && !state.messageIsError() &&
+      std::chrono::duration<double>(now - bannerSince).count() > kBannerSeconds) {
+    bannerShown = false;
+    redraw = true;
+  }
+  if (redraw) {
+    sync();
+    window->Render();
+  }
+}
+
+void ViewerWindow::run(std::optional<double> exitAfterSeconds) {
+  Impl& d = *impl_;
+  d.exitAfter = exitAfterSeconds;
+  d.interactor->Initialize();
+  render();
+  d.started = d.lastTick = Clock::now();
+  d.interactor->CreateRepeatingTimer(kTimerMilliseconds);
+  d.running = true;
+  d.interactor->Start();
+  d.running = false;
+}
+
+void ViewerWindow::render() {
+  impl_->sync();
+  impl_->window->Render();
+}
+
+void ViewerWindow::tick(double seconds) {
+  if (impl_->state.tick(seconds))
+    render();
+}
+
+} // namespace gaitscope::views

@@ -1,0 +1,68 @@
+#pragma once
+// The viewer window's internals, shared by viewer_window.cpp (building, events) and
+// viewer_window_output.cpp (pixels, screenshots, where things are on screen).
+#include <chrono>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <vtkNew.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderWindowInteractor.h>
+#include <vtkRenderer.h>
+#include <vtkSliderWidget.h>
+
+#include "gaitscope_views/dashboard.h"
+#include "gaitscope_views/skeleton_view.h"
+#include "gaitscope_viewer/viewer_window.h"
+#include "viewer_controls.h"
+#include "viewer_style.h"
+
+class vtkCamera;
+
+namespace gaitscope::views {
+
+using ViewerClock = std::chrono::steady_clock;
+
+struct ViewerWindow::Impl {
+  ViewerState& state;
+  ViewerOptions options;
+  vtkNew<vtkRenderWindow> window;
+  vtkNew<vtkRenderWindowInteractor> interactor;
+  vtkNew<detail::ViewerInteractorStyle> style;
+  detail::ViewerControls controls;
+  std::vector<vtkSmartPointer<detail::FunctionCommand>> commands;
+
+  std::unique_ptr<Dashboard> dashboard;
+  std::vector<vtkRenderer*> dashboardRenderers;
+  std::uint64_t builtRevision = 0;
+  bool built = false;
+  std::optional<DisplayMode> appliedMode;
+  std::optional<double> appliedThreshold;
+  double defaultZoom = 1.0;
+
+  std::string bannerMessage;
+  ViewerClock::time_point bannerSince;
+  bool bannerShown = false;
+  bool scrubbing = false;
+  bool chartDragging = false;
+  std::optional<std::size_t> draggedParameter;
+  bool running = false;
+  std::optional<double> exitAfter;
+  ViewerClock::time_point started, lastTick;
+
+  Impl(ViewerState& s, const ViewerOptions& o) : state(s), options(o) {}
+
+  void rebuildDashboard();
+  void sync();
+  void onKey();
+  bool pick(int x, int y, bool click);
+  void onTimer();
+  vtkSmartPointer<vtkImageData> capture();
+  std::filesystem::path saveScreenshot();
+  void observe(vtkSliderWidget* slider, unsigned long event, std::function<void()> f);
+  vtkCamera* skeletonCamera() const;
+};
+
+} // namespace gaitscope::views

@@ -1,0 +1,7 @@
+# View pipelines built from core frames, offscreen rendering, the dashboard and the shared
+# view support (colour maps, text atlases, snapshots). Public headers: include/gaitscope_views/.
+file(GLOB GAITSCOPE_VIEWS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(gaitscope_views STATIC ${GAITSCOPE_VIEWS_SOURCES})
+target_include_directories(gaitscope_views PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(gaitscope_views PUBLIC gaitscope_core ${VTK_LIBRARIES})
