@@ -1,0 +1,143 @@
+#pragma once
+/// @file realism.h
+/// How human a walk looks: the model's sagittal angles over its normalised gait cycles
+/// against normative data (Gait Variable Scores and a *sagittal* Gait Profile Score, after
+/// Baker et al. 2009), plus the gait events. Streaming: frames come in one at a time, memory
+/// holds one stride per leg.
+///
+/// Compared quantities (the model has an upright pelvis):
+/// - thigh: the model's θ (thigh from the downward vertical, + when the knee is in front)
+///   against the reference's hip flexion − anterior pelvic tilt; SD band: the hip flexion SD,
+///   a stand-in;
+/// - knee: the model's ζ against the reference's knee flexion.
+/// GVS of a quantity and leg = RMS over the 51 samples (0, 2, …, 100 %) of (model − reference
+/// mean) within one stride, averaged over the leg's complete strides; sagittal GPS = RMS of
+/// the four GVS values. These are sagittal scores, not the published 9-angle GPS.
+
+#include <array>
+#include <limits>
+#include <ostream>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "gaitscope/frame.h"
+#include "gaitscope/gait_cycle.h"
+#include "gaitscope/gait_events.h"
+#include "gaitscope/normative.h"
+
+namespace gaitscope {
+
+inline constexpr double kNotAvailable = std::numeric_limits<double>::quiet_NaN();
+
+/// Sagittal Gait Variable Scores and the sagittal Gait Profile Score, degrees. NaN when a leg
+/// has no complete stride.
+struct SagittalScores {
+  std::array<double, 2> gvsThighDeg = {kNotAvailable, kNotAvailable}; ///< indexed by Side
+  std::array<double, 2> gvsKneeDeg = {kNotAvailable, kNotAvailable};  ///< indexed by Side
+  double gpsDeg = kNotAvailable; ///< RMS of the four GVS values
+};
+
+/// One curve over the normalised cycle, at 0, 1, …, 100 %.
+using CycleCurve = std::array<double, kOutputCycleSamples>;
+
+/// The model's cycles averaged over its complete strides, and the reference class, at 0, 1,
+/// …, 100 % (the reference's odd percents by linear interpolation). Degrees; a leg without a
+/// complete stride has NaN curves.
+struct NormalisedCycle {
+  std::array<CycleCurve, 2> thighDeg{}; ///< model θ, indexed by Side
+  std::array<CycleCurve, 2> kneeDeg{};  ///< model ζ, indexed by Side
+  CycleCurve referenceThighMeanDeg{};   ///< hip flexion − pelvic tilt
+  CycleCurve referenceThighSdDeg{};     ///< hip flexion SD (stand-in)
+  CycleCurve referenceKneeMeanDeg{};
+  CycleCurve referenceKneeSdDeg{};
+};
+
+/// Everything the realism analysis says about a walk.
+struct RealismReport {
+  std::string referenceClass;        ///< the class compared against
+  bool referenceClassByName = false; ///< true when the caller named it, false: chosen by speed
+  double speedMetresPerSecond = 0.0;
+  double dimensionlessSpeed = 0.0; ///< speed / sqrt(g · (u + L))
+  double referenceDimensionlessSpeed = 0.0;
+  double referenceFootOffPercent = kNotAvailable; ///< NaN when the data does not give it
+  GaitEventSummary events;                        ///< strides, foot off, double support
+  SagittalScores scores;
+  double kneePeakSwingDeg = kNotAvailable;     ///< right leg: the averaged ζ's peak after foot off
+  double kneePeakSwingPercent = kNotAvailable; ///< where it is, % of the cycle (0, 1, …, 100)
+  NormalisedCycle cycle;
+
+  int strides(Side side) const { return events.legs[static_cast<int>(side)].strides; }
+  /// Mean foot off (= stance), % of the leg's cycle; NaN without a complete stride.
+  double footOffPercent(Side side) const;
+  /// Mean double support, % of a cycle, over both legs' strides; NaN without any stride.
+  double doubleSupportPercent() const;
+  /// True when both legs have at least one complete stride (every score is a number).
+  bool complete() const { return strides(Side::Right) > 0 && strides(Side::Left) > 0; }
+};
+
+/// Feeds a walk frame by frame; report() scores it against any class of the reference.
+class RealismAccumulator {
+public:
+  /// Throws std::invalid_argument when the reference has no classes.
+  explicit RealismAccumulator(NormativeReference reference);
+
+  /// Feeds the next frame of the walk (frames in order, as WalkSimulator::advance() gives them).
+  void add(const FrameData& frame);
+  /// The event detector, e.g. for the events and strides of the last add().
+  const GaitEventDetector& events() const { return detector_; }
+  const NormativeReference& reference() const { return reference_; }
+
+  /// The scores of the strides seen so far. The reference class is `referenceClass` when not
+  /// empty (UnknownReferenceClassError, listing the classes, when the data has no such class),
+  /// else the class nearest to speedMetresPerSecond / sqrt(g · legLengthMetres). The speed is
+  /// the walk's (GaitMetrics::speed); the leg length is u + L.
+  RealismReport report(double speedMetresPerSecond, double legLengthMetres,
+                       std::string_view referenceClass = {}) const;
+
+private:
+  struct LegRecord {
+    bool recording = false;    ///< inside a stride that the detector has open
+    std::vector<double> times; ///< the current stride, from its foot strike
+    std::vector<double> thighDeg;
+    std::vector<double> kneeDeg;
+    CycleCurve thighSumDeg{};
+    CycleCurve kneeSumDeg{};
+    std::vector<std::array<double, 2>> gvsSumsByClass; ///< Σ over strides of (thigh, knee) GVS
+  };
+  void finishStride(Side side);
+
+  NormativeReference reference_;
+  std::vector<std::array<double, kScoreCycleSamples>> thighMeanByClass_;
+  GaitEventDetector detector_;
+  std::array<LegRecord, 2> legs_;
+};
+
+/// The whole analysis of stored frames at once (see RealismAccumulator::report).
+RealismReport computeRealism(const NormativeReference& reference, std::span<const FrameData> frames,
+                             double speedMetresPerSecond, double legLengthMetres,
+                             std::string_view referenceClass = {});
+
+/// A number of the report, by its stable key (JSON, tables, the atlas): declared once here.
+struct RealismScalar {
+  std::string_view key;         ///< e.g. "gvs_thigh_right_deg"
+  std::string_view description; ///< a few words with the unit
+  double (*value)(const RealismReport&);
+};
+/// The report's numbers in output order: dimensionless_speed, gvs_thigh_right_deg,
+/// gvs_knee_right_deg, gvs_thigh_left_deg, gvs_knee_left_deg, gps_sagittal_deg,
+/// foot_off_percent_right, foot_off_percent_left, double_support_percent, knee_peak_swing_deg,
+/// knee_peak_swing_percent, reference_foot_off_percent, strides_right, strides_left. The
+/// reference class name is the string RealismReport::referenceClass (key "reference_class").
+std::span<const RealismScalar> realismScalars();
+
+/// Columns of normalised_cycle.csv, in order: cycle_percent, thigh_right_deg, knee_right_deg,
+/// thigh_left_deg, knee_left_deg, reference_thigh_mean_deg, reference_thigh_sd_deg,
+/// reference_knee_mean_deg, reference_knee_sd_deg.
+std::span<const std::string_view> normalisedCycleColumns();
+/// Header and 101 rows (0, 1, …, 100 %), each ending in '\n'; "." decimal point in every
+/// locale, shortest round-trip numbers, an empty cell for a leg without a complete stride.
+void writeNormalisedCycleCsv(std::ostream& out, const NormalisedCycle& cycle);
+
+} // namespace gaitscope

@@ -1,0 +1,178 @@
+// Sagittal scores of a walk against normative data, one stride per leg in memory.
+#include "gaitscope/realism.h"
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+namespace gaitscope {
+
+static_assert(kScoreCycleSamples == kNormativeSamples,
+              "scores are computed on the normative data's own grid");
+
+namespace {
+
+using ScoreCurve = std::array<double, kScoreCycleSamples>;
+
+double degrees(double radians) {
+  return radians * 180.0 / std::numbers::pi;
+}
+
+double rmsDifference(const ScoreCurve& model, const ScoreCurve& reference) {
+  double sum = 0.0;
+  for (std::size_t k = 0; k < kScoreCycleSamples; ++k) {
+    const double difference = model[k] - reference[k];
+    sum += difference * difference;
+  }
+  return std::sqrt(sum / kScoreCycleSamples);
+}
+
+CycleCurve meanOf(const CycleCurve& sum, int count) {
+  CycleCurve mean{};
+  for (std::size_t k = 0; k < kOutputCycleSamples; ++k) {
+    mean[k] = count > 0 ? sum[k] / count : kNotAvailable;
+  }
+  return mean;
+}
+
+} // namespace
+
+double RealismReport::footOffPercent(Side side) const {
+  return strides(side) > 0 ? events.legs[static_cast<int>(side)].footOffPercent : kNotAvailable;
+}
+
+double RealismReport::doubleSupportPercent() const {
+  return events.strides() > 0 ? events.doubleSupportPercent() : kNotAvailable;
+}
+
+RealismAccumulator::RealismAccumulator(NormativeReference reference)
+    : reference_(std::move(reference)) {
+  if (reference_.classes.empty()) {
+    throw std::invalid_argument("normative reference " + reference_.source + " has no classes");
+  }
+  for (const auto& cls : reference_.classes) {
+    thighMeanByClass_.push_back(cls.thighAngleMeanDeg());
+  }
+  for (auto& leg : legs_) {
+    leg.gvsSumsByClass.assign(reference_.classes.size(), {0.0, 0.0});
+  }
+}
+
+void RealismAccumulator::add(const FrameData& frame) {
+  const auto events = detector_.add(frame);
+  // This frame belongs to every stride in progress (a stride ends with its closing strike).
+  for (int s = 0; s < 2; ++s) {
+    LegRecord& leg = legs_[s];
+    if (leg.recording) {
+      leg.times.push_back(frame.time);
+      leg.thighDeg.push_back(degrees(frame.legs[s].hipAngle));
+      leg.kneeDeg.push_back(degrees(frame.legs[s].kneeFlexion));
+    }
+  }
+  for (const Stride& stride : detector_.completedStrides()) {
+    finishStride(stride.side);
+  }
+  for (const GaitEvent& event : events) {
+    if (event.type != GaitEventType::FootStrike) {
+      continue;
+    }
+    LegRecord& leg = legs_[static_cast<int>(event.side)];
+    leg.times.assign(1, frame.time);
+    leg.thighDeg.assign(1, degrees(frame.leg(event.side).hipAngle));
+    leg.kneeDeg.assign(1, degrees(frame.leg(event.side).kneeFlexion));
+    leg.recording = true;
+  }
+  if (frame.state == 0) {
+    // Outside States 1–6 the detector ends the strides in progress (and starts none).
+    for (auto& leg : legs_) {
+      leg.recording = false;
+      leg.times.clear();
+      leg.thighDeg.clear();
+      leg.kneeDeg.clear();
+    }
+  }
+}
+
+void RealismAccumulator::finishStride(Side side) {
+  LegRecord& leg = legs_[static_cast<int>(side)];
+  if (!leg.recording || leg.times.size() < 2) {
+    throw std::logic_error("RealismAccumulator: a stride completed that was not recorded");
+  }
+  ScoreCurve thigh51{}, knee51{};
+  CycleCurve thigh101{}, knee101{};
+  resampleCycle(leg.times, leg.thighDeg, thigh51);
+  resampleCycle(leg.times, leg.kneeDeg, knee51);
+  resampleCycle(leg.times, leg.thighDeg, thigh101);
+  resampleCycle(leg.times, leg.kneeDeg, knee101);
+  for (std::size_t c = 0; c < reference_.classes.size(); ++c) {
+    const auto& kneeMean = reference_.classes[c].curve(NormativeQuantity::KneeFlexion).meanDeg;
+    leg.gvsSumsByClass[c][0] += rmsDifference(thigh51, thighMeanByClass_[c]);
+    leg.gvsSumsByClass[c][1] += rmsDifference(knee51, kneeMean);
+  }
+  for (std::size_t k = 0; k < kOutputCycleSamples; ++k) {
+    leg.thighSumDeg[k] += thigh101[k];
+    leg.kneeSumDeg[k] += knee101[k];
+  }
+}
+
+RealismReport RealismAccumulator::report(double speedMetresPerSecond, double legLengthMetres,
+                                         std::string_view referenceClass) const {
+  RealismReport report;
+  report.speedMetresPerSecond = speedMetresPerSecond;
+  report.dimensionlessSpeed = dimensionlessSpeed(speedMetresPerSecond, legLengthMetres);
+  const NormativeClass& cls =
+      chooseReferenceClass(reference_, report.dimensionlessSpeed, referenceClass);
+  const auto c = static_cast<std::size_t>(&cls - reference_.classes.data());
+  report.referenceClass = cls.name;
+  report.referenceClassByName = !referenceClass.empty();
+  report.referenceDimensionlessSpeed = cls.dimensionlessSpeedMean;
+  report.referenceFootOffPercent = cls.footOffPercent.value_or(kNotAvailable);
+  report.events = detector_.summary();
+
+  double sumOfSquares = 0.0;
+  for (int s = 0; s < 2; ++s) {
+    const LegRecord& leg = legs_[s];
+    const int strides = report.events.legs[s].strides;
+    if (strides > 0) {
+      report.scores.gvsThighDeg[s] = leg.gvsSumsByClass[c][0] / strides;
+      report.scores.gvsKneeDeg[s] = leg.gvsSumsByClass[c][1] / strides;
+    }
+    sumOfSquares += report.scores.gvsThighDeg[s] * report.scores.gvsThighDeg[s] +
+                    report.scores.gvsKneeDeg[s] * report.scores.gvsKneeDeg[s];
+    report.cycle.thighDeg[s] = meanOf(leg.thighSumDeg, strides);
+    report.cycle.kneeDeg[s] = meanOf(leg.kneeSumDeg, strides);
+  }
+  report.scores.gpsDeg = std::sqrt(sumOfSquares / 4.0); // NaN when a GVS is
+  report.cycle.referenceThighMeanDeg = toPercentSamples(thighMeanByClass_[c]);
+  report.cycle.referenceThighSdDeg = toPercentSamples(cls.thighAngleSdStandInDeg());
+  report.cycle.referenceKneeMeanDeg =
+      toPercentSamples(cls.curve(NormativeQuantity::KneeFlexion).meanDeg);
+  report.cycle.referenceKneeSdDeg =
+      toPercentSamples(cls.curve(NormativeQuantity::KneeFlexion).sdDeg);
+
+  // Peak knee flexion in swing: the averaged right knee after the mean foot off.
+  if (report.strides(Side::Right) > 0) {
+    const auto& knee = report.cycle.kneeDeg[static_cast<int>(Side::Right)];
+    const double footOff = report.footOffPercent(Side::Right);
+    for (std::size_t k = 0; k < kOutputCycleSamples; ++k) {
+      const bool inSwing = static_cast<double>(k) >= footOff;
+      if (inSwing && !(knee[k] <= report.kneePeakSwingDeg)) { // the first of equal peaks
+        report.kneePeakSwingDeg = knee[k];
+        report.kneePeakSwingPercent = static_cast<double>(k);
+      }
+    }
+  }
+  return report;
+}
+
+RealismReport computeRealism(const NormativeReference& reference, std::span<const FrameData> frames,
+                             double speedMetresPerSecond, double legLengthMetres,
+                             std::string_view referenceClass) {
+  RealismAccumulator accumulator(reference);
+  for (const FrameData& frame : frames) {
+    accumulator.add(frame);
+  }
+  return accumulator.report(speedMetresPerSecond, legLengthMetres, referenceClass);
+}
+
+} // namespace gaitscope
