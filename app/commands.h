@@ -4,6 +4,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -44,10 +45,15 @@ void addConfigOptions(CLI::App& command, ConfigOptions& options);
 /// them. Throws UsageError naming the key, the value and what is allowed.
 GaitModel loadModel(const ConfigOptions& options);
 
+/// The known key path closest to an unknown one (the same name in another group, else a
+/// near miss), or empty: the "did you mean" of every message about a key.
+std::string closestConfigKey(std::string_view unknownPath);
+
 void registerSimulateCommand(CLI::App& app);
 void registerCheckCommand(CLI::App& app);
 void registerRenderCommand(CLI::App& app);
 void registerExportCommand(CLI::App& app);
 void registerViewCommand(CLI::App& app);
+void registerFitCommand(CLI::App& app);
 
 } // namespace gaitscope::app

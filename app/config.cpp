@@ -213,6 +213,13 @@ void addConfigOptions(CLI::App& command, ConfigOptions& options) {
       ->allow_extra_args(false);
 }
 
+std::string closestConfigKey(std::string_view unknownPath) {
+  const auto dot = unknownPath.rfind('.');
+  const std::string group(dot == std::string_view::npos ? std::string_view()
+                                                        : unknownPath.substr(0, dot));
+  return closestKey(config::isGroup(group) ? group : std::string(), unknownPath);
+}
+
 GaitModel loadModel(const ConfigOptions& options) {
   GaitParameters parameters;
   if (!options.configPath.empty())

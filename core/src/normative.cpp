@@ -6,6 +6,7 @@
 #include <charconv>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <map>
 
 namespace gaitscope {
@@ -337,6 +338,31 @@ const NormativeClass& nearestReferenceClass(const NormativeReference& reference,
     }
   }
   return *bySpeed.back();
+}
+
+SpeedBand referenceSpeedBand(const NormativeReference& reference, const NormativeClass& cls) {
+  // Same order as nearestReferenceClass: a class with an equal speed earlier in the file is
+  // the slower of the two.
+  const auto before = [&](const NormativeClass& a, const NormativeClass& b) {
+    return a.dimensionlessSpeedMean < b.dimensionlessSpeedMean ||
+           (a.dimensionlessSpeedMean == b.dimensionlessSpeedMean && &a < &b);
+  };
+  const NormativeClass* slower = nullptr;
+  const NormativeClass* faster = nullptr;
+  for (const auto& other : reference.classes) {
+    if (&other == &cls) {
+      continue;
+    }
+    if (before(other, cls) && (!slower || before(*slower, other))) {
+      slower = &other;
+    }
+    if (before(cls, other) && (!faster || before(other, *faster))) {
+      faster = &other;
+    }
+  }
+  constexpr double kInfinity = std::numeric_limits<double>::infinity();
+  return {slower ? (slower->dimensionlessSpeedMean + cls.dimensionlessSpeedMean) / 2.0 : -kInfinity,
+          faster ? (cls.dimensionlessSpeedMean + faster->dimensionlessSpeedMean) / 2.0 : kInfinity};
 }
 
 const NormativeClass& chooseReferenceClass(const NormativeReference& reference,

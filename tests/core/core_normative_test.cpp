@@ -247,6 +247,33 @@ TEST(ReferenceClass, BoundariesAreTheMidpointsBetweenNeighbouringClasses) {
                std::invalid_argument);
 }
 
+TEST(ReferenceClass, EachClassSpeedBandHoldsExactlyTheSpeedsAssignedToIt) {
+  const NormativeReference reference = loadNormativeReference(shippedFile());
+  const auto& classes = reference.classes;
+  // Band edges from the data's means, independently of referenceSpeedBand's neighbour search.
+  for (std::size_t c = 0; c < classes.size(); ++c) {
+    const SpeedBand band = referenceSpeedBand(reference, classes[c]);
+    const double mean = classes[c].dimensionlessSpeedMean;
+    const double lower = c == 0 ? -std::numeric_limits<double>::infinity()
+                                : (classes[c - 1].dimensionlessSpeedMean + mean) / 2.0;
+    const double upper = c + 1 == classes.size()
+                             ? std::numeric_limits<double>::infinity()
+                             : (mean + classes[c + 1].dimensionlessSpeedMean) / 2.0;
+    EXPECT_EQ(band.lower, lower) << classes[c].name;
+    EXPECT_EQ(band.upper, upper) << classes[c].name;
+    for (const double speed : {band.lower, std::nextafter(band.upper, 0.0), mean}) {
+      if (!std::isfinite(speed))
+        continue;
+      EXPECT_TRUE(band.contains(speed)) << classes[c].name << " " << speed;
+      EXPECT_EQ(nearestReferenceClass(reference, speed).name, classes[c].name) << speed;
+    }
+    EXPECT_FALSE(band.contains(band.upper)) << "the boundary belongs to the faster class";
+    if (std::isfinite(band.lower)) {
+      EXPECT_FALSE(band.contains(std::nextafter(band.lower, -1.0)));
+    }
+  }
+}
+
 TEST(ReferenceClass, ANameOverridesTheSpeedAndAnUnknownNameListsTheClasses) {
   const NormativeReference reference = loadNormativeReference(shippedFile());
   EXPECT_EQ(chooseReferenceClass(reference, 0.1, "fast").name, "fast");

@@ -121,6 +121,18 @@ double dimensionlessSpeed(double speedMetresPerSecond, double legLengthMetres);
 /// boundary goes to the faster class. Throws std::invalid_argument when there are no classes.
 const NormativeClass& nearestReferenceClass(const NormativeReference& reference,
                                             double dimensionlessSpeed);
+/// The dimensionless speeds that nearestReferenceClass assigns to `cls`: lower ≤ speed <
+/// upper, the midpoints to its neighbours by speed (−∞ / +∞ for the slowest / fastest class).
+/// `cls` must be one of reference.classes.
+struct SpeedBand {
+  double lower = 0.0;
+  double upper = 0.0;
+  bool contains(double dimensionlessSpeed) const {
+    return dimensionlessSpeed >= lower && dimensionlessSpeed < upper;
+  }
+};
+SpeedBand referenceSpeedBand(const NormativeReference& reference, const NormativeClass& cls);
+
 /// The class named `name`, or the nearest by speed when `name` is empty. Throws
 /// UnknownReferenceClassError for an unknown name.
 const NormativeClass& chooseReferenceClass(const NormativeReference& reference,

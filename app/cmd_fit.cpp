@@ -1,0 +1,160 @@
+// `gaitscope fit [CONFIG] [--set key=value]... --out FITTED.json [--keys K1,K2,...]
+// [--reference CLASS] [--max-evaluations N]`: searches the keys for the walk closest to the
+// normative data (lowest sagittal GPS) that still passes check, writes it as a complete
+// configuration and prints what changed. Every flag is checked before the search runs.
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "commands.h"
+#include "config_output.h"
+#include "fit_keys.h"
+#include "fit_search.h"
+#include "gaitscope/normative.h"
+#include "gaitscope/realism.h"
+
+namespace gaitscope::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct FitOptions {
+  ConfigOptions config;
+  std::string out;
+  std::optional<std::string> keys;
+  std::string reference;
+  int maxEvaluations = FitSettings{}.maxEvaluations;
+};
+
+std::string quoted(const std::string& text) {
+  return "'" + text + "'";
+}
+
+std::string format(const char* pattern, double value) {
+  if (std::isnan(value))
+    return "n/a";
+  char text[64];
+  std::snprintf(text, sizeof text, pattern, value);
+  return text;
+}
+
+void printRow(std::ostream& out, const std::string& label, const std::string& before,
+              const std::string& after) {
+  char line[200];
+  std::snprintf(line, sizeof line, "  %-46s %14s %14s", label.c_str(), before.c_str(),
+                after.c_str());
+  out << line << "\n";
+}
+
+/// The output file: a .json file in a folder that exists; checked before the search.
+void checkOutput(const std::string& text) {
+  if (text.empty())
+    throw UsageError("--out FITTED.json is required (where the fitted configuration goes)");
+  const fs::path out(text);
+  std::error_code error;
+  if (fs::is_directory(out, error) || text.back() == '/')
+    throw UsageError("--out " + quoted(text) + ": is a folder; give a FILE.json");
+  if (out.extension() != ".json")
+    throw UsageError("--out " + quoted(text) + ": expected a file name ending in .json");
+  const fs::path parent = out.parent_path().empty() ? fs::path(".") : out.parent_path();
+  if (!fs::is_directory(parent, error))
+    throw UsageError("--out " + quoted(text) + ": the folder " + quoted(parent.string()) +
+                     " does not exist");
+}
+
+void printReport(std::ostream& out, const FitResult& fit, const std::vector<FitKey>& keys,
+                 const std::string& referenceName, const fs::path& written) {
+  const RealismReport& before = fit.before.realism;
+  const RealismReport& after = fit.after.realism;
+  out << "gaitscope fit: sagittal GPS over " << keys.size() << " keys, "
+      << (referenceName.empty() ? "reference class chosen by each walk's speed"
+                                : "reference class \"" + referenceName + "\"")
+      << ", " << fit.algorithm << "\n\n";
+  printRow(out, "", "before", "after");
+  for (const FitKey& key : keys) {
+    const std::string label = key.path + (key.unit.empty() ? "" : " (" + key.unit + ")");
+    printRow(out, label, format("%.6g", key.get(fit.start)), format("%.6g", key.get(fit.best)));
+  }
+  printRow(out, "reference_class", before.referenceClass, after.referenceClass);
+  for (const RealismScalar& scalar : realismScalars())
+    printRow(out, std::string(scalar.key), format("%.4g", scalar.value(before)),
+             format("%.4g", scalar.value(after)));
+
+  out << "\nSearch: " << fit.evaluations << " walks evaluated (" << fit.rejected
+      << " rejected: infeasible or failing check) in " << format("%.2f", fit.wallSeconds) << " s, "
+      << fit.stages.size() << (fit.stages.size() == 1 ? " stage" : " stages")
+      << ", each from the start:\n";
+  for (const FitStage& stage : fit.stages) {
+    out << "  against \"" << stage.referenceClass << "\""
+        << (stage.withinSpeedBand ? " (within its speed band)" : "") << ": " << stage.evaluations
+        << " walks in " << stage.runs << (stage.runs == 1 ? " run" : " runs") << ", best GPS "
+        << (std::isnan(stage.bestGpsDeg) ? std::string("none (never reached the band)")
+                                         : format("%.3f", stage.bestGpsDeg) + " deg")
+        << "; stopped: " << stage.stopReason << "\n";
+  }
+  const double gain = 100.0 * (1.0 - after.scores.gpsDeg / before.scores.gpsDeg);
+  out << "Sagittal GPS " << format("%.3f", before.scores.gpsDeg) << " -> "
+      << format("%.3f", after.scores.gpsDeg) << " deg (" << format("%.1f", gain)
+      << " % lower, against \"" << after.referenceClass << "\"); the fitted walk passes check.\n"
+      << "Wrote " << written.string() << "\n";
+}
+
+void runFit(const FitOptions& options) {
+  checkOutput(options.out);
+  if (options.maxEvaluations < 1)
+    throw UsageError("--max-evaluations " + std::to_string(options.maxEvaluations) +
+                     ": allowed: an integer ≥ 1 (walks run by the search)");
+  const std::vector<FitKey> keys =
+      options.keys ? parseFitKeys(*options.keys) : fitKeys(defaultFitKeyPaths());
+  const GaitModel start = loadModel(options.config);
+  NormativeReference reference;
+  try {
+    reference = loadDefaultNormativeReference();
+  } catch (const NormativeDataError& e) {
+    throw RuntimeFailure(std::string("cannot read the normative data: ") + e.what());
+  }
+  if (!options.reference.empty() && !reference.find(options.reference))
+    throw UsageError("--reference " + quoted(options.reference) + ": " +
+                     UnknownReferenceClassError(options.reference, reference.classNames()).what());
+
+  FitSettings settings;
+  settings.referenceClass = options.reference;
+  settings.maxEvaluations = options.maxEvaluations;
+  const FitResult fit = fitWalk(start.parameters(), keys, reference, settings);
+  writeConfiguration(options.out, fit.best);
+  printReport(std::cout, fit, keys, options.reference, options.out);
+}
+
+} // namespace
+
+void registerFitCommand(CLI::App& app) {
+  auto options = std::make_shared<FitOptions>();
+  auto* command = app.add_subcommand(
+      "fit", "Search configuration keys for the most human-looking walk (lowest sagittal Gait "
+             "Profile Score against normative data) that still passes check");
+  addConfigOptions(*command, options->config);
+  command->add_option("--out", options->out, "Where the fitted configuration goes (FILE.json)")
+      ->type_name("FITTED.json");
+  command
+      ->add_option("--keys", options->keys,
+                   "Comma-separated real-valued keys to search (default: theta_max_deg, "
+                   "step_length, lean.c1, lean.c2, swing_dtheta_deg, swing_dzeta_deg)")
+      ->type_name("K1,K2,...");
+  command
+      ->add_option("--reference", options->reference,
+                   "Normative speed class to fit against (default: the one nearest to each "
+                   "walk's dimensionless speed)")
+      ->type_name("CLASS");
+  command
+      ->add_option("--max-evaluations", options->maxEvaluations,
+                   "Walks the search may run (default " + std::to_string(options->maxEvaluations) +
+                       ")")
+      ->type_name("N");
+  command->callback([options] { runFit(*options); });
+}
+
+} // namespace gaitscope::app

@@ -1,0 +1,21 @@
+#pragma once
+// Private to the app: a parameter set written back as a complete configuration file, one
+// that every command reads to exactly the same parameters.
+
+#include <filesystem>
+
+#include <nlohmann/json.hpp>
+
+#include "gaitscope/parameters.h"
+
+namespace gaitscope::app {
+
+/// Every key of the configuration, nested by its JSON path, in documentation order; numbers
+/// in their shortest round-trip form.
+nlohmann::ordered_json configurationJson(const GaitParameters& parameters);
+
+/// Writes configurationJson(parameters) to `target` atomically (a temporary beside it,
+/// renamed). Throws RuntimeFailure naming the file when it cannot be written.
+void writeConfiguration(const std::filesystem::path& target, const GaitParameters& parameters);
+
+} // namespace gaitscope::app

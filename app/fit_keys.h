@@ -1,0 +1,35 @@
+#pragma once
+// Private to the app: the configuration keys `fit` may search over, read from the key table
+// (path, kind, range), and the parsing of `--keys K1,K2,...`.
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "gaitscope/parameters.h"
+
+namespace gaitscope::app {
+
+/// One real-valued configuration key as the search sees it.
+struct FitKey {
+  std::string path;    ///< JSON path, e.g. "lean.c2"
+  std::string unit;    ///< e.g. "degrees per second"
+  std::string allowed; ///< the allowed range in words, for messages
+  double lower = 0.0;  ///< lowest value the search may try (inside the allowed range)
+  double upper = 0.0;  ///< highest value the search may try
+  double (*get)(const GaitParameters&) = nullptr;
+  void (*set)(GaitParameters&, double) = nullptr;
+};
+
+/// The keys searched when --keys is not given.
+const std::vector<std::string>& defaultFitKeyPaths();
+
+/// The keys of a comma-separated list, in its order. Throws UsageError naming the entry for
+/// an empty entry, an unknown key (with the closest known key), a key that is not a real
+/// number (a word, an integer) or has nothing to search (a fixed value), or a repeated key.
+std::vector<FitKey> parseFitKeys(std::string_view list);
+
+/// The keys of `paths` (see parseFitKeys).
+std::vector<FitKey> fitKeys(const std::vector<std::string>& paths);
+
+} // namespace gaitscope::app

@@ -1,0 +1,36 @@
+#pragma once
+// Private to the app: one parameter set scored as `check` and the realism analysis see it —
+// feasible, passing check's limits, and its sagittal scores. `fit` calls it for every point
+// of its search; it never throws for a walk that is merely bad.
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "gaitscope/normative.h"
+#include "gaitscope/parameters.h"
+#include "gaitscope/realism.h"
+
+namespace gaitscope::app {
+
+/// The verdict and the scores of one parameter set.
+struct WalkScore {
+  bool feasible = false; ///< validation accepted the parameters
+  bool passed = false;   ///< the walk ran to its end and meets check's limits
+  std::string problem;   ///< why not, when !passed (the first issue, or the stop reason)
+  RealismReport realism; ///< of the frames computed (meaningful when passed)
+  /// The sagittal GPS against each class of the reference, in its order (NaN without a
+  /// complete stride of each leg).
+  std::vector<double> gpsByClassDeg;
+
+  /// True when check passes and every score is a number.
+  bool usable() const { return passed && realism.complete(); }
+};
+
+/// Validates `parameters`, runs the walk and scores it against `reference` (the class named
+/// `referenceClass`, or the one nearest to the walk's speed when empty). Throws only
+/// UnknownReferenceClassError for an unknown class name.
+WalkScore scoreWalk(const GaitParameters& parameters, const NormativeReference& reference,
+                    std::string_view referenceClass);
+
+} // namespace gaitscope::app
