@@ -7,6 +7,8 @@ add_library(gaitscope_core STATIC
   src/walk_states.cpp
   src/body.cpp
   src/metrics.cpp
+  src/check.cpp
+  src/metric_table.cpp
   src/csv.cpp
 )
 target_include_directories(gaitscope_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include

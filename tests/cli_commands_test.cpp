@@ -4,7 +4,9 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_support.h"
+#include "gaitscope/check.h"
 #include "gaitscope/csv.h"
+#include "gaitscope/metric_table.h"
 #include "gaitscope/metrics.h"
 #include "gaitscope/version.h"
 #include "gaitscope/walk.h"
@@ -13,6 +15,18 @@ namespace gaitscope::testing {
 namespace {
 
 using nlohmann::json;
+
+/// Every number (not booleans, strings or null) of a JSON document, by its dotted path, in
+/// document order: what a CSV column per number of `check --json` sees.
+void flattenNumbers(const nlohmann::ordered_json& node, const std::string& prefix,
+                    std::vector<std::pair<std::string, double>>& out) {
+  if (node.is_object()) {
+    for (const auto& [key, value] : node.items())
+      flattenNumbers(value, prefix.empty() ? key : prefix + "." + key, out);
+  } else if (node.is_number()) {
+    out.emplace_back(prefix, node.get<double>());
+  }
+}
 
 /// The CSV core produces for these parameters: header + one row per frame.
 std::string csvFromCore(const GaitParameters& parameters) {
@@ -262,6 +276,65 @@ TEST_F(CliTest, CheckJsonHasTheCoreMetrics) {
     EXPECT_EQ(leg.at("stances").get<int>(), expected.stances);
     EXPECT_EQ(leg.at("landings").get<int>(), expected.landings);
   }
+}
+
+// check --json prints every metric of core's table, by its dotted path, in table order, with
+// the values of the in-process streaming run; and nothing else that is a number.
+TEST_F(CliTest, CheckJsonNumbersAreTheMetricTableInOrder) {
+  GaitParameters paperReversing;
+  paperReversing.cycles = 3;
+  paperReversing.reverseAtCycle = 1;
+  paperReversing.direction = WalkDirection::Left;
+  paperReversing.solver = SolverMode::Paper;
+  const std::vector<std::pair<std::vector<std::string>, GaitParameters>> cases = {
+      {{}, GaitParameters{}},
+      {{"--set", "cycles=3", "--set", "reverse_at_cycle=1", "--set", "direction=left", "--set",
+        "solver=paper"},
+       paperReversing}};
+  for (const auto& [sets, parameters] : cases) {
+    std::vector<std::string> args = {"check", "--json"};
+    args.insert(args.end(), sets.begin(), sets.end());
+    const CommandResult result = run(args);
+    ASSERT_TRUE(result.exitCode == 0 || result.exitCode == 1) << result.err;
+    std::vector<std::pair<std::string, double>> printed;
+    flattenNumbers(nlohmann::ordered_json::parse(result.out), "", printed);
+    const CheckResult expected = checkWalk(GaitModel(parameters));
+    const std::vector<NamedValue> table = flattenMetrics(expected);
+    ASSERT_EQ(printed.size(), table.size());
+    for (std::size_t i = 0; i < table.size(); ++i) {
+      EXPECT_EQ(printed[i].first, table[i].path);
+      EXPECT_EQ(printed[i].second, table[i].value) << table[i].path;
+    }
+    EXPECT_EQ(result.exitCode == 0, expected.passed());
+  }
+}
+
+// The text table has a row for every labelled metric, with its unit.
+TEST_F(CliTest, CheckTableHasARowPerLabelledMetric) {
+  const CommandResult result = run({"check"});
+  ASSERT_EQ(result.exitCode, 0) << result.err;
+  const std::vector<std::string> lines = splitLines(result.out);
+  int rows = 0;
+  for (const Metric& metric : checkMetrics()) {
+    if (metric.label.empty() || metric.leg == Side::Left)
+      continue;
+    ++rows;
+    std::string label = "  " + std::string(metric.label);
+    if (metric.group == MetricGroup::Leg && !metric.unit.empty())
+      label += " (" + std::string(metric.unit) + ")";
+    const auto line = std::find_if(lines.begin(), lines.end(), [&](const std::string& text) {
+      return text.rfind(label + " ", 0) == 0;
+    });
+    ASSERT_NE(line, lines.end()) << label << "\n" << result.out;
+    if (metric.group == MetricGroup::Walk && !metric.unit.empty()) {
+      EXPECT_EQ(line->substr(line->size() - metric.unit.size() - 1), " " + std::string(metric.unit))
+          << *line;
+    }
+    if (metric.limit) {
+      EXPECT_NE(line->find("PASS"), std::string::npos) << *line;
+    }
+  }
+  EXPECT_EQ(rows, 17); // 7 for the walk, 10 per leg
 }
 
 } // namespace

@@ -1,5 +1,7 @@
 // Every class of configuration error: exit code 2, one message naming the key (JSON path),
 // the value and what is allowed, and the output file neither created nor touched.
+#include <nlohmann/json.hpp>
+
 #include "cli_support.h"
 
 namespace gaitscope::testing {
@@ -160,12 +162,15 @@ TEST_F(CliTest, UnwritableOutputExitsThreeAndCreatesNothing) {
   EXPECT_EQ(listFiles(), std::vector<std::string>{"plain"});
 }
 
-TEST_F(CliTest, CheckRefusesAWalkTooLongToHoldInMemory) {
-  // check keeps every frame: 10000 cycles of 6 x 18 frames is over its 1,000,000-frame limit.
-  const CommandResult result = run({"check", "--set", "cycles=10000"});
-  EXPECT_EQ(result.exitCode, 2) << result.err;
-  EXPECT_NE(result.err.find("cycles = 10000"), std::string::npos) << result.err;
-  EXPECT_NE(result.err.find("1000000 frames"), std::string::npos) << result.err;
+TEST_F(CliTest, CheckStreamsWalksOfOverAMillionFrames) {
+  // check streams its frames (no frame-count limit): 10000 cycles of 6 x 18 frames, frame 0 too.
+  const CommandResult result = run({"check", "--set", "cycles=10000", "--json"});
+  ASSERT_EQ(result.exitCode, 0) << result.err;
+  const nlohmann::json report = nlohmann::json::parse(result.out);
+  EXPECT_EQ(report.at("frames").get<long long>(), 1 + 10000LL * 6 * 18);
+  EXPECT_EQ(report.at("cycles").get<int>(), 10000);
+  EXPECT_TRUE(report.at("passed").get<bool>());
+  EXPECT_EQ(result.err, "");
 }
 
 } // namespace

@@ -4,3 +4,6 @@ gaitscope_gtest(core_validation_test SOURCES core_validation_test.cpp LIBS gaits
 gaitscope_gtest(core_metrics_csv_test SOURCES core_metrics_csv_test.cpp core_test_support.cpp LIBS gaitscope_core)
 gaitscope_gtest(core_trig_test SOURCES core_trig_test.cpp LIBS gaitscope_core)
 target_include_directories(core_trig_test PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
+gaitscope_gtest(core_metrics_stream_test SOURCES core_metrics_stream_test.cpp core_metrics_reference.cpp core_test_support.cpp LIBS gaitscope_core nlohmann_json::nlohmann_json)
+gaitscope_gtest(core_metric_table_test SOURCES core_metric_table_test.cpp LIBS gaitscope_core)
+gaitscope_gtest(core_long_walk_test SOURCES core_long_walk_test.cpp LIBS gaitscope_core)

@@ -19,106 +19,115 @@ namespace {
 
 constexpr std::array<Joint, 2> kFeet = {Joint::FootR, Joint::FootL};
 
-double horizontalDistance(const glm::dvec3& a, const glm::dvec3& b) {
-  return std::hypot(a.x - b.x, a.z - b.z);
-}
-
-bool walking(const FrameData& frame) {
-  return frame.state != 0;
+/// Length of a horizontal displacement, equal to std::hypot(dx, dz) bit for bit. Most
+/// displacements have an exactly zero component (the walk stays on its axis, the stance
+/// foot does not move), and hypot(x, ±0) = |x| by definition (C Annex F), so the costly
+/// general case is rare.
+double horizontalLength(double dx, double dz) {
+  if (dz == 0.0) {
+    return std::abs(dx);
+  }
+  if (dx == 0.0) {
+    return std::abs(dz);
+  }
+  return std::hypot(dx, dz);
 }
 
 } // namespace
 
-GaitMetrics computeMetrics(const GaitModel& model, std::span<const FrameData> frames) {
-  GaitMetrics metrics;
-  const GaitParameters& p = model.parameters();
-  metrics.frames = static_cast<int>(frames.size());
-  metrics.cycleDuration = model.framesPerCycle() * p.timeStep;
+MetricsAccumulator::MetricsAccumulator(const GaitModel& model)
+    : timeStep_(model.parameters().timeStep), stepLength_(model.parameters().stepLength),
+      framesPerCycle_(model.framesPerCycle()) {}
 
-  int walkingFrames = 0;
-  double walkedDistance = 0.0;
+void MetricsAccumulator::add(const FrameData& frame) {
+  const bool first = metrics_.frames == 0;
+  const bool walking = frame.state != 0;
   for (int side = 0; side < 2; ++side) {
-    LegMetrics& leg = metrics.legs[side];
-    const Joint foot = kFeet[side];
-    double slip = 0.0;
-    bool inStance = false;
-    int entries = 0;
-    int bandFrames = 0;
-    for (std::size_t i = 0; i < frames.size(); ++i) {
-      const FrameData& frame = frames[i];
-      const LegFrame& legFrame = frame.legs[side];
-      const glm::dvec3& position = frame.joint(foot);
-      leg.maxPenetration = std::max(leg.maxPenetration, -position.y);
-      metrics.maxIkResidual = std::max(metrics.maxIkResidual, legFrame.ikResidual);
-      if (walking(frame) && legFrame.singular) {
-        ++bandFrames;
-      }
-      if (i == 0) {
-        inStance = legFrame.stance;
-        continue;
-      }
-      const FrameData& previous = frames[i - 1];
-      const LegFrame& previousLeg = previous.legs[side];
+    const LegFrame& legFrame = frame.legs[side];
+    const glm::dvec3& foot = frame.joints[index(kFeet[side])];
+    LegMetrics& leg = metrics_.legs[side];
+    LegTrack& track = tracks_[side];
+    leg.maxPenetration = std::max(leg.maxPenetration, -foot.y);
+    metrics_.maxIkResidual = std::max(metrics_.maxIkResidual, legFrame.ikResidual);
+    if (walking && legFrame.singular) {
+      ++track.bandFrames;
+    }
+    if (!first) {
       // Stance slip: the horizontal path of the foot over consecutive stance frames.
-      if (legFrame.stance && previousLeg.stance) {
-        slip += horizontalDistance(position, previous.joint(foot));
+      if (legFrame.stance && track.stance) {
+        track.slip += horizontalLength(foot.x - track.footX, foot.z - track.footZ);
       }
-      if (!legFrame.stance && inStance) {
-        leg.maxStanceSlip = std::max(leg.maxStanceSlip, slip);
+      if (!legFrame.stance && track.stance) {
+        leg.maxStanceSlip = std::max(leg.maxStanceSlip, track.slip);
         ++leg.stances;
-        slip = 0.0;
+        track.slip = 0.0;
       }
       // Landing: the last frame of a step (States 2/5), when the foot becomes a stance foot.
-      if (legFrame.stance && !previousLeg.stance && (frame.state == 2 || frame.state == 5)) {
+      if (legFrame.stance && !track.stance && (frame.state == 2 || frame.state == 5)) {
         ++leg.landings;
-        leg.maxLandingFloat = std::max(leg.maxLandingFloat, std::abs(position.y));
+        leg.maxLandingFloat = std::max(leg.maxLandingFloat, std::abs(foot.y));
         // The target is s ahead of the stance foot along the heading (feet are apart laterally).
         const double ahead =
-            glm::dot(position - frame.joint(kFeet[1 - side]), body::forwardOf(frame.heading));
-        leg.maxLandingError = std::max(leg.maxLandingError, std::abs(ahead - p.stepLength));
+            glm::dot(foot - frame.joints[index(kFeet[1 - side])], body::forwardOf(frame.heading));
+        leg.maxLandingError = std::max(leg.maxLandingError, std::abs(ahead - stepLength_));
       }
-      inStance = legFrame.stance;
       // Knee speed inside vs outside the singular band (skip the turn: angles are prescribed).
-      const double kneeStep =
-          plan::degrees(std::abs(legFrame.kneeFlexion - previousLeg.kneeFlexion));
-      if (legFrame.singular || previousLeg.singular) {
+      const double kneeStep = plan::degrees(std::abs(legFrame.kneeFlexion - track.kneeFlexion));
+      if (legFrame.singular || track.singular) {
         leg.maxKneeStepInBandDeg = std::max(leg.maxKneeStepInBandDeg, kneeStep);
       } else {
         leg.maxKneeStepOutBandDeg = std::max(leg.maxKneeStepOutBandDeg, kneeStep);
       }
-      if (walking(frame) && legFrame.singular && !previousLeg.singular) {
-        ++entries;
+      if (walking && legFrame.singular && !track.singular) {
+        ++track.bandEntries;
       }
     }
-    if (inStance) {
-      leg.maxStanceSlip = std::max(leg.maxStanceSlip, slip); // the stance still going at the end
-    }
-    leg.singularEntriesPerCycle = entries;
-    leg.singularTimePerCycle = bandFrames * p.timeStep;
+    track.footX = foot.x;
+    track.footZ = foot.z;
+    track.kneeFlexion = legFrame.kneeFlexion;
+    track.stance = legFrame.stance;
+    track.singular = legFrame.singular;
   }
-  // Walking distance and cycles: pelvis path over walking frames.
-  int cyclesSeen = 0;
-  for (std::size_t i = 1; i < frames.size(); ++i) {
-    if (walking(frames[i])) {
-      ++walkingFrames;
-      walkedDistance +=
-          horizontalDistance(frames[i].joint(Joint::Pelvis), frames[i - 1].joint(Joint::Pelvis));
-      if (frames[i].state == 6 && frames[i].cyclePercent >= 100.0 - 1e-9) {
-        ++cyclesSeen;
-      }
+  // Walking distance and cycles: the pelvis path over walking frames.
+  const glm::dvec3& pelvis = frame.joints[index(Joint::Pelvis)];
+  if (!first && walking) {
+    ++walkingFrames_;
+    walkedDistance_ += horizontalLength(pelvis.x - pelvisX_, pelvis.z - pelvisZ_);
+    if (frame.state == 6 && frame.cyclePercent >= 100.0 - 1e-9) {
+      ++metrics_.cycles;
     }
   }
-  metrics.cycles = cyclesSeen;
-  const double perCycle = cyclesSeen > 0 ? 1.0 / cyclesSeen : 0.0;
-  for (auto& leg : metrics.legs) {
-    leg.singularEntriesPerCycle *= perCycle;
-    leg.singularTimePerCycle *= perCycle;
+  pelvisX_ = pelvis.x;
+  pelvisZ_ = pelvis.z;
+  ++metrics_.frames;
+}
+
+GaitMetrics MetricsAccumulator::result() const {
+  GaitMetrics metrics = metrics_;
+  metrics.cycleDuration = framesPerCycle_ * timeStep_;
+  const double perCycle = metrics.cycles > 0 ? 1.0 / metrics.cycles : 0.0;
+  for (int side = 0; side < 2; ++side) {
+    LegMetrics& leg = metrics.legs[side];
+    const LegTrack& track = tracks_[side];
+    if (metrics.frames > 0 && track.stance) {
+      leg.maxStanceSlip = std::max(leg.maxStanceSlip, track.slip); // the stance still going
+    }
+    leg.singularEntriesPerCycle = static_cast<double>(track.bandEntries) * perCycle;
+    leg.singularTimePerCycle = static_cast<double>(track.bandFrames) * timeStep_ * perCycle;
   }
-  const double walkingTime = walkingFrames * p.timeStep;
-  metrics.speed = walkingTime > 0.0 ? walkedDistance / walkingTime : 0.0;
+  const double walkingTime = static_cast<double>(walkingFrames_) * timeStep_;
+  metrics.speed = walkingTime > 0.0 ? walkedDistance_ / walkingTime : 0.0;
   metrics.strideLength = metrics.speed * metrics.cycleDuration;
   metrics.cadence = metrics.cycleDuration > 0.0 ? 2.0 * 60.0 / metrics.cycleDuration : 0.0;
   return metrics;
+}
+
+GaitMetrics computeMetrics(const GaitModel& model, std::span<const FrameData> frames) {
+  MetricsAccumulator accumulator(model);
+  for (const FrameData& frame : frames) {
+    accumulator.add(frame);
+  }
+  return accumulator.result();
 }
 
 } // namespace gaitscope

@@ -1,8 +1,10 @@
 #pragma once
 /// @file metrics.h
-/// Quality metrics of a computed walk (metres, seconds, degrees where named).
+/// Quality metrics of a computed walk (metres, seconds, degrees where named), computed
+/// frame by frame in constant memory.
 
 #include <array>
+#include <cstdint>
 #include <span>
 
 #include "gaitscope/frame.h"
@@ -36,13 +38,49 @@ struct GaitMetrics {
   double cadence = 0.0;           ///< steps per minute
   double speed = 0.0;             ///< metres per second over the walking frames
   double cycleDuration = 0.0;     ///< seconds
-  int frames = 0;
+  std::int64_t frames = 0;        ///< frames measured (64-bit: long walks exceed 2^31)
   int cycles = 0;
   /// True when slip, penetration and landing float are within the limits above.
   bool meetsLimits() const;
 };
 
-/// Computes the metrics of frames produced by simulateWalk for `model`.
+/// Computes GaitMetrics one frame at a time, in constant memory (no frame is kept), so a
+/// walk of any length can be measured while it is produced. Feed every frame of a run in
+/// order, frame 0 first; result() describes the frames added so far.
+class MetricsAccumulator {
+public:
+  explicit MetricsAccumulator(const GaitModel& model);
+
+  /// Adds the next frame of the run. No allocation; a few comparisons and at most two
+  /// square roots per frame.
+  void add(const FrameData& frame);
+  /// The metrics of the frames added so far (a stance still going counts toward the slip).
+  GaitMetrics result() const;
+
+private:
+  /// What one leg needs from the previous frame, and its running sums.
+  struct LegTrack {
+    double footX = 0.0, footZ = 0.0; ///< previous horizontal foot position, metres
+    double kneeFlexion = 0.0;        ///< previous ζ, radians
+    bool stance = false;             ///< previous frame's stance flag
+    bool singular = false;           ///< previous frame's singular flag
+    double slip = 0.0;               ///< Σ|Δx| of the stance going on
+    std::int64_t bandEntries = 0;    ///< walking entries into the singular band
+    std::int64_t bandFrames = 0;     ///< walking frames inside the band
+  };
+
+  double timeStep_;
+  double stepLength_;
+  int framesPerCycle_;
+  GaitMetrics metrics_; ///< maxima and counts so far; per-cycle and speed fields in result()
+  std::array<LegTrack, 2> tracks_{};
+  double pelvisX_ = 0.0, pelvisZ_ = 0.0; ///< previous horizontal pelvis position, metres
+  std::int64_t walkingFrames_ = 0;       ///< frames after frame 0 with state ≠ 0
+  double walkedDistance_ = 0.0;          ///< pelvis path over those frames, metres
+};
+
+/// Computes the metrics of frames produced by simulateWalk for `model` (the frames in
+/// order, through a MetricsAccumulator).
 GaitMetrics computeMetrics(const GaitModel& model, std::span<const FrameData> frames);
 
 } // namespace gaitscope
