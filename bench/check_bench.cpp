@@ -17,7 +17,9 @@
 #include <fcntl.h>
 
 #include <array>
+#include <chrono>
 #include <cstdint>
+#include <cstdlib>
 #include <functional>
 #include <stdexcept>
 #include <string>
@@ -91,82 +93,118 @@ double threadCpuNs() {
   return static_cast<double>(now.tv_sec) * 1e9 + static_cast<double>(now.tv_nsec);
 }
 
-double bareWalk(const GaitModel& model) {
-  const double start = threadCpuNs();
-  WalkSimulator walk(model);
-  while (!walk.finished())
-    advanceFrame(walk);
-  return threadCpuNs() - start;
+double wallNs() {
+  return std::chrono::duration<double, std::nano>(
+             std::chrono::steady_clock::now().time_since_epoch())
+      .count();
 }
 
-double accumulatedWalk(const GaitModel& model) {
-  const double start = threadCpuNs();
-  WalkSimulator walk(model);
-  MetricsAccumulator metrics(model);
-  metrics.add(walk.current());
-  while (!walk.finished())
-    metrics.add(advanceFrame(walk));
-  benchmark::DoNotOptimize(metrics.result());
-  return threadCpuNs() - start;
+/// CPU and wall time of one run, nanoseconds.
+struct Times {
+  double cpu = 0.0, wall = 0.0;
+  Times& operator+=(const Times& other) {
+    cpu += other.cpu;
+    wall += other.wall;
+    return *this;
+  }
+};
+
+/// Times `work` on this thread.
+template <typename Work> Times timed(Work&& work) {
+  const double cpu = threadCpuNs(), wall = wallNs();
+  work();
+  return {threadCpuNs() - cpu, wallNs() - wall};
 }
 
-double checkInProcess(const GaitModel& model) {
-  const double start = threadCpuNs();
-  benchmark::DoNotOptimize(gaitscope::checkWalk(model));
-  return threadCpuNs() - start;
+Times bareWalk(const GaitModel& model) {
+  return timed([&] {
+    WalkSimulator walk(model);
+    while (!walk.finished())
+      advanceFrame(walk);
+  });
 }
 
-/// Runs `gaitscope check --set cycles=N` (output to /dev/null) and returns the child's CPU
-/// time (user + system), nanoseconds.
-double checkCommand(int cycles) {
+Times accumulatedWalk(const GaitModel& model) {
+  return timed([&] {
+    WalkSimulator walk(model);
+    MetricsAccumulator metrics(model);
+    metrics.add(walk.current());
+    while (!walk.finished())
+      metrics.add(advanceFrame(walk));
+    benchmark::DoNotOptimize(metrics.result());
+  });
+}
+
+Times checkInProcess(const GaitModel& model) {
+  return timed([&] { benchmark::DoNotOptimize(gaitscope::checkWalk(model)); });
+}
+
+/// The command timed end to end: the one built with this benchmark, or another build's
+/// (e.g. an older version, for a before/after) named by GAITSCOPE_BENCH_EXE.
+const char* checkExecutable() {
+  const char* other = std::getenv("GAITSCOPE_BENCH_EXE");
+  return other && *other ? other : GAITSCOPE_EXE;
+}
+
+/// Runs `gaitscope check --set cycles=N` (output to /dev/null): the child's CPU time (user +
+/// system) and the wall time from spawn to exit.
+Times checkCommand(int cycles) {
+  const char* exe = checkExecutable();
   const std::string set = "cycles=" + std::to_string(cycles);
-  std::array<char*, 5> argv = {const_cast<char*>(GAITSCOPE_EXE), const_cast<char*>("check"),
+  std::array<char*, 5> argv = {const_cast<char*>(exe), const_cast<char*>("check"),
                                const_cast<char*>("--set"), const_cast<char*>(set.c_str()), nullptr};
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+  const double wall = wallNs();
   pid_t pid = 0;
-  const int spawned = posix_spawn(&pid, GAITSCOPE_EXE, &actions, nullptr, argv.data(), environ);
+  const int spawned = posix_spawn(&pid, exe, &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
   if (spawned != 0)
-    throw std::runtime_error(std::string("cannot run ") + GAITSCOPE_EXE);
+    throw std::runtime_error(std::string("cannot run ") + exe);
   int status = 0;
   rusage usage{};
   if (wait4(pid, &status, 0, &usage) != pid || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
-    throw std::runtime_error(std::string(GAITSCOPE_EXE) + " check failed");
+    throw std::runtime_error(std::string(exe) + " check failed");
   const auto ns = [](const timeval& t) { return t.tv_sec * 1e9 + t.tv_usec * 1e3; };
-  return ns(usage.ru_utime) + ns(usage.ru_stime);
+  return {ns(usage.ru_utime) + ns(usage.ru_stime), wallNs() - wall};
 }
 
 /// Sums of long- and short-walk times of one way of running the walk.
 struct Marginal {
-  double longNs = 0.0, shortNs = 0.0;
-  double perFrame(double samples, double frames) const {
-    return (longNs - shortNs) / (samples * frames);
+  Times longWalk, shortWalk;
+  /// Marginal nanoseconds per frame, CPU and wall.
+  Times perFrame(double samples, double frames) const {
+    return {(longWalk.cpu - shortWalk.cpu) / (samples * frames),
+            (longWalk.wall - shortWalk.wall) / (samples * frames)};
   }
 };
 
 /// The target, measured in one run. Each iteration times every way (long and short walk)
-/// once, in an order that rotates so none always runs first on a cold cache.
+/// once, in an order that rotates so none always runs first. The target is judged on CPU
+/// time (other work on the shared machine inflates wall time); wall ratios are published too.
 void BM_CheckStreamingRatio(benchmark::State& state) {
-  const GaitModel longWalk = modelWithCycles(kLongCycles);
-  const GaitModel shortWalk = modelWithCycles(kShortCycles);
+  const GaitModel longModel = modelWithCycles(kLongCycles);
+  const GaitModel shortModel = modelWithCycles(kShortCycles);
   const double extraFrames =
-      gaitscope::expectedFrameCount(longWalk) - gaitscope::expectedFrameCount(shortWalk);
+      gaitscope::expectedFrameCount(longModel) - gaitscope::expectedFrameCount(shortModel);
   Marginal bare, accumulated, inProcess, command;
   const std::array<std::function<void()>, 4> ways = {
-      [&] { bare.longNs += bareWalk(longWalk), bare.shortNs += bareWalk(shortWalk); },
       [&] {
-        accumulated.longNs += accumulatedWalk(longWalk);
-        accumulated.shortNs += accumulatedWalk(shortWalk);
+        bare.longWalk += bareWalk(longModel);
+        bare.shortWalk += bareWalk(shortModel);
       },
       [&] {
-        inProcess.longNs += checkInProcess(longWalk);
-        inProcess.shortNs += checkInProcess(shortWalk);
+        accumulated.longWalk += accumulatedWalk(longModel);
+        accumulated.shortWalk += accumulatedWalk(shortModel);
       },
       [&] {
-        command.longNs += checkCommand(kLongCycles);
-        command.shortNs += checkCommand(kShortCycles);
+        inProcess.longWalk += checkInProcess(longModel);
+        inProcess.shortWalk += checkInProcess(shortModel);
+      },
+      [&] {
+        command.longWalk += checkCommand(kLongCycles);
+        command.shortWalk += checkCommand(kShortCycles);
       }};
   std::int64_t samples = 0;
   for (auto _ : state) {
@@ -175,19 +213,22 @@ void BM_CheckStreamingRatio(benchmark::State& state) {
     ++samples;
   }
   const double n = static_cast<double>(samples);
-  const double bareNs = bare.perFrame(n, extraFrames);
-  const double accumulatedNs = accumulated.perFrame(n, extraFrames);
-  const double inProcessNs = inProcess.perFrame(n, extraFrames);
-  const double commandNs = command.perFrame(n, extraFrames);
-  state.counters["advance_ns"] = bareNs;
-  state.counters["advance_accumulate_ns"] = accumulatedNs;
-  state.counters["check_in_process_ns"] = inProcessNs;
-  state.counters["check_command_ns"] = commandNs;
-  state.counters["ratio_accumulate"] = accumulatedNs / bareNs;
-  state.counters["ratio_in_process"] = inProcessNs / bareNs;
-  state.counters["ratio_command"] = commandNs / bareNs;
+  const Times bareNs = bare.perFrame(n, extraFrames);
+  const Times accumulatedNs = accumulated.perFrame(n, extraFrames);
+  const Times inProcessNs = inProcess.perFrame(n, extraFrames);
+  const Times commandNs = command.perFrame(n, extraFrames);
+  state.counters["advance_ns"] = bareNs.cpu;
+  state.counters["advance_accumulate_ns"] = accumulatedNs.cpu;
+  state.counters["check_in_process_ns"] = inProcessNs.cpu;
+  state.counters["check_command_ns"] = commandNs.cpu;
+  state.counters["ratio_accumulate"] = accumulatedNs.cpu / bareNs.cpu;
+  state.counters["ratio_in_process"] = inProcessNs.cpu / bareNs.cpu;
+  state.counters["ratio_command"] = commandNs.cpu / bareNs.cpu;
+  state.counters["advance_wall_ns"] = bareNs.wall;
+  state.counters["check_command_wall_ns"] = commandNs.wall;
+  state.counters["ratio_command_wall"] = commandNs.wall / bareNs.wall;
   state.counters["target_ratio"] = kRatioTarget;
-  state.counters["target_met"] = commandNs / bareNs <= kRatioTarget ? 1.0 : 0.0;
+  state.counters["target_met"] = commandNs.cpu / bareNs.cpu <= kRatioTarget ? 1.0 : 0.0;
 }
 BENCHMARK(BM_CheckStreamingRatio)->Unit(benchmark::kMillisecond)->Iterations(6);
 
