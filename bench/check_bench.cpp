@@ -42,9 +42,10 @@ constexpr double kRatioTarget = 1.3;
 constexpr int kLongCycles = 2000; ///< the long walk of the marginal measurement
 constexpr int kShortCycles = 1;   ///< the short one
 
-GaitModel modelWithCycles(int cycles) {
+GaitModel modelWithCycles(int cycles, bool left = false) {
   GaitParameters parameters;
   parameters.cycles = cycles;
+  parameters.direction = left ? gaitscope::WalkDirection::Left : gaitscope::WalkDirection::Right;
   return GaitModel(parameters);
 }
 
@@ -146,13 +147,18 @@ const char* checkExecutable() {
   return other && *other ? other : GAITSCOPE_EXE;
 }
 
-/// Runs `gaitscope check --set cycles=N` (output to /dev/null): the child's CPU time (user +
-/// system) and the wall time from spawn to exit.
-Times checkCommand(int cycles) {
+/// Runs `gaitscope check --set cycles=N [--set direction=left]` (output to /dev/null): the
+/// child's CPU time (user + system) and the wall time from spawn to exit.
+Times checkCommand(int cycles, bool left) {
   const char* exe = checkExecutable();
   const std::string set = "cycles=" + std::to_string(cycles);
-  std::array<char*, 5> argv = {const_cast<char*>(exe), const_cast<char*>("check"),
-                               const_cast<char*>("--set"), const_cast<char*>(set.c_str()), nullptr};
+  std::vector<char*> argv = {const_cast<char*>(exe), const_cast<char*>("check"),
+                             const_cast<char*>("--set"), const_cast<char*>(set.c_str())};
+  if (left) {
+    argv.push_back(const_cast<char*>("--set"));
+    argv.push_back(const_cast<char*>("direction=left"));
+  }
+  argv.push_back(nullptr);
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
@@ -184,8 +190,11 @@ struct Marginal {
 /// once, in an order that rotates so none always runs first. The target is judged on CPU
 /// time (other work on the shared machine inflates wall time); wall ratios are published too.
 void BM_CheckStreamingRatio(benchmark::State& state) {
-  const GaitModel longModel = modelWithCycles(kLongCycles);
-  const GaitModel shortModel = modelWithCycles(kShortCycles);
+  // Walking left (heading pi, sin pi != 0) every pelvis step has two non-zero horizontal
+  // components: the accumulator's general std::hypot case on every walking frame.
+  const bool left = state.range(0) == 1;
+  const GaitModel longModel = modelWithCycles(kLongCycles, left);
+  const GaitModel shortModel = modelWithCycles(kShortCycles, left);
   const double extraFrames =
       gaitscope::expectedFrameCount(longModel) - gaitscope::expectedFrameCount(shortModel);
   Marginal bare, accumulated, inProcess, command;
@@ -203,8 +212,8 @@ void BM_CheckStreamingRatio(benchmark::State& state) {
         inProcess.shortWalk += checkInProcess(shortModel);
       },
       [&] {
-        command.longWalk += checkCommand(kLongCycles);
-        command.shortWalk += checkCommand(kShortCycles);
+        command.longWalk += checkCommand(kLongCycles, left);
+        command.shortWalk += checkCommand(kShortCycles, left);
       }};
   std::int64_t samples = 0;
   for (auto _ : state) {
@@ -230,7 +239,12 @@ void BM_CheckStreamingRatio(benchmark::State& state) {
   state.counters["target_ratio"] = kRatioTarget;
   state.counters["target_met"] = commandNs.cpu / bareNs.cpu <= kRatioTarget ? 1.0 : 0.0;
 }
-BENCHMARK(BM_CheckStreamingRatio)->Unit(benchmark::kMillisecond)->Iterations(6);
+BENCHMARK(BM_CheckStreamingRatio)
+    ->ArgName("left")
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(6);
 
 } // namespace
 
