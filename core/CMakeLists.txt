@@ -7,6 +7,8 @@ add_library(gaitscope_core STATIC
   src/walk_states.cpp
   src/body.cpp
   src/metrics.cpp
+  src/check.cpp
+  src/metric_table.cpp
   src/csv.cpp
   src/normative.cpp
   src/normative_paths.cpp
