@@ -1,11 +1,13 @@
-// `gaitscope check [CONFIG] [--set key=value]... [--json]`: validates, runs the walk and
-// prints its metrics against the limits. Exit 0 when the limits are met, 1 when not.
+// `gaitscope check [CONFIG] [--set key=value]... [--json] [--reference CLASS] [--max-gps DEG]`:
+// validates, runs the walk and prints its metrics against the limits and its realism against
+// normative data. Exit 0 when the limits are met, 1 when not.
 // The walk streams through the metrics (constant memory for any number of cycles); every
 // number printed comes from core's metric table (gaitscope/metric_table.h).
 #include <cstdint>
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -14,6 +16,7 @@
 #include "dotted_json.h"
 #include "gaitscope/check.h"
 #include "gaitscope/metric_table.h"
+#include "realism_options.h"
 
 namespace gaitscope::app {
 namespace {
@@ -88,13 +91,16 @@ void printTable(std::ostream& out, const GaitModel& model, const CheckResult& re
   printWalkRows(out, result);
   out << "\nPer leg\n";
   printLegRows(out, result);
+  printRealismSection(out, result);
   out << "\n";
   if (!result.completed())
     out << "Run: FAIL, the walk stopped early: " << *result.stopReason << "\n";
   out << "Result: " << (result.passed() ? "PASS" : "FAIL")
       << " (limits: stance slip, ground penetration and landing float each <= "
-      << format("%.0e", kMaxStanceSlip) << " m; the singular band is |sin zeta| < "
-      << result.singularThreshold << ")\n";
+      << format("%.0e", kMaxStanceSlip) << " m";
+  if (result.maxGpsDeg)
+    out << ", sagittal GPS <= " << *result.maxGpsDeg << " deg";
+  out << "; the singular band is |sin zeta| < " << result.singularThreshold << ")\n";
 }
 
 Json metricJson(const Metric& metric, double value) {
@@ -111,7 +117,9 @@ Json checkJson(const GaitModel& model, const CheckResult& result) {
   out["solver"] = toString(model.parameters().solver);
   out["direction"] = toString(model.parameters().direction);
   for (const Metric& metric : checkMetrics())
-    setAtDottedPath(out, metric.path, metricJson(metric, metric.value(result)));
+    if (metric.group != MetricGroup::Realism)
+      setAtDottedPath(out, metric.path, metricJson(metric, metric.value(result)));
+  out["realism"] = realismJson(result);
   return out;
 }
 
@@ -121,6 +129,8 @@ void registerCheckCommand(CLI::App& app) {
   struct Options {
     ConfigOptions config;
     bool json = false;
+    std::string reference;
+    std::optional<double> maxGps;
   };
   auto options = std::make_shared<Options>();
   auto* command = app.add_subcommand(
@@ -128,9 +138,33 @@ void registerCheckCommand(CLI::App& app) {
                "limits (exit 0 when met, 1 when not)");
   addConfigOptions(*command, options->config);
   command->add_flag("--json", options->json, "Print the metrics as one JSON object");
+  addReferenceOption(*command, options->reference);
+  command
+      ->add_option("--max-gps", options->maxGps,
+                   "Make the sagittal GPS part of the verdict: fail above DEG degrees "
+                   "(otherwise realism is reported, not judged)")
+      ->type_name("DEG");
   command->callback([options] {
+    if (options->maxGps)
+      checkMaxGps(*options->maxGps);
     const GaitModel model = loadModel(options->config);
-    const CheckResult result = checkWalk(model);
+    // Realism needs the shipped normative data; without it check still judges the limits,
+    // unless realism was asked for by name.
+    std::optional<NormativeReference> reference;
+    if (!options->reference.empty() || options->maxGps) {
+      reference = loadReference(options->reference);
+    } else {
+      try {
+        reference = loadReference("");
+      } catch (const RuntimeFailure& e) {
+        std::cerr << "gaitscope: realism not reported: " << e.what() << "\n";
+      }
+    }
+    CheckOptions checkOptions;
+    checkOptions.reference = reference ? &*reference : nullptr;
+    checkOptions.referenceClass = options->reference;
+    checkOptions.maxGpsDeg = options->maxGps;
+    const CheckResult result = checkWalk(model, checkOptions);
     if (options->json)
       std::cout << checkJson(model, result).dump(2) << "\n";
     else

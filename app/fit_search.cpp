@@ -72,7 +72,7 @@ struct Search {
       return kRejectedScoreDeg;
     }
     const double reported = score.realism.scores.gpsDeg;
-    double objective = score.gpsByClassDeg[stageClass];
+    double objective = score.realism.gpsByClassDeg[stageClass];
     if (stage->withinSpeedBand) {
       objective += kSpeedBandPenaltyDeg * outside(stageBand, score.realism.dimensionlessSpeed);
       if (score.realism.referenceClass == stage->referenceClass && !(reported >= stage->bestGpsDeg))

@@ -1,8 +1,7 @@
-// One parameter set through validation, the walk, check's limits and the realism analysis.
+// One parameter set through validation and check (metrics and realism in one stream).
 #include "walk_score.h"
 
-#include "gaitscope/metrics.h"
-#include "gaitscope/walk.h"
+#include "gaitscope/check.h"
 
 namespace gaitscope::app {
 
@@ -14,28 +13,17 @@ WalkScore scoreWalk(const GaitParameters& parameters, const NormativeReference& 
     return score;
   }
   score.feasible = true;
-  const GaitModel model(parameters);
-  std::vector<FrameData> frames;
-  frames.reserve(static_cast<std::size_t>(expectedFrameCount(model)));
-  RealismAccumulator realism(reference);
-  try {
-    simulateWalk(model, [&](const FrameData& frame) {
-      frames.push_back(frame);
-      realism.add(frame);
-    });
-  } catch (const ReachLostError& e) {
-    score.problem = e.what();
-    return score;
-  }
-  const GaitMetrics metrics = computeMetrics(model, frames);
-  score.realism = realism.report(metrics.speed, model.legLength(), referenceClass);
-  for (const NormativeClass& cls : reference.classes)
-    score.gpsByClassDeg.push_back(
-        realism.report(metrics.speed, model.legLength(), cls.name).scores.gpsDeg);
-  score.passed = metrics.meetsLimits();
-  if (!score.passed)
+  CheckOptions options;
+  options.reference = &reference;
+  options.referenceClass = std::string(referenceClass);
+  CheckResult result = checkWalk(GaitModel(parameters), options);
+  score.passed = result.passed();
+  if (result.stopReason)
+    score.problem = *result.stopReason;
+  else if (!score.passed)
     score.problem = "the walk misses check's limits (stance slip, ground penetration or landing "
                     "float above 1e-06 m)";
+  score.realism = std::move(*result.realism);
   return score;
 }
 

@@ -1,11 +1,10 @@
 #pragma once
-// Private to the app: one parameter set scored as `check` and the realism analysis see it —
+// Private to the app: one parameter set scored as `check` sees it (checkWalk with realism):
 // feasible, passing check's limits, and its sagittal scores. `fit` calls it for every point
 // of its search; it never throws for a walk that is merely bad.
 
 #include <string>
 #include <string_view>
-#include <vector>
 
 #include "gaitscope/normative.h"
 #include "gaitscope/parameters.h"
@@ -19,9 +18,6 @@ struct WalkScore {
   bool passed = false;   ///< the walk ran to its end and meets check's limits
   std::string problem;   ///< why not, when !passed (the first issue, or the stop reason)
   RealismReport realism; ///< of the frames computed (meaningful when passed)
-  /// The sagittal GPS against each class of the reference, in its order (NaN without a
-  /// complete stride of each leg).
-  std::vector<double> gpsByClassDeg;
 
   /// True when check passes and every score is a number.
   bool usable() const { return passed && realism.complete(); }

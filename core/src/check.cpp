@@ -1,23 +1,46 @@
 #include "gaitscope/check.h"
 
+#include <stdexcept>
+
 #include "gaitscope/walk.h"
 
 namespace gaitscope {
 
-CheckResult checkWalk(const GaitModel& model) {
+CheckResult checkWalk(const GaitModel& model, const CheckOptions& options) {
+  if (options.maxGpsDeg && !options.reference) {
+    throw std::invalid_argument("checkWalk: a GPS limit needs a normative reference");
+  }
+  std::optional<RealismAccumulator> realism;
+  if (options.reference) {
+    if (!options.referenceClass.empty()) {
+      chooseReferenceClass(*options.reference, 0.0, options.referenceClass); // throws if unknown
+    }
+    realism.emplace(*options.reference);
+  }
   CheckResult result;
   result.singularThreshold = model.singularThreshold();
+  result.maxGpsDeg = options.maxGpsDeg;
   MetricsAccumulator accumulator(model);
   WalkSimulator simulator(model);
-  accumulator.add(simulator.current());
+  const auto add = [&](const FrameData& frame) {
+    accumulator.add(frame);
+    if (realism) {
+      realism->add(frame);
+    }
+  };
+  add(simulator.current());
   try {
     while (!simulator.finished()) {
-      accumulator.add(simulator.advance());
+      add(simulator.advance());
     }
   } catch (const ReachLostError& e) {
     result.stopReason = e.what();
   }
   result.metrics = accumulator.result();
+  if (realism) {
+    result.realism =
+        realism->report(result.metrics.speed, model.legLength(), options.referenceClass);
+  }
   return result;
 }
 

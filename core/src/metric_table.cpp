@@ -131,7 +131,21 @@ Metric legMetric(const LegDeclaration& d, Side side, std::string_view sideName) 
   return metric;
 }
 
-// Report order: the walk, the limits, then each leg's block.
+Metric realismMetric(const RealismScalar& scalar) {
+  Metric metric;
+  metric.path = "realism." + std::string(scalar.key);
+  metric.name = scalar.key;
+  metric.unit = scalar.unit;
+  metric.meaning = std::string(scalar.description);
+  metric.kind = scalar.count ? Kind::Integer : Kind::Number;
+  metric.group = MetricGroup::Realism;
+  metric.label = scalar.label;
+  metric.textFormat = scalar.textFormat;
+  metric.readRealism = scalar.value;
+  return metric;
+}
+
+// Report order: the walk, the limits, each leg's block, then the realism numbers.
 std::vector<Metric> buildTable() {
   std::vector<Metric> table;
   for (const WalkDeclaration& d : kWalkMetrics) {
@@ -146,6 +160,9 @@ std::vector<Metric> buildTable() {
     for (const LegDeclaration& d : kLegMetrics) {
       table.push_back(legMetric(d, side, sideName));
     }
+  }
+  for (const RealismScalar& scalar : realismScalars()) {
+    table.push_back(realismMetric(scalar));
   }
   return table;
 }
@@ -165,6 +182,8 @@ double Metric::value(const CheckResult& result) const {
     return *limit;
   case MetricGroup::Leg:
     return readLeg(result.metrics.legs[static_cast<int>(*leg)]);
+  case MetricGroup::Realism:
+    return result.realism ? readRealism(*result.realism) : kNotAvailable;
   }
   return 0.0; // unreachable: every group is handled above
 }

@@ -143,6 +143,17 @@ RealismReport RealismAccumulator::report(double speedMetresPerSecond, double leg
     report.cycle.kneeDeg[s] = meanOf(leg.kneeSumDeg, strides);
   }
   report.scores.gpsDeg = std::sqrt(sumOfSquares / 4.0); // NaN when a GVS is
+  for (std::size_t k = 0; k < reference_.classes.size(); ++k) {
+    double sum = 0.0;
+    for (int s = 0; s < 2; ++s) {
+      const int strides = report.events.legs[s].strides;
+      for (const double gvsSum : legs_[s].gvsSumsByClass[k]) {
+        const double gvs = strides > 0 ? gvsSum / strides : kNotAvailable;
+        sum += gvs * gvs;
+      }
+    }
+    report.gpsByClassDeg.push_back(std::sqrt(sum / 4.0));
+  }
   report.cycle.referenceThighMeanDeg = toPercentSamples(thighMeanByClass_[c]);
   report.cycle.referenceThighSdDeg = toPercentSamples(cls.thighAngleSdStandInDeg());
   report.cycle.referenceKneeMeanDeg =

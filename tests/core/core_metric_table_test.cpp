@@ -54,6 +54,17 @@ CheckResult distinctResult() {
     leg.stances = static_cast<int>(base) + 1;
     leg.landings = static_cast<int>(base) + 2;
   }
+  RealismReport realism;
+  realism.dimensionlessSpeed = 30.5;
+  realism.scores.gvsThighDeg = {31.5, 33.5};
+  realism.scores.gvsKneeDeg = {32.5, 34.5};
+  realism.scores.gpsDeg = 35.5;
+  realism.events.legs[0] = {36, 37.5, 62.5, 0.0, 1.0};
+  realism.events.legs[1] = {38, 39.5, 60.5, 0.0, 1.0};
+  realism.kneePeakSwingDeg = 40.5;
+  realism.kneePeakSwingPercent = 41.0;
+  realism.referenceFootOffPercent = 42.5;
+  result.realism = realism;
   return result;
 }
 
@@ -84,6 +95,13 @@ TEST(MetricTable, PathsAreCheckJsonNamesInReportOrder) {
           "max_dzeta_per_frame_in_band_deg", "max_dzeta_per_frame_out_of_band_deg",
           "singular_entries_per_cycle", "singular_time_per_cycle_s", "stances", "landings"})
       expected.push_back(std::string("legs.") + leg + "." + name);
+  // The realism numbers, as check --json has named them since the realism object exists.
+  for (const char* name :
+       {"dimensionless_speed", "gvs_thigh_right_deg", "gvs_knee_right_deg", "gvs_thigh_left_deg",
+        "gvs_knee_left_deg", "gps_sagittal_deg", "foot_off_percent_right", "foot_off_percent_left",
+        "double_support_percent", "knee_peak_swing_deg", "knee_peak_swing_percent",
+        "reference_foot_off_percent", "strides_right", "strides_left"})
+    expected.push_back(std::string("realism.") + name);
   EXPECT_EQ(tablePaths(), expected);
 }
 
@@ -121,6 +139,20 @@ TEST(MetricTable, EachEntryReadsItsOwnField) {
       {"legs.left.singular_time_per_cycle_s", 20.8},
       {"legs.left.stances", 21},
       {"legs.left.landings", 22},
+      {"realism.dimensionless_speed", 30.5},
+      {"realism.gvs_thigh_right_deg", 31.5},
+      {"realism.gvs_knee_right_deg", 32.5},
+      {"realism.gvs_thigh_left_deg", 33.5},
+      {"realism.gvs_knee_left_deg", 34.5},
+      {"realism.gps_sagittal_deg", 35.5},
+      {"realism.foot_off_percent_right", 37.5},
+      {"realism.foot_off_percent_left", 39.5},
+      {"realism.double_support_percent", 0.0},
+      {"realism.knee_peak_swing_deg", 40.5},
+      {"realism.knee_peak_swing_percent", 41.0},
+      {"realism.reference_foot_off_percent", 42.5},
+      {"realism.strides_right", 36},
+      {"realism.strides_left", 38},
   };
   ASSERT_EQ(checkMetrics().size(), expected.size());
   for (const Metric& metric : checkMetrics()) {
@@ -168,6 +200,13 @@ TEST(MetricTable, EntriesAreCompleteAndConsistent) {
       }
       break;
     }
+    case MetricGroup::Realism:
+      EXPECT_EQ(metric.path, "realism." + std::string(metric.name));
+      EXPECT_FALSE(metric.leg);
+      EXPECT_FALSE(metric.limit) << "realism is judged only by check --max-gps";
+      EXPECT_FALSE(metric.label.empty()) << "every realism number is a row of the text report";
+      EXPECT_NE(metric.readRealism, nullptr);
+      break;
     }
     EXPECT_FALSE(metric.meaning.empty());
     // Markdown-safe: the docs table prints the meanings as they are.
@@ -205,7 +244,10 @@ TEST(MetricTable, LimitsAgreeWithTheVerdict) {
 TEST(MetricTable, FlattenListsEveryMetricInTableOrder) {
   GaitParameters parameters;
   parameters.cycles = 2;
-  const CheckResult result = checkWalk(GaitModel(parameters));
+  const NormativeReference reference = loadDefaultNormativeReference();
+  CheckOptions options;
+  options.reference = &reference;
+  const CheckResult result = checkWalk(GaitModel(parameters), options);
   const std::vector<NamedValue> values = flattenMetrics(result);
   ASSERT_EQ(values.size(), checkMetrics().size());
   for (std::size_t i = 0; i < values.size(); ++i) {
@@ -219,6 +261,20 @@ TEST(MetricTable, FlattenListsEveryMetricInTableOrder) {
   }
   EXPECT_EQ(findMetric("frames")->value(result), 1 + 2 * 6 * parameters.stepsPerState);
   EXPECT_EQ(findMetric("legs.left.landings")->value(result), 2);
+  EXPECT_EQ(findMetric("realism.strides_right")->value(result), 1);
+  EXPECT_EQ(findMetric("realism.gps_sagittal_deg")->value(result), result.realism->scores.gpsDeg);
+}
+
+// Without a reference the result has no realism: its numbers read as NaN (null in JSON).
+TEST(MetricTable, RealismNumbersAreNotAvailableWithoutAReference) {
+  GaitParameters parameters;
+  parameters.cycles = 2;
+  const CheckResult result = checkWalk(GaitModel(parameters));
+  EXPECT_FALSE(result.realism);
+  for (const Metric& metric : checkMetrics())
+    if (metric.group == MetricGroup::Realism) {
+      EXPECT_TRUE(std::isnan(metric.value(result))) << metric.path;
+    }
 }
 
 // docs/configuration.md lists the table: one row per walk/limit metric and one per per-leg

@@ -1,31 +1,55 @@
 #pragma once
 /// @file check.h
 /// What `gaitscope check` runs for one parameter set: the whole walk, streamed through the
-/// metrics, and the verdict. Shared by every caller that needs check's numbers.
+/// metrics (and, when asked, the realism analysis), and the verdict. Shared by every caller
+/// that needs check's numbers.
 
 #include <optional>
 #include <string>
 
 #include "gaitscope/metrics.h"
+#include "gaitscope/normative.h"
 #include "gaitscope/parameters.h"
+#include "gaitscope/realism.h"
 
 namespace gaitscope {
+
+/// What checkWalk measures besides the metrics.
+struct CheckOptions {
+  /// Scores the walk against this normative data (RealismAccumulator); nullptr: no realism.
+  const NormativeReference* reference = nullptr;
+  /// The reference class; empty: the one nearest to the walk's dimensionless speed.
+  std::string referenceClass;
+  /// When set, the sagittal GPS must be at most this (degrees) for the walk to pass;
+  /// otherwise realism is reported, not judged. Needs `reference`.
+  std::optional<double> maxGpsDeg;
+};
 
 /// The outcome of checking one walk.
 struct CheckResult {
   GaitMetrics metrics;                   ///< of the frames computed (all of them unless it stopped)
   double singularThreshold = 0.0;        ///< the model's |sin ζ| threshold of the singular band
   std::optional<std::string> stopReason; ///< why the walk stopped early (a leg lost reach)
+  std::optional<RealismReport> realism;  ///< when CheckOptions::reference was given
+  std::optional<double> maxGpsDeg;       ///< CheckOptions::maxGpsDeg
 
   /// True when the walk ran to its end.
   bool completed() const { return !stopReason; }
-  /// `check`'s verdict: the walk completed and meets the limits.
-  bool passed() const { return completed() && metrics.meetsLimits(); }
+  /// True unless a GPS limit is set and the GPS is above it or not available (no complete
+  /// stride of each leg, or no realism).
+  bool meetsGpsLimit() const {
+    return !maxGpsDeg || (realism && realism->scores.gpsDeg <= *maxGpsDeg);
+  }
+  /// `check`'s verdict: the walk completed, meets the limits and, when set, the GPS limit.
+  bool passed() const { return completed() && metrics.meetsLimits() && meetsGpsLimit(); }
 };
 
 /// Runs the whole walk of `model`, each frame straight into a MetricsAccumulator (constant
-/// memory whatever the number of cycles). A ReachLostError ends the run early: the metrics
-/// then cover the frames computed before it and stopReason says why.
-CheckResult checkWalk(const GaitModel& model);
+/// memory whatever the number of cycles) and, with options.reference, a RealismAccumulator
+/// (one stride per leg in memory). A ReachLostError ends the run early: the numbers then
+/// cover the frames computed before it and stopReason says why. Throws
+/// UnknownReferenceClassError, before running, for a class the reference does not have, and
+/// std::invalid_argument for maxGpsDeg without a reference.
+CheckResult checkWalk(const GaitModel& model, const CheckOptions& options = {});
 
 } // namespace gaitscope

@@ -20,9 +20,10 @@ enum class MetricKind { Number, Integer };
 
 /// Where a metric sits in the report.
 enum class MetricGroup {
-  Walk,  ///< one number for the whole walk (top level of the JSON)
-  Limit, ///< the pass limit of a per-leg metric (`limits.<name>`, the same for both legs)
-  Leg    ///< one number per leg (`legs.right.<name>`, `legs.left.<name>`)
+  Walk,   ///< one number for the whole walk (top level of the JSON)
+  Limit,  ///< the pass limit of a per-leg metric (`limits.<name>`, the same for both legs)
+  Leg,    ///< one number per leg (`legs.right.<name>`, `legs.left.<name>`)
+  Realism ///< a number of the realism analysis (`realism.<name>`, from realismScalars())
 };
 
 /// One number of the check report. Plain data; value() reads it from a CheckResult.
@@ -41,12 +42,15 @@ struct Metric {
   double (*readWalk)(const CheckResult&) = nullptr;
   /// Reads the value from one leg's metrics (Leg entries).
   double (*readLeg)(const LegMetrics&) = nullptr;
+  /// Reads the value from the realism report (Realism entries; NaN when the result has none).
+  double (*readRealism)(const RealismReport&) = nullptr;
 
   /// The value in `result`; counts are exact whole numbers.
   double value(const CheckResult& result) const;
 };
 
-/// Every metric of the check report, in the order `check --json` prints them.
+/// Every metric of the check report, in the order `check --json` prints them: the walk, the
+/// limits, each leg, then the realism numbers (declared in realismScalars()).
 std::span<const Metric> checkMetrics();
 
 /// The metric with this dotted path, or nullptr.

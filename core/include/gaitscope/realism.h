@@ -64,6 +64,9 @@ struct RealismReport {
   double referenceFootOffPercent = kNotAvailable; ///< NaN when the data does not give it
   GaitEventSummary events;                        ///< strides, foot off, double support
   SagittalScores scores;
+  /// The sagittal GPS against every class of the reference, in its order (for a search that
+  /// compares classes); NaN without a complete stride of each leg.
+  std::vector<double> gpsByClassDeg;
   double kneePeakSwingDeg = kNotAvailable;     ///< right leg: the averaged ζ's peak after foot off
   double kneePeakSwingPercent = kNotAvailable; ///< where it is, % of the cycle (0, 1, …, 100)
   NormalisedCycle cycle;
@@ -124,6 +127,10 @@ struct RealismScalar {
   std::string_view key;         ///< e.g. "gvs_thigh_right_deg"
   std::string_view description; ///< a few words with the unit
   double (*value)(const RealismReport&);
+  std::string_view unit;       ///< "deg", "%" or empty (dimensionless, counts)
+  std::string_view label;      ///< row label of a text report (no unit)
+  std::string_view textFormat; ///< printf conversion of the value in a text report
+  bool count = false;          ///< a whole number (strides)
 };
 /// The report's numbers in output order: dimensionless_speed, gvs_thigh_right_deg,
 /// gvs_knee_right_deg, gvs_thigh_left_deg, gvs_knee_left_deg, gps_sagittal_deg,

@@ -1,0 +1,102 @@
+// The realism flags of check and fit, and check's realism section and JSON object, both
+// read from core's metric table (its Realism entries, declared in realismScalars()).
+#include "realism_options.h"
+
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+
+#include "commands.h"
+#include "gaitscope/metric_table.h"
+
+namespace gaitscope::app {
+namespace {
+
+std::string format(std::string_view pattern, double value) {
+  if (!std::isfinite(value))
+    return "n/a";
+  char text[64];
+  std::snprintf(text, sizeof text, std::string(pattern).c_str(), value);
+  return text;
+}
+
+} // namespace
+
+void addReferenceOption(CLI::App& command, std::string& referenceClass) {
+  command
+      .add_option("--reference", referenceClass,
+                  "Normative speed class to compare with (very_slow, slow, free, fast, "
+                  "very_fast; default: the one nearest to the walk's dimensionless speed)")
+      ->type_name("CLASS");
+}
+
+NormativeReference loadReference(const std::string& referenceClass) {
+  NormativeReference reference;
+  try {
+    reference = loadDefaultNormativeReference();
+  } catch (const NormativeDataError& e) {
+    throw RuntimeFailure(std::string("cannot read the normative data: ") + e.what());
+  }
+  if (!referenceClass.empty() && !reference.find(referenceClass))
+    throw UsageError("--reference '" + referenceClass + "': " +
+                     UnknownReferenceClassError(referenceClass, reference.classNames()).what());
+  return reference;
+}
+
+void checkMaxGps(double degrees) {
+  if (!(std::isfinite(degrees) && degrees >= 0.0))
+    throw UsageError("--max-gps " + format("%g", degrees) +
+                     ": allowed: a number ≥ 0, the largest sagittal GPS in degrees");
+}
+
+void printRealismSection(std::ostream& out, const CheckResult& result) {
+  if (!result.realism)
+    return;
+  const RealismReport& realism = *result.realism;
+  out << "\nRealism (sagittal scores against the \"" << realism.referenceClass
+      << "\" class of the normative data, "
+      << (realism.referenceClassByName ? "named by --reference" : "nearest to this speed")
+      << (result.maxGpsDeg ? "" : "; reported, not judged") << ")\n";
+  for (const Metric& metric : checkMetrics()) {
+    if (metric.group != MetricGroup::Realism)
+      continue;
+    std::string text = format(metric.textFormat, metric.value(result));
+    if (!metric.unit.empty() && text != "n/a")
+      text.append(metric.unit == "%" ? " %" : " " + std::string(metric.unit));
+    if (metric.name == "gps_sagittal_deg" && result.maxGpsDeg)
+      text.append("   (limit ")
+          .append(format("%g", *result.maxGpsDeg))
+          .append(" deg: ")
+          .append(result.meetsGpsLimit() ? "PASS)" : "FAIL)");
+    char line[160];
+    std::snprintf(line, sizeof line, "  %-36s %s", std::string(metric.label).c_str(), text.c_str());
+    out << line << "\n";
+  }
+  if (!realism.complete())
+    out << "  (no complete stride of each leg: a stride runs from a foot strike to the next "
+           "one of that foot; walk at least 2 cycles)\n";
+}
+
+nlohmann::ordered_json realismJson(const CheckResult& result) {
+  using Json = nlohmann::ordered_json;
+  if (!result.realism)
+    return nullptr;
+  Json out;
+  out["reference_class"] = result.realism->referenceClass;
+  out["reference_class_chosen_by"] = result.realism->referenceClassByName ? "name" : "speed";
+  for (const Metric& metric : checkMetrics()) {
+    if (metric.group != MetricGroup::Realism)
+      continue;
+    const double value = metric.value(result);
+    if (!std::isfinite(value))
+      out[std::string(metric.name)] = nullptr;
+    else if (metric.kind == MetricKind::Integer)
+      out[std::string(metric.name)] = static_cast<std::int64_t>(value);
+    else
+      out[std::string(metric.name)] = value;
+  }
+  out["max_gps_deg"] = result.maxGpsDeg ? Json(*result.maxGpsDeg) : Json(nullptr);
+  return out;
+}
+
+} // namespace gaitscope::app

@@ -1,0 +1,37 @@
+#pragma once
+// Private to the app: the realism flags shared by `check` and `fit` (--reference CLASS,
+// --max-gps DEG), the shipped normative data they need, and check's realism section.
+
+#include <optional>
+#include <ostream>
+#include <string>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "gaitscope/check.h"
+#include "gaitscope/normative.h"
+
+namespace gaitscope::app {
+
+/// Adds `--reference CLASS` (empty: chosen by speed).
+void addReferenceOption(CLI::App& command, std::string& referenceClass);
+
+/// The shipped normative data (data/normative/), with `referenceClass` checked against its
+/// classes. Throws UsageError listing the classes for an unknown class, RuntimeFailure when
+/// the data cannot be read.
+NormativeReference loadReference(const std::string& referenceClass);
+
+/// Checks a --max-gps value: a finite number ≥ 0 (degrees). Throws UsageError.
+void checkMaxGps(double degrees);
+
+/// check's realism section: the class, then every realism number of the metric table, and
+/// the GPS limit when set. Nothing when the result has no realism.
+void printRealismSection(std::ostream& out, const CheckResult& result);
+
+/// The `realism` object of check --json: reference_class, reference_class_chosen_by
+/// ("speed" or "name"), every realism number of the metric table (null when not a number),
+/// max_gps_deg (null: not judged). Null when the result has no realism.
+nlohmann::ordered_json realismJson(const CheckResult& result);
+
+} // namespace gaitscope::app
