@@ -16,6 +16,7 @@
 #include "fit_search.h"
 #include "gaitscope/normative.h"
 #include "gaitscope/realism.h"
+#include "realism_options.h"
 
 namespace gaitscope::app {
 namespace {
@@ -111,15 +112,7 @@ void runFit(const FitOptions& options) {
   const std::vector<FitKey> keys =
       options.keys ? parseFitKeys(*options.keys) : fitKeys(defaultFitKeyPaths());
   const GaitModel start = loadModel(options.config);
-  NormativeReference reference;
-  try {
-    reference = loadDefaultNormativeReference();
-  } catch (const NormativeDataError& e) {
-    throw RuntimeFailure(std::string("cannot read the normative data: ") + e.what());
-  }
-  if (!options.reference.empty() && !reference.find(options.reference))
-    throw UsageError("--reference " + quoted(options.reference) + ": " +
-                     UnknownReferenceClassError(options.reference, reference.classNames()).what());
+  const NormativeReference reference = loadReference(options.reference);
 
   FitSettings settings;
   settings.referenceClass = options.reference;
@@ -144,11 +137,7 @@ void registerFitCommand(CLI::App& app) {
                    "Comma-separated real-valued keys to search (default: theta_max_deg, "
                    "step_length, lean.c1, lean.c2, swing_dtheta_deg, swing_dzeta_deg)")
       ->type_name("K1,K2,...");
-  command
-      ->add_option("--reference", options->reference,
-                   "Normative speed class to fit against (default: the one nearest to each "
-                   "walk's dimensionless speed)")
-      ->type_name("CLASS");
+  addReferenceOption(*command, options->reference);
   command
       ->add_option("--max-evaluations", options->maxEvaluations,
                    "Walks the search may run (default " + std::to_string(options->maxEvaluations) +

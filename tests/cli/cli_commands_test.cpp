@@ -1,6 +1,8 @@
 // The gaitscope executable: help/version, `simulate` output against the core library run
 // in-process, data/default.json against the built-in defaults, and `check` (table, JSON,
 // exit codes).
+#include <cmath>
+
 #include <nlohmann/json.hpp>
 
 #include "cli_support.h"
@@ -298,8 +300,15 @@ TEST_F(CliTest, CheckJsonNumbersAreTheMetricTableInOrder) {
     ASSERT_TRUE(result.exitCode == 0 || result.exitCode == 1) << result.err;
     std::vector<std::pair<std::string, double>> printed;
     flattenNumbers(nlohmann::ordered_json::parse(result.out), "", printed);
-    const CheckResult expected = checkWalk(GaitModel(parameters));
-    const std::vector<NamedValue> table = flattenMetrics(expected);
+    const NormativeReference reference = loadDefaultNormativeReference();
+    CheckOptions options;
+    options.reference = &reference;
+    const CheckResult expected = checkWalk(GaitModel(parameters), options);
+    // A number that is not available (NaN) is null in the JSON: not a number there.
+    std::vector<NamedValue> table;
+    for (const NamedValue& value : flattenMetrics(expected))
+      if (std::isfinite(value.value))
+        table.push_back(value);
     ASSERT_EQ(printed.size(), table.size());
     for (std::size_t i = 0; i < table.size(); ++i) {
       EXPECT_EQ(printed[i].first, table[i].path);
@@ -334,7 +343,7 @@ TEST_F(CliTest, CheckTableHasARowPerLabelledMetric) {
       EXPECT_NE(line->find("PASS"), std::string::npos) << *line;
     }
   }
-  EXPECT_EQ(rows, 17); // 7 for the walk, 10 per leg
+  EXPECT_EQ(rows, 31); // 7 for the walk, 10 per leg, 14 of the realism section
 }
 
 } // namespace
