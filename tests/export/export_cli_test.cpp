@@ -45,7 +45,7 @@ TEST_F(ExportCli, WritesTheDocumentedFilesQuietlyWhenNotATerminal) {
   EXPECT_EQ(listFolder(parent_), std::vector<std::string>{"walk"}); // no temporary left
   const std::vector<std::string> expected = {
       "README.txt", "angles.csv",          "body",          "detj_field.vti", "frames", "gait.mot",
-      "gait.pvd",   "open_in_paraview.py", "trajectory.vtp"};
+      "gait.pvd",   "normalised_cycle.csv", "open_in_paraview.py", "trajectory.vtp"};
   EXPECT_EQ(listFolder(parent_ / "walk"), expected);
   GaitParameters parameters;
   parameters.cycles = 1;

@@ -153,8 +153,8 @@ void writeParaViewScript(const std::filesystem::path& path) {
   file.close();
 }
 
-void writeReadme(const std::filesystem::path& path, const GaitModel& model, int frames,
-                 bool ascii) {
+void writeReadme(const std::filesystem::path& path, const GaitModel& model, int frames, bool ascii,
+                 const std::string& gaitEvents) {
   const GaitParameters& p = model.parameters();
   std::string text;
   text += "gaitscope export\n================\n\n";
@@ -205,7 +205,15 @@ gait.mot            OpenSim motion (inDegrees=yes), coordinate names of OpenSim'
                     world axes), hip_flexion_r/l = theta, knee_angle_r/l = -zeta (negative
                     in flexion). Coordinates not listed keep the model's defaults.
 open_in_paraview.py ParaView Python script that sets up the views.
+normalised_cycle.csv Each leg's theta and zeta over its gait cycle (foot strike to foot
+                    strike), averaged over the complete strides, at cycle_percent 0, 1, ...,
+                    100 (columns thigh_right_deg, knee_right_deg, thigh_left_deg,
+                    knee_left_deg), with the normative reference's mean and SD
+                    (reference_thigh_mean_deg = hip flexion - pelvic tilt, reference_thigh_sd_deg
+                    = the hip flexion SD as a stand-in, reference_knee_mean_deg,
+                    reference_knee_sd_deg; odd percents interpolated linearly).
 )TXT";
+  text += gaitEvents;
   CheckedFile file(path);
   file.write(text);
   file.close();

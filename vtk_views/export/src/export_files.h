@@ -2,6 +2,7 @@
 // The small text files of an export: the ParaView script and the README.
 
 #include <filesystem>
+#include <string>
 
 #include "gaitscope/parameters.h"
 
@@ -10,7 +11,9 @@ namespace gaitscope::views::exporting {
 /// open_in_paraview.py (ParaView 5.11 Python; see docs/export.md for how to run it).
 void writeParaViewScript(const std::filesystem::path& path);
 
-/// README.txt: what each file is, units and conventions, for this model and frame count.
-void writeReadme(const std::filesystem::path& path, const GaitModel& model, int frames, bool ascii);
+/// README.txt: what each file is, units and conventions, for this model and frame count,
+/// then `gaitEvents` (the events and scores of the walk, see export_realism.h).
+void writeReadme(const std::filesystem::path& path, const GaitModel& model, int frames, bool ascii,
+                 const std::string& gaitEvents);
 
 } // namespace gaitscope::views::exporting

@@ -12,6 +12,7 @@
 #include "export_field.h"
 #include "export_files.h"
 #include "export_folder.h"
+#include "export_realism.h"
 #include "export_skeleton.h"
 #include "export_text.h"
 #include "export_xml.h"
@@ -60,6 +61,19 @@ ExportSummary exportWalk(const GaitModel& model, const fs::path& target,
   // and the next call faults it back in: that churn made exports ~10× slower (perf, see
   // docs/performance.md). Keeping the heap top is harmless for a process that exports.
   ::mallopt(M_TRIM_THRESHOLD, 64 * 1024 * 1024);
+  NormativeReference shipped;
+  if (!options.reference) {
+    try {
+      shipped = loadDefaultNormativeReference();
+    } catch (const NormativeDataError& e) {
+      throw ExportWriteError(std::string("cannot read the normative data: ") + e.what());
+    }
+  }
+  const NormativeReference& reference = options.reference ? *options.reference : shipped;
+  if (!options.referenceClass.empty() && !reference.find(options.referenceClass)) {
+    throw ExportTargetError(
+        UnknownReferenceClassError(options.referenceClass, reference.classNames()).what());
+  }
   StagingFolder staging(target, options.force);
   const fs::path& folder = staging.path();
   makeFolder(folder / "frames");
@@ -75,6 +89,7 @@ ExportSummary exportWalk(const GaitModel& model, const fs::path& target,
   CheckedFile csv(folder / "angles.csv");
   csv.write(csvHeader() + "\n");
   TrajectoryRecorder trajectory(expected);
+  RealismRecorder realism(model, reference, options.referenceClass);
 
   int written = 0;
   simulateWalk(model, [&](const FrameData& frame) {
@@ -88,6 +103,7 @@ ExportSummary exportWalk(const GaitModel& model, const fs::path& target,
     csv.write(csvRow(frame) + "\n");
     mot.addFrame(frame);
     trajectory.add(frame);
+    realism.add(frame);
     ++written;
     if (options.progress) {
       options.progress(written, expected);
@@ -100,7 +116,8 @@ ExportSummary exportWalk(const GaitModel& model, const fs::path& target,
   xml.write(makeDetJField(model, trajectory.coveringRange()), folder / "detj_field.vti");
   xml.write(trajectory.build(), folder / "trajectory.vtp");
   writeParaViewScript(folder / "open_in_paraview.py");
-  writeReadme(folder / "README.txt", model, written, options.ascii);
+  realism.writeCycle(folder / "normalised_cycle.csv");
+  writeReadme(folder / "README.txt", model, written, options.ascii, realism.readmeSection());
 
   ExportSummary summary;
   summary.frames = written;

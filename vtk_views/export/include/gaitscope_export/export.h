@@ -13,6 +13,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "gaitscope/normative.h"
 #include "gaitscope/parameters.h"
 
 namespace gaitscope::views {
@@ -38,6 +39,11 @@ struct ExportOptions {
   /// Called after each frame with (frames written, frames expected). May throw to abort
   /// the export (e.g. on Ctrl-C); the exception propagates after the clean-up.
   std::function<void(int framesWritten, int framesExpected)> progress;
+  /// Normative data for normalised_cycle.csv and the README's scores; nullptr: the shipped
+  /// data (loadDefaultNormativeReference).
+  const NormativeReference* reference = nullptr;
+  /// The reference class; empty: the one nearest to the walk's dimensionless speed.
+  std::string referenceClass;
 };
 
 /// What an export wrote.
@@ -48,8 +54,9 @@ struct ExportSummary {
 };
 
 /// Runs the walk of `model` and writes the export folder `target` (see docs/export.md).
-/// Throws ExportTargetError before running when the target cannot be used, ExportWriteError
-/// on I/O failure, and lets ReachLostError and exceptions thrown by `options.progress`
+/// Throws ExportTargetError before running when the target cannot be used (or the reference
+/// class is unknown), ExportWriteError on I/O failure (or when the shipped normative data
+/// cannot be read), and lets ReachLostError and exceptions thrown by `options.progress`
 /// through; in every error case no target and no temporary folder is left behind.
 ExportSummary exportWalk(const GaitModel& model, const std::filesystem::path& target,
                          const ExportOptions& options = {});

@@ -1,0 +1,45 @@
+#pragma once
+// The realism files of an export: normalised_cycle.csv and the gait-events section of
+// README.txt, from the walk as it streams (the metrics for the speed that chooses the
+// reference class, the realism analysis, the events).
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "gaitscope/gait_events.h"
+#include "gaitscope/metrics.h"
+#include "gaitscope/normative.h"
+#include "gaitscope/realism.h"
+
+namespace gaitscope::views::exporting {
+
+class RealismRecorder {
+public:
+  /// Events and strides listed in the README at most (the means cover all of them).
+  static constexpr std::size_t kMaxListed = 60;
+
+  RealismRecorder(const GaitModel& model, const NormativeReference& reference,
+                  std::string referenceClass);
+  /// Feeds the next frame of the walk.
+  void add(const FrameData& frame);
+  /// The report of the frames fed so far.
+  RealismReport report() const;
+  /// Writes normalised_cycle.csv (101 rows; empty cells for a leg without a complete stride).
+  void writeCycle(const std::filesystem::path& path) const;
+  /// The README section: the events, strides and their means, and the scores.
+  std::string readmeSection() const;
+
+private:
+  const GaitModel& model_;
+  std::string referenceClass_;
+  MetricsAccumulator metrics_;
+  RealismAccumulator realism_;
+  GaitEventDetector detector_;
+  std::vector<GaitEvent> events_; ///< the first kMaxListed
+  std::vector<Stride> strides_;   ///< the first kMaxListed
+  std::size_t eventCount_ = 0;
+  std::size_t strideCount_ = 0;
+};
+
+} // namespace gaitscope::views::exporting
