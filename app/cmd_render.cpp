@@ -15,11 +15,12 @@
 
 #include "commands.h"
 #include "gaitscope/walk.h"
+#include "gaitscope_viewer/viewer_animation.h"
 #include "gaitscope_views/atomic_file.h"
 #include "gaitscope_views/frame_choice.h"
 #include "gaitscope_views/offscreen.h"
 #include "gaitscope_views/view_options.h"
-#include "gaitscope_viewer/viewer_animation.h"
+#include "realism_options.h"
 
 namespace gaitscope::app {
 namespace {
@@ -40,6 +41,8 @@ struct RenderOptions {
   std::string size = "1280x720";
   std::string mode = "full";
   std::optional<std::string> animation; ///< --animation FILE.ogv | DIR/ (replaces --out)
+  bool normative = false;               ///< the chart's normative mode
+  std::string reference;                ///< its reference class (empty: by speed)
 };
 
 std::string quoted(const std::string& text) {
@@ -133,6 +136,33 @@ void checkDisplay() {
                      "gaitscope render ...");
 }
 
+/// --normative (chart and dashboard only) and --reference, checked before the walk runs.
+void checkNormativeFlags(const RenderOptions& options, views::ViewKind view) {
+  if (options.normative && view != ViewKind::Chart && view != ViewKind::Dashboard)
+    throw UsageError("--normative: only --view chart and --view dashboard have a normative mode "
+                     "(got --view " +
+                     quoted(options.view) + ")");
+  if (!options.reference.empty() && !options.normative)
+    throw UsageError("--reference " + quoted(options.reference) +
+                     ": only used with --normative (the chart's normative mode)");
+  if (options.normative)
+    loadReference(options.reference); // an unknown class or missing data, before the walk
+}
+
+/// The scene options of --normative: the walk's realism analysis for the chart.
+struct NormativeScene {
+  std::optional<RealismReport> report;
+  views::SceneOptions options;
+  NormativeScene(const NormativeScene&) = delete;
+  NormativeScene(const RenderOptions& flags, const GaitModel& model,
+                 std::span<const FrameData> frames) {
+    if (flags.normative) {
+      report = analyseRealism(model, frames, flags.reference);
+      options.normative = &*report;
+    }
+  }
+};
+
 /// `--animation FILE.ogv | DIR/`: every frame (or --frames A:B:STEP) as a video or PNG
 /// sequence at the walk's frame rate; the writer is views::writeAnimation.
 void runAnimation(const RenderOptions& options) {
@@ -150,6 +180,7 @@ void runAnimation(const RenderOptions& options) {
   const views::ViewKind view = parseView(options.view);
   const views::DisplayMode mode = parseMode(options.mode);
   const Size size = parseSize(options.size);
+  checkNormativeFlags(options, view);
   const std::optional<FrameRange> range =
       options.frames ? std::optional(parseFrameRange(*options.frames)) : std::nullopt;
 
@@ -166,7 +197,8 @@ void runAnimation(const RenderOptions& options) {
     indices.push_back(k);
 
   checkDisplay();
-  views::OffscreenScene scene(view, frames, model, size.width, size.height);
+  const NormativeScene normative(options, model, frames);
+  views::OffscreenScene scene(view, frames, model, size.width, size.height, normative.options);
   scene.setDisplayMode(mode);
   const int rate = views::animationFrameRate(model.parameters().timeStep, shown.step);
   try {
@@ -190,6 +222,7 @@ void runRender(const RenderOptions& options) {
   const views::ViewKind view = parseView(options.view);
   const views::DisplayMode mode = parseMode(options.mode);
   const Size size = parseSize(options.size);
+  checkNormativeFlags(options, view);
   std::optional<FrameRange> range;
   if (options.frames) {
     if (options.frame || options.cyclePercent)
@@ -262,7 +295,8 @@ void runRender(const RenderOptions& options) {
       throw RuntimeFailure("--out " + quoted(options.out) +
                            ": cannot create the folder: " + error.message());
   }
-  views::OffscreenScene scene(view, frames, model, size.width, size.height);
+  const NormativeScene normative(options, model, frames);
+  views::OffscreenScene scene(view, frames, model, size.width, size.height, normative.options);
   scene.setDisplayMode(mode);
   const int digits = static_cast<int>(std::to_string(lastFrame).size());
   for (int k : toRender) {
@@ -308,6 +342,10 @@ void registerRenderCommand(CLI::App& app) {
   command->add_option("--size", options->size, "WIDTHxHEIGHT in pixels (default 1280x720)");
   command->add_option("--mode", options->mode,
                       "Skeleton display mode: full|stick|legs (default full)");
+  command->add_flag("--normative", options->normative,
+                    "Chart (and dashboard) in normative mode: a leg's theta and zeta over its "
+                    "gait cycle against normative data (mean, +-1 SD, foot off, GVS)");
+  addReferenceOption(*command, options->reference);
   command->callback([options] { runRender(*options); });
 }
 

@@ -8,6 +8,7 @@
 
 #include "commands.h"
 #include "gaitscope/metric_table.h"
+#include "gaitscope/metrics.h"
 
 namespace gaitscope::app {
 namespace {
@@ -41,6 +42,13 @@ NormativeReference loadReference(const std::string& referenceClass) {
     throw UsageError("--reference '" + referenceClass + "': " +
                      UnknownReferenceClassError(referenceClass, reference.classNames()).what());
   return reference;
+}
+
+RealismReport analyseRealism(const GaitModel& model, std::span<const FrameData> frames,
+                             const std::string& referenceClass) {
+  const NormativeReference reference = loadReference(referenceClass);
+  return computeRealism(reference, frames, computeMetrics(model, frames).speed, model.legLength(),
+                        referenceClass);
 }
 
 void checkMaxGps(double degrees) {

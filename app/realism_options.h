@@ -4,6 +4,7 @@
 
 #include <optional>
 #include <ostream>
+#include <span>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -11,6 +12,7 @@
 
 #include "gaitscope/check.h"
 #include "gaitscope/normative.h"
+#include "gaitscope/realism.h"
 
 namespace gaitscope::app {
 
@@ -21,6 +23,11 @@ void addReferenceOption(CLI::App& command, std::string& referenceClass);
 /// classes. Throws UsageError listing the classes for an unknown class, RuntimeFailure when
 /// the data cannot be read.
 NormativeReference loadReference(const std::string& referenceClass);
+
+/// The realism analysis of a stored walk against the shipped data (the class named, or the
+/// nearest by speed), for the normative chart. Throws like loadReference.
+RealismReport analyseRealism(const GaitModel& model, std::span<const FrameData> frames,
+                             const std::string& referenceClass);
 
 /// Checks a --max-gps value: a finite number ≥ 0 (degrees). Throws UsageError.
 void checkMaxGps(double degrees);

@@ -13,6 +13,7 @@
 #include "fixed_pitch_text.h"
 #include "gaitscope_views/detj_field_view.h"
 #include "gaitscope_views/gait_chart.h"
+#include "gaitscope_views/normative_chart.h"
 #include "gaitscope_views/skeleton_view.h"
 #include "gaitscope_views/workspace_view.h"
 #include "view_support.h"
@@ -47,6 +48,7 @@ struct Dashboard::Impl {
   int framesPerCycle = 1;
   std::unique_ptr<SkeletonView> skeleton;
   std::unique_ptr<GaitChart> chart;
+  std::unique_ptr<NormativeChart> normative; ///< shown instead of the chart when set
   std::unique_ptr<DetJFieldView> detJ;
   std::unique_ptr<WorkspaceView> workspace;
   vtkNew<vtkRenderer> header;
@@ -99,13 +101,16 @@ void Dashboard::Impl::updateText() {
   thresholdLine->SetInput(text);
 }
 
-Dashboard::Dashboard(std::span<const FrameData> frames, const GaitModel& model)
+Dashboard::Dashboard(std::span<const FrameData> frames, const GaitModel& model,
+                     const RealismReport* normative)
     : impl_(std::make_unique<Impl>()) {
   Impl& d = *impl_;
   d.frames = frames;
   d.threshold = model.singularThreshold();
   d.skeleton = std::make_unique<SkeletonView>(frames, model);
   d.chart = std::make_unique<GaitChart>(frames, model);
+  if (normative)
+    d.normative = std::make_unique<NormativeChart>(frames, *normative);
   d.detJ = std::make_unique<DetJFieldView>(frames, model);
   d.workspace = std::make_unique<WorkspaceView>(frames, model);
 
@@ -138,9 +143,12 @@ void Dashboard::addToWindow(vtkRenderWindow* window) const {
   // The views drawn from snapshots come first: copying a snapshot into the window waits
   // for everything already drawn in this frame (software GL copies synchronously).
   const std::pair<vtkRenderer*, std::array<double, 4>> layout[] = {
-      {d.chart->renderer(), kChartViewport},         {d.detJ->renderer(), kDetJViewport},
-      {d.workspace->renderer(), kWorkspaceViewport}, {d.header, kHeaderViewport},
-      {d.skeleton->renderer(), kSkeletonViewport},   {d.readout, kReadoutViewport}};
+      {d.normative ? d.normative->renderer() : d.chart->renderer(), kChartViewport},
+      {d.detJ->renderer(), kDetJViewport},
+      {d.workspace->renderer(), kWorkspaceViewport},
+      {d.header, kHeaderViewport},
+      {d.skeleton->renderer(), kSkeletonViewport},
+      {d.readout, kReadoutViewport}};
   for (const auto& [renderer, viewport] : layout) {
     renderer->SetViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
     window->AddRenderer(renderer);
@@ -151,6 +159,8 @@ void Dashboard::setFrame(int index) {
   Impl& d = *impl_;
   d.skeleton->setFrame(index);
   d.chart->setFrame(index);
+  if (d.normative)
+    d.normative->setFrame(index);
   d.detJ->setFrame(index);
   d.workspace->setFrame(index);
   d.current = d.skeleton->frame(); // the clamped index
@@ -180,6 +190,9 @@ SkeletonView& Dashboard::skeleton() const {
 }
 GaitChart& Dashboard::chart() const {
   return *impl_->chart;
+}
+NormativeChart* Dashboard::normativeChart() const {
+  return impl_->normative.get();
 }
 DetJFieldView& Dashboard::detJField() const {
   return *impl_->detJ;

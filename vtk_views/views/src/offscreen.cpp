@@ -18,6 +18,7 @@
 #include "gaitscope_views/dashboard.h"
 #include "gaitscope_views/detj_field_view.h"
 #include "gaitscope_views/gait_chart.h"
+#include "gaitscope_views/normative_chart.h"
 #include "gaitscope_views/skeleton_view.h"
 #include "gaitscope_views/workspace_view.h"
 
@@ -76,12 +77,14 @@ struct OffscreenScene::Impl {
   std::unique_ptr<Dashboard> dashboard;
   std::unique_ptr<SkeletonView> skeleton;
   std::unique_ptr<GaitChart> chart;
+  std::unique_ptr<NormativeChart> normative;
   std::unique_ptr<DetJFieldView> detJ;
   std::unique_ptr<WorkspaceView> workspace;
 };
 
 OffscreenScene::OffscreenScene(ViewKind kind, std::span<const FrameData> frames,
-                               const GaitModel& model, int width, int height)
+                               const GaitModel& model, int width, int height,
+                               const SceneOptions& options)
     : impl_(std::make_unique<Impl>()) {
   Impl& s = *impl_;
   s.kind = kind;
@@ -95,7 +98,7 @@ OffscreenScene::OffscreenScene(ViewKind kind, std::span<const FrameData> frames,
   vtkRenderer* single = nullptr;
   switch (kind) {
   case ViewKind::Dashboard:
-    s.dashboard = std::make_unique<Dashboard>(frames, model);
+    s.dashboard = std::make_unique<Dashboard>(frames, model, options.normative);
     s.dashboard->addToWindow(s.window);
     break;
   case ViewKind::Skeleton:
@@ -103,8 +106,13 @@ OffscreenScene::OffscreenScene(ViewKind kind, std::span<const FrameData> frames,
     single = s.skeleton->renderer();
     break;
   case ViewKind::Chart:
-    s.chart = std::make_unique<GaitChart>(frames, model);
-    single = s.chart->renderer();
+    if (options.normative) {
+      s.normative = std::make_unique<NormativeChart>(frames, *options.normative);
+      single = s.normative->renderer();
+    } else {
+      s.chart = std::make_unique<GaitChart>(frames, model);
+      single = s.chart->renderer();
+    }
     break;
   case ViewKind::DetJ:
     s.detJ = std::make_unique<DetJFieldView>(frames, model);
@@ -135,6 +143,8 @@ void OffscreenScene::setFrame(int index) {
     s.skeleton->setFrame(index);
   if (s.chart)
     s.chart->setFrame(index);
+  if (s.normative)
+    s.normative->setFrame(index);
   if (s.detJ)
     s.detJ->setFrame(index);
   if (s.workspace)
@@ -193,6 +203,9 @@ SkeletonView* OffscreenScene::skeleton() const {
 }
 GaitChart* OffscreenScene::chart() const {
   return impl_->dashboard ? &impl_->dashboard->chart() : impl_->chart.get();
+}
+NormativeChart* OffscreenScene::normativeChart() const {
+  return impl_->dashboard ? impl_->dashboard->normativeChart() : impl_->normative.get();
 }
 DetJFieldView* OffscreenScene::detJField() const {
   return impl_->dashboard ? &impl_->dashboard->detJField() : impl_->detJ.get();

@@ -10,6 +10,7 @@
 
 #include "gaitscope/frame.h"
 #include "gaitscope/parameters.h"
+#include "gaitscope/realism.h"
 #include "gaitscope_views/view_options.h"
 
 class vtkRenderWindow;
@@ -18,14 +19,18 @@ namespace gaitscope::views {
 
 class SkeletonView;
 class GaitChart;
+class NormativeChart;
 class DetJFieldView;
 class WorkspaceView;
 
 /// The dashboard: owns the four views and two text panels, one renderer each.
 class Dashboard {
 public:
-  /// `frames` must outlive the dashboard. Shows frame 0.
-  Dashboard(std::span<const FrameData> frames, const GaitModel& model);
+  /// `frames` must outlive the dashboard. Shows frame 0. With `normative` (the realism
+  /// analysis of these frames, copied) the chart's place shows its NormativeChart instead
+  /// of the gait chart.
+  Dashboard(std::span<const FrameData> frames, const GaitModel& model,
+            const RealismReport* normative = nullptr);
   ~Dashboard();
   Dashboard(const Dashboard&) = delete;
   Dashboard& operator=(const Dashboard&) = delete;
@@ -42,6 +47,8 @@ public:
 
   SkeletonView& skeleton() const;
   GaitChart& chart() const;
+  /// The normative chart shown in the chart's place, or nullptr (the gait chart is shown).
+  NormativeChart* normativeChart() const;
   DetJFieldView& detJField() const;
   WorkspaceView& workspace() const;
 

@@ -13,6 +13,7 @@
 
 #include "gaitscope/frame.h"
 #include "gaitscope/parameters.h"
+#include "gaitscope/realism.h"
 #include "gaitscope_views/view_options.h"
 
 class vtkImageData;
@@ -23,6 +24,7 @@ namespace gaitscope::views {
 class Dashboard;
 class SkeletonView;
 class GaitChart;
+class NormativeChart;
 class DetJFieldView;
 class WorkspaceView;
 
@@ -30,13 +32,20 @@ class WorkspaceView;
 /// through libX11 loaded at run time). Otherwise false, with the reason in `reason`.
 bool displayAvailable(std::string* reason = nullptr);
 
+/// What a scene shows besides its kind.
+struct SceneOptions {
+  /// The chart (ViewKind::Chart, and the dashboard's) in its normative mode: a NormativeChart
+  /// of this realism analysis of the frames (copied). nullptr: the gait chart.
+  const RealismReport* normative = nullptr;
+};
+
 /// One view (or the dashboard) in its own offscreen window of a fixed size.
 class OffscreenScene {
 public:
   /// `frames` must outlive the scene. Throws std::runtime_error when displayAvailable() is
   /// false (instead of letting VTK abort).
   OffscreenScene(ViewKind kind, std::span<const FrameData> frames, const GaitModel& model,
-                 int width, int height);
+                 int width, int height, const SceneOptions& options = {});
   ~OffscreenScene();
   OffscreenScene(const OffscreenScene&) = delete;
   OffscreenScene& operator=(const OffscreenScene&) = delete;
@@ -57,6 +66,7 @@ public:
   Dashboard* dashboard() const;
   SkeletonView* skeleton() const;
   GaitChart* chart() const;
+  NormativeChart* normativeChart() const;
   DetJFieldView* detJField() const;
   WorkspaceView* workspace() const;
 

@@ -1,0 +1,179 @@
+// The gait chart's normative mode (normative_chart.h): its cursor from the leg's own strides,
+// its legend (GVS values), foot-off marks and ranges against the core's realism report, the
+// dashboard showing it in the chart's place, and its image against a looked-at baseline
+// (first render and restored from the snapshot). The image tests need an X display.
+#include <cmath>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include <vtkImageData.h>
+#include <vtkRenderWindow.h>
+#include <vtkRendererCollection.h>
+
+#include "gaitscope/gait_events.h"
+#include "gaitscope/metrics.h"
+#include "gaitscope_views/dashboard.h"
+#include "gaitscope_views/frame_choice.h"
+#include "gaitscope_views/gait_chart.h"
+#include "gaitscope_views/normative_chart.h"
+#include "gaitscope_views/offscreen.h"
+#include "image_compare.h"
+#include "views_test_support.h"
+
+namespace gaitscope::testing {
+namespace {
+
+using views::NormativeChart;
+using views::NormativePanel;
+
+RealismReport realismOf(const GaitModel& model, const std::vector<FrameData>& frames) {
+  return computeRealism(loadDefaultNormativeReference(), frames,
+                        computeMetrics(model, frames).speed, model.legLength());
+}
+
+const RealismReport& defaultRealism() {
+  static const RealismReport report = realismOf(defaultWalk().model, defaultWalk().frames);
+  return report;
+}
+
+bool contains(const std::vector<std::string>& labels, const std::string& text) {
+  for (const std::string& label : labels)
+    if (label.find(text) != std::string::npos)
+      return true;
+  return false;
+}
+
+TEST(NormativeChart, CursorIsTheFramesPlaceInTheLegsOwnStride) {
+  const DefaultWalk& walk = defaultWalk();
+  for (const Side side : {Side::Right, Side::Left}) {
+    NormativeChart chart(walk.frames, defaultRealism(), side);
+    EXPECT_EQ(chart.leg(), side);
+    const GaitEventLog log = detectGaitEvents(walk.frames);
+    int strides = 0;
+    for (const Stride& stride : log.strides) {
+      if (stride.side != side)
+        continue;
+      ++strides;
+      chart.setFrame(stride.strikeFrame);
+      ASSERT_TRUE(chart.cursorPercent());
+      EXPECT_DOUBLE_EQ(*chart.cursorPercent(), 0.0);
+      chart.setFrame(stride.footOffFrame);
+      ASSERT_TRUE(chart.cursorPercent());
+      EXPECT_NEAR(*chart.cursorPercent(), stride.footOffPercent, 1e-9);
+      const int middle = (stride.strikeFrame + stride.nextStrikeFrame) / 2;
+      chart.setFrame(middle);
+      const FrameData& f = walk.frames[static_cast<std::size_t>(middle)];
+      EXPECT_NEAR(*chart.cursorPercent(),
+                  100.0 * (f.time - stride.strikeTimeSeconds) / stride.durationSeconds(), 1e-9);
+    }
+    EXPECT_EQ(strides, 2);
+    // Before the leg's first foot strike there is no stride to place the frame in.
+    chart.setFrame(0);
+    EXPECT_FALSE(chart.cursorPercent());
+  }
+}
+
+TEST(NormativeChart, LegendNamesTheGvsAndTheReferenceAndMarksBothFootOffs) {
+  const RealismReport& report = defaultRealism();
+  NormativeChart chart(defaultWalk().frames, report);
+  char thigh[64], knee[64];
+  std::snprintf(thigh, sizeof thigh, "right thigh theta, GVS %.2f", report.scores.gvsThighDeg[0]);
+  std::snprintf(knee, sizeof knee, "right knee zeta, GVS %.2f", report.scores.gvsKneeDeg[0]);
+  const auto thighLabels = chart.legendLabels(NormativePanel::Thigh);
+  const auto kneeLabels = chart.legendLabels(NormativePanel::Knee);
+  EXPECT_TRUE(contains(thighLabels, thigh)) << thigh;
+  EXPECT_TRUE(contains(kneeLabels, knee)) << knee;
+  EXPECT_TRUE(contains(thighLabels, "\"free\" mean, hip flexion - pelvic tilt"));
+  EXPECT_TRUE(contains(thighLabels, "stand-in")) << "the thigh SD is labelled as a stand-in";
+  EXPECT_TRUE(contains(kneeLabels, "\"free\" mean, knee flexion"));
+  EXPECT_TRUE(contains(kneeLabels, "right foot off 50 %"));
+  EXPECT_TRUE(contains(kneeLabels, "\"free\" foot off 59 %"));
+  EXPECT_EQ(chart.footOffMarksPercent()[0], report.footOffPercent(Side::Right));
+  EXPECT_EQ(chart.footOffMarksPercent()[1], 59.0);
+  // Every curve and band lies inside its panel's range.
+  const NormalisedCycle& c = report.cycle;
+  const auto [thighLow, thighHigh] = chart.angleRangeDeg(NormativePanel::Thigh);
+  const auto [kneeLow, kneeHigh] = chart.angleRangeDeg(NormativePanel::Knee);
+  for (std::size_t k = 0; k < kOutputCycleSamples; ++k) {
+    EXPECT_LE(thighLow,
+              std::min(c.thighDeg[0][k], c.referenceThighMeanDeg[k] - c.referenceThighSdDeg[k]));
+    EXPECT_GE(thighHigh,
+              std::max(c.thighDeg[0][k], c.referenceThighMeanDeg[k] + c.referenceThighSdDeg[k]));
+    EXPECT_LE(kneeLow,
+              std::min(c.kneeDeg[0][k], c.referenceKneeMeanDeg[k] - c.referenceKneeSdDeg[k]));
+    EXPECT_GE(kneeHigh,
+              std::max(c.kneeDeg[0][k], c.referenceKneeMeanDeg[k] + c.referenceKneeSdDeg[k]));
+  }
+}
+
+TEST(NormativeChart, AWalkWithoutACompleteStrideShowsOnlyTheReference) {
+  GaitParameters parameters;
+  parameters.cycles = 1;
+  const GaitModel model(parameters);
+  const std::vector<FrameData> frames = simulateWalk(model);
+  NormativeChart chart(frames, realismOf(model, frames));
+  EXPECT_FALSE(contains(chart.legendLabels(NormativePanel::Thigh), "GVS"));
+  EXPECT_FALSE(contains(chart.legendLabels(NormativePanel::Knee), "right foot off"));
+  EXPECT_TRUE(contains(chart.legendLabels(NormativePanel::Knee), "\"free\" foot off 59 %"));
+  for (int k = 0; k < static_cast<int>(frames.size()); k += 7) {
+    chart.setFrame(k);
+    EXPECT_FALSE(chart.cursorPercent()) << k;
+  }
+}
+
+TEST(NormativeChart, TheDashboardShowsItInTheChartsPlaceWhenAsked) {
+  const DefaultWalk& walk = defaultWalk();
+  std::string why;
+  ASSERT_TRUE(views::displayAvailable(&why)) << "needs an X display (" << why << ")";
+  views::Dashboard plain(walk.frames, walk.model);
+  EXPECT_EQ(plain.normativeChart(), nullptr);
+  views::Dashboard normative(walk.frames, walk.model, &defaultRealism());
+  ASSERT_NE(normative.normativeChart(), nullptr);
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  normative.addToWindow(window);
+  bool hasNormative = false, hasChart = false;
+  vtkRendererCollection* renderers = window->GetRenderers();
+  renderers->InitTraversal();
+  while (vtkRenderer* r = renderers->GetNextItem()) {
+    hasNormative = hasNormative || r == normative.normativeChart()->renderer();
+    hasChart = hasChart || r == normative.chart().renderer();
+  }
+  EXPECT_TRUE(hasNormative);
+  EXPECT_FALSE(hasChart);
+  normative.setFrame(100);
+  EXPECT_EQ(normative.normativeChart()->frame(), 100);
+}
+
+// The looked-at baseline: the default walk at 55 % of its first walking cycle (the right
+// leg 21 % into its stride), 480×400.
+TEST(NormativeChartImage, MatchesBaseline) {
+  std::string why;
+  ASSERT_TRUE(views::displayAvailable(&why))
+      << "image tests need an X display (" << why
+      << "); run under xvfb-run -a -s \"-screen 0 1280x1024x24\"";
+  const DefaultWalk& walk = defaultWalk();
+  const auto frame = views::frameAtCyclePercent(walk.frames, 55.0);
+  ASSERT_TRUE(frame);
+  views::SceneOptions options;
+  options.normative = &defaultRealism();
+  views::OffscreenScene scene(views::ViewKind::Chart, walk.frames, walk.model, 480, 400, options);
+  ASSERT_NE(scene.normativeChart(), nullptr);
+  EXPECT_EQ(scene.chart(), nullptr);
+  scene.setFrame(*frame);
+  EXPECT_TRUE(matchesBaseline(scene.capture(), "NormativeChart"));
+
+  // The same picture after earlier frames, drawn from the snapshot with the cursor over it.
+  views::OffscreenScene animated(views::ViewKind::Chart, walk.frames, walk.model, 480, 400,
+                                 options);
+  for (int earlier : {*frame - 3, *frame - 1}) {
+    animated.setFrame(earlier);
+    animated.window()->Render();
+  }
+  animated.setFrame(*frame);
+  EXPECT_TRUE(matchesBaseline(animated.capture(), "NormativeChart"));
+}
+
+} // namespace
+} // namespace gaitscope::testing

@@ -1,0 +1,59 @@
+#pragma once
+/// @file normative_chart.h
+/// The gait chart's normative mode: one leg's θ (thigh) and ζ (knee) over its own gait cycle
+/// (foot strike to foot strike, 0–100 %, the walk's complete strides averaged), each in its
+/// own panel against the reference class: the reference mean as a dashed line, ±1 SD as a
+/// band behind it, vertical marks at the model's and the reference's foot off, and the GVS
+/// of each curve in the legend. A cursor shows where the current frame is in its own stride.
+
+#include <array>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "gaitscope/frame.h"
+#include "gaitscope/realism.h"
+
+class vtkRenderer;
+
+namespace gaitscope::views {
+
+/// One panel of the normative chart.
+enum class NormativePanel { Thigh, Knee };
+
+class NormativeChart {
+public:
+  /// `frames` must outlive the chart; `report` is the realism analysis of these frames (see
+  /// gaitscope/realism.h) and is copied. Shows frame 0.
+  NormativeChart(std::span<const FrameData> frames, const RealismReport& report,
+                 Side leg = Side::Right);
+  ~NormativeChart();
+  NormativeChart(const NormativeChart&) = delete;
+  NormativeChart& operator=(const NormativeChart&) = delete;
+
+  vtkRenderer* renderer() const;
+  void setFrame(int index);
+  int frame() const;
+  Side leg() const;
+  const RealismReport& report() const;
+
+  // Pipeline facts for tests.
+  /// Where the current frame is in the leg's stride that contains it, % (0 at its foot
+  /// strike); nullopt outside the leg's complete strides (no cursor is drawn).
+  std::optional<double> cursorPercent() const;
+  /// The legend entries of a panel, in drawing order.
+  std::vector<std::string> legendLabels(NormativePanel panel) const;
+  /// The fixed y range of a panel, degrees.
+  std::pair<double, double> angleRangeDeg(NormativePanel panel) const;
+  /// The foot-off marks: the model's (this leg) and the reference's, % (NaN when unknown).
+  std::array<double, 2> footOffMarksPercent() const;
+
+private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+} // namespace gaitscope::views
