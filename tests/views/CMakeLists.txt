@@ -12,3 +12,6 @@ vtk_module_autoinit(TARGETS views_text_test MODULES ${VTK_LIBRARIES})
 # The chart's normative mode: pipeline facts and its image (needs Xvfb).
 gaitscope_gtest(views_normative_test SOURCES views_normative_test.cpp LIBS gaitscope_views gaitscope_test_images)
 vtk_module_autoinit(TARGETS views_normative_test MODULES ${VTK_LIBRARIES})
+gaitscope_gtest(views_normative_cli_test SOURCES views_normative_cli_test.cpp LIBS gaitscope_views gaitscope_test_images)
+add_dependencies(views_normative_cli_test gaitscope)
+vtk_module_autoinit(TARGETS views_normative_cli_test MODULES ${VTK_LIBRARIES})
