@@ -84,9 +84,18 @@ TEST(NormativeChart, LegendNamesTheGvsAndTheReferenceAndMarksBothFootOffs) {
   const auto kneeLabels = chart.legendLabels(NormativePanel::Knee);
   EXPECT_TRUE(contains(thighLabels, thigh)) << thigh;
   EXPECT_TRUE(contains(kneeLabels, knee)) << knee;
-  EXPECT_TRUE(contains(thighLabels, "\"free\" mean, hip flexion - pelvic tilt"));
-  EXPECT_TRUE(contains(thighLabels, "stand-in")) << "the thigh SD is labelled as a stand-in";
-  EXPECT_TRUE(contains(kneeLabels, "\"free\" mean, knee flexion"));
+  EXPECT_TRUE(contains(thighLabels, "\"free\" mean \xc2\xb1"
+                                    "1 SD"));
+  EXPECT_NE(chart.panelTitle(NormativePanel::Thigh).find("hip flexion - pelvic tilt"),
+            std::string::npos);
+  EXPECT_NE(chart.panelTitle(NormativePanel::Thigh).find("hip flexion SD, a stand-in"),
+            std::string::npos)
+      << "the thigh SD is labelled as a stand-in";
+  EXPECT_TRUE(contains(kneeLabels, "\"free\" mean \xc2\xb1"
+                                   "1 SD"));
+  EXPECT_NE(chart.panelTitle(NormativePanel::Knee).find("knee flexion"), std::string::npos);
+  EXPECT_EQ(thighLabels.size(), 2u);
+  EXPECT_EQ(kneeLabels.size(), 4u);
   EXPECT_TRUE(contains(kneeLabels, "right foot off 50 %"));
   EXPECT_TRUE(contains(kneeLabels, "\"free\" foot off 59 %"));
   EXPECT_EQ(chart.footOffMarksPercent()[0], report.footOffPercent(Side::Right));

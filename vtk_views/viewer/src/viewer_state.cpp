@@ -191,6 +191,13 @@ void ViewerState::toggleHelp() {
   help_ = !help_;
 }
 
+void ViewerState::toggleNormativeChart() {
+  normative_ = !normative_;
+  setMessage(normative_ ? "chart: normative mode (right leg over its gait cycle against "
+                          "normative data; n: back to the gait cycle chart)"
+                        : "chart: gait cycle (States 1-6)");
+}
+
 int ViewerState::direction() const {
   return timeline_->committedDirection(frame_);
 }
@@ -334,6 +341,8 @@ KeyResult ViewerState::handleKey(std::string_view key) {
     setFrame(timeline_->lastFrame());
   } else if (key == "h" || key == "H" || key == "question")
     toggleHelp();
+  else if (key == "n" || key == "N")
+    toggleNormativeChart();
   else if (key == "s" || key == "S")
     return KeyResult::Screenshot;
   else if (key == "r" || key == "R")
@@ -360,13 +369,14 @@ std::string viewerHelpText() {
          "  Home / End  first / last frame\n"
          "  s           screenshot gaitscope-<frame>.png in the current folder\n"
          "  r           reset the skeleton camera (zoom)\n"
+         "  n           chart: normative mode (right leg vs normative data) / gait cycle\n"
          "  h           this help\n"
          "  q / Esc     quit\n"
          "mouse\n"
          "  joint (skeleton)   that leg's theta, zeta, det J, |sin zeta|, cond J, IK branch\n"
          "  det J field        (theta, zeta) under the cursor and its det J\n"
          "  workspace map      |det J| where the foot would be\n"
-         "  chart (click/drag) move to that cycle percent\n"
+         "  chart (click/drag) move to that cycle percent (gait cycle chart only)\n"
          "  wheel on skeleton  zoom\n"
          "  sliders            time; theta max, step length, lean c1, c2 (recomputes)";
 }

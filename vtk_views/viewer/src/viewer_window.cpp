@@ -24,9 +24,11 @@
 #include "gaitscope_views/dashboard.h"
 #include "gaitscope_views/detj_field_view.h"
 #include "gaitscope_views/gait_chart.h"
+#include "gaitscope_views/normative_chart.h"
 #include "gaitscope_views/offscreen.h"
 #include "gaitscope_views/skeleton_view.h"
 #include "gaitscope_views/workspace_view.h"
+#include "viewer_normative.h"
 #include "viewer_picking.h"
 #include "viewer_window_impl.h"
 
@@ -75,7 +77,18 @@ void ViewerWindow::Impl::rebuildDashboard() {
     window->RemoveRenderer(renderer);
   dashboardRenderers.clear();
   dashboard.reset(); // its spans point into frames the state has replaced
-  dashboard = std::make_unique<Dashboard>(state.frames(), state.model());
+  realism.reset();
+  if (state.normativeChart()) {
+    std::string error;
+    realism = detail::viewerRealism(state.model(), state.frames(), error);
+    if (!realism) {
+      state.toggleNormativeChart();
+      state.setMessage(error, true);
+    }
+  }
+  dashboard =
+      std::make_unique<Dashboard>(state.frames(), state.model(), realism ? &*realism : nullptr);
+  builtNormative = state.normativeChart();
 
   std::set<vtkRenderer*> before;
   vtkRendererCollection* all = window->GetRenderers();
@@ -102,7 +115,7 @@ void ViewerWindow::Impl::rebuildDashboard() {
 }
 
 void ViewerWindow::Impl::sync() {
-  if (!built || builtRevision != state.walkRevision())
+  if (!built || builtRevision != state.walkRevision() || builtNormative != state.normativeChart())
     rebuildDashboard();
   if (appliedMode != state.displayMode()) {
     dashboard->setDisplayMode(state.displayMode());
@@ -168,7 +181,8 @@ ViewerWindow::ViewerWindow(ViewerState& state, const ViewerOptions& options)
   };
   d.style->handlers.leftButtonDown = [&d] {
     const int* p = d.interactor->GetEventPosition();
-    d.chartDragging = d.dashboard->chart().renderer()->IsInViewport(p[0], p[1]);
+    d.chartDragging =
+        !d.dashboard->normativeChart() && d.dashboard->chart().renderer()->IsInViewport(p[0], p[1]);
     if (d.pick(p[0], p[1], true))
       d.window->Render();
   };
@@ -253,8 +267,11 @@ void ViewerWindow::Impl::onKey() {
 
 bool ViewerWindow::Impl::pick(int x, int y, bool click) {
   const ViewerSelection before = state.selection();
+  // The normative chart is not a timeline: clicks on it select nothing.
+  if (dashboard->normativeChart() && dashboard->normativeChart()->renderer()->IsInViewport(x, y))
+    return false;
   vtkRenderer* chart = dashboard->chart().renderer();
-  if (click && chart->IsInViewport(x, y)) {
+  if (click && !dashboard->normativeChart() && chart->IsInViewport(x, y)) {
     const auto area = detail::chartPlotArea(chart);
     if (!area || !area->contains(x, y))
       return false;

@@ -13,9 +13,10 @@
 #include <vtkRenderer.h>
 #include <vtkSliderWidget.h>
 
+#include "gaitscope/realism.h"
+#include "gaitscope_viewer/viewer_window.h"
 #include "gaitscope_views/dashboard.h"
 #include "gaitscope_views/skeleton_view.h"
-#include "gaitscope_viewer/viewer_window.h"
 #include "viewer_controls.h"
 #include "viewer_style.h"
 
@@ -38,6 +39,8 @@ struct ViewerWindow::Impl {
   std::vector<vtkRenderer*> dashboardRenderers;
   std::uint64_t builtRevision = 0;
   bool built = false;
+  bool builtNormative = false;          ///< the dashboard shows the normative chart
+  std::optional<RealismReport> realism; ///< its analysis of the walk on display
   std::optional<DisplayMode> appliedMode;
   std::optional<double> appliedThreshold;
   double defaultZoom = 1.0;

@@ -212,6 +212,11 @@ void NormativeChart::Impl::buildPanel(NormativePanel panel, const PanelData& dat
             panel == NormativePanel::Knee ? "gait cycle (%), foot strike to foot strike" : "");
   bottom->SetRange(0.0, 100.0);
   bottom->SetNumberOfTicks(11);
+  // The panel's title says what is compared (and that the thigh's SD is a stand-in).
+  chart->SetTitle(data.quantity + " vs " + data.reference + data.sdNote);
+  chart->GetTitleProperties()->SetFontFamilyToArial();
+  chart->GetTitleProperties()->SetFontSize(10);
+  chart->GetTitleProperties()->BoldOff();
   vtkAxis* left = chart->GetAxis(vtkAxis::LEFT);
   styleAxis(left, data.axisTitle);
   left->SetRange(yMin, yMax);
@@ -222,15 +227,12 @@ void NormativeChart::Impl::buildPanel(NormativePanel panel, const PanelData& dat
   band->SetInputArray(2, "high");
   setColour(band, kBandColour);
   band->GetPen()->SetLineType(vtkPen::NO_PEN);
-  const std::string bandLabel = "\xc2\xb1"
-                                "1 SD" +
-                                data.sdNote;
-  band->SetLabel(bandLabel);
-  legends[p].push_back(bandLabel);
+  // The band is named with the mean (one legend row for both, as gait reports do).
+  band->SetLegendVisibility(false);
 
   const std::string className = "\"" + report.referenceClass + "\"";
   addLine(chart, table, "percent", "mean", kReferenceColour, 1.5f, vtkPen::DASH_LINE,
-          className + " mean, " + data.reference, panel);
+          className + " mean \xc2\xb1" + std::string("1 SD"), panel);
   if (haveModel)
     addLine(chart, table, "percent", "model", detail::legColour(leg), 2.5f, vtkPen::SOLID_LINE,
             std::string(detail::legName(leg)) + " " + data.quantity + ", GVS " + degrees(data.gvs),
@@ -255,8 +257,8 @@ void NormativeChart::Impl::build() {
   contextActor->GetScene()->AddItem(matrix);
   renderer->AddActor(contextActor);
   matrix->SetSize(vtkVector2i(1, 2));
-  matrix->SetBorders(56, 40, 14, 34);
-  matrix->SetGutter(vtkVector2f(0.0f, 30.0f));
+  matrix->SetBorders(56, 40, 14, 44);
+  matrix->SetGutter(vtkVector2f(0.0f, 40.0f));
   // Row 0 is the bottom of the matrix: the knee below, the thigh above.
   charts[static_cast<std::size_t>(NormativePanel::Knee)] =
       vtkChartXY::SafeDownCast(matrix->GetChart(vtkVector2i(0, 0)));
@@ -266,16 +268,16 @@ void NormativeChart::Impl::build() {
   const NormalisedCycle& c = report.cycle;
   buildPanel(NormativePanel::Thigh,
              {&c.thighDeg[s], &c.referenceThighMeanDeg, &c.referenceThighSdDeg, "thigh theta",
-              "hip flexion - pelvic tilt", " (hip flexion SD: a stand-in)",
+              "hip flexion - pelvic tilt", " (band: hip flexion SD, a stand-in)",
               report.scores.gvsThighDeg[s], "thigh (deg)"});
   buildPanel(NormativePanel::Knee,
              {&c.kneeDeg[s], &c.referenceKneeMeanDeg, &c.referenceKneeSdDeg, "knee zeta",
               "knee flexion", "", report.scores.gvsKneeDeg[s], "knee (deg)"});
 
   char heading[200];
-  std::snprintf(
-      heading, sizeof heading, "Normative: %s leg vs \"%s\" (Schwartz 2008), sagittal GPS %s",
-      detail::legName(leg), report.referenceClass.c_str(), degrees(report.scores.gpsDeg).c_str());
+  std::snprintf(heading, sizeof heading, "Normative: %s leg vs \"%s\", sagittal GPS %s",
+                detail::legName(leg), report.referenceClass.c_str(),
+                degrees(report.scores.gpsDeg).c_str());
   title = detail::makeTitle(heading);
   renderer->AddActor2D(title);
   note = detail::makeSubtitle();
@@ -388,6 +390,10 @@ const RealismReport& NormativeChart::report() const {
 
 std::optional<double> NormativeChart::cursorPercent() const {
   return impl_->cursor;
+}
+
+std::string NormativeChart::panelTitle(NormativePanel panel) const {
+  return impl_->charts[static_cast<std::size_t>(panel)]->GetTitle();
 }
 
 std::vector<std::string> NormativeChart::legendLabels(NormativePanel panel) const {

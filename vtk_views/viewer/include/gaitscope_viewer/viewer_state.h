@@ -15,8 +15,8 @@
 
 #include "gaitscope/frame.h"
 #include "gaitscope/parameters.h"
-#include "gaitscope_views/view_options.h"
 #include "gaitscope_viewer/viewer_timeline.h"
+#include "gaitscope_views/view_options.h"
 
 namespace gaitscope::views {
 
@@ -108,6 +108,10 @@ public:
   static constexpr double kMaxThreshold = 0.5; ///< the validation limit of singular_threshold
   bool helpVisible() const { return help_; }
   void toggleHelp();
+  /// 'n': the chart in its normative mode (the right leg's theta and zeta over its own gait
+  /// cycle against normative data) or back to the gait cycle chart.
+  bool normativeChart() const { return normative_; }
+  void toggleNormativeChart();
 
   // --- walking direction ------------------------------------------------------------------
   /// +1 / −1: the direction the figure walks in (or will, once a stop or turn is over).
@@ -157,6 +161,7 @@ private:
   DisplayMode mode_ = DisplayMode::Full;
   double threshold_ = 0.1;
   bool help_ = false;
+  bool normative_ = false;
   bool quit_ = false;
   ViewerSelection selection_;
   std::string message_;

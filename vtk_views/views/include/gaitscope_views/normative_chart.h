@@ -44,6 +44,8 @@ public:
   /// Where the current frame is in the leg's stride that contains it, % (0 at its foot
   /// strike); nullopt outside the leg's complete strides (no cursor is drawn).
   std::optional<double> cursorPercent() const;
+  /// A panel's title: what is compared with what.
+  std::string panelTitle(NormativePanel panel) const;
   /// The legend entries of a panel, in drawing order.
   std::vector<std::string> legendLabels(NormativePanel panel) const;
   /// The fixed y range of a panel, degrees.

@@ -1,0 +1,26 @@
+#include "viewer_normative.h"
+
+#include "gaitscope/metrics.h"
+#include "gaitscope/normative.h"
+
+namespace gaitscope::views::detail {
+
+std::optional<RealismReport> viewerRealism(const GaitModel& model,
+                                           std::span<const FrameData> frames, std::string& error) {
+  static std::optional<NormativeReference> reference;
+  static std::string loadError;
+  if (!reference && loadError.empty()) {
+    try {
+      reference = loadDefaultNormativeReference();
+    } catch (const NormativeDataError& e) {
+      loadError = std::string("normative chart: cannot read the normative data: ") + e.what();
+    }
+  }
+  if (!reference) {
+    error = loadError;
+    return std::nullopt;
+  }
+  return computeRealism(*reference, frames, computeMetrics(model, frames).speed, model.legLength());
+}
+
+} // namespace gaitscope::views::detail
