@@ -49,5 +49,6 @@ void registerCheckCommand(CLI::App& app);
 void registerRenderCommand(CLI::App& app);
 void registerExportCommand(CLI::App& app);
 void registerViewCommand(CLI::App& app);
+void registerKeysCommand(CLI::App& app);
 
 } // namespace gaitscope::app

@@ -17,7 +17,6 @@ namespace gaitscope::app {
 namespace {
 
 using Json = nlohmann::ordered_json;
-using config::KeySpec;
 
 std::string inQuotes(std::string_view text) {
   return "\"" + std::string(text) + "\"";
@@ -52,7 +51,7 @@ std::size_t editDistance(std::string_view a, std::string_view b) {
 // "lean.c2"), else a near-miss at the same level (a third of the letters wrong at most).
 std::string closestKey(std::string_view group, std::string_view unknownPath) {
   const std::string name = lastSegment(unknownPath);
-  for (const KeySpec& key : config::configKeys())
+  for (const ConfigKey& key : configKeys())
     if (lastSegment(key.path) == name)
       return std::string(key.path);
   std::string best;
@@ -88,7 +87,7 @@ void applyObject(const Json& object, const std::string& group, GaitParameters& p
 // Stores `value` at `path`, which is a leaf or a group of the key table.
 void applyAt(const std::string& path, const Json& value, GaitParameters& parameters,
              const std::string& source) {
-  if (const KeySpec* key = config::findKey(path)) {
+  if (const ConfigKey* key = findConfigKey(path)) {
     config::assignValue(*key, value, parameters, source);
     return;
   }
@@ -106,7 +105,7 @@ void applyObject(const Json& object, const std::string& group, GaitParameters& p
                  const std::string& source) {
   for (const auto& [name, value] : object.items()) {
     const std::string path = joinPath(group, name);
-    if (!config::findKey(path) && !config::isGroup(path))
+    if (!findConfigKey(path) && !config::isGroup(path))
       unknownKey(source, group, path, config::describeValue(value));
     applyAt(path, value, parameters, source);
   }
@@ -175,7 +174,7 @@ void applySetting(const std::string& setting, GaitParameters& parameters) {
     const auto dot = path.find('.', start);
     const std::string head = path.substr(0, dot);
     if (dot == std::string::npos || !config::isGroup(head)) {
-      if (dot != std::string::npos && config::findKey(head))
+      if (dot != std::string::npos && findConfigKey(head))
         throw UsageError(source + ": key " + inQuotes(head) + " takes a value and has no sub-key " +
                          inQuotes(path.substr(dot + 1)));
       break;
@@ -183,7 +182,7 @@ void applySetting(const std::string& setting, GaitParameters& parameters) {
     group = head;
     start = dot + 1;
   }
-  if (!config::findKey(path) && !config::isGroup(path))
+  if (!findConfigKey(path) && !config::isGroup(path))
     unknownKey(source, group, path, "");
   applyAt(path, value, parameters, source);
 }

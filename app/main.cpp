@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   registerRenderCommand(app);
   registerExportCommand(app);
   registerViewCommand(app);
+  registerKeysCommand(app);
 
   // CLI11 would report "A subcommand is required" for a mistyped command: name it instead.
   std::string commands;

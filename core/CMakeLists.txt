@@ -1,6 +1,7 @@
 # The solver: standard library + GLM only (no VTK).
 add_library(gaitscope_core STATIC
   src/parameters.cpp
+  src/keys.cpp
   src/validation.cpp
   src/kinematics.cpp
   src/walk.cpp

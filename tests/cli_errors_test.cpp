@@ -115,7 +115,7 @@ INSTANTIATE_TEST_SUITE_P(
         ConfigErrorCase{"SetTooLargeForAnInteger",
                         nullptr,
                         {"turn_frames=99999999999"},
-                        {"\"turn_frames\"", "99999999999", "between"}}),
+                        {"\"turn_frames\"", "99999999999", "too large", "integer 1 … 100000"}}),
     [](const ::testing::TestParamInfo<ConfigErrorCase>& info) { return info.param.name; });
 
 TEST_F(CliTest, UnreadableConfigExitsTwoNamingThePathAndReason) {

@@ -5,12 +5,14 @@
 #include <string>
 
 #include "gait_plan.h"
+#include "gaitscope/keys.h"
 #include "gaitscope/parameters.h"
 
 namespace gaitscope {
 namespace {
 
-std::string formatNumber(double value) {
+/// A derived quantity for a message (an angle reached, a distance): six significant digits.
+std::string formatDerived(double value) {
   char text[64];
   std::snprintf(text, sizeof text, "%.6g", value);
   return text;
@@ -20,70 +22,27 @@ class Checker {
 public:
   std::vector<ParameterIssue> issues;
 
-  void add(std::string field, double value, std::string allowed, std::string reason) {
-    issues.push_back(
-        {std::move(field), formatNumber(value), std::move(allowed), std::move(reason)});
-  }
-  /// lower < value ≤ upper (or lower ≤ value when lowerInclusive).
-  bool range(const std::string& field, double value, double lower, double upper,
-             const std::string& unit, bool lowerInclusive = false) {
-    const bool ok =
-        std::isfinite(value) && (lowerInclusive ? value >= lower : value > lower) && value <= upper;
-    if (!ok) {
-      add(field, value,
-          (lowerInclusive ? formatNumber(lower) + " ≤ value ≤ "
-                          : formatNumber(lower) + " < value ≤ ") +
-              formatNumber(upper) + (unit.empty() ? "" : " " + unit),
-          std::isfinite(value) ? "out of range" : "not a finite number");
-    }
-    return ok;
-  }
-  bool integerRange(const std::string& field, int value, int lower, int upper) {
-    if (value < lower || value > upper) {
-      add(field, value, "integer " + std::to_string(lower) + " … " + std::to_string(upper),
-          "out of range");
-      return false;
-    }
-    return true;
+  /// An issue about `key`, its value read through the key table.
+  void add(std::string_view key, const GaitParameters& p, std::string allowed, std::string reason) {
+    issues.push_back({std::string(key), formatValue(findConfigKey(key)->get(p)), std::move(allowed),
+                      std::move(reason)});
   }
 };
 
+/// Every key's own range (from the key table), then the rules between keys.
 void checkRanges(const GaitParameters& p, Checker& check) {
-  check.range("upper_leg_length", p.upperLegLength, 0.0, 3.0, "m");
-  check.range("lower_leg_length", p.lowerLegLength, 0.0, 3.0, "m");
-  check.range("theta_max_deg", p.thetaMaxDeg, 0.0, 80.0, "degrees");
-  check.range("step_length", p.stepLength, 0.0, 6.0, "m");
-  if (!(p.lean.c0Deg == 90.0)) {
-    check.add("lean.c0_deg", p.lean.c0Deg, "90 degrees",
-              "the stance leg is vertical when a step starts; any other α(0) makes the hip jump");
+  for (const ConfigKey& key : configKeys())
+    if (auto issue = checkRange(key, p))
+      check.issues.push_back(std::move(*issue));
+  if (p.reverseAtCycle && p.cycles == 1) { // cycles < 1 is out of range already
+    check.add("cycles", p, "at least 2 when reverse_at_cycle is set",
+              "there must be a cycle left to walk back");
+  } else if (p.reverseAtCycle && *p.reverseAtCycle >= 1 && p.cycles >= 2 &&
+             *p.reverseAtCycle > p.cycles - 1) {
+    check.add("reverse_at_cycle", p, "integer 1 … " + std::to_string(p.cycles - 1) + ", or null",
+              "out of range: the reversal must leave a cycle to walk back (cycles = " +
+                  std::to_string(p.cycles) + ")");
   }
-  check.range("lean.c1", p.lean.c1DegPerS, -1e5, 1e5, "degrees/s", true);
-  check.range("lean.c2", p.lean.c2DegPerS2, -1e6, 1e6, "degrees/s²", true);
-  check.range("dt", p.timeStep, 0.0, 1.0, "s");
-  check.integerRange("steps_per_state", p.stepsPerState, 2, 10000);
-  check.range("singular_threshold", p.singularThreshold, 0.0, 0.5, "(on |sin ζ|)");
-  check.range("swing_dtheta_deg", p.swingDthetaDeg, -10.0, 10.0, "degrees per frame", true);
-  check.range("swing_dzeta_deg", p.swingDzetaDeg, 0.0, 10.0,
-              "degrees per frame (the knee bends backward only)", true);
-  check.integerRange("cycles", p.cycles, 1, 1000000);
-  if (p.reverseAtCycle) {
-    check.integerRange("reverse_at_cycle", *p.reverseAtCycle, 1, std::max(1, p.cycles - 1));
-    if (p.cycles < 2) {
-      check.add("cycles", p.cycles, "at least 2 when reverse_at_cycle is set",
-                "there must be a cycle left to walk back");
-    }
-  }
-  check.integerRange("turn_frames", p.turnFrames, 1, 100000);
-  const auto& b = p.body;
-  check.range("body.hip_width", b.hipWidth, 0.0, 2.0, "m", true);
-  check.range("body.torso_length", b.torsoLength, 0.0, 3.0, "m");
-  check.range("body.torso_width", b.torsoWidth, 0.0, 2.0, "m");
-  check.range("body.torso_depth", b.torsoDepth, 0.0, 2.0, "m");
-  check.range("body.shoulder_width", b.shoulderWidth, 0.0, 2.0, "m", true);
-  check.range("body.arm_length", b.armLength, 0.0, 3.0, "m");
-  check.range("body.neck_length", b.neckLength, 0.0, 1.0, "m", true);
-  check.range("body.head_radius", b.headRadius, 0.0, 1.0, "m");
-  check.range("body.arm_swing", b.armSwingGain, 0.0, 3.0, "(arm angle per thigh angle)", true);
 }
 
 /// First frame (1…N) of the step whose foot target is outside the leg's workspace, 0 if none.
@@ -128,10 +87,10 @@ void checkFeasibility(const GaitParameters& p, Checker& check) {
   for (int k = 1; k <= n; ++k) {
     const double alpha = plan::degrees(plan::leanAngle(p, k));
     if (alpha > 90.0 + 1e-9 || alpha <= 10.0) {
-      check.add("lean.c2", p.lean.c2DegPerS2,
+      check.add("lean.c2", p,
                 "a lean α(t) = c2·t² + c1·t + c0 between 10° and 90° during the step (t ≤ " +
-                    formatNumber(n * p.timeStep) + " s)",
-                "α reaches " + formatNumber(alpha) + "° at frame " + std::to_string(k) +
+                    formatDerived(n * p.timeStep) + " s)",
+                "α reaches " + formatDerived(alpha) + "° at frame " + std::to_string(k) +
                     " of the step (90° is upright)");
       return;
     }
@@ -139,10 +98,10 @@ void checkFeasibility(const GaitParameters& p, Checker& check) {
   // Lift: the lifted foot must still be behind the step target, or the "step" goes back.
   const double liftedAhead = leg.upper * std::sin(plan::radians(p.thetaMaxDeg));
   if (liftedAhead >= p.stepLength) {
-    check.add("theta_max_deg", p.thetaMaxDeg,
+    check.add("theta_max_deg", p,
               "a lift that leaves the foot behind the step target: u·sin θmax < step_length (" +
                   formatNumber(p.stepLength) + " m)",
-              "the lifted foot would be " + formatNumber(liftedAhead) +
+              "the lifted foot would be " + formatDerived(liftedAhead) +
                   " m ahead, past the step target");
     return;
   }
@@ -150,13 +109,13 @@ void checkFeasibility(const GaitParameters& p, Checker& check) {
   if (const int frame = firstUnreachableStepFrame(p); frame > 0) {
     const double alphaEnd = plan::degrees(plan::leanAngle(p, n));
     const double longest = longestReachableStep(p);
-    check.add("step_length", p.stepLength,
+    check.add("step_length", p,
               longest > 0.0
-                  ? "at most " + formatNumber(longest) + " m with this lean and these leg lengths"
+                  ? "at most " + formatDerived(longest) + " m with this lean and these leg lengths"
                   : "no step is reachable with this lean",
               "the stepping foot cannot reach its target at frame " + std::to_string(frame) +
-                  " of the step (the lean ends at " + formatNumber(alphaEnd) +
-                  "°, the leg reaches " + formatNumber(leg.upper + leg.lower) +
+                  " of the step (the lean ends at " + formatDerived(alphaEnd) +
+                  "°, the leg reaches " + formatDerived(leg.upper + leg.lower) +
                   " m); shorten the step or lean further (lean.c1, lean.c2)");
     return;
   }
@@ -170,10 +129,10 @@ void checkFeasibility(const GaitParameters& p, Checker& check) {
         pivot - footRelativeToHip(leg, plan::blend(landing, plan::standingPose(), tau));
     const glm::dvec2 swingFoot = hip + footRelativeToHip(leg, plan::pulledSwingAngles(p, k));
     if (swingFoot.y < -1e-9) {
-      check.add("swing_dzeta_deg", p.swingDzetaDeg,
+      check.add("swing_dzeta_deg", p,
                 "values that keep the swing foot above the ground (more knee flexion per frame, or "
                 "less swing_dtheta_deg)",
-                "the swing foot goes " + formatNumber(-swingFoot.y * 1000.0) +
+                "the swing foot goes " + formatDerived(-swingFoot.y * 1000.0) +
                     " mm below the ground at frame " + std::to_string(k) + " of the pivot state");
       return;
     }
@@ -186,10 +145,9 @@ void checkFeasibility(const GaitParameters& p, Checker& check) {
     const glm::dvec2 foot =
         hipUpright + footRelativeToHip(leg, plan::blend(pulled, plan::liftedPose(p), tau));
     if (foot.y < -1e-9) {
-      check.add("theta_max_deg", p.thetaMaxDeg,
-                "a lift the swing foot reaches without touching the ground",
+      check.add("theta_max_deg", p, "a lift the swing foot reaches without touching the ground",
                 "lifting from the pulled-forward pose drives the foot " +
-                    formatNumber(-foot.y * 1000.0) + " mm into the ground at frame " +
+                    formatDerived(-foot.y * 1000.0) + " mm into the ground at frame " +
                     std::to_string(k) + " of the lift");
       return;
     }

@@ -34,7 +34,8 @@ struct BodyDimensions {
 enum class WalkDirection { Right, Left }; ///< Right walks toward +x, Left toward −x.
 enum class SolverMode { Corrected, Paper };
 
-/// Every parameter of a walk. Plain data: build one, then validate it with GaitModel.
+/// Every parameter of a walk. Plain data: build one, then validate it with GaitModel. The
+/// configuration key of each member (JSON path, range, meaning) is in gaitscope/keys.h.
 struct GaitParameters {
   double upperLegLength = 0.46; ///< u, thigh, metres
   double lowerLegLength = 0.45; ///< L, shank to the foot point, metres
