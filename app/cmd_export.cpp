@@ -135,7 +135,8 @@ void runExport(const ExportCommandOptions& options) {
   }
   if (!options.quiet) {
     const std::string folder = summary.folder.string();
-    std::cout << "Wrote " << summary.frames << " frames to " << folder << "/\n"
+    std::cerr << "gaitscope: wrote " << summary.frames
+              << (summary.frames == 1 ? " frame" : " frames") << " to " << folder << "/\n"
               << "Open it with:  paraview --script=" << folder << "/open_in_paraview.py\n"
               << "(or open " << folder << "/gait.pvd in ParaView and press Play)\n";
   }

@@ -17,11 +17,11 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-/// describeAllowed, then the feasibility checks the key takes part in.
-std::string allowedWithFeasibility(const ConfigKey& key) {
+/// describeAllowed, then what validation checks with other keys.
+std::string allowedAndChecked(const ConfigKey& key) {
   std::string text = describeAllowed(key);
-  if (!key.feasibility.empty())
-    text.append(", and ").append(key.feasibility);
+  if (!key.alsoChecked.empty())
+    text.append(", and ").append(key.alsoChecked);
   return text;
 }
 
@@ -63,7 +63,7 @@ Json keysJson() {
                     {"maximum_exclusive", key.maximumExclusive},
                     {"choices", choices},
                     {"meaning", key.meaning},
-                    {"allowed", allowedWithFeasibility(key)}});
+                    {"allowed", allowedAndChecked(key)}});
   }
   return keys;
 }
@@ -92,7 +92,7 @@ std::string keysMarkdown() {
         .append(" | `")
         .append(defaultText(key))
         .append("` | ")
-        .append(markdownCell(allowedWithFeasibility(key)))
+        .append(markdownCell(allowedAndChecked(key)))
         .append(" |\n");
   }
   return text;
@@ -110,7 +110,7 @@ std::string keysText() {
   std::vector<std::vector<std::string>> rows = {{"KEY", "KIND", "DEFAULT", "ALLOWED", "MEANING"}};
   for (const ConfigKey& key : configKeys())
     rows.push_back({std::string(key.path), std::string(kindName(key.kind)), defaultText(key),
-                    allowedWithFeasibility(key), std::string(key.meaning)});
+                    allowedAndChecked(key), std::string(key.meaning)});
   std::vector<std::size_t> widths(rows.front().size(), 0);
   for (const auto& row : rows)
     for (std::size_t i = 0; i < row.size(); ++i)

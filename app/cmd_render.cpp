@@ -46,6 +46,11 @@ std::string quoted(const std::string& text) {
   return "'" + text + "'";
 }
 
+/// "1 PNG file", "3 PNG files".
+std::string counted(std::size_t count, const std::string& noun) {
+  return std::to_string(count) + " " + noun + (count == 1 ? "" : "s");
+}
+
 template <typename Number> std::optional<Number> parseNumber(const std::string& text) {
   Number value{};
   const char* end = text.data() + text.size();
@@ -174,10 +179,10 @@ void runAnimation(const RenderOptions& options) {
   } catch (const std::runtime_error& e) {
     throw RuntimeFailure("--animation " + quoted(*options.animation) + ": " + e.what());
   }
-  std::cout << "gaitscope: wrote " << indices.size() << " frames to " << target.path.string()
-            << " (" << views::toString(view) << ", frames " << shown.first << ".." << shown.last
-            << " step " << shown.step << ", " << rate << " frames/s, " << size.width << "x"
-            << size.height << ")\n";
+  std::cerr << "gaitscope: wrote " << counted(indices.size(), "frame") << " to "
+            << target.path.string() << " (" << views::toString(view) << ", frames " << shown.first
+            << ".." << shown.last << " step " << shown.step << ", " << rate << " frames/s, "
+            << size.width << "x" << size.height << ")\n";
 }
 
 void runRender(const RenderOptions& options) {
@@ -275,13 +280,14 @@ void runRender(const RenderOptions& options) {
     }
     renderAtomically(scene, target);
     if (!range)
-      std::cout << "gaitscope: wrote " << target.string() << " (" << views::toString(view)
+      std::cerr << "gaitscope: wrote " << target.string() << " (" << views::toString(view)
                 << ", frame " << k << ", " << size.width << "x" << size.height << ")\n";
   }
   if (range)
-    std::cout << "gaitscope: wrote " << toRender.size() << " PNG files to " << out.string() << " ("
-              << views::toString(view) << ", frames " << range->first << ".." << range->last
-              << " step " << range->step << ", " << size.width << "x" << size.height << ")\n";
+    std::cerr << "gaitscope: wrote " << counted(toRender.size(), "PNG file") << " to "
+              << out.string() << " (" << views::toString(view) << ", frames " << range->first
+              << ".." << range->last << " step " << range->step << ", " << size.width << "x"
+              << size.height << ")\n";
 }
 
 } // namespace

@@ -39,10 +39,10 @@ public:
       throw UsageError("--csv " + inQuotes(target) + ": is a directory, expected a file name");
     const fs::path directory =
         targetPath.has_parent_path() ? targetPath.parent_path() : fs::path(".");
-    if (!fs::is_directory(directory, error))
-      throw RuntimeFailure(
-          "--csv " + inQuotes(target) + ": cannot write: " + inQuotes(directory.string()) +
-          (fs::exists(directory, error) ? " is not a directory" : " does not exist"));
+    if (!fs::is_directory(directory, error)) // like render and export: a usage error, exit 2
+      throw UsageError("--csv " + inQuotes(target) +
+                       ": cannot write: " + inQuotes(directory.string()) +
+                       (fs::exists(directory, error) ? " is not a directory" : " does not exist"));
 
     std::string pattern =
         (directory / ("." + targetPath.filename().string() + ".tmp-XXXXXX")).string();
@@ -151,8 +151,10 @@ void writeToFile(const GaitModel& model, const std::string& path) {
     throw reachLost(e);
   }
   file.commit();
-  std::cerr << "gaitscope: wrote " << frames << " frames (" << model.parameters().cycles
-            << " cycles, solver " << toString(model.parameters().solver) << ") to " << path << "\n";
+  const int cycles = model.parameters().cycles;
+  std::cerr << "gaitscope: wrote " << frames << " frames (" << cycles
+            << (cycles == 1 ? " cycle" : " cycles") << ", solver "
+            << toString(model.parameters().solver) << ") to " << path << "\n";
 }
 
 } // namespace

@@ -21,7 +21,7 @@ constexpr int kMinSide = 480, kMaxSide = 4096; // pixels
 struct ViewOptions {
   ConfigOptions config;
   std::string size = "1280x900";
-  std::optional<double> exitAfter; // testing: close after this many seconds of wall time
+  std::optional<std::string> exitAfter; // testing: close after this many seconds of wall time
 };
 
 std::optional<int> parseInt(const std::string& text) {
@@ -44,11 +44,22 @@ std::pair<int, int> parseWindowSize(const std::string& text) {
   return {*width, *height};
 }
 
+/// --exit-after SECONDS, 0 to 3600.
+std::optional<double> parseExitAfter(const std::optional<std::string>& text) {
+  if (!text)
+    return std::nullopt;
+  double seconds = 0.0;
+  const char* end = text->data() + text->size();
+  const auto [stop, error] = std::from_chars(text->data(), end, seconds);
+  if (text->empty() || error != std::errc() || stop != end ||
+      !(seconds >= 0.0 && seconds <= 3600.0))
+    throw UsageError("--exit-after '" + *text + "': expected a number of seconds from 0 to 3600");
+  return seconds;
+}
+
 void runView(const ViewOptions& options) {
   const auto [width, height] = parseWindowSize(options.size);
-  if (options.exitAfter && !(*options.exitAfter >= 0.0 && *options.exitAfter <= 3600.0))
-    throw UsageError("--exit-after " + std::to_string(*options.exitAfter) +
-                     ": expected seconds from 0 to 3600");
+  const std::optional<double> exitAfter = parseExitAfter(options.exitAfter);
   const GaitModel model = loadModel(options.config);
   std::string reason;
   if (!views::displayAvailable(&reason))
@@ -65,10 +76,10 @@ void runView(const ViewOptions& options) {
   windowOptions.width = width;
   windowOptions.height = height;
   views::ViewerWindow window(*state, windowOptions);
-  std::cout << "gaitscope view: " << state->frameCount()
+  std::cerr << "gaitscope view: " << state->frameCount()
             << " frames; press h in the window for the keys, q to quit\n"
             << std::flush;
-  window.run(options.exitAfter);
+  window.run(exitAfter);
 }
 
 } // namespace
@@ -80,7 +91,9 @@ void registerViewCommand(CLI::App& app) {
   addConfigOptions(*command, options->config);
   command->add_option("--size", options->size, "Window WIDTHxHEIGHT in pixels (default 1280x900)");
   // For end-to-end tests and demos: quit on its own after N seconds of wall time.
-  command->add_option("--exit-after", options->exitAfter, "Close after SECONDS")->group("");
+  command->add_option("--exit-after", options->exitAfter, "Close after SECONDS")
+      ->type_name("SECONDS")
+      ->group("");
   command->callback([options] { runView(*options); });
 }
 

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
+#include "config_json.h"
 #include "config_schema.h"
 
 namespace gaitscope::app {
@@ -81,35 +82,67 @@ std::string closestKey(std::string_view group, std::string_view unknownPath) {
   throw UsageError(message);
 }
 
-void applyObject(const Json& object, const std::string& group, GaitParameters& parameters,
-                 const std::string& source);
+/// Reads one source (the file, or one --set) into the parameters; notes every key it sets
+/// in `touched` when given, so a message about several keys can name the user's first.
+class Loader {
+public:
+  Loader(GaitParameters& parameters, std::vector<std::string>* touched, std::string source,
+         const config::JsonDocument& document)
+      : parameters_(parameters), touched_(touched), source_(std::move(source)),
+        document_(document) {}
 
-// Stores `value` at `path`, which is a leaf or a group of the key table.
-void applyAt(const std::string& path, const Json& value, GaitParameters& parameters,
-             const std::string& source) {
-  if (const ConfigKey* key = findConfigKey(path)) {
-    config::assignValue(*key, value, parameters, source);
-    return;
+  /// Stores `value` at `path`, which is a leaf or a group of the key table.
+  void applyAt(const std::string& path, const Json& value) {
+    if (const ConfigKey* key = findConfigKey(path)) {
+      checkHugeInteger(*key, path, value);
+      config::assignValue(*key, value, parameters_, source_);
+      if (touched_)
+        touched_->push_back(path);
+      return;
+    }
+    if (!value.is_object()) {
+      std::string keys;
+      for (const std::string& child : config::childrenOf(path))
+        keys += (keys.empty() ? "" : ", ") + child;
+      throw UsageError(source_ + ": key " + inQuotes(path) + " = " + describe(path, value) +
+                       " is not an object; allowed: an object with the keys " + keys);
+    }
+    applyObject(value, path);
   }
-  if (!value.is_object()) {
-    std::string keys;
-    for (const std::string& child : config::childrenOf(path))
-      keys += (keys.empty() ? "" : ", ") + child;
-    throw UsageError(source + ": key " + inQuotes(path) + " = " + config::describeValue(value) +
-                     " is not an object; allowed: an object with the keys " + keys);
-  }
-  applyObject(value, path, parameters, source);
-}
 
-void applyObject(const Json& object, const std::string& group, GaitParameters& parameters,
-                 const std::string& source) {
-  for (const auto& [name, value] : object.items()) {
-    const std::string path = joinPath(group, name);
-    if (!findConfigKey(path) && !config::isGroup(path))
-      unknownKey(source, group, path, config::describeValue(value));
-    applyAt(path, value, parameters, source);
+  void applyObject(const Json& object, const std::string& group) {
+    for (const auto& [name, value] : object.items()) {
+      const std::string path = joinPath(group, name);
+      if (!findConfigKey(path) && !config::isGroup(path))
+        unknownKey(source_, group, path, describe(path, value));
+      applyAt(path, value);
+    }
   }
-}
+
+private:
+  /// The value as the user wrote it when it is an integer beyond 64 bits, else as JSON.
+  std::string describe(const std::string& path, const Json& value) const {
+    const auto huge = document_.hugeIntegers.find(path);
+    return huge != document_.hugeIntegers.end() ? huge->second : config::describeValue(value);
+  }
+
+  // nlohmann stores integer literals beyond 64 bits as doubles; an integer key says they
+  // are too large (or small) instead of "not an integer".
+  void checkHugeInteger(const ConfigKey& key, const std::string& path, const Json& value) const {
+    const auto huge = document_.hugeIntegers.find(path);
+    if (huge == document_.hugeIntegers.end() || key.kind == KeyKind::Number ||
+        key.kind == KeyKind::Word)
+      return;
+    throw UsageError(source_ + ": key " + inQuotes(path) + " = " + huge->second + " is too " +
+                     (value.get<double>() < 0 ? "small" : "large") +
+                     "; allowed: " + describeAllowed(key));
+  }
+
+  GaitParameters& parameters_;
+  std::vector<std::string>* touched_;
+  std::string source_;
+  const config::JsonDocument& document_;
+};
 
 std::string readFile(const std::string& path, const std::string& source) {
   std::error_code error;
@@ -127,35 +160,22 @@ std::string readFile(const std::string& path, const std::string& source) {
   return content.str();
 }
 
-Json parseConfigFile(const std::string& path, const std::string& source) {
+void applyConfigFile(const std::string& path, GaitParameters& parameters) {
+  const std::string source = "config file " + inQuotes(path);
   const std::string text = readFile(path, source);
   if (text.find_first_not_of(" \t\r\n") == std::string::npos)
     throw UsageError(source + ": malformed JSON: the file is empty; expected an object {...}");
-  try {
-    return Json::parse(text);
-  } catch (const Json::parse_error& e) {
-    // nlohmann's text: "[json.exception.parse_error.101] parse error at line 3, column 5: ...".
-    std::string detail = e.what();
-    if (const auto at = detail.find("at line"); at != std::string::npos)
-      detail = detail.substr(at);
-    throw UsageError(source + ": malformed JSON " + detail);
-  } catch (const Json::exception& e) {
-    throw UsageError(source + ": malformed JSON: " + e.what());
-  }
-}
-
-void applyConfigFile(const std::string& path, GaitParameters& parameters) {
-  const std::string source = "config file " + inQuotes(path);
-  const Json document = parseConfigFile(path, source);
-  if (!document.is_object())
-    throw UsageError(source + ": the top level is " + config::describeValue(document) +
+  const config::JsonDocument document = config::parseJson(text, source);
+  if (!document.value.is_object())
+    throw UsageError(source + ": the top level is " + config::describeValue(document.value) +
                      ", expected an object {...} of configuration keys");
-  applyObject(document, "", parameters, source);
+  Loader(parameters, nullptr, source, document).applyObject(document.value, "");
 }
 
 // "key=value": the value is read as JSON when it parses (numbers, null, true, quoted
 // strings, objects for groups), otherwise as a bare word (direction=left).
-void applySetting(const std::string& setting, GaitParameters& parameters) {
+void applySetting(const std::string& setting, GaitParameters& parameters,
+                  std::vector<std::string>& touched) {
   const std::string source = "--set " + setting;
   const auto equals = setting.find('=');
   if (equals == std::string::npos || equals == 0)
@@ -163,9 +183,6 @@ void applySetting(const std::string& setting, GaitParameters& parameters) {
                      ": expected key=value with the key as a JSON path, e.g. --set lean.c2=-500");
   const std::string path = setting.substr(0, equals);
   const std::string text = setting.substr(equals + 1);
-  Json value = Json::parse(text, nullptr, /*allow_exceptions=*/false);
-  if (value.is_discarded())
-    value = text;
 
   // Find the deepest known group on the path, to report the unknown part at its level.
   std::string group;
@@ -184,15 +201,26 @@ void applySetting(const std::string& setting, GaitParameters& parameters) {
   }
   if (!findConfigKey(path) && !config::isGroup(path))
     unknownKey(source, group, path, "");
-  applyAt(path, value, parameters, source);
+  config::JsonDocument document;
+  if (auto parsed = config::parseJsonValue(text, source, path))
+    document = std::move(*parsed);
+  else
+    document.value = text;
+  Loader(parameters, &touched, source, document).applyAt(path, document.value);
 }
 
-std::string describeIssues(const std::vector<ParameterIssue>& issues) {
+/// Every issue on its own line; of the keys an issue involves, those the --set options
+/// changed first, the latest first (core already puts keys changed from their defaults
+/// before the others).
+std::string describeIssues(std::vector<ParameterIssue> issues,
+                           const std::vector<std::string>& changedBySet) {
   std::string message = "the configuration is not a feasible walk (" +
                         std::to_string(issues.size()) +
                         (issues.size() == 1 ? " problem):" : " problems):");
-  for (const ParameterIssue& issue : issues)
+  for (ParameterIssue& issue : issues) {
+    issue.preferKeys(changedBySet);
     message += "\n  " + issue.message();
+  }
   return message;
 }
 
@@ -214,14 +242,15 @@ void addConfigOptions(CLI::App& command, ConfigOptions& options) {
 
 GaitModel loadModel(const ConfigOptions& options) {
   GaitParameters parameters;
+  std::vector<std::string> fromSets; // the keys the --set options gave a value, in order
   if (!options.configPath.empty())
     applyConfigFile(options.configPath, parameters);
   for (const std::string& setting : options.sets)
-    applySetting(setting, parameters);
+    applySetting(setting, parameters, fromSets);
   try {
     return GaitModel(parameters);
   } catch (const ParameterError& e) {
-    throw UsageError(describeIssues(e.issues()));
+    throw UsageError(describeIssues(e.issues(), {fromSets.rbegin(), fromSets.rend()}));
   }
 }
 

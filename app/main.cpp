@@ -8,6 +8,7 @@
 
 #include "commands.h"
 #include "gaitscope/version.h"
+#include "parse_errors.h"
 
 int main(int argc, char** argv) {
   using namespace gaitscope::app;
@@ -44,8 +45,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "gaitscope: " << e.what() << "\n"
-              << "Run 'gaitscope --help' for usage.\n";
+    std::cerr << "gaitscope: " << describeParseError(app, e) << "\n" << usageHint(app) << "\n";
     return kExitUsage;
   } catch (const UsageError& e) {
     std::cerr << "gaitscope: " << e.what() << "\n";

@@ -145,14 +145,16 @@ TEST_F(CliTest, CoreValidationListsEveryIssueOnItsOwnLine) {
   }
 }
 
-TEST_F(CliTest, UnwritableOutputExitsThreeAndCreatesNothing) {
+// A missing output folder is a usage error (exit 2) for every command, like render's and
+// export's; only a failure while writing is a run-time failure (exit 3).
+TEST_F(CliTest, OutputIntoAMissingFolderExitsTwoAndCreatesNothing) {
   const CommandResult missingDirectory = run({"simulate", "--csv", "no/such/dir/out.csv"});
-  EXPECT_EQ(missingDirectory.exitCode, 3) << missingDirectory.err;
+  EXPECT_EQ(missingDirectory.exitCode, 2) << missingDirectory.err;
   EXPECT_NE(missingDirectory.err.find("no/such/dir"), std::string::npos) << missingDirectory.err;
 
   writeText(file("plain"), "a file, not a directory\n");
   const CommandResult underAFile = run({"simulate", "--csv", "plain/out.csv"});
-  EXPECT_EQ(underAFile.exitCode, 3) << underAFile.err;
+  EXPECT_EQ(underAFile.exitCode, 2) << underAFile.err;
   EXPECT_NE(underAFile.err.find("not a directory"), std::string::npos) << underAFile.err;
 
   const CommandResult isADirectory = run({"simulate", "--csv", "."});

@@ -46,9 +46,18 @@ TEST_F(CliTest, KeysMarkdownIsTheTableInTheConfigurationDocs) {
   const auto tableStart = docs.find('\n', start) + 1;
   const auto stop = docs.find(end, tableStart);
   ASSERT_NE(stop, std::string::npos) << "docs/configuration.md has no " << end << " marker";
-  EXPECT_EQ(docs.substr(tableStart, stop - tableStart), result.out)
-      << "docs/configuration.md is out of date: paste the output of `gaitscope keys --markdown` "
-         "between its keys:begin and keys:end markers";
+  // Line by line, so a failure shows the row that differs.
+  const std::vector<std::string> documented =
+      splitLines(docs.substr(tableStart, stop - tableStart));
+  const std::vector<std::string> printed = splitLines(result.out);
+  for (std::size_t i = 0; i < std::max(documented.size(), printed.size()); ++i) {
+    const std::string inDocs = i < documented.size() ? documented[i] : "(no line)";
+    const std::string inTable = i < printed.size() ? printed[i] : "(no line)";
+    ASSERT_EQ(inDocs, inTable)
+        << "docs/configuration.md is out of date at table line " << i + 1
+        << ": paste the output of `gaitscope keys --markdown` between its keys:begin and "
+           "keys:end markers";
+  }
   EXPECT_EQ(splitLines(result.out).size(), configKeys().size() + 2); // header, rule, one per key
 }
 

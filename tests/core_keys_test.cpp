@@ -173,14 +173,13 @@ TEST(Keys, CheckRangeNamesTheKeyTheExactValueAndWhatIsAllowed) {
   parameters.cycles = 1000001;
   const auto issue = checkRange(key("cycles"), parameters);
   ASSERT_TRUE(issue);
-  EXPECT_EQ(issue->message(), "cycles = 1000001: out of range (allowed: integer 1 … 1000000; at "
-                              "least 2 with reverse_at_cycle)");
+  EXPECT_EQ(issue->message(), "cycles = 1000001: out of range (allowed: integer 1 … 1000000)");
   parameters.timeStep = 0.0;
   EXPECT_EQ(checkRange(key("dt"), parameters)->allowed, "0 < value ≤ 1 seconds");
   parameters.lean.c1DegPerS = std::nan("");
   EXPECT_EQ(checkRange(key("lean.c1"), parameters)->reason, "not a finite number");
   EXPECT_EQ(describeAllowed(key("direction")), "\"right\" or \"left\"");
-  EXPECT_EQ(describeAllowed(key("reverse_at_cycle")), "integer ≥ 1, or null; at most cycles − 1");
+  EXPECT_EQ(describeAllowed(key("reverse_at_cycle")), "integer ≥ 1, or null");
   EXPECT_EQ(describeAllowed(key("lean.c0_deg")).rfind("exactly 90 degrees", 0), 0u);
 }
 

@@ -11,11 +11,18 @@ using namespace gaitscope;
 
 namespace {
 
-/// The issues of `parameters`, and whether one names `field`.
+/// Whether `issue` names `field`, first or among the other keys involved.
+bool involves(const ParameterIssue& issue, const std::string& field) {
+  return issue.field == field ||
+         std::any_of(issue.alsoInvolved.begin(), issue.alsoInvolved.end(),
+                     [&](const KeySetting& key) { return key.field == field; });
+}
+
+/// The first issue that names `field`, or nullptr.
 const ParameterIssue* findIssue(const std::vector<ParameterIssue>& issues,
                                 const std::string& field) {
   auto it = std::find_if(issues.begin(), issues.end(),
-                         [&](const ParameterIssue& issue) { return issue.field == field; });
+                         [&](const ParameterIssue& issue) { return involves(issue, field); });
   return it == issues.end() ? nullptr : &*it;
 }
 
@@ -91,7 +98,7 @@ TEST(Validation, TheLongestStepItSuggestsIsFeasibleAndTheNextMillimetresAreNot) 
   const auto issues = validateParameters(parameters);
   const ParameterIssue* issue = findIssue(issues, "step_length");
   ASSERT_NE(issue, nullptr);
-  const std::string prefix = "at most ";
+  const std::string prefix = "step_length at most ";
   ASSERT_EQ(issue->allowed.rfind(prefix, 0), 0u) << issue->allowed;
   const double longest = std::stod(issue->allowed.substr(prefix.size()));
   parameters.stepLength = longest;
@@ -147,4 +154,83 @@ TEST(Validation, ErrorCarriesEveryIssue) {
     EXPECT_NE(std::string(error.what()).find("upper_leg_length = -1"), std::string::npos);
     EXPECT_NE(std::string(error.what()).find("cycles = 0"), std::string::npos);
   }
+}
+
+// A feasibility issue names first the key whose default would make the walk feasible, with
+// the other keys involved after it, and prints every value exactly.
+TEST(Validation, BlamesTheKeyThatMakesTheLeanFallNotTheOneLeftAtItsDefault) {
+  GaitParameters parameters;
+  parameters.lean.c1DegPerS = -100000.0;
+  const auto issues = validateParameters(parameters);
+  ASSERT_EQ(issues.size(), 1u);
+  EXPECT_EQ(issues[0].field, "lean.c1");
+  EXPECT_EQ(issues[0].value, "-100000");
+  ASSERT_EQ(issues[0].alsoInvolved.size(), 1u); // the check's own key, at its default
+  EXPECT_EQ(issues[0].alsoInvolved[0].field, "lean.c2");
+  EXPECT_EQ(issues[0].message().rfind("lean.c1 = -100000 (with lean.c2 = -520): α reaches", 0), 0u)
+      << issues[0].message();
+}
+
+TEST(Validation, TooFewStepsPerStateIsBlamedForTheUnreachableStep) {
+  // N = 2 frames of 0.01 s: the lean ends at 88.99°, the hip has not moved forward.
+  GaitParameters parameters;
+  parameters.stepsPerState = 2;
+  const auto issues = validateParameters(parameters);
+  ASSERT_EQ(issues.size(), 1u);
+  EXPECT_EQ(issues[0].field, "steps_per_state");
+  EXPECT_EQ(issues[0].value, "2");
+  EXPECT_TRUE(involves(issues[0], "step_length"));
+  EXPECT_NE(issues[0].reason.find("after 0.02 s"), std::string::npos) << issues[0].reason;
+  // The same walk is feasible with the default N: the blamed key really is the cause.
+  parameters.stepsPerState = GaitParameters{}.stepsPerState;
+  EXPECT_TRUE(validateParameters(parameters).empty());
+}
+
+TEST(Validation, AChangedKeyThatAloneDoesNotFixItComesAfterOneThatDoes) {
+  GaitParameters parameters;
+  parameters.stepLength = 1.0;  // unreachable with the default lean
+  parameters.timeStep = 0.0105; // changed too, but the step stays unreachable with dt reset
+  const auto issues = validateParameters(parameters);
+  ASSERT_EQ(issues.size(), 1u);
+  EXPECT_EQ(issues[0].field, "step_length");
+  ASSERT_FALSE(issues[0].alsoInvolved.empty());
+  EXPECT_EQ(issues[0].alsoInvolved[0].field, "dt");
+  EXPECT_EQ(issues[0].alsoInvolved[0].value, "0.0105");
+}
+
+TEST(Validation, PreferKeysPutsTheKeysTheUserSetFirst) {
+  ParameterIssue issue{"step_length", "0.65", "…", "…", {{"lean.c1", "-30"}, {"dt", "0.02"}}};
+  issue.preferKeys({"dt"});
+  EXPECT_EQ(issue.field, "dt");
+  EXPECT_EQ(issue.value, "0.02");
+  ASSERT_EQ(issue.alsoInvolved.size(), 2u);
+  EXPECT_EQ(issue.alsoInvolved[0].field, "step_length");
+  EXPECT_EQ(issue.alsoInvolved[1].field, "lean.c1");
+  issue.preferKeys({"nothing.involved"});
+  EXPECT_EQ(issue.field, "dt");
+  issue.preferKeys({"lean.c1", "no.such.key", "step_length"});
+  EXPECT_EQ(issue.message(), "lean.c1 = -30 (with step_length = 0.65, dt = 0.02): … (allowed: …)");
+  issue.preferKeys({"dt"}); // the others keep their order
+  EXPECT_EQ(issue.message(), "dt = 0.02 (with lean.c1 = -30, step_length = 0.65): … (allowed: …)");
+}
+
+TEST(Validation, IntegersArePrintedExactly) {
+  GaitParameters parameters;
+  parameters.cycles = 1000001;
+  parameters.turnFrames = 2147483647;
+  const auto issues = validateParameters(parameters);
+  ASSERT_EQ(issues.size(), 2u);
+  EXPECT_EQ(issues[0].message(), "cycles = 1000001: out of range (allowed: integer 1 … 1000000)");
+  EXPECT_EQ(issues[1].message(),
+            "turn_frames = 2147483647: out of range (allowed: integer 1 … 100000)");
+}
+
+TEST(Validation, AReversalWithoutACycleLeftNamesBothKeys) {
+  GaitParameters parameters;
+  parameters.reverseAtCycle = 3; // of 3 cycles: nothing left to walk back
+  const auto issues = validateParameters(parameters);
+  ASSERT_EQ(issues.size(), 1u);
+  EXPECT_EQ(issues[0].field, "reverse_at_cycle");
+  EXPECT_TRUE(involves(issues[0], "cycles"));
+  EXPECT_NE(issues[0].allowed.find("integer 1 … 2"), std::string::npos) << issues[0].allowed;
 }

@@ -60,7 +60,7 @@ struct Words {
   std::string_view unit;
   std::string_view meaning;
   std::string_view rule = {};
-  std::string_view feasibility = {};
+  std::string_view alsoChecked = {};
 };
 
 ConfigKey row(std::string_view path, KeyKind kind, const Bounds& bounds, const Words& words) {
@@ -74,7 +74,7 @@ ConfigKey row(std::string_view path, KeyKind kind, const Bounds& bounds, const W
   key.minimumExclusive = bounds.minimumExclusive;
   key.maximumExclusive = bounds.maximumExclusive;
   key.rule = words.rule;
-  key.feasibility = words.feasibility;
+  key.alsoChecked = words.alsoChecked;
   return key;
 }
 
@@ -165,13 +165,13 @@ const std::vector<ConfigKey>& table() {
         {"degrees per frame", "States 3/6: knee flexion added to the swing leg per frame (ΔζL)",
          "the knee bends backward only", "the swing foot stays above the ground (see Feasibility)"}),
     integer<&P::cycles>("cycles", between(1, 1000000),
-        {"cycles", "walking cycles (States 1–6 each), both directions together",
+        {"cycles", "walking cycles (States 1–6 each), both directions together", {},
          "at least 2 with reverse_at_cycle"}),
     word<kDirectionWords, &P::direction>("direction",
         {"", "initial walking direction: right walks toward +x, left toward −x"}),
     nullableInteger<&P::reverseAtCycle>("reverse_at_cycle", atLeast(1),
         {"cycles", "after this many cycles stop (State 0), turn 180° in the world and walk "
-                   "back; null = never", "at most cycles − 1"}),
+                   "back; null = never", {}, "at most cycles − 1"}),
     integer<&P::turnFrames>("turn_frames", between(1, 100000),
         {"frames", "frames of the 180° turn"}),
     word<kSolverWords, &P::solver>("solver",
@@ -343,8 +343,11 @@ std::optional<ParameterIssue> checkRange(const ConfigKey& key, const GaitParamet
   }
   if (inRange(key, number))
     return std::nullopt;
-  return ParameterIssue{std::string(key.path), formatValue(value), describeAllowed(key),
-                        std::isfinite(number) ? "out of range" : "not a finite number"};
+  return ParameterIssue{std::string(key.path),
+                        formatValue(value),
+                        describeAllowed(key),
+                        std::isfinite(number) ? "out of range" : "not a finite number",
+                        {}};
 }
 
 double numericValue(const ConfigKey& key, const GaitParameters& parameters) {

@@ -1,8 +1,13 @@
 // Validation: ranges first, then the feasibility of every planned target (reach, ground
 // clearance, knee limit), so an infeasible walk is rejected before any frame is solved.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <initializer_list>
+#include <optional>
+#include <span>
 #include <string>
+#include <vector>
 
 #include "gait_plan.h"
 #include "gaitscope/keys.h"
@@ -22,10 +27,19 @@ class Checker {
 public:
   std::vector<ParameterIssue> issues;
 
-  /// An issue about `key`, its value read through the key table.
-  void add(std::string_view key, const GaitParameters& p, std::string allowed, std::string reason) {
-    issues.push_back({std::string(key), formatValue(findConfigKey(key)->get(p)), std::move(allowed),
-                      std::move(reason)});
+  /// An issue about `key` (and `other`, when not empty), values read through the key table.
+  void add(std::string_view key, const GaitParameters& p, std::string allowed, std::string reason,
+           std::string_view other = {}) {
+    ParameterIssue issue{
+        std::string(key), valueOf(key, p), std::move(allowed), std::move(reason), {}};
+    if (!other.empty())
+      issue.alsoInvolved.push_back({std::string(other), valueOf(other, p)});
+    issues.push_back(std::move(issue));
+  }
+
+private:
+  static std::string valueOf(std::string_view key, const GaitParameters& p) {
+    return formatValue(findConfigKey(key)->get(p));
   }
 };
 
@@ -36,12 +50,11 @@ void checkRanges(const GaitParameters& p, Checker& check) {
       check.issues.push_back(std::move(*issue));
   if (p.reverseAtCycle && p.cycles == 1) { // cycles < 1 is out of range already
     check.add("cycles", p, "at least 2 when reverse_at_cycle is set",
-              "there must be a cycle left to walk back");
+              "there must be a cycle left to walk back", "reverse_at_cycle");
   } else if (p.reverseAtCycle && *p.reverseAtCycle >= 1 && p.cycles >= 2 &&
              *p.reverseAtCycle > p.cycles - 1) {
     check.add("reverse_at_cycle", p, "integer 1 … " + std::to_string(p.cycles - 1) + ", or null",
-              "out of range: the reversal must leave a cycle to walk back (cycles = " +
-                  std::to_string(p.cycles) + ")");
+              "out of range: the reversal must leave a cycle to walk back", "cycles");
   }
 }
 
@@ -78,50 +91,96 @@ double longestReachableStep(GaitParameters p) {
   return std::floor(low * 1000.0) / 1000.0; // millimetres, rounded toward feasible
 }
 
-/// Reach, lean, clearance and knee limits of every planned target of one cycle.
-void checkFeasibility(const GaitParameters& p, Checker& check) {
-  const LegGeometry leg = plan::legGeometry(p);
-  const double reach = leg.upper + leg.lower;
+/// A failed feasibility check: the keys involved (the check's own key first), what would be
+/// allowed and why it fails. `allowed` and `reason` name keys explicitly, so they read the
+/// same whichever involved key the message puts first.
+struct Finding {
+  std::vector<std::string_view> keys;
+  std::string allowed, reason;
+};
+
+/// A feasibility check; `describe` is false when only pass or fail is wanted (the texts
+/// may then stay empty, skipping their cost).
+using FeasibilityCheck = std::optional<Finding> (*)(const GaitParameters& p, bool describe);
+
+/// Keys that shape the lean α(t) over one stepping state (c0 is fixed at 90).
+constexpr std::string_view kLeanKeys[] = {"lean.c1", "lean.c2", "steps_per_state", "dt"};
+/// Keys that shape the leg and its lift.
+constexpr std::string_view kLegKeys[] = {"upper_leg_length", "lower_leg_length", "theta_max_deg"};
+
+/// The keys of a check: its own first, then the shared groups (each key once, in order).
+std::vector<std::string_view>
+involving(std::initializer_list<std::string_view> own,
+          std::initializer_list<std::span<const std::string_view>> groups = {}) {
+  std::vector<std::string_view> keys(own);
+  for (const auto& group : groups)
+    for (std::string_view key : group)
+      if (std::find(keys.begin(), keys.end(), key) == keys.end())
+        keys.push_back(key);
+  return keys;
+}
+
+/// Lean: the stance leg must lean forward monotonically and stay above the ground.
+std::optional<Finding> checkLean(const GaitParameters& p, bool describe) {
   const int n = p.stepsPerState;
-  // Lean: the stance leg must lean forward monotonically and stay above the ground.
   for (int k = 1; k <= n; ++k) {
     const double alpha = plan::degrees(plan::leanAngle(p, k));
     if (alpha > 90.0 + 1e-9 || alpha <= 10.0) {
-      check.add("lean.c2", p,
-                "a lean α(t) = c2·t² + c1·t + c0 between 10° and 90° during the step (t ≤ " +
-                    formatDerived(n * p.timeStep) + " s)",
-                "α reaches " + formatDerived(alpha) + "° at frame " + std::to_string(k) +
-                    " of the step (90° is upright)");
-      return;
+      if (!describe)
+        return Finding{};
+      return Finding{involving({"lean.c2"}, {kLeanKeys}),
+                     "a lean α(t) = c2·t² + c1·t + c0 between 10° and 90° during the step (t ≤ "
+                     "steps_per_state × dt = " +
+                         formatDerived(n * p.timeStep) + " s)",
+                     "α reaches " + formatDerived(alpha) + "° at frame " + std::to_string(k) +
+                         " of " + std::to_string(n) + " of the step (90° is upright)"};
     }
   }
-  // Lift: the lifted foot must still be behind the step target, or the "step" goes back.
-  const double liftedAhead = leg.upper * std::sin(plan::radians(p.thetaMaxDeg));
-  if (liftedAhead >= p.stepLength) {
-    check.add("theta_max_deg", p,
-              "a lift that leaves the foot behind the step target: u·sin θmax < step_length (" +
-                  formatNumber(p.stepLength) + " m)",
-              "the lifted foot would be " + formatDerived(liftedAhead) +
-                  " m ahead, past the step target");
-    return;
-  }
-  // Step: every target of the stepping foot must be inside the leg's workspace.
-  if (const int frame = firstUnreachableStepFrame(p); frame > 0) {
-    const double alphaEnd = plan::degrees(plan::leanAngle(p, n));
-    const double longest = longestReachableStep(p);
-    check.add("step_length", p,
-              longest > 0.0
-                  ? "at most " + formatDerived(longest) + " m with this lean and these leg lengths"
-                  : "no step is reachable with this lean",
-              "the stepping foot cannot reach its target at frame " + std::to_string(frame) +
-                  " of the step (the lean ends at " + formatDerived(alphaEnd) +
-                  "°, the leg reaches " + formatDerived(leg.upper + leg.lower) +
-                  " m); shorten the step or lean further (lean.c1, lean.c2)");
-    return;
-  }
-  // Pivot (State 3): the trailing swing leg, pulled forward, must clear the ground.
+  return std::nullopt;
+}
+
+/// Lift: the lifted foot must still be behind the step target, or the "step" goes back.
+std::optional<Finding> checkLiftAhead(const GaitParameters& p, bool describe) {
+  const double liftedAhead = p.upperLegLength * std::sin(plan::radians(p.thetaMaxDeg));
+  if (liftedAhead < p.stepLength)
+    return std::nullopt;
+  if (!describe)
+    return Finding{};
+  return Finding{involving({"theta_max_deg", "step_length", "upper_leg_length"}),
+                 "a lift that leaves the foot behind the step target: upper_leg_length · "
+                 "sin(theta_max_deg) < step_length",
+                 "the lifted foot would be " + formatDerived(liftedAhead) +
+                     " m ahead of the stance foot, past the step target at " +
+                     formatNumber(p.stepLength) + " m"};
+}
+
+/// Step: every target of the stepping foot must be inside the leg's workspace.
+std::optional<Finding> checkStepReach(const GaitParameters& p, bool describe) {
+  const int frame = firstUnreachableStepFrame(p);
+  if (frame == 0)
+    return std::nullopt;
+  if (!describe)
+    return Finding{};
+  const int n = p.stepsPerState;
+  const double longest = longestReachableStep(p);
+  const std::string more = "more lean (lean.c1, lean.c2) or a longer one (steps_per_state × dt)";
+  return Finding{involving({"step_length"}, {kLeanKeys, kLegKeys}),
+                 longest > 0.0 ? "step_length at most " + formatDerived(longest) +
+                                     " m with this lean and these leg lengths, or " + more
+                               : "no step_length is reachable with this lean: " + more,
+                 "the stepping foot cannot reach its target at frame " + std::to_string(frame) +
+                     " of " + std::to_string(n) + " of the step: the lean ends at " +
+                     formatDerived(plan::degrees(plan::leanAngle(p, n))) + "° after " +
+                     formatDerived(n * p.timeStep) + " s (steps_per_state × dt), the leg reaches " +
+                     formatDerived(p.upperLegLength + p.lowerLegLength) + " m"};
+}
+
+/// Pivot (State 3): the trailing swing leg, pulled forward, must clear the ground.
+std::optional<Finding> checkPivotClearance(const GaitParameters& p, bool describe) {
+  const LegGeometry leg = plan::legGeometry(p);
+  const int n = p.stepsPerState;
   LegAngles landing;
-  plan::landingPose(p, landing); // reachable: checked above
+  plan::landingPose(p, landing); // reachable: checked before
   const glm::dvec2 pivot(p.stepLength, 0.0);
   for (int k = 1; k <= n; ++k) {
     const double tau = static_cast<double>(k) / n;
@@ -129,26 +188,85 @@ void checkFeasibility(const GaitParameters& p, Checker& check) {
         pivot - footRelativeToHip(leg, plan::blend(landing, plan::standingPose(), tau));
     const glm::dvec2 swingFoot = hip + footRelativeToHip(leg, plan::pulledSwingAngles(p, k));
     if (swingFoot.y < -1e-9) {
-      check.add("swing_dzeta_deg", p,
-                "values that keep the swing foot above the ground (more knee flexion per frame, or "
-                "less swing_dtheta_deg)",
-                "the swing foot goes " + formatDerived(-swingFoot.y * 1000.0) +
-                    " mm below the ground at frame " + std::to_string(k) + " of the pivot state");
-      return;
+      if (!describe)
+        return Finding{};
+      return Finding{
+          involving({"swing_dzeta_deg", "swing_dtheta_deg", "step_length"}, {kLeanKeys, kLegKeys}),
+          "a swing foot above the ground while the stance foot pivots: more knee "
+          "flexion per frame (swing_dzeta_deg) or less thigh swing (swing_dtheta_deg)",
+          "the swing foot goes " + formatDerived(-swingFoot.y * 1000.0) +
+              " mm below the ground at frame " + std::to_string(k) + " of " + std::to_string(n) +
+              " of the pivot state"};
     }
   }
-  // Lift (State 4, from the pulled pose): the foot must stay above the ground.
+  return std::nullopt;
+}
+
+/// Lift (State 4, from the pulled pose): the foot must stay above the ground.
+std::optional<Finding> checkLiftClearance(const GaitParameters& p, bool describe) {
+  const LegGeometry leg = plan::legGeometry(p);
+  const int n = p.stepsPerState;
   const LegAngles pulled = plan::pulledSwingAngles(p, n);
-  const glm::dvec2 hipUpright(0.0, reach);
+  const glm::dvec2 hipUpright(0.0, leg.upper + leg.lower);
   for (int k = 1; k <= n; ++k) {
     const double tau = static_cast<double>(k) / n;
     const glm::dvec2 foot =
         hipUpright + footRelativeToHip(leg, plan::blend(pulled, plan::liftedPose(p), tau));
     if (foot.y < -1e-9) {
-      check.add("theta_max_deg", p, "a lift the swing foot reaches without touching the ground",
-                "lifting from the pulled-forward pose drives the foot " +
-                    formatDerived(-foot.y * 1000.0) + " mm into the ground at frame " +
-                    std::to_string(k) + " of the lift");
+      if (!describe)
+        return Finding{};
+      return Finding{involving({"theta_max_deg", "swing_dtheta_deg", "swing_dzeta_deg"},
+                               {kLeanKeys, kLegKeys}),
+                     "a lift the swing foot reaches without touching the ground",
+                     "lifting from the pulled-forward pose drives the foot " +
+                         formatDerived(-foot.y * 1000.0) + " mm into the ground at frame " +
+                         std::to_string(k) + " of " + std::to_string(n) + " of the lift"};
+    }
+  }
+  return std::nullopt;
+}
+
+/// In the order the walk needs them: each assumes the ones before it passed.
+constexpr FeasibilityCheck kFeasibilityChecks[] = {checkLean, checkLiftAhead, checkStepReach,
+                                                   checkPivotClearance, checkLiftClearance};
+
+/// The issue of a failed check. The key named first is the likeliest culprit: a key whose
+/// default value alone would make the check pass (steps_per_state = 2 is what makes the
+/// step unreachable, not step_length); then the other keys changed from their defaults;
+/// the check's own key always stays in the list.
+ParameterIssue blame(FeasibilityCheck check, const GaitParameters& p, const Finding& finding) {
+  std::vector<const ConfigKey*> fixers, changed, unchanged;
+  for (std::string_view path : finding.keys) {
+    const ConfigKey& key = *findConfigKey(path);
+    const KeyValue original = defaultValue(key);
+    if (key.get(p) == original) {
+      if (path == finding.keys.front())
+        unchanged.push_back(&key);
+      continue;
+    }
+    GaitParameters reset = p;
+    key.set(reset, original);
+    (check(reset, false) ? changed : fixers).push_back(&key);
+  }
+  std::vector<const ConfigKey*> order = fixers;
+  order.insert(order.end(), changed.begin(), changed.end());
+  order.insert(order.end(), unchanged.begin(), unchanged.end());
+  ParameterIssue issue{std::string(order.front()->path),
+                       formatValue(order.front()->get(p)),
+                       finding.allowed,
+                       finding.reason,
+                       {}};
+  for (std::size_t i = 1; i < order.size(); ++i)
+    issue.alsoInvolved.push_back({std::string(order[i]->path), formatValue(order[i]->get(p))});
+  return issue;
+}
+
+/// Reach, lean, clearance and knee limits of every planned target of one cycle: the first
+/// check that fails.
+void checkFeasibility(const GaitParameters& p, Checker& check) {
+  for (FeasibilityCheck feasible : kFeasibilityChecks) {
+    if (const auto finding = feasible(p, true)) {
+      check.issues.push_back(blame(feasible, p, *finding));
       return;
     }
   }

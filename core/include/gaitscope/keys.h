@@ -39,12 +39,12 @@ struct ConfigKey {
   bool minimumExclusive = false; ///< minimum itself is not allowed
   bool maximumExclusive = false; ///< maximum itself is not allowed
   std::vector<std::string_view> choices; ///< the allowed words (Word)
-  /// A rule beyond the range that validation also applies, in words (e.g. why lean.c0_deg
-  /// is fixed, or that reverse_at_cycle must stay below cycles); empty if none.
+  /// Why the range is what it is, when that is not obvious (why lean.c0_deg is fixed);
+  /// part of describeAllowed. Empty if none.
   std::string_view rule;
-  /// Feasibility checks the key takes part in, for the docs (e.g. "and reachable");
-  /// checked by validation after the ranges.
-  std::string_view feasibility;
+  /// What validation checks beyond the key's own range, together with other keys (e.g.
+  /// "reachable with the lean"), for the docs and `gaitscope keys`. Empty if none.
+  std::string_view alsoChecked;
 
   /// Reads the key's value from `parameters`.
   KeyValue (*get)(const GaitParameters& parameters) = nullptr;

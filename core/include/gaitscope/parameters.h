@@ -55,15 +55,32 @@ struct GaitParameters {
   BodyDimensions body;
 };
 
+/// A key and its value as text, e.g. {"lean.c2", "-520"}.
+struct KeySetting {
+  std::string field; ///< the configuration key, as a JSON path
+  std::string value; ///< its value as text
+};
+
 /// One reason a parameter set is rejected.
 struct ParameterIssue {
   std::string field;   ///< the configuration key, as a JSON path (e.g. "lean.c2")
   std::string value;   ///< the offending value as text
   std::string allowed; ///< what is allowed, with units
   std::string reason;  ///< why, in a few words
+  /// The other keys whose values take part (a feasibility check involves several), with
+  /// their values. `field` is the key most likely to be at fault: validation names first a
+  /// key whose default value would make the check pass.
+  std::vector<KeySetting> alsoInvolved;
 
-  /// "field = value: reason (allowed: …)".
+  /// "field = value: reason (allowed: …)", or with other keys involved
+  /// "field = value (with k = v, …): reason (allowed: …)".
   std::string message() const;
+
+  /// Reorders the keys involved (`field`, then `alsoInvolved`) so that those listed in
+  /// `preferred` come first, in the order of `preferred`, the others after them in their
+  /// order. The app passes the keys of its --set options, the latest first, so a message
+  /// names first the key the user has just changed.
+  void preferKeys(const std::vector<std::string>& preferred);
 };
 
 /// Thrown when parameters fail validation; carries every issue found.

@@ -1,0 +1,159 @@
+// Messages are gaitscope's own: duplicate JSON keys, number overflow, exact integers, the
+// key a feasibility problem is blamed on, CLI11's errors reworded, the usage hint of the
+// command at hand, and one convention for the streams (reports on stderr, results on
+// stdout).
+#include <cstdlib>
+
+#include "cli_support.h"
+
+namespace gaitscope::testing {
+namespace {
+
+class CliMessages : public CliTest {
+protected:
+  /// Runs `args`; expects exit code 2, nothing on stdout, "gaitscope: " first and every part
+  /// of `expect` in the message. Returns the message.
+  std::string expectUsageError(const std::vector<std::string>& args,
+                               const std::vector<std::string>& expect) {
+    const CommandResult result = run(args);
+    std::string shown;
+    for (const std::string& arg : args)
+      shown += arg + " ";
+    EXPECT_EQ(result.exitCode, 2) << shown << "\n" << result.err;
+    EXPECT_EQ(result.out, "") << shown;
+    EXPECT_EQ(result.err.rfind("gaitscope: ", 0), 0u) << shown << "\n" << result.err;
+    for (const std::string& part : expect)
+      EXPECT_NE(result.err.find(part), std::string::npos)
+          << shown << ": missing '" << part << "' in:\n"
+          << result.err;
+    return result.err;
+  }
+};
+
+TEST_F(CliMessages, DuplicateKeysAreRejectedNamingTheKeyAndBothLines) {
+  writeText(file("walk.json"), "{\n  \"step_length\": \"x\",\n  \"dt\": 0.01,\n"
+                               "  \"step_length\": 0.7\n}\n");
+  expectUsageError({"check", "walk.json"},
+                   {"config file \"walk.json\"", "duplicate key \"step_length\"",
+                    "at line 4, column 3", "first at line 2, column 3"});
+  // In a group, by its full path; on one line, by column.
+  writeText(file("lean.json"), R"({"lean": {"c1": -30, "c2": -500, "c1": -40}})");
+  expectUsageError({"check", "lean.json"},
+                   {"duplicate key \"lean.c1\"", "column 34", "first at column 11"});
+  // The same key twice in different objects is fine; so is a --set after the file.
+  writeText(file("ok.json"), R"({"lean": {"c1": -40}, "body": {"arm_swing": 0.8}})");
+  EXPECT_EQ(run({"check", "ok.json", "--set", "lean.c1=-40"}).exitCode, 0);
+  expectUsageError({"check", "--set", R"(lean={"c1": -30, "c1": -40})"},
+                   {"--set", "duplicate key \"lean.c1\""});
+}
+
+TEST_F(CliMessages, ANumberTooLargeForADoubleNamesItsKeyNotTheParser) {
+  writeText(file("walk.json"), "{\n  \"step_length\": 1e999\n}\n");
+  const std::string message =
+      expectUsageError({"check", "walk.json"}, {"key \"step_length\" = 1e999", "line 2, column 18",
+                                                "too large", "allowed: 0 < value ≤ 6 metres"});
+  EXPECT_EQ(message.find("json.exception"), std::string::npos) << message;
+  expectUsageError({"check", "--set", "lean.c2=-1e400"}, {"key \"lean.c2\" = -1e400", "too large"});
+  // An integer literal beyond 64 bits is too large for an integer key, not "not an integer".
+  expectUsageError({"check", "--set", "cycles=100000000000000000000"},
+                   {"\"cycles\" = 100000000000000000000 is too large", "integer 1 … 1000000"});
+}
+
+TEST_F(CliMessages, IntegersArePrintedExactlyAndTooSmallIsCalledSo) {
+  expectUsageError({"check", "--set", "cycles=1000001"},
+                   {"cycles = 1000001: out of range (allowed: integer 1 … 1000000)"});
+  expectUsageError({"check", "--set", "cycles=-2147483649"},
+                   {"\"cycles\" = -2147483649 is too small", "integer 1 … 1000000"});
+  expectUsageError({"check", "--set", "turn_frames=2147483648"},
+                   {"\"turn_frames\" = 2147483648 is too large", "integer 1 … 100000"});
+  const std::string message =
+      expectUsageError({"check", "--set", "steps_per_state=123456789"}, {"= 123456789:"});
+  EXPECT_EQ(message.find("e+"), std::string::npos) << message;
+}
+
+TEST_F(CliMessages, AFeasibilityProblemNamesTheChangedKeyFirst) {
+  const std::string lean = expectUsageError({"check", "--set", "lean.c1=-100000"},
+                                            {"lean.c1 = -100000 (with lean.c2 = -520)"});
+  EXPECT_LT(lean.find("lean.c1"), lean.find("lean.c2")) << lean;
+  // Two frames per state: the lean has no time to carry the hip forward.
+  expectUsageError({"check", "--set", "steps_per_state=2"},
+                   {"steps_per_state = 2 (with step_length = 0.65)", "after 0.02 s"});
+  // A feasible file, then a --set that makes the step unreachable: the --set key first,
+  // although resetting step_length alone would also help.
+  writeText(file("long.json"), R"({"step_length": 0.8, "lean": {"c2": -1000}})");
+  ASSERT_EQ(run({"check", "long.json"}).exitCode, 0);
+  expectUsageError({"check", "long.json", "--set", "lean.c2=-600"},
+                   {"lean.c2 = -600 (with step_length = 0.8): the stepping foot cannot reach"});
+}
+
+TEST_F(CliMessages, CliErrorsAreWordedByGaitscopeWithTheCommandsHelp) {
+  // Each misuse: the words gaitscope uses, and none of CLI11's own.
+  struct Misuse {
+    std::vector<std::string> args;
+    std::vector<std::string> expect;
+  };
+  const std::vector<Misuse> misuses = {
+      {{"simulate", "--csv", "a.csv", "--csv", "b.csv"},
+       {"simulate: --csv was given 2 times ('a.csv', 'b.csv'); give it once"}},
+      {{"simulate"}, {"simulate needs --csv FILE"}},
+      {{"simulate", "--csv"}, {"simulate: --csv needs a value: FILE"}},
+      {{"simulate", "--cvs", "a.csv"}, {"unknown option '--cvs'", "did you mean '--csv'?"}},
+      {{"check", "a.json", "b.json"}, {"unexpected argument 'b.json'", "one CONFIG"}},
+      {{"check", "--json=maybe"}, {"--json is a flag and takes no value (given 'maybe')"}},
+      {{"keys", "--json", "--markdown"}, {"--json and --markdown cannot be combined"}},
+      {{"keys", "extra"}, {"keys takes no arguments"}},
+      {{"view", "--exit-after", "abc"}, {"--exit-after 'abc'", "seconds from 0 to 3600"}},
+      {{}, {"a command is required (allowed: simulate, check, render, export, view, keys)"}},
+      {{"--frobnicate"}, {"unknown option '--frobnicate'"}},
+  };
+  for (const Misuse& misuse : misuses) {
+    const std::string message = expectUsageError(misuse.args, misuse.expect);
+    for (const std::string cli11 :
+         {"At Most", "Could not convert", "not expected", "A subcommand", "excludes", "TEXT"})
+      EXPECT_EQ(message.find(cli11), std::string::npos) << message;
+    // The hint names the command's own help.
+    const bool command = !misuse.args.empty() && !misuse.args[0].starts_with("-");
+    if (message.find("Run '") != std::string::npos) {
+      EXPECT_NE(message.find(command ? "Run 'gaitscope " + misuse.args[0] + " --help'"
+                                     : "Run 'gaitscope --help'"),
+                std::string::npos)
+          << message;
+    }
+  }
+}
+
+// Results go to stdout, reports (what was written where, progress, warnings) to stderr.
+TEST_F(CliMessages, ReportsGoToStderrAndResultsToStdout) {
+  const CommandResult simulate = run({"simulate", "--set", "cycles=1", "--csv", "walk.csv"});
+  ASSERT_EQ(simulate.exitCode, 0) << simulate.err;
+  EXPECT_EQ(simulate.out, "");
+  EXPECT_NE(simulate.err.find("(1 cycle, solver"), std::string::npos) << simulate.err;
+
+  const CommandResult keys = run({"keys", "--json"});
+  ASSERT_EQ(keys.exitCode, 0) << keys.err;
+  EXPECT_EQ(keys.err, "");
+  EXPECT_EQ(keys.out.rfind("[", 0), 0u);
+
+  const CommandResult exported = run({"export", "--set", "cycles=1", "--out", "walk"});
+  ASSERT_EQ(exported.exitCode, 0) << exported.err;
+  EXPECT_EQ(exported.out, "");
+  EXPECT_NE(exported.err.find("wrote 109 frames to walk/"), std::string::npos) << exported.err;
+  EXPECT_NE(exported.err.find("open_in_paraview.py"), std::string::npos) << exported.err;
+}
+
+TEST_F(CliMessages, RenderCountsItsFilesInTheRightNumber) {
+  const char* display = std::getenv("DISPLAY");
+  ASSERT_TRUE(display && *display) << "render needs an X display: run under xvfb-run -a";
+  const CommandResult one = run(
+      {"render", "--view", "skeleton", "--size", "64x64", "--frames", "0:0:1", "--out", "one/"});
+  ASSERT_EQ(one.exitCode, 0) << one.err;
+  EXPECT_EQ(one.out, "");
+  EXPECT_NE(one.err.find("wrote 1 PNG file to"), std::string::npos) << one.err;
+  const CommandResult two = run(
+      {"render", "--view", "skeleton", "--size", "64x64", "--frames", "0:1:1", "--out", "two/"});
+  ASSERT_EQ(two.exitCode, 0) << two.err;
+  EXPECT_NE(two.err.find("wrote 2 PNG files to"), std::string::npos) << two.err;
+}
+
+} // namespace
+} // namespace gaitscope::testing
