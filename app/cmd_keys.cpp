@@ -79,7 +79,8 @@ std::string markdownCell(std::string_view text) {
 }
 
 std::string keysMarkdown() {
-  std::string text = "| Key | Meaning | Kind | Unit | Default | Allowed |\n|---|---|---|---|---|---|\n";
+  std::string text =
+      "| Key | Meaning | Kind | Unit | Default | Allowed |\n|---|---|---|---|---|---|\n";
   for (const ConfigKey& key : configKeys()) {
     text.append("| `")
         .append(key.path)
