@@ -117,7 +117,7 @@ INSTANTIATE_TEST_SUITE_P(
         ConfigErrorCase{"SetTooLargeForAnInteger",
                         nullptr,
                         {"turn_frames=99999999999"},
-                        {"\"turn_frames\"", "99999999999", "between"}}),
+                        {"\"turn_frames\"", "99999999999", "too large", "integer 1 … 100000"}}),
     [](const ::testing::TestParamInfo<ConfigErrorCase>& info) { return info.param.name; });
 
 TEST_F(CliTest, UnreadableConfigExitsTwoNamingThePathAndReason) {
@@ -147,14 +147,16 @@ TEST_F(CliTest, CoreValidationListsEveryIssueOnItsOwnLine) {
   }
 }
 
-TEST_F(CliTest, UnwritableOutputExitsThreeAndCreatesNothing) {
+// A missing output folder is a usage error (exit 2) for every command, like render's and
+// export's; only a failure while writing is a run-time failure (exit 3).
+TEST_F(CliTest, OutputIntoAMissingFolderExitsTwoAndCreatesNothing) {
   const CommandResult missingDirectory = run({"simulate", "--csv", "no/such/dir/out.csv"});
-  EXPECT_EQ(missingDirectory.exitCode, 3) << missingDirectory.err;
+  EXPECT_EQ(missingDirectory.exitCode, 2) << missingDirectory.err;
   EXPECT_NE(missingDirectory.err.find("no/such/dir"), std::string::npos) << missingDirectory.err;
 
   writeText(file("plain"), "a file, not a directory\n");
   const CommandResult underAFile = run({"simulate", "--csv", "plain/out.csv"});
-  EXPECT_EQ(underAFile.exitCode, 3) << underAFile.err;
+  EXPECT_EQ(underAFile.exitCode, 2) << underAFile.err;
   EXPECT_NE(underAFile.err.find("not a directory"), std::string::npos) << underAFile.err;
 
   const CommandResult isADirectory = run({"simulate", "--csv", "."});

@@ -66,7 +66,7 @@ TEST_F(RenderCli, WritesAPngOfTheRequestedSizeForEveryView) {
     const CommandResult result =
         run({"render", "--view", view, "--size", "320x240", "--frame", "30", "--out", name});
     ASSERT_EQ(result.exitCode, 0) << result.err;
-    EXPECT_NE(result.out.find(name), std::string::npos) << "says where it wrote";
+    EXPECT_NE(result.err.find(name), std::string::npos) << "says where it wrote";
     EXPECT_EQ(pngSize(file(name)), std::make_pair(320, 240)) << view;
   }
 }
@@ -76,7 +76,7 @@ TEST_F(RenderCli, DefaultIsTheDashboardAtTheFirstSingularWalkingFrame) {
   const CommandResult result =
       run({"render", "--out", "demo.png", "--size", "640x360", "--mode", "stick"});
   ASSERT_EQ(result.exitCode, 0) << result.err;
-  EXPECT_NE(result.out.find("dashboard"), std::string::npos) << result.out;
+  EXPECT_NE(result.err.find("dashboard"), std::string::npos) << result.err;
   EXPECT_EQ(pngSize(file("demo.png")), std::make_pair(640, 360));
 }
 
