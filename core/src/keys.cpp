@@ -166,7 +166,7 @@ const std::vector<ConfigKey>& table() {
          "the knee bends backward only", "the swing foot stays above the ground (see Feasibility)"}),
     integer<&P::cycles>("cycles", between(1, 1000000),
         {"cycles", "walking cycles (States 1–6 each), both directions together", {},
-         "at least 2 with reverse_at_cycle"}),
+         "at least 2 with reverse_at_cycle; the whole walk at most 2147483647 frames"}),
     word<kDirectionWords, &P::direction>("direction",
         {"", "initial walking direction: right walks toward +x, left toward −x"}),
     nullableInteger<&P::reverseAtCycle>("reverse_at_cycle", atLeast(1),

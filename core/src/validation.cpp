@@ -56,6 +56,26 @@ void checkRanges(const GaitParameters& p, Checker& check) {
     check.add("reverse_at_cycle", p, "integer 1 … " + std::to_string(p.cycles - 1) + ", or null",
               "out of range: the reversal must leave a cycle to walk back", "cycles");
   }
+  // Frame numbers are 32-bit: the whole walk must fit (about 68 years of walking at 0.01 s).
+  const bool countsInRange = std::none_of(
+      check.issues.begin(), check.issues.end(), [](const ParameterIssue& issue) {
+        return issue.field == "cycles" || issue.field == "steps_per_state" ||
+               issue.field == "turn_frames" || issue.field == "reverse_at_cycle";
+      });
+  if (countsInRange) {
+    const long long extra = 1 + (p.reverseAtCycle ? p.stepsPerState + p.turnFrames : 0);
+    const long long perCycle = 6LL * p.stepsPerState;
+    const long long frames = extra + p.cycles * perCycle;
+    if (frames > kMaxWalkFrames) {
+      const long long mostCycles = (kMaxWalkFrames - extra) / perCycle;
+      check.add("cycles", p,
+                "integer 1 … " + std::to_string(mostCycles) + " with steps_per_state = " +
+                    std::to_string(p.stepsPerState),
+                "the walk would have " + std::to_string(frames) + " frames, more than the " +
+                    std::to_string(kMaxWalkFrames) + " a walk can number",
+                "steps_per_state");
+    }
+  }
 }
 
 /// First frame (1…N) of the step whose foot target is outside the leg's workspace, 0 if none.

@@ -234,3 +234,24 @@ TEST(Validation, AReversalWithoutACycleLeftNamesBothKeys) {
   EXPECT_TRUE(involves(issues[0], "cycles"));
   EXPECT_NE(issues[0].allowed.find("integer 1 … 2"), std::string::npos) << issues[0].allowed;
 }
+
+TEST(Validation, AWalkWithMoreFramesThanFrameNumbersCanCountIsRefused) {
+  GaitParameters parameters;
+  parameters.stepsPerState = 10000; // 60 000 frames a cycle
+  parameters.cycles = 35791;        // 1 + 35791 · 60000 = 2 147 460 001 frames: fits
+  // (10 000 frames a state make the default lean fall: other issues, but none on the count.)
+  const auto countIssues = [](const std::vector<ParameterIssue>& all) {
+    std::vector<ParameterIssue> found;
+    for (const ParameterIssue& issue : all)
+      if (issue.field == "cycles")
+        found.push_back(issue);
+    return found;
+  };
+  EXPECT_TRUE(countIssues(validateParameters(parameters)).empty());
+  parameters.cycles = 35792; // 2 147 520 001 frames: one cycle too many
+  const auto issues = countIssues(validateParameters(parameters));
+  ASSERT_EQ(issues.size(), 1u);
+  EXPECT_TRUE(involves(issues[0], "steps_per_state"));
+  EXPECT_NE(issues[0].allowed.find("integer 1 … 35791"), std::string::npos) << issues[0].allowed;
+  EXPECT_NE(issues[0].reason.find("2147520001 frames"), std::string::npos) << issues[0].reason;
+}

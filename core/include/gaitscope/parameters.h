@@ -61,6 +61,9 @@ struct KeySetting {
   std::string value; ///< its value as text
 };
 
+/// The most frames a walk may have (frame 0 included): frame numbers are 32-bit ints.
+inline constexpr long long kMaxWalkFrames = 2147483647;
+
 /// One reason a parameter set is rejected.
 struct ParameterIssue {
   std::string field;   ///< the configuration key, as a JSON path (e.g. "lean.c2")
