@@ -100,8 +100,8 @@ void printReport(std::ostream& out, const FitResult& fit, const std::vector<FitK
   const double gain = 100.0 * (1.0 - after.scores.gpsDeg / before.scores.gpsDeg);
   out << "Sagittal GPS " << format("%.3f", before.scores.gpsDeg) << " -> "
       << format("%.3f", after.scores.gpsDeg) << " deg (" << format("%.1f", gain)
-      << " % lower, against \"" << after.referenceClass << "\"); the fitted walk passes check.\n"
-      << "Wrote " << written.string() << "\n";
+      << " % lower, against \"" << after.referenceClass << "\"); the fitted walk passes check.\n";
+  std::cerr << "gaitscope: wrote " << written.string() << "\n";
 }
 
 void runFit(const FitOptions& options) {

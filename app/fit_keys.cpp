@@ -1,105 +1,31 @@
-// The keys `fit` may search: real-valued configuration keys with their allowed ranges.
+// The keys `fit` may search: the real-valued keys of core's key table (gaitscope/keys.h)
+// with a range to search in.
 #include "fit_keys.h"
 
 #include <algorithm>
 #include <cmath>
-#include <optional>
 
 #include "commands.h"
-#include "config_schema.h"
+#include "gaitscope/keys.h"
 
 namespace gaitscope::app {
 namespace {
-
-using P = GaitParameters;
-
-// TRANSITIONAL: the ranges of the real-valued keys, as core's validation checks them. When
-// core's key table (gaitscope/keys.h) lands, this table goes: rows come from
-// findConfigKey(path) (kind Number, minimum/maximum, numericValue/setNumericValue).
-struct NumberRange {
-  std::string_view path;
-  std::string_view unit;
-  double minimum, maximum;
-  bool minimumExclusive;
-  double (*get)(const P&);
-  void (*set)(P&, double);
-};
-
-// clang-format off
-const NumberRange kNumberKeys[] = {
-    {"upper_leg_length", "metres", 0, 3, true,
-     [](const P& p) { return p.upperLegLength; }, [](P& p, double v) { p.upperLegLength = v; }},
-    {"lower_leg_length", "metres", 0, 3, true,
-     [](const P& p) { return p.lowerLegLength; }, [](P& p, double v) { p.lowerLegLength = v; }},
-    {"theta_max_deg", "degrees", 0, 80, true,
-     [](const P& p) { return p.thetaMaxDeg; }, [](P& p, double v) { p.thetaMaxDeg = v; }},
-    {"step_length", "metres", 0, 6, true,
-     [](const P& p) { return p.stepLength; }, [](P& p, double v) { p.stepLength = v; }},
-    {"lean.c0_deg", "degrees", 90, 90, false,
-     [](const P& p) { return p.lean.c0Deg; }, [](P& p, double v) { p.lean.c0Deg = v; }},
-    {"lean.c1", "degrees per second", -1e5, 1e5, false,
-     [](const P& p) { return p.lean.c1DegPerS; }, [](P& p, double v) { p.lean.c1DegPerS = v; }},
-    {"lean.c2", "degrees per second squared", -1e6, 1e6, false,
-     [](const P& p) { return p.lean.c2DegPerS2; }, [](P& p, double v) { p.lean.c2DegPerS2 = v; }},
-    {"dt", "seconds", 0, 1, true,
-     [](const P& p) { return p.timeStep; }, [](P& p, double v) { p.timeStep = v; }},
-    {"singular_threshold", "", 0, 0.5, true,
-     [](const P& p) { return p.singularThreshold; }, [](P& p, double v) { p.singularThreshold = v; }},
-    {"swing_dtheta_deg", "degrees per frame", -10, 10, false,
-     [](const P& p) { return p.swingDthetaDeg; }, [](P& p, double v) { p.swingDthetaDeg = v; }},
-    {"swing_dzeta_deg", "degrees per frame", 0, 10, false,
-     [](const P& p) { return p.swingDzetaDeg; }, [](P& p, double v) { p.swingDzetaDeg = v; }},
-    {"body.hip_width", "metres", 0, 2, false,
-     [](const P& p) { return p.body.hipWidth; }, [](P& p, double v) { p.body.hipWidth = v; }},
-    {"body.torso_length", "metres", 0, 3, true,
-     [](const P& p) { return p.body.torsoLength; }, [](P& p, double v) { p.body.torsoLength = v; }},
-    {"body.torso_width", "metres", 0, 2, true,
-     [](const P& p) { return p.body.torsoWidth; }, [](P& p, double v) { p.body.torsoWidth = v; }},
-    {"body.torso_depth", "metres", 0, 2, true,
-     [](const P& p) { return p.body.torsoDepth; }, [](P& p, double v) { p.body.torsoDepth = v; }},
-    {"body.shoulder_width", "metres", 0, 2, false,
-     [](const P& p) { return p.body.shoulderWidth; }, [](P& p, double v) { p.body.shoulderWidth = v; }},
-    {"body.arm_length", "metres", 0, 3, true,
-     [](const P& p) { return p.body.armLength; }, [](P& p, double v) { p.body.armLength = v; }},
-    {"body.neck_length", "metres", 0, 1, false,
-     [](const P& p) { return p.body.neckLength; }, [](P& p, double v) { p.body.neckLength = v; }},
-    {"body.head_radius", "metres", 0, 1, true,
-     [](const P& p) { return p.body.headRadius; }, [](P& p, double v) { p.body.headRadius = v; }},
-    {"body.arm_swing", "", 0, 3, false,
-     [](const P& p) { return p.body.armSwingGain; }, [](P& p, double v) { p.body.armSwingGain = v; }},
-};
-// clang-format on
-
-const NumberRange* findNumberKey(std::string_view path) {
-  for (const NumberRange& key : kNumberKeys)
-    if (key.path == path)
-      return &key;
-  return nullptr;
-}
-
-std::string formatBound(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%g", value);
-  return text;
-}
-
-std::string describeRange(const NumberRange& key) {
-  std::string text = formatBound(key.minimum) + (key.minimumExclusive ? " < " : " ≤ ") +
-                     "value ≤ " + formatBound(key.maximum);
-  if (!key.unit.empty())
-    text.append(" ").append(key.unit);
-  return text;
-}
 
 std::string inQuotes(std::string_view text) {
   return "\"" + std::string(text) + "\"";
 }
 
-/// The real-valued keys with a range to search, for messages.
+/// A key the search can move: a real number with a range that is not a single value.
+bool searchable(const ConfigKey& key) {
+  return key.kind == KeyKind::Number &&
+         !(key.minimum && key.maximum && *key.minimum == *key.maximum);
+}
+
+/// The searchable keys, for messages.
 std::string searchableKeyList() {
   std::string list;
-  for (const NumberRange& key : kNumberKeys)
-    if (key.minimum < key.maximum)
+  for (const ConfigKey& key : configKeys())
+    if (searchable(key))
       list.append(list.empty() ? "" : ", ").append(key.path);
   return list;
 }
@@ -108,27 +34,38 @@ std::string searchableKeyList() {
   throw UsageError("--keys: " + inQuotes(path) + " " + problem);
 }
 
+/// The closed interval the search may try: the allowed range, an open end moved to the
+/// nearest double inside it. Every searchable key has both bounds.
+std::pair<double, double> searchBounds(const ConfigKey& key) {
+  double lower = *key.minimum, upper = *key.maximum;
+  if (key.minimumExclusive)
+    lower = std::nextafter(lower, upper);
+  if (key.maximumExclusive)
+    upper = std::nextafter(upper, lower);
+  return {lower, upper};
+}
+
 FitKey resolve(std::string_view path) {
-  const NumberRange* key = findNumberKey(path);
+  const ConfigKey* key = findConfigKey(path);
   if (!key) {
-    if (config::findKey(path))
-      badKey(path, "is not a real-valued key (fit searches real numbers; allowed: " +
-                       searchableKeyList() + ")");
     std::string message = "is not a configuration key (allowed: " + searchableKeyList() + ")";
     if (const std::string suggestion = closestConfigKey(path); !suggestion.empty())
       message += "; did you mean " + inQuotes(suggestion) + "?";
     badKey(path, message);
   }
-  if (!(key->minimum < key->maximum))
-    badKey(path, "is fixed (allowed: " + describeRange(*key) + "): there is nothing to search");
+  if (key->kind != KeyKind::Number)
+    badKey(path, "is not a real-valued key (kind: " + std::string(kindName(key->kind)) +
+                     "; fit searches real numbers; allowed: " + searchableKeyList() + ")");
+  if (!searchable(*key))
+    badKey(path, "is fixed (allowed: " + describeAllowed(*key) + "): there is nothing to search");
+  if (!key->minimum || !key->maximum)
+    badKey(path, "has no bounded range to search (allowed: " + describeAllowed(*key) + ")");
   FitKey fit;
+  fit.key = key;
   fit.path = std::string(key->path);
   fit.unit = std::string(key->unit);
-  fit.allowed = describeRange(*key);
-  fit.lower = key->minimumExclusive ? std::nextafter(key->minimum, key->maximum) : key->minimum;
-  fit.upper = key->maximum;
-  fit.get = key->get;
-  fit.set = key->set;
+  fit.allowed = describeAllowed(*key);
+  std::tie(fit.lower, fit.upper) = searchBounds(*key);
   return fit;
 }
 
@@ -141,6 +78,14 @@ std::string trimmed(std::string_view text) {
 }
 
 } // namespace
+
+double FitKey::get(const GaitParameters& parameters) const {
+  return numericValue(*key, parameters);
+}
+
+void FitKey::set(GaitParameters& parameters, double value) const {
+  setNumericValue(*key, parameters, value);
+}
 
 const std::vector<std::string>& defaultFitKeyPaths() {
   static const std::vector<std::string> paths = {

@@ -183,9 +183,11 @@ TEST_F(CliTest, FitFromTheDefaultLowersTheGpsAndItsOutputPassesCheck) {
   EXPECT_EQ(fittedKeys, defaultKeys) << "a complete configuration";
   const std::set<std::string> searched = {"theta_max_deg", "step_length",      "lean.c1",
                                           "lean.c2",       "swing_dtheta_deg", "swing_dzeta_deg"};
-  for (const std::string& path : defaultKeys)
-    if (!searched.count(path))
+  for (const std::string& path : defaultKeys) {
+    if (!searched.count(path)) {
       EXPECT_EQ(valueAt(fitted, path), valueAt(defaults, path)) << path;
+    }
+  }
 
   const CommandResult check = run({"check", "fitted.json", "--json"});
   ASSERT_EQ(check.exitCode, 0) << check.err << check.out;

@@ -106,7 +106,7 @@ TEST_F(ViewerCli, ViewOpensAWindowAndClosesOnItsOwn) {
   requireDisplay();
   const CommandResult result = run({"view", "--size", "640x480", "--exit-after", "0.3"});
   EXPECT_EQ(result.exitCode, 0) << result.err;
-  EXPECT_NE(result.out.find("325 frames"), std::string::npos) << result.out;
+  EXPECT_NE(result.err.find("325 frames"), std::string::npos) << result.err;
 }
 
 TEST_F(ViewerCli, AnimationWritesAnOggTheoraVideoAtTheWalksFrameRate) {
