@@ -88,7 +88,7 @@ void printReport(std::ostream& out, const FitResult& fit, const std::vector<FitK
   out << "\nSearch: " << fit.evaluations << " walks evaluated (" << fit.rejected
       << " rejected: infeasible or failing check) in " << format("%.2f", fit.wallSeconds) << " s, "
       << fit.stages.size() << (fit.stages.size() == 1 ? " stage" : " stages")
-      << ", each from the start:\n";
+      << (fit.stages.size() == 1 ? ", from the start:\n" : ", each from the start:\n");
   for (const FitStage& stage : fit.stages) {
     out << "  against \"" << stage.referenceClass << "\""
         << (stage.withinSpeedBand ? " (within its speed band)" : "") << ": " << stage.evaluations
