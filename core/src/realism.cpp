@@ -35,6 +35,30 @@ CycleCurve meanOf(const CycleCurve& sum, int count) {
   return mean;
 }
 
+/// Both angles of one stride at 0, 1, …, 100 % in one pass: the same interpolation, in the
+/// same expressions, as resampleCycle (so the same bits), without its checks (the detector
+/// gives increasing times) and sharing each sample's time and fraction between the curves.
+template <typename Sample>
+void resampleStride(const std::vector<Sample>& samples, CycleCurve& thigh, CycleCurve& knee) {
+  const double start = samples.front().time;
+  const double duration = samples.back().time - start;
+  constexpr std::size_t last = kOutputCycleSamples - 1;
+  std::size_t segment = 0;
+  for (std::size_t k = 0; k < last; ++k) {
+    const double time = start + duration * static_cast<double>(k) / static_cast<double>(last);
+    while (segment + 2 < samples.size() && samples[segment + 1].time <= time) {
+      ++segment;
+    }
+    const Sample& a = samples[segment];
+    const Sample& b = samples[segment + 1];
+    const double fraction = (time - a.time) / (b.time - a.time);
+    thigh[k] = a.thighDeg + fraction * (b.thighDeg - a.thighDeg);
+    knee[k] = a.kneeDeg + fraction * (b.kneeDeg - a.kneeDeg);
+  }
+  thigh[last] = samples.back().thighDeg; // exactly the closing foot strike
+  knee[last] = samples.back().kneeDeg;
+}
+
 } // namespace
 
 double RealismReport::footOffPercent(Side side) const {
@@ -64,9 +88,8 @@ void RealismAccumulator::add(const FrameData& frame) {
   for (int s = 0; s < 2; ++s) {
     LegRecord& leg = legs_[s];
     if (leg.recording) {
-      leg.times.push_back(frame.time);
-      leg.thighDeg.push_back(degrees(frame.legs[s].hipAngle));
-      leg.kneeDeg.push_back(degrees(frame.legs[s].kneeFlexion));
+      leg.samples.push_back(
+          {frame.time, degrees(frame.legs[s].hipAngle), degrees(frame.legs[s].kneeFlexion)});
     }
   }
   for (const Stride& stride : detector_.completedStrides()) {
@@ -77,33 +100,34 @@ void RealismAccumulator::add(const FrameData& frame) {
       continue;
     }
     LegRecord& leg = legs_[static_cast<int>(event.side)];
-    leg.times.assign(1, frame.time);
-    leg.thighDeg.assign(1, degrees(frame.leg(event.side).hipAngle));
-    leg.kneeDeg.assign(1, degrees(frame.leg(event.side).kneeFlexion));
+    leg.samples.assign(1, {frame.time, degrees(frame.leg(event.side).hipAngle),
+                           degrees(frame.leg(event.side).kneeFlexion)});
     leg.recording = true;
   }
   if (frame.state == 0) {
     // Outside States 1–6 the detector ends the strides in progress (and starts none).
     for (auto& leg : legs_) {
       leg.recording = false;
-      leg.times.clear();
-      leg.thighDeg.clear();
-      leg.kneeDeg.clear();
+      leg.samples.clear();
     }
   }
 }
 
 void RealismAccumulator::finishStride(Side side) {
   LegRecord& leg = legs_[static_cast<int>(side)];
-  if (!leg.recording || leg.times.size() < 2) {
+  if (!leg.recording || leg.samples.size() < 2) {
     throw std::logic_error("RealismAccumulator: a stride completed that was not recorded");
   }
-  ScoreCurve thigh51{}, knee51{};
   CycleCurve thigh101{}, knee101{};
-  resampleCycle(leg.times, leg.thighDeg, thigh51);
-  resampleCycle(leg.times, leg.kneeDeg, knee51);
-  resampleCycle(leg.times, leg.thighDeg, thigh101);
-  resampleCycle(leg.times, leg.kneeDeg, knee101);
+  resampleStride(leg.samples, thigh101, knee101);
+  // The score grid (0, 2, …, 100 %) is every second output sample: resampleCycle's time of
+  // sample k of 51, duration·k/50, is bit for bit its time of sample 2k of 101,
+  // duration·2k/100 (doubling is exact and both quotients are correctly rounded).
+  ScoreCurve thigh51{}, knee51{};
+  for (std::size_t k = 0; k < kScoreCycleSamples; ++k) {
+    thigh51[k] = thigh101[2 * k];
+    knee51[k] = knee101[2 * k];
+  }
   for (std::size_t c = 0; c < reference_.classes.size(); ++c) {
     const auto& kneeMean = reference_.classes[c].curve(NormativeQuantity::KneeFlexion).meanDeg;
     leg.gvsSumsByClass[c][0] += rmsDifference(thigh51, thighMeanByClass_[c]);

@@ -100,11 +100,15 @@ public:
                        std::string_view referenceClass = {}) const;
 
 private:
+  /// One frame of a stride: its time and the leg's angles, degrees.
+  struct StrideSample {
+    double time;
+    double thighDeg;
+    double kneeDeg;
+  };
   struct LegRecord {
-    bool recording = false;    ///< inside a stride that the detector has open
-    std::vector<double> times; ///< the current stride, from its foot strike
-    std::vector<double> thighDeg;
-    std::vector<double> kneeDeg;
+    bool recording = false;            ///< inside a stride that the detector has open
+    std::vector<StrideSample> samples; ///< the current stride, from its foot strike
     CycleCurve thighSumDeg{};
     CycleCurve kneeSumDeg{};
     std::vector<std::array<double, 2>> gvsSumsByClass; ///< Σ over strides of (thigh, knee) GVS
