@@ -15,6 +15,7 @@ option(GAITSCOPE_BUILD_BENCH "Build the Google Benchmark programs" ON)
 find_package(glm REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonColor
   FiltersCore FiltersGeneral FiltersSources FiltersModeling FiltersGeometry

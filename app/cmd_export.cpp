@@ -1,12 +1,12 @@
 // `gaitscope export [CONFIG] [--set key=value]... --out DIR [--force] [--ascii] [--quiet]`:
 // a folder for ParaView and analysis tools (docs/export.md). The work is done by
-// gaitscope::views::exportWalk; this file maps its errors to exit codes, draws the
-// progress bar and turns Ctrl-C into a clean abort (the temporary folder is removed).
+// gaitscope::views::exportWalk; this file maps its errors to exit codes and draws the
+// progress bar. An interrupt removes the temporary folder (gaitscope_views/signal_cleanup.h).
 #include <unistd.h>
 
 #include <algorithm>
+#include <charconv>
 #include <chrono>
-#include <csignal>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -25,40 +25,19 @@ struct ExportCommandOptions {
   bool force = false;
   bool ascii = false;
   bool quiet = false;
+  std::string every = "1";
 };
 
-volatile std::sig_atomic_t interruptSignal = 0;
-extern "C" void onInterrupt(int signal) {
-  interruptSignal = signal;
+/// --every N: a whole number of frames, at least 1.
+int parseEvery(const std::string& text) {
+  int every = 0;
+  const char* end = text.data() + text.size();
+  const auto [stop, error] = std::from_chars(text.data(), end, every);
+  if (text.empty() || error != std::errc() || stop != end || every < 1)
+    throw UsageError("--every '" + text +
+                     "': expected a whole number of frames >= 1 (1 writes every frame)");
+  return every;
 }
-
-/// Installs SIGINT/SIGTERM handlers for the export's lifetime and restores the old ones.
-class InterruptGuard {
-public:
-  InterruptGuard() {
-    interruptSignal = 0;
-    oldInt_ = catchUnlessIgnored(SIGINT);
-    oldTerm_ = catchUnlessIgnored(SIGTERM);
-  }
-  ~InterruptGuard() {
-    std::signal(SIGINT, oldInt_);
-    std::signal(SIGTERM, oldTerm_);
-  }
-  InterruptGuard(const InterruptGuard&) = delete;
-  InterruptGuard& operator=(const InterruptGuard&) = delete;
-
-private:
-  // A signal the parent ignores (nohup, background jobs of a script) stays ignored.
-  static void (*catchUnlessIgnored(int signal))(int) {
-    void (*old)(int) = std::signal(signal, onInterrupt);
-    if (old == SIG_IGN) {
-      std::signal(signal, SIG_IGN);
-    }
-    return old;
-  }
-  void (*oldInt_)(int) = SIG_DFL;
-  void (*oldTerm_)(int) = SIG_DFL;
-};
 
 /// "export [##########..........]  50%  540/1081 frames" on one stderr line, at most every
 /// 100 ms; nothing at all when stderr is not a terminal.
@@ -103,26 +82,21 @@ void runExport(const ExportCommandOptions& options) {
   if (options.out.empty()) {
     throw UsageError("--out: the folder name is empty; use --out DIR");
   }
+  const int every = parseEvery(options.every);
   const GaitModel model = loadModel(options.config); // UsageError before anything is created
 
-  InterruptGuard interrupts;
   views::ExportOptions exportOptions;
   exportOptions.ascii = options.ascii;
   exportOptions.force = options.force;
+  exportOptions.every = every;
   views::ExportSummary summary;
   {
     ProgressBar progress(!options.quiet && ::isatty(STDERR_FILENO) == 1);
-    exportOptions.progress = [&progress](int done, int total) {
-      if (interruptSignal != 0) {
-        throw RuntimeFailure("export interrupted by signal " + std::to_string(interruptSignal) +
-                             "; nothing was written");
-      }
-      progress.update(done, total);
-    };
+    exportOptions.progress = [&progress](int done, int total) { progress.update(done, total); };
     try {
       summary = views::exportWalk(model, options.out, exportOptions);
     } catch (const views::ExportTargetError& error) {
-      throw UsageError(error.what());
+      throw UsageError("--out " + std::string(error.what()));
     } catch (const views::ExportWriteError& error) {
       throw RuntimeFailure(std::string("export failed: ") + error.what() + "; nothing was written");
     } catch (const ReachLostError& error) {
@@ -135,7 +109,11 @@ void runExport(const ExportCommandOptions& options) {
   }
   if (!options.quiet) {
     const std::string folder = summary.folder.string();
-    std::cout << "Wrote " << summary.frames << " frames to " << folder << "/\n"
+    std::cout << "Wrote " << summary.frames << " frames to " << folder << "/";
+    if (every > 1)
+      std::cout << " (" << summary.timeSteps << " time steps in gait.pvd: frames 0, " << every
+                << ", " << 2 * every << ", ...)";
+    std::cout << "\n"
               << "Open it with:  paraview --script=" << folder << "/open_in_paraview.py\n"
               << "(or open " << folder << "/gait.pvd in ParaView and press Play)\n";
   }
@@ -156,6 +134,11 @@ void registerExportCommand(CLI::App& app) {
   command->add_flag("--ascii", options->ascii,
                     "ASCII VTK XML instead of zlib-compressed binary (larger, readable)");
   command->add_flag("--quiet,-q", options->quiet, "No progress bar and no summary");
+  command
+      ->add_option("--every", options->every,
+                   "Write every N-th frame to the gait.pvd time series (frames/, body/); "
+                   "angles.csv and gait.mot keep every frame (default 1)")
+      ->type_name("N");
   command->callback([options] { runExport(*options); });
 }
 

@@ -1,9 +1,12 @@
 // `gaitscope render [CONFIG] [--set key=value]... --out FILE.png [--view V] [--frame K |
 // --cycle-percent P] [--size WxH] [--mode M]`, or `--frames A:B:STEP --out DIR/` for a
 // numbered PNG sequence. Every flag is checked before the walk is run and before any VTK
-// window exists; each PNG is rendered to a temporary file beside its target and renamed, so
-// a failure never leaves a partial or wrong file behind.
+// window exists; outputs follow gaitscope_views/output_target.h (a PNG replaces its target
+// only when complete, a sequence appears as a whole folder), so a failure never leaves a
+// partial or wrong file behind. Only the frames the picture needs are computed
+// (views::framesForPicture), so memory does not grow with `cycles`.
 
+#include <algorithm>
 #include <charconv>
 #include <cstdio>
 #include <filesystem>
@@ -13,11 +16,13 @@
 #include <system_error>
 #include <vector>
 
+#include <vtkImageData.h>
+
 #include "commands.h"
 #include "gaitscope/walk.h"
-#include "gaitscope_views/atomic_file.h"
 #include "gaitscope_views/frame_choice.h"
 #include "gaitscope_views/offscreen.h"
+#include "gaitscope_views/output_target.h"
 #include "gaitscope_views/view_options.h"
 #include "gaitscope_viewer/viewer_animation.h"
 
@@ -29,6 +34,9 @@ using views::DisplayMode;
 using views::ViewKind;
 
 constexpr int kMinSide = 64, kMaxSide = 4096; // pixels
+// render keeps every frame up to the last one it shows (about 0.7 kB each with the views'
+// copies): beyond this the memory, not the walk, is the limit.
+constexpr int kMaxKeptFrames = 1'000'000;
 
 struct RenderOptions {
   ConfigOptions config;
@@ -40,6 +48,7 @@ struct RenderOptions {
   std::string size = "1280x720";
   std::string mode = "full";
   std::optional<std::string> animation; ///< --animation FILE.ogv | DIR/ (replaces --out)
+  bool force = false;                   ///< replace a non-empty --frames / --animation folder
 };
 
 std::string quoted(const std::string& text) {
@@ -115,14 +124,20 @@ views::DisplayMode parseMode(const std::string& text) {
   return *mode;
 }
 
-/// Renders one PNG: to a temporary file beside `target`, then renamed onto it.
-void renderAtomically(views::OffscreenScene& scene, const fs::path& target) {
-  try {
-    views::writeAtomically(target, ".png",
-                           [&](const fs::path& temporary) { scene.writePng(temporary); });
-  } catch (const std::exception& e) {
-    throw RuntimeFailure("--out " + quoted(target.string()) + ": " + e.what());
-  }
+/// The frames a render of frames up to `lastShown` needs (see framesForPicture), after
+/// checking that keeping them fits in memory.
+std::vector<FrameData> walkFor(const GaitModel& model, int lastShown, const std::string& flag) {
+  if (lastShown >= kMaxKeptFrames)
+    throw UsageError(flag + ": render keeps every frame up to the last one it shows; allowed: "
+                            "frames up to " +
+                     std::to_string(kMaxKeptFrames - 1) + " (asked for frame " +
+                     std::to_string(lastShown) + ")");
+  return views::framesForPicture(model, lastShown);
+}
+
+/// The frame range of this walk, checked against `kMaxKeptFrames` too: "0..324".
+std::string frameRangeOf(int walkFrames) {
+  return "0.." + std::to_string(std::min(walkFrames, kMaxKeptFrames) - 1);
 }
 
 void checkDisplay() {
@@ -143,7 +158,7 @@ void runAnimation(const RenderOptions& options) {
                      "--frame or --cycle-percent");
   views::AnimationTarget target;
   try {
-    target = views::parseAnimationTarget(*options.animation);
+    target = views::parseAnimationTarget(*options.animation, options.force);
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
   }
@@ -154,23 +169,26 @@ void runAnimation(const RenderOptions& options) {
       options.frames ? std::optional(parseFrameRange(*options.frames)) : std::nullopt;
 
   const GaitModel model = loadModel(options.config);
-  const std::vector<FrameData> frames = simulateWalk(model);
-  const int lastFrame = static_cast<int>(frames.size()) - 1;
-  const FrameRange shown = range.value_or(FrameRange{0, lastFrame, 1});
-  if (shown.last > lastFrame)
-    throw UsageError("--frames " + quoted(*options.frames) + ": frames must lie in 0.." +
-                     std::to_string(lastFrame) + " (this walk has " +
-                     std::to_string(frames.size()) + " frames)");
+  const int walkFrames = expectedFrameCount(model);
+  const FrameRange shown = range.value_or(FrameRange{0, walkFrames - 1, 1});
+  if (shown.last > walkFrames - 1 || shown.last >= kMaxKeptFrames)
+    throw UsageError((range ? "--frames " + quoted(*options.frames) : std::string("--animation")) +
+                     ": frames must lie in " + frameRangeOf(walkFrames) + " (this walk has " +
+                     std::to_string(walkFrames) + " frames)");
   std::vector<int> indices;
   for (int k = shown.first; k <= shown.last; k += shown.step)
     indices.push_back(k);
 
   checkDisplay();
+  const std::vector<FrameData> frames = walkFor(model, indices.back(), "--frames");
   views::OffscreenScene scene(view, frames, model, size.width, size.height);
   scene.setDisplayMode(mode);
+  scene.setWalkFrameCount(walkFrames);
   const int rate = views::animationFrameRate(model.parameters().timeStep, shown.step);
   try {
     views::writeAnimation(scene, indices, target, rate);
+  } catch (const views::OutputWriteError&) {
+    rethrowOutputError("--animation");
   } catch (const std::runtime_error& e) {
     throw RuntimeFailure("--animation " + quoted(*options.animation) + ": " + e.what());
   }
@@ -206,77 +224,87 @@ void runRender(const RenderOptions& options) {
   if (options.out.empty())
     throw UsageError("--out: the output name is empty");
   const fs::path out(options.out);
-  std::error_code error;
-  if (range) {
-    if (fs::exists(out, error) && !fs::is_directory(out, error))
-      throw UsageError("--out " + quoted(options.out) +
-                       ": with --frames, --out must be a folder (DIR/)");
-  } else {
-    if (fs::is_directory(out, error) || options.out.back() == '/')
-      throw UsageError("--out " + quoted(options.out) +
-                       ": is a folder; give a FILE.png (or use --frames A:B:STEP)");
-    if (!hasPngExtension(out))
-      throw UsageError("--out " + quoted(options.out) + ": expected a file name ending in .png");
-    const fs::path parent = out.parent_path().empty() ? fs::path(".") : out.parent_path();
-    if (!fs::is_directory(parent, error))
-      throw UsageError("--out " + quoted(options.out) + ": the folder " + quoted(parent.string()) +
-                       " does not exist");
+  const views::ExistingFolder existing =
+      options.force ? views::ExistingFolder::Replace : views::ExistingFolder::ReplaceIfEmpty;
+  try {
+    if (range) {
+      // A folder named like a picture is almost always a forgotten --frames: say so.
+      if (hasPngExtension(out) && options.out.back() != '/' && !fs::is_directory(out))
+        throw UsageError("--out " + quoted(options.out) +
+                         ": with --frames, --out names a folder of PNG files, not a .png file "
+                         "(write '" + options.out + "/' for a folder of that name)");
+      views::checkOutputFolder(out, existing);
+    } else {
+      if (options.out.back() == '/' || fs::is_directory(out))
+        throw UsageError("--out " + quoted(options.out) +
+                         ": is a folder; give a FILE.png (or use --frames A:B:STEP)");
+      if (!hasPngExtension(out))
+        throw UsageError("--out " + quoted(options.out) + ": expected a file name ending in .png");
+      views::resolveOutput(out);
+    }
+  } catch (const views::OutputTargetError&) {
+    rethrowOutputError("--out");
   }
 
-  // 2. The walk, then the frame flags that depend on its length.
+  // 2. The frame flags, against the walk's length; then only the frames the picture needs.
   const GaitModel model = loadModel(options.config);
-  const std::vector<FrameData> frames = simulateWalk(model);
-  const int lastFrame = static_cast<int>(frames.size()) - 1;
-  const std::string frameRange = "0.." + std::to_string(lastFrame);
+  const int walkFrames = expectedFrameCount(model);
+  const int lastFrame = walkFrames - 1;
+  const std::string frameRange = frameRangeOf(walkFrames);
   std::vector<int> toRender;
   if (range) {
-    if (range->last > lastFrame)
+    if (range->last > lastFrame || range->last >= kMaxKeptFrames)
       throw UsageError("--frames " + quoted(*options.frames) + ": frames must lie in " +
-                       frameRange + " (this walk has " + std::to_string(frames.size()) +
-                       " frames)");
+                       frameRange + " (this walk has " + std::to_string(walkFrames) + " frames)");
     for (int k = range->first; k <= range->last; k += range->step)
       toRender.push_back(k);
   } else if (options.frame) {
     const auto k = parseNumber<int>(*options.frame);
-    if (!k || *k < 0 || *k > lastFrame)
+    if (!k || *k < 0 || *k > lastFrame || *k >= kMaxKeptFrames)
       throw UsageError("--frame " + quoted(*options.frame) + ": expected a frame index in " +
-                       frameRange + " (this walk has " + std::to_string(frames.size()) +
-                       " frames)");
+                       frameRange + " (this walk has " + std::to_string(walkFrames) + " frames)");
     toRender.push_back(*k);
   } else if (percent) {
-    const auto k = views::frameAtCyclePercent(frames, *percent);
+    const auto k = views::frameAtCyclePercent(model, *percent);
     if (!k)
       throw UsageError("--cycle-percent: this walk has no walking cycle");
     toRender.push_back(*k);
   } else {
     // Default: where the story is, the first frame with a singular knee while walking.
     toRender.push_back(
-        views::firstSingularEntryFrame(frames, model.singularThreshold()).value_or(0));
+        views::firstSingularEntryFrame(model, model.singularThreshold()).value_or(0));
   }
 
   // 3. VTK, only now and only with a display (VTK 9.1 aborts without one).
   checkDisplay();
-  if (range) {
-    fs::create_directories(out, error);
-    if (error)
-      throw RuntimeFailure("--out " + quoted(options.out) +
-                           ": cannot create the folder: " + error.message());
-  }
+  const std::vector<FrameData> frames =
+      walkFor(model, toRender.back(), range ? "--frames" : "--frame");
   views::OffscreenScene scene(view, frames, model, size.width, size.height);
   scene.setDisplayMode(mode);
+  scene.setWalkFrameCount(walkFrames);
   const int digits = static_cast<int>(std::to_string(lastFrame).size());
-  for (int k : toRender) {
-    scene.setFrame(k);
-    fs::path target = out;
+  try {
     if (range) {
-      char name[32];
-      std::snprintf(name, sizeof name, "frame_%0*d.png", digits, k);
-      target = out / name;
+      views::OutputFolder folder(out, existing);
+      for (int k : toRender) {
+        scene.setFrame(k);
+        char name[32];
+        std::snprintf(name, sizeof name, "frame_%0*d.png", digits, k);
+        views::OutputFile png = views::OutputFile::insideTemporaryFolder(folder.path() / name);
+        png.write(views::encodePng(scene.capture()));
+        png.commit();
+      }
+      if (const std::string warning = folder.commit(); !warning.empty())
+        std::cerr << "gaitscope: warning: " << warning << "\n";
+    } else {
+      scene.setFrame(toRender.front());
+      scene.writePng(out);
+      std::cout << "gaitscope: wrote " << out.string() << " (" << views::toString(view)
+                << ", frame " << toRender.front() << ", " << size.width << "x" << size.height
+                << ")\n";
     }
-    renderAtomically(scene, target);
-    if (!range)
-      std::cout << "gaitscope: wrote " << target.string() << " (" << views::toString(view)
-                << ", frame " << k << ", " << size.width << "x" << size.height << ")\n";
+  } catch (const views::OutputWriteError&) {
+    rethrowOutputError("--out");
   }
   if (range)
     std::cout << "gaitscope: wrote " << toRender.size() << " PNG files to " << out.string() << " ("
@@ -308,6 +336,8 @@ void registerRenderCommand(CLI::App& app) {
   command->add_option("--size", options->size, "WIDTHxHEIGHT in pixels (default 1280x720)");
   command->add_option("--mode", options->mode,
                       "Skeleton display mode: full|stick|legs (default full)");
+  command->add_flag("--force", options->force,
+                    "Replace a non-empty folder given to --frames (--out DIR/) or --animation DIR/");
   command->callback([options] { runRender(*options); });
 }
 

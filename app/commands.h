@@ -33,6 +33,12 @@ public:
 /// Thrown by `check` after printing, to exit with code 1.
 struct CheckFailed {};
 
+/// Call inside a catch block: turns the output error being handled into the command's
+/// error with `flag` in front of its message ("--csv 'x.csv': cannot write: No space left
+/// on device"): OutputTargetError -> UsageError, OutputWriteError -> RuntimeFailure; a
+/// closed reader (OutputReaderClosed) and every other exception propagate unchanged.
+[[noreturn]] void rethrowOutputError(const std::string& flag);
+
 /// `[CONFIG] [--set key=value]…`, shared by every command that runs a walk.
 struct ConfigOptions {
   std::string configPath;        ///< empty: the built-in defaults (= data/default.json)

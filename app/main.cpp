@@ -1,5 +1,6 @@
 // gaitscope: command-line entry point. Thin: subcommands live in cmd_*.cpp.
-#include <cstdio>
+#include <cerrno>
+#include <cstring>
 #include <exception>
 #include <iostream>
 #include <string>
@@ -8,9 +9,29 @@
 
 #include "commands.h"
 #include "gaitscope/version.h"
+#include "gaitscope_views/output_target.h"
+#include "gaitscope_views/signal_cleanup.h"
+#include "gaitscope_views/vtk_messages.h"
+#include "standard_output.h"
 
-int main(int argc, char** argv) {
-  using namespace gaitscope::app;
+namespace {
+
+using namespace gaitscope::app;
+
+/// The exit status once the command is done: whatever it printed must have reached standard
+/// output (`check > /dev/full` fails with exit 3 and the reason). A reader that closed the
+/// pipe early (`| head`) is not a failure.
+int finishStandardOutput(StandardOutputBuffer& out, int status) {
+  std::cout.flush();
+  const int error = out.finish();
+  if (error == 0 || error == EPIPE)
+    return status;
+  std::cerr << "gaitscope: cannot write the results to standard output: " << std::strerror(error)
+            << "\n";
+  return kExitRuntime;
+}
+
+int runCommand(int argc, char** argv) {
   CLI::App app{"gaitscope: kinematics of human walking, with its singularities in view.\n"
                "Run 'gaitscope <command> --help' for a command's options.",
                "gaitscope"};
@@ -54,9 +75,25 @@ int main(int argc, char** argv) {
     return kExitRuntime;
   } catch (const CheckFailed&) {
     return kExitCheckFailed;
+  } catch (const gaitscope::views::OutputReaderClosed&) {
+    return kExitOk; // the consumer took what it wanted (README, "Output conventions")
+  } catch (const gaitscope::views::OutputTargetError& e) {
+    std::cerr << "gaitscope: " << e.what() << "\n";
+    return kExitUsage;
   } catch (const std::exception& e) {
     std::cerr << "gaitscope: error: " << e.what() << "\n";
     return kExitRuntime;
   }
   return kExitOk;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  // Interrupts remove unfinished outputs; VTK speaks in gaitscope's messages.
+  gaitscope::views::installSignalCleanup();
+  gaitscope::views::routeVtkMessages();
+  StandardOutputBuffer out;
+  const int status = runCommand(argc, argv);
+  return finishStandardOutput(out, status);
 }

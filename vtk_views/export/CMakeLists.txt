@@ -1,7 +1,8 @@
-# The ParaView/OpenSim/CSV writers and the atomic output folder. Public header:
-# include/gaitscope_export/export.h. Depends on core (and VTK's writers), never on the viewer.
+# The ParaView/OpenSim/CSV writers. Public header: include/gaitscope_export/export.h. Depends
+# on core, VTK's writers and views' public output_target.h (the atomic output folder), never
+# on the viewer.
 file(GLOB GAITSCOPE_EXPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(gaitscope_export STATIC ${GAITSCOPE_EXPORT_SOURCES})
 target_include_directories(gaitscope_export PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                             PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(gaitscope_export PUBLIC gaitscope_core ${VTK_LIBRARIES})
+target_link_libraries(gaitscope_export PUBLIC gaitscope_views gaitscope_core ${VTK_LIBRARIES})

@@ -153,7 +153,7 @@ void writeParaViewScript(const std::filesystem::path& path) {
   file.close();
 }
 
-void writeReadme(const std::filesystem::path& path, const GaitModel& model, int frames,
+void writeReadme(const std::filesystem::path& path, const GaitModel& model, int frames, int every,
                  bool ascii) {
   const GaitParameters& p = model.parameters();
   std::string text;
@@ -163,7 +163,16 @@ void writeReadme(const std::filesystem::path& path, const GaitModel& model, int 
           " m, shank L = " + formatNumber(p.lowerLegLength) + " m, singular when |sin zeta| < " +
           formatNumber(p.singularThreshold) + ".\n";
   text += std::string("VTK files: ") +
-          (ascii ? "ASCII XML." : "binary XML, zlib-compressed appended data.") + "\n\n";
+          (ascii ? "ASCII XML." : "binary XML, zlib-compressed appended data.") + "\n";
+  if (every > 1) {
+    const int steps = frames > 0 ? (frames - 1) / every + 1 : 0;
+    text += "Exported with --every " + std::to_string(every) + ": gait.pvd, frames/ and body/ hold " +
+            std::to_string(steps) + " of the " + std::to_string(frames) + " frames (frames 0, " +
+            std::to_string(every) + ", " + std::to_string(2 * every) +
+            ", ...; file names carry the frame number);\nangles.csv, gait.mot and trajectory.vtp "
+            "hold every frame.\n";
+  }
+  text += "\n";
   text += R"TXT(Open in ParaView 5.x:  paraview --script=open_in_paraview.py
 (or File > Open gait.pvd, then press Play). Headless: pvpython open_in_paraview.py
 --screenshot walk.png. The folder can be moved or zipped: all paths are relative.

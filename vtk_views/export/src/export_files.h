@@ -10,7 +10,9 @@ namespace gaitscope::views::exporting {
 /// open_in_paraview.py (ParaView 5.11 Python; see docs/export.md for how to run it).
 void writeParaViewScript(const std::filesystem::path& path);
 
-/// README.txt: what each file is, units and conventions, for this model and frame count.
-void writeReadme(const std::filesystem::path& path, const GaitModel& model, int frames, bool ascii);
+/// README.txt: what each file is, units and conventions, for this model and frame count
+/// (`every`: the .pvd holds every every-th frame).
+void writeReadme(const std::filesystem::path& path, const GaitModel& model, int frames, int every,
+                 bool ascii);
 
 } // namespace gaitscope::views::exporting

@@ -31,12 +31,19 @@ ArrayType* namedArray(vtkFieldData* fields, const char* name, int tuples) {
   return created.Get();
 }
 
+// SetValue does not touch the array's modification time, and the XML writer takes each
+// array's RangeMin/RangeMax from its range cache, which is only recomputed when that time
+// changes: without Modified() every file would carry frame 0's ranges.
 void setDouble(vtkFieldData* fields, const char* name, double value) {
-  namedArray<vtkDoubleArray>(fields, name, 1)->SetValue(0, value);
+  auto* array = namedArray<vtkDoubleArray>(fields, name, 1);
+  array->SetValue(0, value);
+  array->Modified();
 }
 
 void setInt(vtkFieldData* fields, const char* name, int value) {
-  namedArray<vtkIntArray>(fields, name, 1)->SetValue(0, value);
+  auto* array = namedArray<vtkIntArray>(fields, name, 1);
+  array->SetValue(0, value);
+  array->Modified();
 }
 
 } // namespace

@@ -2,6 +2,7 @@
 #include <malloc.h>
 
 #include <algorithm>
+#include <stdexcept>
 #include <string>
 #include <system_error>
 
@@ -11,7 +12,6 @@
 #include "export_body.h"
 #include "export_field.h"
 #include "export_files.h"
-#include "export_folder.h"
 #include "export_skeleton.h"
 #include "export_text.h"
 #include "export_xml.h"
@@ -59,8 +59,11 @@ ExportSummary exportWalk(const GaitModel& model, const fs::path& target,
   // with glibc's default 128 kB trim threshold each free returns the heap top to the kernel
   // and the next call faults it back in: that churn made exports ~10× slower (perf, see
   // docs/performance.md). Keeping the heap top is harmless for a process that exports.
+  if (options.every < 1)
+    throw std::invalid_argument("every must be at least 1 (got " + std::to_string(options.every) +
+                                ")");
   ::mallopt(M_TRIM_THRESHOLD, 64 * 1024 * 1024);
-  StagingFolder staging(target, options.force);
+  OutputFolder staging(target, options.force ? ExistingFolder::Replace : ExistingFolder::Refuse);
   const fs::path& folder = staging.path();
   makeFolder(folder / "frames");
   makeFolder(folder / "body");
@@ -77,14 +80,18 @@ ExportSummary exportWalk(const GaitModel& model, const fs::path& target,
   TrajectoryRecorder trajectory(expected);
 
   int written = 0;
+  int timeSteps = 0;
   simulateWalk(model, [&](const FrameData& frame) {
-    const std::string name = frameFileName(written, digits);
-    skeleton.update(frame);
-    xml.write(skeleton.data(), folder / "frames" / name);
-    body.update(frame);
-    xml.write(body.data(), folder / "body" / name);
-    pvd.addDataSet(frame.time, 0, "skeleton", "frames/" + name);
-    pvd.addDataSet(frame.time, 1, "body", "body/" + name);
+    if (written % options.every == 0) { // file names carry the frame number
+      const std::string name = frameFileName(written, digits);
+      skeleton.update(frame);
+      xml.write(skeleton.data(), folder / "frames" / name);
+      body.update(frame);
+      xml.write(body.data(), folder / "body" / name);
+      pvd.addDataSet(frame.time, 0, "skeleton", "frames/" + name);
+      pvd.addDataSet(frame.time, 1, "body", "body/" + name);
+      ++timeSteps;
+    }
     csv.write(csvRow(frame) + "\n");
     mot.addFrame(frame);
     trajectory.add(frame);
@@ -100,10 +107,11 @@ ExportSummary exportWalk(const GaitModel& model, const fs::path& target,
   xml.write(makeDetJField(model, trajectory.coveringRange()), folder / "detj_field.vti");
   xml.write(trajectory.build(), folder / "trajectory.vtp");
   writeParaViewScript(folder / "open_in_paraview.py");
-  writeReadme(folder / "README.txt", model, written, options.ascii);
+  writeReadme(folder / "README.txt", model, written, options.every, options.ascii);
 
   ExportSummary summary;
   summary.frames = written;
+  summary.timeSteps = timeSteps;
   summary.warning = staging.commit();
   summary.folder = staging.target();
   return summary;

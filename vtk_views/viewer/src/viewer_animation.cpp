@@ -1,7 +1,5 @@
 #include "gaitscope_viewer/viewer_animation.h"
 
-#include "gaitscope_views/atomic_file.h"
-
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -13,6 +11,8 @@
 #include <vtkOggTheoraWriter.h>
 
 #include "gaitscope_views/offscreen.h"
+#include "gaitscope_views/output_target.h"
+#include "gaitscope_views/vtk_messages.h"
 
 namespace gaitscope::views {
 namespace {
@@ -30,10 +30,16 @@ const std::string kAllowed = "expected FILE.ogv (Ogg Theora video) or a folder D
 
 void writeVideo(OffscreenScene& scene, std::span<const int> frames, const fs::path& target,
                 int framesPerSecond) {
-  // vtkOggTheoraWriter picks the container from the name: keep the .ogv extension.
-  writeAtomically(target, ".ogv", [&](const fs::path& temporary) {
+  // vtkOggTheoraWriter does not check its own writes: it writes into the pipe of an
+  // OutputFile, which checks every write and replaces the target only when complete.
+  OutputFile video(target);
+  VtkMessageCapture messages;
+  const auto failed = [&](const std::string& what) {
+    return std::runtime_error(what + (messages.last().empty() ? "" : ": " + messages.last()));
+  };
+  video.writeThrough([&](const fs::path& name) {
     vtkNew<vtkOggTheoraWriter> writer;
-    writer->SetFileName(temporary.string().c_str());
+    writer->SetFileName(name.string().c_str());
     writer->SetRate(framesPerSecond);
     writer->SetQuality(2); // the best of 0..2: thin bones and text stay legible
     writer->SetSubsampling(0);
@@ -48,45 +54,34 @@ void writeVideo(OffscreenScene& scene, std::span<const int> frames, const fs::pa
       }
       writer->Write();
       if (writer->GetError())
-        throw std::runtime_error("the Ogg Theora writer failed at frame " + std::to_string(index));
+        throw failed("the Ogg Theora writer failed at frame " + std::to_string(index));
     }
-    writer->End();
+    writer->End(); // closes the file
     if (writer->GetError())
-      throw std::runtime_error("the Ogg Theora writer failed while finishing the file");
+      throw failed("the Ogg Theora writer failed while finishing the file");
   });
+  video.commit();
 }
 
-void writePngSequence(OffscreenScene& scene, std::span<const int> frames, const fs::path& target) {
-  const fs::path folder = target.has_filename() ? target : target.parent_path();
-  const fs::path temporary = temporaryBeside(folder, "");
-  std::error_code error;
-  fs::create_directories(temporary, error);
-  if (error)
-    throw std::runtime_error("cannot create '" + temporary.string() + "': " + error.message());
-  try {
-    int n = 0;
-    for (int index : frames) {
-      scene.setFrame(index);
-      char name[32];
-      std::snprintf(name, sizeof name, "frame_%05d.png", n++);
-      writePngImage(scene.capture(), temporary / name);
-    }
-    if (fs::exists(folder, error))
-      fs::remove(folder, error); // checked empty by parseAnimationTarget
-    fs::rename(temporary, folder, error);
-    if (error)
-      throw std::runtime_error("cannot rename the frames onto '" + folder.string() +
-                               "': " + error.message());
-  } catch (...) {
-    std::error_code ignored;
-    fs::remove_all(temporary, ignored);
-    throw;
+void writePngSequence(OffscreenScene& scene, std::span<const int> frames, const fs::path& target,
+                      bool replace) {
+  OutputFolder folder(target, replace ? ExistingFolder::Replace : ExistingFolder::ReplaceIfEmpty);
+  int n = 0;
+  for (int index : frames) {
+    scene.setFrame(index);
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%05d.png", n++);
+    OutputFile file = OutputFile::insideTemporaryFolder(folder.path() / name);
+    file.write(encodePng(scene.capture()));
+    file.commit();
   }
+  if (const std::string warning = folder.commit(); !warning.empty())
+    throw std::runtime_error(warning);
 }
 
 } // namespace
 
-AnimationTarget parseAnimationTarget(const std::string& text) {
+AnimationTarget parseAnimationTarget(const std::string& text, bool replace) {
   std::string quoted = "--animation '";
   quoted.append(text).append("': ");
   if (text.empty())
@@ -95,19 +90,21 @@ AnimationTarget parseAnimationTarget(const std::string& text) {
   const fs::path path(text);
   if (text.back() == '/' || fs::is_directory(path, error)) {
     const fs::path folder = text.back() == '/' ? path.parent_path() : path;
-    if (fs::exists(folder, error) && !fs::is_empty(folder, error))
-      throw std::invalid_argument(quoted + "the folder is not empty (give a new or empty folder)");
-    const fs::path parent = folder.has_parent_path() ? folder.parent_path() : fs::path(".");
-    if (!fs::is_directory(parent, error))
-      throw std::invalid_argument(quoted + "the folder '" + parent.string() + "' does not exist");
-    return {AnimationFormat::PngSequence, folder};
+    try {
+      checkOutputFolder(folder, replace ? ExistingFolder::Replace : ExistingFolder::ReplaceIfEmpty);
+    } catch (const OutputTargetError& e) {
+      throw std::invalid_argument("--animation " + std::string(e.what()));
+    }
+    return {AnimationFormat::PngSequence, folder, replace};
   }
   if (lower(path.extension().string()) != ".ogv")
     throw std::invalid_argument(quoted + kAllowed);
-  const fs::path parent = path.has_parent_path() ? path.parent_path() : fs::path(".");
-  if (!fs::is_directory(parent, error))
-    throw std::invalid_argument(quoted + "the folder '" + parent.string() + "' does not exist");
-  return {AnimationFormat::OggTheora, path};
+  try {
+    resolveOutput(path); // a missing folder, a folder named like a video, ...
+  } catch (const OutputTargetError& e) {
+    throw std::invalid_argument("--animation " + std::string(e.what()));
+  }
+  return {AnimationFormat::OggTheora, path, replace};
 }
 
 int animationFrameRate(double dt, int step) {
@@ -121,7 +118,7 @@ int writeAnimation(OffscreenScene& scene, std::span<const int> frames,
   if (target.format == AnimationFormat::OggTheora)
     writeVideo(scene, frames, target.path, framesPerSecond);
   else
-    writePngSequence(scene, frames, target.path);
+    writePngSequence(scene, frames, target.path, target.replace);
   return static_cast<int>(frames.size());
 }
 

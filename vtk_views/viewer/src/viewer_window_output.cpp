@@ -6,7 +6,6 @@
 #include <vtkImageData.h>
 #include <vtkTextActor.h>
 
-#include "gaitscope_views/atomic_file.h"
 #include "gaitscope_views/detj_field_view.h"
 #include "gaitscope_views/gait_chart.h"
 #include "gaitscope_views/offscreen.h"
@@ -30,8 +29,7 @@ vtkSmartPointer<vtkImageData> ViewerWindow::Impl::capture() {
 fs::path ViewerWindow::Impl::saveScreenshot() {
   const std::string name = "gaitscope-" + std::to_string(state.currentFrame().frame) + ".png";
   const fs::path target = fs::absolute(options.screenshotFolder / name);
-  writeAtomically(target, ".png",
-                  [&](const fs::path& temporary) { writePngImage(capture(), temporary); });
+  writePngImage(capture(), target); // replaced only by a complete file (output_target.h)
   return target;
 }
 

@@ -45,6 +45,7 @@ struct Dashboard::Impl {
   double threshold = 0.0;
   int current = 0;
   int framesPerCycle = 1;
+  int walkFrames = 0; ///< shown after the slash in the header (minus one)
   std::unique_ptr<SkeletonView> skeleton;
   std::unique_ptr<GaitChart> chart;
   std::unique_ptr<DetJFieldView> detJ;
@@ -69,13 +70,13 @@ void Dashboard::Impl::updateText() {
     std::snprintf(
         text, sizeof text,
         "gaitscope   frame %d / %d   t = %.2f s   State 0 (rest / turn)   heading %.0f\xc2\xb0",
-        f.frame, static_cast<int>(frames.size()) - 1, f.time,
+        f.frame, walkFrames - 1, f.time,
         f.heading * 180.0 / 3.14159265358979323846);
   else
     std::snprintf(
         text, sizeof text,
         "gaitscope   frame %d / %d   t = %.2f s   State %d   cycle %d at %.1f %%   walking %s",
-        f.frame, static_cast<int>(frames.size()) - 1, f.time, f.state, f.cycle, f.cyclePercent,
+        f.frame, walkFrames - 1, f.time, f.state, f.cycle, f.cyclePercent,
         f.direction > 0 ? "+x" : "-x");
   headerText = text;
   headerLine->setText(text);
@@ -103,6 +104,7 @@ Dashboard::Dashboard(std::span<const FrameData> frames, const GaitModel& model)
     : impl_(std::make_unique<Impl>()) {
   Impl& d = *impl_;
   d.frames = frames;
+  d.walkFrames = static_cast<int>(frames.size());
   d.threshold = model.singularThreshold();
   d.skeleton = std::make_unique<SkeletonView>(frames, model);
   d.chart = std::make_unique<GaitChart>(frames, model);
@@ -173,6 +175,11 @@ void Dashboard::setSingularThreshold(double threshold) {
 
 void Dashboard::setDisplayMode(DisplayMode mode) {
   impl_->skeleton->setDisplayMode(mode);
+}
+
+void Dashboard::setWalkFrameCount(int frames) {
+  impl_->walkFrames = frames;
+  impl_->updateText();
 }
 
 SkeletonView& Dashboard::skeleton() const {

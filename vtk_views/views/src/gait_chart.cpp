@@ -1,5 +1,7 @@
 #include "gaitscope_views/gait_chart.h"
 
+#include "gaitscope_views/frame_choice.h"
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -217,16 +219,7 @@ void GaitChart::Impl::build(const GaitModel& model) {
 }
 
 int GaitChart::Impl::cycleToShow(int index) const {
-  const FrameData& frame = frames[static_cast<std::size_t>(index)];
-  if (frame.state != 0)
-    return frame.cycle;
-  for (std::size_t i = static_cast<std::size_t>(index); i < frames.size(); ++i)
-    if (frames[i].state != 0)
-      return frames[i].cycle;
-  for (std::size_t i = static_cast<std::size_t>(index) + 1; i-- > 0;)
-    if (frames[i].state != 0)
-      return frames[i].cycle;
-  return 0;
+  return chartCycleAt(frames, index); // shared with framesForPicture
 }
 
 void GaitChart::Impl::fillCycle(int showCycle) {

@@ -13,12 +13,15 @@
 #include <vtkPNGWriter.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
+#include <vtkUnsignedCharArray.h>
 #include <vtkWindowToImageFilter.h>
 
 #include "gaitscope_views/dashboard.h"
 #include "gaitscope_views/detj_field_view.h"
 #include "gaitscope_views/gait_chart.h"
+#include "gaitscope_views/output_target.h"
 #include "gaitscope_views/skeleton_view.h"
+#include "gaitscope_views/vtk_messages.h"
 #include "gaitscope_views/workspace_view.h"
 
 // The object factories that make vtkRenderWindow an OpenGL window and give text, charts
@@ -162,6 +165,11 @@ void OffscreenScene::setSingularThreshold(double threshold) {
     s.workspace->setSingularThreshold(threshold);
 }
 
+void OffscreenScene::setWalkFrameCount(int frames) {
+  if (impl_->dashboard)
+    impl_->dashboard->setWalkFrameCount(frames);
+}
+
 vtkSmartPointer<vtkImageData> captureWindow(vtkRenderWindow* window) {
   window->Render();
   vtkNew<vtkWindowToImageFilter> grab;
@@ -201,15 +209,22 @@ WorkspaceView* OffscreenScene::workspace() const {
   return impl_->dashboard ? &impl_->dashboard->workspace() : impl_->workspace.get();
 }
 
-void writePngImage(vtkImageData* image, const std::filesystem::path& path) {
+std::string encodePng(vtkImageData* image) {
+  VtkMessageCapture messages;
   vtkNew<vtkPNGWriter> writer;
-  writer->SetFileName(path.string().c_str());
+  writer->WriteToMemoryOn(); // written by writeOutputFile, whose writes are all checked
   writer->SetInputData(image);
   writer->Write();
-  std::error_code error;
-  if (writer->GetErrorCode() != 0 || !std::filesystem::exists(path, error) ||
-      std::filesystem::file_size(path, error) == 0)
-    throw std::runtime_error("cannot write PNG '" + path.string() + "'");
+  vtkUnsignedCharArray* bytes = writer->GetResult();
+  if (writer->GetErrorCode() != 0 || bytes == nullptr || bytes->GetNumberOfValues() == 0)
+    throw std::runtime_error("cannot encode the image as PNG" +
+                             (messages.last().empty() ? std::string() : ": " + messages.last()));
+  return std::string(reinterpret_cast<const char*>(bytes->GetPointer(0)),
+                     static_cast<std::size_t>(bytes->GetNumberOfValues()));
+}
+
+void writePngImage(vtkImageData* image, const std::filesystem::path& path) {
+  writeOutputFile(path, encodePng(image));
 }
 
 } // namespace gaitscope::views

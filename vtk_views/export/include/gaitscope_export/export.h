@@ -14,27 +14,25 @@
 #include <string>
 
 #include "gaitscope/parameters.h"
+#include "gaitscope_views/output_target.h"
 
 namespace gaitscope::views {
 
 /// The target folder cannot be used (it exists and --force was not given, it is not a
 /// folder, its parent does not exist). Nothing was written. A usage error.
-class ExportTargetError : public std::runtime_error {
-public:
-  using std::runtime_error::runtime_error;
-};
+using ExportTargetError = OutputTargetError;
 
 /// Writing failed part-way (I/O error, full disk, unwritable parent). The temporary folder
 /// was removed and an existing target left untouched. A run-time error.
-class ExportWriteError : public std::runtime_error {
-public:
-  using std::runtime_error::runtime_error;
-};
+using ExportWriteError = OutputWriteError;
 
 /// How to write an export.
 struct ExportOptions {
   bool ascii = false; ///< ASCII XML instead of zlib-compressed appended binary
   bool force = false; ///< replace an existing target folder
+  /// Write every `every`-th frame (0, every, 2·every, …) to the .pvd time series and its
+  /// frames/ and body/ files; angles.csv, gait.mot and trajectory.vtp keep every frame.
+  int every = 1;
   /// Called after each frame with (frames written, frames expected). May throw to abort
   /// the export (e.g. on Ctrl-C); the exception propagates after the clean-up.
   std::function<void(int framesWritten, int framesExpected)> progress;
@@ -43,13 +41,14 @@ struct ExportOptions {
 /// What an export wrote.
 struct ExportSummary {
   std::filesystem::path folder; ///< the final folder
-  int frames = 0;               ///< frames written (= expectedFrameCount(model))
+  int frames = 0;               ///< frames computed (= expectedFrameCount(model)), all in the CSV
+  int timeSteps = 0;            ///< frames in the .pvd time series (every `every`-th)
   std::string warning;          ///< non-fatal problem (a replaced folder that could not be deleted)
 };
 
 /// Runs the walk of `model` and writes the export folder `target` (see docs/export.md).
-/// Throws ExportTargetError before running when the target cannot be used, ExportWriteError
-/// on I/O failure, and lets ReachLostError and exceptions thrown by `options.progress`
+/// Throws std::invalid_argument when `options.every` < 1, ExportTargetError before running
+/// when the target cannot be used, ExportWriteError on I/O failure, and lets ReachLostError and exceptions thrown by `options.progress`
 /// through; in every error case no target and no temporary folder is left behind.
 ExportSummary exportWalk(const GaitModel& model, const std::filesystem::path& target,
                          const ExportOptions& options = {});

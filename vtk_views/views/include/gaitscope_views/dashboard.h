@@ -39,6 +39,9 @@ public:
   /// Changes the singular threshold of every view and readout.
   void setSingularThreshold(double threshold);
   void setDisplayMode(DisplayMode mode);
+  /// The walk's length for the header ("frame k / N−1") when the dashboard holds only the
+  /// first frames of a longer walk (framesForPicture); by default the number of frames held.
+  void setWalkFrameCount(int frames);
 
   SkeletonView& skeleton() const;
   GaitChart& chart() const;

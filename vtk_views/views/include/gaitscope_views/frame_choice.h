@@ -1,12 +1,16 @@
 #pragma once
 /// @file frame_choice.h
-/// Picking an interesting frame of a walk (for `render`, demos and tests).
+/// Picking an interesting frame of a walk (for `render`, demos and tests), and the frames a
+/// picture of it needs. The overloads taking a GaitModel run the walk only as far as they
+/// must and keep no more frames than they return, so their memory does not grow with
+/// `cycles`; each returns what its overload on the whole walk's frames returns.
 
 #include <optional>
 #include <span>
 #include <vector>
 
 #include "gaitscope/frame.h"
+#include "gaitscope/parameters.h"
 
 namespace gaitscope::views {
 
@@ -34,5 +38,26 @@ std::optional<int> frameAtCyclePercent(std::span<const FrameData> frames, double
 /// nullopt when that cycle has no walking frame.
 std::optional<int> frameAtCyclePercent(std::span<const FrameData> frames, int cycle,
                                        double percent);
+
+/// firstSingularEntryFrame of the model's whole walk, running it only up to that frame (or
+/// to the end when no knee enters the band while walking). Throws ReachLostError.
+std::optional<int> firstSingularEntryFrame(const GaitModel& model, double threshold);
+
+/// frameAtCyclePercent of the model's whole walk, running it only through its first walking
+/// cycle. Throws ReachLostError.
+std::optional<int> frameAtCyclePercent(const GaitModel& model, double percent);
+
+/// The cycle the gait chart shows at frame `index`: the frame's own cycle while walking; in
+/// State 0 the next walking frame's cycle, or the previous one's when the walk does not walk
+/// again; 0 when it never walks.
+int chartCycleAt(std::span<const FrameData> frames, int index);
+
+/// The frames every view needs to draw frames 0..`lastShown` exactly as it would with the
+/// whole walk's frames up to there: frame 0 through `lastShown`, and on through the last
+/// walking frame of the chart's cycle at `lastShown` (chartCycleAt), which the chart plots
+/// whole. Nothing later is computed. Throws std::out_of_range when `lastShown` is not a
+/// frame of the walk (0 … expectedFrameCount(model) − 1), ReachLostError when a leg loses
+/// reach before.
+std::vector<FrameData> framesForPicture(const GaitModel& model, int lastShown);
 
 } // namespace gaitscope::views

@@ -45,11 +45,12 @@ public:
   void setFrame(int index);
   void setDisplayMode(DisplayMode mode); ///< skeleton only; ignored by the other views
   void setSingularThreshold(double threshold);
+  /// The walk's length when `frames` are only its first frames (Dashboard::setWalkFrameCount).
+  void setWalkFrameCount(int frames);
 
   /// Renders and returns the pixels (RGB, width × height).
   vtkSmartPointer<vtkImageData> capture();
-  /// Renders and writes a PNG to `path` directly (callers wanting atomic output write to a
-  /// temporary name and rename). Throws std::runtime_error when the file cannot be written.
+  /// Renders and writes a PNG to `path` (writePngImage).
   void writePng(const std::filesystem::path& path);
 
   vtkRenderWindow* window() const;
@@ -65,7 +66,12 @@ private:
   std::unique_ptr<Impl> impl_;
 };
 
-/// Writes an RGB image as PNG; throws std::runtime_error on failure.
+/// The PNG file of an RGB image, in memory; throws std::runtime_error when VTK cannot encode it.
+std::string encodePng(vtkImageData* image);
+
+/// Writes an RGB image as PNG to `path` by the rules of output_target.h (a regular file is
+/// replaced only by a complete one, a device or FIFO is written directly). Throws
+/// std::runtime_error (encoding), OutputTargetError or OutputWriteError.
 void writePngImage(vtkImageData* image, const std::filesystem::path& path);
 
 /// Renders `window` and copies its back buffer as an RGB image (front-buffer reads under
