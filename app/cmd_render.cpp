@@ -20,11 +20,11 @@
 
 #include "commands.h"
 #include "gaitscope/walk.h"
+#include "gaitscope_viewer/viewer_animation.h"
 #include "gaitscope_views/frame_choice.h"
 #include "gaitscope_views/offscreen.h"
 #include "gaitscope_views/output_target.h"
 #include "gaitscope_views/view_options.h"
-#include "gaitscope_viewer/viewer_animation.h"
 
 namespace gaitscope::app {
 namespace {
@@ -128,8 +128,9 @@ views::DisplayMode parseMode(const std::string& text) {
 /// checking that keeping them fits in memory.
 std::vector<FrameData> walkFor(const GaitModel& model, int lastShown, const std::string& flag) {
   if (lastShown >= kMaxKeptFrames)
-    throw UsageError(flag + ": render keeps every frame up to the last one it shows; allowed: "
-                            "frames up to " +
+    throw UsageError(flag +
+                     ": render keeps every frame up to the last one it shows; allowed: "
+                     "frames up to " +
                      std::to_string(kMaxKeptFrames - 1) + " (asked for frame " +
                      std::to_string(lastShown) + ")");
   return views::framesForPicture(model, lastShown);
@@ -232,7 +233,8 @@ void runRender(const RenderOptions& options) {
       if (hasPngExtension(out) && options.out.back() != '/' && !fs::is_directory(out))
         throw UsageError("--out " + quoted(options.out) +
                          ": with --frames, --out names a folder of PNG files, not a .png file "
-                         "(write '" + options.out + "/' for a folder of that name)");
+                         "(write '" +
+                         options.out + "/' for a folder of that name)");
       views::checkOutputFolder(out, existing);
     } else {
       if (options.out.back() == '/' || fs::is_directory(out))
@@ -336,8 +338,9 @@ void registerRenderCommand(CLI::App& app) {
   command->add_option("--size", options->size, "WIDTHxHEIGHT in pixels (default 1280x720)");
   command->add_option("--mode", options->mode,
                       "Skeleton display mode: full|stick|legs (default full)");
-  command->add_flag("--force", options->force,
-                    "Replace a non-empty folder given to --frames (--out DIR/) or --animation DIR/");
+  command->add_flag(
+      "--force", options->force,
+      "Replace a non-empty folder given to --frames (--out DIR/) or --animation DIR/");
   command->callback([options] { runRender(*options); });
 }
 

@@ -15,11 +15,11 @@ namespace gaitscope::app {
 namespace {
 
 RuntimeFailure reachLost(const ReachLostError& e, bool replaced) {
-  return RuntimeFailure(std::string("the walk stopped: ") + e.what() +
-                        (replaced ? "; no CSV was written"
-                                  : "; the CSV written so far is incomplete") +
-                        ". Try a shorter step_length, or run 'gaitscope check' with the same "
-                        "configuration");
+  return RuntimeFailure(
+      std::string("the walk stopped: ") + e.what() +
+      (replaced ? "; no CSV was written" : "; the CSV written so far is incomplete") +
+      ". Try a shorter step_length, or run 'gaitscope check' with the same "
+      "configuration");
 }
 
 void writeCsv(const GaitModel& model, const std::string& path) {

@@ -166,9 +166,10 @@ void writeReadme(const std::filesystem::path& path, const GaitModel& model, int 
           (ascii ? "ASCII XML." : "binary XML, zlib-compressed appended data.") + "\n";
   if (every > 1) {
     const int steps = frames > 0 ? (frames - 1) / every + 1 : 0;
-    text += "Exported with --every " + std::to_string(every) + ": gait.pvd, frames/ and body/ hold " +
-            std::to_string(steps) + " of the " + std::to_string(frames) + " frames (frames 0, " +
-            std::to_string(every) + ", " + std::to_string(2 * every) +
+    text += "Exported with --every " + std::to_string(every) +
+            ": gait.pvd, frames/ and body/ hold " + std::to_string(steps) + " of the " +
+            std::to_string(frames) + " frames (frames 0, " + std::to_string(every) + ", " +
+            std::to_string(2 * every) +
             ", ...; file names carry the frame number);\nangles.csv, gait.mot and trajectory.vtp "
             "hold every frame.\n";
   }

@@ -70,8 +70,7 @@ void Dashboard::Impl::updateText() {
     std::snprintf(
         text, sizeof text,
         "gaitscope   frame %d / %d   t = %.2f s   State 0 (rest / turn)   heading %.0f\xc2\xb0",
-        f.frame, walkFrames - 1, f.time,
-        f.heading * 180.0 / 3.14159265358979323846);
+        f.frame, walkFrames - 1, f.time, f.heading * 180.0 / 3.14159265358979323846);
   else
     std::snprintf(
         text, sizeof text,

@@ -58,7 +58,8 @@ struct OutputFile::Impl {
       if (written < 0) {
         if (errno == EINTR)
           continue;
-        fail("cannot write", errno);
+        const int code = errno;
+        fail("cannot write", code);
       }
       data += written;
       size -= static_cast<std::size_t>(written);
@@ -79,11 +80,16 @@ struct OutputFile::Impl {
     std::string pattern = (folder / hidden).string();
     std::vector<char> buffer(pattern.begin(), pattern.end());
     buffer.push_back('\0');
-    descriptor = ::mkostemp(buffer.data(), O_CLOEXEC);
-    if (descriptor < 0)
-      fail("cannot create a file in " + quoted(folder), errno);
-    temporary = buffer.data();
-    cleanup.emplace(temporary, SignalCleanup::Kind::File);
+    {
+      DeferredSignals deferred; // no moment where the temporary exists unregistered
+      descriptor = ::mkostemp(buffer.data(), O_CLOEXEC);
+      if (descriptor < 0) {
+        const int code = errno;
+        fail("cannot create a file in " + quoted(folder), code);
+      }
+      temporary = buffer.data();
+      cleanup.emplace(temporary, SignalCleanup::Kind::File);
+    }
     replace = true;
     // mkstemp makes the file 0600: give it the old file's mode and owner (best effort), or
     // the mode a plain creat() would have.
@@ -107,13 +113,17 @@ OutputFile::OutputFile(const fs::path& name) : impl_(std::make_unique<Impl>()) {
     impl_->openTemporary(resolved.path);
   } else if (resolved.descriptor >= 0) {
     impl_->descriptor = ::fcntl(resolved.descriptor, F_DUPFD_CLOEXEC, 3);
-    if (impl_->descriptor < 0)
-      impl_->fail("cannot use descriptor " + std::to_string(resolved.descriptor), errno);
+    if (impl_->descriptor < 0) {
+      const int code = errno;
+      impl_->fail("cannot use descriptor " + std::to_string(resolved.descriptor), code);
+    }
   } else {
     // No O_CREAT: it exists (a device, FIFO or socket); a FIFO blocks until a reader opens it.
     impl_->descriptor = ::open(resolved.path.c_str(), O_WRONLY | O_NOCTTY | O_CLOEXEC);
-    if (impl_->descriptor < 0)
-      impl_->fail("cannot open", errno);
+    if (impl_->descriptor < 0) {
+      const int code = errno;
+      impl_->fail("cannot open", code);
+    }
   }
 }
 
@@ -130,8 +140,10 @@ OutputFile OutputFile::insideTemporaryFolder(const fs::path& path) {
   impl->sync = false;
   impl->descriptor =
       ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, output::newFileMode());
-  if (impl->descriptor < 0)
-    impl->fail("cannot create", errno);
+  if (impl->descriptor < 0) {
+    const int code = errno;
+    impl->fail("cannot create", code);
+  }
   return OutputFile(std::move(impl));
 }
 
@@ -162,8 +174,10 @@ void OutputFile::writeThrough(const std::function<void(const fs::path& name)>& w
   Impl& f = *impl_;
   f.flush();
   int ends[2];
-  if (::pipe2(ends, O_CLOEXEC) != 0)
-    f.fail("cannot create a pipe", errno);
+  if (::pipe2(ends, O_CLOEXEC) != 0) {
+    const int code = errno;
+    f.fail("cannot create a pipe", code);
+  }
   std::exception_ptr failure;
   // Drains the pipe into the file; after a failed write it keeps reading (and dropping) so
   // the writer never blocks, and the failure is reported once the writer is done.
@@ -176,9 +190,10 @@ void OutputFile::writeThrough(const std::function<void(const fs::path& name)>& w
       if (count < 0) {
         if (errno == EINTR)
           continue;
+        const int code = errno;
         if (!failure)
           failure = std::make_exception_ptr(
-              OutputWriteError(withReason(f.label + ": cannot read the pipe", errno)));
+              OutputWriteError(withReason(f.label + ": cannot read the pipe", code)));
         break;
       }
       if (!failure) {
@@ -207,15 +222,21 @@ void OutputFile::writeThrough(const std::function<void(const fs::path& name)>& w
 void OutputFile::commit() {
   Impl& f = *impl_;
   f.flush();
-  if (f.replace && f.sync && ::fsync(f.descriptor) != 0)
-    f.fail("cannot write", errno);
+  if (f.replace && f.sync && ::fsync(f.descriptor) != 0) {
+    const int code = errno;
+    f.fail("cannot write", code);
+  }
   const int descriptor = f.descriptor;
   f.descriptor = -1;
-  if (::close(descriptor) != 0 && errno != EINTR)
-    f.fail("cannot write", errno);
+  if (::close(descriptor) != 0 && errno != EINTR) {
+    const int code = errno;
+    f.fail("cannot write", code);
+  }
   if (f.replace) {
-    if (::rename(f.temporary.c_str(), f.target.c_str()) != 0)
-      f.fail("cannot rename the finished temporary " + quoted(f.temporary) + " onto it", errno);
+    if (::rename(f.temporary.c_str(), f.target.c_str()) != 0) {
+      const int code = errno;
+      f.fail("cannot rename the finished temporary " + quoted(f.temporary) + " onto it", code);
+    }
     f.temporary.clear();
     f.cleanup.reset();
   }

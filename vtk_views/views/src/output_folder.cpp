@@ -29,8 +29,11 @@ fs::path makeUniqueFolder(const fs::path& parent, const std::string& name, const
   std::string pattern = (parent / hidden).string();
   std::vector<char> buffer(pattern.begin(), pattern.end());
   buffer.push_back('\0');
-  if (::mkdtemp(buffer.data()) == nullptr)
-    throw OutputWriteError(withReason("cannot create a temporary folder in " + quoted(parent), errno));
+  if (::mkdtemp(buffer.data()) == nullptr) {
+    const int code = errno;
+    throw OutputWriteError(
+        withReason("cannot create a temporary folder in " + quoted(parent), code));
+  }
   return fs::path(buffer.data());
 }
 
@@ -103,8 +106,12 @@ OutputFolder::OutputFolder(const fs::path& target, ExistingFolder existing)
   d.target = normalisedTarget(target);
   d.existing = existing;
   d.resolved = checkedFolder(d.target, existing);
-  d.staging = makeUniqueFolder(output::folderOf(d.resolved), d.resolved.filename().string(), "tmp");
-  d.cleanup.emplace(d.staging, SignalCleanup::Kind::Folder);
+  {
+    DeferredSignals deferred; // no moment where the staging folder exists unregistered
+    d.staging =
+        makeUniqueFolder(output::folderOf(d.resolved), d.resolved.filename().string(), "tmp");
+    d.cleanup.emplace(d.staging, SignalCleanup::Kind::Folder);
+  }
   // mkdtemp makes the folder 0700; give it the mode a plain mkdir would have.
   const mode_t mask = ::umask(0);
   ::umask(mask);
@@ -150,8 +157,8 @@ std::string OutputFolder::commit() {
       if (::rename(d.resolved.c_str(), old.c_str()) != 0) {
         const int code = errno;
         fs::remove_all(old, error);
-        throw OutputWriteError(withReason("cannot move the existing " + quoted(d.target) + " aside",
-                                          code));
+        throw OutputWriteError(
+            withReason("cannot move the existing " + quoted(d.target) + " aside", code));
       }
     }
     if (const int code = renameNoReplace(d.staging, d.resolved); code != 0) {

@@ -137,8 +137,10 @@ ResolvedOutput resolveOutput(const fs::path& name) {
       if (onProcfs(current)) // e.g. /proc/1234/fd/1: opening it reaches that open file
         return {ResolvedOutput::Kind::Direct, current, -1};
       const auto next = output::linkTarget(current);
-      if (!next)
-        throw OutputWriteError(output::withReason(quoted(name) + ": cannot read the link", errno));
+      if (!next) {
+        const int code = errno;
+        throw OutputWriteError(output::withReason(quoted(name) + ": cannot read the link", code));
+      }
       current = *next;
       continue;
     }

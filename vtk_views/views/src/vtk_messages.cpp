@@ -19,7 +19,7 @@ public:
   static GaitscopeOutputWindow* New();
   vtkTypeMacro(GaitscopeOutputWindow, vtkOutputWindow)
 
-  void DisplayText(const char* text) override {
+      void DisplayText(const char* text) override {
     const std::string line = vtkMessageLine(text != nullptr ? text : "");
     if (line.empty())
       return;
@@ -52,8 +52,7 @@ std::string vtkMessageLine(const std::string& message) {
   // "vtkPNGWriter (0x55d0c1a2b3c0): " before the text.
   if (const auto open = text.find(" (0x"); open != std::string::npos) {
     const auto close = text.find("): ", open);
-    if (close != std::string::npos && text.find('\n') > close &&
-        text.find(' ') == open)
+    if (close != std::string::npos && text.find('\n') > close && text.find(' ') == open)
       text.erase(0, close + 3);
   }
   std::string line;

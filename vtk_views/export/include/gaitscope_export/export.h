@@ -48,8 +48,9 @@ struct ExportSummary {
 
 /// Runs the walk of `model` and writes the export folder `target` (see docs/export.md).
 /// Throws std::invalid_argument when `options.every` < 1, ExportTargetError before running
-/// when the target cannot be used, ExportWriteError on I/O failure, and lets ReachLostError and exceptions thrown by `options.progress`
-/// through; in every error case no target and no temporary folder is left behind.
+/// when the target cannot be used, ExportWriteError on I/O failure, and lets ReachLostError and
+/// exceptions thrown by `options.progress` through; in every error case no target and no temporary
+/// folder is left behind.
 ExportSummary exportWalk(const GaitModel& model, const std::filesystem::path& target,
                          const ExportOptions& options = {});
 
