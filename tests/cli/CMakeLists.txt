@@ -1,5 +1,5 @@
 # The gaitscope executable, run as a user would (exit codes, messages, output files).
 gaitscope_gtest(cli_test
-  SOURCES cli_commands_test.cpp cli_errors_test.cpp cli_presets_test.cpp
+  SOURCES cli_commands_test.cpp cli_errors_test.cpp cli_presets_test.cpp cli_output_test.cpp
   LIBS gaitscope_core nlohmann_json::nlohmann_json)
 add_dependencies(cli_test gaitscope)

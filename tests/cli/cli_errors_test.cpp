@@ -145,18 +145,27 @@ TEST_F(CliTest, CoreValidationListsEveryIssueOnItsOwnLine) {
   }
 }
 
-TEST_F(CliTest, UnwritableOutputExitsThreeAndCreatesNothing) {
+TEST_F(CliTest, AnUnusableOutputNameExitsTwoAnOsRefusalThreeAndNothingIsCreated) {
+  // The name as given cannot work (README, "Output conventions"): a usage error, exit 2.
   const CommandResult missingDirectory = run({"simulate", "--csv", "no/such/dir/out.csv"});
-  EXPECT_EQ(missingDirectory.exitCode, 3) << missingDirectory.err;
-  EXPECT_NE(missingDirectory.err.find("no/such/dir"), std::string::npos) << missingDirectory.err;
+  EXPECT_EQ(missingDirectory.exitCode, 2) << missingDirectory.err;
+  EXPECT_NE(missingDirectory.err.find("the folder 'no/such/dir' does not exist"),
+            std::string::npos)
+      << missingDirectory.err;
 
   writeText(file("plain"), "a file, not a directory\n");
   const CommandResult underAFile = run({"simulate", "--csv", "plain/out.csv"});
-  EXPECT_EQ(underAFile.exitCode, 3) << underAFile.err;
-  EXPECT_NE(underAFile.err.find("not a directory"), std::string::npos) << underAFile.err;
+  EXPECT_EQ(underAFile.exitCode, 2) << underAFile.err;
+  EXPECT_NE(underAFile.err.find("'plain' is not a folder"), std::string::npos) << underAFile.err;
 
   const CommandResult isADirectory = run({"simulate", "--csv", "."});
   EXPECT_EQ(isADirectory.exitCode, 2) << isADirectory.err;
+  EXPECT_NE(isADirectory.err.find("is a folder"), std::string::npos) << isADirectory.err;
+
+  // The OS refuses to create it (procfs takes no new entries, even from root): exit 3.
+  const CommandResult refused = run({"simulate", "--csv", "/proc/gaitscope-test.csv"});
+  EXPECT_EQ(refused.exitCode, 3) << refused.err;
+  EXPECT_NE(refused.err.find("cannot create a file in '/proc'"), std::string::npos) << refused.err;
   EXPECT_EQ(listFiles(), std::vector<std::string>{"plain"});
 }
 

@@ -1,6 +1,7 @@
 // `gaitscope export` as a user runs it: the folder appears whole or not at all, --force is
 // needed to replace one, --ascii writes ASCII, errors exit 2 (usage) or 3 (run time).
 #include <cmath>
+#include <csignal>
 #include <fstream>
 #include <string>
 
@@ -143,9 +144,10 @@ TEST_F(ExportCli, UnwritableParentIsARunTimeErrorAndCreatesNothing) {
 TEST_F(ExportCli, WriteFailurePartWayRemovesTheTemporaryFolder) {
   // A 16 KiB file-size limit (ulimit -f counts 512-byte blocks in dash and 1 KiB in bash:
   // both far below angles.csv) makes a write fail with EFBIG part-way through the walk,
-  // like a full disk; SIGXFSZ is ignored so the write returns the error.
+  // like a full disk. No `trap '' XFSZ`: gaitscope ignores SIGXFSZ itself, so the write
+  // returns the error instead of the signal killing the process.
   const CommandResult result =
-      runShell("cd " + shellQuote(parent_.string()) + " && trap '' XFSZ && ulimit -f 32 && " +
+      runShell("cd " + shellQuote(parent_.string()) + " && ulimit -f 32 && " +
                gaitscopeCommand() + " export --set cycles=1 --out walk");
   EXPECT_EQ(result.exitCode, 3) << result.err;
   EXPECT_NE(result.err.find("nothing was written"), std::string::npos) << result.err;
@@ -171,18 +173,39 @@ TEST_F(ExportCli, ExistingFileIsNeverReplaced) {
   EXPECT_EQ(listFolder(parent_), std::vector<std::string>{"walk"});
 }
 
-TEST_F(ExportCli, TerminationSignalAbortsCleanly) {
-  // A long walk, stopped after a moment with SIGTERM (SIGINT is ignored by background jobs
-  // of a non-interactive shell, and the export keeps an ignored signal ignored).
+class ExportSignal : public ExportCli, public ::testing::WithParamInterface<int> {};
+
+TEST_P(ExportSignal, AnInterruptRemovesTheTemporaryFolderAndEndsWithTheSignal) {
+  const int signal = GetParam();
+  // A long walk, signalled once the temporary folder exists. A background job of a
+  // non-interactive shell ignores SIGINT and SIGQUIT (gaitscope keeps an ignored signal
+  // ignored): env restores their default action first.
   const CommandResult result =
-      runShell("cd " + shellQuote(parent_.string()) + " && " + gaitscopeCommand() +
+      runShell("cd " + shellQuote(parent_.string()) + " && ulimit -c 0 && " +
+               "env --default-signal=INT,QUIT " + gaitscopeCommand() +
                " export --set cycles=2000 --out walk & pid=$!; "
-               // Signal only once the temporary folder exists (the handlers are installed by then).
-               "n=0; while [ -z \"$(ls -A)\" ] && [ $n -lt 400 ]; do sleep 0.05; n=$((n+1)); done; "
-               "sleep 0.3; kill -TERM $pid; wait $pid");
-  EXPECT_EQ(result.exitCode, 3) << result.err;
-  EXPECT_NE(result.err.find("interrupted"), std::string::npos) << result.err;
+               "n=0; while [ -z \"$(ls -A)\" ] && [ $n -lt 6000 ]; do sleep 0.01; n=$((n+1)); done; "
+               "sleep 0.2; kill -" +
+               std::to_string(signal) + " $pid; wait $pid");
+  EXPECT_EQ(result.exitCode, 128 + signal) << result.err;
+  EXPECT_NE(result.err.find("the unfinished output was removed"), std::string::npos) << result.err;
   EXPECT_TRUE(listFolder(parent_).empty());
+}
+
+INSTANTIATE_TEST_SUITE_P(Signals, ExportSignal,
+                         ::testing::Values(SIGINT, SIGTERM, SIGHUP, SIGQUIT),
+                         [](const auto& info) { return std::string(sigabbrev_np(info.param)); });
+
+TEST_F(ExportCli, ALinkToAFolderIsKeptAndTheFolderReplaced) {
+  fs::create_directory(parent_ / "real");
+  { std::ofstream(parent_ / "real" / "old.txt") << "old"; }
+  fs::create_symlink("real", parent_ / "walk");
+  const CommandResult result = exportTo("walk", std::string(kSmall) + " --force");
+  ASSERT_EQ(result.exitCode, 0) << result.err;
+  EXPECT_TRUE(fs::is_symlink(parent_ / "walk"));
+  EXPECT_FALSE(fs::exists(parent_ / "real" / "old.txt"));
+  EXPECT_TRUE(fs::is_regular_file(parent_ / "real" / "gait.pvd"));
+  EXPECT_EQ(listFolder(parent_), (std::vector<std::string>{"real", "walk"}));
 }
 
 TEST_F(ExportCli, ProgressBarIsDrawnOnATerminalOnly) {

@@ -84,6 +84,32 @@ protected:
     return result;
   }
 
+  /// Runs a /bin/sh script in directory(), with $GAITSCOPE naming the executable; its
+  /// standard output and error are captured like run()'s (stdin from /dev/null).
+  CommandResult runScript(const std::string& script) const {
+    const auto outPath = directory_ / ".stdout";
+    const auto errPath = directory_ / ".stderr";
+    std::string command = "cd ";
+    command.append(shellQuote(directory_.string()))
+        .append(" && GAITSCOPE=")
+        .append(shellQuote(GAITSCOPE_EXE))
+        .append(" && export GAITSCOPE && { ")
+        .append(script)
+        .append("\n} >")
+        .append(shellQuote(outPath.string()))
+        .append(" 2>")
+        .append(shellQuote(errPath.string()))
+        .append(" </dev/null");
+    const int status = std::system(command.c_str());
+    CommandResult result;
+    result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    result.out = readText(outPath);
+    result.err = readText(errPath);
+    std::filesystem::remove(outPath);
+    std::filesystem::remove(errPath);
+    return result;
+  }
+
   /// Names of the files in directory(), sorted.
   std::vector<std::string> listFiles() const {
     std::vector<std::string> names;

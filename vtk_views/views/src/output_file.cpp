@@ -40,6 +40,14 @@ struct OutputFile::Impl {
   ~Impl() {
     if (committed)
       return;
+    // Written directly (a pipe, standard output): what was computed before the failure is
+    // passed on rather than dropped, best effort.
+    for (std::size_t done = 0; !replace && descriptor >= 0 && done < buffer.size();) {
+      const ssize_t written = ::write(descriptor, buffer.data() + done, buffer.size() - done);
+      if (written <= 0 && errno != EINTR)
+        break;
+      done += written > 0 ? static_cast<std::size_t>(written) : 0;
+    }
     if (descriptor >= 0)
       ::close(descriptor);
     if (!temporary.empty())
