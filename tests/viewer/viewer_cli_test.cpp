@@ -1,6 +1,7 @@
 // `gaitscope view` and `gaitscope render --animation` through the real executable. The
 // video is checked through its own headers (Ogg pages, Theora identification header, last
 // granule position), not by bytes: vtkOggTheoraWriter's output differs run to run.
+#include <csignal>
 #include <cstdint>
 #include <cstdlib>
 #include <optional>
@@ -163,6 +164,58 @@ TEST_F(ViewerCli, AnimationRejectsBadValuesWithoutWritingAnything) {
   EXPECT_NE(result.err.find("not empty"), std::string::npos) << result.err;
   EXPECT_EQ(readText(file("full/keep.txt")), "mine");
 }
+
+TEST_F(ViewerCli, AnimationFolderIsReplacedWholeOnlyWithForce) {
+  requireDisplay();
+  std::filesystem::create_directory(file("full"));
+  writeText(file("full/keep.txt"), "mine");
+  const CommandResult result = run({"render", "--animation", "full/", "--view", "chart", "--size",
+                                    "96x64", "--frames", "0:10:5", "--force"});
+  ASSERT_EQ(result.exitCode, 0) << result.err;
+  EXPECT_FALSE(std::filesystem::exists(file("full/keep.txt")));
+  EXPECT_TRUE(std::filesystem::exists(file("full/frame_00002.png")));
+  EXPECT_EQ(listFiles(), std::vector<std::string>{"full"});
+}
+
+TEST_F(ViewerCli, AVideoWriteFailureIsReportedThoughTheVideoWriterDoesNotCheckIt) {
+  requireDisplay();
+  // vtkOggTheoraWriter ignores its own fwrite errors: its bytes go through a checked pipe.
+  writeText(file("walk.ogv"), "old");
+  const CommandResult result =
+      runScript("ulimit -f 8 && \"$GAITSCOPE\" render --animation walk.ogv --view chart "
+                "--size 160x120 --frames 0:60:1");
+  EXPECT_EQ(result.exitCode, 3) << result.err;
+  EXPECT_NE(result.err.find("--animation 'walk.ogv': cannot write: File too large"),
+            std::string::npos)
+      << result.err;
+  EXPECT_EQ(readText(file("walk.ogv")), "old");
+  EXPECT_EQ(listFiles(), std::vector<std::string>{"walk.ogv"});
+}
+
+class AnimationSignal : public ViewerCli, public ::testing::WithParamInterface<int> {};
+
+TEST_P(AnimationSignal, AnInterruptRemovesTheUnfinishedVideo) {
+  requireDisplay();
+  const int signal = GetParam();
+  writeText(file("walk.ogv"), "old");
+  const CommandResult result = runScript(
+      "ulimit -c 0\n"
+      "env --default-signal=INT,QUIT \"$GAITSCOPE\" render --animation walk.ogv --view chart "
+      "--size 160x120 &\n"
+      "pid=$!; n=0\n"
+      "until ls -A | grep -q '^\\.walk\\.ogv\\.tmp-'; do\n"
+      "  n=$((n+1)); [ $n -gt 6000 ] && break; sleep 0.01\n"
+      "done\n"
+      "kill -" +
+      std::to_string(signal) + " $pid; wait $pid");
+  EXPECT_EQ(result.exitCode, 128 + signal) << result.err;
+  EXPECT_EQ(readText(file("walk.ogv")), "old");
+  EXPECT_EQ(listFiles(), std::vector<std::string>{"walk.ogv"});
+}
+
+INSTANTIATE_TEST_SUITE_P(Signals, AnimationSignal,
+                         ::testing::Values(SIGINT, SIGTERM, SIGHUP, SIGQUIT),
+                         [](const auto& info) { return std::string(sigabbrev_np(info.param)); });
 
 } // namespace
 } // namespace gaitscope::testing

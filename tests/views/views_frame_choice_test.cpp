@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "gaitscope/walk.h"
+#include "gaitscope_views/dashboard.h"
 #include "gaitscope_views/frame_choice.h"
 
 namespace gaitscope::views {
@@ -94,6 +95,19 @@ TEST(FrameChoiceOnTheModel, AgreesWithTheChoiceOnTheWholeWalk) {
       EXPECT_EQ(frameAtCyclePercent(walk.model, percent), frameAtCyclePercent(all, percent))
           << percent;
   }
+}
+
+TEST(FramesForPicture, TheDashboardHeaderCountsTheWholeWalk) {
+  const GaitModel model{GaitParameters{}};
+  const std::vector<FrameData> prefix = framesForPicture(model, 10);
+  Dashboard dashboard(prefix, model);
+  dashboard.setFrame(10);
+  EXPECT_NE(dashboard.headerText().find("frame 10 / " + std::to_string(prefix.size() - 1)),
+            std::string::npos)
+      << dashboard.headerText();
+  dashboard.setWalkFrameCount(expectedFrameCount(model));
+  EXPECT_NE(dashboard.headerText().find("frame 10 / 324"), std::string::npos)
+      << dashboard.headerText();
 }
 
 } // namespace

@@ -1,9 +1,13 @@
 // `gaitscope render` as a user runs it: PNGs of the requested size (read back with
 // vtkPNGReader), numbered sequences, and clear exit-2 errors that leave no file behind.
 // Rendering cases need an X display (run under xvfb-run, as scripts/test does).
+#include <spawn.h>
+#include <sys/resource.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 
 #include <algorithm>
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
@@ -142,6 +146,156 @@ TEST_F(RenderCli, AnExistingTargetIsLeftAloneByAFailedRun) {
   EXPECT_EQ(result.exitCode, 2) << result.err;
   EXPECT_EQ(readText(file("keep.png")), "old");
 }
+
+TEST_F(RenderCli, FramesRefusesAPngNameAFileAndANonEmptyFolderUnlessForced) {
+  requireDisplay();
+  const std::vector<std::string> frames = {"render", "--view",   "skeleton", "--size",
+                                           "160x120", "--frames", "0:20:10",  "--out"};
+  const auto with = [&](std::vector<std::string> tail) {
+    std::vector<std::string> args = frames;
+    args.insert(args.end(), tail.begin(), tail.end());
+    return run(args);
+  };
+  // A new name that looks like a picture is a forgotten --frames, not a folder to create.
+  CommandResult result = with({"x.png"});
+  EXPECT_EQ(result.exitCode, 2) << result.err;
+  EXPECT_NE(result.err.find("not a .png file"), std::string::npos) << result.err;
+  EXPECT_EQ(listFiles(), std::vector<std::string>{});
+
+  writeText(file("picture.png"), "mine");
+  result = with({"picture.png", "--force"}); // a file is never replaced by a folder
+  EXPECT_EQ(result.exitCode, 2) << result.err;
+  EXPECT_EQ(readText(file("picture.png")), "mine");
+
+  std::filesystem::create_directory(file("seq"));
+  writeText(file("seq/keep.txt"), "mine");
+  result = with({"seq/"});
+  EXPECT_EQ(result.exitCode, 2) << result.err;
+  EXPECT_NE(result.err.find("not empty; pass --force"), std::string::npos) << result.err;
+  EXPECT_EQ(readText(file("seq/keep.txt")), "mine");
+
+  result = with({"seq/", "--force"}); // replaced whole: no old file mixed with new frames
+  ASSERT_EQ(result.exitCode, 0) << result.err;
+  std::vector<std::string> names;
+  for (const auto& entry : fs::directory_iterator(file("seq")))
+    names.push_back(entry.path().filename().string());
+  std::sort(names.begin(), names.end());
+  EXPECT_EQ(names, (std::vector<std::string>{"frame_000.png", "frame_010.png", "frame_020.png"}));
+  EXPECT_EQ(listFiles(), (std::vector<std::string>{"picture.png", "seq"})); // no temporaries
+
+  std::filesystem::create_directory(file("empty"));
+  EXPECT_EQ(with({"empty"}).exitCode, 0);
+  EXPECT_EQ(pngSize(file("empty/frame_020.png")), std::make_pair(160, 120));
+}
+
+TEST_F(RenderCli, APngFollowsTheOutputRules) {
+  requireDisplay();
+  const std::vector<std::string> small = {"render", "--view", "chart", "--size", "96x64", "--out"};
+  const auto to = [&](const std::string& out) {
+    std::vector<std::string> args = small;
+    args.push_back(out);
+    return run(args);
+  };
+  // A link is followed and kept.
+  std::filesystem::create_directory(file("real"));
+  writeText(file("real/picture.png"), "old");
+  std::filesystem::create_symlink("real/picture.png", file("link.png"));
+  ASSERT_EQ(to("link.png").exitCode, 0);
+  EXPECT_TRUE(std::filesystem::is_symlink(file("link.png")));
+  EXPECT_EQ(pngSize(file("real/picture.png")), std::make_pair(96, 64));
+  EXPECT_EQ(listFiles(), (std::vector<std::string>{"link.png", "real"}));
+
+  // A FIFO (named like a PNG) is streamed to its reader and stays a FIFO.
+  const CommandResult fifo = runScript("mkfifo live.png || exit 9\n"
+                                       "head -c 8 live.png > signature & reader=$!\n"
+                                       "\"$GAITSCOPE\" render --view chart --size 96x64 --out live.png\n"
+                                       "wait $reader");
+  EXPECT_EQ(fifo.exitCode, 0) << fifo.err;
+  EXPECT_EQ(readText(file("signature")), "\x89PNG\r\n\x1a\n");
+  struct stat status {};
+  ASSERT_EQ(::lstat(file("live.png").c_str(), &status), 0);
+  EXPECT_TRUE(S_ISFIFO(status.st_mode));
+
+  // A folder VTK cannot write into: one gaitscope line with the path and the OS reason.
+  const CommandResult refused = to("/proc/gaitscope-test.png");
+  EXPECT_EQ(refused.exitCode, 3) << refused.err;
+  EXPECT_EQ(splitLines(refused.err).size(), 1u) << refused.err;
+  EXPECT_EQ(refused.err.rfind("gaitscope: --out '/proc/gaitscope-test.png': ", 0), 0u)
+      << refused.err;
+  EXPECT_NE(refused.err.find("No such file or directory"), std::string::npos) << refused.err;
+  for (const char* noise : {"ERR|", "disk space", "vtk", "0x"})
+    EXPECT_EQ(refused.err.find(noise), std::string::npos) << noise << " in " << refused.err;
+
+  // A file-size limit: a clean error (SIGXFSZ is ignored), the old file kept.
+  writeText(file("keep.png"), "old");
+  const CommandResult limited = runScript(
+      "ulimit -f 1 && \"$GAITSCOPE\" render --view chart --size 400x300 --out keep.png");
+  EXPECT_EQ(limited.exitCode, 3) << limited.err;
+  EXPECT_NE(limited.err.find("File too large"), std::string::npos) << limited.err;
+  EXPECT_EQ(readText(file("keep.png")), "old");
+}
+
+/// Runs `gaitscope args...` in `folder` as a direct child and returns (exit code, max RSS in kB).
+std::pair<int, long> runMeasured(const fs::path& folder, const std::vector<std::string>& args) {
+  std::string command = "cd '" + folder.string() + "' && exec '" + GAITSCOPE_EXE + "'";
+  for (const std::string& arg : args)
+    command += " '" + arg + "'";
+  command += " >/dev/null 2>&1";
+  const char* argv[] = {"/bin/sh", "-c", command.c_str(), nullptr};
+  pid_t child = 0;
+  if (::posix_spawn(&child, "/bin/sh", nullptr, nullptr, const_cast<char**>(argv), environ) != 0)
+    return {-1, 0};
+  int status = 0;
+  struct rusage usage {};
+  ::wait4(child, &status, 0, &usage); // the shell execs gaitscope: its own peak
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, usage.ru_maxrss};
+}
+
+TEST_F(RenderCli, AnEarlyFrameOfAHugeWalkIsTheSamePictureInTheSameMemory) {
+  requireDisplay();
+  // The longest walk the configuration allows (10^8 frames) is never computed in full:
+  // the picture needs the frames up to the one shown and the cycle the chart plots.
+  for (const std::string view : {"skeleton", "chart", "detj", "workspace"}) {
+    SCOPED_TRACE(view);
+    const auto render = [&](const std::string& cycles, const std::string& out) {
+      return runMeasured(directory(), {"render", "--set", "cycles=" + cycles, "--view", view,
+                                       "--frame", "60", "--size", "320x240", "--out", out});
+    };
+    const auto [shortCode, shortRss] = render("3", "short.png");
+    const auto [hugeCode, hugeRss] = render("1000000", "huge.png");
+    ASSERT_EQ(shortCode, 0);
+    ASSERT_EQ(hugeCode, 0);
+    EXPECT_EQ(readText(file("huge.png")), readText(file("short.png"))); // identical pixels
+    EXPECT_LT(hugeRss, shortRss + 20 * 1024) << "kB: " << shortRss << " vs " << hugeRss;
+  }
+  // Beyond what render keeps in memory: a usage error naming the limit, before any work.
+  fs::remove(file("short.png"));
+  fs::remove(file("huge.png"));
+  expectUsageError({"render", "--set", "cycles=1000000", "--frame", "2000000", "--out", "x.png"},
+                   {"--frame", "'2000000'", "0..999999"});
+}
+
+class RenderSignal : public RenderCli, public ::testing::WithParamInterface<int> {};
+
+TEST_P(RenderSignal, AnInterruptDuringASequenceLeavesNothingBehind) {
+  requireDisplay();
+  const int signal = GetParam();
+  const CommandResult result = runScript(
+      "ulimit -c 0\n"
+      "env --default-signal=INT,QUIT \"$GAITSCOPE\" render --view chart --size 96x64 "
+      "--frames 0:324:1 --out seq/ &\n"
+      "pid=$!; n=0\n"
+      "until ls -A | grep -q '^\\.seq\\.tmp-'; do\n"
+      "  n=$((n+1)); [ $n -gt 6000 ] && break; sleep 0.01\n"
+      "done\n"
+      "kill -" +
+      std::to_string(signal) + " $pid; wait $pid");
+  EXPECT_EQ(result.exitCode, 128 + signal) << result.err;
+  EXPECT_EQ(listFiles(), std::vector<std::string>{});
+}
+
+INSTANTIATE_TEST_SUITE_P(Signals, RenderSignal, ::testing::Values(SIGINT, SIGTERM, SIGHUP, SIGQUIT),
+                         [](const auto& info) { return std::string(sigabbrev_np(info.param)); });
 
 } // namespace
 } // namespace gaitscope::testing
