@@ -34,7 +34,7 @@ using views::DisplayMode;
 using views::ViewKind;
 
 constexpr int kMinSide = 64, kMaxSide = 4096; // pixels
-// render keeps every frame up to the last one it shows (about 0.7 kB each with the views'
+// render keeps every frame up to the last one it shows (about 0.6 kB each with the views'
 // copies): beyond this the memory, not the walk, is the limit.
 constexpr int kMaxKeptFrames = 1'000'000;
 

@@ -149,8 +149,7 @@ TEST_F(CliTest, AnUnusableOutputNameExitsTwoAnOsRefusalThreeAndNothingIsCreated)
   // The name as given cannot work (README, "Output conventions"): a usage error, exit 2.
   const CommandResult missingDirectory = run({"simulate", "--csv", "no/such/dir/out.csv"});
   EXPECT_EQ(missingDirectory.exitCode, 2) << missingDirectory.err;
-  EXPECT_NE(missingDirectory.err.find("the folder 'no/such/dir' does not exist"),
-            std::string::npos)
+  EXPECT_NE(missingDirectory.err.find("the folder 'no/such/dir' does not exist"), std::string::npos)
       << missingDirectory.err;
 
   writeText(file("plain"), "a file, not a directory\n");

@@ -128,7 +128,7 @@ TEST_F(CliTest, AReachLostWhileStreamingSaysTheOutputIsIncomplete) {
   EXPECT_EQ(streamed.exitCode, 3);
   EXPECT_NE(streamed.err.find("incomplete"), std::string::npos) << streamed.err;
   const std::vector<std::string> rows = splitLines(streamed.out); // the rows so far, streamed
-  ASSERT_EQ(rows.size(), 1u + 24u) << streamed.out;              // header, frames 0..23
+  ASSERT_EQ(rows.size(), 1u + 24u) << streamed.out;               // header, frames 0..23
   EXPECT_EQ(rows.front(), csvHeader());
   const CommandResult toFile = run({"simulate", preset, "--csv", "walk.csv"});
   EXPECT_EQ(toFile.exitCode, 3);

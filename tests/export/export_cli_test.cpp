@@ -147,8 +147,8 @@ TEST_F(ExportCli, WriteFailurePartWayRemovesTheTemporaryFolder) {
   // like a full disk. No `trap '' XFSZ`: gaitscope ignores SIGXFSZ itself, so the write
   // returns the error instead of the signal killing the process.
   const CommandResult result =
-      runShell("cd " + shellQuote(parent_.string()) + " && ulimit -f 32 && " +
-               gaitscopeCommand() + " export --set cycles=1 --out walk");
+      runShell("cd " + shellQuote(parent_.string()) + " && ulimit -f 32 && " + gaitscopeCommand() +
+               " export --set cycles=1 --out walk");
   EXPECT_EQ(result.exitCode, 3) << result.err;
   EXPECT_NE(result.err.find("nothing was written"), std::string::npos) << result.err;
   EXPECT_TRUE(listFolder(parent_).empty());
@@ -180,20 +180,19 @@ TEST_P(ExportSignal, AnInterruptRemovesTheTemporaryFolderAndEndsWithTheSignal) {
   // A long walk, signalled once the temporary folder exists. A background job of a
   // non-interactive shell ignores SIGINT and SIGQUIT (gaitscope keeps an ignored signal
   // ignored): env restores their default action first.
-  const CommandResult result =
-      runShell("cd " + shellQuote(parent_.string()) + " && ulimit -c 0 && " +
-               "env --default-signal=INT,QUIT " + gaitscopeCommand() +
-               " export --set cycles=2000 --out walk & pid=$!; "
-               "n=0; while [ -z \"$(ls -A)\" ] && [ $n -lt 6000 ]; do sleep 0.01; n=$((n+1)); done; "
-               "sleep 0.2; kill -" +
-               std::to_string(signal) + " $pid; wait $pid");
+  const CommandResult result = runShell(
+      "cd " + shellQuote(parent_.string()) + " && ulimit -c 0 && " +
+      "env --default-signal=INT,QUIT " + gaitscopeCommand() +
+      " export --set cycles=2000 --out walk & pid=$!; "
+      "n=0; while [ -z \"$(ls -A)\" ] && [ $n -lt 6000 ]; do sleep 0.01; n=$((n+1)); done; "
+      "sleep 0.2; kill -" +
+      std::to_string(signal) + " $pid; wait $pid");
   EXPECT_EQ(result.exitCode, 128 + signal) << result.err;
   EXPECT_NE(result.err.find("the unfinished output was removed"), std::string::npos) << result.err;
   EXPECT_TRUE(listFolder(parent_).empty());
 }
 
-INSTANTIATE_TEST_SUITE_P(Signals, ExportSignal,
-                         ::testing::Values(SIGINT, SIGTERM, SIGHUP, SIGQUIT),
+INSTANTIATE_TEST_SUITE_P(Signals, ExportSignal, ::testing::Values(SIGINT, SIGTERM, SIGHUP, SIGQUIT),
                          [](const auto& info) { return std::string(sigabbrev_np(info.param)); });
 
 TEST_F(ExportCli, ALinkToAFolderIsKeptAndTheFolderReplaced) {

@@ -149,7 +149,7 @@ TEST_F(RenderCli, AnExistingTargetIsLeftAloneByAFailedRun) {
 
 TEST_F(RenderCli, FramesRefusesAPngNameAFileAndANonEmptyFolderUnlessForced) {
   requireDisplay();
-  const std::vector<std::string> frames = {"render", "--view",   "skeleton", "--size",
+  const std::vector<std::string> frames = {"render",  "--view",   "skeleton", "--size",
                                            "160x120", "--frames", "0:20:10",  "--out"};
   const auto with = [&](std::vector<std::string> tail) {
     std::vector<std::string> args = frames;
@@ -206,10 +206,11 @@ TEST_F(RenderCli, APngFollowsTheOutputRules) {
   EXPECT_EQ(listFiles(), (std::vector<std::string>{"link.png", "real"}));
 
   // A FIFO (named like a PNG) is streamed to its reader and stays a FIFO.
-  const CommandResult fifo = runScript("mkfifo live.png || exit 9\n"
-                                       "head -c 8 live.png > signature & reader=$!\n"
-                                       "\"$GAITSCOPE\" render --view chart --size 96x64 --out live.png\n"
-                                       "wait $reader");
+  const CommandResult fifo =
+      runScript("mkfifo live.png || exit 9\n"
+                "head -c 8 live.png > signature & reader=$!\n"
+                "\"$GAITSCOPE\" render --view chart --size 96x64 --out live.png\n"
+                "wait $reader");
   EXPECT_EQ(fifo.exitCode, 0) << fifo.err;
   EXPECT_EQ(readText(file("signature")), "\x89PNG\r\n\x1a\n");
   struct stat status {};
@@ -228,8 +229,8 @@ TEST_F(RenderCli, APngFollowsTheOutputRules) {
 
   // A file-size limit: a clean error (SIGXFSZ is ignored), the old file kept.
   writeText(file("keep.png"), "old");
-  const CommandResult limited = runScript(
-      "ulimit -f 1 && \"$GAITSCOPE\" render --view chart --size 400x300 --out keep.png");
+  const CommandResult limited =
+      runScript("ulimit -f 1 && \"$GAITSCOPE\" render --view chart --size 400x300 --out keep.png");
   EXPECT_EQ(limited.exitCode, 3) << limited.err;
   EXPECT_NE(limited.err.find("File too large"), std::string::npos) << limited.err;
   EXPECT_EQ(readText(file("keep.png")), "old");
@@ -280,16 +281,16 @@ class RenderSignal : public RenderCli, public ::testing::WithParamInterface<int>
 TEST_P(RenderSignal, AnInterruptDuringASequenceLeavesNothingBehind) {
   requireDisplay();
   const int signal = GetParam();
-  const CommandResult result = runScript(
-      "ulimit -c 0\n"
-      "env --default-signal=INT,QUIT \"$GAITSCOPE\" render --view chart --size 96x64 "
-      "--frames 0:324:1 --out seq/ &\n"
-      "pid=$!; n=0\n"
-      "until ls -A | grep -q '^\\.seq\\.tmp-'; do\n"
-      "  n=$((n+1)); [ $n -gt 6000 ] && break; sleep 0.01\n"
-      "done\n"
-      "kill -" +
-      std::to_string(signal) + " $pid; wait $pid");
+  const CommandResult result =
+      runScript("ulimit -c 0\n"
+                "env --default-signal=INT,QUIT \"$GAITSCOPE\" render --view chart --size 96x64 "
+                "--frames 0:324:1 --out seq/ &\n"
+                "pid=$!; n=0\n"
+                "until ls -A | grep -q '^\\.seq\\.tmp-'; do\n"
+                "  n=$((n+1)); [ $n -gt 6000 ] && break; sleep 0.01\n"
+                "done\n"
+                "kill -" +
+                std::to_string(signal) + " $pid; wait $pid");
   EXPECT_EQ(result.exitCode, 128 + signal) << result.err;
   EXPECT_EQ(listFiles(), std::vector<std::string>{});
 }
