@@ -100,9 +100,11 @@ TEST_F(CliTest, PaperCannotWalkIsWalkedByTheCorrectedSolverOnly) {
   EXPECT_EQ(run({"simulate", config, "--csv", "walk.csv"}).exitCode, 3);
   EXPECT_EQ(readText(file("walk.csv")), previous);
   EXPECT_EQ(listFiles(), std::vector<std::string>{"walk.csv"});
+  // Standard output is streamed: the rows before the failure are out, and the message says so.
   const CommandResult toStdout = run({"simulate", config, "--csv", "-"});
   EXPECT_EQ(toStdout.exitCode, 3) << toStdout.err;
-  EXPECT_EQ(toStdout.out, "");
+  EXPECT_NE(toStdout.err.find("the CSV written so far is incomplete"), std::string::npos)
+      << toStdout.err;
 }
 
 } // namespace

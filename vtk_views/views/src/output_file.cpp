@@ -81,6 +81,11 @@ struct OutputFile::Impl {
 
   void openTemporary(const fs::path& file) {
     target = file;
+    // A file the user may not write is not replaced behind their back (as `>` would fail).
+    if (::access(target.c_str(), F_OK) == 0 && ::access(target.c_str(), W_OK) != 0) {
+      const int code = errno;
+      fail("cannot write", code);
+    }
     const fs::path folder = output::folderOf(file);
     // Built with append(): GCC 12 warns falsely (-Wrestrict) on chains of operator+ here.
     std::string hidden = ".";
