@@ -168,9 +168,9 @@ void writeReadme(const std::filesystem::path& path, const GaitModel& model, int 
     const int steps = frames > 0 ? (frames - 1) / every + 1 : 0;
     text += "Exported with --every " + std::to_string(every) +
             ": gait.pvd, frames/ and body/ hold " + std::to_string(steps) + " of the " +
-            std::to_string(frames) + " frames (frames 0, " + std::to_string(every) + ", " +
+            std::to_string(frames) + " frames\n(frames 0, " + std::to_string(every) + ", " +
             std::to_string(2 * every) +
-            ", ...; file names carry the frame number);\nangles.csv, gait.mot and trajectory.vtp "
+            ", ...; file names carry the frame number); angles.csv, gait.mot\nand trajectory.vtp "
             "hold every frame.\n";
   }
   text += "\n";
