@@ -13,6 +13,7 @@
 #include "commands.h"
 #include "config_json.h"
 #include "config_schema.h"
+#include "suggestion.h"
 
 namespace gaitscope::app {
 namespace {
@@ -32,22 +33,6 @@ std::string lastSegment(std::string_view path) {
   return std::string(dot == std::string_view::npos ? path : path.substr(dot + 1));
 }
 
-std::size_t editDistance(std::string_view a, std::string_view b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j)
-    row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t above = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1] ? 1 : 0)});
-      diagonal = above;
-    }
-  }
-  return row[b.size()];
-}
-
 // The closest known path: the same name in another group (e.g. "c2" at the top level ->
 // "lean.c2"), else a near-miss at the same level (a third of the letters wrong at most).
 std::string closestKey(std::string_view group, std::string_view unknownPath) {
@@ -55,16 +40,8 @@ std::string closestKey(std::string_view group, std::string_view unknownPath) {
   for (const ConfigKey& key : configKeys())
     if (lastSegment(key.path) == name)
       return std::string(key.path);
-  std::string best;
-  std::size_t bestDistance = std::max<std::size_t>(1, name.size() / 3) + 1;
-  for (const std::string& child : config::childrenOf(group)) {
-    const std::size_t distance = editDistance(name, child);
-    if (distance < bestDistance) {
-      bestDistance = distance;
-      best = joinPath(group, child);
-    }
-  }
-  return best;
+  const std::string child = closestName(name, config::childrenOf(group));
+  return child.empty() ? child : joinPath(group, child);
 }
 
 [[noreturn]] void unknownKey(const std::string& source, std::string_view group,

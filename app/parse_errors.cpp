@@ -3,6 +3,8 @@
 // CLI11 puts first in it, then described from its own definition (name, type, help text).
 #include "parse_errors.h"
 
+#include "suggestion.h"
+
 #include <algorithm>
 #include <vector>
 
@@ -47,39 +49,16 @@ std::string optionList(const CLI::App& command) {
   return list;
 }
 
-std::size_t editDistance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j)
-    row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t above = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1] ? 1 : 0)});
-      diagonal = above;
-    }
-  }
-  return row[b.size()];
-}
-
 /// The command's option closest to a mistyped one (a third of the letters wrong at most).
 std::string closestOption(const CLI::App& command, const std::string& typed) {
-  const std::string name = typed.substr(0, typed.find('='));
-  std::string best;
-  std::size_t bestDistance = std::max<std::size_t>(2, name.size() / 3) + 1;
+  std::vector<std::string> candidates;
   for (const CLI::Option* option : command.get_options()) {
     if (option->get_positional() || option->get_group().empty())
       continue;
-    for (const std::string& candidate : option->get_lnames()) {
-      const std::size_t distance = editDistance(name, "--" + candidate);
-      if (distance < bestDistance) {
-        bestDistance = distance;
-        best = "--" + candidate;
-      }
-    }
+    for (const std::string& candidate : option->get_lnames())
+      candidates.push_back("--" + candidate);
   }
-  return best;
+  return closestName(typed.substr(0, typed.find('=')), candidates, 2);
 }
 
 /// "simulate" for a command, "gaitscope" at the top level.
