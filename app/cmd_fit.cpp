@@ -16,6 +16,7 @@
 #include "fit_search.h"
 #include "gaitscope/normative.h"
 #include "gaitscope/realism.h"
+#include "gaitscope_views/output_target.h"
 #include "realism_options.h"
 
 namespace gaitscope::app {
@@ -51,20 +52,18 @@ void printRow(std::ostream& out, const std::string& label, const std::string& be
   out << line << "\n";
 }
 
-/// The output file: a .json file in a folder that exists; checked before the search.
+/// The output: a FILE.json that the output rules accept (README, "Output conventions"),
+/// checked before the search.
 void checkOutput(const std::string& text) {
   if (text.empty())
     throw UsageError("--out FITTED.json is required (where the fitted configuration goes)");
-  const fs::path out(text);
-  std::error_code error;
-  if (fs::is_directory(out, error) || text.back() == '/')
-    throw UsageError("--out " + quoted(text) + ": is a folder; give a FILE.json");
-  if (out.extension() != ".json")
+  if (fs::path(text).extension() != ".json" && text.back() != '/')
     throw UsageError("--out " + quoted(text) + ": expected a file name ending in .json");
-  const fs::path parent = out.parent_path().empty() ? fs::path(".") : out.parent_path();
-  if (!fs::is_directory(parent, error))
-    throw UsageError("--out " + quoted(text) + ": the folder " + quoted(parent.string()) +
-                     " does not exist");
+  try {
+    views::resolveOutput(text);
+  } catch (...) {
+    rethrowOutputError("--out");
+  }
 }
 
 void printReport(std::ostream& out, const FitResult& fit, const std::vector<FitKey>& keys,
@@ -118,7 +117,11 @@ void runFit(const FitOptions& options) {
   settings.referenceClass = options.reference;
   settings.maxEvaluations = options.maxEvaluations;
   const FitResult fit = fitWalk(start.parameters(), keys, reference, settings);
-  writeConfiguration(options.out, fit.best);
+  try {
+    writeConfiguration(options.out, fit.best);
+  } catch (...) {
+    rethrowOutputError("--out");
+  }
   printReport(std::cout, fit, keys, options.reference, options.out);
 }
 

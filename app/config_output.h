@@ -14,8 +14,9 @@ namespace gaitscope::app {
 /// in their shortest round-trip form.
 nlohmann::ordered_json configurationJson(const GaitParameters& parameters);
 
-/// Writes configurationJson(parameters) to `target` atomically (a temporary beside it,
-/// renamed). Throws RuntimeFailure naming the file when it cannot be written.
+/// Writes configurationJson(parameters) to `target` by the output rules (README, "Output
+/// conventions": a file is replaced only by a complete one). Throws views::OutputTargetError
+/// or views::OutputWriteError.
 void writeConfiguration(const std::filesystem::path& target, const GaitParameters& parameters);
 
 } // namespace gaitscope::app

@@ -8,7 +8,6 @@
 
 #include "commands.h"
 #include "gaitscope/metric_table.h"
-#include "gaitscope/metrics.h"
 
 namespace gaitscope::app {
 namespace {
@@ -44,11 +43,12 @@ NormativeReference loadReference(const std::string& referenceClass) {
   return reference;
 }
 
-RealismReport analyseRealism(const GaitModel& model, std::span<const FrameData> frames,
-                             const std::string& referenceClass) {
+RealismReport analyseRealism(const GaitModel& model, const std::string& referenceClass) {
   const NormativeReference reference = loadReference(referenceClass);
-  return computeRealism(reference, frames, computeMetrics(model, frames).speed, model.legLength(),
-                        referenceClass);
+  CheckOptions options;
+  options.reference = &reference;
+  options.referenceClass = referenceClass;
+  return std::move(*checkWalk(model, options).realism);
 }
 
 void checkMaxGps(double degrees) {

@@ -24,10 +24,10 @@ void addReferenceOption(CLI::App& command, std::string& referenceClass);
 /// the data cannot be read.
 NormativeReference loadReference(const std::string& referenceClass);
 
-/// The realism analysis of a stored walk against the shipped data (the class named, or the
-/// nearest by speed), for the normative chart. Throws like loadReference.
-RealismReport analyseRealism(const GaitModel& model, std::span<const FrameData> frames,
-                             const std::string& referenceClass);
+/// The realism analysis of the whole walk against the shipped data (the class named, or the
+/// nearest by speed), streamed as check runs it (constant memory), for the normative chart.
+/// Throws like loadReference.
+RealismReport analyseRealism(const GaitModel& model, const std::string& referenceClass);
 
 /// Checks a --max-gps value: a finite number ≥ 0 (degrees). Throws UsageError.
 void checkMaxGps(double degrees);

@@ -74,6 +74,25 @@ TEST(NormativeChart, CursorIsTheFramesPlaceInTheLegsOwnStride) {
   }
 }
 
+// A render keeps only the frames its picture needs: in a stride that closes after them the
+// cursor uses the walk's mean stride duration, the same place in this periodic walk.
+TEST(NormativeChart, CursorInAStrideThatClosesAfterTheFrames) {
+  const DefaultWalk& walk = defaultWalk();
+  NormativeChart full(walk.frames, defaultRealism());
+  const std::span<const FrameData> prefix(walk.frames.data(), 120); // ends mid-stride
+  NormativeChart partial(prefix, defaultRealism());
+  int compared = 0;
+  for (int k = 36; k < 120; ++k) {
+    full.setFrame(k);
+    partial.setFrame(k);
+    ASSERT_TRUE(full.cursorPercent()) << k;
+    ASSERT_TRUE(partial.cursorPercent()) << k;
+    EXPECT_NEAR(*partial.cursorPercent(), *full.cursorPercent(), 1e-9) << k;
+    ++compared;
+  }
+  EXPECT_EQ(compared, 84);
+}
+
 TEST(NormativeChart, LegendNamesTheGvsAndTheReferenceAndMarksBothFootOffs) {
   const RealismReport& report = defaultRealism();
   NormativeChart chart(defaultWalk().frames, report);

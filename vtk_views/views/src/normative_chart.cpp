@@ -108,7 +108,8 @@ struct NormativeChart::Impl {
   Side leg = Side::Right;
   int current = 0;
   std::optional<double> cursor;
-  std::vector<Stride> strides; ///< the leg's complete strides, in order
+  std::vector<Stride> strides;    ///< the leg's complete strides in the frames, in order
+  std::vector<GaitEvent> strikes; ///< the leg's foot strikes in the frames, in order
   std::array<std::pair<double, double>, 2> ranges{};
   std::array<std::vector<std::string>, 2> legends;
 
@@ -135,6 +136,7 @@ struct NormativeChart::Impl {
   void readPlotAreas();
   void placeCursor();
   void update();
+  std::optional<double> inOpenStride(const FrameData& frame) const;
 };
 
 vtkPlot* NormativeChart::Impl::addLine(vtkChartXY* chart, vtkTable* table, const char* x,
@@ -249,9 +251,13 @@ void NormativeChart::Impl::buildPanel(NormativePanel panel, const PanelData& dat
 
 void NormativeChart::Impl::build() {
   const auto s = static_cast<std::size_t>(leg);
-  for (const Stride& stride : detectGaitEvents(frames).strides)
+  const GaitEventLog log = detectGaitEvents(frames);
+  for (const Stride& stride : log.strides)
     if (stride.side == leg)
       strides.push_back(stride);
+  for (const GaitEvent& event : log.events)
+    if (event.side == leg && event.type == GaitEventType::FootStrike)
+      strikes.push_back(event);
 
   renderer->SetBackground(1.0, 1.0, 1.0);
   contextActor->GetScene()->AddItem(matrix);
@@ -351,8 +357,28 @@ void NormativeChart::Impl::update() {
       for (const Stride& stride : strides)
         if (current == stride.nextStrikeFrame)
           cursor = at(stride);
+    if (!cursor)
+      cursor = inOpenStride(frame);
   }
   placeCursor();
+}
+
+std::optional<double> NormativeChart::Impl::inOpenStride(const FrameData& frame) const {
+  // The frames may end before the stride closes (a render keeps only the frames its
+  // picture needs): after the leg's last foot strike, with no stop or turn since, the
+  // place is the time since that strike over the walk's mean stride duration.
+  const double mean = report.events.legs[static_cast<std::size_t>(leg)].durationSeconds;
+  const GaitEvent* last = nullptr;
+  for (const GaitEvent& strike : strikes)
+    if (strike.frame <= current)
+      last = &strike;
+  if (!last || !(mean > 0.0))
+    return std::nullopt;
+  for (int k = last->frame; k <= current; ++k)
+    if (frames[static_cast<std::size_t>(k)].state == 0)
+      return std::nullopt;
+  const double percent = 100.0 * (frame.time - last->timeSeconds) / mean;
+  return percent <= 100.0 ? std::optional(percent) : std::nullopt;
 }
 
 NormativeChart::NormativeChart(std::span<const FrameData> frames, const RealismReport& report,

@@ -42,7 +42,9 @@ public:
 
   // Pipeline facts for tests.
   /// Where the current frame is in the leg's stride that contains it, % (0 at its foot
-  /// strike); nullopt outside the leg's complete strides (no cursor is drawn).
+  /// strike). When the frames end before that stride closes, the time since its foot strike
+  /// over the walk's mean stride duration (the report's). nullopt before the leg's first
+  /// foot strike, after a stop or turn, or beyond 100 % (no cursor is drawn).
   std::optional<double> cursorPercent() const;
   /// A panel's title: what is compared with what.
   std::string panelTitle(NormativePanel panel) const;
