@@ -17,39 +17,25 @@
 #include <vtkChartXY.h>
 #include <vtkContextActor.h>
 #include <vtkContextScene.h>
-#include <vtkDoubleArray.h>
 #include <vtkNew.h>
 #include <vtkPen.h>
-#include <vtkPlot.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper2D.h>
 #include <vtkProperty2D.h>
 #include <vtkRenderer.h>
-#include <vtkTable.h>
 #include <vtkTextActor.h>
-#include <vtkTextProperty.h>
 #include <vtkVector.h>
 
 #include "gaitscope/gait_events.h"
+#include "normative_panel.h"
 #include "view_support.h"
 #include "viewport_snapshot.h"
 
 namespace gaitscope::views {
 namespace {
 
-using detail::Rgb;
-
-constexpr Rgb kBandColour{0.84, 0.84, 0.84};      // ±1 SD, opaque light grey
-constexpr Rgb kReferenceColour{0.30, 0.30, 0.30}; // mean and foot off of the reference
-
-unsigned char byte(double channel) {
-  return static_cast<unsigned char>(std::lround(255.0 * std::clamp(channel, 0.0, 1.0)));
-}
-
-void setColour(vtkPlot* plot, const Rgb& rgb) {
-  plot->SetColor(byte(rgb[0]), byte(rgb[1]), byte(rgb[2]), 255);
-}
+constexpr detail::Rgb kReferenceMarkColour{0.30, 0.30, 0.30}; // the reference's foot off
 
 std::string degrees(double value) {
   if (!std::isfinite(value))
@@ -66,39 +52,6 @@ std::string percent(double value) {
   std::snprintf(text, sizeof text, "%.0f %%", value);
   return text;
 }
-
-vtkSmartPointer<vtkTable> makeTable(std::initializer_list<const char*> columns, vtkIdType rows) {
-  auto table = vtkSmartPointer<vtkTable>::New();
-  for (const char* name : columns) {
-    vtkNew<vtkDoubleArray> column;
-    column->SetName(name);
-    table->AddColumn(column);
-  }
-  table->SetNumberOfRows(rows);
-  return table;
-}
-
-void styleAxis(vtkAxis* axis, const std::string& title) {
-  axis->SetTitle(title);
-  axis->GetTitleProperties()->SetFontFamilyToArial();
-  axis->GetTitleProperties()->SetFontSize(11);
-  axis->GetTitleProperties()->BoldOff();
-  axis->GetLabelProperties()->SetFontFamilyToArial();
-  axis->GetLabelProperties()->SetFontSize(10);
-  axis->SetBehavior(vtkAxis::FIXED);
-}
-
-/// One panel's content: the model's curve, the reference mean and SD, and its labels.
-struct PanelData {
-  const CycleCurve* model;
-  const CycleCurve* mean;
-  const CycleCurve* sd;
-  std::string quantity;  ///< "thigh theta"
-  std::string reference; ///< what the reference curve is
-  std::string sdNote;    ///< what its SD is
-  double gvs;
-  std::string axisTitle;
-};
 
 } // namespace
 
@@ -117,7 +70,6 @@ struct NormativeChart::Impl {
   vtkNew<vtkContextActor> contextActor;
   vtkNew<vtkChartMatrix> matrix;
   std::array<vtkChartXY*, 2> charts{}; // indexed by NormativePanel
-  std::vector<vtkSmartPointer<vtkTable>> tables;
   vtkSmartPointer<vtkTextActor> title;
   vtkSmartPointer<vtkTextActor> note;
   std::unique_ptr<detail::ViewportSnapshot> snapshot;
@@ -127,130 +79,49 @@ struct NormativeChart::Impl {
   std::array<std::array<double, 4>, 2> plotAreas{};
 
   void build();
-  void buildPanel(NormativePanel panel, const PanelData& data);
-  vtkPlot* addLine(vtkChartXY* chart, vtkTable* table, const char* x, const char* y,
-                   const Rgb& colour, float width, int lineType, const std::string& label,
-                   NormativePanel panel);
-  void addFootOffMark(NormativePanel panel, double at, const Rgb& colour, int lineType,
-                      const std::string& label);
+  /// The content of a panel: the leg's curve against the reference, with both foot offs.
+  detail::PanelContent panelContent(NormativePanel panel) const;
   void readPlotAreas();
   void placeCursor();
   void update();
   std::optional<double> inOpenStride(const FrameData& frame) const;
 };
 
-vtkPlot* NormativeChart::Impl::addLine(vtkChartXY* chart, vtkTable* table, const char* x,
-                                       const char* y, const Rgb& colour, float width, int lineType,
-                                       const std::string& label, NormativePanel panel) {
-  vtkPlot* line = chart->AddPlot(vtkChart::LINE);
-  line->SetInputData(table, x, y);
-  setColour(line, colour);
-  line->SetWidth(width);
-  line->GetPen()->SetLineType(lineType);
-  line->SetLabel(label);
-  line->SetLegendVisibility(!label.empty());
-  if (!label.empty())
-    legends[static_cast<std::size_t>(panel)].push_back(label);
-  return line;
-}
-
-void NormativeChart::Impl::addFootOffMark(NormativePanel panel, double at, const Rgb& colour,
-                                          int lineType, const std::string& label) {
-  if (!std::isfinite(at))
-    return;
-  const auto p = static_cast<std::size_t>(panel);
-  auto table = makeTable({"x", "y"}, 2);
-  table->SetValue(0, 0, at);
-  table->SetValue(0, 1, ranges[p].first);
-  table->SetValue(1, 0, at);
-  table->SetValue(1, 1, ranges[p].second);
-  tables.push_back(table);
-  addLine(charts[p], table, "x", "y", colour, 1.5f, lineType, label, panel);
-}
-
-void NormativeChart::Impl::buildPanel(NormativePanel panel, const PanelData& data) {
-  const auto p = static_cast<std::size_t>(panel);
-  vtkChartXY* chart = charts[p];
-  const bool haveModel = report.strides(leg) > 0;
-
-  // y range: the curve and the band, with headroom above for the legend.
-  double low = 0.0, high = 0.0;
-  for (std::size_t k = 0; k < kOutputCycleSamples; ++k) {
-    low = std::min(low, (*data.mean)[k] - (*data.sd)[k]);
-    high = std::max(high, (*data.mean)[k] + (*data.sd)[k]);
-    if (haveModel) {
-      low = std::min(low, (*data.model)[k]);
-      high = std::max(high, (*data.model)[k]);
-    }
-  }
-  const double yMin = 10.0 * std::floor(low / 10.0);
-  const double yMax = 10.0 * std::ceil((high + 0.7 * (high - yMin)) / 10.0);
-  ranges[p] = {yMin, yMax};
-
-  auto table = makeTable({"percent", "model", "mean", "low", "high"},
-                         static_cast<vtkIdType>(kOutputCycleSamples));
-  for (std::size_t k = 0; k < kOutputCycleSamples; ++k) {
-    const auto row = static_cast<vtkIdType>(k);
-    table->SetValue(row, 0, static_cast<double>(k));
-    table->SetValue(row, 1, (*data.model)[k]);
-    table->SetValue(row, 2, (*data.mean)[k]);
-    table->SetValue(row, 3, (*data.mean)[k] - (*data.sd)[k]);
-    table->SetValue(row, 4, (*data.mean)[k] + (*data.sd)[k]);
-  }
-  tables.push_back(table);
-
-  chart->SetAutoAxes(false);
-  chart->SetShowLegend(true);
-  vtkChartLegend* legend = chart->GetLegend();
-  // Where the curves leave room: the thigh is low mid-cycle, the knee early in stance.
-  legend->SetHorizontalAlignment(panel == NormativePanel::Thigh ? vtkChartLegend::CENTER
-                                                                : vtkChartLegend::LEFT);
-  legend->SetVerticalAlignment(vtkChartLegend::TOP);
-  legend->GetLabelProperties()->SetFontFamilyToArial();
-  legend->GetLabelProperties()->SetFontSize(10);
-  legend->SetInline(true);
-  vtkAxis* bottom = chart->GetAxis(vtkAxis::BOTTOM);
-  styleAxis(bottom,
-            panel == NormativePanel::Knee ? "gait cycle (%), foot strike to foot strike" : "");
-  bottom->SetRange(0.0, 100.0);
-  bottom->SetNumberOfTicks(11);
-  // The panel's title says what is compared (and that the thigh's SD is a stand-in).
-  chart->SetTitle(data.quantity + " vs " + data.reference + data.sdNote);
-  chart->GetTitleProperties()->SetFontFamilyToArial();
-  chart->GetTitleProperties()->SetFontSize(10);
-  chart->GetTitleProperties()->BoldOff();
-  vtkAxis* left = chart->GetAxis(vtkAxis::LEFT);
-  styleAxis(left, data.axisTitle);
-  left->SetRange(yMin, yMax);
-
-  // The band first, so everything else is drawn over it.
-  vtkPlot* band = chart->AddPlot(vtkChart::AREA);
-  band->SetInputData(table, "percent", "low");
-  band->SetInputArray(2, "high");
-  setColour(band, kBandColour);
-  band->GetPen()->SetLineType(vtkPen::NO_PEN);
-  // The band is named with the mean (one legend row for both, as gait reports do).
-  band->SetLegendVisibility(false);
-
+detail::PanelContent NormativeChart::Impl::panelContent(NormativePanel panel) const {
+  const auto s = static_cast<std::size_t>(leg);
+  const NormalisedCycle& c = report.cycle;
+  const bool thigh = panel == NormativePanel::Thigh;
   const std::string className = "\"" + report.referenceClass + "\"";
-  addLine(chart, table, "percent", "mean", kReferenceColour, 1.5f, vtkPen::DASH_LINE,
-          className + " mean \xc2\xb1" + std::string("1 SD"), panel);
-  if (haveModel)
-    addLine(chart, table, "percent", "model", detail::legColour(leg), 2.5f, vtkPen::SOLID_LINE,
-            std::string(detail::legName(leg)) + " " + data.quantity + ", GVS " + degrees(data.gvs),
-            panel);
-  // Foot off: named in the knee panel's legend, drawn in both.
-  const bool named = panel == NormativePanel::Knee;
-  addFootOffMark(panel, report.footOffPercent(leg), detail::legColour(leg), vtkPen::DOT_LINE,
-                 named ? std::string(detail::legName(leg)) + " foot off " +
-                             percent(report.footOffPercent(leg))
-                       : "");
-  addFootOffMark(panel, report.referenceFootOffPercent, kReferenceColour, vtkPen::DASH_DOT_LINE,
-                 named ? className + " foot off " + percent(report.referenceFootOffPercent) : "");
+  const std::string quantity = thigh ? "thigh theta" : "knee zeta";
+  detail::PanelContent content;
+  if (report.strides(leg) > 0)
+    content.model = thigh ? &c.thighDeg[s] : &c.kneeDeg[s];
+  content.mean = thigh ? &c.referenceThighMeanDeg : &c.referenceKneeMeanDeg;
+  content.sd = thigh ? &c.referenceThighSdDeg : &c.referenceKneeSdDeg;
+  content.modelColour = detail::legColour(leg);
+  content.modelLabel = std::string(detail::legName(leg)) + " " + quantity + ", GVS " +
+                       degrees(thigh ? report.scores.gvsThighDeg[s] : report.scores.gvsKneeDeg[s]);
+  content.meanLabel = className + " mean \xc2\xb1" + std::string("1 SD");
+  // The panel's title says what is compared (and that the thigh's SD is a stand-in).
+  content.title = thigh ? quantity + " vs hip flexion - pelvic tilt (band: hip flexion SD, a "
+                                     "stand-in)"
+                        : quantity + " vs knee flexion";
+  content.xTitle = thigh ? "" : "gait cycle (%), foot strike to foot strike";
+  content.yTitle = thigh ? "thigh (deg)" : "knee (deg)";
+  // Where the curves leave room: the thigh is low mid-cycle, the knee early in stance.
+  content.legendAlignment = thigh ? vtkChartLegend::CENTER : vtkChartLegend::LEFT;
+  // Foot off: drawn in both panels, named in the knee panel's legend.
+  const double own = report.footOffPercent(leg);
+  content.marks.push_back(
+      {own, detail::legColour(leg), vtkPen::DOT_LINE,
+       thigh ? "" : std::string(detail::legName(leg)) + " foot off " + percent(own)});
+  content.marks.push_back(
+      {report.referenceFootOffPercent, kReferenceMarkColour, vtkPen::DASH_DOT_LINE,
+       thigh ? "" : className + " foot off " + percent(report.referenceFootOffPercent)});
+  return content;
 }
 
 void NormativeChart::Impl::build() {
-  const auto s = static_cast<std::size_t>(leg);
   const GaitEventLog log = detectGaitEvents(frames);
   for (const Stride& stride : log.strides)
     if (stride.side == leg)
@@ -271,14 +142,12 @@ void NormativeChart::Impl::build() {
   charts[static_cast<std::size_t>(NormativePanel::Thigh)] =
       vtkChartXY::SafeDownCast(matrix->GetChart(vtkVector2i(0, 1)));
 
-  const NormalisedCycle& c = report.cycle;
-  buildPanel(NormativePanel::Thigh,
-             {&c.thighDeg[s], &c.referenceThighMeanDeg, &c.referenceThighSdDeg, "thigh theta",
-              "hip flexion - pelvic tilt", " (band: hip flexion SD, a stand-in)",
-              report.scores.gvsThighDeg[s], "thigh (deg)"});
-  buildPanel(NormativePanel::Knee,
-             {&c.kneeDeg[s], &c.referenceKneeMeanDeg, &c.referenceKneeSdDeg, "knee zeta",
-              "knee flexion", "", report.scores.gvsKneeDeg[s], "knee (deg)"});
+  for (const NormativePanel panel : {NormativePanel::Thigh, NormativePanel::Knee}) {
+    const auto p = static_cast<std::size_t>(panel);
+    const detail::PanelLayout layout = detail::fillNormativePanel(charts[p], panelContent(panel));
+    ranges[p] = layout.range;
+    legends[p] = layout.legend;
+  }
 
   char heading[200];
   std::snprintf(heading, sizeof heading, "Normative: %s leg vs \"%s\", sagittal GPS %s",
