@@ -18,7 +18,7 @@ find_package(CLI11 REQUIRED)
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonColor
   FiltersCore FiltersGeneral FiltersSources FiltersModeling FiltersGeometry
-  ImagingCore IOImage IOXML IOMovie IOOggTheora
+  ImagingCore IOImage IOXML IOParallelXML IOMovie IOOggTheora ParallelCore
   RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation RenderingContext2D
   RenderingContextOpenGL2 ChartsCore ViewsContext2D InteractionStyle InteractionWidgets
   TestingRendering)

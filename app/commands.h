@@ -33,6 +33,11 @@ public:
 /// Thrown by `check` after printing, to exit with code 1.
 struct CheckFailed {};
 
+/// Exit with `code` without printing: an MPI rank other than 0 whose failure rank 0 reports.
+struct QuietExit {
+  int code = kExitRuntime;
+};
+
 /// `[CONFIG] [--set key=value]…`, shared by every command that runs a walk.
 struct ConfigOptions {
   std::string configPath;        ///< empty: the built-in defaults (= data/default.json)
@@ -43,11 +48,19 @@ void addConfigOptions(CLI::App& command, ConfigOptions& options);
 /// Reads the configuration file and the --set overrides into parameters and validates
 /// them. Throws UsageError naming the key, the value and what is allowed.
 GaitModel loadModel(const ConfigOptions& options);
+/// The same parameters without the validation (types are checked; ranges and feasibility
+/// are not): the base of an atlas, whose cells are validated one by one.
+GaitParameters loadParameters(const ConfigOptions& options);
+/// True when CONFIG or a --set was given.
+inline bool hasConfiguration(const ConfigOptions& options) {
+  return !options.configPath.empty() || !options.sets.empty();
+}
 
 void registerSimulateCommand(CLI::App& app);
 void registerCheckCommand(CLI::App& app);
 void registerRenderCommand(CLI::App& app);
 void registerExportCommand(CLI::App& app);
 void registerViewCommand(CLI::App& app);
+void registerAtlasCommand(CLI::App& app);
 
 } // namespace gaitscope::app

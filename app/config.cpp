@@ -213,12 +213,17 @@ void addConfigOptions(CLI::App& command, ConfigOptions& options) {
       ->allow_extra_args(false);
 }
 
-GaitModel loadModel(const ConfigOptions& options) {
+GaitParameters loadParameters(const ConfigOptions& options) {
   GaitParameters parameters;
   if (!options.configPath.empty())
     applyConfigFile(options.configPath, parameters);
   for (const std::string& setting : options.sets)
     applySetting(setting, parameters);
+  return parameters;
+}
+
+GaitModel loadModel(const ConfigOptions& options) {
+  const GaitParameters parameters = loadParameters(options);
   try {
     return GaitModel(parameters);
   } catch (const ParameterError& e) {

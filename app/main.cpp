@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   registerRenderCommand(app);
   registerExportCommand(app);
   registerViewCommand(app);
+  registerAtlasCommand(app);
 
   // CLI11 would report "A subcommand is required" for a mistyped command: name it instead.
   std::string commands;
@@ -54,6 +55,8 @@ int main(int argc, char** argv) {
     return kExitRuntime;
   } catch (const CheckFailed&) {
     return kExitCheckFailed;
+  } catch (const QuietExit& exit) {
+    return exit.code;
   } catch (const std::exception& e) {
     std::cerr << "gaitscope: error: " << e.what() << "\n";
     return kExitRuntime;

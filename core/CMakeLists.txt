@@ -8,6 +8,10 @@ add_library(gaitscope_core STATIC
   src/body.cpp
   src/metrics.cpp
   src/csv.cpp
+  src/atlas_grid.cpp
+  src/atlas_cell.cpp
+  src/atlas_table.cpp
+  src/atlas_vocabulary.cpp
 )
 target_include_directories(gaitscope_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

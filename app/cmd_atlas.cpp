@@ -1,0 +1,164 @@
+// `gaitscope atlas [CONFIG] [--set key=value]... --sweep KEY=MIN:MAX:COUNT [--sweep ...]
+// --out DIR [--force] [--threads N] [--quiet]`: the parameter atlas (docs/atlas.md). The
+// work is done by gaitscope::views::writeAtlas; this file parses the flags, maps errors to
+// exit codes, draws the progress bar and turns Ctrl-C into a clean abort. Under mpirun
+// every rank runs this; only rank 0 prints (a rank's own failure is printed by that rank).
+#include <unistd.h>
+
+#include <charconv>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "commands.h"
+#include "gaitscope/atlas.h"
+#include "gaitscope_atlas/atlas.h"
+#include "gaitscope_atlas/process_group.h"
+#include "gaitscope_export/export.h"
+#include "terminal_progress.h"
+
+namespace gaitscope::app {
+namespace {
+
+constexpr int kMaxThreads = 1024;
+
+struct AtlasCommandOptions {
+  ConfigOptions config;
+  std::vector<std::string> sweeps;
+  std::string out;
+  bool force = false;
+  std::optional<std::string> threads;
+  bool quiet = false;
+};
+
+int parseThreads(const std::optional<std::string>& text) {
+  if (!text)
+    return 0;
+  int value = 0;
+  const auto [end, error] = std::from_chars(text->data(), text->data() + text->size(), value);
+  if (text->empty() || error != std::errc() || end != text->data() + text->size() || value < 1 ||
+      value > kMaxThreads)
+    throw UsageError("--threads '" + *text + "': expected an integer from 1 to " +
+                     std::to_string(kMaxThreads) + " (threads per process; default: every core)");
+  return value;
+}
+
+std::string shapeOf(const AtlasGrid& grid) {
+  std::string shape;
+  for (const SweepAxis& axis : grid.axes())
+    shape += (shape.empty() ? "" : " x ") + std::to_string(axis.count) + " " + axis.key;
+  return shape;
+}
+
+void runAtlas(const AtlasCommandOptions& options, const views::ProcessGroup& group) {
+  // 1. Everything that needs no computation, identical on every rank.
+  const int threads = parseThreads(options.threads);
+  if (options.out.empty())
+    throw UsageError("--out: the folder name is empty; use --out DIR");
+  std::optional<AtlasGrid> grid;
+  try {
+    grid.emplace(loadParameters(options.config), parseSweeps(options.sweeps));
+  } catch (const AtlasUsageError& e) {
+    throw UsageError(e.what());
+  }
+
+  // 2. The cells, then the files.
+  const bool root = group.rank() == 0;
+  InterruptGuard interrupts;
+  views::AtlasOptions atlasOptions;
+  atlasOptions.threads = threads;
+  atlasOptions.force = options.force;
+  atlasOptions.group = &group;
+  views::AtlasSummary summary;
+  {
+    ProgressBar progress(group.size() > 1 ? "atlas (rank 0)" : "atlas", "cells",
+                         root && !options.quiet && ::isatty(STDERR_FILENO) == 1);
+    atlasOptions.progress = [&progress](std::int64_t done, std::int64_t total) {
+      if (const int signal = InterruptGuard::signalReceived())
+        throw RuntimeFailure("atlas interrupted by signal " + std::to_string(signal) +
+                             "; nothing was written");
+      progress.update(done, total);
+    };
+    try {
+      summary = views::writeAtlas(*grid, options.out, atlasOptions);
+    } catch (const views::ExportTargetError& e) {
+      throw UsageError(e.what());
+    } catch (const views::ExportWriteError& e) {
+      throw RuntimeFailure(std::string("atlas failed: ") + e.what() + "; nothing was written");
+    } catch (const views::AtlasPeerFailure& e) {
+      throw RuntimeFailure(std::string("atlas failed: ") + e.what());
+    }
+  }
+  if (!summary.warning.empty())
+    std::cerr << "gaitscope: warning: " << summary.warning << "\n";
+  if (!root || options.quiet)
+    return;
+  char timing[128];
+  std::snprintf(timing, sizeof timing, " in %.2f s on %d thread%s%s", summary.seconds,
+                summary.threads, summary.threads == 1 ? "" : "s",
+                group.size() > 1 ? (" x " + std::to_string(group.size()) + " processes").c_str()
+                                 : "");
+  const std::string folder = summary.folder.string();
+  std::cout << "gaitscope atlas: " << summary.cells << " cells (" << shapeOf(*grid) << ")" << timing
+            << ": " << summary.feasible << " feasible, " << summary.completed << " completed, "
+            << summary.passed << " passed\n"
+            << "Wrote " << folder << "/ (atlas.csv, atlas.vti, atlas.pvti, README.txt)\n"
+            << "Open it with:  gaitscope view --atlas " << folder
+            << "   or   paraview --script=" << folder << "/open_in_paraview.py\n";
+}
+
+} // namespace
+
+void registerAtlasCommand(CLI::App& app) {
+  auto options = std::make_shared<AtlasCommandOptions>();
+  auto* command = app.add_subcommand(
+      "atlas", "Sweep 1 to 3 numeric keys and run check on every cell, on every core (and\n"
+               "every MPI rank under mpirun); writes atlas.csv, atlas.vti, atlas.pvti; see\n"
+               "docs/atlas.md.");
+  addConfigOptions(*command, options->config);
+  command
+      ->add_option("--sweep", options->sweeps,
+                   "KEY=MIN:MAX:COUNT: COUNT evenly spaced values of a numeric key from MIN to "
+                   "MAX inclusive (1 to 3 times; the first varies fastest)")
+      ->type_name("KEY=MIN:MAX:COUNT")
+      ->allow_extra_args(false);
+  command->add_option("--out", options->out, "Folder to create (must not exist, see --force)")
+      ->required()
+      ->type_name("DIR");
+  command->add_flag("--force", options->force, "Replace DIR if it already exists");
+  command
+      ->add_option("--threads", options->threads,
+                   "Threads per process (default: every core, shared by the MPI ranks of "
+                   "a machine)")
+      ->type_name("N");
+  command->add_flag("--quiet,-q", options->quiet, "No progress bar and no summary");
+  command->callback([options] {
+    // MPI starts here and only here (and only under an MPI launcher); it ends when `group`
+    // goes, also when an exception leaves.
+    std::unique_ptr<views::ProcessGroup> group;
+    try {
+      group = views::ProcessGroup::start();
+    } catch (const std::runtime_error& e) {
+      throw UsageError(e.what());
+    }
+    const int rank = group->rank();
+    try {
+      runAtlas(*options, *group);
+    } catch (const UsageError&) {
+      if (rank != 0) // every rank has the same flags: rank 0 says it once
+        throw QuietExit{kExitUsage};
+      throw;
+    } catch (const RuntimeFailure& e) {
+      if (rank == 0)
+        throw;
+      if (std::string(e.what()).find("another MPI process failed") != std::string::npos)
+        throw QuietExit{kExitRuntime};
+      throw RuntimeFailure("MPI process " + std::to_string(rank) + ": " + e.what());
+    }
+  });
+}
+
+} // namespace gaitscope::app

@@ -1,0 +1,57 @@
+#pragma once
+// The atlas's view of the two declared tables it reads: the configuration keys (to find a
+// swept key, know whether it is an integer key, set its value, write and read a whole
+// configuration as text) and the metrics `check` reports (the CSV/VTI columns, one value
+// per column). Everything the atlas knows about keys and metrics goes through here.
+
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "gaitscope/parameters.h"
+
+namespace gaitscope::atlas_detail {
+
+/// A configuration key that can be swept (a number or an integer).
+struct NumericKey {
+  std::string path;
+  bool integer = false;
+  std::string unit;
+};
+
+/// The numeric key at `path`; nullopt with `why` set ("unknown key" text listing the
+/// allowed keys, or "takes words, not numbers") otherwise.
+std::optional<NumericKey> findNumericKey(std::string_view path, std::string& why);
+
+double readNumericKey(const GaitParameters& parameters, std::string_view path);
+void writeNumericKey(GaitParameters& parameters, std::string_view path, double value);
+
+/// Every key of `parameters` as (path, value text), in the key table's order; the text
+/// reads back exactly with applyConfigurationEntry.
+std::vector<std::pair<std::string, std::string>>
+describeConfiguration(const GaitParameters& parameters);
+/// Sets one key from its text; throws std::invalid_argument naming the key otherwise.
+void applyConfigurationEntry(GaitParameters& parameters, std::string_view path,
+                             std::string_view text);
+
+/// One metric column: dotted path and unit.
+struct MetricColumnInfo {
+  std::string path;
+  std::string unit;
+};
+/// Every number of `check --json`, in its order.
+std::span<const MetricColumnInfo> metricColumns();
+
+/// What `check` finds for one valid model.
+struct CheckOutcome {
+  bool completed = false;
+  bool passed = false;
+  std::string problem;         ///< why it stopped, or the first limit missed; empty if passed
+  std::vector<double> metrics; ///< metricColumns() order
+};
+CheckOutcome runCheck(const GaitModel& model);
+
+} // namespace gaitscope::atlas_detail

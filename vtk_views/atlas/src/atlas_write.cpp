@@ -1,0 +1,205 @@
+// gaitscope::views::writeAtlas: the folder appears atomically (OutputFolder, from export);
+// under MPI each rank computes and writes its piece, rank 0 gathers the cells and writes
+// the merged files. Every step that can fail on one rank ends with an agreement, so that
+// no rank waits forever for a rank that gave up.
+#include <cmath>
+#include <cstring>
+#include <exception>
+#include <fstream>
+
+#include <tbb/info.h>
+#include <vtkExtentTranslator.h>
+#include <vtkImageData.h>
+#include <vtkMultiProcessController.h>
+#include <vtkNew.h>
+
+#include "atlas_compute.h"
+#include "atlas_dataset.h"
+#include "atlas_files.h"
+#include "gaitscope_atlas/atlas.h"
+#include "gaitscope_atlas/process_group.h"
+#include "gaitscope_export/export.h"
+#include "gaitscope_export/output_folder.h"
+
+namespace fs = std::filesystem;
+
+namespace gaitscope::views {
+namespace {
+
+using namespace atlas_detail;
+using Clock = std::chrono::steady_clock;
+
+/// The rank's piece of the whole extent: VTK's block split (in cells, so neighbouring
+/// pieces share their boundary points, as ParaView's readers expect).
+Extent pieceExtent(const Extent& whole, int piece, int pieces) {
+  if (pieces <= 1)
+    return whole;
+  int wholeExtent[6], extent[6];
+  std::copy(whole.begin(), whole.end(), wholeExtent);
+  vtkNew<vtkExtentTranslator> translator;
+  if (!translator->PieceToExtentThreadSafe(piece, pieces, 0, wholeExtent, extent,
+                                           vtkExtentTranslator::BLOCK_MODE, 0))
+    return {0, -1, 0, -1, 0, -1};
+  return {extent[0], extent[1], extent[2], extent[3], extent[4], extent[5]};
+}
+
+int defaultThreads(const ProcessGroup* group) {
+  const int cores = std::max(1, tbb::info::default_concurrency());
+  return std::max(1, cores / (group ? group->localSize() : 1));
+}
+
+/// Runs `step`; on every rank, fails when it failed on any rank (this rank's own exception
+/// first, else AtlasPeerFailure).
+template <typename Step> void together(const ProcessGroup* group, const char* what, Step&& step) {
+  std::exception_ptr failure;
+  try {
+    step();
+  } catch (...) {
+    failure = std::current_exception();
+  }
+  const int status = group ? group->agree(failure ? 1 : 0) : (failure ? 1 : 0);
+  if (failure)
+    std::rethrow_exception(failure);
+  if (status != 0)
+    throw AtlasPeerFailure(std::string("another MPI process failed ") + what +
+                           " (it printed why); nothing was written");
+}
+
+/// Rank 0 receives every rank's piece and assembles the whole atlas in cell order.
+AtlasPiece gatherPieces(const AtlasGrid& grid, const AtlasPiece& own, const ProcessGroup* group) {
+  vtkMultiProcessController* controller = group ? group->controller() : nullptr;
+  if (!controller || controller->GetNumberOfProcesses() == 1)
+    return own;
+  const int ranks = controller->GetNumberOfProcesses();
+  const bool root = controller->GetLocalProcessId() == 0;
+  const std::size_t columns = atlasValueColumns().size();
+
+  std::vector<int> extents(root ? 6 * ranks : 0);
+  controller->Gather(own.extent.data(), extents.data(), 6, 0);
+
+  std::string texts; // key '\0' problem '\0' per cell
+  for (const AtlasCellText& text : own.texts) {
+    texts += text.problemKey;
+    texts += '\0';
+    texts += text.problem;
+    texts += '\0';
+  }
+  const auto gatherLengths = [&](vtkIdType length) {
+    std::vector<vtkIdType> lengths(root ? ranks : 0);
+    controller->Gather(&length, lengths.data(), 1, 0);
+    std::vector<vtkIdType> offsets(lengths.size(), 0);
+    for (std::size_t r = 1; r < lengths.size(); ++r)
+      offsets[r] = offsets[r - 1] + lengths[r - 1];
+    return std::make_pair(lengths, offsets);
+  };
+  auto [valueLengths, valueOffsets] = gatherLengths(static_cast<vtkIdType>(own.values.size()));
+  auto [textLengths, textOffsets] = gatherLengths(static_cast<vtkIdType>(texts.size()));
+  std::vector<double> values(root ? valueOffsets.back() + valueLengths.back() : 0);
+  std::vector<char> text(root ? textOffsets.back() + textLengths.back() : 0);
+  controller->GatherV(own.values.data(), values.data(), static_cast<vtkIdType>(own.values.size()),
+                      valueLengths.data(), valueOffsets.data(), 0);
+  controller->GatherV(texts.data(), text.data(), static_cast<vtkIdType>(texts.size()),
+                      textLengths.data(), textOffsets.data(), 0);
+  if (!root)
+    return {};
+
+  AtlasPiece whole;
+  whole.extent = wholeExtent(grid);
+  whole.values.assign(static_cast<std::size_t>(grid.cellCount()) * columns,
+                      std::numeric_limits<double>::quiet_NaN());
+  whole.texts.resize(static_cast<std::size_t>(grid.cellCount()));
+  for (int r = 0; r < ranks; ++r) {
+    const Extent extent{extents[6 * r],     extents[6 * r + 1], extents[6 * r + 2],
+                        extents[6 * r + 3], extents[6 * r + 4], extents[6 * r + 5]};
+    const char* cursor = text.data() + textOffsets[r];
+    // Points shared by neighbouring pieces were computed by both, with the same result.
+    for (std::int64_t local = 0; local < pointCount(extent); ++local) {
+      const auto cell = static_cast<std::size_t>(cellOf(grid, extent, local));
+      std::copy_n(values.data() + valueOffsets[r] + local * static_cast<std::int64_t>(columns),
+                  columns, whole.values.data() + cell * columns);
+      whole.texts[cell].problemKey = cursor;
+      cursor += whole.texts[cell].problemKey.size() + 1;
+      whole.texts[cell].problem = cursor;
+      cursor += whole.texts[cell].problem.size() + 1;
+    }
+  }
+  return whole;
+}
+
+/// Fails early (and on every rank) when a rank cannot write into the shared staging folder.
+void probeWritable(const fs::path& folder, int rank) {
+  const fs::path probe = folder / (".probe-" + std::to_string(rank));
+  std::ofstream(probe) << rank;
+  std::error_code error;
+  if (!fs::exists(probe, error))
+    throw ExportWriteError("MPI process " + std::to_string(rank) + " cannot write into " +
+                           folder.string() +
+                           ": every process must see the output folder (a shared file system)");
+  fs::remove(probe, error);
+}
+
+} // namespace
+
+AtlasSummary writeAtlas(const AtlasGrid& grid, const fs::path& target,
+                        const AtlasOptions& options) {
+  const ProcessGroup* group = options.group;
+  const int rank = group ? group->rank() : 0;
+  const int ranks = group ? group->size() : 1;
+  const bool root = rank == 0;
+
+  std::unique_ptr<OutputFolder> folder;
+  std::string staging;
+  together(group, "to create the output folder", [&] {
+    if (root) {
+      folder = std::make_unique<OutputFolder>(target, options.force);
+      staging = folder->path().string();
+      fs::create_directory(folder->path() / "atlas");
+    }
+  });
+  if (group)
+    group->broadcast(staging);
+
+  AtlasSummary summary;
+  summary.threads = options.threads > 0 ? options.threads : defaultThreads(group);
+  summary.processes = ranks;
+  const Extent whole = wholeExtent(grid);
+  AtlasPiece piece;
+  const auto started = Clock::now();
+  together(group, "while computing its cells", [&] {
+    piece = computePiece(grid, pieceExtent(whole, rank, ranks), summary.threads, options.progress);
+  });
+  summary.seconds = std::chrono::duration<double>(Clock::now() - started).count();
+
+  together(group, "to write its piece", [&] { probeWritable(fs::path(staging) / "atlas", rank); });
+  together(group, "to write its piece", [&] {
+    const auto image = makeAtlasImage(grid, piece, false);
+    if (!writeAtlasPieces(fs::path(staging) / "atlas.pvti", image, whole,
+                          group ? group->controller() : nullptr, rank, ranks))
+      throw ExportWriteError("cannot write this process's piece of " +
+                             (fs::path(staging) / "atlas.pvti").string());
+  });
+
+  AtlasPiece all = gatherPieces(grid, piece, group);
+  together(group, "to write the atlas", [&] {
+    if (!root)
+      return;
+    writeAtlasCsv(folder->path() / "atlas.csv", grid, all);
+    writeAtlasImage(folder->path() / "atlas.vti", makeAtlasImage(grid, all, true));
+    writeAtlasReadme(folder->path() / "README.txt", grid, all);
+    writeAtlasParaViewScript(folder->path() / "open_in_paraview.py", grid);
+    summary.warning = folder->commit();
+    summary.folder = folder->target();
+  });
+
+  const AtlasPiece& counted = root ? all : piece;
+  const std::size_t columns = atlasValueColumns().size();
+  summary.cells = static_cast<std::int64_t>(counted.texts.size());
+  for (std::size_t cell = 0; cell < counted.texts.size(); ++cell) {
+    summary.feasible += counted.values[cell * columns + kFeasibleColumn] != 0.0;
+    summary.completed += counted.values[cell * columns + kCompletedColumn] != 0.0;
+    summary.passed += counted.values[cell * columns + kPassedColumn] != 0.0;
+  }
+  return summary;
+}
+
+} // namespace gaitscope::views
