@@ -7,7 +7,15 @@ add_library(gaitscope_core STATIC
   src/walk_states.cpp
   src/body.cpp
   src/metrics.cpp
+  src/check.cpp
+  src/metric_table.cpp
   src/csv.cpp
+  src/normative.cpp
+  src/normative_paths.cpp
+  src/gait_events.cpp
+  src/gait_cycle.cpp
+  src/realism.cpp
+  src/realism_output.cpp
   src/atlas_grid.cpp
   src/atlas_cell.cpp
   src/atlas_table.cpp
@@ -17,3 +25,7 @@ target_include_directories(gaitscope_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/inc
                                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(gaitscope_core PUBLIC glm::glm)
 target_compile_definitions(gaitscope_core PUBLIC GLM_FORCE_XYZW_ONLY)
+# Where the shipped data (data/normative/) is found from the build tree; see
+# normativeDataDirectoryCandidates() for the installed and overridden locations.
+set_source_files_properties(src/normative_paths.cpp PROPERTIES COMPILE_DEFINITIONS
+  GAITSCOPE_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
