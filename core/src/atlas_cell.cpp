@@ -5,17 +5,32 @@
 #include <optional>
 #include <stdexcept>
 
-#include "atlas_vocabulary.h"
 #include "gaitscope/atlas_cell.h"
+#include "gaitscope/check.h"
+#include "gaitscope/metric_table.h"
 
 namespace gaitscope {
 namespace {
 
 std::vector<AtlasColumn> makeColumns() {
   std::vector<AtlasColumn> columns = {{"feasible", ""}, {"completed", ""}, {"passed", ""}};
-  for (const auto& metric : atlas_detail::metricColumns())
-    columns.push_back({metric.path, metric.unit});
+  for (const Metric& metric : checkMetrics())
+    columns.push_back({metric.path, std::string(metric.unit)});
   return columns;
+}
+
+/// The first limit a completed walk misses, in words (check's verdict is FAIL).
+std::string firstMissedLimit(const CheckResult& result) {
+  for (const Metric& metric : checkMetrics()) {
+    if (metric.group != MetricGroup::Leg || !metric.limit)
+      continue;
+    const double value = metric.value(result);
+    if (!(value <= *metric.limit))
+      return metric.path + " = " + formatAtlasNumber(value) + " " + std::string(metric.unit) +
+             ": above the limit " + formatAtlasNumber(*metric.limit) + " " +
+             std::string(metric.unit);
+  }
+  return "the walk misses check's limits";
 }
 
 void appendField(std::string& out, std::string_view text) {
@@ -66,12 +81,18 @@ AtlasCellText evaluateAtlasCell(const GaitParameters& parameters, std::span<doub
     return text;
   }
   values[kFeasibleColumn] = 1.0;
-  atlas_detail::CheckOutcome outcome = atlas_detail::runCheck(*model);
-  values[kCompletedColumn] = outcome.completed ? 1.0 : 0.0;
-  values[kPassedColumn] = outcome.passed ? 1.0 : 0.0;
-  text.problem = std::move(outcome.problem);
-  if (outcome.completed)
-    std::copy(outcome.metrics.begin(), outcome.metrics.end(), values.begin() + kFirstMetricColumn);
+  const CheckResult result = checkWalk(*model);
+  values[kCompletedColumn] = result.completed() ? 1.0 : 0.0;
+  values[kPassedColumn] = result.passed() ? 1.0 : 0.0;
+  if (!result.completed()) {
+    text.problem = *result.stopReason;
+    return text;
+  }
+  if (!result.passed())
+    text.problem = firstMissedLimit(result);
+  std::size_t column = kFirstMetricColumn;
+  for (const Metric& metric : checkMetrics())
+    values[column++] = metric.value(result);
   return text;
 }
 

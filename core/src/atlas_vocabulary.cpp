@@ -1,6 +1,5 @@
-// PLACEHOLDER until the key table (branch `keys`) and the metric table (branch `metrics`)
-// land in main: a hand-written copy of the keys and of check's numbers. Replaced by calls
-// into gaitscope/keys.h and gaitscope/metric_table.h at the merge.
+// PLACEHOLDER until the key table (branch `keys`) lands in main: a hand-written copy of the
+// numeric keys. Replaced by calls into gaitscope/keys.h at the merge.
 #include "atlas_vocabulary.h"
 
 #include <charconv>
@@ -9,8 +8,6 @@
 #include <stdexcept>
 #include <vector>
 
-#include "gaitscope/metrics.h"
-#include "gaitscope/walk.h"
 
 namespace gaitscope::atlas_detail {
 namespace {
@@ -79,36 +76,6 @@ std::string shortest(double value) {
   return std::string(text, result.ptr);
 }
 
-std::vector<MetricColumnInfo> makeMetricColumns() {
-  std::vector<MetricColumnInfo> columns = {
-      {"frames", ""},
-      {"cycles", ""},
-      {"cycle_duration_s", "s"},
-      {"stride_length_m", "m"},
-      {"cadence_steps_per_min", "steps/min"},
-      {"speed_m_per_s", "m/s"},
-      {"max_ik_residual_m", "m"},
-      {"singular_threshold", ""},
-      {"limits.max_stance_slip_m", "m"},
-      {"limits.max_penetration_m", "m"},
-      {"limits.max_landing_float_m", "m"},
-  };
-  for (const char* leg : {"right", "left"})
-    for (const auto& [name, unit] : std::vector<std::pair<const char*, const char*>>{
-             {"max_stance_slip_m", "m"},
-             {"max_penetration_m", "m"},
-             {"max_landing_float_m", "m"},
-             {"max_landing_error_m", "m"},
-             {"max_dzeta_per_frame_in_band_deg", "deg"},
-             {"max_dzeta_per_frame_out_of_band_deg", "deg"},
-             {"singular_entries_per_cycle", ""},
-             {"singular_time_per_cycle_s", "s"},
-             {"stances", ""},
-             {"landings", ""}})
-      columns.push_back({std::string("legs.") + leg + "." + name, unit});
-  return columns;
-}
-
 } // namespace
 
 std::optional<NumericKey> findNumericKey(std::string_view path, std::string& why) {
@@ -171,42 +138,6 @@ void applyConfigurationEntry(GaitParameters& p, std::string_view path, std::stri
     throw std::invalid_argument("key " + std::string(path) + ": cannot read '" + std::string(text) +
                                 "'");
   writeNumericKey(p, path, value);
-}
-
-std::span<const MetricColumnInfo> metricColumns() {
-  static const std::vector<MetricColumnInfo> columns = makeMetricColumns();
-  return columns;
-}
-
-CheckOutcome runCheck(const GaitModel& model) {
-  std::vector<FrameData> frames;
-  CheckOutcome outcome;
-  outcome.completed = true;
-  try {
-    simulateWalk(model, [&](const FrameData& frame) { frames.push_back(frame); });
-  } catch (const ReachLostError& e) {
-    outcome.completed = false;
-    outcome.problem = e.what();
-  }
-  const GaitMetrics m = computeMetrics(model, frames);
-  outcome.passed = outcome.completed && m.meetsLimits();
-  if (outcome.completed && !outcome.passed)
-    outcome.problem = "the walk misses the slip, penetration or landing-float limit";
-  outcome.metrics = {double(m.frames), double(m.cycles),
-                     m.cycleDuration,  m.strideLength,
-                     m.cadence,        m.speed,
-                     m.maxIkResidual,  model.singularThreshold(),
-                     kMaxStanceSlip,   kMaxGroundPenetration,
-                     kMaxLandingFloat};
-  for (const LegMetrics& leg : m.legs) {
-    const double values[] = {leg.maxStanceSlip,           leg.maxPenetration,
-                             leg.maxLandingFloat,         leg.maxLandingError,
-                             leg.maxKneeStepInBandDeg,    leg.maxKneeStepOutBandDeg,
-                             leg.singularEntriesPerCycle, leg.singularTimePerCycle,
-                             double(leg.stances),         double(leg.landings)};
-    outcome.metrics.insert(outcome.metrics.end(), std::begin(values), std::end(values));
-  }
-  return outcome;
 }
 
 } // namespace gaitscope::atlas_detail

@@ -1,8 +1,7 @@
 #pragma once
-// The atlas's view of the two declared tables it reads: the configuration keys (to find a
-// swept key, know whether it is an integer key, set its value, write and read a whole
-// configuration as text) and the metrics `check` reports (the CSV/VTI columns, one value
-// per column). Everything the atlas knows about keys and metrics goes through here.
+// The atlas's view of the configuration keys: find a swept key, know whether it is an
+// integer key, set its value, write and read a whole configuration as text. Everything the
+// atlas knows about keys goes through here.
 
 #include <optional>
 #include <span>
@@ -36,22 +35,5 @@ describeConfiguration(const GaitParameters& parameters);
 /// Sets one key from its text; throws std::invalid_argument naming the key otherwise.
 void applyConfigurationEntry(GaitParameters& parameters, std::string_view path,
                              std::string_view text);
-
-/// One metric column: dotted path and unit.
-struct MetricColumnInfo {
-  std::string path;
-  std::string unit;
-};
-/// Every number of `check --json`, in its order.
-std::span<const MetricColumnInfo> metricColumns();
-
-/// What `check` finds for one valid model.
-struct CheckOutcome {
-  bool completed = false;
-  bool passed = false;
-  std::string problem;         ///< why it stopped, or the first limit missed; empty if passed
-  std::vector<double> metrics; ///< metricColumns() order
-};
-CheckOutcome runCheck(const GaitModel& model);
 
 } // namespace gaitscope::atlas_detail

@@ -4,6 +4,7 @@
 #   vtk_views/views -> core
 #   vtk_views/export-> core, views' public headers
 #   vtk_views/viewer-> core, views
+#   vtk_views/atlas -> core, export's public headers (and TBB, MPI)
 #   app             -> anything
 # Usage: cmake -DROOT=<tree> -P check_includes.cmake
 if(NOT ROOT)
@@ -14,9 +15,12 @@ endif()
 set(rules
   "core~vtk[A-Za-z0-9_]*\\.h~core is VTK-free"
   "core~nlohmann/~core reads no JSON (the app does)"
-  "core~gaitscope_(views|export|viewer)/~core includes no module above it"
-  "vtk_views/views~gaitscope_(viewer|export)/~views never include the viewer or export"
-  "vtk_views/export~gaitscope_viewer/~export never includes the viewer")
+  "core~(tbb/|oneapi/|mpi\\.h|omp\\.h)~core is plain sequential code (the atlas module runs it in parallel)"
+  "core~gaitscope_(views|export|viewer|atlas)/~core includes no module above it"
+  "vtk_views/views~gaitscope_(viewer|export|atlas)/~views never include the viewer, export or atlas"
+  "vtk_views/export~gaitscope_(viewer|atlas)/~export never includes the viewer or the atlas"
+  "vtk_views/viewer~gaitscope_(export|atlas)/~the viewer never includes export or the atlas"
+  "vtk_views/atlas~gaitscope_(views|viewer)/~the atlas never includes the views or the viewer")
 
 set(violations "")
 foreach(rule IN LISTS rules)

@@ -56,7 +56,7 @@ std::vector<SweepAxis> parseSweeps(std::span<const std::string> texts);
 
 inline constexpr int kMaxSweepAxes = 3;
 inline constexpr int kMaxSweepCount = 1'000'000;
-inline constexpr std::int64_t kMaxAtlasCells = 10'000'000;
+inline constexpr std::int64_t kMaxAtlasCells = 1'000'000; ///< e.g. 100 × 100 × 100
 
 /// The cells of an atlas: the axes and the base configuration every cell starts from.
 class AtlasGrid {

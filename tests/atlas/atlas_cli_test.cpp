@@ -1,0 +1,271 @@
+// `gaitscope atlas` as a user runs it: cells agree with `check --json` run on their own,
+// bad sweeps exit 2 and leave nothing, the bytes do not depend on threads or MPI ranks,
+// the paper solver's atlas marks slipping and lost walks, Ctrl-C leaves nothing.
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <vtkDataArray.h>
+#include <vtkImageData.h>
+#include <vtkPointData.h>
+
+#include "atlas_test_support.h"
+
+namespace fs = std::filesystem;
+using namespace gaitscope::atlastest;
+using Json = nlohmann::json;
+
+namespace {
+
+class AtlasCli : public ::testing::Test {
+protected:
+  void SetUp() override { parent_ = makeScratchFolder("cli"); }
+  void TearDown() override {
+    std::error_code ignored;
+    fs::remove_all(parent_, ignored);
+  }
+  /// `[prefix] gaitscope atlas <arguments>` in the scratch folder.
+  CommandResult atlas(const std::string& arguments, const std::string& prefix = "") const {
+    return runShell("cd " + shellQuote(parent_.string()) + " && " + prefix + " " +
+                    gaitscopeCommand() + " atlas " + arguments);
+  }
+  CommandResult gaitscope(const std::string& arguments) const {
+    return runShell("cd " + shellQuote(parent_.string()) + " && " + gaitscopeCommand() + " " +
+                    arguments);
+  }
+  fs::path parent_;
+};
+
+/// Every number of a JSON object by its dotted path (booleans and strings left out).
+void flatten(const Json& json, const std::string& prefix, std::map<std::string, double>& out) {
+  for (const auto& [key, value] : json.items()) {
+    const std::string path = prefix.empty() ? key : prefix + "." + key;
+    if (value.is_object())
+      flatten(value, path, out);
+    else if (value.is_number())
+      out[path] = value.get<double>();
+  }
+}
+
+const char* kSweeps = "--set cycles=1 --sweep theta_max_deg=15:30:4 --sweep step_length=0.6:0.8:3";
+
+} // namespace
+
+TEST_F(AtlasCli, EveryCellAgreesWithCheckJsonRunOnItsOwn) {
+  const CommandResult made = atlas(std::string(kSweeps) + " --out a");
+  ASSERT_EQ(made.exitCode, 0) << made.err;
+  EXPECT_NE(made.out.find("12 cells (4 theta_max_deg x 3 step_length)"), std::string::npos)
+      << made.out;
+  const CsvTable csv = parseCsv(readText(parent_ / "a" / "atlas.csv"));
+  ASSERT_EQ(csv.rows.size(), 12u);
+  int feasibleCells = 0, infeasibleCells = 0;
+  for (const auto& row : csv.rows) {
+    const std::string theta = row[csv.column("theta_max_deg")];
+    const std::string step = row[csv.column("step_length")];
+    const CommandResult check = gaitscope(
+        "check --json --set cycles=1 --set theta_max_deg=" + theta + " --set step_length=" + step);
+    if (row[csv.column("feasible")] == "0") {
+      ++infeasibleCells;
+      EXPECT_EQ(check.exitCode, 2) << check.err;
+      EXPECT_NE(check.err.find(row[csv.column("problem")]), std::string::npos)
+          << "check says: " << check.err << "\natlas says: " << row[csv.column("problem")];
+      continue;
+    }
+    ++feasibleCells;
+    const Json json = Json::parse(check.out);
+    EXPECT_EQ(row[csv.column("passed")], json["passed"].get<bool>() ? "1" : "0");
+    EXPECT_EQ(row[csv.column("completed")], json["completed"].get<bool>() ? "1" : "0");
+    EXPECT_EQ(check.exitCode, json["passed"].get<bool>() ? 0 : 1);
+    std::map<std::string, double> numbers;
+    flatten(json, "", numbers);
+    ASSERT_FALSE(numbers.empty());
+    for (const auto& [path, value] : numbers) {
+      const std::string& field = row[csv.column(path)];
+      EXPECT_EQ(std::strtod(field.c_str(), nullptr), value)
+          << path << " at theta " << theta << ", step " << step;
+    }
+    // And nothing in the CSV that check does not report (beyond the keys and verdicts).
+    EXPECT_EQ(csv.columns.size(), 7 + numbers.size());
+  }
+  EXPECT_GT(feasibleCells, 0);
+  EXPECT_GT(infeasibleCells, 0);
+}
+
+TEST_F(AtlasCli, ThePaperSolversAtlasMarksSlippingAndLostWalks) {
+  const CommandResult made =
+      atlas("--set solver=paper --sweep step_length=0.5:0.8:4 --sweep lean.c2=-1200:-600:4 "
+            "--out paper --quiet");
+  ASSERT_EQ(made.exitCode, 0) << made.err;
+  EXPECT_TRUE(made.out.empty()) << made.out;
+  const CsvTable csv = parseCsv(readText(parent_ / "paper" / "atlas.csv"));
+  int slipping = 0, lost = 0;
+  for (const auto& row : csv.rows) {
+    const bool completed = row[csv.column("completed")] == "1";
+    const std::string& problem = row[csv.column("problem")];
+    if (row[csv.column("feasible")] != "1")
+      continue;
+    EXPECT_EQ(row[csv.column("passed")], "0") << "the paper solver never meets the limits";
+    if (completed) {
+      ++slipping;
+      EXPECT_NE(problem.find("max_stance_slip_m"), std::string::npos) << problem;
+      EXPECT_GT(std::strtod(row[csv.column("legs.right.max_stance_slip_m")].c_str(), nullptr),
+                1e-6);
+    } else {
+      ++lost;
+      EXPECT_NE(problem.find("diverged"), std::string::npos) << problem;
+      EXPECT_EQ(row[csv.column("speed_m_per_s")], "") << "no metrics for a walk cut short";
+      // check reports the same reason for the same parameters.
+      const CommandResult check = gaitscope(
+          "check --json --set solver=paper --set step_length=" + row[csv.column("step_length")] +
+          " --set lean.c2=" + row[csv.column("lean.c2")]);
+      EXPECT_EQ(check.exitCode, 1);
+      EXPECT_EQ(Json::parse(check.out)["error"].get<std::string>(), problem);
+    }
+  }
+  EXPECT_GT(slipping, 0);
+  EXPECT_GT(lost, 0);
+}
+
+TEST_F(AtlasCli, BadSweepsExitTwoNamingTheFlagAndLeaveNothing) {
+  const struct {
+    const char* arguments;
+    const char* names;
+  } cases[] = {
+      {"--sweep thetamax=10:40:4", "--sweep 'thetamax=10:40:4'"},
+      {"--sweep theta_max_deg=10:40:0", "--sweep 'theta_max_deg=10:40:0'"},
+      {"--sweep theta_max_deg=40:10:4", "--sweep 'theta_max_deg=40:10:4'"},
+      {"--sweep theta_max_deg=ten:40:4", "--sweep 'theta_max_deg=ten:40:4'"},
+      {"--sweep theta_max_deg=10:40:4 --sweep theta_max_deg=10:20:3",
+       "--sweep 'theta_max_deg=10:20:3'"},
+      {"--sweep theta_max_deg=10:40:2 --sweep step_length=0.5:0.6:2 --sweep lean.c1=-9:0:2 "
+       "--sweep lean.c2=-9:0:2",
+       "--sweep 'lean.c2=-9:0:2'"},
+      {"--sweep direction=0:1:2", "--sweep 'direction=0:1:2'"},
+      {"--sweep steps_per_state=10:20:4", "--sweep 'steps_per_state=10:20:4'"},
+      {"", "--sweep"},
+      {"--sweep theta_max_deg=10:40:4 --threads 0", "--threads '0'"},
+      {"--sweep theta_max_deg=10:40:4 --set theta_max_deg=abc", "theta_max_deg"},
+  };
+  for (const auto& c : cases) {
+    const CommandResult result = atlas(std::string(c.arguments) + " --out bad");
+    EXPECT_EQ(result.exitCode, 2) << c.arguments << "\n" << result.err;
+    EXPECT_NE(result.err.find(c.names), std::string::npos) << c.arguments << "\n" << result.err;
+    EXPECT_EQ(result.err.find("\n"), result.err.size() - 1) << "one line: " << result.err;
+    EXPECT_TRUE(listFolder(parent_).empty()) << c.arguments;
+  }
+  const CommandResult noOut = atlas("--sweep theta_max_deg=10:40:4");
+  EXPECT_EQ(noOut.exitCode, 2);
+  EXPECT_NE(noOut.err.find("--out"), std::string::npos) << noOut.err;
+}
+
+TEST_F(AtlasCli, TheBaseMayBeInfeasibleWhereTheSweepOverridesIt) {
+  // step_length=5 alone is not a walk, but every cell sets its own step length.
+  const CommandResult made =
+      atlas("--set cycles=1 --set step_length=5 --sweep step_length=0.5:0.6:2 --out a -q");
+  ASSERT_EQ(made.exitCode, 0) << made.err;
+  const CsvTable csv = parseCsv(readText(parent_ / "a" / "atlas.csv"));
+  for (const auto& row : csv.rows)
+    EXPECT_EQ(row[csv.column("feasible")], "1");
+  EXPECT_NE(readText(parent_ / "a" / "README.txt").find("step_length=5"), std::string::npos);
+}
+
+TEST_F(AtlasCli, ThreadCountsGiveIdenticalFiles) {
+  ASSERT_EQ(atlas(std::string(kSweeps) + " --threads 1 --out one -q").exitCode, 0);
+  ASSERT_EQ(atlas(std::string(kSweeps) + " --threads 4 --out four -q").exitCode, 0);
+  for (const char* name :
+       {"atlas.csv", "atlas.vti", "atlas.pvti", "README.txt", "open_in_paraview.py"})
+    EXPECT_EQ(readText(parent_ / "one" / name), readText(parent_ / "four" / name)) << name;
+}
+
+TEST_F(AtlasCli, OneAndTwoMpiRanksGiveIdenticalFiles) {
+#if !GAITSCOPE_WITH_MPI
+  GTEST_SKIP() << "this gaitscope is built without MPI (GAITSCOPE_WITH_MPI=OFF)";
+#endif
+  if (runShell("command -v mpirun").exitCode != 0)
+    GTEST_SKIP() << "mpirun (openmpi-bin) is not installed";
+  ASSERT_EQ(atlas(std::string(kSweeps) + " --out plain -q").exitCode, 0);
+  const CommandResult one = atlas(std::string(kSweeps) + " --out one -q", mpirunCommand(1));
+  ASSERT_EQ(one.exitCode, 0) << one.err;
+  const CommandResult two = atlas(std::string(kSweeps) + " --out two", mpirunCommand(2));
+  ASSERT_EQ(two.exitCode, 0) << two.err;
+  EXPECT_NE(two.out.find("x 2 processes"), std::string::npos) << two.out;
+  // Rank 0 alone prints the summary.
+  EXPECT_EQ(two.out.find("gaitscope atlas:"), two.out.rfind("gaitscope atlas:")) << two.out;
+  for (const char* name : {"atlas.csv", "atlas.vti", "README.txt", "open_in_paraview.py"}) {
+    const std::string plain = readText(parent_ / "plain" / name);
+    EXPECT_FALSE(plain.empty()) << name;
+    EXPECT_EQ(readText(parent_ / "one" / name), plain) << name;
+    EXPECT_EQ(readText(parent_ / "two" / name), plain) << name;
+  }
+  EXPECT_EQ(listFolder(parent_ / "two" / "atlas"),
+            (std::vector<std::string>{"atlas_0.vti", "atlas_1.vti"}));
+  const auto whole = readImage(parent_ / "two" / "atlas.vti");
+  const auto pieces = readImage(parent_ / "two" / "atlas.pvti");
+  ASSERT_EQ(whole->GetNumberOfPoints(), pieces->GetNumberOfPoints());
+  ASSERT_EQ(whole->GetPointData()->GetNumberOfArrays(),
+            pieces->GetPointData()->GetNumberOfArrays());
+  for (int i = 0; i < whole->GetPointData()->GetNumberOfArrays(); ++i) {
+    vtkDataArray* a = whole->GetPointData()->GetArray(i);
+    vtkDataArray* b = pieces->GetPointData()->GetArray(a->GetName());
+    ASSERT_NE(b, nullptr) << a->GetName();
+    for (vtkIdType p = 0; p < whole->GetNumberOfPoints(); ++p)
+      EXPECT_TRUE(sameNumber(a->GetTuple1(p), b->GetTuple1(p))) << a->GetName() << " " << p;
+  }
+  // A usage error is reported once, by rank 0, and every rank exits 2 without output.
+  const CommandResult bad = atlas("--sweep theta_max_deg=10:40:0 --out bad", mpirunCommand(2));
+  EXPECT_NE(bad.exitCode, 0);
+  EXPECT_EQ(bad.err.find("--sweep 'theta_max_deg=10:40:0'"),
+            bad.err.rfind("--sweep 'theta_max_deg=10:40:0'"))
+      << bad.err;
+  EXPECT_NE(bad.err.find("--sweep 'theta_max_deg=10:40:0'"), std::string::npos) << bad.err;
+  EXPECT_FALSE(fs::exists(parent_ / "bad"));
+}
+
+TEST_F(AtlasCli, AnExistingFolderIsKeptWithoutForceAndReplacedWithIt) {
+  fs::create_directory(parent_ / "a");
+  std::ofstream(parent_ / "a" / "mine.txt") << "keep";
+  const CommandResult refused = atlas(std::string(kSweeps) + " --out a");
+  EXPECT_EQ(refused.exitCode, 2);
+  EXPECT_NE(refused.err.find("--force"), std::string::npos) << refused.err;
+  EXPECT_TRUE(fs::exists(parent_ / "a" / "mine.txt"));
+  ASSERT_EQ(atlas(std::string(kSweeps) + " --out a --force -q").exitCode, 0);
+  EXPECT_FALSE(fs::exists(parent_ / "a" / "mine.txt"));
+  EXPECT_TRUE(fs::exists(parent_ / "a" / "atlas.csv"));
+  EXPECT_EQ(listFolder(parent_), std::vector<std::string>{"a"});
+}
+
+TEST_F(AtlasCli, TerminationSignalAbortsCleanly) {
+  // A large atlas stopped after a moment with SIGTERM; nothing may be left.
+  const CommandResult result =
+      runShell("cd " + shellQuote(parent_.string()) + " && " + gaitscopeCommand() +
+               " atlas --set cycles=1000 --sweep theta_max_deg=10:40:200 --threads 1 --out big & "
+               "pid=$!; n=0; while [ -z \"$(ls -A)\" ] && [ $n -lt 400 ]; do sleep 0.05; "
+               "n=$((n+1)); done; sleep 0.3; kill -TERM $pid; wait $pid");
+  EXPECT_EQ(result.exitCode, 3) << result.err;
+  EXPECT_NE(result.err.find("interrupted"), std::string::npos) << result.err;
+  EXPECT_TRUE(listFolder(parent_).empty());
+}
+
+TEST_F(AtlasCli, ProgressBarIsDrawnOnATerminalOnly) {
+  if (runShell("command -v script").exitCode != 0)
+    GTEST_SKIP() << "util-linux 'script' (to run the atlas on a pseudo-terminal) is missing";
+  const fs::path log = parent_ / "tty.log";
+  const auto onTerminal = [&](const std::string& flags) {
+    const std::string command = "cd " + shellQuote(parent_.string()) + " && " + gaitscopeCommand() +
+                                " atlas " + kSweeps + " " + flags;
+    return runShell("script -q -e -c " + shellQuote(command) + " " + shellQuote(log.string()));
+  };
+  ASSERT_EQ(onTerminal("--out tty").exitCode, 0);
+  std::string transcript = readText(log);
+  EXPECT_NE(transcript.find("\ratlas ["), std::string::npos) << transcript;
+  EXPECT_NE(transcript.find("100%  12/12 cells"), std::string::npos) << transcript;
+  ASSERT_EQ(onTerminal("--out quiet --quiet").exitCode, 0);
+  transcript = readText(log);
+  EXPECT_EQ(transcript.find("atlas ["), std::string::npos) << transcript;
+  // Not a terminal: no bar either.
+  const CommandResult piped = atlas(std::string(kSweeps) + " --out piped");
+  EXPECT_EQ(piped.err, "");
+}
