@@ -1,8 +1,9 @@
 // `gaitscope render [CONFIG] [--set key=value]... --out FILE.png [--view V] [--frame K |
 // --cycle-percent P] [--size WxH] [--mode M]`, or `--frames A:B:STEP --out DIR/` for a
-// numbered PNG sequence. Every flag is checked before the walk is run and before any VTK
-// window exists; each PNG is rendered to a temporary file beside its target and renamed, so
-// a failure never leaves a partial or wrong file behind.
+// numbered PNG sequence, or `--view atlas --atlas DIR [--metric NAME] [--slice KEY=VALUE]`
+// for the heat map of an atlas folder. Every flag is checked before the walk is run and before any
+// VTK window exists; each PNG is rendered to a temporary file beside its target and renamed, so a
+// failure never leaves a partial or wrong file behind.
 
 #include <charconv>
 #include <cstdio>
@@ -15,11 +16,13 @@
 
 #include "commands.h"
 #include "gaitscope/walk.h"
+#include "gaitscope_atlas/atlas.h"
+#include "gaitscope_viewer/viewer_animation.h"
+#include "gaitscope_views/atlas_view.h"
 #include "gaitscope_views/atomic_file.h"
 #include "gaitscope_views/frame_choice.h"
 #include "gaitscope_views/offscreen.h"
 #include "gaitscope_views/view_options.h"
-#include "gaitscope_viewer/viewer_animation.h"
 
 namespace gaitscope::app {
 namespace {
@@ -40,6 +43,9 @@ struct RenderOptions {
   std::string size = "1280x720";
   std::string mode = "full";
   std::optional<std::string> animation; ///< --animation FILE.ogv | DIR/ (replaces --out)
+  std::optional<std::string> atlas;     ///< --view atlas: the atlas folder
+  std::optional<std::string> metric;    ///< --view atlas: the metric shown
+  std::optional<std::string> slice;     ///< --view atlas: KEY=VALUE of a 3-D atlas
 };
 
 std::string quoted(const std::string& text) {
@@ -98,6 +104,21 @@ bool hasPngExtension(const fs::path& path) {
   return extension == ".png";
 }
 
+/// --out FILE.png: a file name ending in .png in an existing folder.
+void checkPngTarget(const std::string& text) {
+  const fs::path out(text);
+  std::error_code error;
+  if (fs::is_directory(out, error) || text.back() == '/')
+    throw UsageError("--out " + quoted(text) +
+                     ": is a folder; give a FILE.png (or use --frames A:B:STEP)");
+  if (!hasPngExtension(out))
+    throw UsageError("--out " + quoted(text) + ": expected a file name ending in .png");
+  const fs::path parent = out.parent_path().empty() ? fs::path(".") : out.parent_path();
+  if (!fs::is_directory(parent, error))
+    throw UsageError("--out " + quoted(text) + ": the folder " + quoted(parent.string()) +
+                     " does not exist");
+}
+
 /// --view and --mode, checked before anything runs.
 views::ViewKind parseView(const std::string& text) {
   const auto view = views::parseViewKind(text);
@@ -148,6 +169,8 @@ void runAnimation(const RenderOptions& options) {
     throw UsageError(e.what());
   }
   const views::ViewKind view = parseView(options.view);
+  if (view == ViewKind::Atlas)
+    throw UsageError("--animation: the atlas view is a still image; use --out FILE.png");
   const views::DisplayMode mode = parseMode(options.mode);
   const Size size = parseSize(options.size);
   const std::optional<FrameRange> range =
@@ -180,7 +203,50 @@ void runAnimation(const RenderOptions& options) {
             << size.height << ")\n";
 }
 
+/// `--view atlas --atlas DIR [--metric NAME] [--slice KEY=VALUE]`: the atlas's heat map, with
+/// the current configuration (CONFIG and --set, else the atlas's base) marked.
+void runAtlasRender(const RenderOptions& options) {
+  if (!options.atlas)
+    throw UsageError("--view atlas: give the atlas folder with --atlas DIR (made by gaitscope "
+                     "atlas ... --out DIR)");
+  if (options.frame || options.cyclePercent || options.frames)
+    throw UsageError("--view atlas draws the atlas, not a frame of a walk: --frame, "
+                     "--cycle-percent and --frames do not apply");
+  if (options.out.empty())
+    throw UsageError("--out FILE.png is required");
+  checkPngTarget(options.out);
+  const Size size = parseSize(options.size);
+  const AtlasTable table = [&] {
+    try {
+      return views::readAtlas(*options.atlas);
+    } catch (const AtlasUsageError& e) {
+      throw UsageError(e.what());
+    }
+  }();
+  const GaitParameters marked =
+      hasConfiguration(options.config) ? loadParameters(options.config) : table.grid.base();
+  const std::string metric = options.metric.value_or(std::string(kDefaultAtlasMetric));
+  int slice = 0;
+  try {
+    findAtlasMetric(table, metric);
+    slice = options.slice ? parseAtlasSlice(table.grid, *options.slice)
+                          : views::AtlasView::sliceOf(table, marked);
+  } catch (const AtlasUsageError& e) {
+    throw UsageError(e.what());
+  }
+  checkDisplay();
+  views::OffscreenScene scene(table, metric, slice, size.width, size.height);
+  scene.atlasView()->setCurrentParameters(marked);
+  renderAtomically(scene, options.out);
+  std::cout << "gaitscope: wrote " << options.out << " (atlas of " << table.grid.cellCount()
+            << " cells, " << metric << ", " << size.width << "x" << size.height << ")\n";
+}
+
 void runRender(const RenderOptions& options) {
+  if (options.view == views::toString(ViewKind::Atlas))
+    return runAtlasRender(options);
+  if (options.atlas || options.metric || options.slice)
+    throw UsageError("--atlas, --metric and --slice go with --view atlas");
   if (options.animation)
     return runAnimation(options);
   if (options.out.empty())
@@ -207,20 +273,12 @@ void runRender(const RenderOptions& options) {
     throw UsageError("--out: the output name is empty");
   const fs::path out(options.out);
   std::error_code error;
-  if (range) {
+  if (!range) {
+    checkPngTarget(options.out);
+  } else {
     if (fs::exists(out, error) && !fs::is_directory(out, error))
       throw UsageError("--out " + quoted(options.out) +
                        ": with --frames, --out must be a folder (DIR/)");
-  } else {
-    if (fs::is_directory(out, error) || options.out.back() == '/')
-      throw UsageError("--out " + quoted(options.out) +
-                       ": is a folder; give a FILE.png (or use --frames A:B:STEP)");
-    if (!hasPngExtension(out))
-      throw UsageError("--out " + quoted(options.out) + ": expected a file name ending in .png");
-    const fs::path parent = out.parent_path().empty() ? fs::path(".") : out.parent_path();
-    if (!fs::is_directory(parent, error))
-      throw UsageError("--out " + quoted(options.out) + ": the folder " + quoted(parent.string()) +
-                       " does not exist");
   }
 
   // 2. The walk, then the frame flags that depend on its length.
@@ -296,7 +354,18 @@ void registerRenderCommand(CLI::App& app) {
                       "Write an animation instead: FILE.ogv (Ogg Theora) or DIR/ (PNG sequence), "
                       "all frames or --frames A:B:STEP, at 1/(dt*STEP) frames/s");
   command->add_option("--view", options->view,
-                      "dashboard|skeleton|chart|detj|workspace (default dashboard)");
+                      "dashboard|skeleton|chart|detj|workspace|atlas (default dashboard)");
+  command->add_option("--atlas", options->atlas, "--view atlas: the atlas folder to draw")
+      ->type_name("DIR");
+  command
+      ->add_option("--metric", options->metric,
+                   "--view atlas: the metric to colour by (default: the larger of the two "
+                   "legs' singular time per cycle)")
+      ->type_name("NAME");
+  command
+      ->add_option("--slice", options->slice,
+                   "--view atlas: KEY=VALUE of the third swept key of a 3-D atlas")
+      ->type_name("KEY=VALUE");
   auto* frame = command->add_option(
       "--frame", options->frame,
       "Frame index to show (default: the first frame with a singular knee while walking)");

@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "gaitscope/atlas_table.h"
@@ -114,6 +115,33 @@ int parseAtlasSlice(const AtlasGrid& grid, std::string_view text) {
     throw AtlasUsageError(quoted("--slice", text) + ": " + allowed);
   const long index = std::lround((value - third.minimum) / step);
   return static_cast<int>(std::clamp<long>(index, 0, third.count - 1));
+}
+
+std::string describeAtlasCell(const AtlasTable& table, std::int64_t cell,
+                              const AtlasMetric& metric) {
+  const auto indices = table.grid.indicesOf(cell);
+  std::string text = "atlas cell " + std::to_string(cell) + ":";
+  for (std::size_t a = 0; a < table.grid.axes().size(); ++a) {
+    const SweepAxis& axis = table.grid.axes()[a];
+    text += (a == 0 ? " " : ", ") + axis.key + " = " + formatAtlasNumber(axis.value(indices[a]));
+    if (!axis.unit.empty())
+      text += " " + axis.unit;
+  }
+  const std::string& problem = table.texts[static_cast<std::size_t>(cell)].problem;
+  if (!table.feasible(cell))
+    text += "\ninfeasible: " + problem;
+  else if (!table.completed(cell))
+    text += "\nfeasible, the walk did not complete: " + problem;
+  else if (!table.passed(cell))
+    text += "\nfeasible, completed, check fails: " + problem;
+  else
+    text += "\nfeasible, completed, check passes";
+  const double value = metric.value(table, cell);
+  char number[32];
+  std::snprintf(number, sizeof number, "%.4g", value);
+  text += "\n" + metric.name + " = " + (std::isnan(value) ? std::string("(none)") : number) +
+          (metric.unit.empty() || std::isnan(value) ? "" : " " + metric.unit);
+  return text;
 }
 
 std::array<double, 3> gridPositionOf(const AtlasGrid& grid, const GaitParameters& parameters) {

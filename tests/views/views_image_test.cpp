@@ -11,6 +11,7 @@
 #include <vtkNew.h>
 #include <vtkRenderWindow.h>
 
+#include "gaitscope_views/atlas_view.h"
 #include "gaitscope_views/frame_choice.h"
 #include "gaitscope_views/offscreen.h"
 #include "image_compare.h"
@@ -152,6 +153,24 @@ INSTANTIATE_TEST_SUITE_P(Views, SnapshotThreshold,
                          [](const ::testing::TestParamInfo<ViewKind>& info) {
                            return std::string(views::toString(info.param));
                          });
+
+} // namespace
+} // namespace gaitscope::testing
+
+namespace gaitscope::testing {
+namespace {
+
+// The atlas heat map: the paper solver's atlas (grey infeasible cells with the boundary,
+// crossed cells whose walk stopped, a colour bar in metres), the base configuration ringed.
+TEST(AtlasImage, HeatMapMatchesBaseline) {
+  std::string why;
+  ASSERT_TRUE(views::displayAvailable(&why)) << "needs an X display (" << why << ")";
+  const AtlasTable& atlas = paperAtlas();
+  views::OffscreenScene scene(atlas, "legs.max.max_stance_slip_m", 0, 600, 450);
+  scene.atlasView()->setCurrentParameters(atlas.grid.base());
+  ASSERT_TRUE(scene.atlasView()->markerVisible());
+  EXPECT_TRUE(matchesBaseline(scene.capture(), "AtlasHeatMap"));
+}
 
 } // namespace
 } // namespace gaitscope::testing

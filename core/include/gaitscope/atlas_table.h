@@ -57,6 +57,11 @@ AtlasMetric findAtlasMetric(const AtlasTable& table, std::string_view name);
 /// or VALUE is not a number in range.
 int parseAtlasSlice(const AtlasGrid& grid, std::string_view text);
 
+/// A few lines about one cell, for hovering it in the viewer: its swept values with units,
+/// the verdicts (feasible, completed, passed) with the problem, and `metric`'s value.
+std::string describeAtlasCell(const AtlasTable& table, std::int64_t cell,
+                              const AtlasMetric& metric);
+
 /// Where `parameters` lie on the grid, as fractional per-axis indices (0 … count − 1 inside
 /// the atlas; may lie outside). Axes not swept are 0.
 std::array<double, 3> gridPositionOf(const AtlasGrid& grid, const GaitParameters& parameters);

@@ -15,6 +15,7 @@
 #include <vtkRenderer.h>
 #include <vtkWindowToImageFilter.h>
 
+#include "gaitscope_views/atlas_view.h"
 #include "gaitscope_views/dashboard.h"
 #include "gaitscope_views/detj_field_view.h"
 #include "gaitscope_views/gait_chart.h"
@@ -78,20 +79,29 @@ struct OffscreenScene::Impl {
   std::unique_ptr<GaitChart> chart;
   std::unique_ptr<DetJFieldView> detJ;
   std::unique_ptr<WorkspaceView> workspace;
+  std::unique_ptr<AtlasView> atlas;
+
+  void openWindow(int width, int height);
 };
+
+void OffscreenScene::Impl::openWindow(int width, int height) {
+  std::string why;
+  if (!displayAvailable(&why)) // VTK would abort the process
+    throw std::runtime_error("offscreen rendering needs an X display (" + why + ")");
+  window->SetOffScreenRendering(1);
+  window->SetMultiSamples(0); // deterministic pixels (Linux default is 8 samples)
+  window->SetSize(width, height);
+  window->SetWindowName("gaitscope");
+}
 
 OffscreenScene::OffscreenScene(ViewKind kind, std::span<const FrameData> frames,
                                const GaitModel& model, int width, int height)
     : impl_(std::make_unique<Impl>()) {
   Impl& s = *impl_;
   s.kind = kind;
-  std::string why;
-  if (!displayAvailable(&why)) // VTK would abort the process
-    throw std::runtime_error("offscreen rendering needs an X display (" + why + ")");
-  s.window->SetOffScreenRendering(1);
-  s.window->SetMultiSamples(0); // deterministic pixels (Linux default is 8 samples)
-  s.window->SetSize(width, height);
-  s.window->SetWindowName("gaitscope");
+  if (kind == ViewKind::Atlas)
+    throw std::invalid_argument("the atlas view shows an atlas, not a walk");
+  s.openWindow(width, height);
   vtkRenderer* single = nullptr;
   switch (kind) {
   case ViewKind::Dashboard:
@@ -114,11 +124,24 @@ OffscreenScene::OffscreenScene(ViewKind kind, std::span<const FrameData> frames,
     s.workspace = std::make_unique<WorkspaceView>(frames, model);
     single = s.workspace->renderer();
     break;
+  case ViewKind::Atlas:
+    break;
   }
   if (single) {
     single->SetViewport(0.0, 0.0, 1.0, 1.0);
     s.window->AddRenderer(single);
   }
+}
+
+OffscreenScene::OffscreenScene(const AtlasTable& atlas, std::string_view metric, int slice,
+                               int width, int height)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& s = *impl_;
+  s.kind = ViewKind::Atlas;
+  s.atlas = std::make_unique<AtlasView>(atlas, metric, slice); // an unknown metric: no window
+  s.openWindow(width, height);
+  s.atlas->renderer()->SetViewport(0.0, 0.0, 1.0, 1.0);
+  s.window->AddRenderer(s.atlas->renderer());
 }
 
 OffscreenScene::~OffscreenScene() = default;
@@ -199,6 +222,9 @@ DetJFieldView* OffscreenScene::detJField() const {
 }
 WorkspaceView* OffscreenScene::workspace() const {
   return impl_->dashboard ? &impl_->dashboard->workspace() : impl_->workspace.get();
+}
+AtlasView* OffscreenScene::atlasView() const {
+  return impl_->atlas.get();
 }
 
 void writePngImage(vtkImageData* image, const std::filesystem::path& path) {

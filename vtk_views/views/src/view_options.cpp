@@ -7,12 +7,13 @@ namespace gaitscope::views {
 namespace {
 constexpr std::array<std::pair<DisplayMode, const char*>, 3> kModes = {
     {{DisplayMode::Full, "full"}, {DisplayMode::Stick, "stick"}, {DisplayMode::Legs, "legs"}}};
-constexpr std::array<std::pair<ViewKind, const char*>, 5> kKinds = {
+constexpr std::array<std::pair<ViewKind, const char*>, 6> kKinds = {
     {{ViewKind::Dashboard, "dashboard"},
      {ViewKind::Skeleton, "skeleton"},
      {ViewKind::Chart, "chart"},
      {ViewKind::DetJ, "detj"},
-     {ViewKind::Workspace, "workspace"}}};
+     {ViewKind::Workspace, "workspace"},
+     {ViewKind::Atlas, "atlas"}}};
 
 template <typename Table> std::string joinNames(const Table& table) {
   std::string joined;

@@ -182,6 +182,17 @@ vtkSmartPointer<vtkActor2D> makeVerticalAxis(double x, double yMin, double yMax,
   return makeAxis(x, yMax, x, yMin, yMax, yMin, labels, title);
 }
 
+vtkSmartPointer<vtkActor2D> makeHorizontalValueAxis(double y, double xMin, double xMax, double from,
+                                                    double to, int labels,
+                                                    const std::string& title) {
+  return makeAxis(xMin, y, xMax, y, from, to, labels, title);
+}
+
+vtkSmartPointer<vtkActor2D> makeVerticalValueAxis(double x, double yMin, double yMax, double from,
+                                                  double to, int labels, const std::string& title) {
+  return makeAxis(x, yMax, x, yMin, to, from, labels, title);
+}
+
 vtkSmartPointer<vtkColorTransferFunction> makeDivergingMap(double extent) {
   auto map = vtkSmartPointer<vtkColorTransferFunction>::New();
   map->SetColorSpaceToDiverging();

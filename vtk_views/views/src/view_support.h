@@ -86,6 +86,14 @@ vtkSmartPointer<vtkActor2D> makeHorizontalAxis(double y, double xMin, double xMa
 vtkSmartPointer<vtkActor2D> makeVerticalAxis(double x, double yMin, double yMax, int labels,
                                              const std::string& title);
 
+/// Axes whose labels are not the world coordinates: from world xMin to xMax (or yMin to
+/// yMax) the labels run from `from` to `to` (the atlas's key values over its cells).
+vtkSmartPointer<vtkActor2D> makeHorizontalValueAxis(double y, double xMin, double xMax, double from,
+                                                    double to, int labels,
+                                                    const std::string& title);
+vtkSmartPointer<vtkActor2D> makeVerticalValueAxis(double x, double yMin, double yMax, double from,
+                                                  double to, int labels, const std::string& title);
+
 /// Diverging colour map (blue, white at 0, red) on [−extent, extent].
 vtkSmartPointer<vtkColorTransferFunction> makeDivergingMap(double extent);
 

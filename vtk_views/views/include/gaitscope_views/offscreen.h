@@ -8,9 +8,11 @@
 #include <memory>
 #include <span>
 #include <string>
+#include <string_view>
 
 #include <vtkSmartPointer.h>
 
+#include "gaitscope/atlas_table.h"
 #include "gaitscope/frame.h"
 #include "gaitscope/parameters.h"
 #include "gaitscope_views/view_options.h"
@@ -25,6 +27,7 @@ class SkeletonView;
 class GaitChart;
 class DetJFieldView;
 class WorkspaceView;
+class AtlasView;
 
 /// True when an X display can be opened ($DISPLAY set and XOpenDisplay succeeds, probed
 /// through libX11 loaded at run time). Otherwise false, with the reason in `reason`.
@@ -34,9 +37,13 @@ bool displayAvailable(std::string* reason = nullptr);
 class OffscreenScene {
 public:
   /// `frames` must outlive the scene. Throws std::runtime_error when displayAvailable() is
-  /// false (instead of letting VTK abort).
+  /// false (instead of letting VTK abort), std::invalid_argument for ViewKind::Atlas.
   OffscreenScene(ViewKind kind, std::span<const FrameData> frames, const GaitModel& model,
                  int width, int height);
+  /// The atlas view (ViewKind::Atlas) of `atlas`, which must outlive the scene; `metric` and
+  /// `slice` as for AtlasView (AtlasUsageError for an unknown metric).
+  OffscreenScene(const AtlasTable& atlas, std::string_view metric, int slice, int width,
+                 int height);
   ~OffscreenScene();
   OffscreenScene(const OffscreenScene&) = delete;
   OffscreenScene& operator=(const OffscreenScene&) = delete;
@@ -59,6 +66,7 @@ public:
   GaitChart* chart() const;
   DetJFieldView* detJField() const;
   WorkspaceView* workspace() const;
+  AtlasView* atlasView() const;
 
 private:
   struct Impl;

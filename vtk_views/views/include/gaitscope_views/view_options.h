@@ -15,16 +15,16 @@ enum class DisplayMode {
   Legs,  ///< pelvis and the two legs only
 };
 
-/// Which view a render window shows.
-enum class ViewKind { Dashboard, Skeleton, Chart, DetJ, Workspace };
+/// Which view a render window shows; Atlas shows an atlas folder instead of a walk.
+enum class ViewKind { Dashboard, Skeleton, Chart, DetJ, Workspace, Atlas };
 
 const char* toString(DisplayMode mode);
 const char* toString(ViewKind kind);
 /// "full", "stick", "legs"; nullopt for anything else.
 std::optional<DisplayMode> parseDisplayMode(std::string_view text);
-/// "dashboard", "skeleton", "chart", "detj", "workspace"; nullopt for anything else.
+/// "dashboard", "skeleton", "chart", "detj", "workspace", "atlas"; nullopt otherwise.
 std::optional<ViewKind> parseViewKind(std::string_view text);
-/// "full|stick|legs" and "dashboard|skeleton|chart|detj|workspace", for messages.
+/// "full|stick|legs" and "dashboard|skeleton|chart|detj|workspace|atlas", for messages.
 std::string allowedDisplayModes();
 std::string allowedViewKinds();
 

@@ -1,0 +1,66 @@
+#pragma once
+/// @file atlas_view.h
+/// A parameter atlas as a heat map: one metric over the first two swept keys (one slice of
+/// a 3-D atlas), infeasible cells grey with the feasibility boundary drawn, cells whose walk
+/// did not complete crossed, axes named by key and unit, a colour bar in the metric's unit,
+/// and a ring where a configuration lies.
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string_view>
+
+#include <glm/vec2.hpp>
+
+#include "gaitscope/atlas_table.h"
+#include "gaitscope/parameters.h"
+
+class vtkRenderer;
+
+namespace gaitscope::views {
+
+class AtlasView {
+public:
+  /// `atlas` must outlive the view. `slice` is the index along the third swept key (ignored
+  /// for 1-D and 2-D atlases). Throws AtlasUsageError for an unknown metric.
+  AtlasView(const AtlasTable& atlas, std::string_view metric, int slice = 0);
+  ~AtlasView();
+  AtlasView(const AtlasView&) = delete;
+  AtlasView& operator=(const AtlasView&) = delete;
+
+  /// The slice that holds `parameters`' value of the third key (nearest, clamped); 0 for
+  /// atlases of fewer keys.
+  static int sliceOf(const AtlasTable& atlas, const GaitParameters& parameters);
+
+  vtkRenderer* renderer() const;
+  const AtlasTable& atlas() const;
+  const AtlasMetric& metric() const;
+  int slice() const;
+  /// Moves the ring to where `parameters` lie; hidden when they lie outside the atlas (or off
+  /// the shown slice).
+  void setCurrentParameters(const GaitParameters& parameters);
+  bool markerVisible() const;
+  glm::dvec2 markerPosition() const; ///< world coordinates
+
+  /// The cell of the shown slice under world (x, y), or nullopt (picking).
+  std::optional<std::int64_t> cellAt(double x, double y) const;
+  /// World centre of a cell of the shown slice.
+  glm::dvec2 cellCentre(std::int64_t cell) const;
+
+  // Pipeline facts for tests.
+  /// RGB of a cell of the shown slice in the heat map's image.
+  std::array<unsigned char, 3> cellColour(std::int64_t cell) const;
+  /// Line segments drawn between feasible and infeasible neighbours.
+  int boundarySegmentCount() const;
+  /// Cells marked as not completed (feasible, the walk stopped).
+  int incompleteMarkCount() const;
+  /// The colour bar's range (the metric's finite values over the whole atlas).
+  std::array<double, 2> colourRange() const;
+
+private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+} // namespace gaitscope::views
