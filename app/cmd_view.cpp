@@ -1,5 +1,6 @@
-// `gaitscope view [CONFIG] [--set key=value]... [--size WxH]`: the interactive singularity
-// inspector (docs/viewer.md). The display is checked before any VTK window exists: VTK 9.1
+// `gaitscope view [CONFIG] [--set key=value]... [--size WxH] [--atlas DIR [--metric NAME]
+// [--slice KEY=VALUE]]`: the interactive singularity inspector (docs/viewer.md), with an
+// atlas panel when --atlas is given. The display is checked before any VTK window exists: VTK 9.1
 // here is X11-only and aborts the process without one.
 #include <charconv>
 #include <iostream>
@@ -9,9 +10,11 @@
 
 #include "commands.h"
 #include "gaitscope/walk.h"
-#include "gaitscope_views/offscreen.h"
+#include "gaitscope_atlas/atlas.h"
 #include "gaitscope_viewer/viewer_state.h"
 #include "gaitscope_viewer/viewer_window.h"
+#include "gaitscope_views/atlas_view.h"
+#include "gaitscope_views/offscreen.h"
 
 namespace gaitscope::app {
 namespace {
@@ -20,7 +23,10 @@ constexpr int kMinSide = 480, kMaxSide = 4096; // pixels
 
 struct ViewOptions {
   ConfigOptions config;
-  std::string size = "1280x900";
+  std::optional<std::string> size; ///< default 1280x900, 1600x900 with an atlas
+  std::optional<std::string> atlas;
+  std::optional<std::string> metric;
+  std::optional<std::string> slice;
   std::optional<double> exitAfter; // testing: close after this many seconds of wall time
 };
 
@@ -44,12 +50,53 @@ std::pair<int, int> parseWindowSize(const std::string& text) {
   return {*width, *height};
 }
 
+/// The atlas of --atlas, with its metric and slice checked (UsageError otherwise).
+struct ShownAtlas {
+  std::shared_ptr<const AtlasTable> table;
+  std::string metric;
+  std::optional<int> slice;
+};
+
+std::optional<ShownAtlas> loadAtlas(const ViewOptions& options) {
+  if (!options.atlas) {
+    if (options.metric || options.slice)
+      throw UsageError("--metric and --slice go with --atlas DIR");
+    return std::nullopt;
+  }
+  try {
+    ShownAtlas shown;
+    shown.table = std::make_shared<const AtlasTable>(views::readAtlas(*options.atlas));
+    shown.metric = options.metric.value_or(std::string(kDefaultAtlasMetric));
+    findAtlasMetric(*shown.table, shown.metric);
+    if (options.slice)
+      shown.slice = parseAtlasSlice(shown.table->grid, *options.slice);
+    return shown;
+  } catch (const AtlasUsageError& e) {
+    throw UsageError(e.what());
+  }
+}
+
+/// CONFIG and --set; with an atlas and neither, the atlas's base configuration.
+GaitModel startingModel(const ViewOptions& options, const std::optional<ShownAtlas>& atlas) {
+  if (!atlas || hasConfiguration(options.config))
+    return loadModel(options.config);
+  try {
+    return GaitModel(atlas->table->grid.base());
+  } catch (const ParameterError& e) {
+    throw UsageError("--atlas '" + *options.atlas +
+                     "': its base configuration is not a feasible walk (" + e.what() +
+                     "); give CONFIG or --set for the walk to start with");
+  }
+}
+
 void runView(const ViewOptions& options) {
-  const auto [width, height] = parseWindowSize(options.size);
+  const auto [width, height] =
+      parseWindowSize(options.size.value_or(options.atlas ? "1600x900" : "1280x900"));
   if (options.exitAfter && !(*options.exitAfter >= 0.0 && *options.exitAfter <= 3600.0))
     throw UsageError("--exit-after " + std::to_string(*options.exitAfter) +
                      ": expected seconds from 0 to 3600");
-  const GaitModel model = loadModel(options.config);
+  const std::optional<ShownAtlas> atlas = loadAtlas(options);
+  const GaitModel model = startingModel(options, atlas);
   std::string reason;
   if (!views::displayAvailable(&reason))
     throw UsageError("view needs a display (" + reason +
@@ -64,6 +111,10 @@ void runView(const ViewOptions& options) {
   views::ViewerOptions windowOptions;
   windowOptions.width = width;
   windowOptions.height = height;
+  if (atlas) {
+    state->attachAtlas(atlas->table, atlas->metric);
+    windowOptions.atlasSlice = atlas->slice;
+  }
   views::ViewerWindow window(*state, windowOptions);
   std::cout << "gaitscope view: " << state->frameCount()
             << " frames; press h in the window for the keys, q to quit\n"
@@ -78,7 +129,22 @@ void registerViewCommand(CLI::App& app) {
   auto* command = app.add_subcommand(
       "view", "Interactive singularity inspector: the dashboard in a window (needs a display)");
   addConfigOptions(*command, options->config);
-  command->add_option("--size", options->size, "Window WIDTHxHEIGHT in pixels (default 1280x900)");
+  command->add_option("--size", options->size,
+                      "Window WIDTHxHEIGHT in pixels (default 1280x900, 1600x900 with --atlas)");
+  command
+      ->add_option("--atlas", options->atlas,
+                   "Show this atlas folder beside the walk: hover a cell for its values, "
+                   "click a feasible cell to walk with its parameters")
+      ->type_name("DIR");
+  command
+      ->add_option("--metric", options->metric,
+                   "With --atlas: the metric to colour by (default: the larger of the two "
+                   "legs' singular time per cycle)")
+      ->type_name("NAME");
+  command
+      ->add_option("--slice", options->slice,
+                   "With --atlas: KEY=VALUE of the third swept key of a 3-D atlas")
+      ->type_name("KEY=VALUE");
   // For end-to-end tests and demos: quit on its own after N seconds of wall time.
   command->add_option("--exit-after", options->exitAfter, "Close after SECONDS")->group("");
   command->callback([options] { runView(*options); });

@@ -1,6 +1,8 @@
 // The atlas grid: --sweep texts, cell numbering, a cell's parameters.
+#include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <optional>
 
@@ -48,6 +50,76 @@ bool isWholeInt(double value) {
          value <= std::numeric_limits<int>::max();
 }
 
+__extension__ typedef __int128 Int128; // GCC and Clang; plenty for 17-digit decimals
+
+/// A finite double as the decimal of its shortest text: mantissa · 10^exponent.
+struct Decimal {
+  Int128 mantissa = 0;
+  int exponent = 0;
+};
+
+Decimal toDecimal(double value) {
+  char text[64];
+  const auto end =
+      std::to_chars(text, text + sizeof text, value, std::chars_format::scientific).ptr;
+  // "-d.ddddde-XX": digits before 'e' (without the point), then the exponent.
+  Decimal decimal;
+  const char* c = text;
+  const bool negative = *c == '-';
+  if (negative)
+    ++c;
+  int fractionDigits = 0;
+  bool afterPoint = false;
+  for (; c < end && *c != 'e'; ++c) {
+    if (*c == '.') {
+      afterPoint = true;
+      continue;
+    }
+    decimal.mantissa = decimal.mantissa * 10 + (*c - '0');
+    fractionDigits += afterPoint;
+  }
+  int exponent = 0;
+  std::from_chars(c + 1 + (c[1] == '+'), end, exponent);
+  decimal.exponent = exponent - fractionDigits;
+  if (negative)
+    decimal.mantissa = -decimal.mantissa;
+  return decimal;
+}
+
+/// (a·(n−index) + b·index) / n computed exactly in decimal from the shortest texts of a and
+/// b and rounded once (so 0.5:0.8:4 gives 0.6 and 0.7, as a user reads the range); nullopt
+/// when the numbers are too far apart in magnitude for 128-bit integers.
+std::optional<double> decimalLerp(double a, double b, int index, int n) {
+  Decimal x = toDecimal(a), y = toDecimal(b);
+  const int exponent = std::min(x.exponent, y.exponent);
+  constexpr Int128 kLimit = static_cast<Int128>(1) << 100;
+  for (Decimal* d : {&x, &y})
+    for (; d->exponent > exponent; --d->exponent) {
+      if (d->mantissa > kLimit / 10 || d->mantissa < -kLimit / 10)
+        return std::nullopt;
+      d->mantissa *= 10;
+    }
+  Int128 numerator = x.mantissa * (n - index) + y.mantissa * index;
+  std::string text = numerator < 0 ? "-" : "";
+  if (numerator < 0)
+    numerator = -numerator;
+  const Int128 whole = numerator / n;
+  Int128 rest = numerator % n;
+  std::string digits;
+  for (Int128 w = whole; w > 0; w /= 10)
+    digits += static_cast<char>('0' + static_cast<int>(w % 10));
+  std::reverse(digits.begin(), digits.end());
+  text += digits.empty() ? "0" : digits;
+  text += '.';
+  for (int i = 0; i < 24; ++i) { // far beyond the 17 digits a double holds
+    rest *= 10;
+    text += static_cast<char>('0' + static_cast<int>(rest / n));
+    rest %= n;
+  }
+  text.append("e").append(std::to_string(exponent)); // append: GCC 12 warns falsely on +
+  return std::strtod(text.c_str(), nullptr);
+}
+
 } // namespace
 
 double SweepAxis::value(int index) const {
@@ -57,8 +129,8 @@ double SweepAxis::value(int index) const {
     return maximum;
   if (integer) // exact: parseSweep checked that the step is a whole number
     return minimum + static_cast<double>(index) * ((maximum - minimum) / (count - 1));
-  // In extended precision, so that decimal ranges give their decimal values (0.3:0.9:5 has
-  // 0.45, not 0.44999999999999996) once rounded to double.
+  if (const auto exact = decimalLerp(minimum, maximum, index, count - 1))
+    return *exact;
   const long double n = count - 1;
   const auto lerp = static_cast<double>((static_cast<long double>(minimum) * (n - index) +
                                          static_cast<long double>(maximum) * index) /

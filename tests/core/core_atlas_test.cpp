@@ -81,6 +81,14 @@ TEST(AtlasSweep, DecimalRangesGiveTheirDecimalValuesAndEndsAreExact) {
     EXPECT_EQ(tenths.value(i), std::strtod(("0." + std::to_string(i)).c_str(), nullptr)) << i;
   EXPECT_EQ(tenths.value(10), 1.0);
   EXPECT_EQ(parseSweep("step_length=0.3:0.9:5").value(1), 0.45);
+  const SweepAxis quarters = parseSweep("step_length=0.5:0.8:4");
+  EXPECT_EQ(quarters.value(1), 0.6);
+  EXPECT_EQ(quarters.value(2), 0.7);
+  const SweepAxis thirds = parseSweep("lean.c1=0:1:4"); // no decimal: correctly rounded
+  EXPECT_EQ(thirds.value(1), 1.0 / 3.0);
+  EXPECT_EQ(thirds.value(2), 2.0 / 3.0);
+  const SweepAxis wide = parseSweep("lean.c1=-1e-300:1e300:3"); // magnitudes far apart
+  EXPECT_EQ(wide.value(1), 0.5e300);
   const SweepAxis fine = parseSweep("lean.c1=-0.1:0.3:1000");
   EXPECT_EQ(fine.value(0), -0.1);
   EXPECT_EQ(fine.value(999), 0.3);

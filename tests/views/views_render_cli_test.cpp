@@ -145,3 +145,62 @@ TEST_F(RenderCli, AnExistingTargetIsLeftAloneByAFailedRun) {
 
 } // namespace
 } // namespace gaitscope::testing
+
+namespace gaitscope::testing {
+namespace {
+
+class RenderAtlasCli : public CliTest {
+protected:
+  void SetUp() override {
+    CliTest::SetUp();
+    const CommandResult made =
+        run({"atlas", "--set", "cycles=1", "--sweep", "theta_max_deg=15:30:4", "--sweep",
+             "step_length=0.6:0.8:3", "--out", "a", "--quiet"});
+    ASSERT_EQ(made.exitCode, 0) << made.err;
+  }
+  void expectUsageError(const std::vector<std::string>& args, const std::string& mentions) {
+    const CommandResult result = run(args);
+    EXPECT_EQ(result.exitCode, 2) << result.err;
+    EXPECT_NE(result.err.find(mentions), std::string::npos) << result.err;
+    EXPECT_FALSE(std::filesystem::exists(file("atlas.png")));
+  }
+};
+
+TEST_F(RenderAtlasCli, WritesTheHeatMapOfTheRequestedSize) {
+  std::string why;
+  ASSERT_TRUE(views::displayAvailable(&why)) << why;
+  const CommandResult result = run({"render", "--view", "atlas", "--atlas", "a", "--metric",
+                                    "speed_m_per_s", "--size", "320x240", "--out", "atlas.png"});
+  ASSERT_EQ(result.exitCode, 0) << result.err;
+  EXPECT_NE(result.out.find("atlas.png"), std::string::npos);
+  EXPECT_NE(result.out.find("speed_m_per_s"), std::string::npos);
+  vtkNew<vtkPNGReader> reader;
+  reader->SetFileName(file("atlas.png").c_str());
+  reader->Update();
+  int dims[3];
+  reader->GetOutput()->GetDimensions(dims);
+  EXPECT_EQ(dims[0], 320);
+  EXPECT_EQ(dims[1], 240);
+}
+
+TEST_F(RenderAtlasCli, BadAtlasFlagsAreUsageErrorsThatWriteNothing) {
+  expectUsageError(
+      {"render", "--view", "atlas", "--atlas", "a", "--metric", "slip", "--out", "atlas.png"},
+      "available: feasible, completed, passed, frames");
+  expectUsageError({"render", "--view", "atlas", "--out", "atlas.png"}, "--atlas DIR");
+  expectUsageError({"render", "--view", "atlas", "--atlas", "nowhere", "--out", "atlas.png"},
+                   "--atlas 'nowhere'");
+  expectUsageError(
+      {"render", "--view", "atlas", "--atlas", "a", "--slice", "lean.c1=0", "--out", "atlas.png"},
+      "--slice 'lean.c1=0'");
+  expectUsageError(
+      {"render", "--view", "atlas", "--atlas", "a", "--frame", "3", "--out", "atlas.png"},
+      "--frame");
+  expectUsageError({"render", "--view", "skeleton", "--atlas", "a", "--out", "atlas.png"},
+                   "--view atlas");
+  expectUsageError({"render", "--view", "atlas", "--atlas", "a", "--animation", "v.ogv"},
+                   "--out FILE.png");
+}
+
+} // namespace
+} // namespace gaitscope::testing

@@ -34,9 +34,10 @@ struct SweepAxis {
   bool integer = false; ///< an integer key: every value is a whole number
   std::string unit;     ///< the key's unit, for labels ("degrees"); may be empty
 
-  /// The index-th value: (minimum·(count−1−index) + maximum·index) / (count−1) in extended
-  /// precision, rounded once: exact at both ends, and the decimal a user expects for ranges
-  /// like 0.3:0.9:5 (0.45); integer keys get exact integers.
+  /// The index-th value: (minimum·(count−1−index) + maximum·index) / (count−1), computed
+  /// exactly from the decimals of MIN and MAX and rounded once: exact at both ends, and the
+  /// numbers a user reads in the range (0.5:0.8:4 gives 0.6 and 0.7, not 0.7000000000000001);
+  /// integer keys get exact integers.
   double value(int index) const;
   /// Distance between neighbouring values; 1 when count is 1 (VTK spacing must not be 0).
   double step() const;

@@ -75,6 +75,14 @@ std::string ViewerState::inspectorText() const {
       text += "\n zeta < 0 is not reachable: the knee bends one way";
     return text;
   }
+  case ViewerSelection::Kind::AtlasCell: {
+    if (!atlas_ || selection_.atlasCell < 0 || selection_.atlasCell >= atlas_->grid.cellCount())
+      return {};
+    std::string text = describeAtlasCell(*atlas_, selection_.atlasCell, *atlasMetric_);
+    if (atlas_->feasible(selection_.atlasCell))
+      text += "\n click: walk with these parameters";
+    return text;
+  }
   case ViewerSelection::Kind::Workspace: {
     // Law of cosines: |foot − hip|² = u² + L² + 2uL cos ζ.
     const double r = std::hypot(selection_.forward, selection_.up);

@@ -254,6 +254,50 @@ bool ViewerState::setParameter(ViewerParameter which, double value) {
   return true;
 }
 
+void ViewerState::attachAtlas(std::shared_ptr<const AtlasTable> atlas, std::string_view metric) {
+  atlasMetric_ = findAtlasMetric(*atlas, metric);
+  atlas_ = std::move(atlas);
+}
+
+bool ViewerState::loadAtlasCell(std::int64_t cell) {
+  if (!atlas_ || cell < 0 || cell >= atlas_->grid.cellCount())
+    return false;
+  std::string where;
+  const auto indices = atlas_->grid.indicesOf(cell);
+  for (std::size_t a = 0; a < atlas_->grid.axes().size(); ++a)
+    where += (a ? ", " : "") + atlas_->grid.axes()[a].key + " = " +
+             formatAtlasNumber(atlas_->grid.axes()[a].value(indices[a]));
+  const std::string& problem = atlas_->texts[static_cast<std::size_t>(cell)].problem;
+  if (!atlas_->feasible(cell)) {
+    setMessage("atlas cell " + where + " is infeasible, the walk is unchanged: " + problem, true);
+    return false;
+  }
+  try {
+    const GaitModel model(atlas_->grid.parametersOf(cell));
+    timeline_ = std::make_unique<WalkTimeline>(model);
+  } catch (const ParameterError& e) {
+    setMessage("atlas cell " + where + " is rejected, the walk is unchanged: " + e.what(), true);
+    return false;
+  } catch (const ReachLostError& e) {
+    setMessage("atlas cell " + where + ": the walk stops (" + e.what() + "); the walk is unchanged",
+               true);
+    return false;
+  }
+  frame_ = 0;
+  playing_ = true;
+  pendingSeconds_ = 0.0;
+  setMessage("atlas cell " + where + ": walk restarted with these parameters (" +
+             std::to_string(frameCount()) + " frames)");
+  replaceWalk();
+  return true;
+}
+
+void ViewerState::selectAtlasCell(std::int64_t cell) {
+  selection_ = {};
+  selection_.kind = ViewerSelection::Kind::AtlasCell;
+  selection_.atlasCell = cell;
+}
+
 void ViewerState::replaceWalk() {
   ++revision_;
   setFrame(frame_);
@@ -368,7 +412,8 @@ std::string viewerHelpText() {
          "  workspace map      |det J| where the foot would be\n"
          "  chart (click/drag) move to that cycle percent\n"
          "  wheel on skeleton  zoom\n"
-         "  sliders            time; theta max, step length, lean c1, c2 (recomputes)";
+         "  sliders            time; theta max, step length, lean c1, c2 (recomputes)\n"
+         "  atlas (--atlas)    hover: a cell's values; click a feasible cell: walk with it";
 }
 
 } // namespace gaitscope::views

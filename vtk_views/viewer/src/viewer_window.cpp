@@ -44,6 +44,7 @@ constexpr double kMaxTickSeconds = 0.25; // after a stall, do not jump ahead mor
 constexpr double kBannerSeconds = 4.0;   // information messages fade; errors stay
 constexpr double kJointPickPixels = 12.0;
 constexpr double kWheelZoom = 1.1;
+constexpr double kDashboardShare = 0.66; // of the window's width, when an atlas is shown
 
 /// Breaks lines longer than `columns` at spaces, indenting the continuation (the banner
 /// must fit the window).
@@ -87,10 +88,12 @@ void ViewerWindow::Impl::rebuildDashboard() {
   while (vtkRenderer* r = all->GetNextItem()) {
     if (before.count(r))
       continue;
-    // Squeeze the dashboard's layout into the space above the control strip.
+    // Squeeze the dashboard's layout into the space above the control strip (and left of
+    // the atlas panel).
     double* v = r->GetViewport();
     const double k = detail::kControlStripHeight;
-    r->SetViewport(v[0], k + v[1] * (1.0 - k), v[2], k + v[3] * (1.0 - k));
+    const double width = atlasPanel ? kDashboardShare : 1.0;
+    r->SetViewport(v[0] * width, k + v[1] * (1.0 - k), v[2] * width, k + v[3] * (1.0 - k));
     dashboardRenderers.push_back(r);
   }
   defaultZoom = skeletonCamera()->GetParallelScale();
@@ -113,6 +116,10 @@ void ViewerWindow::Impl::sync() {
     appliedThreshold = state.singularThreshold();
   }
   dashboard->setFrame(state.frame());
+  if (atlasPanel && markedRevision != state.walkRevision()) {
+    atlasPanel->setCurrentParameters(state.model().parameters());
+    markedRevision = state.walkRevision();
+  }
 
   if (!scrubbing)
     detail::setSliderValue(controls.timeSlider, state.frame());
@@ -158,6 +165,15 @@ ViewerWindow::ViewerWindow(ViewerState& state, const ViewerOptions& options)
   d.interactor->SetRenderWindow(d.window);
   d.interactor->SetInteractorStyle(d.style);
   d.controls = detail::makeViewerControls(d.window, d.interactor);
+  if (const AtlasTable* atlas = state.atlas()) {
+    const int slice =
+        options.atlasSlice.value_or(AtlasView::sliceOf(*atlas, state.model().parameters()));
+    d.atlasPanel = std::make_unique<AtlasView>(*atlas, state.atlasMetric()->name, slice);
+    d.atlasPanel->renderer()->SetViewport(kDashboardShare, detail::kControlStripHeight, 1.0, 1.0);
+    d.window->AddRenderer(d.atlasPanel->renderer());
+    d.atlasPanel->setCurrentParameters(state.model().parameters());
+    d.markedRevision = state.walkRevision();
+  }
   d.rebuildDashboard();
 
   d.style->handlers.keyPress = [&d] { d.onKey(); };
@@ -265,9 +281,21 @@ bool ViewerWindow::Impl::pick(int x, int y, bool click) {
     sync();
     return true;
   }
-  if (const auto joint =
-          detail::nearestJoint(dashboard->skeleton().renderer(), state.currentFrame(),
-                               state.displayMode(), x, y, kJointPickPixels)) {
+  if (atlasPanel && atlasPanel->renderer()->IsInViewport(x, y)) {
+    const auto w = detail::displayToWorldXY(atlasPanel->renderer(), x, y);
+    const auto cell = w ? atlasPanel->cellAt((*w)[0], (*w)[1]) : std::nullopt;
+    if (!cell)
+      return false;
+    if (click) {
+      state.loadAtlasCell(*cell);
+      state.selectAtlasCell(*cell);
+      sync();
+      return true;
+    }
+    state.selectAtlasCell(*cell);
+  } else if (const auto joint =
+                 detail::nearestJoint(dashboard->skeleton().renderer(), state.currentFrame(),
+                                      state.displayMode(), x, y, kJointPickPixels)) {
     state.selectJoint(*joint);
   } else if (const auto w = detail::displayToWorldXY(dashboard->detJField().renderer(), x, y);
              w && dashboard->detJField().fieldCovers((*w)[0], (*w)[1])) {
@@ -281,7 +309,8 @@ bool ViewerWindow::Impl::pick(int x, int y, bool click) {
   const ViewerSelection& after = state.selection();
   const bool changed = after.kind != before.kind || after.joint != before.joint ||
                        after.thetaDeg != before.thetaDeg || after.zetaDeg != before.zetaDeg ||
-                       after.forward != before.forward || after.up != before.up;
+                       after.forward != before.forward || after.up != before.up ||
+                       after.atlasCell != before.atlasCell;
   if (changed)
     controls.inspector->SetInput(state.inspectorText().c_str());
   return changed;

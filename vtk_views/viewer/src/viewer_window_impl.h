@@ -13,9 +13,10 @@
 #include <vtkRenderer.h>
 #include <vtkSliderWidget.h>
 
+#include "gaitscope_viewer/viewer_window.h"
+#include "gaitscope_views/atlas_view.h"
 #include "gaitscope_views/dashboard.h"
 #include "gaitscope_views/skeleton_view.h"
-#include "gaitscope_viewer/viewer_window.h"
 #include "viewer_controls.h"
 #include "viewer_style.h"
 
@@ -35,6 +36,8 @@ struct ViewerWindow::Impl {
   std::vector<vtkSmartPointer<detail::FunctionCommand>> commands;
 
   std::unique_ptr<Dashboard> dashboard;
+  std::unique_ptr<AtlasView> atlasPanel; ///< with an atlas: right of the dashboard
+  std::uint64_t markedRevision = 0;      ///< the walk whose parameters the panel marks
   std::vector<vtkRenderer*> dashboardRenderers;
   std::uint64_t builtRevision = 0;
   bool built = false;

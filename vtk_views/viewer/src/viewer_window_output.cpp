@@ -52,6 +52,9 @@ vtkRenderWindowInteractor* ViewerWindow::interactor() const {
 Dashboard& ViewerWindow::dashboard() const {
   return *impl_->dashboard;
 }
+AtlasView* ViewerWindow::atlasPanel() const {
+  return impl_->atlasPanel.get();
+}
 double ViewerWindow::skeletonZoom() const {
   return impl_->skeletonCamera()->GetParallelScale();
 }
@@ -83,6 +86,12 @@ std::array<int, 2> ViewerWindow::displayPositionOfChartPercent(double percent) c
     throw std::logic_error("the chart is not laid out yet: render() first");
   return {static_cast<int>(std::lround(area->displayXAt(percent))),
           static_cast<int>(std::lround(0.5 * (area->bottom + area->top)))};
+}
+std::array<int, 2> ViewerWindow::displayPositionOfAtlasCell(std::int64_t cell) const {
+  if (!impl_->atlasPanel)
+    throw std::logic_error("no atlas panel: attach an atlas to the state first");
+  const glm::dvec2 centre = impl_->atlasPanel->cellCentre(cell);
+  return rounded(detail::worldToDisplay(impl_->atlasPanel->renderer(), centre.x, centre.y, 0.0));
 }
 std::array<int, 2> ViewerWindow::timeSliderPosition(double fraction) const {
   return detail::sliderTrackPosition(impl_->controls.timeSlider, impl_->controls.strip, fraction);

@@ -13,10 +13,11 @@
 #include <string>
 #include <string_view>
 
+#include "gaitscope/atlas_table.h"
 #include "gaitscope/frame.h"
 #include "gaitscope/parameters.h"
-#include "gaitscope_views/view_options.h"
 #include "gaitscope_viewer/viewer_timeline.h"
+#include "gaitscope_views/view_options.h"
 
 namespace gaitscope::views {
 
@@ -36,13 +37,14 @@ const std::array<ViewerParameterInfo, 4>& viewerParameters();
 
 /// What the viewer inspects besides the current frame.
 struct ViewerSelection {
-  enum class Kind { None, Joint, DetJField, Workspace };
+  enum class Kind { None, Joint, DetJField, Workspace, AtlasCell };
   Kind kind = Kind::None;
   Joint joint = Joint::Pelvis; ///< Kind::Joint
   double thetaDeg = 0.0;       ///< Kind::DetJField: hip angle under the cursor, degrees
   double zetaDeg = 0.0;        ///< Kind::DetJField: knee flexion under the cursor, degrees
   double forward = 0.0;        ///< Kind::Workspace: foot position relative to the hip, metres
   double up = 0.0;
+  std::int64_t atlasCell = -1; ///< Kind::AtlasCell: the cell under the cursor
 };
 
 /// What a key asks the window to do besides redrawing.
@@ -127,11 +129,24 @@ public:
   /// Returns true when the change was accepted.
   bool setParameter(ViewerParameter which, double value);
 
+  // --- atlas ------------------------------------------------------------------------------
+  /// Shows an atlas beside the walk, coloured by `metric` (AtlasUsageError when unknown).
+  void attachAtlas(std::shared_ptr<const AtlasTable> atlas, std::string_view metric);
+  /// The attached atlas and its metric, or null.
+  const AtlasTable* atlas() const { return atlas_.get(); }
+  const AtlasMetric* atlasMetric() const { return atlasMetric_ ? &*atlasMetric_ : nullptr; }
+  /// Click on a cell: a feasible cell's parameters (the atlas's base with the cell's values)
+  /// replace the walk, which restarts from frame 0 and plays; an infeasible cell, or one
+  /// whose walk stops, leaves the walk alone with the reason in message(). Returns true
+  /// when the walk was replaced.
+  bool loadAtlasCell(std::int64_t cell);
+
   // --- inspection -------------------------------------------------------------------------
   const ViewerSelection& selection() const { return selection_; }
   void selectJoint(Joint joint);
   void selectDetJPoint(double thetaDeg, double zetaDeg);
   void selectWorkspacePoint(double forward, double up);
+  void selectAtlasCell(std::int64_t cell);
   void clearSelection();
   /// The inspector's text for the selection at the current frame (several lines).
   std::string inspectorText() const;
@@ -159,6 +174,8 @@ private:
   bool help_ = false;
   bool quit_ = false;
   ViewerSelection selection_;
+  std::shared_ptr<const AtlasTable> atlas_;
+  std::optional<AtlasMetric> atlasMetric_;
   std::string message_;
   bool messageIsError_ = false;
 };

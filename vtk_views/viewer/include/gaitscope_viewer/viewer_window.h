@@ -6,6 +6,7 @@
 /// only draws that state. Needs an X display (check displayAvailable() first).
 
 #include <array>
+#include <cstdint>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -21,12 +22,16 @@ class vtkRenderWindowInteractor;
 
 namespace gaitscope::views {
 
+class AtlasView;
 class Dashboard;
 
 struct ViewerOptions {
   int width = 1280, height = 900; ///< window size, pixels
   bool offscreen = false;         ///< tests: render offscreen (still needs an X display)
   std::filesystem::path screenshotFolder = "."; ///< where 's' writes gaitscope-<frame>.png
+  /// With an atlas attached to the state: the slice of a 3-D atlas to show (default: the
+  /// one holding the walk's parameters).
+  std::optional<int> atlasSlice;
 };
 
 /// The viewer window. `state` must outlive it.
@@ -54,6 +59,8 @@ public:
   vtkRenderWindow* window() const;
   vtkRenderWindowInteractor* interactor() const;
   Dashboard& dashboard() const;
+  /// The atlas panel, or null when the state has no atlas.
+  AtlasView* atlasPanel() const;
   /// The skeleton camera's parallel scale (zoom) and x of its focal point (metres).
   double skeletonZoom() const;
   double skeletonCameraX() const;
@@ -65,6 +72,8 @@ public:
   std::array<int, 2> displayPositionOfWorkspace(double forward, double up) const;
   /// On the chart's plot area at `percent` of the cycle, halfway up.
   std::array<int, 2> displayPositionOfChartPercent(double percent) const;
+  /// The centre of an atlas cell (of the shown slice) in the atlas panel.
+  std::array<int, 2> displayPositionOfAtlasCell(std::int64_t cell) const;
   /// On the time slider's track, `fraction` 0..1 from its left end.
   std::array<int, 2> timeSliderPosition(double fraction) const;
   std::array<int, 2> parameterSliderPosition(ViewerParameter which, double fraction) const;
