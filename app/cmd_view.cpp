@@ -27,7 +27,7 @@ struct ViewOptions {
   std::optional<std::string> atlas;
   std::optional<std::string> metric;
   std::optional<std::string> slice;
-  std::optional<double> exitAfter; // testing: close after this many seconds of wall time
+  std::optional<std::string> exitAfter; // testing: close after this many seconds of wall time
 };
 
 std::optional<int> parseInt(const std::string& text) {
@@ -48,6 +48,19 @@ std::pair<int, int> parseWindowSize(const std::string& text) {
                      std::to_string(kMinSide) + ".." + std::to_string(kMaxSide) +
                      " (e.g. 1280x900)");
   return {*width, *height};
+}
+
+/// --exit-after SECONDS, 0 to 3600.
+std::optional<double> parseExitAfter(const std::optional<std::string>& text) {
+  if (!text)
+    return std::nullopt;
+  double seconds = 0.0;
+  const char* end = text->data() + text->size();
+  const auto [stop, error] = std::from_chars(text->data(), end, seconds);
+  if (text->empty() || error != std::errc() || stop != end ||
+      !(seconds >= 0.0 && seconds <= 3600.0))
+    throw UsageError("--exit-after '" + *text + "': expected a number of seconds from 0 to 3600");
+  return seconds;
 }
 
 /// The atlas of --atlas, with its metric and slice checked (UsageError otherwise).
@@ -92,9 +105,7 @@ GaitModel startingModel(const ViewOptions& options, const std::optional<ShownAtl
 void runView(const ViewOptions& options) {
   const auto [width, height] =
       parseWindowSize(options.size.value_or(options.atlas ? "1600x900" : "1280x900"));
-  if (options.exitAfter && !(*options.exitAfter >= 0.0 && *options.exitAfter <= 3600.0))
-    throw UsageError("--exit-after " + std::to_string(*options.exitAfter) +
-                     ": expected seconds from 0 to 3600");
+  const std::optional<double> exitAfter = parseExitAfter(options.exitAfter);
   const std::optional<ShownAtlas> atlas = loadAtlas(options);
   const GaitModel model = startingModel(options, atlas);
   std::string reason;
@@ -116,10 +127,10 @@ void runView(const ViewOptions& options) {
     windowOptions.atlasSlice = atlas->slice;
   }
   views::ViewerWindow window(*state, windowOptions);
-  std::cout << "gaitscope view: " << state->frameCount()
+  std::cerr << "gaitscope view: " << state->frameCount()
             << " frames; press h in the window for the keys, q to quit\n"
             << std::flush;
-  window.run(options.exitAfter);
+  window.run(exitAfter);
 }
 
 } // namespace
@@ -146,7 +157,9 @@ void registerViewCommand(CLI::App& app) {
                    "With --atlas: KEY=VALUE of the third swept key of a 3-D atlas")
       ->type_name("KEY=VALUE");
   // For end-to-end tests and demos: quit on its own after N seconds of wall time.
-  command->add_option("--exit-after", options->exitAfter, "Close after SECONDS")->group("");
+  command->add_option("--exit-after", options->exitAfter, "Close after SECONDS")
+      ->type_name("SECONDS")
+      ->group("");
   command->callback([options] { runView(*options); });
 }
 

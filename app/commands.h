@@ -62,5 +62,6 @@ void registerRenderCommand(CLI::App& app);
 void registerExportCommand(CLI::App& app);
 void registerViewCommand(CLI::App& app);
 void registerAtlasCommand(CLI::App& app);
+void registerKeysCommand(CLI::App& app);
 
 } // namespace gaitscope::app

@@ -1,6 +1,7 @@
 # The solver: standard library + GLM only (no VTK).
 add_library(gaitscope_core STATIC
   src/parameters.cpp
+  src/keys.cpp
   src/validation.cpp
   src/kinematics.cpp
   src/walk.cpp
@@ -19,7 +20,7 @@ add_library(gaitscope_core STATIC
   src/atlas_grid.cpp
   src/atlas_cell.cpp
   src/atlas_table.cpp
-  src/atlas_vocabulary.cpp
+  src/atlas_keys.cpp
 )
 target_include_directories(gaitscope_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -6,7 +6,7 @@
 #include <limits>
 #include <optional>
 
-#include "atlas_vocabulary.h"
+#include "atlas_keys.h"
 #include "gaitscope/atlas.h"
 
 namespace gaitscope {

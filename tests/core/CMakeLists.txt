@@ -14,3 +14,4 @@ gaitscope_gtest(core_metrics_stream_test SOURCES core_metrics_stream_test.cpp co
 gaitscope_gtest(core_metric_table_test SOURCES core_metric_table_test.cpp LIBS gaitscope_core)
 gaitscope_gtest(core_long_walk_test SOURCES core_long_walk_test.cpp LIBS gaitscope_core)
 gaitscope_gtest(core_atlas_test SOURCES core_atlas_test.cpp LIBS gaitscope_core)
+gaitscope_gtest(core_keys_test SOURCES core_keys_test.cpp LIBS gaitscope_core)

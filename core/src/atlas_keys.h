@@ -21,8 +21,8 @@ struct NumericKey {
   std::string unit;
 };
 
-/// The numeric key at `path`; nullopt with `why` set ("unknown key" text listing the
-/// allowed keys, or "takes words, not numbers") otherwise.
+/// The numeric key at `path`; nullopt otherwise, with `why` saying so and listing the
+/// numeric keys.
 std::optional<NumericKey> findNumericKey(std::string_view path, std::string& why);
 
 double readNumericKey(const GaitParameters& parameters, std::string_view path);
