@@ -103,7 +103,7 @@ TEST_F(CliMessages, CliErrorsAreWordedByGaitscopeWithTheCommandsHelp) {
       {{"keys", "--json", "--markdown"}, {"--json and --markdown cannot be combined"}},
       {{"keys", "extra"}, {"keys takes no arguments"}},
       {{"view", "--exit-after", "abc"}, {"--exit-after 'abc'", "seconds from 0 to 3600"}},
-      {{}, {"a command is required (allowed: simulate, check, render, export, view, keys)"}},
+      {{}, {"a command is required (allowed: simulate, check, render, export, view, atlas, keys)"}},
       {{"--frobnicate"}, {"unknown option '--frobnicate'"}},
   };
   for (const Misuse& misuse : misuses) {
