@@ -1,8 +1,9 @@
 // `gaitscope atlas [CONFIG] [--set key=value]... --sweep KEY=MIN:MAX:COUNT [--sweep ...]
 // --out DIR [--force] [--threads N] [--quiet]`: the parameter atlas (docs/atlas.md). The
 // work is done by gaitscope::views::writeAtlas; this file parses the flags, maps errors to
-// exit codes, draws the progress bar and turns Ctrl-C into a clean abort. Under mpirun
-// every rank runs this; only rank 0 prints (a rank's own failure is printed by that rank).
+// exit codes, draws the progress bar and turns Ctrl-C into a clean abort; like every command
+// that writes files it reports on stderr. Under mpirun every rank runs this; only rank 0
+// prints (a rank's own failure is printed by that rank).
 #include <unistd.h>
 
 #include <charconv>
@@ -102,10 +103,9 @@ void runAtlas(const AtlasCommandOptions& options, const views::ProcessGroup& gro
                 group.size() > 1 ? (" x " + std::to_string(group.size()) + " processes").c_str()
                                  : "");
   const std::string folder = summary.folder.string();
-  std::cout << "gaitscope atlas: " << summary.cells << " cells (" << shapeOf(*grid) << ")" << timing
-            << ": " << summary.feasible << " feasible, " << summary.completed << " completed, "
-            << summary.passed << " passed\n"
-            << "Wrote " << folder << "/ (atlas.csv, atlas.vti, atlas.pvti, README.txt)\n"
+  std::cerr << "gaitscope: wrote an atlas of " << summary.cells << " cells (" << shapeOf(*grid)
+            << ") to " << folder << "/" << timing << ": " << summary.feasible << " feasible, "
+            << summary.completed << " completed, " << summary.passed << " passed\n"
             << "Open it with:  gaitscope view --atlas " << folder
             << "   or   paraview --script=" << folder << "/open_in_paraview.py\n";
 }

@@ -243,7 +243,7 @@ void runAtlasRender(const RenderOptions& options) {
   views::OffscreenScene scene(table, metric, slice, size.width, size.height);
   scene.atlasView()->setCurrentParameters(marked);
   renderAtomically(scene, options.out);
-  std::cout << "gaitscope: wrote " << options.out << " (atlas of " << table.grid.cellCount()
+  std::cerr << "gaitscope: wrote " << options.out << " (atlas of " << table.grid.cellCount()
             << " cells, " << metric << ", " << size.width << "x" << size.height << ")\n";
 }
 

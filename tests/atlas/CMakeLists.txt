@@ -1,8 +1,9 @@
 # gaitscope atlas: writeAtlas in process (every file read back with VTK's readers and
 # compared with the core's cells, bytes independent of the threads, atomic folder, readAtlas)
-# and the command line (cells vs `check --json`, bad sweeps, MPI ranks, signals, progress).
+# the command line (cells vs `check --json`, bad sweeps, MPI ranks, signals, progress) and,
+# when ParaView's Python is available, open_in_paraview.py.
 gaitscope_gtest(atlas_test
-  SOURCES atlas_write_test.cpp atlas_cli_test.cpp atlas_test_support.cpp
+  SOURCES atlas_write_test.cpp atlas_cli_test.cpp atlas_paraview_test.cpp atlas_test_support.cpp
   LIBS gaitscope_atlas nlohmann_json::nlohmann_json)
 target_compile_definitions(atlas_test PRIVATE GAITSCOPE_WITH_MPI=$<BOOL:${GAITSCOPE_WITH_MPI}>)
 add_dependencies(atlas_test gaitscope)

@@ -57,8 +57,10 @@ const char* kSweeps = "--set cycles=1 --sweep theta_max_deg=15:30:4 --sweep step
 TEST_F(AtlasCli, EveryCellAgreesWithCheckJsonRunOnItsOwn) {
   const CommandResult made = atlas(std::string(kSweeps) + " --out a");
   ASSERT_EQ(made.exitCode, 0) << made.err;
-  EXPECT_NE(made.out.find("12 cells (4 theta_max_deg x 3 step_length)"), std::string::npos)
-      << made.out;
+  EXPECT_NE(made.err.find("wrote an atlas of 12 cells (4 theta_max_deg x 3 step_length)"),
+            std::string::npos)
+      << made.err;
+  EXPECT_TRUE(made.out.empty()) << "files are the result; the report goes to stderr";
   const CsvTable csv = parseCsv(readText(parent_ / "a" / "atlas.csv"));
   ASSERT_EQ(csv.rows.size(), 12u);
   int feasibleCells = 0, infeasibleCells = 0;
@@ -99,7 +101,7 @@ TEST_F(AtlasCli, ThePaperSolversAtlasMarksSlippingAndLostWalks) {
       atlas("--set solver=paper --sweep step_length=0.5:0.8:4 --sweep lean.c2=-1200:-600:4 "
             "--out paper --quiet");
   ASSERT_EQ(made.exitCode, 0) << made.err;
-  EXPECT_TRUE(made.out.empty()) << made.out;
+  EXPECT_TRUE(made.err.empty()) << made.err;
   const CsvTable csv = parseCsv(readText(parent_ / "paper" / "atlas.csv"));
   int slipping = 0, lost = 0;
   for (const auto& row : csv.rows) {
@@ -191,9 +193,9 @@ TEST_F(AtlasCli, OneAndTwoMpiRanksGiveIdenticalFiles) {
   ASSERT_EQ(one.exitCode, 0) << one.err;
   const CommandResult two = atlas(std::string(kSweeps) + " --out two", mpirunCommand(2));
   ASSERT_EQ(two.exitCode, 0) << two.err;
-  EXPECT_NE(two.out.find("x 2 processes"), std::string::npos) << two.out;
+  EXPECT_NE(two.err.find("x 2 processes"), std::string::npos) << two.err;
   // Rank 0 alone prints the summary.
-  EXPECT_EQ(two.out.find("gaitscope atlas:"), two.out.rfind("gaitscope atlas:")) << two.out;
+  EXPECT_EQ(two.err.find("wrote an atlas"), two.err.rfind("wrote an atlas")) << two.err;
   for (const char* name : {"atlas.csv", "atlas.vti", "README.txt", "open_in_paraview.py"}) {
     const std::string plain = readText(parent_ / "plain" / name);
     EXPECT_FALSE(plain.empty()) << name;
@@ -267,5 +269,6 @@ TEST_F(AtlasCli, ProgressBarIsDrawnOnATerminalOnly) {
   EXPECT_EQ(transcript.find("atlas ["), std::string::npos) << transcript;
   // Not a terminal: no bar either.
   const CommandResult piped = atlas(std::string(kSweeps) + " --out piped");
-  EXPECT_EQ(piped.err, "");
+  EXPECT_EQ(piped.err.find("atlas ["), std::string::npos) << piped.err;
+  EXPECT_NE(piped.err.find("wrote an atlas"), std::string::npos) << piped.err;
 }

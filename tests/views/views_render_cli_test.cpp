@@ -172,8 +172,8 @@ TEST_F(RenderAtlasCli, WritesTheHeatMapOfTheRequestedSize) {
   const CommandResult result = run({"render", "--view", "atlas", "--atlas", "a", "--metric",
                                     "speed_m_per_s", "--size", "320x240", "--out", "atlas.png"});
   ASSERT_EQ(result.exitCode, 0) << result.err;
-  EXPECT_NE(result.out.find("atlas.png"), std::string::npos);
-  EXPECT_NE(result.out.find("speed_m_per_s"), std::string::npos);
+  EXPECT_NE(result.err.find("atlas.png"), std::string::npos);
+  EXPECT_NE(result.err.find("speed_m_per_s"), std::string::npos);
   vtkNew<vtkPNGReader> reader;
   reader->SetFileName(file("atlas.png").c_str());
   reader->Update();

@@ -71,6 +71,10 @@ def title(name, unit):
     return "%s (%s)" % (name, unit) if unit else name
 
 
+server = option("--connect")  # HOST:PORT of a running pvserver (e.g. mpirun -np 8 pvserver)
+if server:
+    host, _, port = server.rpartition(":")
+    Connect(host or "localhost", int(port or 11111))  # files are read where pvserver runs
 paraview.simple._DisableFirstRenderCameraReset()
 metric = option("--metric") or DEFAULT_METRIC
 leg_max = metric.startswith("legs.max.")
@@ -167,7 +171,8 @@ void writeAtlasParaViewScript(const fs::path& path, const AtlasGrid& grid) {
   std::string text =
       "\"\"\"Open this gaitscope atlas in ParaView 5.11.\n\n"
       "  paraview --script=open_in_paraview.py [--metric NAME]   (GUI)\n"
-      "  pvpython open_in_paraview.py --screenshot atlas.png [--metric NAME] [--serial]\n\n"
+      "  pvpython open_in_paraview.py --screenshot atlas.png [--metric NAME] [--serial]\n"
+      "  pvpython open_in_paraview.py --connect HOST:11111 ...   (on a running pvserver)\n\n"
       "Shows the cells coloured by a metric (default: the larger of the two legs' singular\n"
       "time per cycle), infeasible cells grey, the feasibility boundary black, the axes\n"
       "labelled by the swept keys and their units. Files are found next to this script.\n"

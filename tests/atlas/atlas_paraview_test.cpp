@@ -1,0 +1,99 @@
+// The atlas's open_in_paraview.py runs in ParaView's Python and saves a screenshot. ParaView
+// is an optional tool (as for the export's script, docs/export.md): the test runs when
+// GAITSCOPE_PARAVIEW_PYTHONPATH names a folder holding paraview/simple.py or pvpython is on
+// PATH, and is skipped with the reason otherwise. Without ParaView, the script must still
+// be valid Python (checked with the system python3).
+#include <unistd.h>
+
+#include <cstdlib>
+
+#include <gtest/gtest.h>
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkPNGReader.h>
+
+#include "atlas_test_support.h"
+#include "gaitscope_atlas/atlas.h"
+
+namespace fs = std::filesystem;
+using namespace gaitscope;
+using namespace gaitscope::atlastest;
+
+namespace {
+
+bool onPath(const std::string& program) {
+  return runShell("command -v " + program).exitCode == 0;
+}
+
+std::string paraviewPython(std::string& why) {
+  if (const char* path = std::getenv("GAITSCOPE_PARAVIEW_PYTHONPATH"); path && *path) {
+    if (!fs::is_regular_file(fs::path(path) / "paraview" / "simple.py")) {
+      why = std::string("GAITSCOPE_PARAVIEW_PYTHONPATH=") + path + " has no paraview/simple.py";
+      return {};
+    }
+    return "env PYTHONPATH=" + shellQuote(path) + " /usr/bin/python3";
+  }
+  if (onPath("pvpython"))
+    return "pvpython";
+  why = "no ParaView Python: set GAITSCOPE_PARAVIEW_PYTHONPATH to the dist-packages folder "
+        "of python3-paraview, or put pvpython on PATH (see docs/export.md)";
+  return {};
+}
+
+class AtlasParaView : public ::testing::Test {
+protected:
+  void SetUp() override {
+    parent_ = makeScratchFolder("paraview");
+    const std::vector<std::string> sweeps = {"theta_max_deg=15:30:4", "step_length=0.6:0.8:3"};
+    GaitParameters base;
+    base.cycles = 1;
+    folder_ = views::writeAtlas(AtlasGrid(base, parseSweeps(sweeps)), parent_ / "atlas").folder;
+  }
+  void TearDown() override {
+    std::error_code ignored;
+    fs::remove_all(parent_, ignored);
+  }
+  fs::path parent_, folder_;
+};
+
+} // namespace
+
+TEST_F(AtlasParaView, TheScriptIsValidPython) {
+  if (!onPath("python3"))
+    GTEST_SKIP() << "python3 is not installed";
+  const CommandResult result = runShell(
+      "python3 -c \"import ast, sys; ast.parse(open(sys.argv[1], encoding='utf-8').read())\" " +
+      shellQuote((folder_ / "open_in_paraview.py").string()));
+  EXPECT_EQ(result.exitCode, 0) << result.err;
+  const std::string script = readText(folder_ / "open_in_paraview.py");
+  EXPECT_NE(script.find("KEYS = [\"theta_max_deg\", \"step_length\"]"), std::string::npos);
+  EXPECT_NE(script.find("\"legs.right.singular_time_per_cycle_s\": \"s\""), std::string::npos);
+}
+
+TEST_F(AtlasParaView, TheScriptRunsHeadlessAndSavesAScreenshot) {
+  std::string why;
+  const std::string python = paraviewPython(why);
+  if (python.empty())
+    GTEST_SKIP() << why;
+  std::string display;
+  if (std::getenv("DISPLAY") == nullptr) {
+    if (!onPath("xvfb-run"))
+      GTEST_SKIP() << "ParaView needs an X display: no DISPLAY and no xvfb-run";
+    display = "xvfb-run -a -n " + std::to_string(100 + ::getpid() % 800) +
+              " -s '-screen 0 1280x1024x24' ";
+  }
+  const fs::path screenshot = parent_ / "atlas.png";
+  const CommandResult result = runShell("cd / && " + display + python + " " +
+                                        shellQuote((folder_ / "open_in_paraview.py").string()) +
+                                        " --screenshot " + shellQuote(screenshot.string()));
+  ASSERT_EQ(result.exitCode, 0) << result.out << result.err;
+  EXPECT_NE(result.out.find("12 cells over theta_max_deg x step_length"), std::string::npos)
+      << result.out;
+  vtkNew<vtkPNGReader> reader;
+  reader->SetFileName(screenshot.c_str());
+  reader->Update();
+  int dimensions[3];
+  reader->GetOutput()->GetDimensions(dimensions);
+  EXPECT_EQ(dimensions[0], 1000);
+  EXPECT_EQ(dimensions[1], 700);
+}
