@@ -2,8 +2,11 @@
 // under MPI each rank computes and writes its piece, rank 0 gathers the cells and writes
 // the merged files. Every step that can fail on one rank ends with an agreement, so that
 // no rank waits forever for a rank that gave up.
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <exception>
 #include <fstream>
 
@@ -126,7 +129,8 @@ AtlasPiece gatherPieces(const AtlasGrid& grid, const AtlasPiece& own, const Proc
   return whole;
 }
 
-/// Fails early (and on every rank) when a rank cannot write into the shared staging folder.
+/// Fails (on every rank, before any cell is computed) when a rank cannot write into the
+/// staging folder: the ranks must share a file system.
 void probeWritable(const fs::path& folder, int rank) {
   const fs::path probe = folder / (".probe-" + std::to_string(rank));
   std::ofstream(probe) << rank;
@@ -159,6 +163,9 @@ AtlasSummary writeAtlas(const AtlasGrid& grid, const fs::path& target,
   if (group)
     group->broadcast(staging);
 
+  together(group, "to write into the output folder",
+           [&] { probeWritable(fs::path(staging) / "atlas", rank); });
+
   AtlasSummary summary;
   summary.threads = options.threads > 0 ? options.threads : defaultThreads(group);
   summary.processes = ranks;
@@ -170,7 +177,6 @@ AtlasSummary writeAtlas(const AtlasGrid& grid, const fs::path& target,
   });
   summary.seconds = std::chrono::duration<double>(Clock::now() - started).count();
 
-  together(group, "to write its piece", [&] { probeWritable(fs::path(staging) / "atlas", rank); });
   together(group, "to write its piece", [&] {
     const auto image = makeAtlasImage(grid, piece, false);
     if (!writeAtlasPieces(fs::path(staging) / "atlas.pvti", image, whole,
