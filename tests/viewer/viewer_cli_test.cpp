@@ -109,6 +109,31 @@ TEST_F(ViewerCli, ViewOpensAWindowAndClosesOnItsOwn) {
   EXPECT_NE(result.err.find("325 frames"), std::string::npos) << result.err;
 }
 
+TEST_F(ViewerCli, ViewWithAnAtlasStartsFromItsBaseAndChecksItsFlags) {
+  const CommandResult made =
+      run({"atlas", "--set", "cycles=1", "--sweep", "theta_max_deg=20:30:3", "--out", "a", "-q"});
+  ASSERT_EQ(made.exitCode, 0) << made.err;
+  const auto refused = [&](const std::vector<std::string>& args, const std::string& mentions) {
+    const CommandResult result = run(args);
+    EXPECT_EQ(result.exitCode, 2) << result.err;
+    EXPECT_NE(result.err.find(mentions), std::string::npos) << result.err;
+    EXPECT_EQ(listFiles(), std::vector<std::string>{"a"}) << "nothing but the atlas";
+  };
+  refused({"view", "--atlas", "nowhere"}, "--atlas 'nowhere'");
+  refused({"view", "--metric", "frames"}, "--metric and --slice go with --atlas");
+  refused({"view", "--atlas", "a", "--metric", "slip"}, "--metric 'slip'");
+  refused({"view", "--atlas", "a", "--slice", "lean.c1=0"}, "--slice 'lean.c1=0'");
+  requireDisplay();
+  // No CONFIG: the atlas's base (one cycle: 109 frames); with --set: that walk (3 cycles).
+  CommandResult result = run({"view", "--atlas", "a", "--size", "800x480", "--exit-after", "0.3"});
+  EXPECT_EQ(result.exitCode, 0) << result.err;
+  EXPECT_NE(result.err.find("109 frames"), std::string::npos) << result.err;
+  result = run(
+      {"view", "--atlas", "a", "--set", "cycles=3", "--size", "800x480", "--exit-after", "0.3"});
+  EXPECT_EQ(result.exitCode, 0) << result.err;
+  EXPECT_NE(result.err.find("325 frames"), std::string::npos) << result.err;
+}
+
 TEST_F(ViewerCli, AnimationWritesAnOggTheoraVideoAtTheWalksFrameRate) {
   requireDisplay();
   // Frames 0, 3, …, 30 of a walk with dt = 0.01 s: 11 frames, shown 0.03 s apart.
