@@ -169,6 +169,7 @@ void AtlasView::Impl::paintCells() {
   renderer->AddActor(actor);
 
   auto bar = detail::makeScalarBar(metric.unit.empty() ? "value" : metric.unit);
+  bar->SetLabelFormat("%-#6.3g"); // atlas ranges can be narrow: one more digit than the views
   bar->SetLookupTable(colours);
   renderer->AddActor2D(bar);
 }
@@ -235,7 +236,7 @@ void AtlasView::Impl::addAxes() {
   if (axes.size() > 2)
     note = "slice " + axes[2].key + " = " + formatAtlasNumber(axes[2].value(slice)) +
            (axes[2].unit.empty() ? "" : " " + axes[2].unit) + " (" + std::to_string(slice + 1) +
-           " of " + std::to_string(axes[2].count) + "); ";
+           " of " + std::to_string(axes[2].count) + ")\n";
   note += "grey: infeasible, X: walk stopped, line: feasibility boundary";
   auto subtitle = detail::makeSubtitle();
   subtitle->SetInput(note.c_str());
