@@ -1,8 +1,9 @@
 // `gaitscope atlas [CONFIG] [--set key=value]... --sweep KEY=MIN:MAX:COUNT [--sweep ...]
 // --out DIR [--force] [--threads N] [--quiet]`: the parameter atlas (docs/atlas.md). The
 // work is done by gaitscope::views::writeAtlas; this file parses the flags, maps errors to
-// exit codes, draws the progress bar and turns Ctrl-C into a clean abort; like every command
-// that writes files it reports on stderr. Under mpirun every rank runs this; only rank 0
+// exit codes and draws the progress bar; an interrupt removes the temporary folder
+// (gaitscope_views/signal_cleanup.h). Like every command that writes files it reports on
+// stderr. Under mpirun every rank runs this; only rank 0
 // prints (a rank's own failure is printed by that rank).
 #include <unistd.h>
 
@@ -18,8 +19,8 @@
 #include "gaitscope/atlas.h"
 #include "gaitscope_atlas/atlas.h"
 #include "gaitscope_atlas/process_group.h"
-#include "gaitscope_export/export.h"
-#include "terminal_progress.h"
+#include "gaitscope_views/output_target.h"
+#include "progress_bar.h"
 
 namespace gaitscope::app {
 namespace {
@@ -68,7 +69,6 @@ void runAtlas(const AtlasCommandOptions& options, const views::ProcessGroup& gro
 
   // 2. The cells, then the files.
   const bool root = group.rank() == 0;
-  InterruptGuard interrupts;
   views::AtlasOptions atlasOptions;
   atlasOptions.threads = threads;
   atlasOptions.force = options.force;
@@ -78,17 +78,14 @@ void runAtlas(const AtlasCommandOptions& options, const views::ProcessGroup& gro
     ProgressBar progress(group.size() > 1 ? "atlas (rank 0)" : "atlas", "cells",
                          root && !options.quiet && ::isatty(STDERR_FILENO) == 1);
     atlasOptions.progress = [&progress](std::int64_t done, std::int64_t total) {
-      if (const int signal = InterruptGuard::signalReceived())
-        throw RuntimeFailure("atlas interrupted by signal " + std::to_string(signal) +
-                             "; nothing was written");
       progress.update(done, total);
     };
     try {
       summary = views::writeAtlas(*grid, options.out, atlasOptions);
-    } catch (const views::ExportTargetError& e) {
-      throw UsageError(e.what());
-    } catch (const views::ExportWriteError& e) {
-      throw RuntimeFailure(std::string("atlas failed: ") + e.what() + "; nothing was written");
+    } catch (const views::OutputTargetError&) {
+      rethrowOutputError("--out");
+    } catch (const views::OutputWriteError& e) {
+      throw RuntimeFailure("--out " + std::string(e.what()) + "; nothing was written");
     } catch (const views::AtlasPeerFailure& e) {
       throw RuntimeFailure(std::string("atlas failed: ") + e.what());
     }

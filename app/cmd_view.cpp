@@ -8,9 +8,9 @@
 #include <optional>
 #include <string>
 
+#include "atlas_input.h"
 #include "commands.h"
 #include "gaitscope/walk.h"
-#include "gaitscope_atlas/atlas.h"
 #include "gaitscope_viewer/viewer_state.h"
 #include "gaitscope_viewer/viewer_window.h"
 #include "gaitscope_views/atlas_view.h"
@@ -63,38 +63,21 @@ std::optional<double> parseExitAfter(const std::optional<std::string>& text) {
   return seconds;
 }
 
-/// The atlas of --atlas, with its metric and slice checked (UsageError otherwise).
-struct ShownAtlas {
-  std::shared_ptr<const AtlasTable> table;
-  std::string metric;
-  std::optional<int> slice;
-};
-
-std::optional<ShownAtlas> loadAtlas(const ViewOptions& options) {
+std::optional<AtlasInput> loadAtlas(const ViewOptions& options) {
   if (!options.atlas) {
     if (options.metric || options.slice)
       throw UsageError("--metric and --slice go with --atlas DIR");
     return std::nullopt;
   }
-  try {
-    ShownAtlas shown;
-    shown.table = std::make_shared<const AtlasTable>(views::readAtlas(*options.atlas));
-    shown.metric = options.metric.value_or(std::string(kDefaultAtlasMetric));
-    findAtlasMetric(*shown.table, shown.metric);
-    if (options.slice)
-      shown.slice = parseAtlasSlice(shown.table->grid, *options.slice);
-    return shown;
-  } catch (const AtlasUsageError& e) {
-    throw UsageError(e.what());
-  }
+  return readAtlasInput(*options.atlas, options.metric, options.slice);
 }
 
 /// CONFIG and --set; with an atlas and neither, the atlas's base configuration.
-GaitModel startingModel(const ViewOptions& options, const std::optional<ShownAtlas>& atlas) {
+GaitModel startingModel(const ViewOptions& options, const std::optional<AtlasInput>& atlas) {
   if (!atlas || hasConfiguration(options.config))
     return loadModel(options.config);
   try {
-    return GaitModel(atlas->table->grid.base());
+    return GaitModel(markedParameters(options.config, *atlas->table));
   } catch (const ParameterError& e) {
     throw UsageError("--atlas '" + *options.atlas +
                      "': its base configuration is not a feasible walk (" + e.what() +
@@ -106,7 +89,7 @@ void runView(const ViewOptions& options) {
   const auto [width, height] =
       parseWindowSize(options.size.value_or(options.atlas ? "1600x900" : "1280x900"));
   const std::optional<double> exitAfter = parseExitAfter(options.exitAfter);
-  const std::optional<ShownAtlas> atlas = loadAtlas(options);
+  const std::optional<AtlasInput> atlas = loadAtlas(options);
   const GaitModel model = startingModel(options, atlas);
   std::string reason;
   if (!views::displayAvailable(&reason))

@@ -4,7 +4,7 @@
 #   vtk_views/views -> core
 #   vtk_views/export-> core, views' public headers
 #   vtk_views/viewer-> core, views
-#   vtk_views/atlas -> core, export's public headers (and TBB, MPI)
+#   vtk_views/atlas -> core, views' public headers (the output targets), TBB, MPI
 #   app             -> anything
 # Usage: cmake -DROOT=<tree> -P check_includes.cmake
 if(NOT ROOT)
@@ -20,7 +20,7 @@ set(rules
   "vtk_views/views~gaitscope_(viewer|export|atlas)/~views never include the viewer, export or atlas"
   "vtk_views/export~gaitscope_(viewer|atlas)/~export never includes the viewer or the atlas"
   "vtk_views/viewer~gaitscope_(export|atlas)/~the viewer never includes export or the atlas"
-  "vtk_views/atlas~gaitscope_(views|viewer)/~the atlas never includes the views or the viewer")
+  "vtk_views/atlas~gaitscope_(viewer|export)/~the atlas never includes the viewer or export")
 
 set(violations "")
 foreach(rule IN LISTS rules)

@@ -2,7 +2,9 @@
 // bad sweeps exit 2 and leave nothing, the bytes do not depend on threads or MPI ranks,
 // the paper solver's atlas marks slipping and lost walks, Ctrl-C leaves nothing.
 #include <cmath>
+#include <csignal>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <map>
 
@@ -239,17 +241,27 @@ TEST_F(AtlasCli, AnExistingFolderIsKeptWithoutForceAndReplacedWithIt) {
   EXPECT_EQ(listFolder(parent_), std::vector<std::string>{"a"});
 }
 
-TEST_F(AtlasCli, TerminationSignalAbortsCleanly) {
-  // A large atlas stopped after a moment with SIGTERM; nothing may be left.
+class AtlasSignal : public AtlasCli, public ::testing::WithParamInterface<int> {};
+
+TEST_P(AtlasSignal, AnInterruptRemovesTheTemporaryFolderAndEndsWithTheSignal) {
+  // A large atlas, signalled once the temporary folder exists (while its cells run on the
+  // worker threads). A background job of a non-interactive shell ignores SIGINT: env
+  // restores its default action first.
+  const int signal = GetParam();
   const CommandResult result =
-      runShell("cd " + shellQuote(parent_.string()) + " && " + gaitscopeCommand() +
-               " atlas --set cycles=1000 --sweep theta_max_deg=10:40:200 --threads 1 --out big & "
-               "pid=$!; n=0; while [ -z \"$(ls -A)\" ] && [ $n -lt 400 ]; do sleep 0.05; "
-               "n=$((n+1)); done; sleep 0.3; kill -TERM $pid; wait $pid");
-  EXPECT_EQ(result.exitCode, 3) << result.err;
-  EXPECT_NE(result.err.find("interrupted"), std::string::npos) << result.err;
+      runShell("cd " + shellQuote(parent_.string()) +
+               " && ulimit -c 0 && env --default-signal=INT " + gaitscopeCommand() +
+               " atlas --set cycles=1000 --sweep theta_max_deg=10:40:200 --threads 2 --out big & "
+               "pid=$!; n=0; while [ -z \"$(ls -A)\" ] && [ $n -lt 6000 ]; do sleep 0.01; "
+               "n=$((n+1)); done; sleep 0.3; kill -" +
+               std::to_string(signal) + " $pid; wait $pid");
+  EXPECT_EQ(result.exitCode, 128 + signal) << result.err;
+  EXPECT_NE(result.err.find("the unfinished output was removed"), std::string::npos) << result.err;
   EXPECT_TRUE(listFolder(parent_).empty());
 }
+
+INSTANTIATE_TEST_SUITE_P(Signals, AtlasSignal, ::testing::Values(SIGINT, SIGTERM),
+                         [](const auto& info) { return std::string(sigabbrev_np(info.param)); });
 
 TEST_F(AtlasCli, ProgressBarIsDrawnOnATerminalOnly) {
   if (runShell("command -v script").exitCode != 0)

@@ -16,7 +16,7 @@
 #include "atlas_test_support.h"
 #include "gaitscope/atlas_cell.h"
 #include "gaitscope_atlas/atlas.h"
-#include "gaitscope_export/export.h"
+#include "gaitscope_views/output_target.h"
 
 namespace fs = std::filesystem;
 using namespace gaitscope;
@@ -279,7 +279,7 @@ TEST_F(AtlasWrite, AnAbortLeavesNothingAndAnExistingFolderNeedsForce) {
 
   const fs::path folder = write("atlas", smallGrid());
   std::ofstream(folder / "mine.txt") << "keep";
-  EXPECT_THROW(write("atlas", smallGrid()), views::ExportTargetError);
+  EXPECT_THROW(write("atlas", smallGrid()), views::OutputTargetError);
   EXPECT_TRUE(fs::exists(folder / "mine.txt"));
   views::AtlasOptions force;
   force.force = true;

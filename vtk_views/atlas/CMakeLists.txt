@@ -1,7 +1,8 @@
 # The parameter atlas: every cell of a sweep evaluated as `check` does, on every core
 # (oneTBB) and every MPI rank (VTK's vtkMPIController), written as CSV, VTK image data and
-# a parallel .pvti. Public headers: include/gaitscope_atlas/. Depends on core and export's
-# public headers (the atomic output folder); never on the views or the viewer.
+# a parallel .pvti. Public headers: include/gaitscope_atlas/. Depends on core and the views'
+# public headers (the atomic output folder, gaitscope_views/output_target.h); never on the
+# viewer or export.
 find_package(TBB REQUIRED)
 # MPI is optional: on by default when VTK's ParallelMPI module (Debian's VTK has it) and an
 # MPI implementation are found. A build without it still makes atlases in one process.
@@ -21,7 +22,7 @@ file(GLOB GAITSCOPE_ATLAS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/
 add_library(gaitscope_atlas STATIC ${GAITSCOPE_ATLAS_SOURCES})
 target_include_directories(gaitscope_atlas PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(gaitscope_atlas PUBLIC gaitscope_core gaitscope_export
+target_link_libraries(gaitscope_atlas PUBLIC gaitscope_core gaitscope_views
                                              VTK::CommonCore VTK::CommonDataModel VTK::IOXML
                                              VTK::IOParallelXML VTK::ParallelCore
                                       PRIVATE TBB::tbb)

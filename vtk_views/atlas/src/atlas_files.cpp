@@ -12,7 +12,7 @@
 #include <vtkXMLImageDataWriter.h>
 #include <vtkXMLPImageDataWriter.h>
 
-#include "gaitscope_export/export.h"
+#include "gaitscope_views/output_target.h"
 
 namespace fs = std::filesystem;
 
@@ -26,7 +26,7 @@ struct FileCloser {
 };
 
 [[noreturn]] void writeFailed(const fs::path& path, int error) {
-  throw ExportWriteError("cannot write " + path.string() + ": " +
+  throw OutputWriteError("cannot write " + path.string() + ": " +
                          (error ? std::strerror(error) : "write error"));
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 // The files of an atlas folder: atlas.csv, atlas.vti, atlas.pvti with its pieces (one per
 // process), README.txt and open_in_paraview.py. Each write is checked and throws
-// ExportWriteError naming the file.
+// OutputWriteError naming the file.
 
 #include <filesystem>
 

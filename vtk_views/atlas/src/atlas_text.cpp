@@ -9,7 +9,7 @@
 #include "atlas_files.h"
 #include "gaitscope/atlas_cell.h"
 #include "gaitscope/atlas_table.h"
-#include "gaitscope_export/export.h"
+#include "gaitscope_views/output_target.h"
 
 namespace fs = std::filesystem;
 
@@ -19,7 +19,7 @@ namespace {
 void writeText(const fs::path& path, const std::string& text) {
   std::FILE* file = std::fopen(path.c_str(), "wb");
   const auto fail = [&](int error) {
-    throw ExportWriteError("cannot write " + path.string() + ": " +
+    throw OutputWriteError("cannot write " + path.string() + ": " +
                            (error ? std::strerror(error) : "write error"));
   };
   if (!file)

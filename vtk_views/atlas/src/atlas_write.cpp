@@ -1,4 +1,4 @@
-// gaitscope::views::writeAtlas: the folder appears atomically (OutputFolder, from export);
+// gaitscope::views::writeAtlas: the folder appears atomically (views' OutputFolder);
 // under MPI each rank computes and writes its piece, rank 0 gathers the cells and writes
 // the merged files. Every step that can fail on one rank ends with an agreement, so that
 // no rank waits forever for a rank that gave up.
@@ -6,9 +6,9 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
-#include <limits>
 #include <exception>
 #include <fstream>
+#include <limits>
 
 #include <tbb/info.h>
 #include <vtkExtentTranslator.h>
@@ -21,8 +21,7 @@
 #include "atlas_files.h"
 #include "gaitscope_atlas/atlas.h"
 #include "gaitscope_atlas/process_group.h"
-#include "gaitscope_export/export.h"
-#include "gaitscope_export/output_folder.h"
+#include "gaitscope_views/output_target.h"
 
 namespace fs = std::filesystem;
 
@@ -136,7 +135,7 @@ void probeWritable(const fs::path& folder, int rank) {
   std::ofstream(probe) << rank;
   std::error_code error;
   if (!fs::exists(probe, error))
-    throw ExportWriteError("MPI process " + std::to_string(rank) + " cannot write into " +
+    throw OutputWriteError("MPI process " + std::to_string(rank) + " cannot write into " +
                            folder.string() +
                            ": every process must see the output folder (a shared file system)");
   fs::remove(probe, error);
@@ -155,7 +154,8 @@ AtlasSummary writeAtlas(const AtlasGrid& grid, const fs::path& target,
   std::string staging;
   together(group, "to create the output folder", [&] {
     if (root) {
-      folder = std::make_unique<OutputFolder>(target, options.force);
+      folder = std::make_unique<OutputFolder>(target, options.force ? ExistingFolder::Replace
+                                                                    : ExistingFolder::Refuse);
       staging = folder->path().string();
       fs::create_directory(folder->path() / "atlas");
     }
@@ -181,7 +181,7 @@ AtlasSummary writeAtlas(const AtlasGrid& grid, const fs::path& target,
     const auto image = makeAtlasImage(grid, piece, false);
     if (!writeAtlasPieces(fs::path(staging) / "atlas.pvti", image, whole,
                           group ? group->controller() : nullptr, rank, ranks))
-      throw ExportWriteError("cannot write this process's piece of " +
+      throw OutputWriteError("cannot write this process's piece of " +
                              (fs::path(staging) / "atlas.pvti").string());
   });
 

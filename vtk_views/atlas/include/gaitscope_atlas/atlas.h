@@ -48,11 +48,11 @@ public:
   using std::runtime_error::runtime_error;
 };
 
-/// Computes the atlas of `grid` and writes the folder `target`. Throws ExportTargetError
-/// (from export.h) before computing when the target cannot be used, ExportWriteError on I/O
-/// failure, AtlasPeerFailure when another rank failed, and lets exceptions of
-/// `options.progress` through; in every error case no target and no temporary folder is
-/// left behind. Collective: under MPI every rank must call it with the same grid.
+/// Computes the atlas of `grid` and writes the folder `target`. Throws OutputTargetError
+/// (gaitscope_views/output_target.h) before computing when the target cannot be used,
+/// OutputWriteError on I/O failure, AtlasPeerFailure when another rank failed, and lets exceptions of
+/// `options.progress` through; in every error case (and on SIGINT/SIGTERM, through
+/// signal_cleanup.h) no target and no temporary folder is left behind. Collective: under MPI every rank must call it with the same grid.
 AtlasSummary writeAtlas(const AtlasGrid& grid, const std::filesystem::path& target,
                         const AtlasOptions& options = {});
 

@@ -1,24 +1,9 @@
-#include "terminal_progress.h"
+#include "progress_bar.h"
 
 #include <algorithm>
 #include <cstdio>
 
 namespace gaitscope::app {
-namespace {
-
-volatile std::sig_atomic_t receivedSignal = 0;
-extern "C" void recordInterruptSignal(int signal) {
-  receivedSignal = signal;
-}
-
-void (*catchUnlessIgnored(int signal))(int) {
-  void (*old)(int) = std::signal(signal, recordInterruptSignal);
-  if (old == SIG_IGN)
-    std::signal(signal, SIG_IGN);
-  return old;
-}
-
-} // namespace
 
 ProgressBar::ProgressBar(std::string label, std::string unit, bool enabled)
     : label_(std::move(label)), unit_(std::move(unit)), enabled_(enabled),
@@ -52,21 +37,6 @@ void ProgressBar::update(std::int64_t done, std::int64_t total) {
                static_cast<int>(fraction * 100.0), static_cast<long long>(done),
                static_cast<long long>(total), unit_.c_str(), timing);
   std::fflush(stderr);
-}
-
-InterruptGuard::InterruptGuard() {
-  receivedSignal = 0;
-  oldInt_ = catchUnlessIgnored(SIGINT);
-  oldTerm_ = catchUnlessIgnored(SIGTERM);
-}
-
-InterruptGuard::~InterruptGuard() {
-  std::signal(SIGINT, oldInt_);
-  std::signal(SIGTERM, oldTerm_);
-}
-
-int InterruptGuard::signalReceived() {
-  return receivedSignal;
 }
 
 } // namespace gaitscope::app

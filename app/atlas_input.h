@@ -1,0 +1,28 @@
+#pragma once
+// `--atlas DIR [--metric NAME] [--slice KEY=VALUE]` of render and view: the atlas folder read
+// back, its metric and slice checked, and the configuration its view marks.
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "commands.h"
+#include "gaitscope/atlas_table.h"
+
+namespace gaitscope::app {
+
+struct AtlasInput {
+  std::shared_ptr<const AtlasTable> table;
+  std::string metric;       ///< checked against the atlas (default: the larger leg's singular time)
+  std::optional<int> slice; ///< from --slice, when given
+};
+
+/// Reads the atlas and checks the metric and slice; throws UsageError naming the flag.
+AtlasInput readAtlasInput(const std::string& folder, const std::optional<std::string>& metric,
+                          const std::optional<std::string>& slice);
+
+/// What an atlas view marks (and the viewer starts from): CONFIG and --set when given, else
+/// the atlas's base configuration.
+GaitParameters markedParameters(const ConfigOptions& config, const AtlasTable& table);
+
+} // namespace gaitscope::app
