@@ -100,9 +100,10 @@ void runAtlas(const AtlasCommandOptions& options, const views::ProcessGroup& gro
                 group.size() > 1 ? (" x " + std::to_string(group.size()) + " processes").c_str()
                                  : "");
   const std::string folder = summary.folder.string();
-  std::cerr << "gaitscope: wrote an atlas of " << summary.cells << " cells (" << shapeOf(*grid)
-            << ") to " << folder << "/" << timing << ": " << summary.feasible << " feasible, "
-            << summary.completed << " completed, " << summary.passed << " passed\n"
+  std::cerr << "gaitscope: wrote an atlas of " << summary.cells
+            << (summary.cells == 1 ? " cell (" : " cells (") << shapeOf(*grid) << ") to " << folder
+            << "/" << timing << ": " << summary.feasible << " feasible, " << summary.completed
+            << " completed, " << summary.passed << " passed\n"
             << "Open it with:  gaitscope view --atlas " << folder
             << "   or   paraview --script=" << folder << "/open_in_paraview.py\n";
 }
