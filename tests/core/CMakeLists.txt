@@ -13,5 +13,6 @@ add_dependencies(core_realism_csv_test gaitscope)
 gaitscope_gtest(core_metrics_stream_test SOURCES core_metrics_stream_test.cpp core_metrics_reference.cpp core_test_support.cpp LIBS gaitscope_core nlohmann_json::nlohmann_json)
 gaitscope_gtest(core_metric_table_test SOURCES core_metric_table_test.cpp LIBS gaitscope_core)
 gaitscope_gtest(core_long_walk_test SOURCES core_long_walk_test.cpp LIBS gaitscope_core)
-gaitscope_gtest(core_atlas_test SOURCES core_atlas_test.cpp LIBS gaitscope_core)
+gaitscope_gtest(core_atlas_test SOURCES core_atlas_grid_test.cpp core_atlas_cell_test.cpp
+                LIBS gaitscope_core)
 gaitscope_gtest(core_keys_test SOURCES core_keys_test.cpp LIBS gaitscope_core)

@@ -1,5 +1,5 @@
-// The atlas's plain core: --sweep texts, grid numbering, what one cell computes (against
-// check's own functions and validation), the CSV row, and the questions the views ask.
+// One atlas cell in core: what it computes (against check's own functions and validation),
+// its CSV row, and the questions the views ask of a table (metrics, slices, positions).
 #include <cmath>
 #include <cstdlib>
 #include <limits>
@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core_atlas_test_support.h"
 #include "gaitscope/atlas.h"
 #include "gaitscope/atlas_cell.h"
 #include "gaitscope/atlas_table.h"
@@ -18,17 +19,6 @@
 using namespace gaitscope;
 
 namespace {
-
-/// The message of the AtlasUsageError `f` throws (fails the test when it does not throw).
-template <typename F> std::string usageError(F&& f) {
-  try {
-    f();
-  } catch (const AtlasUsageError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no AtlasUsageError";
-  return {};
-}
 
 std::vector<double> evaluate(const GaitParameters& parameters, AtlasCellText* text = nullptr) {
   std::vector<double> values(atlasValueColumns().size());
@@ -58,132 +48,6 @@ std::vector<std::string> csvFields(const std::string& line) {
 }
 
 } // namespace
-
-TEST(AtlasSweep, ParsesKeyRangeAndCount) {
-  const SweepAxis axis = parseSweep("theta_max_deg=10:40:31");
-  EXPECT_EQ(axis.key, "theta_max_deg");
-  EXPECT_EQ(axis.minimum, 10.0);
-  EXPECT_EQ(axis.maximum, 40.0);
-  EXPECT_EQ(axis.count, 31);
-  EXPECT_FALSE(axis.integer);
-  EXPECT_EQ(axis.step(), 1.0);
-  EXPECT_EQ(axis.value(0), 10.0);
-  EXPECT_EQ(axis.value(17), 27.0);
-  EXPECT_EQ(axis.value(30), 40.0);
-  const SweepAxis negative = parseSweep("lean.c2=-800:-200:7");
-  EXPECT_EQ(negative.value(1), -700.0);
-  EXPECT_EQ(parseSweep("step_length=0.65:0.65:1").value(0), 0.65);
-}
-
-TEST(AtlasSweep, DecimalRangesGiveTheirDecimalValuesAndEndsAreExact) {
-  const SweepAxis tenths = parseSweep("step_length=0:1:11");
-  for (int i = 0; i < 10; ++i) // the doubles nearest to 0.0, 0.1, ..., 0.9
-    EXPECT_EQ(tenths.value(i), std::strtod(("0." + std::to_string(i)).c_str(), nullptr)) << i;
-  EXPECT_EQ(tenths.value(10), 1.0);
-  EXPECT_EQ(parseSweep("step_length=0.3:0.9:5").value(1), 0.45);
-  const SweepAxis quarters = parseSweep("step_length=0.5:0.8:4");
-  EXPECT_EQ(quarters.value(1), 0.6);
-  EXPECT_EQ(quarters.value(2), 0.7);
-  const SweepAxis thirds = parseSweep("lean.c1=0:1:4"); // no decimal: correctly rounded
-  EXPECT_EQ(thirds.value(1), 1.0 / 3.0);
-  EXPECT_EQ(thirds.value(2), 2.0 / 3.0);
-  const SweepAxis wide = parseSweep("lean.c1=-1e-300:1e300:3"); // magnitudes far apart
-  EXPECT_EQ(wide.value(1), 0.5e300);
-  const SweepAxis fine = parseSweep("lean.c1=-0.1:0.3:1000");
-  EXPECT_EQ(fine.value(0), -0.1);
-  EXPECT_EQ(fine.value(999), 0.3);
-  for (int i = 1; i < 1000; ++i)
-    EXPECT_LT(fine.value(i - 1), fine.value(i)) << i;
-}
-
-TEST(AtlasSweep, IntegerKeysNeedIntegerValues) {
-  const SweepAxis steps = parseSweep("steps_per_state=10:20:6");
-  EXPECT_TRUE(steps.integer);
-  for (int i = 0; i < 6; ++i)
-    EXPECT_EQ(steps.value(i), 10.0 + 2.0 * i);
-  for (const char* text :
-       {"steps_per_state=10.5:20:3", "steps_per_state=10:20:4", "cycles=1:2.5:2"}) {
-    const std::string message = usageError([&] { parseSweep(text); });
-    EXPECT_NE(message.find(std::string("--sweep '") + text + "'"), std::string::npos) << message;
-    EXPECT_NE(message.find("integers"), std::string::npos) << message;
-  }
-}
-
-TEST(AtlasSweep, BadTextsNameTheFlagAndSayWhatIsAllowed) {
-  const struct {
-    const char* text;
-    const char* says;
-  } cases[] = {
-      {"theta_max_deg", "KEY=MIN:MAX:COUNT"},
-      {"=1:2:3", "KEY=MIN:MAX:COUNT"},
-      {"theta_max_deg=10:40", "KEY=MIN:MAX:COUNT"},
-      {"theta_max_deg=10:40:5:1", "KEY=MIN:MAX:COUNT"},
-      {"theta_max=10:40:5", "unknown"},
-      {"direction=0:1:2", "takes word values"},
-      {"solver=0:1:2", "takes word values"},
-      {"reverse_at_cycle=1:2:2", "not a range of numbers"},
-      {"theta_max_deg=ten:40:5", "MIN 'ten' is not a finite number"},
-      {"theta_max_deg=10:inf:5", "MAX 'inf' is not a finite number"},
-      {"theta_max_deg=10:nan:5", "MAX 'nan'"},
-      {"theta_max_deg=10:40:0", "COUNT '0' is not allowed"},
-      {"theta_max_deg=10:40:-3", "COUNT '-3'"},
-      {"theta_max_deg=10:40:2.5", "COUNT '2.5'"},
-      {"theta_max_deg=10:40:", "COUNT ''"},
-      {"theta_max_deg=40:10:5", "greater than MAX"},
-      {"theta_max_deg=10:10:5", "MIN = MAX"},
-      {"theta_max_deg=10:40:1", "COUNT 1"},
-  };
-  for (const auto& c : cases) {
-    const std::string message = usageError([&] { parseSweep(c.text); });
-    EXPECT_EQ(message.rfind(std::string("--sweep '") + c.text + "': ", 0), 0u) << message;
-    EXPECT_NE(message.find(c.says), std::string::npos) << c.text << ": " << message;
-  }
-}
-
-TEST(AtlasSweep, OneToThreeDistinctKeysWithinTheCellLimit) {
-  const std::vector<std::string> none;
-  EXPECT_NE(usageError([&] { parseSweeps(none); }).find("--sweep"), std::string::npos);
-  const std::vector<std::string> four = {"theta_max_deg=10:40:2", "step_length=0.5:0.6:2",
-                                         "lean.c1=-40:0:2", "lean.c2=-600:-500:2"};
-  const std::string tooMany = usageError([&] { parseSweeps(four); });
-  EXPECT_NE(tooMany.find("--sweep 'lean.c2=-600:-500:2'"), std::string::npos) << tooMany;
-  EXPECT_NE(tooMany.find("1 to 3"), std::string::npos) << tooMany;
-  const std::vector<std::string> twice = {"theta_max_deg=10:40:2", "theta_max_deg=20:30:3"};
-  const std::string duplicate = usageError([&] { parseSweeps(twice); });
-  EXPECT_NE(duplicate.find("--sweep 'theta_max_deg=20:30:3'"), std::string::npos) << duplicate;
-  EXPECT_NE(duplicate.find("already swept"), std::string::npos) << duplicate;
-  const std::vector<std::string> huge = {"theta_max_deg=10:40:1000", "step_length=0.5:0.6:1000",
-                                         "lean.c1=-40:0:2"};
-  EXPECT_NE(usageError([&] { parseSweeps(huge); }).find("more than"), std::string::npos);
-  const std::vector<std::string> three = {four[0], four[1], four[2]};
-  EXPECT_EQ(parseSweeps(three).size(), 3u);
-}
-
-TEST(AtlasGrid, NumbersCellsWithTheFirstKeyFastest) {
-  const std::vector<std::string> texts = {"theta_max_deg=10:40:4", "step_length=0.5:0.6:3",
-                                          "lean.c1=-40:0:2"};
-  GaitParameters base;
-  base.lean.c2DegPerS2 = -600.0;
-  const AtlasGrid grid(base, parseSweeps(texts));
-  EXPECT_EQ(grid.cellCount(), 24);
-  EXPECT_EQ(grid.dimensions(), (std::array<int, 3>{4, 3, 2}));
-  std::set<std::int64_t> seen;
-  for (int k = 0; k < 2; ++k)
-    for (int j = 0; j < 3; ++j)
-      for (int i = 0; i < 4; ++i) {
-        const std::int64_t cell = grid.cellAt({i, j, k});
-        EXPECT_EQ(cell, i + 4 * (j + 3 * k));
-        EXPECT_EQ(grid.indicesOf(cell), (std::array<int, 3>{i, j, k}));
-        seen.insert(cell);
-      }
-  EXPECT_EQ(seen.size(), 24u);
-  const GaitParameters p = grid.parametersOf(grid.cellAt({2, 1, 1}));
-  EXPECT_EQ(p.thetaMaxDeg, 30.0);
-  EXPECT_EQ(p.stepLength, 0.55);
-  EXPECT_EQ(p.lean.c1DegPerS, 0.0);
-  EXPECT_EQ(p.lean.c2DegPerS2, -600.0); // from the base
-  EXPECT_EQ(p.upperLegLength, GaitParameters{}.upperLegLength);
-}
 
 TEST(AtlasCell, AFeasibleCellHasCheckVerdictAndEveryMetricOfCheck) {
   GaitParameters parameters;
@@ -401,25 +265,4 @@ TEST(AtlasTable, ParametersLieAtFractionalGridPositions) {
   EXPECT_EQ(gridPositionOf(grid, p), (std::array<double, 3>{1.5, 1.0, 0.0}));
   p.thetaMaxDeg = 5.0;
   EXPECT_LT(gridPositionOf(grid, p)[0], 0.0);
-}
-
-TEST(AtlasConfiguration, LinesRebuildTheParametersExactly) {
-  GaitParameters p;
-  p.thetaMaxDeg = 27.123456789012345;
-  p.lean.c2DegPerS2 = -612.5;
-  p.stepsPerState = 21;
-  p.solver = SolverMode::Paper;
-  p.direction = WalkDirection::Left;
-  p.reverseAtCycle = 2;
-  p.cycles = 4;
-  const auto lines = configurationLines(p);
-  const GaitParameters back = parametersFromLines(lines);
-  EXPECT_EQ(configurationLines(back), lines);
-  EXPECT_EQ(back.thetaMaxDeg, p.thetaMaxDeg);
-  EXPECT_EQ(back.solver, SolverMode::Paper);
-  EXPECT_EQ(back.direction, WalkDirection::Left);
-  EXPECT_EQ(back.reverseAtCycle, std::optional<int>(2));
-  EXPECT_EQ(back.stepsPerState, 21);
-  const std::vector<std::string> bad = {"theta_max_deg"};
-  EXPECT_NE(usageError([&] { parametersFromLines(bad); }).find("theta_max_deg"), std::string::npos);
 }
