@@ -35,6 +35,14 @@ std::string sweepText(const SweepAxis& axis) {
          ":" + std::to_string(axis.count);
 }
 
+/// The step for people (12 significant digits: 0.1, not 0.10000000000000003); the exact
+/// values are the CSV's, the VTK spacing is the double.
+std::string roundedStep(const SweepAxis& axis) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.12g", axis.step());
+  return text;
+}
+
 std::string pythonString(std::string_view text) {
   std::string quoted = "\"";
   for (char c : text) {
@@ -216,7 +224,7 @@ void writeAtlasReadme(const fs::path& path, const AtlasGrid& grid, const AtlasPi
   for (const SweepAxis& axis : grid.axes())
     text += "  " + axis.key + ": " + std::to_string(axis.count) + " values from " +
             formatAtlasNumber(axis.minimum) + " to " + formatAtlasNumber(axis.maximum) +
-            (axis.count > 1 ? ", step " + formatAtlasNumber(axis.step()) : std::string()) +
+            (axis.count > 1 ? ", step " + roundedStep(axis) : std::string()) +
             (axis.unit.empty() ? "" : " (" + axis.unit + ")") + (axis.integer ? ", integers" : "") +
             "\n";
   text += "\nEvery cell runs what `gaitscope check` runs for the base configuration below with\n"
