@@ -87,6 +87,12 @@ void runAtlas(const AtlasCommandOptions& options, const views::ProcessGroup& gro
     } catch (const views::OutputWriteError& e) {
       throw RuntimeFailure("--out " + std::string(e.what()) + "; nothing was written");
     } catch (const views::AtlasPeerFailure& e) {
+      // The failing rank said why; rank 0 says that the run stopped, the others nothing.
+      const int code = e.targetUnusable() ? kExitUsage : kExitRuntime;
+      if (!root)
+        throw QuietExit{code};
+      if (code == kExitUsage)
+        throw UsageError(std::string("atlas failed: ") + e.what());
       throw RuntimeFailure(std::string("atlas failed: ") + e.what());
     }
   }
@@ -152,8 +158,6 @@ void registerAtlasCommand(CLI::App& app) {
     } catch (const RuntimeFailure& e) {
       if (rank == 0)
         throw;
-      if (std::string(e.what()).find("another MPI process failed") != std::string::npos)
-        throw QuietExit{kExitRuntime};
       throw RuntimeFailure("MPI process " + std::to_string(rank) + ": " + e.what());
     }
   });

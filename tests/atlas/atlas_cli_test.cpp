@@ -226,6 +226,11 @@ TEST_F(AtlasCli, OneAndTwoMpiRanksGiveIdenticalFiles) {
       << bad.err;
   EXPECT_NE(bad.err.find("--sweep 'theta_max_deg=10:40:0'"), std::string::npos) << bad.err;
   EXPECT_FALSE(fs::exists(parent_ / "bad"));
+  // An existing folder is found by rank 0; every rank exits 2, and it is said once.
+  const CommandResult exists = atlas(std::string(kSweeps) + " --out plain", mpirunCommand(2));
+  EXPECT_EQ(exists.exitCode, 2) << exists.err;
+  EXPECT_NE(exists.err.find("pass --force"), std::string::npos) << exists.err;
+  EXPECT_EQ(exists.err.find("pass --force"), exists.err.rfind("pass --force")) << exists.err;
 }
 
 TEST_F(AtlasCli, AnExistingFolderIsKeptWithoutForceAndReplacedWithIt) {

@@ -51,20 +51,26 @@ int defaultThreads(const ProcessGroup* group) {
 }
 
 /// Runs `step`; on every rank, fails when it failed on any rank (this rank's own exception
-/// first, else AtlasPeerFailure).
+/// first, else AtlasPeerFailure, which says whether the failure was the output target's).
 template <typename Step> void together(const ProcessGroup* group, const char* what, Step&& step) {
   std::exception_ptr failure;
+  int status = 0; // 1: a run-time failure, 2: the output target cannot be used
   try {
     step();
+  } catch (const OutputTargetError&) {
+    failure = std::current_exception();
+    status = 2;
   } catch (...) {
     failure = std::current_exception();
+    status = 1;
   }
-  const int status = group ? group->agree(failure ? 1 : 0) : (failure ? 1 : 0);
+  const int worst = group ? group->agree(status) : status;
   if (failure)
     std::rethrow_exception(failure);
-  if (status != 0)
+  if (worst != 0)
     throw AtlasPeerFailure(std::string("another MPI process failed ") + what +
-                           " (it printed why); nothing was written");
+                               " (it printed why); nothing was written",
+                           worst == 2);
 }
 
 /// Rank 0 receives every rank's piece and assembles the whole atlas in cell order.

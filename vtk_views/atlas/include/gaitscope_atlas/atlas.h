@@ -45,14 +45,21 @@ struct AtlasSummary {
 /// Thrown on every rank when another rank failed (that rank reports why).
 class AtlasPeerFailure : public std::runtime_error {
 public:
-  using std::runtime_error::runtime_error;
+  AtlasPeerFailure(const std::string& what, bool targetUnusable)
+      : std::runtime_error(what), targetUnusable_(targetUnusable) {}
+  /// The failure was the output target's (an OutputTargetError on that rank: a usage error).
+  bool targetUnusable() const { return targetUnusable_; }
+
+private:
+  bool targetUnusable_;
 };
 
 /// Computes the atlas of `grid` and writes the folder `target`. Throws OutputTargetError
 /// (gaitscope_views/output_target.h) before computing when the target cannot be used,
-/// OutputWriteError on I/O failure, AtlasPeerFailure when another rank failed, and lets exceptions of
-/// `options.progress` through; in every error case (and on SIGINT/SIGTERM, through
-/// signal_cleanup.h) no target and no temporary folder is left behind. Collective: under MPI every rank must call it with the same grid.
+/// OutputWriteError on I/O failure, AtlasPeerFailure when another rank failed, and lets exceptions
+/// of `options.progress` through; in every error case (and on SIGINT/SIGTERM, through
+/// signal_cleanup.h) no target and no temporary folder is left behind. Collective: under MPI every
+/// rank must call it with the same grid.
 AtlasSummary writeAtlas(const AtlasGrid& grid, const std::filesystem::path& target,
                         const AtlasOptions& options = {});
 
