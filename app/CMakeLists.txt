@@ -14,6 +14,6 @@ else()
   pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt)
   set(GAITSCOPE_NLOPT PkgConfig::NLOPT)
 endif()
-target_link_libraries(gaitscope PRIVATE gaitscope_viewer gaitscope_export gaitscope_views gaitscope_core CLI11::CLI11
+target_link_libraries(gaitscope PRIVATE gaitscope_atlas gaitscope_viewer gaitscope_export gaitscope_views gaitscope_core CLI11::CLI11
                                         nlohmann_json::nlohmann_json ${GAITSCOPE_NLOPT})
 vtk_module_autoinit(TARGETS gaitscope MODULES ${VTK_LIBRARIES})

@@ -15,6 +15,7 @@
 #include "commands.h"
 #include "gaitscope/walk.h"
 #include "gaitscope_export/export.h"
+#include "progress_bar.h"
 
 namespace gaitscope::app {
 namespace {
@@ -39,45 +40,6 @@ int parseEvery(const std::string& text) {
   return every;
 }
 
-/// "export [##########..........]  50%  540/1081 frames" on one stderr line, at most every
-/// 100 ms; nothing at all when stderr is not a terminal.
-class ProgressBar {
-public:
-  explicit ProgressBar(bool enabled) : enabled_(enabled) {}
-  ~ProgressBar() {
-    if (drawn_) {
-      std::fputc('\n', stderr);
-    }
-  }
-  ProgressBar(const ProgressBar&) = delete;
-  ProgressBar& operator=(const ProgressBar&) = delete;
-
-  void update(int done, int total) {
-    if (!enabled_) {
-      return;
-    }
-    const auto now = std::chrono::steady_clock::now();
-    if (drawn_ && done < total && now - lastDraw_ < std::chrono::milliseconds(100)) {
-      return;
-    }
-    lastDraw_ = now;
-    drawn_ = true;
-    constexpr int kWidth = 30;
-    const double fraction = total > 0 ? std::clamp(double(done) / total, 0.0, 1.0) : 1.0;
-    const int filled = static_cast<int>(fraction * kWidth);
-    std::string bar(static_cast<std::size_t>(filled), '#');
-    bar.append(static_cast<std::size_t>(kWidth - filled), '.');
-    std::fprintf(stderr, "\rexport [%s] %3d%%  %d/%d frames", bar.c_str(),
-                 static_cast<int>(fraction * 100.0), done, total);
-    std::fflush(stderr);
-  }
-
-private:
-  bool enabled_;
-  bool drawn_ = false;
-  std::chrono::steady_clock::time_point lastDraw_{};
-};
-
 void runExport(const ExportCommandOptions& options) {
   if (options.out.empty()) {
     throw UsageError("--out: the folder name is empty; use --out DIR");
@@ -91,7 +53,7 @@ void runExport(const ExportCommandOptions& options) {
   exportOptions.every = every;
   views::ExportSummary summary;
   {
-    ProgressBar progress(!options.quiet && ::isatty(STDERR_FILENO) == 1);
+    ProgressBar progress("export", "frames", !options.quiet && ::isatty(STDERR_FILENO) == 1);
     exportOptions.progress = [&progress](int done, int total) { progress.update(done, total); };
     try {
       summary = views::exportWalk(model, options.out, exportOptions);

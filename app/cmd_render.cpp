@@ -1,10 +1,11 @@
 // `gaitscope render [CONFIG] [--set key=value]... --out FILE.png [--view V] [--frame K |
 // --cycle-percent P] [--size WxH] [--mode M]`, or `--frames A:B:STEP --out DIR/` for a
-// numbered PNG sequence. Every flag is checked before the walk is run and before any VTK
-// window exists; outputs follow gaitscope_views/output_target.h (a PNG replaces its target
-// only when complete, a sequence appears as a whole folder), so a failure never leaves a
-// partial or wrong file behind. Only the frames the picture needs are computed
-// (views::framesForPicture), so memory does not grow with `cycles`.
+// numbered PNG sequence, or `--view atlas --atlas DIR [--metric NAME] [--slice KEY=VALUE]`
+// for the heat map of an atlas folder. Every flag is checked before the walk is run and before any
+// VTK window exists; outputs follow gaitscope_views/output_target.h (a PNG replaces its target only
+// when complete, a sequence appears as a whole folder), so a failure never leaves a partial or
+// wrong file behind. Only the frames the picture needs are computed (views::framesForPicture), so
+// memory does not grow with `cycles`.
 
 #include <algorithm>
 #include <charconv>
@@ -18,9 +19,11 @@
 
 #include <vtkImageData.h>
 
+#include "atlas_input.h"
 #include "commands.h"
 #include "gaitscope/walk.h"
 #include "gaitscope_viewer/viewer_animation.h"
+#include "gaitscope_views/atlas_view.h"
 #include "gaitscope_views/frame_choice.h"
 #include "gaitscope_views/offscreen.h"
 #include "gaitscope_views/output_target.h"
@@ -52,6 +55,9 @@ struct RenderOptions {
   bool normative = false;               ///< the chart's normative mode
   std::string reference;                ///< its reference class (empty: by speed)
   bool force = false;                   ///< replace a non-empty --frames / --animation folder
+  std::optional<std::string> atlas;     ///< --view atlas: the atlas folder
+  std::optional<std::string> metric;    ///< --view atlas: the metric shown
+  std::optional<std::string> slice;     ///< --view atlas: KEY=VALUE of a 3-D atlas
 };
 
 std::string quoted(const std::string& text) {
@@ -113,6 +119,21 @@ bool hasPngExtension(const fs::path& path) {
   for (char& c : extension)
     c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   return extension == ".png";
+}
+
+/// --out FILE.png of a single picture: a file name ending in .png in an existing folder.
+void checkPngTarget(const std::string& text) {
+  const fs::path out(text);
+  if (text.back() == '/' || fs::is_directory(out))
+    throw UsageError("--out " + quoted(text) +
+                     ": is a folder; give a FILE.png (or use --frames A:B:STEP)");
+  if (!hasPngExtension(out))
+    throw UsageError("--out " + quoted(text) + ": expected a file name ending in .png");
+  try {
+    views::resolveOutput(out);
+  } catch (const views::OutputTargetError&) {
+    rethrowOutputError("--out");
+  }
 }
 
 /// --view and --mode, checked before anything runs.
@@ -199,6 +220,8 @@ void runAnimation(const RenderOptions& options) {
     throw UsageError(e.what());
   }
   const views::ViewKind view = parseView(options.view);
+  if (view == ViewKind::Atlas)
+    throw UsageError("--animation: the atlas view is a still image; use --out FILE.png");
   const views::DisplayMode mode = parseMode(options.mode);
   const Size size = parseSize(options.size);
   checkNormativeFlags(options, view);
@@ -236,7 +259,40 @@ void runAnimation(const RenderOptions& options) {
             << size.width << "x" << size.height << ")\n";
 }
 
+/// `--view atlas --atlas DIR [--metric NAME] [--slice KEY=VALUE]`: the atlas's heat map, with
+/// the current configuration (CONFIG and --set, else the atlas's base) marked.
+void runAtlasRender(const RenderOptions& options) {
+  checkNormativeFlags(options, ViewKind::Atlas);
+  if (!options.atlas)
+    throw UsageError("--view atlas: give the atlas folder with --atlas DIR (made by gaitscope "
+                     "atlas ... --out DIR)");
+  if (options.frame || options.cyclePercent || options.frames || options.animation)
+    throw UsageError("--view atlas draws the atlas, not frames of a walk: --frame, "
+                     "--cycle-percent, --frames and --animation do not apply; use --out FILE.png");
+  if (options.out.empty())
+    throw UsageError("--out FILE.png is required");
+  checkPngTarget(options.out);
+  const Size size = parseSize(options.size);
+  const AtlasInput atlas = readAtlasInput(*options.atlas, options.metric, options.slice);
+  const GaitParameters marked = markedParameters(options.config, *atlas.table);
+  const int slice = atlas.slice.value_or(views::AtlasView::sliceOf(*atlas.table, marked));
+  checkDisplay();
+  views::OffscreenScene scene(*atlas.table, atlas.metric, slice, size.width, size.height);
+  scene.atlasView()->setCurrentParameters(marked);
+  try {
+    scene.writePng(options.out);
+  } catch (const views::OutputWriteError&) {
+    rethrowOutputError("--out");
+  }
+  std::cerr << "gaitscope: wrote " << options.out << " (atlas of " << atlas.table->grid.cellCount()
+            << " cells, " << atlas.metric << ", " << size.width << "x" << size.height << ")\n";
+}
+
 void runRender(const RenderOptions& options) {
+  if (options.view == views::toString(ViewKind::Atlas))
+    return runAtlasRender(options);
+  if (options.atlas || options.metric || options.slice)
+    throw UsageError("--atlas, --metric and --slice go with --view atlas");
   if (options.animation)
     return runAnimation(options);
   if (options.out.empty())
@@ -274,17 +330,12 @@ void runRender(const RenderOptions& options) {
                          "(write '" +
                          options.out + "/' for a folder of that name)");
       views::checkOutputFolder(out, existing);
-    } else {
-      if (options.out.back() == '/' || fs::is_directory(out))
-        throw UsageError("--out " + quoted(options.out) +
-                         ": is a folder; give a FILE.png (or use --frames A:B:STEP)");
-      if (!hasPngExtension(out))
-        throw UsageError("--out " + quoted(options.out) + ": expected a file name ending in .png");
-      views::resolveOutput(out);
     }
   } catch (const views::OutputTargetError&) {
     rethrowOutputError("--out");
   }
+  if (!range)
+    checkPngTarget(options.out);
 
   // 2. The frame flags, against the walk's length; then only the frames the picture needs.
   const GaitModel model = loadModel(options.config);
@@ -366,7 +417,18 @@ void registerRenderCommand(CLI::App& app) {
                       "Write an animation instead: FILE.ogv (Ogg Theora) or DIR/ (PNG sequence), "
                       "all frames or --frames A:B:STEP, at 1/(dt*STEP) frames/s");
   command->add_option("--view", options->view,
-                      "dashboard|skeleton|chart|detj|workspace (default dashboard)");
+                      "dashboard|skeleton|chart|detj|workspace|atlas (default dashboard)");
+  command->add_option("--atlas", options->atlas, "--view atlas: the atlas folder to draw")
+      ->type_name("DIR");
+  command
+      ->add_option("--metric", options->metric,
+                   "--view atlas: the metric to colour by (default: the larger of the two "
+                   "legs' singular time per cycle)")
+      ->type_name("NAME");
+  command
+      ->add_option("--slice", options->slice,
+                   "--view atlas: KEY=VALUE of the third swept key of a 3-D atlas")
+      ->type_name("KEY=VALUE");
   auto* frame = command->add_option(
       "--frame", options->frame,
       "Frame index to show (default: the first frame with a singular knee while walking)");

@@ -34,6 +34,11 @@ public:
 /// Thrown by `check` after printing, to exit with code 1.
 struct CheckFailed {};
 
+/// Exit with `code` without printing: an MPI rank other than 0 whose failure rank 0 reports.
+struct QuietExit {
+  int code = kExitRuntime;
+};
+
 /// Call inside a catch block: turns the output error being handled into the command's
 /// error with `flag` in front of its message ("--csv 'x.csv': cannot write: No space left
 /// on device"): OutputTargetError -> UsageError, OutputWriteError -> RuntimeFailure; a
@@ -50,6 +55,13 @@ void addConfigOptions(CLI::App& command, ConfigOptions& options);
 /// Reads the configuration file and the --set overrides into parameters and validates
 /// them. Throws UsageError naming the key, the value and what is allowed.
 GaitModel loadModel(const ConfigOptions& options);
+/// The same parameters without the validation (types are checked; ranges and feasibility
+/// are not): the base of an atlas, whose cells are validated one by one.
+GaitParameters loadParameters(const ConfigOptions& options);
+/// True when CONFIG or a --set was given.
+inline bool hasConfiguration(const ConfigOptions& options) {
+  return !options.configPath.empty() || !options.sets.empty();
+}
 
 /// The known key path closest to an unknown one (the same name in another group, else a
 /// near miss), or empty: the "did you mean" of every message about a key.
@@ -60,6 +72,7 @@ void registerCheckCommand(CLI::App& app);
 void registerRenderCommand(CLI::App& app);
 void registerExportCommand(CLI::App& app);
 void registerViewCommand(CLI::App& app);
+void registerAtlasCommand(CLI::App& app);
 void registerKeysCommand(CLI::App& app);
 void registerFitCommand(CLI::App& app);
 

@@ -224,13 +224,26 @@ std::string closestConfigKey(std::string_view unknownPath) {
   return closestKey(config::isGroup(group) ? group : std::string(), unknownPath);
 }
 
-GaitModel loadModel(const ConfigOptions& options) {
+namespace {
+/// CONFIG, then the --set options in order; `fromSets` gets the keys the --set options gave.
+GaitParameters readParameters(const ConfigOptions& options, std::vector<std::string>& fromSets) {
   GaitParameters parameters;
-  std::vector<std::string> fromSets; // the keys the --set options gave a value, in order
   if (!options.configPath.empty())
     applyConfigFile(options.configPath, parameters);
   for (const std::string& setting : options.sets)
     applySetting(setting, parameters, fromSets);
+  return parameters;
+}
+} // namespace
+
+GaitParameters loadParameters(const ConfigOptions& options) {
+  std::vector<std::string> fromSets;
+  return readParameters(options, fromSets);
+}
+
+GaitModel loadModel(const ConfigOptions& options) {
+  std::vector<std::string> fromSets; // the keys the --set options gave a value, in order
+  const GaitParameters parameters = readParameters(options, fromSets);
   try {
     return GaitModel(parameters);
   } catch (const ParameterError& e) {

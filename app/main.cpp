@@ -43,6 +43,7 @@ int runCommand(int argc, char** argv) {
   registerRenderCommand(app);
   registerExportCommand(app);
   registerViewCommand(app);
+  registerAtlasCommand(app);
   registerKeysCommand(app);
   registerFitCommand(app);
 
@@ -77,6 +78,8 @@ int runCommand(int argc, char** argv) {
     return kExitRuntime;
   } catch (const CheckFailed&) {
     return kExitCheckFailed;
+  } catch (const QuietExit& exit) {
+    return exit.code;
   } catch (const gaitscope::views::OutputReaderClosed&) {
     return kExitOk; // the consumer took what it wanted (README, "Output conventions")
   } catch (const gaitscope::views::OutputTargetError& e) {

@@ -17,6 +17,10 @@ add_library(gaitscope_core STATIC
   src/gait_cycle.cpp
   src/realism.cpp
   src/realism_output.cpp
+  src/atlas_grid.cpp
+  src/atlas_cell.cpp
+  src/atlas_table.cpp
+  src/atlas_keys.cpp
 )
 target_include_directories(gaitscope_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -2,6 +2,7 @@
 // The default walk, computed once per test program, for the view tests.
 #include <vector>
 
+#include "atlas_support.h"
 #include "gaitscope/parameters.h"
 #include "gaitscope/walk.h"
 
