@@ -24,7 +24,20 @@ double toDegrees(double radians) {
   return radians * 180.0 / std::numbers::pi;
 }
 
+// Per-leg values appended after the joint columns (later additions go at the end, so the
+// columns before them keep their positions).
+constexpr LegValueColumn kTrailingLegColumns[] = {
+    {"sigma_min_r", Side::Right, &LegFrame::sigmaMin},
+    {"sigma_max_r", Side::Right, &LegFrame::sigmaMax},
+    {"sigma_min_l", Side::Left, &LegFrame::sigmaMin},
+    {"sigma_max_l", Side::Left, &LegFrame::sigmaMax},
+};
+
 } // namespace
+
+std::span<const LegValueColumn> trailingLegColumns() {
+  return kTrailingLegColumns;
+}
 
 std::string csvHeader() {
   std::string header =
@@ -37,12 +50,16 @@ std::string csvHeader() {
       header += axis;
     }
   }
+  for (const LegValueColumn& column : kTrailingLegColumns) {
+    header += ',';
+    header.append(column.name);
+  }
   return header;
 }
 
 std::string csvRow(const FrameData& frame) {
   std::string row;
-  row.reserve(900);
+  row.reserve(1000);
   const LegFrame& right = frame.leg(Side::Right);
   const LegFrame& left = frame.leg(Side::Left);
   appendInt(row, frame.frame);
@@ -71,6 +88,10 @@ std::string csvRow(const FrameData& frame) {
       row += ',';
       appendNumber(row, joint[axis]);
     }
+  }
+  for (const LegValueColumn& column : kTrailingLegColumns) {
+    row += ',';
+    appendNumber(row, frame.leg(column.side).*column.value);
   }
   return row;
 }

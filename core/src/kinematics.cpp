@@ -52,19 +52,38 @@ IkStep stepFrom(const LegGeometry& leg, const LegTrig& t, double sinKnee, glm::d
   return singularStep(leg, t, tipDelta);
 }
 
-/// 2-norm condition number of J from ζ alone: |∂θ|² = u² + L² + 2uL cos ζ, |∂ζ|² = L²,
+/// σmax² and |det J| of J from ζ alone: |∂θ|² = u² + L² + 2uL cos ζ, |∂ζ|² = L²,
 /// det = uL sin ζ, so σ² = (F ± √(F² − 4 det²))/2 with F the squared Frobenius norm.
-double conditionFromKnee(const LegGeometry& leg, detail::SinCos knee) {
+struct KneeSingularValues {
+  double sigmaMax2;
+  double absDet;
+};
+KneeSingularValues singularValuesFromKnee(const LegGeometry& leg, detail::SinCos knee) {
   const double u = leg.upper, l = leg.lower;
   const double frobenius2 = u * u + 2.0 * l * l + 2.0 * u * l * knee.cos;
   const double det = std::abs(u * l * knee.sin);
-  if (det == 0.0) {
-    return std::numeric_limits<double>::infinity();
-  }
   const double disc = std::sqrt(std::max(0.0, frobenius2 * frobenius2 - 4.0 * det * det));
-  const double sigmaMax2 = 0.5 * (frobenius2 + disc);
-  // σmin² = det²/σmax² keeps precision when the two differ a lot.
-  return sigmaMax2 / det;
+  return {0.5 * (frobenius2 + disc), det};
+}
+
+/// 2-norm condition number σmax/σmin = σmax²/|det J| (σmin = |det J|/σmax keeps precision
+/// when the two differ a lot); infinity for a straight or folded knee.
+double conditionFrom(const KneeSingularValues& s) {
+  return s.absDet == 0.0 ? std::numeric_limits<double>::infinity() : s.sigmaMax2 / s.absDet;
+}
+
+/// σmax's left singular vector: the eigenvector of J·Jᵀ = [[p, q], [q, r]] for σmax², from
+/// the row whose diagonal lies farther below σmax² (no cancellation); forward ≥ 0.
+glm::dvec2 majorAxisOf(const glm::dmat2& j, double sigmaMax2) {
+  const double p = j[0][0] * j[0][0] + j[1][0] * j[1][0]; // forward row · itself
+  const double r = j[0][1] * j[0][1] + j[1][1] * j[1][1]; // up row · itself
+  const double q = j[0][0] * j[0][1] + j[1][0] * j[1][1];
+  glm::dvec2 v = p >= r ? glm::dvec2(sigmaMax2 - r, q) : glm::dvec2(q, sigmaMax2 - p);
+  const double length = std::sqrt(v.x * v.x + v.y * v.y);
+  if (!(length > 0.0))
+    return {1.0, 0.0}; // σmin = σmax: every direction is a singular vector
+  v /= length;
+  return v.x < 0.0 || (v.x == 0.0 && v.y < 0.0) ? -v : v;
 }
 
 } // namespace
@@ -91,7 +110,12 @@ double jacobianDeterminant(const LegGeometry& leg, double kneeFlexion) {
 }
 
 double jacobianConditionNumber(const LegGeometry& leg, const LegAngles& q) {
-  return conditionFromKnee(leg, detail::sinCos(q.kneeFlexion));
+  return conditionFrom(singularValuesFromKnee(leg, detail::sinCos(q.kneeFlexion)));
+}
+
+FootVelocityEllipse footVelocityEllipse(const LegGeometry& leg, const LegAngles& q) {
+  const LegFrame frame = describeLeg(leg, q, 0.0);
+  return {frame.sigmaMin, frame.sigmaMax, frame.majorAxis, frame.minorAxis()};
 }
 
 IkStep inverseJacobianStep(const LegGeometry& leg, const LegAngles& q, glm::dvec2 tipDelta,
@@ -155,7 +179,11 @@ LegFrame detail::describeLeg(const LegGeometry& leg, const LegAngles& q, const L
   frame.kneeFlexion = q.kneeFlexion;
   frame.detJ = leg.upper * leg.lower * knee.sin;
   frame.absSinKnee = std::abs(knee.sin);
-  frame.conditionNumber = conditionFromKnee(leg, knee);
+  const KneeSingularValues values = singularValuesFromKnee(leg, knee);
+  frame.conditionNumber = conditionFrom(values);
+  frame.sigmaMax = std::sqrt(values.sigmaMax2);
+  frame.sigmaMin = frame.sigmaMax > 0.0 ? values.absDet / frame.sigmaMax : 0.0;
+  frame.majorAxis = majorAxisOf(jacobian(leg, trig), values.sigmaMax2);
   frame.singular = frame.absSinKnee < singularThreshold;
   frame.branch = frame.singular ? IkBranch::Singular : IkBranch::Regular;
   return frame;

@@ -4,3 +4,4 @@ gaitscope_gtest(core_validation_test SOURCES core_validation_test.cpp LIBS gaits
 gaitscope_gtest(core_metrics_csv_test SOURCES core_metrics_csv_test.cpp core_test_support.cpp LIBS gaitscope_core)
 gaitscope_gtest(core_trig_test SOURCES core_trig_test.cpp LIBS gaitscope_core)
 target_include_directories(core_trig_test PRIVATE ${PROJECT_SOURCE_DIR}/core/src) # white-box
+gaitscope_gtest(core_velocity_ellipse_test SOURCES core_velocity_ellipse_test.cpp LIBS gaitscope_core)

@@ -68,8 +68,12 @@ TEST(Csv, HeaderHasTheDocumentedColumnsInOrder) {
                    "zeta_l_deg,detj_r,detj_l,singular_r,singular_l,branch_r,branch_l,pelvis_x,",
                    0),
       0u);
-  EXPECT_NE(header.find(",hand_l_x,hand_l_y,hand_l_z"), std::string::npos);
-  EXPECT_EQ(std::count(header.begin(), header.end(), ','), 15 + 39 - 1);
+  // The singular values come last, after the joints, so earlier columns keep their places.
+  EXPECT_NE(header.find(",hand_l_x,hand_l_y,hand_l_z,sigma_min_r,sigma_max_r,sigma_min_l,"
+                        "sigma_max_l"),
+            std::string::npos);
+  EXPECT_EQ(header.substr(header.size() - 11), "sigma_max_l");
+  EXPECT_EQ(std::count(header.begin(), header.end(), ','), 15 + 39 + 4 - 1);
 }
 
 TEST(Csv, RowsRoundTripTheFrameValues) {
@@ -82,7 +86,7 @@ TEST(Csv, RowsRoundTripTheFrameValues) {
   for (std::string cell; std::getline(row, cell, ',');) {
     cells.push_back(cell);
   }
-  ASSERT_EQ(cells.size(), 54u);
+  ASSERT_EQ(cells.size(), 58u);
   EXPECT_EQ(std::stoi(cells[0]), frame.frame);
   EXPECT_EQ(std::stod(cells[1]), frame.time);
   EXPECT_EQ(std::stoi(cells[2]), frame.state);
@@ -98,4 +102,9 @@ TEST(Csv, RowsRoundTripTheFrameValues) {
       EXPECT_EQ(std::stod(cells[15 + 3 * j + axis]), frame.joints[j][axis]); // exact round trip
     }
   }
+  EXPECT_GT(frame.leg(Side::Right).sigmaMin, 0.0);
+  EXPECT_EQ(std::stod(cells[54]), frame.leg(Side::Right).sigmaMin);
+  EXPECT_EQ(std::stod(cells[55]), frame.leg(Side::Right).sigmaMax);
+  EXPECT_EQ(std::stod(cells[56]), frame.leg(Side::Left).sigmaMin);
+  EXPECT_EQ(std::stod(cells[57]), frame.leg(Side::Left).sigmaMax);
 }

@@ -71,7 +71,8 @@ TEST(ExportTables, CsvHasTheSimulateColumnsAndAgreesWithTheFrameFieldData) {
   ASSERT_EQ(csv.rows.size(), walk.frames.size());
   const char* shared[] = {"frame",      "state",       "cycle_percent", "theta_r_deg",
                           "zeta_r_deg", "theta_l_deg", "zeta_l_deg",    "detj_r",
-                          "detj_l",     "singular_r",  "singular_l"};
+                          "detj_l",     "singular_r",  "singular_l",  "sigma_min_r",
+                          "sigma_max_r", "sigma_min_l", "sigma_max_l"};
   for (std::size_t i = 0; i < csv.rows.size(); ++i) {
     SCOPED_TRACE("row " + std::to_string(i));
     auto frame = readPolyData(walk.folder / skeletonFile(static_cast<int>(i)));
@@ -80,6 +81,12 @@ TEST(ExportTables, CsvHasTheSimulateColumnsAndAgreesWithTheFrameFieldData) {
     for (const char* name : shared) {
       const double fromVtp = fieldValue(frame, name);
       EXPECT_NEAR(row[csv.column(name)], fromVtp, 1e-12 * std::max(1.0, std::abs(fromVtp))) << name;
+    }
+    // The singular values round-trip exactly (shortest round-trip text, binary doubles).
+    for (const LegValueColumn& column : trailingLegColumns()) {
+      const double solved = walk.frames[i].leg(column.side).*column.value;
+      EXPECT_EQ(row[csv.column(std::string(column.name))], solved) << column.name;
+      EXPECT_EQ(fieldValue(frame, std::string(column.name).c_str()), solved) << column.name;
     }
     double pelvis[3];
     frame->GetPoint(0, pelvis);
@@ -135,6 +142,12 @@ TEST(ExportTables, MotAgreesWithTheFrameFieldDataAndPelvisJoint) {
     EXPECT_NEAR(row[table.column("knee_angle_r")], -fieldValue(frame, "zeta_r_deg"), 1e-12);
     EXPECT_NEAR(row[table.column("knee_angle_l")], -fieldValue(frame, "zeta_l_deg"), 1e-12);
     EXPECT_NEAR(row[table.column("pelvis_rotation")], fieldValue(frame, "heading_deg"), 1e-12);
+    // The singular values round-trip exactly (shortest round-trip text, binary doubles).
+    for (const LegValueColumn& column : trailingLegColumns()) {
+      const double solved = walk.frames[i].leg(column.side).*column.value;
+      EXPECT_EQ(row[csv.column(std::string(column.name))], solved) << column.name;
+      EXPECT_EQ(fieldValue(frame, std::string(column.name).c_str()), solved) << column.name;
+    }
     double pelvis[3];
     frame->GetPoint(0, pelvis);
     EXPECT_NEAR(row[table.column("pelvis_tx")], pelvis[0], 1e-12);

@@ -39,6 +39,18 @@ double jacobianDeterminant(const LegGeometry& leg, double kneeFlexion);
 /// 2-norm condition number of footJacobian (infinity at ζ = 0 or π).
 double jacobianConditionNumber(const LegGeometry& leg, const LegAngles& q);
 
+/// The foot velocity ellipse of one configuration: footJacobian's singular values (metres
+/// per radian) and left singular vectors (unit, sagittal (forward, up)), from the closed-form
+/// 2×2 SVD. The image of the unit joint-velocity circle is the ellipse with semi-axes
+/// sigmaMax·majorAxis and sigmaMin·minorAxis; sigmaMin·sigmaMax = |det J|.
+struct FootVelocityEllipse {
+  double sigmaMin = 0.0;
+  double sigmaMax = 0.0;
+  glm::dvec2 majorAxis{1.0, 0.0}; ///< sign chosen with forward ≥ 0
+  glm::dvec2 minorAxis{0.0, 1.0}; ///< majorAxis turned by +90°
+};
+FootVelocityEllipse footVelocityEllipse(const LegGeometry& leg, const LegAngles& q);
+
 /// Result of one inverse-Jacobian step.
 struct IkStep {
   LegAngles delta; ///< (Δθ, Δζ)
@@ -65,7 +77,8 @@ struct IkSolution {
 IkSolution solveFootTarget(const LegGeometry& leg, const LegAngles& start, glm::dvec2 footTarget,
                            double singularThreshold, double tolerance = 1e-12);
 
-/// Per-leg readouts (det J, |sin ζ|, condition number, singular flag) for a configuration.
+/// Per-leg readouts (det J, |sin ζ|, condition number, singular values and the major axis,
+/// singular flag) for a configuration.
 LegFrame describeLeg(const LegGeometry& leg, const LegAngles& q, double singularThreshold);
 
 } // namespace gaitscope

@@ -2,6 +2,7 @@
 #include <string>
 
 #include "export_files.h"
+#include "gaitscope/csv.h"
 #include "export_text.h"
 
 namespace gaitscope::views::exporting {
@@ -153,6 +154,16 @@ void writeParaViewScript(const std::filesystem::path& path) {
   file.close();
 }
 
+namespace {
+/// "sigma_min_r, sigma_max_r, …": core's per-leg columns, also frame field data.
+std::string trailingLegColumnNames() {
+  std::string names;
+  for (const LegValueColumn& column : trailingLegColumns())
+    names += (names.empty() ? "" : ", ") + std::string(column.name);
+  return names;
+}
+} // namespace
+
 void writeReadme(const std::filesystem::path& path, const GaitModel& model, int frames,
                  bool ascii) {
   const GaitParameters& p = model.parameters();
@@ -173,7 +184,10 @@ World axes: y up, x the walking axis, z to the walker's right when it faces +x; 
 ground is y = 0. theta = thigh angle from the downward vertical (+ when the knee is in
 front of the hip), zeta = knee flexion >= 0 (angle between thigh and shank).
 det J = u*L*sin(zeta) (m^2) of each leg's 2x2 Jacobian; "singular" = |sin zeta| below
-the threshold (the straight-knee band where the inverse Jacobian fails).
+the threshold (the straight-knee band where the inverse Jacobian fails). sigma_min,
+sigma_max = the singular values of that Jacobian (m/rad): J maps the unit circle of joint
+velocities onto the foot velocity ellipse with these semi-axes; sigma_min*sigma_max =
+|det J|, and sigma_min -> 0 as the knee straightens.
 
 Files
 -----
@@ -187,7 +201,8 @@ frames/frame_N.vtp  Skeleton of frame N: points = the 13 joints in the order of
                     NaN and 0). Cell data bone_id. Field data TimeValue (s), frame, state,
                     cycle, cycle_percent, direction, heading_deg, theta_r_deg, zeta_r_deg,
                     theta_l_deg, zeta_l_deg, detj_r, detj_l, abs_sin_zeta_r/l,
-                    singular_r/l, stance_r/l, joint_names, bone_names.
+                    singular_r/l, stance_r/l, joint_names, bone_names and
+                    )TXT" + trailingLegColumnNames() + R"TXT(.
 body/frame_N.vtp    Body surfaces of frame N (limb tubes, torso box, head sphere): point
                     data detJ and singular (thigh and shank tubes carry their leg's
                     values, the rest NaN and 0), cell data part_id (0-11 = bone_id,

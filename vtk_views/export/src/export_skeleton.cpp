@@ -13,6 +13,8 @@
 #include <vtkPoints.h>
 #include <vtkStringArray.h>
 
+#include "gaitscope/csv.h"
+
 namespace gaitscope::views::exporting {
 
 namespace {
@@ -164,6 +166,8 @@ void setFrameFieldData(vtkPolyData* target, const FrameData& frame) {
   setInt(fields, "singular_l", left.singular ? 1 : 0);
   setInt(fields, "stance_r", right.stance ? 1 : 0);
   setInt(fields, "stance_l", left.stance ? 1 : 0);
+  for (const LegValueColumn& column : trailingLegColumns()) // the CSV's names and values
+    setDouble(fields, std::string(column.name).c_str(), frame.leg(column.side).*column.value);
   fields->Modified();
 }
 
