@@ -73,17 +73,16 @@ double conditionFrom(const KneeSingularValues& s) {
 }
 
 /// σmax's left singular vector: the eigenvector of J·Jᵀ = [[p, q], [q, r]] for σmax², from
-/// the row whose diagonal lies farther below σmax² (no cancellation); forward ≥ 0.
+/// the row whose diagonal lies farther below σmax² (no cancellation).
 glm::dvec2 majorAxisOf(const glm::dmat2& j, double sigmaMax2) {
   const double p = j[0][0] * j[0][0] + j[1][0] * j[1][0]; // forward row · itself
   const double r = j[0][1] * j[0][1] + j[1][1] * j[1][1]; // up row · itself
   const double q = j[0][0] * j[0][1] + j[1][0] * j[1][1];
-  glm::dvec2 v = p >= r ? glm::dvec2(sigmaMax2 - r, q) : glm::dvec2(q, sigmaMax2 - p);
+  const glm::dvec2 v = p >= r ? glm::dvec2(sigmaMax2 - r, q) : glm::dvec2(q, sigmaMax2 - p);
   const double length = std::sqrt(v.x * v.x + v.y * v.y);
   if (!(length > 0.0))
     return {1.0, 0.0}; // σmin = σmax: every direction is a singular vector
-  v /= length;
-  return v.x < 0.0 || (v.x == 0.0 && v.y < 0.0) ? -v : v;
+  return v * std::copysign(1.0 / length, v.x); // one division, and forward ≥ 0
 }
 
 } // namespace
@@ -114,8 +113,11 @@ double jacobianConditionNumber(const LegGeometry& leg, const LegAngles& q) {
 }
 
 FootVelocityEllipse footVelocityEllipse(const LegGeometry& leg, const LegAngles& q) {
-  const LegFrame frame = describeLeg(leg, q, 0.0);
-  return {frame.sigmaMin, frame.sigmaMax, frame.majorAxis, frame.minorAxis()};
+  const LegTrig trig(q);
+  const LegFrame frame = detail::describeLeg(leg, q, trig, 0.0);
+  const glm::dvec2 major =
+      majorAxisOf(jacobian(leg, trig), frame.sigmaMax * frame.sigmaMax);
+  return {frame.sigmaMin, frame.sigmaMax, major, {-major.y, major.x}};
 }
 
 IkStep inverseJacobianStep(const LegGeometry& leg, const LegAngles& q, glm::dvec2 tipDelta,
@@ -183,7 +185,6 @@ LegFrame detail::describeLeg(const LegGeometry& leg, const LegAngles& q, const L
   frame.conditionNumber = conditionFrom(values);
   frame.sigmaMax = std::sqrt(values.sigmaMax2);
   frame.sigmaMin = frame.sigmaMax > 0.0 ? values.absDet / frame.sigmaMax : 0.0;
-  frame.majorAxis = majorAxisOf(jacobian(leg, trig), values.sigmaMax2);
   frame.singular = frame.absSinKnee < singularThreshold;
   frame.branch = frame.singular ? IkBranch::Singular : IkBranch::Regular;
   return frame;

@@ -221,6 +221,13 @@ WalkSimulator::WalkSimulator(const GaitModel& model) : impl_(std::make_unique<Im
 WalkSimulator::~WalkSimulator() = default;
 WalkSimulator::WalkSimulator(WalkSimulator&&) noexcept = default;
 WalkSimulator& WalkSimulator::operator=(WalkSimulator&&) noexcept = default;
+WalkSimulator::WalkSimulator(const WalkSimulator& other)
+    : impl_(std::make_unique<Impl>(*other.impl_)) {}
+WalkSimulator& WalkSimulator::operator=(const WalkSimulator& other) {
+  if (this != &other)
+    impl_ = std::make_unique<Impl>(*other.impl_);
+  return *this;
+}
 
 const GaitModel& WalkSimulator::model() const {
   return impl_->model;

@@ -43,7 +43,7 @@ struct WalkSimulator::Impl {
   explicit Impl(const GaitModel& m);
 
   GaitModel model;
-  const GaitParameters& p;
+  GaitParameters p; ///< model.parameters(), held by value so that an Impl copies member-wise
   LegGeometry leg;
   body::Placement placement;
 

@@ -91,7 +91,7 @@ TEST(FootVelocityEllipse, ProductOfTheSingularValuesIsTheDeterminant) {
   EXPECT_NEAR(straight.majorAxis.y, 0.0, 1e-15);
 }
 
-TEST(FootVelocityEllipse, EveryFrameOfBothSolversCarriesItsLegsEllipse) {
+TEST(FootVelocityEllipse, EveryFrameOfBothSolversCarriesItsLegsSingularValues) {
   for (SolverMode solver : {SolverMode::Corrected, SolverMode::Paper}) {
     GaitParameters parameters;
     parameters.cycles = 2;
@@ -103,8 +103,6 @@ TEST(FootVelocityEllipse, EveryFrameOfBothSolversCarriesItsLegsEllipse) {
         const FootVelocityEllipse expected = footVelocityEllipse(leg, {l.hipAngle, l.kneeFlexion});
         EXPECT_NEAR(l.sigmaMax, expected.sigmaMax, 1e-12) << "frame " << frame.frame;
         EXPECT_NEAR(l.sigmaMin, expected.sigmaMin, 1e-12) << "frame " << frame.frame;
-        EXPECT_NEAR(l.majorAxis.x, expected.majorAxis.x, 1e-9) << "frame " << frame.frame;
-        EXPECT_NEAR(l.majorAxis.y, expected.majorAxis.y, 1e-9) << "frame " << frame.frame;
         EXPECT_NEAR(l.sigmaMin * l.sigmaMax, std::abs(l.detJ), 1e-15);
       }
   }

@@ -330,3 +330,32 @@ TEST(WalkSimulatorTest, AdvancingAFinishedWalkIsALogicError) {
   }
   EXPECT_THROW(simulator.advance(), std::logic_error);
 }
+
+TEST(WalkSimulatorTest, ACopyContinuesExactlyAsTheOriginal) {
+  GaitParameters parameters;
+  parameters.cycles = 2;
+  const GaitModel model(parameters);
+  WalkSimulator original(model);
+  original.setEndless(true);
+  for (int i = 0; i < 150; ++i)
+    original.advance();
+  original.requestReverse(); // pending: the copy must carry it too
+  WalkSimulator copy(original);
+  WalkSimulator assigned(model);
+  assigned = original;
+  // Through the stop, the turn and more walking: every frame the same, bit for bit.
+  for (int i = 0; i < 400; ++i) {
+    const FrameData a = original.advance();
+    for (WalkSimulator* other : {&copy, &assigned}) {
+      const FrameData& b = other->advance();
+      ASSERT_EQ(a.frame, b.frame);
+      ASSERT_EQ(a.state, b.state);
+      ASSERT_EQ(a.heading, b.heading);
+      for (std::size_t j = 0; j < kJointCount; ++j)
+        ASSERT_EQ(a.joints[j], b.joints[j]) << "frame " << a.frame << " joint " << j;
+      for (int s = 0; s < 2; ++s)
+        ASSERT_EQ(a.legs[s].sigmaMin, b.legs[s].sigmaMin);
+    }
+  }
+  EXPECT_EQ(copy.current().direction, -1); // it turned: the request was copied
+}

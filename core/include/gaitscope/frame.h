@@ -8,7 +8,6 @@
 #include <string_view>
 
 #include <glm/geometric.hpp>
-#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 namespace gaitscope {
@@ -87,20 +86,16 @@ struct LegFrame {
   double conditionNumber = 0.0; ///< 2-norm condition number of J, σmax/σmin (∞ when straight)
   /// Singular values of the foot Jacobian J = ∂(foot − hip)/∂(θ, ζ), metres per radian:
   /// J maps the unit circle of joint velocities (θ̇, ζ̇) onto the foot velocity ellipse with
-  /// semi-axes σmax·majorAxis and σmin·minorAxis(). σmin·σmax = |det J|, so σmin → 0 (the
-  /// ellipse flattens into a segment) as the knee straightens.
+  /// these semi-axes (its axes, the left singular vectors: footVelocityEllipse() in
+  /// kinematics.h, computed for the frames that are drawn, not for every solved frame).
+  /// σmin·σmax = |det J|, so σmin → 0 (the ellipse flattens into a segment) as the knee
+  /// straightens.
   double sigmaMin = 0.0;
   double sigmaMax = 0.0;
-  /// Unit left singular vector of σmax in the leg's sagittal plane (forward, up); its sign
-  /// is chosen with forward ≥ 0.
-  glm::dvec2 majorAxis{1.0, 0.0};
   bool singular = false;        ///< |sin ζ| < threshold
   IkBranch branch = IkBranch::Regular;
   bool stance = false;     ///< the foot carries the body this frame
   double ikResidual = 0.0; ///< |FK − target| after solving, metres
-
-  /// Unit left singular vector of σmin: majorAxis turned by +90°.
-  glm::dvec2 minorAxis() const { return {-majorAxis.y, majorAxis.x}; }
 };
 
 /// Everything the solver says about one frame. Positions in metres, world coordinates:

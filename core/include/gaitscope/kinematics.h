@@ -40,9 +40,10 @@ double jacobianDeterminant(const LegGeometry& leg, double kneeFlexion);
 double jacobianConditionNumber(const LegGeometry& leg, const LegAngles& q);
 
 /// The foot velocity ellipse of one configuration: footJacobian's singular values (metres
-/// per radian) and left singular vectors (unit, sagittal (forward, up)), from the closed-form
-/// 2×2 SVD. The image of the unit joint-velocity circle is the ellipse with semi-axes
-/// sigmaMax·majorAxis and sigmaMin·minorAxis; sigmaMin·sigmaMax = |det J|.
+/// per radian, the same as describeLeg's) and left singular vectors (unit, sagittal
+/// (forward, up)), from the closed-form 2×2 SVD. The image of the unit joint-velocity circle
+/// is the ellipse with semi-axes sigmaMax·majorAxis and sigmaMin·minorAxis;
+/// sigmaMin·sigmaMax = |det J|.
 struct FootVelocityEllipse {
   double sigmaMin = 0.0;
   double sigmaMax = 0.0;
@@ -77,8 +78,8 @@ struct IkSolution {
 IkSolution solveFootTarget(const LegGeometry& leg, const LegAngles& start, glm::dvec2 footTarget,
                            double singularThreshold, double tolerance = 1e-12);
 
-/// Per-leg readouts (det J, |sin ζ|, condition number, singular values and the major axis,
-/// singular flag) for a configuration.
+/// Per-leg readouts (det J, |sin ζ|, condition number, singular values, singular flag) for a
+/// configuration.
 LegFrame describeLeg(const LegGeometry& leg, const LegAngles& q, double singularThreshold);
 
 } // namespace gaitscope

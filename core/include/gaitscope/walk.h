@@ -33,6 +33,10 @@ public:
   ~WalkSimulator();
   WalkSimulator(WalkSimulator&&) noexcept;
   WalkSimulator& operator=(WalkSimulator&&) noexcept;
+  /// A copy continues exactly as the original would (the simulator is deterministic): a
+  /// viewer keeps one at the start of its window to re-simulate the future from there.
+  WalkSimulator(const WalkSimulator& other);
+  WalkSimulator& operator=(const WalkSimulator& other);
 
   const GaitModel& model() const;
   /// The current frame (frame 0 right after construction).
