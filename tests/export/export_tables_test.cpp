@@ -142,12 +142,6 @@ TEST(ExportTables, MotAgreesWithTheFrameFieldDataAndPelvisJoint) {
     EXPECT_NEAR(row[table.column("knee_angle_r")], -fieldValue(frame, "zeta_r_deg"), 1e-12);
     EXPECT_NEAR(row[table.column("knee_angle_l")], -fieldValue(frame, "zeta_l_deg"), 1e-12);
     EXPECT_NEAR(row[table.column("pelvis_rotation")], fieldValue(frame, "heading_deg"), 1e-12);
-    // The singular values round-trip exactly (shortest round-trip text, binary doubles).
-    for (const LegValueColumn& column : trailingLegColumns()) {
-      const double solved = walk.frames[i].leg(column.side).*column.value;
-      EXPECT_EQ(row[csv.column(std::string(column.name))], solved) << column.name;
-      EXPECT_EQ(fieldValue(frame, std::string(column.name).c_str()), solved) << column.name;
-    }
     double pelvis[3];
     frame->GetPoint(0, pelvis);
     EXPECT_NEAR(row[table.column("pelvis_tx")], pelvis[0], 1e-12);

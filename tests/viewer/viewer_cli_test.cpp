@@ -100,13 +100,25 @@ TEST_F(ViewerCli, ViewWithoutADisplayExitsTwoAndSaysSo) {
 TEST_F(ViewerCli, ViewChecksItsFlagsAndConfiguration) {
   expectUsageError({"view", "--size", "100x100"}, "--size '100x100'");
   expectUsageError({"view", "--set", "theta_max_deg=200"}, "theta_max_deg");
+  expectUsageError({"view", "--cycles", "0"}, "--cycles 0");
+  expectUsageError({"view", "--cycles", "two"}, "--cycles");
+  expectUsageError({"view", "--cycles", "2000000"}, "cycles");
 }
 
-TEST_F(ViewerCli, ViewOpensAWindowAndClosesOnItsOwn) {
+TEST_F(ViewerCli, ViewWalksOnByDefaultAndCyclesBoundsIt) {
   requireDisplay();
-  const CommandResult result = run({"view", "--size", "640x480", "--exit-after", "0.3"});
+  CommandResult result = run({"view", "--size", "640x480", "--exit-after", "0.3"});
   EXPECT_EQ(result.exitCode, 0) << result.err;
-  EXPECT_NE(result.out.find("325 frames"), std::string::npos) << result.out;
+  EXPECT_NE(result.out.find("walking on until you quit (the last 10 cycles are kept"),
+            std::string::npos)
+      << result.out;
+  // --cycles N, or an explicit --set cycles=N: the configured walk, which stops.
+  result = run({"view", "--size", "640x480", "--cycles", "2", "--exit-after", "0.3"});
+  EXPECT_EQ(result.exitCode, 0) << result.err;
+  EXPECT_NE(result.out.find("2 cycles, 217 frames"), std::string::npos) << result.out;
+  result = run({"view", "--size", "640x480", "--set", "cycles=1", "--exit-after", "0.3"});
+  EXPECT_EQ(result.exitCode, 0) << result.err;
+  EXPECT_NE(result.out.find("1 cycle, 109 frames"), std::string::npos) << result.out;
 }
 
 TEST_F(ViewerCli, AnimationWritesAnOggTheoraVideoAtTheWalksFrameRate) {

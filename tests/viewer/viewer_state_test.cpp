@@ -337,17 +337,25 @@ TEST(ViewerState, InspectorReportsTheSelectedLegAndFieldPoints) {
   state.selectJoint(Joint::KneeR);
   std::string text = state.inspectorText();
   EXPECT_NE(text.find("knee_r (right leg)"), std::string::npos) << text;
-  EXPECT_NE(text.find(fixed("theta = %.1f", right.hipAngle * kDegPerRad)), std::string::npos);
-  EXPECT_NE(text.find(fixed("zeta = %.1f", right.kneeFlexion * kDegPerRad)), std::string::npos);
+  EXPECT_NE(text.find(fixed("\xce\xb8 = %.1f", right.hipAngle * kDegPerRad)), std::string::npos);
+  EXPECT_NE(text.find(fixed("\xce\xb6 = %.1f", right.kneeFlexion * kDegPerRad)), std::string::npos);
   EXPECT_NE(text.find(fixed("det J = %.4f", right.detJ)), std::string::npos);
-  EXPECT_NE(text.find(fixed("|sin zeta| = %.4f", right.absSinKnee)), std::string::npos);
+  EXPECT_NE(text.find(fixed("|sin \xce\xb6| = %.4f", right.absSinKnee)), std::string::npos);
   EXPECT_NE(text.find(toString(right.branch)), std::string::npos);
+  // The foot velocity ellipse's semi-axes and their ratio, the condition number.
+  EXPECT_NE(text.find(fixed("\xcf\x83min = %.4f", right.sigmaMin)), std::string::npos) << text;
+  EXPECT_NE(text.find(fixed("\xcf\x83max = %.3f", right.sigmaMax)), std::string::npos) << text;
+  EXPECT_NE(text.find(fixed("\xcf\x83max/\xcf\x83min = cond J = %.1f",
+                            right.sigmaMax / right.sigmaMin)),
+            std::string::npos)
+      << text;
 
   // det J field point: u·L·sin ζ, here with ζ = 3° inside the 0.1 band (sin 3° ≈ 0.052).
   const double u = model.upperLeg(), lower = model.lowerLeg();
   state.selectDetJPoint(10.0, 3.0);
   text = state.inspectorText();
-  EXPECT_NE(text.find(fixed("det J = u L sin zeta = %.4f", u * lower * std::sin(3.0 / kDegPerRad))),
+  EXPECT_NE(text.find(fixed("det J = u\xc2\xb7L\xc2\xb7sin \xce\xb6 = %.4f",
+                             u * lower * std::sin(3.0 / kDegPerRad))),
             std::string::npos)
       << text;
   EXPECT_NE(text.find("inside the singular band"), std::string::npos);

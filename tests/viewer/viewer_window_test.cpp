@@ -150,7 +150,7 @@ TEST_F(ViewerWindowTest, ThresholdKeysMoveTheBandAndComeBack) {
   // The det J field's band edge now lies where |sin ζ| = 0.2.
   for (double zeta : window_->dashboard().detJField().bandContourZetaDeg())
     EXPECT_NEAR(std::abs(std::sin(zeta / kDegPerRad)), 0.20, 0.01) << zeta;
-  EXPECT_NE(window_->bannerText().find("|sin zeta| < 0.20"), std::string::npos)
+  EXPECT_NE(window_->bannerText().find("|sin \xce\xb6| < 0.20"), std::string::npos)
       << window_->bannerText();
   const auto wide = viewsImage();
   EXPECT_GT(differingPixels(before, wide), 500);

@@ -22,6 +22,7 @@
 
 #include "fixed_pitch_text.h"
 #include "gaitscope_views/offscreen.h"
+#include "gaitscope_views/text_layout.h"
 
 namespace gaitscope::testing {
 namespace {
@@ -51,8 +52,8 @@ vtkSmartPointer<vtkImageData> renderAlone(vtkProp* text) {
   return image;
 }
 
-/// vtkTextActor with the atlas's font and placement: Courier, left-justified, the anchor at
-/// the block's top or bottom in normalized viewport coordinates.
+/// vtkTextActor with the atlas's font and placement: DejaVu Sans Mono (regular or bold),
+/// left-justified, the anchor at the block's top or bottom in normalized viewport coordinates.
 vtkSmartPointer<vtkTextActor> referenceText(const std::string& text, int size,
                                             const TextStyle& style, double x, double y, bool top) {
   auto actor = vtkSmartPointer<vtkTextActor>::New();
@@ -60,9 +61,8 @@ vtkSmartPointer<vtkTextActor> referenceText(const std::string& text, int size,
   actor->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
   actor->GetPositionCoordinate()->SetValue(x, y);
   vtkTextProperty* property = actor->GetTextProperty();
-  property->SetFontFamilyToCourier();
+  views::applyFont(property, style.bold ? views::Font::MonoBold : views::Font::Mono);
   property->SetFontSize(size);
-  property->SetBold(style.bold);
   property->SetColor(style.colour[0], style.colour[1], style.colour[2]);
   property->ShadowOff();
   property->SetJustificationToLeft();
@@ -112,6 +112,17 @@ TEST(FixedPitchText, DrawsTheSamePixelsAsVtkTextActor) {
        true},
       {"frame 51   t = 0.51 s   state 3", 12, {{0.05, 0.05, 0.05}, false}, 0.02, 0.05, false},
       {"heading 180\xc2\xb0  u\xc2\xb7L", 16, {{0.1, 0.35, 0.8}, false}, 0.1, 0.4, false},
+      // Greek and the other extra glyphs, UTF-8, regular and bold, several sizes.
+      {" |sin \xce\xb6| = 0.0904\n \xcf\x83min 0.0185 \xcf\x83max 1.014 m/rad\n"
+       " \xce\xb8 \xce\xb1 \xc3\x97 \xe2\x89\xa4 \xe2\x89\xa5 \xe2\x86\x92",
+       13,
+       {{0.1, 0.35, 0.8}, false},
+       0.02,
+       0.95,
+       true},
+      {"\xcf\x83max/\xcf\x83min = cond J = 55.0", 9, {{1.0, 0.55, 0.0}, true}, 0.02, 0.1, false},
+      {"\xce\xb8 = 12.3\xc2\xb0  \xce\xb6 = 4.5\xc2\xb0", 21, {{0.05, 0.05, 0.05}, true}, 0.02,
+       0.5, false},
   };
   for (const Case& c : cases) {
     FixedPitchText atlas(c.size, c.x, c.y,
@@ -132,12 +143,29 @@ TEST(FixedPitchText, OneQuadPerVisibleCharacterAndUnknownOnesAsQuestionMarks) {
   auto* quads = vtkPolyDataMapper2D::SafeDownCast(text.actor()->GetMapper())->GetInput();
   EXPECT_EQ(quads->GetNumberOfPolys(), 3); // spaces and line breaks draw nothing
   EXPECT_EQ(text.text(), "a b\n  c");
-  text.setText("\xce\xb6=1"); // ζ is not in the atlas
+  text.setText("\xce\xa9=1"); // Ω is not in the atlas
   EXPECT_EQ(quads->GetNumberOfPolys(), 3);
   const auto unknown = renderAlone(text.actor());
   FixedPitchText question(13, 0.1, 0.5);
   question.setText("?=1");
   EXPECT_EQ(differingPixels(unknown, renderAlone(question.actor())), 0.0);
+}
+
+} // namespace
+} // namespace gaitscope::testing
+
+namespace gaitscope::testing {
+namespace {
+
+// Greek letters need the DejaVu files (fonts-dejavu-core, installed by scripts/setup):
+// without them the views fall back to VTK's Arial and spell the letters out.
+TEST(Fonts, DejaVuIsInstalledAndUsedForGreekLetters) {
+  ASSERT_TRUE(views::greekFontAvailable())
+      << "fonts-dejavu-core is missing: run scripts/setup (or apt-get install fonts-dejavu-core)";
+  EXPECT_EQ(views::fontFile(views::Font::Sans), "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf");
+  EXPECT_EQ(views::fontFile(views::Font::Mono),
+            "/usr/share/fonts/truetype/dejavu/DejaVuSansMono.ttf");
+  EXPECT_EQ(views::forDisplay("\xce\xb8, \xce\xb6"), "\xce\xb8, \xce\xb6"); // drawn as they are
 }
 
 } // namespace

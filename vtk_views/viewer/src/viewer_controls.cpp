@@ -45,9 +45,7 @@ vtkSmartPointer<vtkSliderWidget> makeSlider(vtkRenderer* strip, vtkRenderWindowI
   rep->SetLabelFormat(format);
   for (vtkTextProperty* text : {rep->GetTitleProperty(), rep->GetLabelProperty()}) {
     text->SetColor(0.1, 0.1, 0.1);
-    text->SetFontFamilyToArial();
-    text->ShadowOff();
-    text->BoldOff();
+    applyFont(text, Font::Sans);
   }
   rep->GetTubeProperty()->SetColor(0.55, 0.55, 0.6);
   rep->GetCapProperty()->SetColor(0.35, 0.35, 0.4);
@@ -62,12 +60,12 @@ vtkSmartPointer<vtkSliderWidget> makeSlider(vtkRenderer* strip, vtkRenderWindowI
   return widget;
 }
 
-vtkSmartPointer<vtkTextActor> makeText(double x, double y, int size) {
+vtkSmartPointer<vtkTextActor> makeText(double x, double y, int size, Font font = Font::Sans) {
   auto text = vtkSmartPointer<vtkTextActor>::New();
   text->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
   text->GetPositionCoordinate()->SetValue(x, y);
   vtkTextProperty* p = text->GetTextProperty();
-  p->SetFontFamilyToArial();
+  applyFont(p, font);
   p->SetFontSize(size);
   p->SetColor(0.05, 0.05, 0.05);
   p->SetVerticalJustificationToTop();
@@ -103,11 +101,9 @@ ViewerControls makeViewerControls(vtkRenderWindow* window, vtkRenderWindowIntera
   }
 
   // Text on the right half: one status line, then the inspector (up to five lines).
-  c.status = makeText(0.52, 0.95, 12);
-  c.status->GetTextProperty()->BoldOn();
+  c.status = makeText(0.52, 0.95, 12, Font::SansBold);
   c.strip->AddActor2D(c.status);
-  c.inspector = makeText(0.52, 0.78, 11);
-  c.inspector->GetTextProperty()->SetFontFamilyToCourier();
+  c.inspector = makeText(0.52, 0.80, 11, Font::Mono);
   c.strip->AddActor2D(c.inspector);
 
   // The banner sits under the header, across the dashboard's upper row.
@@ -117,15 +113,33 @@ ViewerControls makeViewerControls(vtkRenderWindow* window, vtkRenderWindowIntera
   c.banner->GetTextProperty()->SetFrame(1);
   c.overlay->AddActor2D(c.banner);
 
-  c.help = makeText(0.1, 0.9, 14);
-  c.help->GetTextProperty()->SetFontFamilyToCourier();
+  c.help = makeText(0.1, 0.9, 14, Font::Mono);
   c.help->GetTextProperty()->SetBackgroundColor(1.0, 1.0, 1.0);
   c.help->GetTextProperty()->SetBackgroundOpacity(0.95);
   c.help->GetTextProperty()->SetFrame(1);
-  c.help->SetInput(viewerHelpText().c_str());
+  c.help->SetInput(forDisplay(viewerHelpText()).c_str());
   c.help->SetVisibility(0);
   c.overlay->AddActor2D(c.help);
+
+  // Sizes in proportion to the strip (1280x900: 12 and 11 pixels) and the window (13, 14).
+  c.stripFonts = std::make_unique<ResizeHook>(
+      c.strip, [status = c.status, inspector = c.inspector](int, int height) {
+        status->GetTextProperty()->SetFontSize(scaledFontSize(0.067, 10, height));
+        inspector->GetTextProperty()->SetFontSize(scaledFontSize(0.061, 9, height));
+      });
+  c.overlayFonts = std::make_unique<ResizeHook>(
+      c.overlay, [banner = c.banner, help = c.help](int, int height) {
+        banner->GetTextProperty()->SetFontSize(scaledFontSize(0.0145, 11, height));
+        help->GetTextProperty()->SetFontSize(scaledFontSize(0.0155, 10, height));
+      });
   return c;
+}
+
+void setSliderTitle(vtkSliderWidget* slider, const std::string& title) {
+  auto* rep = vtkSliderRepresentation2D::SafeDownCast(slider->GetRepresentation());
+  const std::string text = forDisplay(title);
+  if (!rep->GetTitleText() || text != rep->GetTitleText())
+    rep->SetTitleText(text.c_str());
 }
 
 std::array<int, 2> sliderTrackPosition(vtkSliderWidget* slider, vtkRenderer* renderer,

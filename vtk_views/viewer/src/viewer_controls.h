@@ -2,8 +2,12 @@
 // The viewer's own renderers: the control strip under the dashboard (time slider, parameter
 // sliders, status and inspector text) and a top layer with the message banner and the help.
 #include <array>
+#include <memory>
+#include <string>
 
 #include <vtkSmartPointer.h>
+
+#include "gaitscope_views/text_layout.h"
 
 class vtkRenderWindow;
 class vtkRenderWindowInteractor;
@@ -22,6 +26,8 @@ struct ViewerControls {
   vtkSmartPointer<vtkSliderWidget> timeSlider;
   std::array<vtkSmartPointer<vtkSliderWidget>, 4> parameterSliders; ///< viewerParameters() order
   vtkSmartPointer<vtkTextActor> status, inspector, banner, help;
+  /// Font sizes follow the strip's and the window's height.
+  std::unique_ptr<ResizeHook> stripFonts, overlayFonts;
 };
 
 /// Builds the renderers, adds them to `window` and enables the sliders on `interactor`.
@@ -31,6 +37,7 @@ ViewerControls makeViewerControls(vtkRenderWindow* window, vtkRenderWindowIntera
 std::array<int, 2> sliderTrackPosition(vtkSliderWidget* slider, vtkRenderer* renderer,
                                        double fraction);
 void setSliderRange(vtkSliderWidget* slider, double minimum, double maximum);
+void setSliderTitle(vtkSliderWidget* slider, const std::string& title);
 void setSliderValue(vtkSliderWidget* slider, double value);
 double sliderValue(vtkSliderWidget* slider);
 

@@ -29,14 +29,18 @@ std::string legReadout(const FrameData& f, Joint joint, Side side, double thresh
                             side == Side::Right ? "right" : "left", f.frame, f.state);
   if (f.state != 0)
     text += format(", %.1f %%", f.cyclePercent);
-  text += format("\n theta = %.1f\xc2\xb0  zeta = %.1f\xc2\xb0  det J = %.4f m\xc2\xb2",
+  text += format("\n \xce\xb8 = %.1f\xc2\xb0  \xce\xb6 = %.1f\xc2\xb0  det J = %.4f m\xc2\xb2",
                  leg.hipAngle * kDegPerRad, leg.kneeFlexion * kDegPerRad, leg.detJ);
-  text += format("\n |sin zeta| = %.4f %s %.2f: %s", leg.absSinKnee,
-                 singular ? "<" : ">=", threshold, singular ? "SINGULAR" : "regular");
-  text += format("\n cond J = %s  IK branch: %s  %s", conditionText(leg.conditionNumber).c_str(),
-                 toString(leg.branch), leg.stance ? "stance" : "swing");
+  text += format("\n |sin \xce\xb6| = %.4f %s %.2f: %s", leg.absSinKnee,
+                 singular ? "<" : "\xe2\x89\xa5", threshold, singular ? "SINGULAR" : "regular");
+  // The foot velocity ellipse's semi-axes and their ratio, which is the condition number.
+  text += format("\n \xcf\x83min = %.4f  \xcf\x83max = %.3f m/rad  "
+                 "\xcf\x83max/\xcf\x83min = cond J = %s",
+                 leg.sigmaMin, leg.sigmaMax, conditionText(leg.conditionNumber).c_str());
+  text += format("\n IK branch: %s  %s", toString(leg.branch), leg.stance ? "stance" : "swing");
   if (singular)
-    text += "\n why: knee nearly straight, det J = u L sin zeta -> 0";
+    text += "\n why: knee nearly straight, det J = u\xc2\xb7L\xc2\xb7sin \xce\xb6 \xe2\x86\x92 0"
+            " (\xcf\x83min \xe2\x86\x92 0)";
   return text;
 }
 
@@ -63,16 +67,17 @@ std::string ViewerState::inspectorText() const {
     const double zeta = selection_.zetaDeg / kDegPerRad;
     const double detJ = jacobianDeterminant(LegGeometry{u, lower}, zeta);
     const double absSin = std::abs(std::sin(zeta));
-    std::string text = format("det J field at theta = %.1f\xc2\xb0, zeta = %.1f\xc2\xb0\n"
-                              " det J = u L sin zeta = %.4f m\xc2\xb2\n |sin zeta| = %.4f",
+    std::string text = format("det J field at \xce\xb8 = %.1f\xc2\xb0, \xce\xb6 = %.1f\xc2\xb0\n"
+                              " det J = u\xc2\xb7L\xc2\xb7sin \xce\xb6 = %.4f m\xc2\xb2\n"
+                              " |sin \xce\xb6| = %.4f",
                               selection_.thetaDeg, selection_.zetaDeg, detJ, absSin);
     if (absSin < threshold_)
-      text += format("\n inside the singular band (|sin zeta| < %.2f):\n knee nearly %s",
+      text += format("\n inside the singular band (|sin \xce\xb6| < %.2f):\n knee nearly %s",
                      threshold_, selection_.zetaDeg > 90.0 ? "folded" : "straight");
     else
-      text += format("\n outside the band (|sin zeta| >= %.2f)", threshold_);
+      text += format("\n outside the band (|sin \xce\xb6| \xe2\x89\xa5 %.2f)", threshold_);
     if (selection_.zetaDeg < 0.0)
-      text += "\n zeta < 0 is not reachable: the knee bends one way";
+      text += "\n \xce\xb6 < 0 is not reachable: the knee bends one way";
     return text;
   }
   case ViewerSelection::Kind::Workspace: {
@@ -85,7 +90,7 @@ std::string ViewerState::inspectorText() const {
       return text + format(": out of reach\n (reachable: %.2f m <= r <= %.2f m)",
                            std::abs(u - lower), u + lower);
     const double absDetJ = u * lower * std::sqrt(std::max(0.0, 1.0 - cosZeta * cosZeta));
-    return text + format("\n |det J| = %.4f m\xc2\xb2 (knee at zeta = %.1f\xc2\xb0)\n"
+    return text + format("\n |det J| = %.4f m\xc2\xb2 (knee at \xce\xb6 = %.1f\xc2\xb0)\n"
                          " 0 on the rings r = u + L and r = |u - L|",
                          absDetJ, std::acos(cosZeta) * kDegPerRad);
   }

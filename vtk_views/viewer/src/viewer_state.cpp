@@ -40,16 +40,17 @@ const ViewerParameterInfo& info(ViewerParameter which) {
 
 const std::array<ViewerParameterInfo, 4>& viewerParameters() {
   static const std::array<ViewerParameterInfo, 4> table{{
-      {ViewerParameter::ThetaMax, "theta_max_deg", "theta max (deg)", 5.0, 60.0},
+      {ViewerParameter::ThetaMax, "theta_max_deg", "\xce\xb8max (deg)", 5.0, 60.0},
       {ViewerParameter::StepLength, "step_length", "step length (m)", 0.2, 1.2},
       {ViewerParameter::LeanC1, "lean.c1", "lean c1 (deg/s)", -300.0, 300.0},
-      {ViewerParameter::LeanC2, "lean.c2", "lean c2 (deg/s^2)", -2000.0, 500.0},
+      {ViewerParameter::LeanC2, "lean.c2", "lean c2 (deg/s\xc2\xb2)", -2000.0, 500.0},
   }};
   return table;
 }
 
-ViewerState::ViewerState(const GaitModel& model)
-    : timeline_(std::make_unique<WalkTimeline>(model)), threshold_(model.singularThreshold()) {}
+ViewerState::ViewerState(const GaitModel& model, WalkLength length)
+    : timeline_(std::make_unique<WalkTimeline>(model, length)),
+      threshold_(model.singularThreshold()) {}
 
 ViewerState::~ViewerState() = default;
 
@@ -61,6 +62,36 @@ std::span<const FrameData> ViewerState::frames() const {
 }
 int ViewerState::frameCount() const {
   return timeline_->frameCount();
+}
+bool ViewerState::endless() const {
+  return timeline_->endless();
+}
+int ViewerState::firstFrameNumber() const {
+  return timeline_->firstFrameNumber();
+}
+
+std::string ViewerState::timeRangeText() const {
+  if (!endless())
+    return "time (frame)";
+  return format("time (frame): walking on, the last %d cycles are kept",
+                WalkTimeline::kWindowCycles);
+}
+
+int ViewerState::growPast(int index) {
+  const int before = frameCount();
+  int dropped = 0;
+  try {
+    dropped = timeline_->extendPast(index);
+  } catch (const ReachLostError& e) {
+    playing_ = false;
+    setMessage(std::string("the walk cannot go on: ") + e.what(), true);
+    return 0;
+  }
+  if (dropped > 0 || frameCount() != before) {
+    frame_ = std::max(0, frame_ - dropped); // the same frame, at its new index
+    ++revision_;
+  }
+  return dropped;
 }
 const FrameData& ViewerState::currentFrame() const {
   return frames()[static_cast<std::size_t>(frame_)];
@@ -74,7 +105,7 @@ bool ViewerState::setFrame(int index) {
 }
 
 void ViewerState::togglePlaying() {
-  if (!playing_ && frame_ == timeline_->lastFrame())
+  if (!playing_ && frame_ == timeline_->lastFrame() && !endless())
     frame_ = 0; // replay
   playing_ = !playing_;
   pendingSeconds_ = 0.0;
@@ -105,9 +136,12 @@ bool ViewerState::tick(double seconds) {
   if (steps <= 0)
     return false;
   pendingSeconds_ = std::max(0.0, pendingSeconds_ - static_cast<double>(steps) * dt);
-  const long long target = std::min<long long>(frame_ + steps, timeline_->lastFrame());
+  long long target = frame_ + steps;
+  if (endless()) // grow ahead; the indices move down by the frames dropped
+    target -= growPast(static_cast<int>(std::min<long long>(target, WalkTimeline::kMaxFrames)));
+  target = std::min<long long>(target, timeline_->lastFrame());
   const bool changed = setFrame(static_cast<int>(target));
-  if (frame_ == timeline_->lastFrame()) {
+  if (frame_ == timeline_->lastFrame() && !endless()) {
     playing_ = false;
     pendingSeconds_ = 0.0;
     setMessage("end of the walk: Left/Right walks on, space replays from the start");
@@ -117,6 +151,8 @@ bool ViewerState::tick(double seconds) {
 
 void ViewerState::stepForward() {
   playing_ = false;
+  if (endless())
+    growPast(frame_ + 1);
   setFrame(frame_ + 1);
 }
 
@@ -135,7 +171,7 @@ bool ViewerState::jumpToNextBandEntry() {
                         entry.side == Side::Right ? "right" : "left"));
       return true;
     }
-  setMessage(format("no entry into the singular band (|sin zeta| < %.2f) after frame %d",
+  setMessage(format("no entry into the singular band (|sin \xce\xb6| < %.2f) after frame %d",
                     threshold_, frame_));
   return false;
 }
@@ -151,7 +187,7 @@ bool ViewerState::jumpToPreviousBandEntry() {
                         it->side == Side::Right ? "right" : "left"));
       return true;
     }
-  setMessage(format("no entry into the singular band (|sin zeta| < %.2f) before frame %d",
+  setMessage(format("no entry into the singular band (|sin \xce\xb6| < %.2f) before frame %d",
                     threshold_, frame_));
   return false;
 }
@@ -178,13 +214,13 @@ void ViewerState::toggleLegs() {
 void ViewerState::raiseThreshold() {
   const double steps = std::round(threshold_ / kThresholdStep) + 1.0;
   threshold_ = std::min(kMaxThreshold, steps * kThresholdStep);
-  setMessage(format("singular threshold: |sin zeta| < %.2f", threshold_));
+  setMessage(format("singular threshold: |sin \xce\xb6| < %.2f", threshold_));
 }
 
 void ViewerState::lowerThreshold() {
   const double steps = std::round(threshold_ / kThresholdStep) - 1.0;
   threshold_ = std::max(kThresholdStep, steps * kThresholdStep);
-  setMessage(format("singular threshold: |sin zeta| < %.2f", threshold_));
+  setMessage(format("singular threshold: |sin \xce\xb6| < %.2f", threshold_));
 }
 
 void ViewerState::toggleHelp() {
@@ -235,8 +271,9 @@ bool ViewerState::setParameter(ViewerParameter which, double value) {
   field(candidate, which) = value;
   try {
     const GaitModel model(candidate);
-    auto timeline = std::make_unique<WalkTimeline>(model);
+    auto timeline = std::make_unique<WalkTimeline>(model, timeline_->length());
     timeline_ = std::move(timeline);
+    ++modelRevision_;
   } catch (const ParameterError& e) {
     std::string text = format("%s = %g rejected, the walk is unchanged:", info(which).key, value);
     for (const ParameterIssue& issue : e.issues())
@@ -350,9 +387,9 @@ std::string viewerHelpText() {
   return "gaitscope view: keys\n"
          "  F1          stick figure (again: full figure)\n"
          "  F2          legs only (again: full figure)\n"
-         "  Left/Right  walk toward -x/+x; the opposite arrow stops, turns 180 deg\n"
+         "  Left/Right  walk toward -x/+x; the opposite arrow stops, turns 180\xc2\xb0\n"
          "              and walks back (the same arrow again, before the stop: cancel)\n"
-         "  space       play / pause (at the end: replay)\n"
+         "  space       play / pause (at the end of a --cycles walk: replay)\n"
          "  . / ,       one frame forward / back (pauses)\n"
          "  ] / [       next / previous entry of a knee into the singular band\n"
          "  + / -       singular threshold up / down by 0.01 (also = and keypad +/-)\n"
@@ -363,12 +400,13 @@ std::string viewerHelpText() {
          "  h           this help\n"
          "  q / Esc     quit\n"
          "mouse\n"
-         "  joint (skeleton)   that leg's theta, zeta, det J, |sin zeta|, cond J, IK branch\n"
-         "  det J field        (theta, zeta) under the cursor and its det J\n"
+         "  joint (skeleton)   that leg's \xce\xb8, \xce\xb6, det J, |sin \xce\xb6|, \xcf\x83min, \xcf\x83max, cond J,\n"
+         "                     IK branch\n"
+         "  det J field        (\xce\xb8, \xce\xb6) under the cursor and its det J\n"
          "  workspace map      |det J| where the foot would be\n"
          "  chart (click/drag) move to that cycle percent\n"
          "  wheel on skeleton  zoom\n"
-         "  sliders            time; theta max, step length, lean c1, c2 (recomputes)";
+         "  sliders            time; \xce\xb8max, step length, lean c1, c2 (recomputes)";
 }
 
 } // namespace gaitscope::views

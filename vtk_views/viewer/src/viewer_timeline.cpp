@@ -19,7 +19,59 @@ bool endsCycle(const FrameData& frame) {
 
 } // namespace
 
-WalkTimeline::WalkTimeline(const GaitModel& model) : model_(model), frames_(simulateWalk(model)) {}
+WalkTimeline::WalkTimeline(const GaitModel& model, WalkLength length)
+    : model_(model), length_(length), base_(model_), live_(model_) {
+  base_.setEndless(true); // it only ever replays frames already made, or walks on from them
+  live_.setEndless(endless());
+  const int configured = expectedFrameCount(model_);
+  frames_.reserve(static_cast<std::size_t>(configured));
+  frames_.push_back(live_.current());
+  // The configured walk (as simulateWalk makes it); an endless one goes on from there.
+  while (endless() ? frameCount() < configured : !live_.finished())
+    frames_.push_back(live_.advance());
+}
+
+int WalkTimeline::windowCapacity() const {
+  return kWindowCycles * model_.framesPerCycle() + 1;
+}
+
+int WalkTimeline::extendPast(int frame) {
+  if (!endless())
+    return 0;
+  const int perCycle = model_.framesPerCycle();
+  if (frame + perCycle <= lastFrame())
+    return 0;
+  // On a copy, so that a lost reach leaves the timeline as it was.
+  WalkSimulator simulator(live_);
+  std::vector<FrameData> more;
+  while (lastFrame() + static_cast<int>(more.size()) < frame + perCycle)
+    for (int i = 0; i < perCycle; ++i)
+      more.push_back(simulator.advance());
+  frames_.insert(frames_.end(), more.begin(), more.end());
+  live_ = std::move(simulator);
+  return dropOldest();
+}
+
+int WalkTimeline::dropOldest() {
+  const int excess = frameCount() - windowCapacity();
+  if (excess <= 0)
+    return 0;
+  // Move the re-simulation's starting point forward over the dropped frames, giving it the
+  // requests made there, so that it still reproduces every kept frame.
+  std::size_t next = 0;
+  for (int i = 0; i < excess; ++i) {
+    for (; next < requests_.size() && requests_[next] == i; ++next)
+      base_.requestReverse();
+    base_.advance();
+  }
+  frames_.erase(frames_.begin(), frames_.begin() + excess);
+  std::vector<int> kept;
+  for (int r : requests_)
+    if (r >= excess)
+      kept.push_back(r - excess);
+  requests_ = std::move(kept);
+  return excess;
+}
 
 std::optional<int> WalkTimeline::reversalStartAfter(int after, int through) const {
   for (int s = std::max(after + 1, 1); s <= std::min(through, lastFrame()); ++s)
@@ -88,7 +140,7 @@ WalkTimeline::Outcome WalkTimeline::walkToward(int frame, int direction) {
 }
 
 void WalkTimeline::resimulate(int keepThrough, const std::vector<int>& requests) {
-  WalkSimulator simulator(model_);
+  WalkSimulator simulator(base_); // at frames_[0]
   simulator.setEndless(true);
   std::vector<FrameData> out;
   out.reserve(frames_.size() + static_cast<std::size_t>(model_.framesPerCycle()));
@@ -111,8 +163,9 @@ void WalkTimeline::resimulate(int keepThrough, const std::vector<int>& requests)
     produced(i);
   }
   // Walk on: until every request has turned the figure, then to the end of a cycle at least
-  // one configured walk (cycles × frames per cycle) after the kept frames.
-  const int walkOn = model_.parameters().cycles * model_.framesPerCycle();
+  // one configured walk (cycles × frames per cycle) after the kept frames; an endless walk
+  // one cycle (it grows as it plays).
+  const int walkOn = (endless() ? 1 : model_.parameters().cycles) * model_.framesPerCycle();
   for (int i = keepThrough + 1; static_cast<int>(out.size()) < kMaxFrames; ++i) {
     if (i - keepThrough > walkOn && !unfulfilled && endsCycle(out.back()))
       break;
@@ -124,6 +177,7 @@ void WalkTimeline::resimulate(int keepThrough, const std::vector<int>& requests)
   std::copy(frames_.begin(), frames_.begin() + keepThrough + 1, out.begin());
   frames_ = std::move(out);
   requests_ = requests;
+  live_ = std::move(simulator);
 }
 
 std::vector<BandEntry> WalkTimeline::singularBandEntries(double threshold) const {

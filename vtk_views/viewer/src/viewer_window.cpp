@@ -96,14 +96,29 @@ void ViewerWindow::Impl::rebuildDashboard() {
   defaultZoom = skeletonCamera()->GetParallelScale();
   appliedMode.reset();
   appliedThreshold.reset();
-  detail::setSliderRange(controls.timeSlider, 0.0, std::max(1, state.frameCount() - 1));
+  updateTimeSlider();
   builtRevision = state.walkRevision();
+  builtModelRevision = state.modelRevision();
   built = true;
 }
 
+void ViewerWindow::Impl::updateTimeSlider() {
+  // Frame numbers on the slider: an endless walk's window starts past frame 0.
+  const int first = state.firstFrameNumber();
+  detail::setSliderRange(controls.timeSlider, first,
+                         first + std::max(1, state.frameCount() - 1));
+  detail::setSliderTitle(controls.timeSlider, state.timeRangeText());
+}
+
 void ViewerWindow::Impl::sync() {
-  if (!built || builtRevision != state.walkRevision())
-    rebuildDashboard();
+  if (!built || builtModelRevision != state.modelRevision()) {
+    rebuildDashboard(); // a new model: new fields, new views
+  } else if (builtRevision != state.walkRevision()) {
+    // The same model, other frames (grown, moved, turned): the views take them in place.
+    dashboard->setFrames(state.frames());
+    updateTimeSlider();
+    builtRevision = state.walkRevision();
+  }
   if (appliedMode != state.displayMode()) {
     dashboard->setDisplayMode(state.displayMode());
     appliedMode = state.displayMode();
@@ -115,23 +130,25 @@ void ViewerWindow::Impl::sync() {
   dashboard->setFrame(state.frame());
 
   if (!scrubbing)
-    detail::setSliderValue(controls.timeSlider, state.frame());
+    detail::setSliderValue(controls.timeSlider, state.currentFrame().frame);
   const auto& parameters = viewerParameters();
   for (std::size_t i = 0; i < parameters.size(); ++i)
     if (draggedParameter != i) // a rejected value snaps back to the walk's value
       detail::setSliderValue(controls.parameterSliders[i],
                              state.parameter(parameters[i].parameter));
 
-  controls.status->SetInput(state.statusText().c_str());
-  controls.inspector->SetInput(state.inspectorText().c_str());
+  controls.status->SetInput(forDisplay(state.statusText()).c_str());
+  controls.inspector->SetInput(forDisplay(state.inspectorText()).c_str());
   if (state.message() != bannerMessage) {
     bannerMessage = state.message();
     bannerSince = Clock::now();
     bannerShown = !bannerMessage.empty();
   }
-  // About 7 pixels per character of the 13-pixel Arial.
-  const auto columns = static_cast<std::size_t>(std::max(40, window->GetSize()[0] / 7 - 4));
-  controls.banner->SetInput(wrapLines(bannerMessage, columns).c_str());
+  // DejaVu Sans averages about 0.55 of its size per character.
+  const double perCharacter = 0.55 * controls.banner->GetTextProperty()->GetFontSize();
+  const auto columns =
+      static_cast<std::size_t>(std::max(40.0, window->GetSize()[0] / perCharacter - 4));
+  controls.banner->SetInput(forDisplay(wrapLines(bannerMessage, columns)).c_str());
   const auto& red = state.messageIsError() ? std::array{0.75, 0.0, 0.0} : std::array{0.1, 0.1, 0.1};
   controls.banner->GetTextProperty()->SetColor(red[0], red[1], red[2]);
   controls.banner->GetTextProperty()->SetBold(state.messageIsError());
@@ -190,7 +207,8 @@ ViewerWindow::ViewerWindow(ViewerState& state, const ViewerOptions& options)
     d.state.setPlaying(false);
   });
   d.observe(time, vtkCommand::InteractionEvent, [&d, time] {
-    d.state.setFrame(static_cast<int>(std::lround(detail::sliderValue(time))));
+    d.state.setFrame(static_cast<int>(std::lround(detail::sliderValue(time))) -
+                     d.state.firstFrameNumber());
     d.sync();
     d.window->Render();
   });
@@ -283,7 +301,7 @@ bool ViewerWindow::Impl::pick(int x, int y, bool click) {
                        after.thetaDeg != before.thetaDeg || after.zetaDeg != before.zetaDeg ||
                        after.forward != before.forward || after.up != before.up;
   if (changed)
-    controls.inspector->SetInput(state.inspectorText().c_str());
+    controls.inspector->SetInput(forDisplay(state.inspectorText()).c_str());
   return changed;
 }
 

@@ -36,7 +36,7 @@ struct ViewerWindow::Impl {
 
   std::unique_ptr<Dashboard> dashboard;
   std::vector<vtkRenderer*> dashboardRenderers;
-  std::uint64_t builtRevision = 0;
+  std::uint64_t builtRevision = 0, builtModelRevision = 0;
   bool built = false;
   std::optional<DisplayMode> appliedMode;
   std::optional<double> appliedThreshold;
@@ -55,6 +55,8 @@ struct ViewerWindow::Impl {
   Impl(ViewerState& s, const ViewerOptions& o) : state(s), options(o) {}
 
   void rebuildDashboard();
+  /// The time slider's range (frame numbers of the walk on display) and caption.
+  void updateTimeSlider();
   void sync();
   void onKey();
   bool pick(int x, int y, bool click);

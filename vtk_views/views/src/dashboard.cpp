@@ -15,6 +15,7 @@
 #include "gaitscope_views/gait_chart.h"
 #include "gaitscope_views/skeleton_view.h"
 #include "gaitscope_views/workspace_view.h"
+#include "gaitscope_views/text_layout.h"
 #include "view_support.h"
 
 namespace gaitscope::views {
@@ -54,29 +55,82 @@ struct Dashboard::Impl {
   // Live text: drawn from glyph atlases, no FreeType per frame (see fixed_pitch_text.h).
   std::unique_ptr<detail::FixedPitchText> headerLine;
   std::array<std::unique_ptr<detail::FixedPitchText>, 2> legLines;
-  vtkSmartPointer<vtkTextActor> thresholdLine;
+  vtkSmartPointer<vtkTextActor> readoutTitle, thresholdLine;
+  std::unique_ptr<ResizeHook> headerResize, readoutResize;
+  bool compactHeader = false; // the short header where the long one does not fit
   std::string headerText, readoutText;
 
   void updateText();
+  void layoutHeader(int width, int height);
+  void layoutReadout(int width, int height);
 };
+
+// Longest lines of the live text, characters (for the fixed-pitch layout).
+constexpr int kHeaderColumns = 92, kCompactHeaderColumns = 62, kReadoutColumns = 30;
+constexpr int kReadoutLinesPerLeg = 6;
+// DejaVu Sans Mono: advance and line pitch per pixel of font size (a little generous).
+constexpr double kMonoAdvance = 0.61, kMonoPitch = 1.2;
+
+void Dashboard::Impl::layoutHeader(int width, int height) {
+  using namespace detail;
+  const double room = width - 2 * kPadPixels;
+  compactHeader = room / (kMonoAdvance * kHeaderColumns) < 10.0;
+  const int columns = compactHeader ? kCompactHeaderColumns : kHeaderColumns;
+  const int size = std::max(
+      kLabelFloor, static_cast<int>(std::min(0.34 * height, room / (kMonoAdvance * columns))));
+  headerLine->setFontSize(size);
+  headerLine->setPosition(static_cast<double>(kPadPixels) / width, 0.5);
+  updateText();
+}
+
+void Dashboard::Impl::layoutReadout(int width, int height) {
+  using namespace detail;
+  readoutTitle->GetTextProperty()->SetFontSize(scaledFontSize(kTitleFont, kTitleFloor, height));
+  const int titleHeight =
+      fitText(readoutTitle, {"Readout per leg", "Readout"}, width - 2 * kPadPixels);
+  placeText(readoutTitle, kPadPixels, height - kPadPixels);
+  const int noteFont = scaledFontSize(kNoteFont, kNoteFloor, height);
+  thresholdLine->GetTextProperty()->SetFontSize(noteFont);
+  const int noteHeight = measureText(thresholdLine->GetTextProperty(), "Mg")[1];
+  placeText(thresholdLine, kPadPixels, kPadPixels);
+  // Both legs' blocks between the title and the threshold line, as large as fits.
+  const double room = height - titleHeight - noteHeight - 5 * kPadPixels;
+  const double byHeight = room / (kMonoPitch * 2 * kReadoutLinesPerLeg);
+  const double byWidth = (width - 2 * kPadPixels) / (kMonoAdvance * kReadoutColumns);
+  const int size = std::max(
+      kLabelFloor, static_cast<int>(std::min({0.045 * height, byHeight, byWidth})));
+  int top = height - kPadPixels - titleHeight - kPadPixels;
+  for (auto& line : legLines) {
+    line->setFontSize(size);
+    line->setPosition(static_cast<double>(kPadPixels) / width, static_cast<double>(top) / height);
+    top -= kReadoutLinesPerLeg * line->cellSize()[1] + kPadPixels;
+  }
+}
 
 void Dashboard::Impl::updateText() {
   if (frames.empty())
     return;
   const FrameData& f = frames[static_cast<std::size_t>(current)];
   char text[256];
-  if (f.state == 0)
+  const int last = frames.back().frame; // frame numbers: an endless walk keeps a window
+  const double headingDeg = f.heading * 180.0 / 3.14159265358979323846;
+  if (compactHeader && f.state == 0)
+    std::snprintf(text, sizeof text, "frame %d/%d  t %.2f s  State 0 (rest/turn)  %.0f\xc2\xb0",
+                  f.frame, last, f.time, headingDeg);
+  else if (compactHeader)
+    std::snprintf(text, sizeof text, "frame %d/%d  t %.2f s  State %d  cycle %d %.1f%%  %s",
+                  f.frame, last, f.time, f.state, f.cycle, f.cyclePercent,
+                  f.direction > 0 ? "+x" : "-x");
+  else if (f.state == 0)
     std::snprintf(
         text, sizeof text,
         "gaitscope   frame %d / %d   t = %.2f s   State 0 (rest / turn)   heading %.0f\xc2\xb0",
-        f.frame, static_cast<int>(frames.size()) - 1, f.time,
-        f.heading * 180.0 / 3.14159265358979323846);
+        f.frame, last, f.time, headingDeg);
   else
     std::snprintf(
         text, sizeof text,
         "gaitscope   frame %d / %d   t = %.2f s   State %d   cycle %d at %.1f %%   walking %s",
-        f.frame, static_cast<int>(frames.size()) - 1, f.time, f.state, f.cycle, f.cyclePercent,
-        f.direction > 0 ? "+x" : "-x");
+        f.frame, last, f.time, f.state, f.cycle, f.cyclePercent, f.direction > 0 ? "+x" : "-x");
   headerText = text;
   headerLine->setText(text);
 
@@ -84,19 +138,22 @@ void Dashboard::Impl::updateText() {
   for (Side side : detail::kSides) {
     const LegFrame& leg = f.leg(side);
     const bool singular = detail::isSingular(f, side, threshold);
-    std::snprintf(
-        text, sizeof text,
-        "%s leg%s\n |det J| = %.4f m\xc2\xb2\n |sin zeta|  = %.4f\n cond J  = %s\n IK branch: %s",
-        side == Side::Right ? "Right" : "Left", singular ? "  SINGULAR" : "", std::abs(leg.detJ),
-        leg.absSinKnee, formatCondition(leg.conditionNumber).c_str(), toString(leg.branch));
+    // Six lines of at most kReadoutColumns characters.
+    std::snprintf(text, sizeof text,
+                  "%s leg%s\n |det J| = %.4f m\xc2\xb2\n |sin \xce\xb6| = %.4f\n"
+                  " \xcf\x83min %.4f \xcf\x83max %.3f m/rad\n"
+                  " \xcf\x83max/\xcf\x83min = cond J = %s\n IK branch: %s",
+                  side == Side::Right ? "Right" : "Left", singular ? "  SINGULAR" : "",
+                  std::abs(leg.detJ), leg.absSinKnee, leg.sigmaMin, leg.sigmaMax,
+                  formatCondition(leg.conditionNumber).c_str(), toString(leg.branch));
     // The singular leg's block turns the highlight colour (bold), like its bones.
     auto& line = *legLines[static_cast<std::size_t>(side)];
     line.setStyle({singular ? detail::kSingularColour : detail::legColour(side), singular});
     line.setText(text);
     readoutText += std::string(text) + "\n";
   }
-  std::snprintf(text, sizeof text, "singular: |sin zeta| < %.3g", threshold);
-  thresholdLine->SetInput(text);
+  std::snprintf(text, sizeof text, "singular: |sin \xce\xb6| < %.3g", threshold);
+  thresholdLine->SetInput(forDisplay(text).c_str());
 }
 
 Dashboard::Dashboard(std::span<const FrameData> frames, const GaitModel& model)
@@ -119,15 +176,20 @@ Dashboard::Dashboard(std::span<const FrameData> frames, const GaitModel& model)
 
   d.readout->SetBackground(1.0, 1.0, 1.0);
   d.readout->PreserveDepthBufferOn();
-  d.readout->AddActor2D(detail::makeTitle("Readout per leg"));
+  d.readoutTitle = detail::makeTitle();
+  d.readout->AddActor2D(d.readoutTitle);
   for (Side side : detail::kSides) {
     auto line = std::make_unique<detail::FixedPitchText>(
         13, 0.04, side == Side::Right ? 0.86 : 0.46, detail::FixedPitchText::Anchor::Top);
     d.readout->AddActor2D(line->actor());
     d.legLines[static_cast<std::size_t>(side)] = std::move(line);
   }
-  d.thresholdLine = detail::makeText(0.04, 0.03, 12);
+  d.thresholdLine = detail::makeText(12);
   d.readout->AddActor2D(d.thresholdLine);
+  d.headerResize = std::make_unique<ResizeHook>(
+      d.header, [&d](int w, int h) { d.layoutHeader(w, h); });
+  d.readoutResize = std::make_unique<ResizeHook>(
+      d.readout, [&d](int w, int h) { d.layoutReadout(w, h); });
   d.updateText();
 }
 
@@ -155,6 +217,36 @@ void Dashboard::setFrame(int index) {
   d.workspace->setFrame(index);
   d.current = d.skeleton->frame(); // the clamped index
   d.updateText();
+}
+
+void Dashboard::setFrames(std::span<const FrameData> frames) {
+  Impl& d = *impl_;
+  d.frames = frames;
+  d.skeleton->setFrames(frames);
+  d.chart->setFrames(frames);
+  d.detJ->setFrames(frames);
+  d.workspace->setFrames(frames);
+  d.current = d.skeleton->frame();
+  d.updateText();
+}
+
+std::vector<vtkTextActor*> Dashboard::textActors() const {
+  const Impl& d = *impl_;
+  std::vector<vtkTextActor*> all;
+  for (const auto& view : {d.skeleton->textActors(), d.chart->textActors(),
+                           d.detJ->textActors(), d.workspace->textActors()})
+    all.insert(all.end(), view.begin(), view.end());
+  all.push_back(d.readoutTitle);
+  all.push_back(d.thresholdLine);
+  return all;
+}
+
+std::vector<std::pair<vtkActor2D*, vtkRenderer*>> Dashboard::atlasTextActors() const {
+  const Impl& d = *impl_;
+  return {{d.headerLine->actor(), d.header},
+          {d.legLines[0]->actor(), d.readout},
+          {d.legLines[1]->actor(), d.readout},
+          {d.skeleton->statusActor(), d.skeleton->renderer()}};
 }
 
 int Dashboard::frame() const {

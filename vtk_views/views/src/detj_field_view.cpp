@@ -21,11 +21,13 @@
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
-#include <vtkScalarBarActor.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 
 #include "gaitscope/kinematics.h"
+#include "colour_bar.h"
+#include "plot_axes.h"
+#include "gaitscope_views/text_layout.h"
 #include "view_support.h"
 #include "viewport_snapshot.h"
 #include "world_overlay.h"
@@ -53,29 +55,46 @@ struct DetJFieldView::Impl {
   vtkNew<vtkImageData> fieldRgb; // det J through the colour map, band tinted
   vtkSmartPointer<vtkColorTransferFunction> fieldColourMap;
   std::array<vtkNew<vtkPolyData>, 2> trajectories;
-  vtkSmartPointer<vtkTextActor> bandLabel;
+  vtkSmartPointer<vtkTextActor> title, bandLabel;
+  std::unique_ptr<detail::PlotAxes> axes;
+  std::unique_ptr<detail::ColourBar> bar;
+  std::unique_ptr<ResizeHook> resize;
   // Everything but the current points is the same picture from frame to frame: drawn once,
   // then restored from a snapshot; the points are overlays drawn over it.
   std::unique_ptr<detail::ViewportSnapshot> snapshot;
   std::array<std::unique_ptr<detail::WorldDisc>, 2> markers;
 
   void build(const GaitModel& model);
+  /// The field's extent from the walk: true when it changed.
+  bool fitExtent();
   void buildField();
+  void fillTrajectories();
   void updateBand();
   void recolour();
+  void layout(int width, int height);
   void update();
 };
+
+bool DetJFieldView::Impl::fitExtent() {
+  double tMin = kThetaMinDeg, tMax = kThetaMaxDeg, zMax = kZetaMaxDeg;
+  for (const FrameData& f : frames)
+    for (const LegFrame& l : f.legs) {
+      // Widen in steps of 20° so the axis labels stay round numbers.
+      tMin = std::min(tMin, 20.0 * std::floor((l.hipAngle * kDegPerRad - 5.0) / 20.0));
+      tMax = std::max(tMax, 20.0 * std::ceil((l.hipAngle * kDegPerRad + 5.0) / 20.0));
+      zMax = std::max(zMax, 20.0 * std::ceil((l.kneeFlexion * kDegPerRad + 5.0) / 20.0));
+    }
+  const bool changed = tMin != thetaMin || tMax != thetaMax || zMax != zetaMax;
+  thetaMin = tMin;
+  thetaMax = tMax;
+  zetaMax = zMax;
+  return changed;
+}
 
 void DetJFieldView::Impl::build(const GaitModel& model) {
   leg = {model.upperLeg(), model.lowerLeg()};
   threshold = model.singularThreshold();
-  for (const FrameData& f : frames)
-    for (const LegFrame& l : f.legs) {
-      // Widen in steps of 20° so the axis labels stay round numbers.
-      thetaMin = std::min(thetaMin, 20.0 * std::floor((l.hipAngle * kDegPerRad - 5.0) / 20.0));
-      thetaMax = std::max(thetaMax, 20.0 * std::ceil((l.hipAngle * kDegPerRad + 5.0) / 20.0));
-      zetaMax = std::max(zetaMax, 20.0 * std::ceil((l.kneeFlexion * kDegPerRad + 5.0) / 20.0));
-    }
+  fitExtent();
   renderer->SetBackground(detail::kBackground[0], detail::kBackground[1], detail::kBackground[2]);
   buildField();
 
@@ -86,8 +105,6 @@ void DetJFieldView::Impl::build(const GaitModel& model) {
   // into the texture (recolour()), so no translucent geometry forces VTK's
   // order-independent transparency passes.
   fieldColourMap = colours;
-  fieldRgb->CopyStructure(field);
-  fieldRgb->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
   vtkNew<vtkImageActor> fieldActor;
   fieldActor->GetMapper()->SetInputData(fieldRgb);
   fieldActor->InterpolateOn();
@@ -112,6 +129,43 @@ void DetJFieldView::Impl::build(const GaitModel& model) {
   for (Side side : detail::kSides) {
     const auto s = static_cast<std::size_t>(side);
     const auto& rgb = detail::legColour(side);
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputData(trajectories[s]);
+    vtkNew<vtkActor> actor;
+    actor->SetMapper(mapper);
+    actor->GetProperty()->SetColor(rgb[0], rgb[1], rgb[2]);
+    actor->GetProperty()->SetLineWidth(side == Side::Right ? 2.5 : 1.5);
+    actor->GetProperty()->LightingOff();
+    renderer->AddActor(actor);
+  }
+  fillTrajectories();
+
+  bar = std::make_unique<detail::ColourBar>(
+      renderer, colours, -extent, extent,
+      std::vector<double>{-extent, -0.5 * extent, 0.0, 0.5 * extent, extent},
+      "det J (m\xc2\xb2)");
+  axes = std::make_unique<detail::PlotAxes>(renderer);
+  axes->setTicks({thetaMin, thetaMax, 20.0, "hip \xce\xb8 (deg)"},
+                 {zetaMin, zetaMax, 20.0, "knee \xce\xb6 (deg)"});
+  title = detail::makeTitle();
+  renderer->AddActor2D(title);
+  bandLabel = detail::makeText(11);
+  bandLabel->GetTextProperty()->SetVerticalJustificationToTop();
+  renderer->AddActor2D(bandLabel);
+  resize = std::make_unique<ResizeHook>(renderer, [this](int w, int h) { layout(w, h); });
+
+  snapshot = std::make_unique<detail::ViewportSnapshot>(renderer);
+  snapshot->addStaticPropsSoFar();
+  for (Side side : detail::kSides) {
+    auto& marker = markers[static_cast<std::size_t>(side)];
+    marker = std::make_unique<detail::WorldDisc>(kMarkerRadiusDeg);
+    renderer->AddActor2D(marker->actor());
+  }
+}
+
+void DetJFieldView::Impl::fillTrajectories() {
+  for (Side side : detail::kSides) {
+    const auto s = static_cast<std::size_t>(side);
     vtkNew<vtkPoints> points;
     vtkNew<vtkCellArray> line;
     line->InsertNextCell(static_cast<vtkIdType>(frames.size()));
@@ -122,38 +176,39 @@ void DetJFieldView::Impl::build(const GaitModel& model) {
     }
     trajectories[s]->SetPoints(points);
     trajectories[s]->SetLines(line);
-    vtkNew<vtkPolyDataMapper> mapper;
-    mapper->SetInputData(trajectories[s]);
-    vtkNew<vtkActor> actor;
-    actor->SetMapper(mapper);
-    actor->GetProperty()->SetColor(rgb[0], rgb[1], rgb[2]);
-    actor->GetProperty()->SetLineWidth(side == Side::Right ? 2.5 : 1.5);
-    actor->GetProperty()->LightingOff();
-    renderer->AddActor(actor);
+    trajectories[s]->Modified();
   }
+}
 
-  auto bar = detail::makeScalarBar("det J (m\xc2\xb2)");
-  bar->SetLookupTable(colours);
-  renderer->AddActor2D(bar);
-  renderer->AddActor2D(detail::makeHorizontalAxis(
-      zetaMin, thetaMin, thetaMax, static_cast<int>(std::lround((thetaMax - thetaMin) / 20.0)) + 1,
-      "hip theta (deg)"));
-  renderer->AddActor2D(detail::makeVerticalAxis(
-      thetaMin, zetaMin, zetaMax, static_cast<int>(std::lround((zetaMax - zetaMin) / 20.0)) + 1,
-      "knee zeta (deg)"));
-  renderer->AddActor2D(detail::makeTitle("det J = u\xc2\xb7L\xc2\xb7sin zeta over (theta, zeta)"));
-  bandLabel = detail::makeSubtitle();
-  renderer->AddActor2D(bandLabel);
-  detail::frameRectangleOnEveryRender(renderer, thetaMin, thetaMax, zetaMin, zetaMax, 0.23, 0.21,
-                                      0.15, 0.16);
-
-  snapshot = std::make_unique<detail::ViewportSnapshot>(renderer);
-  snapshot->addStaticPropsSoFar();
-  for (Side side : detail::kSides) {
-    auto& marker = markers[static_cast<std::size_t>(side)];
-    marker = std::make_unique<detail::WorldDisc>(kMarkerRadiusDeg);
-    renderer->AddActor2D(marker->actor());
-  }
+void DetJFieldView::Impl::layout(int width, int height) {
+  using namespace detail;
+  const int titleFont = scaledFontSize(kTitleFont, kTitleFloor, height);
+  const int noteFont = scaledFontSize(kNoteFont, kNoteFloor, height);
+  const int labelFont = scaledFontSize(kLabelFont, kLabelFloor, height);
+  const int textWidth = width - 2 * kPadPixels;
+  title->GetTextProperty()->SetFontSize(titleFont);
+  const int titleHeight = fitText(title,
+                                  {"det J = u\xc2\xb7L\xc2\xb7sin \xce\xb6 over (\xce\xb8, \xce\xb6)",
+                                   "det J = u\xc2\xb7L\xc2\xb7sin \xce\xb6", "det J"},
+                                  textWidth);
+  placeText(title, kPadPixels, height - kPadPixels);
+  bandLabel->GetTextProperty()->SetFontSize(noteFont);
+  char full[96], shorter[64];
+  std::snprintf(full, sizeof full,
+                "singular band |sin \xce\xb6| < %.3g (|\xce\xb6| < %.2f\xc2\xb0)", threshold,
+                std::asin(std::clamp(threshold, 0.0, 1.0)) * kDegPerRad);
+  std::snprintf(shorter, sizeof shorter, "band |sin \xce\xb6| < %.3g", threshold);
+  const int noteHeight = fitText(bandLabel, {full, shorter}, textWidth);
+  placeText(bandLabel, kPadPixels, height - kPadPixels - titleHeight - 2);
+  const PlotAxes::Margins margins = axes->layout(labelFont, noteFont);
+  const int barWidth = bar->layout(labelFont);
+  const int top = kPadPixels + titleHeight + 2 + noteHeight + kPadPixels;
+  const int right = kPadPixels + barWidth + kPadPixels;
+  const double perPixel = frameRectangle(
+      renderer, thetaMin, thetaMax, zetaMin, zetaMax, width, height, kPadPixels + margins.left,
+      right + margins.right, kPadPixels + margins.bottom, top + margins.top);
+  axes->setWorldPerPixel(perPixel);
+  bar->place(width - kPadPixels, kPadPixels + margins.bottom, height - top);
 }
 
 void DetJFieldView::Impl::buildField() {
@@ -179,6 +234,9 @@ void DetJFieldView::Impl::buildField() {
   }
   field->GetPointData()->SetScalars(detJ);
   field->GetPointData()->AddArray(absSin);
+  fieldRgb->Initialize();
+  fieldRgb->CopyStructure(field);
+  fieldRgb->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
 }
 
 void DetJFieldView::Impl::recolour() {
@@ -203,12 +261,9 @@ void DetJFieldView::Impl::updateBand() {
   if (snapshot)
     snapshot->invalidate();
   bandContour->SetValue(0, threshold);
-  const double edge = std::asin(std::clamp(threshold, 0.0, 1.0)) * kDegPerRad;
   recolour();
-  char text[96];
-  std::snprintf(text, sizeof text, "singular band |sin zeta| < %.3g (|zeta| < %.2f\xc2\xb0)",
-                threshold, edge);
-  bandLabel->SetInput(text);
+  if (resize)
+    resize->invalidate(); // the band's note changes
 }
 
 void DetJFieldView::Impl::update() {
@@ -236,6 +291,33 @@ DetJFieldView::~DetJFieldView() = default;
 
 vtkRenderer* DetJFieldView::renderer() const {
   return impl_->renderer;
+}
+
+void DetJFieldView::setFrames(std::span<const FrameData> frames) {
+  Impl& d = *impl_;
+  d.frames = frames;
+  if (d.fitExtent()) { // a new rectangle: field, axes and framing follow
+    d.buildField();
+    d.axes->setTicks({d.thetaMin, d.thetaMax, 20.0, "hip \xce\xb8 (deg)"},
+                     {d.zetaMin, d.zetaMax, 20.0, "knee \xce\xb6 (deg)"});
+    for (vtkTextActor* text : d.axes->textActors())
+      d.snapshot->addStaticProp(text);
+    d.recolour();
+    d.resize->invalidate();
+  }
+  d.fillTrajectories();
+  d.snapshot->invalidate();
+  d.current = detail::clampFrame(d.current, frames.size());
+  d.update();
+}
+
+std::vector<vtkTextActor*> DetJFieldView::textActors() const {
+  std::vector<vtkTextActor*> all = impl_->axes->textActors();
+  for (vtkTextActor* text : impl_->bar->textActors())
+    all.push_back(text);
+  all.push_back(impl_->title);
+  all.push_back(impl_->bandLabel);
+  return all;
 }
 
 void DetJFieldView::setFrame(int index) {

@@ -1,5 +1,7 @@
 #include "fixed_pitch_text.h"
 
+#include "gaitscope_views/text_layout.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -7,6 +9,7 @@
 #include <map>
 #include <stdexcept>
 #include <tuple>
+#include <vector>
 
 #include <vtkCellArray.h>
 #include <vtkCoordinate.h>
@@ -29,29 +32,49 @@ namespace {
 
 constexpr int kDpi = 72; // vtkRenderWindow's default, which vtkTextActor renders at
 
-// The atlas holds printable ASCII, then these (UTF-8), one cell each, in this order.
-constexpr std::array<std::string_view, 3> kExtraGlyphs = {"\xc2\xb0", "\xc2\xb2", "\xc2\xb7"};
-constexpr char32_t kExtraCodePoints[] = {0xB0, 0xB2, 0xB7};
+// The atlas holds printable ASCII, then these code points (°²·× θζασΔ ≤≥→, UTF-8 input),
+// one cell each, in this order. Without the DejaVu font (no Greek glyphs) only the first
+// three: forDisplay() spells the Greek letters out before they reach the atlas.
+constexpr char32_t kExtraCodePoints[] = {0xB0,  0xB2,  0xB7,  0xD7,   0x3B8,  0x3B6,
+                                         0x3B1, 0x3C3, 0x394, 0x2264, 0x2265, 0x2192};
 constexpr int kAsciiFirst = 32, kAsciiLast = 126;
-constexpr int kGlyphCount = kAsciiLast - kAsciiFirst + 1 + static_cast<int>(kExtraGlyphs.size());
+constexpr int kAsciiCount = kAsciiLast - kAsciiFirst + 1;
 
-/// One style's glyphs side by side in one line: cell i spans x ∈ [i·advance, (i+1)·advance).
+int extraGlyphCount() {
+  return greekFontAvailable() ? static_cast<int>(std::size(kExtraCodePoints)) : 3;
+}
+
+std::string utf8Of(char32_t code) {
+  std::string out;
+  if (code < 0x80) {
+    out += static_cast<char>(code);
+  } else if (code < 0x800) {
+    out += static_cast<char>(0xC0 | (code >> 6));
+    out += static_cast<char>(0x80 | (code & 0x3F));
+  } else {
+    out += static_cast<char>(0xE0 | (code >> 12));
+    out += static_cast<char>(0x80 | ((code >> 6) & 0x3F));
+    out += static_cast<char>(0x80 | (code & 0x3F));
+  }
+  return out;
+}
+
+/// One style's glyphs in one line, each followed by a space: glyph i spans
+/// x ∈ [2i·advance, (2i+1)·advance).
 struct Atlas {
   vtkSmartPointer<vtkImageData> image;
   int advance = 0;    // pixels per character
   int cellHeight = 0; // rows used in the image (row 0 = bottom of the line box)
   int lineHeight = 0; // height of one line's box
   int linePitch = 0;  // baseline-to-baseline distance of consecutive lines
+  std::vector<int> overhang; // per glyph: ink columns past its advance (into the blank cell)
 };
 
 vtkNew<vtkTextProperty> propertyFor(int fontSize, const TextStyle& style) {
   vtkNew<vtkTextProperty> property;
-  property->SetFontFamilyToCourier();
+  applyFont(property, style.bold ? Font::MonoBold : Font::Mono);
   property->SetFontSize(fontSize);
-  property->SetBold(style.bold);
   property->SetColor(style.colour[0], style.colour[1], style.colour[2]);
-  property->ShadowOff();
-  property->ItalicOff();
   property->SetJustificationToLeft();
   property->SetVerticalJustificationToBottom();
   return property;
@@ -64,25 +87,51 @@ int boxHeight(vtkTextProperty* property, const std::string& text) {
   return metrics.BoundingBox[3] - metrics.BoundingBox[2] + 1;
 }
 
+int boxWidth(vtkTextProperty* property, const std::string& text) {
+  vtkTextRenderer::Metrics metrics;
+  if (!vtkTextRenderer::GetInstance()->GetMetrics(property, vtkStdString(text), metrics, kDpi))
+    throw std::runtime_error("FreeType could not measure text");
+  return metrics.BoundingBox[1] - metrics.BoundingBox[0] + 1;
+}
+
 Atlas buildAtlas(int fontSize, const TextStyle& style) {
   auto property = propertyFor(fontSize, style);
+  // Each glyph followed by a space, so ink that overhangs a glyph's advance (a hinted Δ at
+  // some sizes) falls into a blank cell, not onto the next glyph: glyph i is in cell 2i.
   std::string glyphs;
   for (int c = kAsciiFirst; c <= kAsciiLast; ++c)
-    glyphs += static_cast<char>(c);
-  for (std::string_view extra : kExtraGlyphs)
-    glyphs += extra;
+    glyphs += std::string(1, static_cast<char>(c)) + " ";
+  for (int i = 0; i < extraGlyphCount(); ++i)
+    glyphs += utf8Of(kExtraCodePoints[i]) + " ";
+  const int glyphCount = kAsciiCount + extraGlyphCount();
   Atlas atlas;
+  // The advance from a run of M (its box is the advances plus the last M's overhang).
+  atlas.advance = (boxWidth(property, std::string(11, 'M')) - boxWidth(property, "M")) / 10;
+  // Fixed pitch: every glyph advances the pen by the same amount, so an M after them all
+  // starts at 2 · glyphCount advances.
+  if (boxWidth(property, glyphs + "M") != 2 * glyphCount * atlas.advance + boxWidth(property, "M"))
+    throw std::logic_error("the atlas font is not fixed-pitch");
   atlas.image = vtkSmartPointer<vtkImageData>::New();
   int used[2] = {0, 0};
   if (!vtkTextRenderer::GetInstance()->RenderString(property, vtkStdString(glyphs), atlas.image,
                                                     used, kDpi))
     throw std::runtime_error("FreeType could not rasterise the glyph atlas");
-  // Fixed pitch: VTK's text box is the sum of the advances, so the line is exactly
-  // kGlyphCount cells wide.
-  if (used[0] % kGlyphCount != 0)
-    throw std::logic_error("the atlas font is not fixed-pitch");
-  atlas.advance = used[0] / kGlyphCount;
   atlas.cellHeight = used[1];
+  // Ink past a glyph's advance lies in the blank cell after it: the glyph's quad covers it
+  // too, as the whole string's image of vtkTextActor does.
+  const int* dims = atlas.image->GetDimensions();
+  const int components = atlas.image->GetNumberOfScalarComponents();
+  atlas.overhang.assign(static_cast<std::size_t>(glyphCount), 0);
+  for (int glyph = 0; glyph < glyphCount; ++glyph)
+    for (int column = 0; column < atlas.advance; ++column) {
+      const int x = (2 * glyph + 1) * atlas.advance + column;
+      bool ink = false;
+      for (int y = 0; y < std::min(dims[1], atlas.cellHeight) && x < dims[0] && !ink; ++y)
+        ink = atlas.image->GetScalarComponentAsDouble(x, y, 0, components - 1) > 0.0;
+      if (!ink)
+        break;
+      atlas.overhang[static_cast<std::size_t>(glyph)] = column + 1;
+    }
   atlas.lineHeight = boxHeight(property, "M");
   atlas.linePitch = boxHeight(property, "M\nM") - atlas.lineHeight;
   return atlas;
@@ -110,15 +159,14 @@ int nextGlyph(std::string_view text, std::size_t& at) {
     ++at;
     return lead >= kAsciiFirst && lead <= kAsciiLast ? lead - kAsciiFirst : '?' - kAsciiFirst;
   }
-  // A two-byte sequence is all the extra glyphs need; anything longer is skipped whole.
-  std::size_t length = lead >= 0xF0 ? 4 : lead >= 0xE0 ? 3 : 2;
-  char32_t code = 0;
-  if (length == 2 && at + 1 < text.size())
-    code = (lead & 0x1Fu) << 6 | (static_cast<unsigned char>(text[at + 1]) & 0x3Fu);
+  const std::size_t length = lead >= 0xF0 ? 4 : lead >= 0xE0 ? 3 : 2;
+  char32_t code = lead & (length == 2 ? 0x1Fu : length == 3 ? 0x0Fu : 0x07u);
+  for (std::size_t i = 1; i < length && at + i < text.size(); ++i)
+    code = code << 6 | (static_cast<unsigned char>(text[at + i]) & 0x3Fu);
   at = std::min(text.size(), at + length);
-  for (std::size_t i = 0; i < kExtraGlyphs.size(); ++i)
+  for (int i = 0; i < extraGlyphCount(); ++i)
     if (kExtraCodePoints[i] == code)
-      return kAsciiLast - kAsciiFirst + 1 + static_cast<int>(i);
+      return kAsciiCount + i;
   return '?' - kAsciiFirst;
 }
 
@@ -163,7 +211,42 @@ void FixedPitchText::setText(std::string_view utf8) {
   if (utf8 == text_)
     return;
   text_ = utf8;
+  drawn_ = forDisplay(utf8);
   rebuild();
+}
+
+void FixedPitchText::setFontSize(int pixels) {
+  if (pixels == fontSize_)
+    return;
+  fontSize_ = pixels;
+  textures_.clear(); // one atlas per size
+  actor_->SetTexture(textureFor(style_));
+  rebuild();
+}
+
+std::array<int, 2> FixedPitchText::blockSize() const {
+  const Atlas& atlas = atlasFor(fontSize_, style_);
+  int lines = 1, columns = 0, longest = 0;
+  for (std::size_t at = 0; at < drawn_.size();) {
+    if (drawn_[at] == '\n') {
+      ++at;
+      ++lines;
+      columns = 0;
+      continue;
+    }
+    nextGlyph(drawn_, at);
+    longest = std::max(longest, ++columns);
+  }
+  return {longest * atlas.advance, (lines - 1) * atlas.linePitch + atlas.lineHeight};
+}
+
+std::array<int, 2> FixedPitchText::cellSize() const {
+  const Atlas& atlas = atlasFor(fontSize_, style_);
+  return {atlas.advance, atlas.linePitch};
+}
+
+void FixedPitchText::setPosition(double x, double y) {
+  actor_->GetPositionCoordinate()->SetValue(x, y);
 }
 
 void FixedPitchText::setStyle(const TextStyle& style) {
@@ -180,7 +263,7 @@ void FixedPitchText::rebuild() {
   const double textureWidth = dims[0], textureHeight = dims[1];
 
   int lines = 1;
-  for (char c : text_)
+  for (char c : drawn_)
     lines += c == '\n';
   const int blockHeight = (lines - 1) * atlas.linePitch + atlas.lineHeight;
   // The bottom of the first line's box, relative to the anchor (pixels).
@@ -196,24 +279,25 @@ void FixedPitchText::rebuild() {
   tcoords->SetName("atlas");
   vtkNew<vtkCellArray> cells;
   int column = 0, bottom = firstBottom;
-  for (std::size_t at = 0; at < text_.size();) {
-    if (text_[at] == '\n') {
+  for (std::size_t at = 0; at < drawn_.size();) {
+    if (drawn_[at] == '\n') {
       ++at;
       column = 0;
       bottom -= atlas.linePitch;
       continue;
     }
-    const int glyph = nextGlyph(text_, at);
+    const int glyph = nextGlyph(drawn_, at);
     const int x = column++ * atlas.advance;
     if (glyph == 0)
       continue; // a space: nothing to draw
-    const float u0 = static_cast<float>(glyph * atlas.advance / textureWidth);
-    const float u1 = static_cast<float>((glyph + 1) * atlas.advance / textureWidth);
+    const int width = atlas.advance + atlas.overhang[static_cast<std::size_t>(glyph)];
+    const float u0 = static_cast<float>(2 * glyph * atlas.advance / textureWidth);
+    const float u1 = static_cast<float>((2 * glyph * atlas.advance + width) / textureWidth);
     const float v1 = static_cast<float>(atlas.cellHeight / textureHeight);
     const vtkIdType first = points->GetNumberOfPoints();
     points->InsertNextPoint(x, bottom, 0.0);
-    points->InsertNextPoint(x + atlas.advance, bottom, 0.0);
-    points->InsertNextPoint(x + atlas.advance, bottom + atlas.cellHeight, 0.0);
+    points->InsertNextPoint(x + width, bottom, 0.0);
+    points->InsertNextPoint(x + width, bottom + atlas.cellHeight, 0.0);
     points->InsertNextPoint(x, bottom + atlas.cellHeight, 0.0);
     for (const auto& uv :
          {std::array{u0, 0.0f}, std::array{u1, 0.0f}, std::array{u1, v1}, std::array{u0, v1}})

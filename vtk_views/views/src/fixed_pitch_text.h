@@ -7,6 +7,7 @@
 // one texture per style; a new string only rewrites a few quads and their texture
 // coordinates. Fixed pitch makes the layout exact: a glyph's cell is its advance.
 
+#include <array>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -30,9 +31,10 @@ struct TextStyle {
   bool operator==(const TextStyle&) const = default;
 };
 
-/// Courier text placed like a vtkTextActor: an anchor in normalized viewport coordinates,
-/// left-justified, the anchor at the top or the bottom of the text block. Characters
-/// outside printable ASCII and "°²·" are drawn as '?'.
+/// DejaVu Sans Mono text (gaitscope_views/text_layout.h) placed like a vtkTextActor: an anchor in
+/// normalized viewport coordinates, left-justified, the anchor at the top, middle or bottom
+/// of the text block. UTF-8 input; characters outside printable ASCII and "°²·×θζασΔ≤≥→"
+/// are drawn as '?'.
 class FixedPitchText {
 public:
   enum class Anchor { Top, Bottom, Middle };
@@ -48,6 +50,15 @@ public:
   const std::string& text() const { return text_; }
   void setStyle(const TextStyle& style);
   const TextStyle& style() const { return style_; }
+  /// A new size (pixels) rasterises that size's atlas once; the same size costs nothing.
+  void setFontSize(int pixels);
+  int fontSize() const { return fontSize_; }
+  /// The anchor, normalized viewport coordinates.
+  void setPosition(double x, double y);
+  /// Width and height of the drawn block, pixels.
+  std::array<int, 2> blockSize() const;
+  /// One character's advance and the line pitch, pixels.
+  std::array<int, 2> cellSize() const;
 
 private:
   void rebuild();
@@ -56,6 +67,7 @@ private:
   int fontSize_;
   Anchor anchor_;
   std::string text_;
+  std::string drawn_; // text_ as drawn (forDisplay)
   TextStyle style_;
   vtkSmartPointer<vtkTexturedActor2D> actor_;
   vtkSmartPointer<vtkPolyData> quads_;

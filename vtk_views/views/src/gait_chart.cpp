@@ -11,6 +11,7 @@
 #include <vtkCellArray.h>
 #include <vtkChartLegend.h>
 #include <vtkChartXY.h>
+#include <vtkContext2D.h>
 #include <vtkContextActor.h>
 #include <vtkContextScene.h>
 #include <vtkDoubleArray.h>
@@ -23,12 +24,14 @@
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper2D.h>
 #include <vtkProperty2D.h>
+#include <vtkRect.h>
 #include <vtkRenderer.h>
 #include <vtkStringArray.h>
 #include <vtkTable.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 
+#include "gaitscope_views/text_layout.h"
 #include "view_support.h"
 #include "viewport_snapshot.h"
 
@@ -48,12 +51,9 @@ vtkSmartPointer<vtkTable> makeTable(std::initializer_list<const char*> columns) 
 }
 
 void styleAxis(vtkAxis* axis, const std::string& title) {
-  axis->SetTitle(title);
-  axis->GetTitleProperties()->SetFontFamilyToArial();
-  axis->GetTitleProperties()->SetFontSize(12);
-  axis->GetTitleProperties()->BoldOff();
-  axis->GetLabelProperties()->SetFontFamilyToArial();
-  axis->GetLabelProperties()->SetFontSize(11);
+  axis->SetTitle(forDisplay(title));
+  applyFont(axis->GetTitleProperties(), Font::Sans);
+  applyFont(axis->GetLabelProperties(), Font::Sans);
   axis->SetBehavior(vtkAxis::FIXED);
 }
 
@@ -83,12 +83,16 @@ struct GaitChart::Impl {
   // or size change and then copied back from a snapshot (viewport_snapshot.h); the cursor
   // is a 2D line actor over it.
   vtkSmartPointer<vtkTextActor> title;
+  std::unique_ptr<ResizeHook> resize;
   std::unique_ptr<detail::ViewportSnapshot> snapshot;
   vtkNew<vtkPolyData> cursorLine;
   vtkNew<vtkActor2D> cursorActor;
-  std::array<double, 4> plotArea{0, 0, 0, 0}; // left, right, bottom, top: viewport pixels
+  std::array<double, 4> plotArea{0, 0, 0, 0};   // left, right, bottom, top: viewport pixels
+  std::array<double, 4> legendArea{0, 0, 0, 0}; // the same for the legend box
 
   void build(const GaitModel& model);
+  void fitRange();
+  void layout(int width, int height);
   void readPlotArea();
   void placeCursor();
   int cycleToShow(int index) const;
@@ -97,9 +101,7 @@ struct GaitChart::Impl {
   void update();
 };
 
-void GaitChart::Impl::build(const GaitModel& model) {
-  threshold = model.singularThreshold();
-  halfFramePercent = 0.5 * 100.0 / model.framesPerCycle();
+void GaitChart::Impl::fitRange() {
   // Fixed y range from the whole walk, so the axes do not jump between cycles.
   double low = 0.0, high = 0.0;
   for (const FrameData& f : frames)
@@ -108,26 +110,79 @@ void GaitChart::Impl::build(const GaitModel& model) {
       high = std::max({high, leg.hipAngle * kDegPerRad, leg.kneeFlexion * kDegPerRad});
     }
   yMin = 10.0 * std::floor(low / 10.0 - 0.5);
-  // Headroom above the curves for the legend.
-  yMax = 10.0 * std::ceil((high + 0.45 * (high - yMin)) / 10.0);
+  yMax = 10.0 * std::ceil(high / 10.0 + 0.5); // the legend is outside the plot: no headroom
+  chart->GetAxis(vtkAxis::LEFT)->SetRange(yMin, yMax);
+}
+
+void GaitChart::Impl::layout(int width, int height) {
+  using namespace detail;
+  const int titleFont = scaledFontSize(kTitleFont, kTitleFloor, height);
+  const int labelFont = scaledFontSize(kLabelFont, kLabelFloor, height);
+  const int noteFont = scaledFontSize(kNoteFont, kNoteFloor, height);
+  title->GetTextProperty()->SetFontSize(titleFont);
+  const int titleHeight =
+      fitText(title,
+              {"Gait cycle: hip \xce\xb8 and knee \xce\xb6", "Gait cycle: \xce\xb8, \xce\xb6",
+               "\xce\xb8, \xce\xb6"},
+              width - 2 * kPadPixels);
+  placeText(title, kPadPixels, height - kPadPixels);
+  for (int a : {vtkAxis::BOTTOM, vtkAxis::TOP, vtkAxis::LEFT}) {
+    chart->GetAxis(a)->GetLabelProperties()->SetFontSize(labelFont);
+    chart->GetAxis(a)->GetTitleProperties()->SetFontSize(noteFont);
+  }
+  chart->GetLegend()->GetLabelProperties()->SetFontSize(labelFont);
+  chart->GetLegend()->SetSymbolWidth(2 * labelFont);
+  // The plot's width, roughly: the chart less the legend (its widest label and symbol) and
+  // the left axis. Long state names and the long x title only where they fit.
+  int legendLabel = 0;
+  for (vtkIdType i = 0; i < chart->GetNumberOfPlots(); ++i)
+    legendLabel = std::max(
+        legendLabel,
+        measureText(chart->GetLegend()->GetLabelProperties(), chart->GetPlot(i)->GetLabel())[0]);
+  const double plotWidth = width - legendLabel - 4 * labelFont - 6 * labelFont;
+  const bool longStates =
+      measureText(chart->GetAxis(vtkAxis::TOP)->GetLabelProperties(), "State 6")[0] <
+      0.8 * plotWidth / 6.0;
+  vtkNew<vtkDoubleArray> middles;
+  vtkNew<vtkStringArray> stateLabels;
+  for (int state = 1; state <= 6; ++state) {
+    middles->InsertNextValue(
+        0.5 * (cyclePercentAtStateStart(state) + cyclePercentAtStateStart(state + 1)));
+    stateLabels->InsertNextValue((longStates ? "State " : "S") + std::to_string(state));
+  }
+  chart->GetAxis(vtkAxis::TOP)->SetCustomTickPositions(middles, stateLabels);
+  const std::string longTitle = "cycle (%), grid lines at the state boundaries";
+  chart->GetAxis(vtkAxis::BOTTOM)
+      ->SetTitle(measureText(chart->GetAxis(vtkAxis::BOTTOM)->GetTitleProperties(), longTitle)[0] <
+                         plotWidth
+                     ? longTitle
+                     : "cycle (%)");
+  // The chart fills the viewport below the title.
+  chart->SetSize(vtkRectf(0.0f, 0.0f, static_cast<float>(width),
+                          static_cast<float>(height - titleHeight - kPadPixels)));
+}
+
+void GaitChart::Impl::build(const GaitModel& model) {
+  threshold = model.singularThreshold();
+  halfFramePercent = 0.5 * 100.0 / model.framesPerCycle();
 
   renderer->SetBackground(1.0, 1.0, 1.0);
   contextActor->GetScene()->AddItem(chart);
   renderer->AddActor(contextActor);
-  title = detail::makeTitle("Gait cycle: hip theta and knee zeta");
+  title = detail::makeTitle();
   renderer->AddActor2D(title);
 
   chart->SetAutoAxes(false);
+  chart->SetAutoSize(false); // laid out in the rectangle below the title (layout())
   chart->SetShowLegend(true);
+  // Outside the plot, at its right: it covers no curve and no band.
+  chart->GetLegend()->SetInline(false);
   chart->GetLegend()->SetHorizontalAlignment(vtkChartLegend::RIGHT);
-  chart->GetLegend()->SetVerticalAlignment(vtkChartLegend::TOP);
-  chart->GetLegend()->GetLabelProperties()->SetFontFamilyToArial();
-  chart->GetLegend()->GetLabelProperties()->SetFontSize(10);
-  chart->GetLegend()->SetInline(true);
-  chart->SetTitle(" ");
+  chart->GetLegend()->SetVerticalAlignment(vtkChartLegend::CENTER);
+  applyFont(chart->GetLegend()->GetLabelProperties(), Font::Sans);
 
   vtkAxis* bottom = chart->GetAxis(vtkAxis::BOTTOM);
-  styleAxis(bottom, "cycle (%); grid lines = state boundaries");
+  styleAxis(bottom, "cycle (%)");
   bottom->SetRange(0.0, 100.0);
   vtkNew<vtkDoubleArray> boundaries;
   vtkNew<vtkStringArray> boundaryLabels;
@@ -153,8 +208,8 @@ void GaitChart::Impl::build(const GaitModel& model) {
   top->SetCustomTickPositions(middles, stateLabels);
 
   vtkAxis* left = chart->GetAxis(vtkAxis::LEFT);
-  styleAxis(left, "angle (degrees)");
-  left->SetRange(yMin, yMax);
+  styleAxis(left, "angle (deg)");
+  fitRange();
   chart->GetAxis(vtkAxis::RIGHT)->SetVisible(false);
 
   // Shading first so the curves are drawn over it.
@@ -177,10 +232,10 @@ void GaitChart::Impl::build(const GaitModel& model) {
     Side side;
     double shade; // ζ drawn lighter than θ
   };
-  const Curve curves[] = {{"theta_r", "theta right", Side::Right, 0.0},
-                          {"zeta_r", "zeta right", Side::Right, 0.45},
-                          {"theta_l", "theta left", Side::Left, 0.0},
-                          {"zeta_l", "zeta left", Side::Left, 0.45}};
+  const Curve curves[] = {{"theta_r", "\xce\xb8 right", Side::Right, 0.0},
+                          {"zeta_r", "\xce\xb6 right", Side::Right, 0.45},
+                          {"theta_l", "\xce\xb8 left", Side::Left, 0.0},
+                          {"zeta_l", "\xce\xb6 left", Side::Left, 0.45}};
   for (const Curve& curve : curves) {
     vtkPlot* line = chart->AddPlot(vtkChart::LINE);
     line->SetInputData(angles, "percent", curve.column);
@@ -192,9 +247,10 @@ void GaitChart::Impl::build(const GaitModel& model) {
     line->SetWidth(2.0);
     // Right solid, left dashed: legible in grey print too.
     line->GetPen()->SetLineType(curve.side == Side::Right ? vtkPen::SOLID_LINE : vtkPen::DASH_LINE);
-    line->SetLabel(curve.label);
+    line->SetLabel(forDisplay(curve.label));
   }
 
+  resize = std::make_unique<ResizeHook>(renderer, [this](int w, int h) { layout(w, h); });
   snapshot = std::make_unique<detail::ViewportSnapshot>(renderer);
   snapshot->addStaticProp(contextActor);
   snapshot->addStaticProp(title);
@@ -255,6 +311,12 @@ void GaitChart::Impl::readPlotArea() {
   vtkAxis* left = chart->GetAxis(vtkAxis::LEFT);
   plotArea = {bottom->GetPoint1()[0], bottom->GetPoint2()[0], left->GetPoint1()[1],
               left->GetPoint2()[1]};
+  if (vtkContext2D* painter = contextActor->GetScene()->GetLastPainter()) {
+    const vtkRectf box = chart->GetLegend()->GetBoundingRect(painter);
+    const vtkVector2f corner = chart->GetLegend()->GetPointVector();
+    legendArea = {corner.GetX(), corner.GetX() + box.GetWidth(), corner.GetY(),
+                  corner.GetY() + box.GetHeight()};
+  }
   placeCursor();
 }
 
@@ -375,6 +437,27 @@ std::vector<PercentInterval> GaitChart::shadedIntervals(Side side) const {
 
 std::pair<double, double> GaitChart::angleRangeDeg() const {
   return {impl_->yMin, impl_->yMax};
+}
+
+void GaitChart::setFrames(std::span<const FrameData> frames) {
+  Impl& d = *impl_;
+  d.frames = frames;
+  d.fitRange();
+  d.cycle = -1; // fill the displayed cycle again (and repaint)
+  d.current = detail::clampFrame(d.current, frames.size());
+  d.update();
+}
+
+std::array<double, 4> GaitChart::plotAreaPixels() const {
+  return impl_->plotArea;
+}
+
+std::array<double, 4> GaitChart::legendAreaPixels() const {
+  return impl_->legendArea;
+}
+
+std::vector<vtkTextActor*> GaitChart::textActors() const {
+  return {impl_->title};
 }
 
 } // namespace gaitscope::views

@@ -7,6 +7,8 @@
 #include <glm/geometric.hpp>
 
 #include <vtkActor.h>
+#include <vtkActor2D.h>
+#include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
@@ -20,17 +22,23 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
+#include <vtkPolyDataMapper2D.h>
+#include <vtkProperty2D.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
-#include <vtkScalarBarActor.h>
 #include <vtkSphereSource.h>
 #include <vtkTextActor.h>
+#include <vtkTextProperty.h>
 #include <vtkTubeFilter.h>
 #include <vtkUnsignedCharArray.h>
 
+#include "colour_bar.h"
+#include "ellipse_overlay.h"
 #include "fixed_pitch_text.h"
+#include "gaitscope/kinematics.h"
 #include "knee_colour_map.h"
 #include "skeleton_parts.h"
+#include "gaitscope_views/text_layout.h"
 #include "view_support.h"
 
 namespace gaitscope::views {
@@ -75,6 +83,7 @@ void setRgb(vtkUnsignedCharArray* colours, vtkIdType cell, const Rgb& rgb) {
 struct SkeletonView::Impl {
   std::span<const FrameData> frames;
   BodyDimensions body;
+  LegGeometry legs;
   double figureHeight = 0.0;
   double threshold = 0.0;
   DisplayMode mode = DisplayMode::Full;
@@ -92,7 +101,18 @@ struct SkeletonView::Impl {
   std::array<vtkNew<vtkPolyData>, 2> trailData;
   std::array<vtkNew<vtkActor>, 2> trailActors;
   vtkSmartPointer<vtkColorTransferFunction> kneeColours;
+  vtkSmartPointer<vtkActor> ground;
   std::unique_ptr<detail::FixedPitchText> status; // changes every frame: atlas text
+  vtkSmartPointer<vtkTextActor> title, note, scaleLabel;
+  std::unique_ptr<detail::ColourBar> bar;
+  std::unique_ptr<ResizeHook> resize;
+  std::array<std::unique_ptr<detail::EllipseOverlay>, 2> ellipses;
+  // The "1 m/s" bar at the ellipses' scale, in viewport pixels (the camera zooms).
+  vtkNew<vtkPolyData> scaleBar;
+  vtkNew<vtkActor2D> scaleBarActor;
+  unsigned long scaleObserver = 0;
+  double scaleBarPixels = -1.0;
+  int viewportWidth = 0;
 
   // Derived per frame (kept for the test accessors).
   std::vector<Joint> visibleJoints;
@@ -102,12 +122,17 @@ struct SkeletonView::Impl {
 
   void build(const GaitModel& model);
   void buildTrails();
+  void fillTrails();
+  void buildScaleBar();
+  void placeScaleBar();
   void rebuildTopology();
+  void layout(int width, int height);
   void update();
 };
 
 void SkeletonView::Impl::build(const GaitModel& model) {
   body = model.parameters().body;
+  legs = {model.upperLeg(), model.lowerLeg()};
   threshold = model.singularThreshold();
   figureHeight = model.legLength() + body.torsoLength + body.neckLength + 2.0 * body.headRadius;
   renderer->SetBackground(detail::kBackground[0], detail::kBackground[1], detail::kBackground[2]);
@@ -164,18 +189,26 @@ void SkeletonView::Impl::build(const GaitModel& model) {
   headActor->GetProperty()->SetColor(0.80, 0.70, 0.60);
   renderer->AddActor(headActor);
 
-  renderer->AddActor(detail::makeGroundWithStepMarks(frames));
+  ground = detail::makeGroundWithStepMarks(frames);
+  renderer->AddActor(ground);
   buildTrails();
 
-  auto bar = detail::makeScalarBar("|sin zeta|");
-  bar->SetHeight(0.55);
-  bar->SetWidth(0.1);
-  bar->GetPositionCoordinate()->SetValue(0.87, 0.25);
-  bar->SetLookupTable(kneeColours);
-  renderer->AddActor2D(bar);
-  renderer->AddActor2D(detail::makeTitle("Skeleton (side view, camera follows the pelvis)"));
+  bar = std::make_unique<detail::ColourBar>(renderer, kneeColours, 0.0, 1.0,
+                                            std::vector<double>{0.0, 0.25, 0.5, 0.75, 1.0},
+                                            "|sin \xce\xb6|");
+  title = detail::makeTitle();
+  renderer->AddActor2D(title);
+  note = detail::makeText(11);
+  note->GetTextProperty()->SetVerticalJustificationToTop();
+  renderer->AddActor2D(note);
   status = std::make_unique<detail::FixedPitchText>(12, 0.01, 0.02);
   renderer->AddActor2D(status->actor());
+  for (auto& ellipse : ellipses) {
+    ellipse = std::make_unique<detail::EllipseOverlay>();
+    renderer->AddActor2D(ellipse->actor());
+  }
+  buildScaleBar();
+  resize = std::make_unique<ResizeHook>(renderer, [this](int w, int h) { layout(w, h); });
 
   vtkCamera* camera = renderer->GetActiveCamera();
   camera->ParallelProjectionOn();
@@ -184,7 +217,7 @@ void SkeletonView::Impl::build(const GaitModel& model) {
   camera->SetClippingRange(1.0, 40.0);
 }
 
-void SkeletonView::Impl::buildTrails() {
+void SkeletonView::Impl::fillTrails() {
   for (Side side : detail::kSides) {
     const int s = static_cast<int>(side);
     vtkNew<vtkPoints> points;
@@ -195,6 +228,98 @@ void SkeletonView::Impl::buildTrails() {
     }
     trailData[s]->SetPoints(points);
     trailData[s]->SetLines(vtkNew<vtkCellArray>());
+    trailData[s]->Modified();
+  }
+}
+
+void SkeletonView::Impl::buildScaleBar() {
+  vtkNew<vtkPoints> points;
+  points->SetNumberOfPoints(6);
+  vtkNew<vtkCellArray> cells;
+  for (vtkIdType i = 0; i < 3; ++i) {
+    const vtkIdType ids[2] = {2 * i, 2 * i + 1};
+    cells->InsertNextCell(2, ids);
+  }
+  scaleBar->SetPoints(points);
+  scaleBar->SetLines(cells);
+  vtkNew<vtkPolyDataMapper2D> mapper; // viewport pixels
+  mapper->SetInputData(scaleBar);
+  scaleBarActor->SetMapper(mapper);
+  scaleBarActor->GetProperty()->SetColor(detail::kTextColour[0], detail::kTextColour[1],
+                                         detail::kTextColour[2]);
+  scaleBarActor->GetProperty()->SetLineWidth(2.0);
+  renderer->AddActor2D(scaleBarActor);
+  scaleLabel = detail::makeText(10);
+  scaleLabel->GetTextProperty()->SetJustificationToCentered();
+  scaleLabel->SetInput("1 m/s");
+  renderer->AddActor2D(scaleLabel);
+  // The camera's zoom (the viewer's wheel) changes the bar's length in pixels: checked
+  // before every render, redrawn only when it changed.
+  vtkNew<vtkCallbackCommand> command;
+  command->SetClientData(this);
+  command->SetCallback([](vtkObject*, unsigned long, void* self, void*) {
+    static_cast<Impl*>(self)->placeScaleBar();
+  });
+  scaleObserver = renderer->AddObserver(vtkCommand::StartEvent, command);
+}
+
+void SkeletonView::Impl::placeScaleBar() {
+  const int* size = renderer->GetSize();
+  if (size[1] <= 0)
+    return;
+  const double metresPerPixel = 2.0 * renderer->GetActiveCamera()->GetParallelScale() / size[1];
+  const double pixels = kEllipseMetresPerMetrePerSecond / metresPerPixel;
+  if (pixels == scaleBarPixels && size[0] == viewportWidth)
+    return;
+  scaleBarPixels = pixels;
+  viewportWidth = size[0];
+  const double font = scaleLabel->GetTextProperty()->GetFontSize();
+  const double x1 = size[0] - detail::kPadPixels - 0.5 * font, x0 = x1 - pixels;
+  const double y = detail::kPadPixels + 0.5 * font, tick = 0.4 * font;
+  const double ends[6][2] = {{x0, y}, {x1, y}, {x0, y - tick}, {x0, y + tick},
+                             {x1, y - tick}, {x1, y + tick}};
+  for (vtkIdType i = 0; i < 6; ++i)
+    scaleBar->GetPoints()->SetPoint(i, ends[i][0], ends[i][1], 0.0);
+  scaleBar->GetPoints()->Modified();
+  scaleBar->Modified();
+  scaleLabel->SetPosition(0.5 * (x0 + x1), y + tick + 2.0);
+}
+
+void SkeletonView::Impl::layout(int width, int height) {
+  using namespace detail;
+  const int titleFont = scaledFontSize(kTitleFont, kTitleFloor, height);
+  const int noteFont = scaledFontSize(kNoteFont, kNoteFloor, height);
+  const int labelFont = scaledFontSize(kLabelFont, kLabelFloor, height);
+  const int textWidth = width - 2 * kPadPixels;
+  title->GetTextProperty()->SetFontSize(titleFont);
+  const int titleHeight = fitText(title,
+                                  {"Skeleton (side view, camera follows the pelvis)",
+                                   "Skeleton (side view)", "Skeleton"},
+                                  textWidth);
+  placeText(title, kPadPixels, height - kPadPixels);
+  note->GetTextProperty()->SetFontSize(noteFont);
+  const int noteHeight = fitText(note,
+                                 {"ellipses: foot velocity at 1 rad/s of joint speed",
+                                  "ellipses: foot velocity at 1 rad/s", "ellipse: foot velocity"},
+                                 textWidth);
+  placeText(note, kPadPixels, height - kPadPixels - titleHeight - 2);
+  const int barWidth = bar->layout(labelFont);
+  const int below = kPadPixels + titleHeight + 2 + noteHeight + 2 * kPadPixels;
+  // The colour bar at the right, from under the notes to a third of the height.
+  bar->place(width - kPadPixels, height / 3, height - below);
+  (void)barWidth;
+  status->setFontSize(scaledFontSize(kLabelFont, kLabelFloor, height));
+  status->setPosition(static_cast<double>(kPadPixels) / width,
+                      static_cast<double>(kPadPixels) / height);
+  scaleLabel->GetTextProperty()->SetFontSize(labelFont);
+  scaleBarPixels = -1.0; // re-placed with the new font
+  placeScaleBar();
+}
+
+void SkeletonView::Impl::buildTrails() {
+  fillTrails();
+  for (Side side : detail::kSides) {
+    const int s = static_cast<int>(side);
     vtkNew<vtkPolyDataMapper> mapper;
     mapper->SetInputData(trailData[s]);
     trailActors[s]->SetMapper(mapper);
@@ -321,6 +446,16 @@ void SkeletonView::Impl::update() {
                 frame.state);
   status->setText(text);
 
+  // Each foot's velocity ellipse in the walker's sagittal plane: forward is the heading's.
+  const glm::dvec3 forward{std::cos(frame.heading), 0.0, -std::sin(frame.heading)};
+  for (Side side : detail::kSides) {
+    const LegFrame& leg = frame.leg(side);
+    detail::Rgb colour;
+    kneeColours->GetColor(leg.absSinKnee, colour.data());
+    ellipses[static_cast<std::size_t>(side)]->place(detail::ellipseAt(
+        frame.joint(footOf(side)), forward, {0.0, 1.0, 0.0}, legs.upper, legs.lower, leg, colour));
+  }
+
   vtkCamera* camera = renderer->GetActiveCamera();
   const double focusX = frame.joint(Joint::Pelvis).x;
   const double focusY = 0.5 * figureHeight + 0.05;
@@ -336,10 +471,42 @@ SkeletonView::SkeletonView(std::span<const FrameData> frames, const GaitModel& m
   impl_->update();
 }
 
-SkeletonView::~SkeletonView() = default;
+SkeletonView::~SkeletonView() {
+  impl_->renderer->RemoveObserver(impl_->scaleObserver);
+}
 
 vtkRenderer* SkeletonView::renderer() const {
   return impl_->renderer;
+}
+
+void SkeletonView::setFrames(std::span<const FrameData> frames) {
+  Impl& d = *impl_;
+  d.frames = frames;
+  d.fillTrails();
+  d.renderer->RemoveActor(d.ground);
+  d.ground = detail::makeGroundWithStepMarks(frames);
+  d.renderer->AddActor(d.ground);
+  d.current = detail::clampFrame(d.current, frames.size());
+  d.update();
+}
+
+std::vector<vtkTextActor*> SkeletonView::textActors() const {
+  std::vector<vtkTextActor*> all = impl_->bar->textActors();
+  for (vtkTextActor* text : {impl_->title.Get(), impl_->note.Get(), impl_->scaleLabel.Get()})
+    all.push_back(text);
+  return all;
+}
+
+vtkActor2D* SkeletonView::statusActor() const {
+  return impl_->status->actor();
+}
+
+DrawnEllipse SkeletonView::velocityEllipse(Side side) const {
+  return impl_->ellipses[static_cast<std::size_t>(side)]->drawn();
+}
+
+double SkeletonView::scaleBarPixels() const {
+  return impl_->scaleBarPixels;
 }
 
 void SkeletonView::setFrame(int index) {
@@ -354,6 +521,7 @@ int SkeletonView::frame() const {
 void SkeletonView::setSingularThreshold(double threshold) {
   impl_->threshold = threshold;
   detail::updateKneeColourMap(impl_->kneeColours, threshold);
+  impl_->bar->refresh();
   impl_->update();
 }
 

@@ -18,7 +18,6 @@ class vtkActor2D;
 class vtkColorTransferFunction;
 class vtkImageData;
 class vtkRenderer;
-class vtkScalarBarActor;
 class vtkTextActor;
 class vtkLookupTable;
 
@@ -56,35 +55,33 @@ glm::dvec2 kneeRelativeToHipSagittal(const FrameData& frame, Side side);
 /// Whether world (x, y) lies within the bounds of a 2D image (the fields' picking test).
 bool imageCovers(vtkImageData* image, double x, double y);
 
-/// A text actor with VTK's compiled-in Arial, placed in normalized viewport coordinates.
-vtkSmartPointer<vtkTextActor> makeText(double x, double y, int fontSize, bool bold = false);
+/// A text actor in the DejaVu face (gaitscope_views/text_layout.h), placed in viewport pixels.
+vtkSmartPointer<vtkTextActor> makeText(int fontSize, bool bold = false);
 
 /// A frame index clamped into 0…frameCount − 1 (0 for an empty walk): every view's setFrame.
 inline int clampFrame(int index, std::size_t frameCount) {
   return std::clamp(index, 0, std::max(static_cast<int>(frameCount) - 1, 0));
 }
-/// A view title at the top-left of its viewport.
-vtkSmartPointer<vtkTextActor> makeTitle(const std::string& title);
-/// A smaller note just below the title, placed in pixels from the viewport's top-left
-/// corner so it never overlaps the title whatever the viewport size.
-vtkSmartPointer<vtkTextActor> makeSubtitle();
 
-/// A vertical scalar bar at the right edge of the viewport.
-vtkSmartPointer<vtkScalarBarActor> makeScalarBar(const std::string& title);
+/// Padding of every view's text from its viewport's edges, pixels.
+inline constexpr int kPadPixels = 5;
+/// Font sizes of the views, as fractions of their viewport's height with a floor (pixels):
+/// titles, notes under them, axis and legend labels.
+inline constexpr double kTitleFont = 0.046, kNoteFont = 0.037, kLabelFont = 0.035;
+inline constexpr int kTitleFloor = 10, kNoteFloor = 9, kLabelFloor = 9;
 
-/// Keeps a parallel-projection camera looking along −z at the rectangle
-/// [xMin, xMax] × [yMin, yMax] (plus margins, as fractions of the viewport) whatever the
-/// viewport's aspect ratio: re-frames on every render of `renderer`.
-void frameRectangleOnEveryRender(vtkRenderer* renderer, double xMin, double xMax, double yMin,
-                                 double yMax, double marginLeft, double marginRight,
-                                 double marginBottom, double marginTop);
+/// A view title (bold), anchored at its top-left corner (placeText).
+vtkSmartPointer<vtkTextActor> makeTitle();
+/// Puts a text actor's anchor at viewport pixel (x, y).
+void placeText(vtkTextActor* text, int x, int y);
 
-/// A horizontal axis at world height y from xMin to xMax, labels below, values = world x.
-vtkSmartPointer<vtkActor2D> makeHorizontalAxis(double y, double xMin, double xMax, int labels,
-                                               const std::string& title);
-/// A vertical axis at world x from yMin to yMax, labels on the left, values = world y.
-vtkSmartPointer<vtkActor2D> makeVerticalAxis(double x, double yMin, double yMax, int labels,
-                                             const std::string& title);
+/// Points a parallel-projection camera along −z at the rectangle [xMin, xMax] × [yMin, yMax]
+/// with the same scale on both axes, fitted into the viewport (`width` × `height` pixels)
+/// less the margins (pixels) and centred there. Returns the world length of one pixel.
+/// Leaves the camera untouched (and its MTime) when nothing changed.
+double frameRectangle(vtkRenderer* renderer, double xMin, double xMax, double yMin, double yMax,
+                      int width, int height, int marginLeft, int marginRight, int marginBottom,
+                      int marginTop);
 
 /// Diverging colour map (blue, white at 0, red) on [−extent, extent].
 vtkSmartPointer<vtkColorTransferFunction> makeDivergingMap(double extent);

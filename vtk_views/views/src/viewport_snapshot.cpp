@@ -198,8 +198,12 @@ ViewportSnapshot::~ViewportSnapshot() {
 }
 
 void ViewportSnapshot::addStaticProp(vtkProp* prop) {
-  if (prop != impl_->prop.Get()) // the snapshot's own prop is never hidden
-    impl_->staticProps.emplace_back(prop);
+  if (prop == impl_->prop.Get()) // the snapshot's own prop is never hidden
+    return;
+  for (const auto& known : impl_->staticProps)
+    if (known == prop)
+      return;
+  impl_->staticProps.emplace_back(prop);
 }
 
 void ViewportSnapshot::addStaticPropsSoFar() {

@@ -2,13 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <numbers>
 
 #include <vtkActor.h>
 #include <vtkActor2D.h>
 #include <vtkCellArray.h>
 #include <vtkColorTransferFunction.h>
-#include <vtkContourFilter.h>
+#include <vtkCoordinate.h>
 #include <vtkDoubleArray.h>
 #include <vtkImageActor.h>
 #include <vtkImageData.h>
@@ -23,19 +25,24 @@
 #include <vtkProperty2D.h>
 #include <vtkRegularPolygonSource.h>
 #include <vtkRenderer.h>
-#include <vtkScalarBarActor.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 
+#include "colour_bar.h"
+#include "ellipse_overlay.h"
 #include "gaitscope/kinematics.h"
+#include "knee_colour_map.h"
+#include "plot_axes.h"
+#include "gaitscope_views/text_layout.h"
 #include "view_support.h"
 #include "viewport_snapshot.h"
 #include "world_overlay.h"
 
 namespace gaitscope::views {
 namespace {
-constexpr double kContourZ = 0.2, kPathZ = 0.4;
+constexpr double kRingZ = 0.25, kBandZ = 0.3, kPathZ = 0.4;
 constexpr double kMarkerRadius = 0.025; // metres
+constexpr int kBandDashes = 60;         // dashes around each band edge (3° on, 3° off)
 
 /// Knee flexion that puts the foot at distance r from the hip (law of cosines:
 /// r² = u² + L² + 2uL cos ζ); nullopt out of reach.
@@ -46,6 +53,13 @@ std::optional<double> kneeFlexionForReach(const LegGeometry& leg, double r) {
     return std::nullopt;
   return std::acos(cosZeta);
 }
+
+/// Distance of the foot from the hip at knee flexion ζ.
+double reachAt(const LegGeometry& leg, double zeta) {
+  const double u = leg.upper, l = leg.lower;
+  return std::sqrt(std::max(0.0, u * u + l * l + 2.0 * u * l * std::cos(zeta)));
+}
+
 } // namespace
 
 struct WorkspaceView::Impl {
@@ -57,18 +71,32 @@ struct WorkspaceView::Impl {
 
   vtkNew<vtkRenderer> renderer;
   vtkNew<vtkImageData> field;
-  vtkNew<vtkContourFilter> bandContour;
+  vtkNew<vtkPolyData> bandEdges; // dashed circles |sin ζ| = threshold, over the rings
   std::array<vtkNew<vtkPolyData>, 2> paths;
   std::array<vtkNew<vtkPolyData>, 2> legLines;
+  vtkSmartPointer<vtkColorTransferFunction> kneeColours; // the ellipses' |sin ζ| colours
+  vtkSmartPointer<vtkTextActor> title, note, scaleLabel;
+  std::unique_ptr<detail::PlotAxes> axes;
+  std::unique_ptr<detail::ColourBar> bar;
+  std::unique_ptr<ResizeHook> resize;
   // The field, rings, paths, axes and labels are the same picture from frame to frame:
-  // drawn once, then restored from a snapshot; the legs and feet are overlays over it.
+  // drawn once, then restored from a snapshot; the legs, feet and ellipses are overlays.
   std::unique_ptr<detail::ViewportSnapshot> snapshot;
   std::array<std::unique_ptr<detail::WorldDisc>, 2> markers;
+  std::array<std::unique_ptr<detail::EllipseOverlay>, 2> ellipses;
 
   void build(const GaitModel& model);
   void buildField();
   void addRing(double radius);
+  void addScaleBar();
+  void fillPaths();
+  void updateBand();
+  void layout(int width, int height);
   void update();
+  std::pair<double, double> bandRadii() const {
+    const double zeta = std::asin(std::clamp(threshold, 0.0, 1.0));
+    return {reachAt(leg, zeta), reachAt(leg, std::numbers::pi - zeta)};
+  }
 };
 
 void WorkspaceView::Impl::build(const GaitModel& model) {
@@ -97,38 +125,25 @@ void WorkspaceView::Impl::build(const GaitModel& model) {
   fieldActor->InterpolateOn();
   renderer->AddActor(fieldActor);
 
-  bandContour->SetInputData(field);
-  bandContour->SetValue(0, threshold);
-  bandContour->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS,
-                                      "absSinKnee");
-  vtkNew<vtkPolyDataMapper> contourMapper;
-  contourMapper->SetInputConnection(bandContour->GetOutputPort());
-  contourMapper->ScalarVisibilityOff();
-  vtkNew<vtkActor> contourActor;
-  contourActor->SetMapper(contourMapper);
-  contourActor->SetPosition(0.0, 0.0, kContourZ);
-  contourActor->GetProperty()->SetColor(detail::kSingularColour[0], detail::kSingularColour[1],
-                                        detail::kSingularColour[2]);
-  contourActor->GetProperty()->SetLineWidth(1.0);
-  contourActor->GetProperty()->LightingOff();
-  renderer->AddActor(contourActor);
   addRing(leg.upper + leg.lower);
   addRing(std::abs(leg.upper - leg.lower));
+  // The band edges lie within a few millimetres of the rings at small thresholds: drawn
+  // dashed and above them, so both are seen at every threshold.
+  vtkNew<vtkPolyDataMapper> bandMapper;
+  bandMapper->SetInputData(bandEdges);
+  vtkNew<vtkActor> bandActor;
+  bandActor->SetMapper(bandMapper);
+  bandActor->SetPosition(0.0, 0.0, kBandZ);
+  bandActor->GetProperty()->SetColor(detail::kSingularColour[0], detail::kSingularColour[1],
+                                     detail::kSingularColour[2]);
+  bandActor->GetProperty()->SetLineWidth(2.5);
+  bandActor->GetProperty()->LightingOff();
+  renderer->AddActor(bandActor);
 
   for (Side side : detail::kSides) {
-    const auto s = static_cast<std::size_t>(side);
     const auto& rgb = detail::legColour(side);
-    vtkNew<vtkPoints> points;
-    vtkNew<vtkCellArray> line;
-    line->InsertNextCell(static_cast<vtkIdType>(frames.size()));
-    for (const FrameData& f : frames) {
-      const glm::dvec2 foot = detail::footRelativeToHipSagittal(f, side);
-      line->InsertCellPoint(points->InsertNextPoint(foot.x, foot.y, kPathZ));
-    }
-    paths[s]->SetPoints(points);
-    paths[s]->SetLines(line);
     vtkNew<vtkPolyDataMapper> pathMapper;
-    pathMapper->SetInputData(paths[s]);
+    pathMapper->SetInputData(paths[static_cast<std::size_t>(side)]);
     vtkNew<vtkActor> pathActor;
     pathActor->SetMapper(pathMapper);
     pathActor->GetProperty()->SetColor(rgb[0], rgb[1], rgb[2]);
@@ -136,25 +151,26 @@ void WorkspaceView::Impl::build(const GaitModel& model) {
     pathActor->GetProperty()->LightingOff();
     renderer->AddActor(pathActor);
   }
+  fillPaths();
+  addScaleBar();
 
-  auto bar = detail::makeScalarBar("|det J| (m\xc2\xb2)");
-  bar->SetLookupTable(colours);
-  renderer->AddActor2D(bar);
-  renderer->AddActor2D(detail::makeHorizontalAxis(-extent, -extent, extent,
-                                                  static_cast<int>(std::lround(4.0 * extent)) + 1,
-                                                  "forward of hip (m)"));
-  renderer->AddActor2D(detail::makeVerticalAxis(-extent, -extent, extent,
-                                                static_cast<int>(std::lround(4.0 * extent)) + 1,
-                                                "up from hip (m)"));
-  renderer->AddActor2D(detail::makeTitle("Foot workspace around the hip, |det J|"));
-  auto note = detail::makeSubtitle();
-  note->SetInput("rings: r = u+L (straight), |u-L| (folded): det J = 0");
+  bar = std::make_unique<detail::ColourBar>(renderer, colours, 0.0, top,
+                                            std::vector<double>{0.0, 0.5 * top, top},
+                                            "|det J| (m\xc2\xb2)");
+  axes = std::make_unique<detail::PlotAxes>(renderer);
+  axes->setTicks({-extent, extent, 0.25, "forward of hip (m)"},
+                 {-extent, extent, 0.25, "up from hip (m)"});
+  title = detail::makeTitle();
+  renderer->AddActor2D(title);
+  note = detail::makeText(11);
+  note->GetTextProperty()->SetVerticalJustificationToTop();
   renderer->AddActor2D(note);
-  detail::frameRectangleOnEveryRender(renderer, -extent, extent, -extent, extent, 0.23, 0.21, 0.15,
-                                      0.16);
+  resize = std::make_unique<ResizeHook>(renderer, [this](int w, int h) { layout(w, h); });
+  updateBand();
 
   snapshot = std::make_unique<detail::ViewportSnapshot>(renderer);
   snapshot->addStaticPropsSoFar();
+  kneeColours = detail::makeKneeColourMap(threshold);
   for (Side side : detail::kSides) {
     const auto s = static_cast<std::size_t>(side);
     const auto& rgb = detail::legColour(side);
@@ -171,10 +187,60 @@ void WorkspaceView::Impl::build(const GaitModel& model) {
     renderer->AddActor2D(legActor);
   }
   for (Side side : detail::kSides) {
-    auto& marker = markers[static_cast<std::size_t>(side)];
-    marker = std::make_unique<detail::WorldDisc>(kMarkerRadius);
-    renderer->AddActor2D(marker->actor());
+    const auto s = static_cast<std::size_t>(side);
+    ellipses[s] = std::make_unique<detail::EllipseOverlay>();
+    renderer->AddActor2D(ellipses[s]->actor());
+    markers[s] = std::make_unique<detail::WorldDisc>(kMarkerRadius);
+    renderer->AddActor2D(markers[s]->actor());
   }
+}
+
+void WorkspaceView::Impl::fillPaths() {
+  for (Side side : detail::kSides) {
+    const auto s = static_cast<std::size_t>(side);
+    vtkNew<vtkPoints> points;
+    vtkNew<vtkCellArray> line;
+    line->InsertNextCell(static_cast<vtkIdType>(frames.size()));
+    for (const FrameData& f : frames) {
+      const glm::dvec2 foot = detail::footRelativeToHipSagittal(f, side);
+      line->InsertCellPoint(points->InsertNextPoint(foot.x, foot.y, kPathZ));
+    }
+    paths[s]->SetPoints(points);
+    paths[s]->SetLines(line);
+    paths[s]->Modified();
+  }
+}
+
+void WorkspaceView::Impl::addScaleBar() {
+  // "1 m/s" at the ellipses' scale, in the map's lower right corner.
+  const double length = kEllipseMetresPerMetrePerSecond;
+  const double x1 = extent - 0.06, x0 = x1 - length, y = -extent + 0.08, tick = 0.025;
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> cells;
+  for (const auto& [a, b] : {std::pair{glm::dvec2(x0, y), glm::dvec2(x1, y)},
+                             std::pair{glm::dvec2(x0, y - tick), glm::dvec2(x0, y + tick)},
+                             std::pair{glm::dvec2(x1, y - tick), glm::dvec2(x1, y + tick)}}) {
+    const vtkIdType ids[2] = {points->InsertNextPoint(a.x, a.y, 0.0),
+                              points->InsertNextPoint(b.x, b.y, 0.0)};
+    cells->InsertNextCell(2, ids);
+  }
+  vtkNew<vtkPolyData> shape;
+  shape->SetPoints(points);
+  shape->SetLines(cells);
+  auto actor = detail::makeWorldOverlay(shape);
+  actor->GetProperty()->SetColor(detail::kTextColour[0], detail::kTextColour[1],
+                                 detail::kTextColour[2]);
+  actor->GetProperty()->SetLineWidth(2.0);
+  renderer->AddActor2D(actor);
+  scaleLabel = detail::makeText(10);
+  vtkNew<vtkCoordinate> anchor;
+  anchor->SetCoordinateSystemToWorld();
+  anchor->SetValue(0.5 * (x0 + x1), y + tick, 0.0);
+  scaleLabel->GetPositionCoordinate()->SetReferenceCoordinate(anchor);
+  scaleLabel->GetPositionCoordinate()->SetValue(0.0, 2.0);
+  scaleLabel->GetTextProperty()->SetJustificationToCentered();
+  scaleLabel->SetInput("1 m/s");
+  renderer->AddActor2D(scaleLabel);
 }
 
 void WorkspaceView::Impl::buildField() {
@@ -185,28 +251,22 @@ void WorkspaceView::Impl::buildField() {
   vtkNew<vtkDoubleArray> absDetJ;
   absDetJ->SetName("absDetJ");
   absDetJ->SetNumberOfTuples(static_cast<vtkIdType>(n) * n);
-  vtkNew<vtkDoubleArray> absSin; // 0 out of reach, so the band contour closes at the rims
-  absSin->SetName("absSinKnee");
-  absSin->SetNumberOfTuples(static_cast<vtkIdType>(n) * n);
   for (int j = 0; j < n; ++j)
     for (int i = 0; i < n; ++i) {
       const vtkIdType id = static_cast<vtkIdType>(j) * n + i;
       const double r = std::hypot(-extent + i * kSampleStep, -extent + j * kSampleStep);
       const auto zeta = kneeFlexionForReach(leg, r);
-      const double value = zeta ? std::abs(jacobianDeterminant(leg, *zeta))
-                                : std::numeric_limits<double>::quiet_NaN();
-      absDetJ->SetValue(id, value);
-      absSin->SetValue(id, zeta ? value / (leg.upper * leg.lower) : 0.0);
+      absDetJ->SetValue(id, zeta ? std::abs(jacobianDeterminant(leg, *zeta))
+                                 : std::numeric_limits<double>::quiet_NaN());
     }
   field->GetPointData()->SetScalars(absDetJ);
-  field->GetPointData()->AddArray(absSin);
 }
 
 void WorkspaceView::Impl::addRing(double radius) {
   vtkNew<vtkRegularPolygonSource> ring;
   ring->SetNumberOfSides(180);
   ring->SetRadius(std::max(radius, 0.004)); // u = L folds to a point: keep it visible
-  ring->SetCenter(0.0, 0.0, kContourZ + 0.05);
+  ring->SetCenter(0.0, 0.0, kRingZ);
   ring->GeneratePolygonOff();
   vtkNew<vtkPolyDataMapper> mapper;
   mapper->SetInputConnection(ring->GetOutputPort());
@@ -216,6 +276,67 @@ void WorkspaceView::Impl::addRing(double radius) {
   actor->GetProperty()->SetLineWidth(2.5);
   actor->GetProperty()->LightingOff();
   renderer->AddActor(actor);
+}
+
+void WorkspaceView::Impl::updateBand() {
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> dashes;
+  const auto [straight, folded] = bandRadii();
+  for (double radius : {straight, folded}) {
+    for (int d = 0; d < kBandDashes; ++d) {
+      constexpr int kSteps = 4;
+      dashes->InsertNextCell(kSteps + 1);
+      for (int k = 0; k <= kSteps; ++k) {
+        const double angle = 2.0 * std::numbers::pi * (d + 0.5 * k / kSteps) / kBandDashes;
+        dashes->InsertCellPoint(
+            points->InsertNextPoint(radius * std::cos(angle), radius * std::sin(angle), 0.0));
+      }
+    }
+  }
+  bandEdges->SetPoints(points);
+  bandEdges->SetLines(dashes);
+  bandEdges->Modified();
+  if (snapshot)
+    snapshot->invalidate();
+  if (resize)
+    resize->invalidate(); // the note names the threshold
+}
+
+void WorkspaceView::Impl::layout(int width, int height) {
+  using namespace detail;
+  const int titleFont = scaledFontSize(kTitleFont, kTitleFloor, height);
+  const int noteFont = scaledFontSize(kNoteFont, kNoteFloor, height);
+  const int labelFont = scaledFontSize(kLabelFont, kLabelFloor, height);
+  const int textWidth = width - 2 * kPadPixels;
+  title->GetTextProperty()->SetFontSize(titleFont);
+  const int titleHeight = fitText(
+      title, {"Foot workspace around the hip, |det J|", "Foot workspace, |det J|", "Workspace"},
+      textWidth);
+  placeText(title, kPadPixels, height - kPadPixels);
+  note->GetTextProperty()->SetFontSize(noteFont);
+  char longNote[200], shortNote[120], shortest[80];
+  std::snprintf(longNote, sizeof longNote,
+                "red rings: det J = 0 (r = u + L straight, |u \xe2\x88\x92 L| folded)\n"
+                "orange dashes: band |sin \xce\xb6| < %.3g; ellipses: foot velocity at 1 rad/s",
+                threshold);
+  std::snprintf(shortNote, sizeof shortNote,
+                "red: det J = 0 (straight, folded)\norange: |sin \xce\xb6| < %.3g; "
+                "ellipse: foot velocity",
+                threshold);
+  std::snprintf(shortest, sizeof shortest, "red: det J = 0; orange: |sin \xce\xb6| < %.3g",
+                threshold);
+  const int noteHeight = fitText(note, {longNote, shortNote, shortest}, textWidth);
+  placeText(note, kPadPixels, height - kPadPixels - titleHeight - 2);
+  scaleLabel->GetTextProperty()->SetFontSize(labelFont);
+  const PlotAxes::Margins margins = axes->layout(labelFont, noteFont);
+  const int barWidth = bar->layout(labelFont);
+  const int top = kPadPixels + titleHeight + 2 + noteHeight + kPadPixels;
+  const int right = kPadPixels + barWidth + kPadPixels;
+  const double perPixel = frameRectangle(renderer, -extent, extent, -extent, extent, width, height,
+                                         kPadPixels + margins.left, right + margins.right,
+                                         kPadPixels + margins.bottom, top + margins.top);
+  axes->setWorldPerPixel(perPixel);
+  bar->place(width - kPadPixels, kPadPixels + margins.bottom, height - top);
 }
 
 void WorkspaceView::Impl::update() {
@@ -235,6 +356,11 @@ void WorkspaceView::Impl::update() {
     const bool singular = detail::isSingular(frame, side, threshold);
     markers[s]->place(foot, singular ? 1.6 : 1.0,
                       singular ? detail::kSingularColour : detail::legColour(side));
+    const LegFrame& l = frame.leg(side);
+    detail::Rgb colour;
+    kneeColours->GetColor(l.absSinKnee, colour.data());
+    ellipses[s]->place(detail::ellipseAt({foot.x, foot.y, 0.0}, {1.0, 0.0, 0.0}, {0.0, 1.0, 0.0},
+                                         leg.upper, leg.lower, l, colour));
   }
 }
 
@@ -251,6 +377,15 @@ vtkRenderer* WorkspaceView::renderer() const {
   return impl_->renderer;
 }
 
+void WorkspaceView::setFrames(std::span<const FrameData> frames) {
+  Impl& d = *impl_;
+  d.frames = frames;
+  d.fillPaths();
+  d.snapshot->invalidate();
+  d.current = detail::clampFrame(d.current, frames.size());
+  d.update();
+}
+
 void WorkspaceView::setFrame(int index) {
   impl_->current = detail::clampFrame(index, impl_->frames.size());
   impl_->update();
@@ -261,10 +396,11 @@ int WorkspaceView::frame() const {
 }
 
 void WorkspaceView::setSingularThreshold(double threshold) {
-  impl_->threshold = threshold;
-  impl_->bandContour->SetValue(0, threshold);
-  impl_->snapshot->invalidate();
-  impl_->update();
+  Impl& d = *impl_;
+  d.threshold = threshold;
+  detail::updateKneeColourMap(d.kneeColours, threshold);
+  d.updateBand();
+  d.update();
 }
 
 bool WorkspaceView::fieldCovers(double x, double y) const {
@@ -288,6 +424,23 @@ glm::dvec2 WorkspaceView::currentFootPosition(Side side) const {
 
 std::pair<double, double> WorkspaceView::ringRadii() const {
   return {std::abs(impl_->leg.upper - impl_->leg.lower), impl_->leg.upper + impl_->leg.lower};
+}
+
+std::pair<double, double> WorkspaceView::bandEdgeRadii() const {
+  return impl_->bandRadii();
+}
+
+DrawnEllipse WorkspaceView::velocityEllipse(Side side) const {
+  return impl_->ellipses[static_cast<std::size_t>(side)]->drawn();
+}
+
+std::vector<vtkTextActor*> WorkspaceView::textActors() const {
+  std::vector<vtkTextActor*> all = impl_->axes->textActors();
+  for (vtkTextActor* text : impl_->bar->textActors())
+    all.push_back(text);
+  for (vtkTextActor* text : {impl_->title.Get(), impl_->note.Get(), impl_->scaleLabel.Get()})
+    all.push_back(text);
+  return all;
 }
 
 } // namespace gaitscope::views

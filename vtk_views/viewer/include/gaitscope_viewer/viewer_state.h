@@ -58,16 +58,28 @@ enum class KeyResult {
 /// them whenever walkRevision() changes.
 class ViewerState {
 public:
-  /// Runs the configured walk of `model`. Throws ReachLostError like simulateWalk.
-  explicit ViewerState(const GaitModel& model);
+  /// Runs the configured walk of `model`; an endless one then walks on as it plays (a
+  /// moving window of the last WalkTimeline::kWindowCycles cycles is kept). Throws
+  /// ReachLostError like simulateWalk.
+  explicit ViewerState(const GaitModel& model,
+                       WalkLength length = WalkLength::ConfiguredCycles);
   ~ViewerState();
 
   // --- the walk ---------------------------------------------------------------------------
   const GaitModel& model() const;
   std::span<const FrameData> frames() const;
   int frameCount() const;
-  /// Increases whenever frames() is replaced (reversal, walking on, parameter change).
+  /// True when the walk goes on for ever (frames() is then a moving window).
+  bool endless() const;
+  /// Frame number (FrameData::frame) of frames()[0].
+  int firstFrameNumber() const;
+  /// The time slider's caption: what the frames on the slider are.
+  std::string timeRangeText() const;
+  /// Increases whenever frames() is replaced or moved (reversal, walking on, an endless
+  /// walk growing, a parameter change): views must take the new frames.
   std::uint64_t walkRevision() const { return revision_; }
+  /// Increases when the model changes (a parameter edit): views must be rebuilt.
+  std::uint64_t modelRevision() const { return modelRevision_; }
 
   // --- time -------------------------------------------------------------------------------
   int frame() const { return frame_; }
@@ -82,8 +94,10 @@ public:
   double speed() const { return speed_; }
   void faster(); ///< doubles the speed, up to 8×
   void slower(); ///< halves the speed, down to 1/16×
-  /// Advances playback by `seconds` of wall time; true when the frame changed. At the last
-  /// frame playback pauses (arrows walk on, space replays).
+  /// Advances playback by `seconds` of wall time; true when the frame changed. An endless
+  /// walk grows ahead of playback (and drops its oldest frames: frame() keeps pointing at the
+  /// same frame); the configured walk pauses at its last frame (arrows walk on, space
+  /// replays).
   bool tick(double seconds);
   void stepForward(); ///< '.': one frame on (pauses first)
   void stepBack();    ///< ',': one frame back (pauses first)
@@ -148,8 +162,11 @@ public:
 
 private:
   void replaceWalk();
+  /// Endless: grows the walk so that it reaches past `index`; returns the frames dropped.
+  int growPast(int index);
   std::unique_ptr<WalkTimeline> timeline_;
   std::uint64_t revision_ = 0;
+  std::uint64_t modelRevision_ = 0;
   int frame_ = 0;
   bool playing_ = true;
   double speed_ = 1.0;

@@ -9,30 +9,57 @@
 
 #include "gaitscope/frame.h"
 #include "gaitscope/parameters.h"
+#include "gaitscope/walk.h"
 #include "gaitscope_views/frame_choice.h"
 
 namespace gaitscope::views {
 
+/// How long the viewer's walk is.
+enum class WalkLength {
+  ConfiguredCycles, ///< the configured walk (`cycles`), then it stops
+  Endless,          ///< walks on for ever; only a moving window of the last cycles is kept
+};
+
 /// The walk on display: starts as the configured walk (simulateWalk) and grows when the
-/// viewer asks for a reversal or for more walking. A reversal is re-simulated: a fresh
-/// WalkSimulator (endless) replays the recorded reverse requests up to the frame where the
-/// new request is made, so every frame up to that one is kept exactly and only the future
-/// changes. The core takes a reverse request at the next double stance (end of State 3 or 6),
-/// then stops (State 0), turns 180° in place and walks the other way.
+/// viewer asks for a reversal or for more walking. A reversal is re-simulated: a copy of
+/// the simulator at the first kept frame replays the recorded reverse requests up to the
+/// frame where the new request is made, so every frame up to that one is kept exactly and
+/// only the future changes. The core takes a reverse request at the next double stance (end
+/// of State 3 or 6), then stops (State 0), turns 180° in place and walks the other way.
+///
+/// An endless timeline grows a cycle at a time as playback nears its end (extendPast) and
+/// drops its oldest frames beyond kWindowCycles cycles, so its memory stays bounded however
+/// long it walks. Indices are into frames() (the window); FrameData::frame stays the frame
+/// number since the start.
 class WalkTimeline {
 public:
   /// Hard cap on the frames kept, so repeated "walk on" requests cannot exhaust memory.
   static constexpr int kMaxFrames = 200000;
+  /// Cycles an endless timeline keeps (its window); older frames are dropped.
+  static constexpr int kWindowCycles = 10;
 
   /// Runs the configured walk. Throws ReachLostError like simulateWalk.
-  explicit WalkTimeline(const GaitModel& model);
+  explicit WalkTimeline(const GaitModel& model,
+                        WalkLength length = WalkLength::ConfiguredCycles);
 
   const GaitModel& model() const { return model_; }
+  WalkLength length() const { return length_; }
+  bool endless() const { return length_ == WalkLength::Endless; }
   std::span<const FrameData> frames() const { return frames_; }
   int frameCount() const { return static_cast<int>(frames_.size()); }
   int lastFrame() const { return frameCount() - 1; }
+  /// Frame number (FrameData::frame) of frames()[0]: 0 until an endless walk drops frames.
+  int firstFrameNumber() const { return frames_.front().frame; }
+  /// The most frames an endless timeline keeps (kWindowCycles cycles).
+  int windowCapacity() const;
   /// Frames (indices) after which a reverse request was given to the simulator, sorted.
   const std::vector<int>& reverseRequests() const { return requests_; }
+
+  /// Endless: appends whole cycles until the walk reaches past index `frame` by at least a
+  /// cycle, then drops the oldest frames beyond the window. Returns how many frames were
+  /// dropped from the front: every index moves down by that many. The configured walk
+  /// never grows here (returns 0). Throws ReachLostError (the timeline is then unchanged).
+  int extendPast(int frame);
 
   /// The direction (+1 toward +x, −1 toward −x) the figure walks in at `frame`, or, during a
   /// stop or turn (State 0), the direction it will walk in once it starts again. Requests
@@ -63,12 +90,21 @@ public:
 
 private:
   /// Frames 0..keepThrough stay; then the simulator runs with `requests` until every request
-  /// has turned the figure and at least one configured walk's worth of cycles follows.
+  /// has turned the figure and at least one configured walk's worth of cycles follows (an
+  /// endless walk: one cycle; extendPast adds more).
   void resimulate(int keepThrough, const std::vector<int>& requests);
   /// First frame s in (after, through] where a stop begins (State 0 right after walking).
   std::optional<int> reversalStartAfter(int after, int through) const;
+  /// Endless: drops the frames beyond the window from the front; returns how many.
+  int dropOldest();
 
   GaitModel model_;
+  WalkLength length_;
+  /// The simulator at frames_[0], before the requests made at index 0: re-simulation starts
+  /// from a copy of it.
+  WalkSimulator base_;
+  /// The simulator at frames_.back(), every request applied: an endless walk grows from it.
+  WalkSimulator live_;
   std::vector<FrameData> frames_;
   std::vector<int> requests_;
 };

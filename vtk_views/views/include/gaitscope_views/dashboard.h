@@ -2,17 +2,23 @@
 /// @file dashboard.h
 /// All four views in one window: skeleton (side view) and gait chart on top, the det J field
 /// and the workspace map below, a header with frame/time/state, and a live per-leg readout
-/// of |det J|, |sin ζ|, the condition number and the IK branch.
+/// of |det J|, |sin ζ|, the singular values σmin, σmax, their ratio (the condition number)
+/// and the IK branch. Text sizes follow the window (gaitscope_views/text_layout.h).
 
 #include <memory>
 #include <span>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "gaitscope/frame.h"
 #include "gaitscope/parameters.h"
 #include "gaitscope_views/view_options.h"
 
+class vtkActor2D;
 class vtkRenderWindow;
+class vtkRenderer;
+class vtkTextActor;
 
 namespace gaitscope::views {
 
@@ -35,6 +41,9 @@ public:
 
   /// Moves every view to frame `index` (clamped) and refreshes the readouts.
   void setFrame(int index);
+  /// Takes a new walk (same model), which must outlive the dashboard: the viewer's walk
+  /// grew, moved its window or turned. Keeps the current index, clamped.
+  void setFrames(std::span<const FrameData> frames);
   int frame() const;
   /// Changes the singular threshold of every view and readout.
   void setSingularThreshold(double threshold);
@@ -47,8 +56,12 @@ public:
 
   /// The header line (frame, time, state, cycle) as drawn.
   std::string headerText() const;
-  /// The per-leg readout as drawn (one line per leg).
+  /// The per-leg readout as drawn.
   std::string readoutText() const;
+  /// Every vtkTextActor of the dashboard, and the atlas-text props with their renderers
+  /// (header, readout blocks, skeleton status), for layout tests.
+  std::vector<vtkTextActor*> textActors() const;
+  std::vector<std::pair<vtkActor2D*, vtkRenderer*>> atlasTextActors() const;
 
 private:
   struct Impl;

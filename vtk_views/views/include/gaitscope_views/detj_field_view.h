@@ -13,6 +13,7 @@
 #include "gaitscope/parameters.h"
 
 class vtkRenderer;
+class vtkTextActor;
 
 namespace gaitscope::views {
 
@@ -33,6 +34,9 @@ public:
   DetJFieldView& operator=(const DetJFieldView&) = delete;
 
   vtkRenderer* renderer() const;
+  /// Takes a new walk (same model) in place of the frames it holds, which must outlive it
+  /// (the viewer's walk grew, moved or turned); keeps the current index, clamped.
+  void setFrames(std::span<const FrameData> frames);
   void setFrame(int index);
   int frame() const;
   void setSingularThreshold(double threshold);
@@ -50,6 +54,9 @@ public:
   glm::dvec2 currentPointDeg(Side side) const;
   /// ζ (degrees) of every point on the band's contour lines (|sin ζ| = threshold).
   std::vector<double> bandContourZetaDeg() const;
+
+  /// Every text actor the view draws (titles, notes, axes, legends), for layout tests.
+  std::vector<vtkTextActor*> textActors() const;
 
 private:
   struct Impl;

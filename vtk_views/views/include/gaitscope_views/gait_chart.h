@@ -1,8 +1,10 @@
 #pragma once
 /// @file gait_chart.h
 /// θ and ζ of both legs over one gait cycle (x: 0–100 % of States 1–6, y: degrees), with
-/// the state boundaries, the intervals in which each knee is singular shaded, and a cursor.
+/// the state boundaries, the intervals in which each knee is singular shaded, a cursor, and
+/// the legend outside the plot at its right.
 
+#include <array>
 #include <memory>
 #include <optional>
 #include <span>
@@ -12,6 +14,7 @@
 #include "gaitscope/parameters.h"
 
 class vtkRenderer;
+class vtkTextActor;
 
 namespace gaitscope::views {
 
@@ -33,6 +36,9 @@ public:
   GaitChart& operator=(const GaitChart&) = delete;
 
   vtkRenderer* renderer() const;
+  /// Takes a new walk (same model) in place of the frames it holds, which must outlive it
+  /// (the viewer's walk grew, moved or turned); keeps the current index, clamped.
+  void setFrames(std::span<const FrameData> frames);
   void setFrame(int index);
   int frame() const;
   void setSingularThreshold(double threshold);
@@ -49,6 +55,13 @@ public:
   std::vector<PercentInterval> shadedIntervals(Side side) const;
   /// The fixed y range of the chart, degrees.
   std::pair<double, double> angleRangeDeg() const;
+  /// The plot area and the legend box as last painted: {left, right, bottom, top},
+  /// viewport pixels (zeros before the first render).
+  std::array<double, 4> plotAreaPixels() const;
+  std::array<double, 4> legendAreaPixels() const;
+
+  /// Every text actor the view draws (titles, notes, axes, legends), for layout tests.
+  std::vector<vtkTextActor*> textActors() const;
 
 private:
   struct Impl;

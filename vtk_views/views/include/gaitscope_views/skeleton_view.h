@@ -1,7 +1,8 @@
 #pragma once
 /// @file skeleton_view.h
 /// Side view of the walking figure: joints as sphere glyphs coloured by the knee's |sin ζ|,
-/// bones as tubes, torso box and head, ground line with step marks, foot trails.
+/// bones as tubes, torso box and head, ground line with step marks, foot trails, and each
+/// foot's velocity ellipse (velocity_ellipse.h) with a "1 m/s" scale bar.
 
 #include <memory>
 #include <span>
@@ -9,9 +10,12 @@
 
 #include "gaitscope/frame.h"
 #include "gaitscope/parameters.h"
+#include "gaitscope_views/velocity_ellipse.h"
 #include "gaitscope_views/view_options.h"
 
+class vtkActor2D;
 class vtkRenderer;
+class vtkTextActor;
 
 namespace gaitscope::views {
 
@@ -29,6 +33,9 @@ public:
 
   /// The renderer holding every actor of this view (put it in any window/viewport).
   vtkRenderer* renderer() const;
+  /// Takes a new walk (same model) in place of the frames it holds, which must outlive it
+  /// (the viewer's walk grew, moved or turned); keeps the current index, clamped.
+  void setFrames(std::span<const FrameData> frames);
 
   /// Shows frame `index` (0-based position in `frames`); clamped to the valid range.
   void setFrame(int index);
@@ -52,6 +59,15 @@ public:
   bool legHighlighted(Side side) const;
   /// Points in the foot trail of `side` (current frame + 1 when trails are on, else 0).
   int footTrailPointCount(Side side) const;
+  /// The foot velocity ellipse of `side` as drawn (world coordinates, metres).
+  DrawnEllipse velocityEllipse(Side side) const;
+  /// Length of the "1 m/s" scale bar in pixels at the last render (-1 before one).
+  double scaleBarPixels() const;
+  /// The status line's prop (atlas text), for layout tests.
+  vtkActor2D* statusActor() const;
+
+  /// Every text actor the view draws (titles, notes, axes, legends), for layout tests.
+  std::vector<vtkTextActor*> textActors() const;
 
 private:
   struct Impl;

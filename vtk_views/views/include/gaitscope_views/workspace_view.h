@@ -3,17 +3,21 @@
 /// Where the foot can reach around the hip, coloured by |det J|: the singular rings at
 /// r = u + L (leg straight) and r = |u − L| (leg folded) are where |det J| falls to 0.
 /// Both feet's paths (relative to their hips, in the walker's sagittal plane) are drawn over
-/// it with the current legs and feet.
+/// it with the current legs, feet and foot velocity ellipses; the band edges
+/// |sin ζ| = threshold are dashed over the rings.
 
 #include <memory>
 #include <span>
+#include <vector>
 
 #include <glm/vec2.hpp>
 
 #include "gaitscope/frame.h"
 #include "gaitscope/parameters.h"
+#include "gaitscope_views/velocity_ellipse.h"
 
 class vtkRenderer;
+class vtkTextActor;
 
 namespace gaitscope::views {
 
@@ -29,6 +33,9 @@ public:
   WorkspaceView& operator=(const WorkspaceView&) = delete;
 
   vtkRenderer* renderer() const;
+  /// Takes a new walk (same model) in place of the frames it holds, which must outlive it
+  /// (the viewer's walk grew, moved or turned); keeps the current index, clamped.
+  void setFrames(std::span<const FrameData> frames);
   void setFrame(int index);
   int frame() const;
   void setSingularThreshold(double threshold);
@@ -44,6 +51,14 @@ public:
   glm::dvec2 currentFootPosition(Side side) const;
   /// Radii of the drawn singular rings, metres: {|u − L|, u + L}.
   std::pair<double, double> ringRadii() const;
+  /// Radii of the drawn band edges |sin ζ| = threshold, metres: {near the straight leg
+  /// (just inside u + L), near the folded leg (just outside |u − L|)}.
+  std::pair<double, double> bandEdgeRadii() const;
+  /// The foot velocity ellipse of `side` as drawn (x forward, y up from its hip, metres).
+  DrawnEllipse velocityEllipse(Side side) const;
+
+  /// Every text actor the view draws (titles, notes, axes, legends), for layout tests.
+  std::vector<vtkTextActor*> textActors() const;
 
 private:
   struct Impl;

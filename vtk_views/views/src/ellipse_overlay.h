@@ -1,0 +1,34 @@
+#pragma once
+// One foot velocity ellipse (gaitscope_views/velocity_ellipse.h) as a world-coordinate
+// overlay: its outline and its two semi-axes, moved and recoloured per frame.
+
+#include <vtkSmartPointer.h>
+
+#include "gaitscope_views/velocity_ellipse.h"
+#include "view_support.h"
+
+class vtkActor2D;
+class vtkPolyData;
+
+namespace gaitscope::views::detail {
+
+class EllipseOverlay {
+public:
+  EllipseOverlay();
+  vtkActor2D* actor() const { return actor_; }
+  /// Outline centre + major·cos φ + minor·sin φ, and both axes through the centre.
+  void place(const DrawnEllipse& ellipse);
+  const DrawnEllipse& drawn() const { return drawn_; }
+
+private:
+  DrawnEllipse drawn_;
+  vtkSmartPointer<vtkPolyData> shape_;
+  vtkSmartPointer<vtkActor2D> actor_;
+};
+
+/// The drawn ellipse of one leg at a frame: `foot` and the sagittal directions `forward`
+/// and `up` in world coordinates, and the colour for its |sin ζ|.
+DrawnEllipse ellipseAt(const glm::dvec3& foot, const glm::dvec3& forward, const glm::dvec3& up,
+                       double upperLeg, double lowerLeg, const LegFrame& leg, const Rgb& colour);
+
+} // namespace gaitscope::views::detail
