@@ -5,6 +5,9 @@ gaitscope_gtest(viewer_endless_test SOURCES viewer_endless_test.cpp LIBS gaitsco
 gaitscope_gtest(viewer_window_test SOURCES viewer_window_test.cpp
                 LIBS gaitscope_viewer gaitscope_test_images)
 vtk_module_autoinit(TARGETS viewer_window_test MODULES ${VTK_LIBRARIES})
+gaitscope_gtest(viewer_window_endless_test SOURCES viewer_window_endless_test.cpp
+                LIBS gaitscope_viewer)
+vtk_module_autoinit(TARGETS viewer_window_endless_test MODULES ${VTK_LIBRARIES})
 gaitscope_gtest(viewer_cli_test SOURCES viewer_cli_test.cpp LIBS gaitscope_views)
 add_dependencies(viewer_cli_test gaitscope)
 vtk_module_autoinit(TARGETS viewer_cli_test MODULES ${VTK_LIBRARIES})

@@ -9,3 +9,7 @@ vtk_module_autoinit(TARGETS views_pipeline_test views_image_test views_render_cl
 gaitscope_gtest(views_text_test SOURCES views_text_test.cpp LIBS gaitscope_views)
 target_include_directories(views_text_test PRIVATE ${PROJECT_SOURCE_DIR}/vtk_views/views/src)
 vtk_module_autoinit(TARGETS views_text_test MODULES ${VTK_LIBRARIES})
+gaitscope_gtest(views_layout_test SOURCES views_layout_test.cpp LIBS gaitscope_views)
+vtk_module_autoinit(TARGETS views_layout_test MODULES ${VTK_LIBRARIES})
+gaitscope_gtest(views_ellipse_test SOURCES views_ellipse_test.cpp LIBS gaitscope_views)
+vtk_module_autoinit(TARGETS views_ellipse_test MODULES ${VTK_LIBRARIES})

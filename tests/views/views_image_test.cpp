@@ -41,6 +41,9 @@ const ImageCase kCases[] = {
     {"WorkspaceMap", ViewKind::Workspace, DisplayMode::Full, 55.0, 400, 300},
     {"DashboardFull", ViewKind::Dashboard, DisplayMode::Full, 55.0, 960, 540},
     {"DashboardLegs", ViewKind::Dashboard, DisplayMode::Legs, 8.0, 960, 540},
+    // Legible at every size: the smallest and a large window (fonts follow the height).
+    {"DashboardSmall", ViewKind::Dashboard, DisplayMode::Full, 55.0, 640, 400},
+    {"DashboardLarge", ViewKind::Dashboard, DisplayMode::Full, 55.0, 1920, 1080},
 };
 
 // Test listings show the case name, not the struct's bytes.
@@ -100,7 +103,8 @@ TEST_P(ViewImageAnimated, MatchesBaselineFromTheSnapshot) {
   EXPECT_TRUE(matchesBaseline(scene.capture(), c.name));
 }
 
-const ImageCase kSnapshotCases[] = {kCases[3], kCases[4], kCases[5], kCases[6], kCases[7]};
+const ImageCase kSnapshotCases[] = {kCases[3], kCases[4], kCases[5], kCases[6], kCases[7],
+                                    kCases[8]};
 INSTANTIATE_TEST_SUITE_P(Views, ViewImageAnimated, ::testing::ValuesIn(kSnapshotCases),
                          [](const ::testing::TestParamInfo<ImageCase>& info) {
                            return std::string(info.param.name);
