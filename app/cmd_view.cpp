@@ -10,9 +10,9 @@
 
 #include "commands.h"
 #include "gaitscope/walk.h"
-#include "gaitscope_views/offscreen.h"
 #include "gaitscope_viewer/viewer_state.h"
 #include "gaitscope_viewer/viewer_window.h"
+#include "gaitscope_views/offscreen.h"
 
 namespace gaitscope::app {
 namespace {
@@ -86,8 +86,8 @@ void runView(const ViewOptions& options) {
   views::ViewerWindow window(*state, windowOptions);
   if (bounded)
     std::cout << "gaitscope view: " << model.parameters().cycles
-              << (model.parameters().cycles == 1 ? " cycle, " : " cycles, ")
-              << state->frameCount() << " frames";
+              << (model.parameters().cycles == 1 ? " cycle, " : " cycles, ") << state->frameCount()
+              << " frames";
   else
     std::cout << "gaitscope view: walking on until you quit (the last "
               << views::WalkTimeline::kWindowCycles

@@ -115,8 +115,7 @@ double jacobianConditionNumber(const LegGeometry& leg, const LegAngles& q) {
 FootVelocityEllipse footVelocityEllipse(const LegGeometry& leg, const LegAngles& q) {
   const LegTrig trig(q);
   const LegFrame frame = detail::describeLeg(leg, q, trig, 0.0);
-  const glm::dvec2 major =
-      majorAxisOf(jacobian(leg, trig), frame.sigmaMax * frame.sigmaMax);
+  const glm::dvec2 major = majorAxisOf(jacobian(leg, trig), frame.sigmaMax * frame.sigmaMax);
   return {frame.sigmaMin, frame.sigmaMax, major, {-major.y, major.x}};
 }
 

@@ -69,9 +69,9 @@ TEST(ExportTables, CsvHasTheSimulateColumnsAndAgreesWithTheFrameFieldData) {
   EXPECT_EQ(splitLines(text).at(0), csvHeader());
   const Table csv = parseCsv(text);
   ASSERT_EQ(csv.rows.size(), walk.frames.size());
-  const char* shared[] = {"frame",      "state",       "cycle_percent", "theta_r_deg",
-                          "zeta_r_deg", "theta_l_deg", "zeta_l_deg",    "detj_r",
-                          "detj_l",     "singular_r",  "singular_l",  "sigma_min_r",
+  const char* shared[] = {"frame",       "state",       "cycle_percent", "theta_r_deg",
+                          "zeta_r_deg",  "theta_l_deg", "zeta_l_deg",    "detj_r",
+                          "detj_l",      "singular_r",  "singular_l",    "sigma_min_r",
                           "sigma_max_r", "sigma_min_l", "sigma_max_l"};
   for (std::size_t i = 0; i < csv.rows.size(); ++i) {
     SCOPED_TRACE("row " + std::to_string(i));

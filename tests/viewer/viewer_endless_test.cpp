@@ -92,8 +92,8 @@ TEST(EndlessViewer, AReversalAfterTheWindowMovedKeepsThePastAndTurns) {
   EXPECT_GT(state.walkRevision(), revision);
   EXPECT_TRUE(state.reversalPending());
   for (int i = 0; i <= at; ++i)
-    ASSERT_TRUE(sameFrame(state.frames()[static_cast<std::size_t>(i)],
-                          before[static_cast<std::size_t>(i)]))
+    ASSERT_TRUE(
+        sameFrame(state.frames()[static_cast<std::size_t>(i)], before[static_cast<std::size_t>(i)]))
         << "the past changed at index " << i;
   // Play on through the stop and the turn: the figure walks toward −x, for as long as we
   // play, with consecutive frame numbers and a bounded window.

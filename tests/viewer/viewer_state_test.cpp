@@ -345,9 +345,9 @@ TEST(ViewerState, InspectorReportsTheSelectedLegAndFieldPoints) {
   // The foot velocity ellipse's semi-axes and their ratio, the condition number.
   EXPECT_NE(text.find(fixed("\xcf\x83min = %.4f", right.sigmaMin)), std::string::npos) << text;
   EXPECT_NE(text.find(fixed("\xcf\x83max = %.3f", right.sigmaMax)), std::string::npos) << text;
-  EXPECT_NE(text.find(fixed("\xcf\x83max/\xcf\x83min = cond J = %.1f",
-                            right.sigmaMax / right.sigmaMin)),
-            std::string::npos)
+  EXPECT_NE(
+      text.find(fixed("\xcf\x83max/\xcf\x83min = cond J = %.1f", right.sigmaMax / right.sigmaMin)),
+      std::string::npos)
       << text;
 
   // det J field point: u·L·sin ζ, here with ζ = 3° inside the 0.1 band (sin 3° ≈ 0.052).
@@ -355,7 +355,7 @@ TEST(ViewerState, InspectorReportsTheSelectedLegAndFieldPoints) {
   state.selectDetJPoint(10.0, 3.0);
   text = state.inspectorText();
   EXPECT_NE(text.find(fixed("det J = u\xc2\xb7L\xc2\xb7sin \xce\xb6 = %.4f",
-                             u * lower * std::sin(3.0 / kDegPerRad))),
+                            u * lower * std::sin(3.0 / kDegPerRad))),
             std::string::npos)
       << text;
   EXPECT_NE(text.find("inside the singular band"), std::string::npos);

@@ -12,12 +12,12 @@
 #include <vtkRenderWindowInteractor.h>
 
 #include "gaitscope/walk.h"
+#include "gaitscope_viewer/viewer_window.h"
 #include "gaitscope_views/dashboard.h"
 #include "gaitscope_views/offscreen.h"
 #include "gaitscope_views/skeleton_view.h"
 #include "gaitscope_views/velocity_ellipse.h"
 #include "gaitscope_views/workspace_view.h"
-#include "gaitscope_viewer/viewer_window.h"
 
 namespace gaitscope::testing {
 namespace {
@@ -55,11 +55,11 @@ protected:
       for (const views::DrawnEllipse& drawn :
            {window_->dashboard().skeleton().velocityEllipse(side),
             window_->dashboard().workspace().velocityEllipse(side)}) {
-        EXPECT_NEAR(glm::length(drawn.major),
-                    views::kEllipseMetresPerMetrePerSecond * leg.sigmaMax, 1e-12)
+        EXPECT_NEAR(glm::length(drawn.major), views::kEllipseMetresPerMetrePerSecond * leg.sigmaMax,
+                    1e-12)
             << "frame " << frame.frame;
-        EXPECT_NEAR(glm::length(drawn.minor),
-                    views::kEllipseMetresPerMetrePerSecond * leg.sigmaMin, 1e-12)
+        EXPECT_NEAR(glm::length(drawn.minor), views::kEllipseMetresPerMetrePerSecond * leg.sigmaMin,
+                    1e-12)
             << "frame " << frame.frame;
       }
     }

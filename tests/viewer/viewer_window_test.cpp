@@ -19,12 +19,12 @@
 
 #include "gaitscope/kinematics.h"
 #include "gaitscope/walk.h"
+#include "gaitscope_viewer/viewer_window.h"
 #include "gaitscope_views/dashboard.h"
 #include "gaitscope_views/detj_field_view.h"
 #include "gaitscope_views/gait_chart.h"
 #include "gaitscope_views/offscreen.h"
 #include "gaitscope_views/skeleton_view.h"
-#include "gaitscope_viewer/viewer_window.h"
 #include "gaitscope_views/workspace_view.h"
 #include "image_compare.h"
 

@@ -49,8 +49,8 @@ void expectAxis(const glm::dvec3& drawn, const glm::dvec3& expected, const char*
 /// walker's sagittal plane (forward by the heading, up), centred on the foot.
 views::DrawnEllipse expectedInWorld(const GaitModel& model, const FrameData& frame, Side side) {
   const LegFrame& leg = frame.leg(side);
-  const FootVelocityEllipse svd = footVelocityEllipse({model.upperLeg(), model.lowerLeg()},
-                                                      {leg.hipAngle, leg.kneeFlexion});
+  const FootVelocityEllipse svd =
+      footVelocityEllipse({model.upperLeg(), model.lowerLeg()}, {leg.hipAngle, leg.kneeFlexion});
   const glm::dvec3 forward{std::cos(frame.heading), 0.0, -std::sin(frame.heading)};
   const glm::dvec3 up{0.0, 1.0, 0.0};
   views::DrawnEllipse e;
@@ -180,7 +180,8 @@ TEST(VelocityEllipse, ScaleBarIsOneMetrePerSecondAtTheEllipsesScale) {
   const double metresPerPixel = 2.0 * renderer->GetActiveCamera()->GetParallelScale() / 300.0;
   EXPECT_NEAR(scene.skeleton()->scaleBarPixels(), kScale / metresPerPixel, 1e-9);
   // Zoomed (the viewer's wheel): the bar follows on the next render.
-  renderer->GetActiveCamera()->SetParallelScale(0.5 * renderer->GetActiveCamera()->GetParallelScale());
+  renderer->GetActiveCamera()->SetParallelScale(0.5 *
+                                                renderer->GetActiveCamera()->GetParallelScale());
   scene.capture();
   EXPECT_NEAR(scene.skeleton()->scaleBarPixels(), 2.0 * kScale / metresPerPixel, 1e-9);
 }
@@ -213,8 +214,8 @@ TEST(WorkspaceBand, EdgesAreSeenOverTheRingsAtEveryThreshold) {
     const auto image = scene.capture();
     vtkRenderer* renderer = scene.workspace()->renderer();
     const auto [straight, folded] = scene.workspace()->bandEdgeRadii();
-    const double expected = std::sqrt(0.46 * 0.46 + 0.45 * 0.45 +
-                                      2 * 0.46 * 0.45 * std::cos(std::asin(threshold)));
+    const double expected =
+        std::sqrt(0.46 * 0.46 + 0.45 * 0.45 + 2 * 0.46 * 0.45 * std::cos(std::asin(threshold)));
     EXPECT_NEAR(straight, expected, 1e-12);
     const double outer = scene.workspace()->ringRadii().second;
     // Above the hip nothing else is drawn: a dash spans 90°–93°, a gap 93°–96°.

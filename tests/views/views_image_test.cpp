@@ -103,8 +103,8 @@ TEST_P(ViewImageAnimated, MatchesBaselineFromTheSnapshot) {
   EXPECT_TRUE(matchesBaseline(scene.capture(), c.name));
 }
 
-const ImageCase kSnapshotCases[] = {kCases[3], kCases[4], kCases[5], kCases[6], kCases[7],
-                                    kCases[8]};
+const ImageCase kSnapshotCases[] = {kCases[3], kCases[4], kCases[5],
+                                    kCases[6], kCases[7], kCases[8]};
 INSTANTIATE_TEST_SUITE_P(Views, ViewImageAnimated, ::testing::ValuesIn(kSnapshotCases),
                          [](const ::testing::TestParamInfo<ImageCase>& info) {
                            return std::string(info.param.name);

@@ -24,12 +24,12 @@
 #include <vtkTextProperty.h>
 
 #include "gaitscope_views/dashboard.h"
-#include "gaitscope_views/frame_choice.h"
 #include "gaitscope_views/detj_field_view.h"
+#include "gaitscope_views/frame_choice.h"
 #include "gaitscope_views/gait_chart.h"
+#include "gaitscope_views/offscreen.h"
 #include "gaitscope_views/skeleton_view.h"
 #include "gaitscope_views/workspace_view.h"
-#include "gaitscope_views/offscreen.h"
 #include "views_test_support.h"
 
 namespace gaitscope::testing {
@@ -39,9 +39,7 @@ namespace {
 struct Box {
   std::string what;
   double x0, x1, y0, y1;
-  bool overlaps(const Box& o) const {
-    return x0 < o.x1 && o.x0 < x1 && y0 < o.y1 && o.y0 < y1;
-  }
+  bool overlaps(const Box& o) const { return x0 < o.x1 && o.x0 < x1 && y0 < o.y1 && o.y0 < y1; }
   bool inside(const Box& o) const {
     return x0 >= o.x0 - 0.5 && x1 <= o.x1 + 0.5 && y0 >= o.y0 - 0.5 && y1 <= o.y1 + 0.5;
   }

@@ -121,8 +121,12 @@ TEST(FixedPitchText, DrawsTheSamePixelsAsVtkTextActor) {
        0.95,
        true},
       {"\xcf\x83max/\xcf\x83min = cond J = 55.0", 9, {{1.0, 0.55, 0.0}, true}, 0.02, 0.1, false},
-      {"\xce\xb8 = 12.3\xc2\xb0  \xce\xb6 = 4.5\xc2\xb0", 21, {{0.05, 0.05, 0.05}, true}, 0.02,
-       0.5, false},
+      {"\xce\xb8 = 12.3\xc2\xb0  \xce\xb6 = 4.5\xc2\xb0",
+       21,
+       {{0.05, 0.05, 0.05}, true},
+       0.02,
+       0.5,
+       false},
   };
   for (const Case& c : cases) {
     FixedPitchText atlas(c.size, c.x, c.y,

@@ -92,7 +92,7 @@ struct LegFrame {
   /// straightens.
   double sigmaMin = 0.0;
   double sigmaMax = 0.0;
-  bool singular = false;        ///< |sin ζ| < threshold
+  bool singular = false; ///< |sin ζ| < threshold
   IkBranch branch = IkBranch::Regular;
   bool stance = false;     ///< the foot carries the body this frame
   double ikResidual = 0.0; ///< |FK − target| after solving, metres

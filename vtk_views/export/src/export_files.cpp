@@ -2,8 +2,8 @@
 #include <string>
 
 #include "export_files.h"
-#include "gaitscope/csv.h"
 #include "export_text.h"
+#include "gaitscope/csv.h"
 
 namespace gaitscope::views::exporting {
 
@@ -202,7 +202,8 @@ frames/frame_N.vtp  Skeleton of frame N: points = the 13 joints in the order of
                     cycle, cycle_percent, direction, heading_deg, theta_r_deg, zeta_r_deg,
                     theta_l_deg, zeta_l_deg, detj_r, detj_l, abs_sin_zeta_r/l,
                     singular_r/l, stance_r/l, joint_names, bone_names and
-                    )TXT" + trailingLegColumnNames() + R"TXT(.
+                    )TXT" +
+          trailingLegColumnNames() + R"TXT(.
 body/frame_N.vtp    Body surfaces of frame N (limb tubes, torso box, head sphere): point
                     data detJ and singular (thigh and shank tubes carry their leg's
                     values, the rest NaN and 0), cell data part_id (0-11 = bone_id,

@@ -127,8 +127,8 @@ ViewerControls makeViewerControls(vtkRenderWindow* window, vtkRenderWindowIntera
         status->GetTextProperty()->SetFontSize(scaledFontSize(0.067, 10, height));
         inspector->GetTextProperty()->SetFontSize(scaledFontSize(0.061, 9, height));
       });
-  c.overlayFonts = std::make_unique<ResizeHook>(
-      c.overlay, [banner = c.banner, help = c.help](int, int height) {
+  c.overlayFonts =
+      std::make_unique<ResizeHook>(c.overlay, [banner = c.banner, help = c.help](int, int height) {
         banner->GetTextProperty()->SetFontSize(scaledFontSize(0.0145, 11, height));
         help->GetTextProperty()->SetFontSize(scaledFontSize(0.0155, 10, height));
       });

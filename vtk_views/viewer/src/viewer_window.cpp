@@ -105,8 +105,7 @@ void ViewerWindow::Impl::rebuildDashboard() {
 void ViewerWindow::Impl::updateTimeSlider() {
   // Frame numbers on the slider: an endless walk's window starts past frame 0.
   const int first = state.firstFrameNumber();
-  detail::setSliderRange(controls.timeSlider, first,
-                         first + std::max(1, state.frameCount() - 1));
+  detail::setSliderRange(controls.timeSlider, first, first + std::max(1, state.frameCount() - 1));
   detail::setSliderTitle(controls.timeSlider, state.timeRangeText());
 }
 

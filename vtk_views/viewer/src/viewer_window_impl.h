@@ -13,9 +13,9 @@
 #include <vtkRenderer.h>
 #include <vtkSliderWidget.h>
 
+#include "gaitscope_viewer/viewer_window.h"
 #include "gaitscope_views/dashboard.h"
 #include "gaitscope_views/skeleton_view.h"
-#include "gaitscope_viewer/viewer_window.h"
 #include "viewer_controls.h"
 #include "viewer_style.h"
 

@@ -31,8 +31,7 @@ constexpr double kStripFontWidths = 0.9; // strip width, in font sizes
 ColourBar::ColourBar(vtkRenderer* renderer, vtkScalarsToColors* colours, double from, double to,
                      std::vector<double> labels, const std::string& title, const char* format)
     : colours_(colours), from_(from), to_(to), values_(std::move(labels)),
-      strip_(vtkSmartPointer<vtkPolyData>::New()),
-      stripActor_(vtkSmartPointer<vtkActor2D>::New()) {
+      strip_(vtkSmartPointer<vtkPolyData>::New()), stripActor_(vtkSmartPointer<vtkActor2D>::New()) {
   vtkNew<vtkPoints> points;
   points->SetNumberOfPoints(2 * (kCells + 1));
   vtkNew<vtkCellArray> quads;
@@ -92,7 +91,8 @@ int ColourBar::layout(int fontSize) {
   labelWidth_ = 0;
   for (auto& label : labels_) {
     label->GetTextProperty()->SetFontSize(fontSize);
-    labelWidth_ = std::max(labelWidth_, measureText(label->GetTextProperty(), label->GetInput())[0]);
+    labelWidth_ =
+        std::max(labelWidth_, measureText(label->GetTextProperty(), label->GetInput())[0]);
   }
   title_->GetTextProperty()->SetFontSize(fontSize);
   const auto title = measureText(title_->GetTextProperty(), title_->GetInput());

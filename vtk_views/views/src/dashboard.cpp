@@ -14,8 +14,8 @@
 #include "gaitscope_views/detj_field_view.h"
 #include "gaitscope_views/gait_chart.h"
 #include "gaitscope_views/skeleton_view.h"
-#include "gaitscope_views/workspace_view.h"
 #include "gaitscope_views/text_layout.h"
+#include "gaitscope_views/workspace_view.h"
 #include "view_support.h"
 
 namespace gaitscope::views {
@@ -97,8 +97,8 @@ void Dashboard::Impl::layoutReadout(int width, int height) {
   const double room = height - titleHeight - noteHeight - 5 * kPadPixels;
   const double byHeight = room / (kMonoPitch * 2 * kReadoutLinesPerLeg);
   const double byWidth = (width - 2 * kPadPixels) / (kMonoAdvance * kReadoutColumns);
-  const int size = std::max(
-      kLabelFloor, static_cast<int>(std::min({0.045 * height, byHeight, byWidth})));
+  const int size =
+      std::max(kLabelFloor, static_cast<int>(std::min({0.045 * height, byHeight, byWidth})));
   int top = height - kPadPixels - titleHeight - kPadPixels;
   for (auto& line : legLines) {
     line->setFontSize(size);
@@ -186,10 +186,10 @@ Dashboard::Dashboard(std::span<const FrameData> frames, const GaitModel& model)
   }
   d.thresholdLine = detail::makeText(12);
   d.readout->AddActor2D(d.thresholdLine);
-  d.headerResize = std::make_unique<ResizeHook>(
-      d.header, [&d](int w, int h) { d.layoutHeader(w, h); });
-  d.readoutResize = std::make_unique<ResizeHook>(
-      d.readout, [&d](int w, int h) { d.layoutReadout(w, h); });
+  d.headerResize =
+      std::make_unique<ResizeHook>(d.header, [&d](int w, int h) { d.layoutHeader(w, h); });
+  d.readoutResize =
+      std::make_unique<ResizeHook>(d.readout, [&d](int w, int h) { d.layoutReadout(w, h); });
   d.updateText();
 }
 
@@ -233,8 +233,8 @@ void Dashboard::setFrames(std::span<const FrameData> frames) {
 std::vector<vtkTextActor*> Dashboard::textActors() const {
   const Impl& d = *impl_;
   std::vector<vtkTextActor*> all;
-  for (const auto& view : {d.skeleton->textActors(), d.chart->textActors(),
-                           d.detJ->textActors(), d.workspace->textActors()})
+  for (const auto& view : {d.skeleton->textActors(), d.chart->textActors(), d.detJ->textActors(),
+                           d.workspace->textActors()})
     all.insert(all.end(), view.begin(), view.end());
   all.push_back(d.readoutTitle);
   all.push_back(d.thresholdLine);

@@ -24,10 +24,10 @@
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 
-#include "gaitscope/kinematics.h"
 #include "colour_bar.h"
-#include "plot_axes.h"
+#include "gaitscope/kinematics.h"
 #include "gaitscope_views/text_layout.h"
+#include "plot_axes.h"
 #include "view_support.h"
 #include "viewport_snapshot.h"
 #include "world_overlay.h"
@@ -142,8 +142,7 @@ void DetJFieldView::Impl::build(const GaitModel& model) {
 
   bar = std::make_unique<detail::ColourBar>(
       renderer, colours, -extent, extent,
-      std::vector<double>{-extent, -0.5 * extent, 0.0, 0.5 * extent, extent},
-      "det J (m\xc2\xb2)");
+      std::vector<double>{-extent, -0.5 * extent, 0.0, 0.5 * extent, extent}, "det J (m\xc2\xb2)");
   axes = std::make_unique<detail::PlotAxes>(renderer);
   axes->setTicks({thetaMin, thetaMax, 20.0, "hip \xce\xb8 (deg)"},
                  {zetaMin, zetaMax, 20.0, "knee \xce\xb6 (deg)"});
@@ -187,10 +186,11 @@ void DetJFieldView::Impl::layout(int width, int height) {
   const int labelFont = scaledFontSize(kLabelFont, kLabelFloor, height);
   const int textWidth = width - 2 * kPadPixels;
   title->GetTextProperty()->SetFontSize(titleFont);
-  const int titleHeight = fitText(title,
-                                  {"det J = u\xc2\xb7L\xc2\xb7sin \xce\xb6 over (\xce\xb8, \xce\xb6)",
-                                   "det J = u\xc2\xb7L\xc2\xb7sin \xce\xb6", "det J"},
-                                  textWidth);
+  const int titleHeight =
+      fitText(title,
+              {"det J = u\xc2\xb7L\xc2\xb7sin \xce\xb6 over (\xce\xb8, \xce\xb6)",
+               "det J = u\xc2\xb7L\xc2\xb7sin \xce\xb6", "det J"},
+              textWidth);
   placeText(title, kPadPixels, height - kPadPixels);
   bandLabel->GetTextProperty()->SetFontSize(noteFont);
   char full[96], shorter[64];
@@ -204,9 +204,9 @@ void DetJFieldView::Impl::layout(int width, int height) {
   const int barWidth = bar->layout(labelFont);
   const int top = kPadPixels + titleHeight + 2 + noteHeight + kPadPixels;
   const int right = kPadPixels + barWidth + kPadPixels;
-  const double perPixel = frameRectangle(
-      renderer, thetaMin, thetaMax, zetaMin, zetaMax, width, height, kPadPixels + margins.left,
-      right + margins.right, kPadPixels + margins.bottom, top + margins.top);
+  const double perPixel = frameRectangle(renderer, thetaMin, thetaMax, zetaMin, zetaMax, width,
+                                         height, kPadPixels + margins.left, right + margins.right,
+                                         kPadPixels + margins.bottom, top + margins.top);
   axes->setWorldPerPixel(perPixel);
   bar->place(width - kPadPixels, kPadPixels + margins.bottom, height - top);
 }

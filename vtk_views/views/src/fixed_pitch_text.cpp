@@ -63,10 +63,10 @@ std::string utf8Of(char32_t code) {
 /// x ∈ [2i·advance, (2i+1)·advance).
 struct Atlas {
   vtkSmartPointer<vtkImageData> image;
-  int advance = 0;    // pixels per character
-  int cellHeight = 0; // rows used in the image (row 0 = bottom of the line box)
-  int lineHeight = 0; // height of one line's box
-  int linePitch = 0;  // baseline-to-baseline distance of consecutive lines
+  int advance = 0;           // pixels per character
+  int cellHeight = 0;        // rows used in the image (row 0 = bottom of the line box)
+  int lineHeight = 0;        // height of one line's box
+  int linePitch = 0;         // baseline-to-baseline distance of consecutive lines
   std::vector<int> overhang; // per glyph: ink columns past its advance (into the blank cell)
 };
 

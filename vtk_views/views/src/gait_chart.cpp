@@ -31,6 +31,7 @@
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 
+#include "chart_layout.h"
 #include "gaitscope_views/text_layout.h"
 #include "view_support.h"
 #include "viewport_snapshot.h"
@@ -92,7 +93,6 @@ struct GaitChart::Impl {
 
   void build(const GaitModel& model);
   void fitRange();
-  void layout(int width, int height);
   void readPlotArea();
   void placeCursor();
   int cycleToShow(int index) const;
@@ -112,54 +112,6 @@ void GaitChart::Impl::fitRange() {
   yMin = 10.0 * std::floor(low / 10.0 - 0.5);
   yMax = 10.0 * std::ceil(high / 10.0 + 0.5); // the legend is outside the plot: no headroom
   chart->GetAxis(vtkAxis::LEFT)->SetRange(yMin, yMax);
-}
-
-void GaitChart::Impl::layout(int width, int height) {
-  using namespace detail;
-  const int titleFont = scaledFontSize(kTitleFont, kTitleFloor, height);
-  const int labelFont = scaledFontSize(kLabelFont, kLabelFloor, height);
-  const int noteFont = scaledFontSize(kNoteFont, kNoteFloor, height);
-  title->GetTextProperty()->SetFontSize(titleFont);
-  const int titleHeight =
-      fitText(title,
-              {"Gait cycle: hip \xce\xb8 and knee \xce\xb6", "Gait cycle: \xce\xb8, \xce\xb6",
-               "\xce\xb8, \xce\xb6"},
-              width - 2 * kPadPixels);
-  placeText(title, kPadPixels, height - kPadPixels);
-  for (int a : {vtkAxis::BOTTOM, vtkAxis::TOP, vtkAxis::LEFT}) {
-    chart->GetAxis(a)->GetLabelProperties()->SetFontSize(labelFont);
-    chart->GetAxis(a)->GetTitleProperties()->SetFontSize(noteFont);
-  }
-  chart->GetLegend()->GetLabelProperties()->SetFontSize(labelFont);
-  chart->GetLegend()->SetSymbolWidth(2 * labelFont);
-  // The plot's width, roughly: the chart less the legend (its widest label and symbol) and
-  // the left axis. Long state names and the long x title only where they fit.
-  int legendLabel = 0;
-  for (vtkIdType i = 0; i < chart->GetNumberOfPlots(); ++i)
-    legendLabel = std::max(
-        legendLabel,
-        measureText(chart->GetLegend()->GetLabelProperties(), chart->GetPlot(i)->GetLabel())[0]);
-  const double plotWidth = width - legendLabel - 4 * labelFont - 6 * labelFont;
-  const bool longStates =
-      measureText(chart->GetAxis(vtkAxis::TOP)->GetLabelProperties(), "State 6")[0] <
-      0.8 * plotWidth / 6.0;
-  vtkNew<vtkDoubleArray> middles;
-  vtkNew<vtkStringArray> stateLabels;
-  for (int state = 1; state <= 6; ++state) {
-    middles->InsertNextValue(
-        0.5 * (cyclePercentAtStateStart(state) + cyclePercentAtStateStart(state + 1)));
-    stateLabels->InsertNextValue((longStates ? "State " : "S") + std::to_string(state));
-  }
-  chart->GetAxis(vtkAxis::TOP)->SetCustomTickPositions(middles, stateLabels);
-  const std::string longTitle = "cycle (%), grid lines at the state boundaries";
-  chart->GetAxis(vtkAxis::BOTTOM)
-      ->SetTitle(measureText(chart->GetAxis(vtkAxis::BOTTOM)->GetTitleProperties(), longTitle)[0] <
-                         plotWidth
-                     ? longTitle
-                     : "cycle (%)");
-  // The chart fills the viewport below the title.
-  chart->SetSize(vtkRectf(0.0f, 0.0f, static_cast<float>(width),
-                          static_cast<float>(height - titleHeight - kPadPixels)));
 }
 
 void GaitChart::Impl::build(const GaitModel& model) {
@@ -197,15 +149,7 @@ void GaitChart::Impl::build(const GaitModel& model) {
   styleAxis(top, "");
   top->SetRange(0.0, 100.0);
   top->SetGridVisible(false);
-  top->SetVisible(true);
-  vtkNew<vtkDoubleArray> middles;
-  vtkNew<vtkStringArray> stateLabels;
-  for (int state = 1; state <= 6; ++state) {
-    middles->InsertNextValue(
-        0.5 * (cyclePercentAtStateStart(state) + cyclePercentAtStateStart(state + 1)));
-    stateLabels->InsertNextValue("State " + std::to_string(state));
-  }
-  top->SetCustomTickPositions(middles, stateLabels);
+  top->SetVisible(true); // the state names: layoutGaitChart(), which knows the width
 
   vtkAxis* left = chart->GetAxis(vtkAxis::LEFT);
   styleAxis(left, "angle (deg)");
@@ -250,7 +194,8 @@ void GaitChart::Impl::build(const GaitModel& model) {
     line->SetLabel(forDisplay(curve.label));
   }
 
-  resize = std::make_unique<ResizeHook>(renderer, [this](int w, int h) { layout(w, h); });
+  resize = std::make_unique<ResizeHook>(
+      renderer, [this](int w, int h) { detail::layoutGaitChart(chart, title, w, h); });
   snapshot = std::make_unique<detail::ViewportSnapshot>(renderer);
   snapshot->addStaticProp(contextActor);
   snapshot->addStaticProp(title);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include <glm/geometric.hpp>
 
@@ -12,6 +13,7 @@
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
+#include <vtkRenderer.h>
 #include <vtkUnsignedCharArray.h>
 
 #include "view_support.h"
@@ -22,6 +24,62 @@ Joint footOf(Side side) {
   return side == Side::Right ? Joint::FootR : Joint::FootL;
 }
 } // namespace
+
+FootTrails::FootTrails(vtkRenderer* renderer) {
+  for (Side side : kSides) {
+    const auto s = static_cast<std::size_t>(side);
+    data_[s] = vtkSmartPointer<vtkPolyData>::New();
+    actors_[s] = vtkSmartPointer<vtkActor>::New();
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputData(data_[s]);
+    actors_[s]->SetMapper(mapper);
+    // A lighter shade of the leg colour (opaque: translucency costs a transparency pass).
+    const auto& rgb = legColour(side);
+    actors_[s]->GetProperty()->SetColor(0.4 * rgb[0] + 0.6, 0.4 * rgb[1] + 0.6, 0.4 * rgb[2] + 0.6);
+    actors_[s]->GetProperty()->SetLineWidth(1.5);
+    actors_[s]->GetProperty()->LightingOff();
+    renderer->AddActor(actors_[s]);
+  }
+}
+
+FootTrails::~FootTrails() = default;
+
+void FootTrails::setFrames(std::span<const FrameData> frames) {
+  for (Side side : kSides) {
+    const auto s = static_cast<std::size_t>(side);
+    vtkNew<vtkPoints> points;
+    points->SetNumberOfPoints(static_cast<vtkIdType>(frames.size()));
+    for (std::size_t i = 0; i < frames.size(); ++i) {
+      const auto& p = frames[i].joint(footOf(side));
+      points->SetPoint(static_cast<vtkIdType>(i), p.x, p.y, p.z);
+    }
+    data_[s]->SetPoints(points);
+    data_[s]->SetLines(vtkNew<vtkCellArray>());
+    data_[s]->Modified();
+  }
+}
+
+void FootTrails::show(int current, bool visible) {
+  for (Side side : kSides) {
+    const auto s = static_cast<std::size_t>(side);
+    vtkNew<vtkCellArray> trail;
+    if (visible && current > 0) {
+      std::vector<vtkIdType> ids(static_cast<std::size_t>(current) + 1);
+      for (std::size_t i = 0; i < ids.size(); ++i)
+        ids[i] = static_cast<vtkIdType>(i);
+      trail->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
+    }
+    data_[s]->SetLines(trail);
+    actors_[s]->SetVisibility(visible);
+  }
+}
+
+int FootTrails::pointCount(Side side) const {
+  const auto& trail = data_[static_cast<std::size_t>(side)];
+  if (trail->GetNumberOfLines() == 0)
+    return 0;
+  return static_cast<int>(trail->GetLines()->GetNumberOfConnectivityIds());
+}
 
 vtkSmartPointer<vtkActor> makeGroundWithStepMarks(std::span<const FrameData> frames) {
   double xMin = 0.0, xMax = 0.0;

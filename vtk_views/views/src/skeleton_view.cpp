@@ -23,8 +23,8 @@
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkPolyDataMapper2D.h>
-#include <vtkProperty2D.h>
 #include <vtkProperty.h>
+#include <vtkProperty2D.h>
 #include <vtkRenderer.h>
 #include <vtkSphereSource.h>
 #include <vtkTextActor.h>
@@ -32,13 +32,12 @@
 #include <vtkTubeFilter.h>
 #include <vtkUnsignedCharArray.h>
 
-#include "colour_bar.h"
 #include "ellipse_overlay.h"
-#include "fixed_pitch_text.h"
 #include "gaitscope/kinematics.h"
-#include "knee_colour_map.h"
-#include "skeleton_parts.h"
 #include "gaitscope_views/text_layout.h"
+#include "knee_colour_map.h"
+#include "skeleton_overlay.h"
+#include "skeleton_parts.h"
 #include "view_support.h"
 
 namespace gaitscope::views {
@@ -87,7 +86,7 @@ struct SkeletonView::Impl {
   double figureHeight = 0.0;
   double threshold = 0.0;
   DisplayMode mode = DisplayMode::Full;
-  bool trails = true;
+  bool trailsVisible = true;
   int current = 0;
 
   vtkNew<vtkRenderer> renderer;
@@ -98,21 +97,12 @@ struct SkeletonView::Impl {
   vtkNew<vtkActor> jointActor;
   vtkNew<vtkActor> torsoActor;
   vtkNew<vtkActor> headActor;
-  std::array<vtkNew<vtkPolyData>, 2> trailData;
-  std::array<vtkNew<vtkActor>, 2> trailActors;
+  std::unique_ptr<detail::FootTrails> trails; // each foot's path up to the current frame
   vtkSmartPointer<vtkColorTransferFunction> kneeColours;
   vtkSmartPointer<vtkActor> ground;
-  std::unique_ptr<detail::FixedPitchText> status; // changes every frame: atlas text
-  vtkSmartPointer<vtkTextActor> title, note, scaleLabel;
-  std::unique_ptr<detail::ColourBar> bar;
-  std::unique_ptr<ResizeHook> resize;
+  // Title, notes, colour bar, status line and scale bar, laid out for the viewport's size.
+  std::unique_ptr<detail::SkeletonOverlay> overlay;
   std::array<std::unique_ptr<detail::EllipseOverlay>, 2> ellipses;
-  // The "1 m/s" bar at the ellipses' scale, in viewport pixels (the camera zooms).
-  vtkNew<vtkPolyData> scaleBar;
-  vtkNew<vtkActor2D> scaleBarActor;
-  unsigned long scaleObserver = 0;
-  double scaleBarPixels = -1.0;
-  int viewportWidth = 0;
 
   // Derived per frame (kept for the test accessors).
   std::vector<Joint> visibleJoints;
@@ -121,12 +111,7 @@ struct SkeletonView::Impl {
   std::array<bool, 2> legHighlighted{false, false};
 
   void build(const GaitModel& model);
-  void buildTrails();
-  void fillTrails();
-  void buildScaleBar();
-  void placeScaleBar();
   void rebuildTopology();
-  void layout(int width, int height);
   void update();
 };
 
@@ -191,146 +176,20 @@ void SkeletonView::Impl::build(const GaitModel& model) {
 
   ground = detail::makeGroundWithStepMarks(frames);
   renderer->AddActor(ground);
-  buildTrails();
+  trails = std::make_unique<detail::FootTrails>(renderer);
+  trails->setFrames(frames);
 
-  bar = std::make_unique<detail::ColourBar>(renderer, kneeColours, 0.0, 1.0,
-                                            std::vector<double>{0.0, 0.25, 0.5, 0.75, 1.0},
-                                            "|sin \xce\xb6|");
-  title = detail::makeTitle();
-  renderer->AddActor2D(title);
-  note = detail::makeText(11);
-  note->GetTextProperty()->SetVerticalJustificationToTop();
-  renderer->AddActor2D(note);
-  status = std::make_unique<detail::FixedPitchText>(12, 0.01, 0.02);
-  renderer->AddActor2D(status->actor());
+  overlay = std::make_unique<detail::SkeletonOverlay>(renderer, kneeColours);
   for (auto& ellipse : ellipses) {
     ellipse = std::make_unique<detail::EllipseOverlay>();
     renderer->AddActor2D(ellipse->actor());
   }
-  buildScaleBar();
-  resize = std::make_unique<ResizeHook>(renderer, [this](int w, int h) { layout(w, h); });
 
   vtkCamera* camera = renderer->GetActiveCamera();
   camera->ParallelProjectionOn();
   camera->SetViewUp(0.0, 1.0, 0.0);
   camera->SetParallelScale(0.5 * figureHeight + 0.4); // room for the title and the ground
   camera->SetClippingRange(1.0, 40.0);
-}
-
-void SkeletonView::Impl::fillTrails() {
-  for (Side side : detail::kSides) {
-    const int s = static_cast<int>(side);
-    vtkNew<vtkPoints> points;
-    points->SetNumberOfPoints(static_cast<vtkIdType>(frames.size()));
-    for (std::size_t i = 0; i < frames.size(); ++i) {
-      const auto& p = frames[i].joint(footOf(side));
-      points->SetPoint(static_cast<vtkIdType>(i), p.x, p.y, p.z);
-    }
-    trailData[s]->SetPoints(points);
-    trailData[s]->SetLines(vtkNew<vtkCellArray>());
-    trailData[s]->Modified();
-  }
-}
-
-void SkeletonView::Impl::buildScaleBar() {
-  vtkNew<vtkPoints> points;
-  points->SetNumberOfPoints(6);
-  vtkNew<vtkCellArray> cells;
-  for (vtkIdType i = 0; i < 3; ++i) {
-    const vtkIdType ids[2] = {2 * i, 2 * i + 1};
-    cells->InsertNextCell(2, ids);
-  }
-  scaleBar->SetPoints(points);
-  scaleBar->SetLines(cells);
-  vtkNew<vtkPolyDataMapper2D> mapper; // viewport pixels
-  mapper->SetInputData(scaleBar);
-  scaleBarActor->SetMapper(mapper);
-  scaleBarActor->GetProperty()->SetColor(detail::kTextColour[0], detail::kTextColour[1],
-                                         detail::kTextColour[2]);
-  scaleBarActor->GetProperty()->SetLineWidth(2.0);
-  renderer->AddActor2D(scaleBarActor);
-  scaleLabel = detail::makeText(10);
-  scaleLabel->GetTextProperty()->SetJustificationToCentered();
-  scaleLabel->SetInput("1 m/s");
-  renderer->AddActor2D(scaleLabel);
-  // The camera's zoom (the viewer's wheel) changes the bar's length in pixels: checked
-  // before every render, redrawn only when it changed.
-  vtkNew<vtkCallbackCommand> command;
-  command->SetClientData(this);
-  command->SetCallback([](vtkObject*, unsigned long, void* self, void*) {
-    static_cast<Impl*>(self)->placeScaleBar();
-  });
-  scaleObserver = renderer->AddObserver(vtkCommand::StartEvent, command);
-}
-
-void SkeletonView::Impl::placeScaleBar() {
-  const int* size = renderer->GetSize();
-  if (size[1] <= 0)
-    return;
-  const double metresPerPixel = 2.0 * renderer->GetActiveCamera()->GetParallelScale() / size[1];
-  const double pixels = kEllipseMetresPerMetrePerSecond / metresPerPixel;
-  if (pixels == scaleBarPixels && size[0] == viewportWidth)
-    return;
-  scaleBarPixels = pixels;
-  viewportWidth = size[0];
-  const double font = scaleLabel->GetTextProperty()->GetFontSize();
-  const double x1 = size[0] - detail::kPadPixels - 0.5 * font, x0 = x1 - pixels;
-  const double y = detail::kPadPixels + 0.5 * font, tick = 0.4 * font;
-  const double ends[6][2] = {{x0, y}, {x1, y}, {x0, y - tick}, {x0, y + tick},
-                             {x1, y - tick}, {x1, y + tick}};
-  for (vtkIdType i = 0; i < 6; ++i)
-    scaleBar->GetPoints()->SetPoint(i, ends[i][0], ends[i][1], 0.0);
-  scaleBar->GetPoints()->Modified();
-  scaleBar->Modified();
-  scaleLabel->SetPosition(0.5 * (x0 + x1), y + tick + 2.0);
-}
-
-void SkeletonView::Impl::layout(int width, int height) {
-  using namespace detail;
-  const int titleFont = scaledFontSize(kTitleFont, kTitleFloor, height);
-  const int noteFont = scaledFontSize(kNoteFont, kNoteFloor, height);
-  const int labelFont = scaledFontSize(kLabelFont, kLabelFloor, height);
-  const int textWidth = width - 2 * kPadPixels;
-  title->GetTextProperty()->SetFontSize(titleFont);
-  const int titleHeight = fitText(title,
-                                  {"Skeleton (side view, camera follows the pelvis)",
-                                   "Skeleton (side view)", "Skeleton"},
-                                  textWidth);
-  placeText(title, kPadPixels, height - kPadPixels);
-  note->GetTextProperty()->SetFontSize(noteFont);
-  const int noteHeight = fitText(note,
-                                 {"ellipses: foot velocity at 1 rad/s of joint speed",
-                                  "ellipses: foot velocity at 1 rad/s", "ellipse: foot velocity"},
-                                 textWidth);
-  placeText(note, kPadPixels, height - kPadPixels - titleHeight - 2);
-  const int barWidth = bar->layout(labelFont);
-  const int below = kPadPixels + titleHeight + 2 + noteHeight + 2 * kPadPixels;
-  // The colour bar at the right, from under the notes to a third of the height.
-  bar->place(width - kPadPixels, height / 3, height - below);
-  (void)barWidth;
-  status->setFontSize(scaledFontSize(kLabelFont, kLabelFloor, height));
-  status->setPosition(static_cast<double>(kPadPixels) / width,
-                      static_cast<double>(kPadPixels) / height);
-  scaleLabel->GetTextProperty()->SetFontSize(labelFont);
-  scaleBarPixels = -1.0; // re-placed with the new font
-  placeScaleBar();
-}
-
-void SkeletonView::Impl::buildTrails() {
-  fillTrails();
-  for (Side side : detail::kSides) {
-    const int s = static_cast<int>(side);
-    vtkNew<vtkPolyDataMapper> mapper;
-    mapper->SetInputData(trailData[s]);
-    trailActors[s]->SetMapper(mapper);
-    // A lighter shade of the leg colour (opaque, see the torso).
-    const auto& rgb = detail::legColour(side);
-    trailActors[s]->GetProperty()->SetColor(0.4 * rgb[0] + 0.6, 0.4 * rgb[1] + 0.6,
-                                            0.4 * rgb[2] + 0.6);
-    trailActors[s]->GetProperty()->SetLineWidth(1.5);
-    trailActors[s]->GetProperty()->LightingOff();
-    renderer->AddActor(trailActors[s]);
-  }
 }
 
 void SkeletonView::Impl::rebuildTopology() {
@@ -428,23 +287,12 @@ void SkeletonView::Impl::update() {
   headActor->SetPosition(frame.joint(Joint::Head).x, frame.joint(Joint::Head).y,
                          frame.joint(Joint::Head).z);
 
-  for (Side side : detail::kSides) {
-    const int s = static_cast<int>(side);
-    vtkNew<vtkCellArray> trail;
-    if (trails && current > 0) {
-      std::vector<vtkIdType> ids(static_cast<std::size_t>(current) + 1);
-      for (std::size_t i = 0; i < ids.size(); ++i)
-        ids[i] = static_cast<vtkIdType>(i);
-      trail->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
-    }
-    trailData[s]->SetLines(trail);
-    trailActors[s]->SetVisibility(trails);
-  }
+  trails->show(current, trailsVisible);
 
   char text[160];
   std::snprintf(text, sizeof text, "frame %d   t = %.2f s   state %d", frame.frame, frame.time,
                 frame.state);
-  status->setText(text);
+  overlay->setStatus(text);
 
   // Each foot's velocity ellipse in the walker's sagittal plane: forward is the heading's.
   const glm::dvec3 forward{std::cos(frame.heading), 0.0, -std::sin(frame.heading)};
@@ -471,9 +319,7 @@ SkeletonView::SkeletonView(std::span<const FrameData> frames, const GaitModel& m
   impl_->update();
 }
 
-SkeletonView::~SkeletonView() {
-  impl_->renderer->RemoveObserver(impl_->scaleObserver);
-}
+SkeletonView::~SkeletonView() = default;
 
 vtkRenderer* SkeletonView::renderer() const {
   return impl_->renderer;
@@ -482,7 +328,7 @@ vtkRenderer* SkeletonView::renderer() const {
 void SkeletonView::setFrames(std::span<const FrameData> frames) {
   Impl& d = *impl_;
   d.frames = frames;
-  d.fillTrails();
+  d.trails->setFrames(frames);
   d.renderer->RemoveActor(d.ground);
   d.ground = detail::makeGroundWithStepMarks(frames);
   d.renderer->AddActor(d.ground);
@@ -491,14 +337,11 @@ void SkeletonView::setFrames(std::span<const FrameData> frames) {
 }
 
 std::vector<vtkTextActor*> SkeletonView::textActors() const {
-  std::vector<vtkTextActor*> all = impl_->bar->textActors();
-  for (vtkTextActor* text : {impl_->title.Get(), impl_->note.Get(), impl_->scaleLabel.Get()})
-    all.push_back(text);
-  return all;
+  return impl_->overlay->textActors();
 }
 
 vtkActor2D* SkeletonView::statusActor() const {
-  return impl_->status->actor();
+  return impl_->overlay->statusActor();
 }
 
 DrawnEllipse SkeletonView::velocityEllipse(Side side) const {
@@ -506,7 +349,7 @@ DrawnEllipse SkeletonView::velocityEllipse(Side side) const {
 }
 
 double SkeletonView::scaleBarPixels() const {
-  return impl_->scaleBarPixels;
+  return impl_->overlay->scaleBarPixels();
 }
 
 void SkeletonView::setFrame(int index) {
@@ -521,7 +364,7 @@ int SkeletonView::frame() const {
 void SkeletonView::setSingularThreshold(double threshold) {
   impl_->threshold = threshold;
   detail::updateKneeColourMap(impl_->kneeColours, threshold);
-  impl_->bar->refresh();
+  impl_->overlay->refreshColours();
   impl_->update();
 }
 
@@ -540,7 +383,7 @@ DisplayMode SkeletonView::displayMode() const {
 }
 
 void SkeletonView::setFootTrailsVisible(bool visible) {
-  impl_->trails = visible;
+  impl_->trailsVisible = visible;
   impl_->update();
 }
 
@@ -561,10 +404,7 @@ bool SkeletonView::legHighlighted(Side side) const {
 }
 
 int SkeletonView::footTrailPointCount(Side side) const {
-  const auto& trail = impl_->trailData[static_cast<int>(side)];
-  if (trail->GetNumberOfLines() == 0)
-    return 0;
-  return static_cast<int>(trail->GetLines()->GetNumberOfConnectivityIds());
+  return impl_->trails->pointCount(side);
 }
 
 } // namespace gaitscope::views

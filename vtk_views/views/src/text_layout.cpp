@@ -74,9 +74,9 @@ std::string forDisplay(std::string_view utf8) {
   if (greekFontAvailable())
     return std::string(utf8);
   static const std::pair<std::string_view, std::string_view> kNames[] = {
-      {"\xce\xb8", "theta"}, {"\xce\xb6", "zeta"},  {"\xce\xb1", "alpha"},
-      {"\xcf\x83", "sigma"}, {"\xce\x94", "Delta"}, {"\xe2\x89\xa4", "<="},
-      {"\xe2\x89\xa5", ">="}, {"\xe2\x86\x92", "->"},   {"\xe2\x88\x92", "-"}};
+      {"\xce\xb8", "theta"},  {"\xce\xb6", "zeta"},   {"\xce\xb1", "alpha"},
+      {"\xcf\x83", "sigma"},  {"\xce\x94", "Delta"},  {"\xe2\x89\xa4", "<="},
+      {"\xe2\x89\xa5", ">="}, {"\xe2\x86\x92", "->"}, {"\xe2\x88\x92", "-"}};
   std::string out(utf8);
   for (const auto& [letter, name] : kNames)
     for (std::size_t at = out.find(letter); at != std::string::npos;

@@ -31,34 +31,18 @@
 #include "colour_bar.h"
 #include "ellipse_overlay.h"
 #include "gaitscope/kinematics.h"
+#include "gaitscope_views/text_layout.h"
 #include "knee_colour_map.h"
 #include "plot_axes.h"
-#include "gaitscope_views/text_layout.h"
 #include "view_support.h"
 #include "viewport_snapshot.h"
+#include "workspace_parts.h"
 #include "world_overlay.h"
 
 namespace gaitscope::views {
 namespace {
 constexpr double kRingZ = 0.25, kBandZ = 0.3, kPathZ = 0.4;
 constexpr double kMarkerRadius = 0.025; // metres
-constexpr int kBandDashes = 60;         // dashes around each band edge (3° on, 3° off)
-
-/// Knee flexion that puts the foot at distance r from the hip (law of cosines:
-/// r² = u² + L² + 2uL cos ζ); nullopt out of reach.
-std::optional<double> kneeFlexionForReach(const LegGeometry& leg, double r) {
-  const double cosZeta =
-      (r * r - leg.upper * leg.upper - leg.lower * leg.lower) / (2.0 * leg.upper * leg.lower);
-  if (cosZeta > 1.0 || cosZeta < -1.0)
-    return std::nullopt;
-  return std::acos(cosZeta);
-}
-
-/// Distance of the foot from the hip at knee flexion ζ.
-double reachAt(const LegGeometry& leg, double zeta) {
-  const double u = leg.upper, l = leg.lower;
-  return std::sqrt(std::max(0.0, u * u + l * l + 2.0 * u * l * std::cos(zeta)));
-}
 
 } // namespace
 
@@ -93,10 +77,7 @@ struct WorkspaceView::Impl {
   void updateBand();
   void layout(int width, int height);
   void update();
-  std::pair<double, double> bandRadii() const {
-    const double zeta = std::asin(std::clamp(threshold, 0.0, 1.0));
-    return {reachAt(leg, zeta), reachAt(leg, std::numbers::pi - zeta)};
-  }
+  std::pair<double, double> bandRadii() const { return detail::bandEdgeRadii(leg, threshold); }
 };
 
 void WorkspaceView::Impl::build(const GaitModel& model) {
@@ -154,9 +135,8 @@ void WorkspaceView::Impl::build(const GaitModel& model) {
   fillPaths();
   addScaleBar();
 
-  bar = std::make_unique<detail::ColourBar>(renderer, colours, 0.0, top,
-                                            std::vector<double>{0.0, 0.5 * top, top},
-                                            "|det J| (m\xc2\xb2)");
+  bar = std::make_unique<detail::ColourBar>(
+      renderer, colours, 0.0, top, std::vector<double>{0.0, 0.5 * top, top}, "|det J| (m\xc2\xb2)");
   axes = std::make_unique<detail::PlotAxes>(renderer);
   axes->setTicks({-extent, extent, 0.25, "forward of hip (m)"},
                  {-extent, extent, 0.25, "up from hip (m)"});
@@ -213,34 +193,7 @@ void WorkspaceView::Impl::fillPaths() {
 
 void WorkspaceView::Impl::addScaleBar() {
   // "1 m/s" at the ellipses' scale, in the map's lower right corner.
-  const double length = kEllipseMetresPerMetrePerSecond;
-  const double x1 = extent - 0.06, x0 = x1 - length, y = -extent + 0.08, tick = 0.025;
-  vtkNew<vtkPoints> points;
-  vtkNew<vtkCellArray> cells;
-  for (const auto& [a, b] : {std::pair{glm::dvec2(x0, y), glm::dvec2(x1, y)},
-                             std::pair{glm::dvec2(x0, y - tick), glm::dvec2(x0, y + tick)},
-                             std::pair{glm::dvec2(x1, y - tick), glm::dvec2(x1, y + tick)}}) {
-    const vtkIdType ids[2] = {points->InsertNextPoint(a.x, a.y, 0.0),
-                              points->InsertNextPoint(b.x, b.y, 0.0)};
-    cells->InsertNextCell(2, ids);
-  }
-  vtkNew<vtkPolyData> shape;
-  shape->SetPoints(points);
-  shape->SetLines(cells);
-  auto actor = detail::makeWorldOverlay(shape);
-  actor->GetProperty()->SetColor(detail::kTextColour[0], detail::kTextColour[1],
-                                 detail::kTextColour[2]);
-  actor->GetProperty()->SetLineWidth(2.0);
-  renderer->AddActor2D(actor);
-  scaleLabel = detail::makeText(10);
-  vtkNew<vtkCoordinate> anchor;
-  anchor->SetCoordinateSystemToWorld();
-  anchor->SetValue(0.5 * (x0 + x1), y + tick, 0.0);
-  scaleLabel->GetPositionCoordinate()->SetReferenceCoordinate(anchor);
-  scaleLabel->GetPositionCoordinate()->SetValue(0.0, 2.0);
-  scaleLabel->GetTextProperty()->SetJustificationToCentered();
-  scaleLabel->SetInput("1 m/s");
-  renderer->AddActor2D(scaleLabel);
+  scaleLabel = detail::addScaleBar(renderer, {extent - 0.06, -extent + 0.08});
 }
 
 void WorkspaceView::Impl::buildField() {
@@ -255,7 +208,7 @@ void WorkspaceView::Impl::buildField() {
     for (int i = 0; i < n; ++i) {
       const vtkIdType id = static_cast<vtkIdType>(j) * n + i;
       const double r = std::hypot(-extent + i * kSampleStep, -extent + j * kSampleStep);
-      const auto zeta = kneeFlexionForReach(leg, r);
+      const auto zeta = detail::kneeFlexionForReach(leg, r);
       absDetJ->SetValue(id, zeta ? std::abs(jacobianDeterminant(leg, *zeta))
                                  : std::numeric_limits<double>::quiet_NaN());
     }
@@ -279,23 +232,7 @@ void WorkspaceView::Impl::addRing(double radius) {
 }
 
 void WorkspaceView::Impl::updateBand() {
-  vtkNew<vtkPoints> points;
-  vtkNew<vtkCellArray> dashes;
-  const auto [straight, folded] = bandRadii();
-  for (double radius : {straight, folded}) {
-    for (int d = 0; d < kBandDashes; ++d) {
-      constexpr int kSteps = 4;
-      dashes->InsertNextCell(kSteps + 1);
-      for (int k = 0; k <= kSteps; ++k) {
-        const double angle = 2.0 * std::numbers::pi * (d + 0.5 * k / kSteps) / kBandDashes;
-        dashes->InsertCellPoint(
-            points->InsertNextPoint(radius * std::cos(angle), radius * std::sin(angle), 0.0));
-      }
-    }
-  }
-  bandEdges->SetPoints(points);
-  bandEdges->SetLines(dashes);
-  bandEdges->Modified();
+  detail::fillBandEdges(bandEdges, leg, threshold);
   if (snapshot)
     snapshot->invalidate();
   if (resize)

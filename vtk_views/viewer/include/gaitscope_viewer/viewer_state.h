@@ -15,8 +15,8 @@
 
 #include "gaitscope/frame.h"
 #include "gaitscope/parameters.h"
-#include "gaitscope_views/view_options.h"
 #include "gaitscope_viewer/viewer_timeline.h"
+#include "gaitscope_views/view_options.h"
 
 namespace gaitscope::views {
 
@@ -61,8 +61,7 @@ public:
   /// Runs the configured walk of `model`; an endless one then walks on as it plays (a
   /// moving window of the last WalkTimeline::kWindowCycles cycles is kept). Throws
   /// ReachLostError like simulateWalk.
-  explicit ViewerState(const GaitModel& model,
-                       WalkLength length = WalkLength::ConfiguredCycles);
+  explicit ViewerState(const GaitModel& model, WalkLength length = WalkLength::ConfiguredCycles);
   ~ViewerState();
 
   // --- the walk ---------------------------------------------------------------------------

@@ -39,8 +39,7 @@ public:
   static constexpr int kWindowCycles = 10;
 
   /// Runs the configured walk. Throws ReachLostError like simulateWalk.
-  explicit WalkTimeline(const GaitModel& model,
-                        WalkLength length = WalkLength::ConfiguredCycles);
+  explicit WalkTimeline(const GaitModel& model, WalkLength length = WalkLength::ConfiguredCycles);
 
   const GaitModel& model() const { return model_; }
   WalkLength length() const { return length_; }
