@@ -41,7 +41,7 @@ vtkSmartPointer<vtkSliderWidget> makeSlider(vtkRenderer* strip, vtkRenderWindowI
   rep->SetEndCapWidth(kKnobWidthPixels / stripHeight);
   rep->SetTitleHeight(kTitlePixels / stripHeight);
   rep->SetLabelHeight(kLabelPixels / stripHeight);
-  rep->SetTitleText(title);
+  rep->SetTitleText(forDisplay(title).c_str());
   rep->SetLabelFormat(format);
   for (vtkTextProperty* text : {rep->GetTitleProperty(), rep->GetLabelProperty()}) {
     text->SetColor(0.1, 0.1, 0.1);

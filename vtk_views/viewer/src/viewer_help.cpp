@@ -14,7 +14,7 @@ std::string viewerHelpText() {
          "  space       play / pause (at the end of a --cycles walk: replay)\n"
          "  . / ,       one frame forward / back (pauses)\n"
          "  ] / [       next / previous entry of a knee into the singular band\n"
-         "  + / -       singular threshold up / down by 0.01 (also = and keypad +/-)\n"
+         "  + / -       singular threshold up / down by \xce\x94 = 0.01 (also = and keypad +/-)\n"
          "  > / <       playback speed x2 / x0.5\n"
          "  Home / End  first / last frame\n"
          "  s           screenshot gaitscope-<frame>.png in the current folder\n"
@@ -29,7 +29,7 @@ std::string viewerHelpText() {
          "  workspace map      |det J| where the foot would be\n"
          "  chart (click/drag) move to that cycle percent\n"
          "  wheel on skeleton  zoom\n"
-         "  sliders            time; \xce\xb8max, step length, lean c1, c2 (recomputes)";
+         "  sliders            time; \xce\xb8max, step length, lean \xce\xb1 c1, c2 (recomputes)";
 }
 
 } // namespace gaitscope::views

@@ -42,8 +42,8 @@ const std::array<ViewerParameterInfo, 4>& viewerParameters() {
   static const std::array<ViewerParameterInfo, 4> table{{
       {ViewerParameter::ThetaMax, "theta_max_deg", "\xce\xb8max (deg)", 5.0, 60.0},
       {ViewerParameter::StepLength, "step_length", "step length (m)", 0.2, 1.2},
-      {ViewerParameter::LeanC1, "lean.c1", "lean c1 (deg/s)", -300.0, 300.0},
-      {ViewerParameter::LeanC2, "lean.c2", "lean c2 (deg/s\xc2\xb2)", -2000.0, 500.0},
+      {ViewerParameter::LeanC1, "lean.c1", "\xce\xb1 c1 (deg/s)", -300.0, 300.0},
+      {ViewerParameter::LeanC2, "lean.c2", "\xce\xb1 c2 (deg/s\xc2\xb2)", -2000.0, 500.0},
   }};
   return table;
 }
