@@ -1,6 +1,9 @@
 #pragma once
-// One foot velocity ellipse (gaitscope_views/velocity_ellipse.h) as a world-coordinate
-// overlay: its outline and its two semi-axes, moved and recoloured per frame.
+// Both feet's velocity ellipses (gaitscope_views/velocity_ellipse.h) as one world-coordinate
+// overlay: each leg's outline and two semi-axes, in that leg's colour, moved and recoloured
+// per frame (one prop, one draw, for both legs).
+
+#include <array>
 
 #include <vtkSmartPointer.h>
 
@@ -17,11 +20,11 @@ public:
   EllipseOverlay();
   vtkActor2D* actor() const { return actor_; }
   /// Outline centre + major·cos φ + minor·sin φ, and both axes through the centre.
-  void place(const DrawnEllipse& ellipse);
-  const DrawnEllipse& drawn() const { return drawn_; }
+  void place(Side side, const DrawnEllipse& ellipse);
+  const DrawnEllipse& drawn(Side side) const { return drawn_[static_cast<std::size_t>(side)]; }
 
 private:
-  DrawnEllipse drawn_;
+  std::array<DrawnEllipse, 2> drawn_;
   vtkSmartPointer<vtkPolyData> shape_;
   vtkSmartPointer<vtkActor2D> actor_;
 };

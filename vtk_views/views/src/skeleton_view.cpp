@@ -102,7 +102,7 @@ struct SkeletonView::Impl {
   vtkSmartPointer<vtkActor> ground;
   // Title, notes, colour bar, status line and scale bar, laid out for the viewport's size.
   std::unique_ptr<detail::SkeletonOverlay> overlay;
-  std::array<std::unique_ptr<detail::EllipseOverlay>, 2> ellipses;
+  std::unique_ptr<detail::EllipseOverlay> ellipses; // both feet
 
   // Derived per frame (kept for the test accessors).
   std::vector<Joint> visibleJoints;
@@ -180,10 +180,8 @@ void SkeletonView::Impl::build(const GaitModel& model) {
   trails->setFrames(frames);
 
   overlay = std::make_unique<detail::SkeletonOverlay>(renderer, kneeColours);
-  for (auto& ellipse : ellipses) {
-    ellipse = std::make_unique<detail::EllipseOverlay>();
-    renderer->AddActor2D(ellipse->actor());
-  }
+  ellipses = std::make_unique<detail::EllipseOverlay>();
+  renderer->AddActor2D(ellipses->actor());
 
   vtkCamera* camera = renderer->GetActiveCamera();
   camera->ParallelProjectionOn();
@@ -300,8 +298,8 @@ void SkeletonView::Impl::update() {
     const LegFrame& leg = frame.leg(side);
     detail::Rgb colour;
     kneeColours->GetColor(leg.absSinKnee, colour.data());
-    ellipses[static_cast<std::size_t>(side)]->place(detail::ellipseAt(
-        frame.joint(footOf(side)), forward, {0.0, 1.0, 0.0}, legs.upper, legs.lower, leg, colour));
+    ellipses->place(side, detail::ellipseAt(frame.joint(footOf(side)), forward, {0.0, 1.0, 0.0},
+                                            legs.upper, legs.lower, leg, colour));
   }
 
   vtkCamera* camera = renderer->GetActiveCamera();
@@ -345,7 +343,7 @@ vtkActor2D* SkeletonView::statusActor() const {
 }
 
 DrawnEllipse SkeletonView::velocityEllipse(Side side) const {
-  return impl_->ellipses[static_cast<std::size_t>(side)]->drawn();
+  return impl_->ellipses->drawn(side);
 }
 
 double SkeletonView::scaleBarPixels() const {

@@ -67,7 +67,7 @@ struct WorkspaceView::Impl {
   // drawn once, then restored from a snapshot; the legs, feet and ellipses are overlays.
   std::unique_ptr<detail::ViewportSnapshot> snapshot;
   std::array<std::unique_ptr<detail::WorldDisc>, 2> markers;
-  std::array<std::unique_ptr<detail::EllipseOverlay>, 2> ellipses;
+  std::unique_ptr<detail::EllipseOverlay> ellipses; // both feet
 
   void build(const GaitModel& model);
   void buildField();
@@ -166,10 +166,10 @@ void WorkspaceView::Impl::build(const GaitModel& model) {
     legActor->GetProperty()->SetLineWidth(3.0);
     renderer->AddActor2D(legActor);
   }
+  ellipses = std::make_unique<detail::EllipseOverlay>();
+  renderer->AddActor2D(ellipses->actor());
   for (Side side : detail::kSides) {
     const auto s = static_cast<std::size_t>(side);
-    ellipses[s] = std::make_unique<detail::EllipseOverlay>();
-    renderer->AddActor2D(ellipses[s]->actor());
     markers[s] = std::make_unique<detail::WorldDisc>(kMarkerRadius);
     renderer->AddActor2D(markers[s]->actor());
   }
@@ -296,8 +296,8 @@ void WorkspaceView::Impl::update() {
     const LegFrame& l = frame.leg(side);
     detail::Rgb colour;
     kneeColours->GetColor(l.absSinKnee, colour.data());
-    ellipses[s]->place(detail::ellipseAt({foot.x, foot.y, 0.0}, {1.0, 0.0, 0.0}, {0.0, 1.0, 0.0},
-                                         leg.upper, leg.lower, l, colour));
+    ellipses->place(side, detail::ellipseAt({foot.x, foot.y, 0.0}, {1.0, 0.0, 0.0}, {0.0, 1.0, 0.0},
+                                            leg.upper, leg.lower, l, colour));
   }
 }
 
@@ -368,7 +368,7 @@ std::pair<double, double> WorkspaceView::bandEdgeRadii() const {
 }
 
 DrawnEllipse WorkspaceView::velocityEllipse(Side side) const {
-  return impl_->ellipses[static_cast<std::size_t>(side)]->drawn();
+  return impl_->ellipses->drawn(side);
 }
 
 std::vector<vtkTextActor*> WorkspaceView::textActors() const {
