@@ -1,6 +1,7 @@
-// `gaitscope view [CONFIG] [--set key=value]... [--size WxH] [--atlas DIR [--metric NAME]
-// [--slice KEY=VALUE]]`: the interactive singularity inspector (docs/viewer.md), with an
-// atlas panel when --atlas is given. The display is checked before any VTK window exists: VTK 9.1
+// `gaitscope view [CONFIG] [--set key=value]... [--size WxH] [--cycles N] [--atlas DIR
+// [--metric NAME] [--slice KEY=VALUE]]`: the interactive singularity inspector
+// (docs/viewer.md), with an atlas panel when --atlas is given. It walks on for ever unless
+// `--cycles N` or an explicit `--set cycles=N` bounds the walk. The display is checked before any VTK window exists: VTK 9.1
 // here is X11-only and aborts the process without one.
 #include <charconv>
 #include <iostream>
@@ -27,8 +28,18 @@ struct ViewOptions {
   std::optional<std::string> atlas;
   std::optional<std::string> metric;
   std::optional<std::string> slice;
+  std::optional<int> cycles; // play this many cycles and stop (default: endless)
   std::optional<std::string> exitAfter; // testing: close after this many seconds of wall time
 };
+
+/// `--set cycles=N` names the walk's length explicitly, as `--cycles N` does. The
+/// configuration file's `cycles` bounds simulate, check, render and export only.
+bool setsCycles(const ConfigOptions& config) {
+  for (const std::string& setting : config.sets)
+    if (setting.substr(0, setting.find('=')) == "cycles")
+      return true;
+  return false;
+}
 
 std::optional<int> parseInt(const std::string& text) {
   int value = 0;
@@ -73,11 +84,12 @@ std::optional<AtlasInput> loadAtlas(const ViewOptions& options) {
 }
 
 /// CONFIG and --set; with an atlas and neither, the atlas's base configuration.
-GaitModel startingModel(const ViewOptions& options, const std::optional<AtlasInput>& atlas) {
+GaitModel startingModel(const ViewOptions& options, const ConfigOptions& config,
+                        const std::optional<AtlasInput>& atlas) {
   if (!atlas || hasConfiguration(options.config))
-    return loadModel(options.config);
+    return loadModel(config);
   try {
-    return GaitModel(markedParameters(options.config, *atlas->table));
+    return GaitModel(markedParameters(config, *atlas->table));
   } catch (const ParameterError& e) {
     throw UsageError("--atlas '" + *options.atlas +
                      "': its base configuration is not a feasible walk (" + e.what() +
@@ -89,8 +101,15 @@ void runView(const ViewOptions& options) {
   const auto [width, height] =
       parseWindowSize(options.size.value_or(options.atlas ? "1600x900" : "1280x900"));
   const std::optional<double> exitAfter = parseExitAfter(options.exitAfter);
+  if (options.cycles && *options.cycles < 1)
+    throw UsageError("--cycles " + std::to_string(*options.cycles) +
+                     ": expected a whole number of gait cycles, at least 1");
+  ConfigOptions config = options.config;
+  if (options.cycles) // after the other settings, so it wins (the key's range still applies)
+    config.sets.push_back("cycles=" + std::to_string(*options.cycles));
+  const bool bounded = options.cycles || setsCycles(options.config);
   const std::optional<AtlasInput> atlas = loadAtlas(options);
-  const GaitModel model = startingModel(options, atlas);
+  const GaitModel model = startingModel(options, config, atlas);
   std::string reason;
   if (!views::displayAvailable(&reason))
     throw UsageError("view needs a display (" + reason +
@@ -98,7 +117,8 @@ void runView(const ViewOptions& options) {
                      "images without one");
   std::unique_ptr<views::ViewerState> state;
   try {
-    state = std::make_unique<views::ViewerState>(model);
+    state = std::make_unique<views::ViewerState>(
+        model, bounded ? views::WalkLength::ConfiguredCycles : views::WalkLength::Endless);
   } catch (const ReachLostError& e) {
     throw RuntimeFailure(std::string("the walk cannot be computed: ") + e.what());
   }
@@ -110,9 +130,15 @@ void runView(const ViewOptions& options) {
     windowOptions.atlasSlice = atlas->slice;
   }
   views::ViewerWindow window(*state, windowOptions);
-  std::cerr << "gaitscope view: " << state->frameCount()
-            << " frames; press h in the window for the keys, q to quit\n"
-            << std::flush;
+  if (bounded)
+    std::cerr << "gaitscope view: " << model.parameters().cycles
+              << (model.parameters().cycles == 1 ? " cycle, " : " cycles, ") << state->frameCount()
+              << " frames";
+  else
+    std::cerr << "gaitscope view: walking on until you quit (the last "
+              << views::WalkTimeline::kWindowCycles
+              << " cycles are kept; --cycles N stops after N cycles)";
+  std::cerr << "; press h in the window for the keys, q to quit\n" << std::flush;
   window.run(exitAfter);
 }
 
@@ -125,6 +151,9 @@ void registerViewCommand(CLI::App& app) {
   addConfigOptions(*command, options->config);
   command->add_option("--size", options->size,
                       "Window WIDTHxHEIGHT in pixels (default 1280x900, 1600x900 with --atlas)");
+  command->add_option("--cycles", options->cycles,
+                      "Play N gait cycles and stop (default: walk on until quit; an explicit "
+                      "--set cycles=N does the same)");
   command
       ->add_option("--atlas", options->atlas,
                    "Show this atlas folder beside the walk: hover a cell for its values, "

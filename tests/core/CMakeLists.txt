@@ -17,3 +17,4 @@ gaitscope_gtest(core_atlas_test SOURCES core_atlas_grid_test.cpp core_atlas_cell
                 LIBS gaitscope_core)
 gaitscope_gtest(core_keys_test SOURCES core_keys_test.cpp LIBS gaitscope_core)
 gaitscope_gtest(core_check_realism_test SOURCES core_check_realism_test.cpp LIBS gaitscope_core)
+gaitscope_gtest(core_velocity_ellipse_test SOURCES core_velocity_ellipse_test.cpp LIBS gaitscope_core)

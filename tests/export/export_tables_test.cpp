@@ -69,9 +69,10 @@ TEST(ExportTables, CsvHasTheSimulateColumnsAndAgreesWithTheFrameFieldData) {
   EXPECT_EQ(splitLines(text).at(0), csvHeader());
   const Table csv = parseCsv(text);
   ASSERT_EQ(csv.rows.size(), walk.frames.size());
-  const char* shared[] = {"frame",      "state",       "cycle_percent", "theta_r_deg",
-                          "zeta_r_deg", "theta_l_deg", "zeta_l_deg",    "detj_r",
-                          "detj_l",     "singular_r",  "singular_l"};
+  const char* shared[] = {"frame",       "state",       "cycle_percent", "theta_r_deg",
+                          "zeta_r_deg",  "theta_l_deg", "zeta_l_deg",    "detj_r",
+                          "detj_l",      "singular_r",  "singular_l",    "sigma_min_r",
+                          "sigma_max_r", "sigma_min_l", "sigma_max_l"};
   for (std::size_t i = 0; i < csv.rows.size(); ++i) {
     SCOPED_TRACE("row " + std::to_string(i));
     auto frame = readPolyData(walk.folder / skeletonFile(static_cast<int>(i)));
@@ -80,6 +81,12 @@ TEST(ExportTables, CsvHasTheSimulateColumnsAndAgreesWithTheFrameFieldData) {
     for (const char* name : shared) {
       const double fromVtp = fieldValue(frame, name);
       EXPECT_NEAR(row[csv.column(name)], fromVtp, 1e-12 * std::max(1.0, std::abs(fromVtp))) << name;
+    }
+    // The singular values round-trip exactly (shortest round-trip text, binary doubles).
+    for (const LegValueColumn& column : trailingLegColumns()) {
+      const double solved = walk.frames[i].leg(column.side).*column.value;
+      EXPECT_EQ(row[csv.column(std::string(column.name))], solved) << column.name;
+      EXPECT_EQ(fieldValue(frame, std::string(column.name).c_str()), solved) << column.name;
     }
     double pelvis[3];
     frame->GetPoint(0, pelvis);

@@ -101,13 +101,25 @@ TEST_F(ViewerCli, ViewWithoutADisplayExitsTwoAndSaysSo) {
 TEST_F(ViewerCli, ViewChecksItsFlagsAndConfiguration) {
   expectUsageError({"view", "--size", "100x100"}, "--size '100x100'");
   expectUsageError({"view", "--set", "theta_max_deg=200"}, "theta_max_deg");
+  expectUsageError({"view", "--cycles", "0"}, "--cycles 0");
+  expectUsageError({"view", "--cycles", "two"}, "--cycles");
+  expectUsageError({"view", "--cycles", "2000000"}, "cycles");
 }
 
-TEST_F(ViewerCli, ViewOpensAWindowAndClosesOnItsOwn) {
+TEST_F(ViewerCli, ViewWalksOnByDefaultAndCyclesBoundsIt) {
   requireDisplay();
-  const CommandResult result = run({"view", "--size", "640x480", "--exit-after", "0.3"});
+  CommandResult result = run({"view", "--size", "640x480", "--exit-after", "0.3"});
   EXPECT_EQ(result.exitCode, 0) << result.err;
-  EXPECT_NE(result.err.find("325 frames"), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("walking on until you quit (the last 10 cycles are kept"),
+            std::string::npos)
+      << result.err;
+  // --cycles N, or an explicit --set cycles=N: the configured walk, which stops.
+  result = run({"view", "--size", "640x480", "--cycles", "2", "--exit-after", "0.3"});
+  EXPECT_EQ(result.exitCode, 0) << result.err;
+  EXPECT_NE(result.err.find("2 cycles, 217 frames"), std::string::npos) << result.err;
+  result = run({"view", "--size", "640x480", "--set", "cycles=1", "--exit-after", "0.3"});
+  EXPECT_EQ(result.exitCode, 0) << result.err;
+  EXPECT_NE(result.err.find("1 cycle, 109 frames"), std::string::npos) << result.err;
 }
 
 TEST_F(ViewerCli, ViewWithAnAtlasStartsFromItsBaseAndChecksItsFlags) {
@@ -125,14 +137,14 @@ TEST_F(ViewerCli, ViewWithAnAtlasStartsFromItsBaseAndChecksItsFlags) {
   refused({"view", "--atlas", "a", "--metric", "slip"}, "--metric 'slip'");
   refused({"view", "--atlas", "a", "--slice", "lean.c1=0"}, "--slice 'lean.c1=0'");
   requireDisplay();
-  // No CONFIG: the atlas's base (one cycle: 109 frames); with --set: that walk (3 cycles).
+  // No CONFIG: the atlas's base, walking on; with --set cycles: that walk (3 cycles).
   CommandResult result = run({"view", "--atlas", "a", "--size", "800x480", "--exit-after", "0.3"});
   EXPECT_EQ(result.exitCode, 0) << result.err;
-  EXPECT_NE(result.err.find("109 frames"), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("walking on until you quit"), std::string::npos) << result.err;
   result = run(
       {"view", "--atlas", "a", "--set", "cycles=3", "--size", "800x480", "--exit-after", "0.3"});
   EXPECT_EQ(result.exitCode, 0) << result.err;
-  EXPECT_NE(result.err.find("325 frames"), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("3 cycles, 325 frames"), std::string::npos) << result.err;
 }
 
 TEST_F(ViewerCli, AnimationWritesAnOggTheoraVideoAtTheWalksFrameRate) {

@@ -19,12 +19,12 @@
 
 #include "gaitscope/kinematics.h"
 #include "gaitscope/walk.h"
+#include "gaitscope_viewer/viewer_window.h"
 #include "gaitscope_views/dashboard.h"
 #include "gaitscope_views/detj_field_view.h"
 #include "gaitscope_views/gait_chart.h"
 #include "gaitscope_views/offscreen.h"
 #include "gaitscope_views/skeleton_view.h"
-#include "gaitscope_viewer/viewer_window.h"
 #include "gaitscope_views/workspace_view.h"
 #include "image_compare.h"
 
@@ -150,7 +150,7 @@ TEST_F(ViewerWindowTest, ThresholdKeysMoveTheBandAndComeBack) {
   // The det J field's band edge now lies where |sin ζ| = 0.2.
   for (double zeta : window_->dashboard().detJField().bandContourZetaDeg())
     EXPECT_NEAR(std::abs(std::sin(zeta / kDegPerRad)), 0.20, 0.01) << zeta;
-  EXPECT_NE(window_->bannerText().find("|sin zeta| < 0.20"), std::string::npos)
+  EXPECT_NE(window_->bannerText().find("|sin \xce\xb6| < 0.20"), std::string::npos)
       << window_->bannerText();
   const auto wide = viewsImage();
   EXPECT_GT(differingPixels(before, wide), 500);

@@ -83,8 +83,16 @@ struct LegFrame {
   double kneeFlexion = 0.0; ///< ζ ≥ 0: angle between thigh and shank
   double detJ = 0.0;        ///< u·L·sin ζ, m²
   double absSinKnee = 0.0;  ///< |sin ζ|
-  double conditionNumber = 0.0; ///< 2-norm condition number of J (∞ when straight)
-  bool singular = false;        ///< |sin ζ| < threshold
+  double conditionNumber = 0.0; ///< 2-norm condition number of J, σmax/σmin (∞ when straight)
+  /// Singular values of the foot Jacobian J = ∂(foot − hip)/∂(θ, ζ), metres per radian:
+  /// J maps the unit circle of joint velocities (θ̇, ζ̇) onto the foot velocity ellipse with
+  /// these semi-axes (its axes, the left singular vectors: footVelocityEllipse() in
+  /// kinematics.h, computed for the frames that are drawn, not for every solved frame).
+  /// σmin·σmax = |det J|, so σmin → 0 (the ellipse flattens into a segment) as the knee
+  /// straightens.
+  double sigmaMin = 0.0;
+  double sigmaMax = 0.0;
+  bool singular = false; ///< |sin ζ| < threshold
   IkBranch branch = IkBranch::Regular;
   bool stance = false;     ///< the foot carries the body this frame
   double ikResidual = 0.0; ///< |FK − target| after solving, metres

@@ -40,7 +40,7 @@ struct ViewerWindow::Impl {
   std::unique_ptr<AtlasView> atlasPanel; ///< with an atlas: right of the dashboard
   std::uint64_t markedRevision = 0;      ///< the walk whose parameters the panel marks
   std::vector<vtkRenderer*> dashboardRenderers;
-  std::uint64_t builtRevision = 0;
+  std::uint64_t builtRevision = 0, builtModelRevision = 0;
   bool built = false;
   bool builtNormative = false;          ///< the dashboard shows the normative chart
   std::optional<RealismReport> realism; ///< its analysis of the walk on display
@@ -61,6 +61,8 @@ struct ViewerWindow::Impl {
   Impl(ViewerState& s, const ViewerOptions& o) : state(s), options(o) {}
 
   void rebuildDashboard();
+  /// The time slider's range (frame numbers of the walk on display) and caption.
+  void updateTimeSlider();
   void sync();
   void onKey();
   bool pick(int x, int y, bool click);

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
+#include <string>
+#include <vector>
 
 #include <vtkActor.h>
 #include <vtkCellArray.h>
@@ -22,6 +25,8 @@
 #include <vtkTextProperty.h>
 #include <vtkUnsignedCharArray.h>
 
+#include "colour_bar.h"
+#include "gaitscope_views/text_layout.h"
 #include "view_support.h"
 
 namespace gaitscope::views {
@@ -90,6 +95,10 @@ struct AtlasView::Impl {
   vtkNew<vtkPolyData> incomplete;
   vtkSmartPointer<vtkActor> markerOuter, markerInner;
   int boundarySegments = 0, incompleteMarks = 0;
+  std::unique_ptr<detail::ColourBar> bar;
+  vtkSmartPointer<vtkTextActor> title, note, verticalTitle;
+  std::string titleText, noteText;
+  std::unique_ptr<ResizeHook> resize;
 
   Impl(const AtlasTable& table, std::string_view name)
       : atlas(table), metric(findAtlasMetric(table, name)) {}
@@ -101,6 +110,7 @@ struct AtlasView::Impl {
   void drawMarks();
   void addAxes();
   void addMarker();
+  void layout(int width, int height);
 };
 
 void AtlasView::Impl::build() {
@@ -128,7 +138,38 @@ void AtlasView::Impl::build() {
   drawMarks();
   addAxes();
   addMarker();
-  detail::frameRectangleOnEveryRender(renderer, 0.0, kWidth, 0.0, height, 0.17, 0.22, 0.17, 0.15);
+  resize = std::make_unique<ResizeHook>(renderer, [this](int w, int h) { layout(w, h); });
+}
+
+// Fonts follow the viewport height; the cells take what the title, notes, axis labels and
+// colour bar leave (measured, so nothing overlaps at any size).
+void AtlasView::Impl::layout(int width, int viewportHeight) {
+  using namespace detail;
+  const int titleFont = scaledFontSize(kTitleFont, kTitleFloor, viewportHeight);
+  const int noteFont = scaledFontSize(kNoteFont, kNoteFloor, viewportHeight);
+  const int labelFont = scaledFontSize(kLabelFont, kLabelFloor, viewportHeight);
+  const int textWidth = width - 2 * kPadPixels;
+  title->GetTextProperty()->SetFontSize(titleFont);
+  const int titleHeight = fitText(title, {titleText, metric.name}, textWidth);
+  placeText(title, kPadPixels, viewportHeight - kPadPixels);
+  note->GetTextProperty()->SetFontSize(noteFont);
+  const int noteHeight = fitText(note, {noteText}, textWidth);
+  placeText(note, kPadPixels, viewportHeight - kPadPixels - titleHeight - 2);
+  const int barWidth = bar->layout(labelFont);
+  int left = kPadPixels + 5 * labelFont; // the value labels of the vertical axis
+  if (verticalTitle) {
+    verticalTitle->GetTextProperty()->SetFontSize(labelFont);
+    left += labelFont + kPadPixels;
+  }
+  const int bottom = kPadPixels + 4 * labelFont; // value labels and the key under the axis
+  const int top = kPadPixels + titleHeight + 2 + noteHeight + 2 * kPadPixels;
+  const int right = 2 * kPadPixels + barWidth + kPadPixels;
+  frameRectangle(renderer, 0.0, kWidth, 0.0, height, width, viewportHeight, left, right, bottom,
+                 top);
+  if (verticalTitle)
+    verticalTitle->SetPosition(kPadPixels + 0.6 * labelFont,
+                               0.5 * (bottom + viewportHeight - top));
+  bar->place(width - kPadPixels, bottom, viewportHeight - top);
 }
 
 void AtlasView::Impl::paintCells() {
@@ -168,10 +209,12 @@ void AtlasView::Impl::paintCells() {
   actor->GetProperty()->LightingOff();
   renderer->AddActor(actor);
 
-  auto bar = detail::makeScalarBar(metric.unit.empty() ? "value" : metric.unit);
-  bar->SetLabelFormat("%-#6.3g"); // atlas ranges can be narrow: one more digit than the views
-  bar->SetLookupTable(colours);
-  renderer->AddActor2D(bar);
+  std::vector<double> labels;
+  for (int i = 0; i <= 4; ++i)
+    labels.push_back(low + (high - low) * i / 4.0);
+  // Atlas ranges can be narrow: one more digit than the views.
+  bar = std::make_unique<detail::ColourBar>(renderer, colours, low, high, labels,
+                                            metric.unit.empty() ? "value" : metric.unit, "%.3g");
 }
 
 void AtlasView::Impl::drawMarks() {
@@ -224,23 +267,26 @@ void AtlasView::Impl::addAxes() {
     renderer->AddActor2D(detail::makeVerticalValueAxis(
         0.0, 0.5 * h, height - 0.5 * h, axes[1].minimum, axes[1].maximum, labels(axes[1]), ""));
     // The key names the axis along it (a horizontal title would not fit left of the labels).
-    auto title = detail::makeText(0.035, 0.5, 13);
-    title->GetTextProperty()->SetOrientation(90.0);
-    title->GetTextProperty()->SetJustificationToCentered();
-    title->GetTextProperty()->SetVerticalJustificationToCentered();
-    title->SetInput(withUnit(axes[1].key, axes[1].unit).c_str());
-    renderer->AddActor2D(title);
+    verticalTitle = detail::makeText(13);
+    verticalTitle->GetTextProperty()->SetOrientation(90.0);
+    verticalTitle->GetTextProperty()->SetJustificationToCentered();
+    verticalTitle->GetTextProperty()->SetVerticalJustificationToCentered();
+    verticalTitle->SetInput(forDisplay(withUnit(axes[1].key, axes[1].unit)).c_str());
+    renderer->AddActor2D(verticalTitle);
   }
-  renderer->AddActor2D(detail::makeTitle(withUnit(metric.name, metric.unit)));
+  titleText = forDisplay(withUnit(metric.name, metric.unit));
+  title = detail::makeTitle();
+  renderer->AddActor2D(title);
   std::string note;
   if (axes.size() > 2)
     note = "slice " + axes[2].key + " = " + formatAtlasNumber(axes[2].value(slice)) +
            (axes[2].unit.empty() ? "" : " " + axes[2].unit) + " (" + std::to_string(slice + 1) +
            " of " + std::to_string(axes[2].count) + ")\n";
   note += "grey: infeasible, X: walk stopped, line: feasibility boundary";
-  auto subtitle = detail::makeSubtitle();
-  subtitle->SetInput(note.c_str());
-  renderer->AddActor2D(subtitle);
+  noteText = forDisplay(note);
+  this->note = detail::makeText(11);
+  this->note->GetTextProperty()->SetVerticalJustificationToTop(); // placed by its top edge
+  renderer->AddActor2D(this->note);
 }
 
 void AtlasView::Impl::addMarker() {

@@ -25,9 +25,11 @@
 #include <vtkProperty2D.h>
 #include <vtkRenderer.h>
 #include <vtkTextActor.h>
+#include <vtkTextProperty.h>
 #include <vtkVector.h>
 
 #include "gaitscope/gait_events.h"
+#include "gaitscope_views/text_layout.h"
 #include "normative_panel.h"
 #include "view_support.h"
 #include "viewport_snapshot.h"
@@ -72,6 +74,8 @@ struct NormativeChart::Impl {
   std::array<vtkChartXY*, 2> charts{}; // indexed by NormativePanel
   vtkSmartPointer<vtkTextActor> title;
   vtkSmartPointer<vtkTextActor> note;
+  std::string headingText, noteText;
+  std::unique_ptr<ResizeHook> resize;
   std::unique_ptr<detail::ViewportSnapshot> snapshot;
   vtkNew<vtkPolyData> cursorLines;
   vtkNew<vtkActor2D> cursorActor;
@@ -84,6 +88,7 @@ struct NormativeChart::Impl {
   void readPlotAreas();
   void placeCursor();
   void update();
+  void layoutText(int width, int height);
   std::optional<double> inOpenStride(const FrameData& frame) const;
 };
 
@@ -153,14 +158,16 @@ void NormativeChart::Impl::build() {
   std::snprintf(heading, sizeof heading, "Normative: %s leg vs \"%s\", sagittal GPS %s",
                 detail::legName(leg), report.referenceClass.c_str(),
                 degrees(report.scores.gpsDeg).c_str());
-  title = detail::makeTitle(heading);
+  headingText = forDisplay(heading);
+  title = detail::makeTitle();
   renderer->AddActor2D(title);
-  note = detail::makeSubtitle();
+  note = detail::makeText(11);
+  note->GetTextProperty()->SetVerticalJustificationToTop(); // placed by its top edge
   if (report.strides(leg) == 0)
-    note->SetInput((std::string("no complete stride of the ") + detail::legName(leg) +
-                    " leg: walk at least 2 cycles")
-                       .c_str());
+    noteText = std::string("no complete stride of the ") + detail::legName(leg) +
+               " leg: walk at least 2 cycles";
   renderer->AddActor2D(note);
+  resize = std::make_unique<ResizeHook>(renderer, [this](int w, int h) { layoutText(w, h); });
 
   snapshot = std::make_unique<detail::ViewportSnapshot>(renderer);
   snapshot->addStaticProp(contextActor);
@@ -183,6 +190,19 @@ void NormativeChart::Impl::build() {
   cursorActor->GetProperty()->SetColor(0.0, 0.0, 0.0);
   cursorActor->GetProperty()->SetLineWidth(1.5);
   renderer->AddActor2D(cursorActor);
+}
+
+// Title and note in fonts that follow the viewport height, shortened to fit its width.
+void NormativeChart::Impl::layoutText(int width, int height) {
+  using namespace detail;
+  const int textWidth = width - 2 * kPadPixels;
+  title->GetTextProperty()->SetFontSize(scaledFontSize(kTitleFont, kTitleFloor, height));
+  const std::string shorter = headingText.substr(0, headingText.find(','));
+  const int titleHeight = fitText(title, {headingText, shorter}, textWidth);
+  placeText(title, kPadPixels, height - kPadPixels);
+  note->GetTextProperty()->SetFontSize(scaledFontSize(kNoteFont, kNoteFloor, height));
+  fitText(note, {noteText}, textWidth);
+  placeText(note, kPadPixels, height - kPadPixels - titleHeight - 2);
 }
 
 void NormativeChart::Impl::readPlotAreas() {

@@ -7,6 +7,8 @@
 #include <glm/geometric.hpp>
 
 #include <vtkActor.h>
+#include <vtkActor2D.h>
+#include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
@@ -20,16 +22,21 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
+#include <vtkPolyDataMapper2D.h>
 #include <vtkProperty.h>
+#include <vtkProperty2D.h>
 #include <vtkRenderer.h>
-#include <vtkScalarBarActor.h>
 #include <vtkSphereSource.h>
 #include <vtkTextActor.h>
+#include <vtkTextProperty.h>
 #include <vtkTubeFilter.h>
 #include <vtkUnsignedCharArray.h>
 
-#include "fixed_pitch_text.h"
+#include "ellipse_overlay.h"
+#include "gaitscope/kinematics.h"
+#include "gaitscope_views/text_layout.h"
 #include "knee_colour_map.h"
+#include "skeleton_overlay.h"
 #include "skeleton_parts.h"
 #include "view_support.h"
 
@@ -75,10 +82,11 @@ void setRgb(vtkUnsignedCharArray* colours, vtkIdType cell, const Rgb& rgb) {
 struct SkeletonView::Impl {
   std::span<const FrameData> frames;
   BodyDimensions body;
+  LegGeometry legs;
   double figureHeight = 0.0;
   double threshold = 0.0;
   DisplayMode mode = DisplayMode::Full;
-  bool trails = true;
+  bool trailsVisible = true;
   int current = 0;
 
   vtkNew<vtkRenderer> renderer;
@@ -89,10 +97,12 @@ struct SkeletonView::Impl {
   vtkNew<vtkActor> jointActor;
   vtkNew<vtkActor> torsoActor;
   vtkNew<vtkActor> headActor;
-  std::array<vtkNew<vtkPolyData>, 2> trailData;
-  std::array<vtkNew<vtkActor>, 2> trailActors;
+  std::unique_ptr<detail::FootTrails> trails; // each foot's path up to the current frame
   vtkSmartPointer<vtkColorTransferFunction> kneeColours;
-  std::unique_ptr<detail::FixedPitchText> status; // changes every frame: atlas text
+  vtkSmartPointer<vtkActor> ground;
+  // Title, notes, colour bar, status line and scale bar, laid out for the viewport's size.
+  std::unique_ptr<detail::SkeletonOverlay> overlay;
+  std::unique_ptr<detail::EllipseOverlay> ellipses; // both feet
 
   // Derived per frame (kept for the test accessors).
   std::vector<Joint> visibleJoints;
@@ -101,13 +111,13 @@ struct SkeletonView::Impl {
   std::array<bool, 2> legHighlighted{false, false};
 
   void build(const GaitModel& model);
-  void buildTrails();
   void rebuildTopology();
   void update();
 };
 
 void SkeletonView::Impl::build(const GaitModel& model) {
   body = model.parameters().body;
+  legs = {model.upperLeg(), model.lowerLeg()};
   threshold = model.singularThreshold();
   figureHeight = model.legLength() + body.torsoLength + body.neckLength + 2.0 * body.headRadius;
   renderer->SetBackground(detail::kBackground[0], detail::kBackground[1], detail::kBackground[2]);
@@ -164,48 +174,20 @@ void SkeletonView::Impl::build(const GaitModel& model) {
   headActor->GetProperty()->SetColor(0.80, 0.70, 0.60);
   renderer->AddActor(headActor);
 
-  renderer->AddActor(detail::makeGroundWithStepMarks(frames));
-  buildTrails();
+  ground = detail::makeGroundWithStepMarks(frames);
+  renderer->AddActor(ground);
+  trails = std::make_unique<detail::FootTrails>(renderer);
+  trails->setFrames(frames);
 
-  auto bar = detail::makeScalarBar("|sin zeta|");
-  bar->SetHeight(0.55);
-  bar->SetWidth(0.1);
-  bar->GetPositionCoordinate()->SetValue(0.87, 0.25);
-  bar->SetLookupTable(kneeColours);
-  renderer->AddActor2D(bar);
-  renderer->AddActor2D(detail::makeTitle("Skeleton (side view, camera follows the pelvis)"));
-  status = std::make_unique<detail::FixedPitchText>(12, 0.01, 0.02);
-  renderer->AddActor2D(status->actor());
+  overlay = std::make_unique<detail::SkeletonOverlay>(renderer, kneeColours);
+  ellipses = std::make_unique<detail::EllipseOverlay>();
+  renderer->AddActor2D(ellipses->actor());
 
   vtkCamera* camera = renderer->GetActiveCamera();
   camera->ParallelProjectionOn();
   camera->SetViewUp(0.0, 1.0, 0.0);
   camera->SetParallelScale(0.5 * figureHeight + 0.4); // room for the title and the ground
   camera->SetClippingRange(1.0, 40.0);
-}
-
-void SkeletonView::Impl::buildTrails() {
-  for (Side side : detail::kSides) {
-    const int s = static_cast<int>(side);
-    vtkNew<vtkPoints> points;
-    points->SetNumberOfPoints(static_cast<vtkIdType>(frames.size()));
-    for (std::size_t i = 0; i < frames.size(); ++i) {
-      const auto& p = frames[i].joint(footOf(side));
-      points->SetPoint(static_cast<vtkIdType>(i), p.x, p.y, p.z);
-    }
-    trailData[s]->SetPoints(points);
-    trailData[s]->SetLines(vtkNew<vtkCellArray>());
-    vtkNew<vtkPolyDataMapper> mapper;
-    mapper->SetInputData(trailData[s]);
-    trailActors[s]->SetMapper(mapper);
-    // A lighter shade of the leg colour (opaque, see the torso).
-    const auto& rgb = detail::legColour(side);
-    trailActors[s]->GetProperty()->SetColor(0.4 * rgb[0] + 0.6, 0.4 * rgb[1] + 0.6,
-                                            0.4 * rgb[2] + 0.6);
-    trailActors[s]->GetProperty()->SetLineWidth(1.5);
-    trailActors[s]->GetProperty()->LightingOff();
-    renderer->AddActor(trailActors[s]);
-  }
 }
 
 void SkeletonView::Impl::rebuildTopology() {
@@ -303,23 +285,22 @@ void SkeletonView::Impl::update() {
   headActor->SetPosition(frame.joint(Joint::Head).x, frame.joint(Joint::Head).y,
                          frame.joint(Joint::Head).z);
 
-  for (Side side : detail::kSides) {
-    const int s = static_cast<int>(side);
-    vtkNew<vtkCellArray> trail;
-    if (trails && current > 0) {
-      std::vector<vtkIdType> ids(static_cast<std::size_t>(current) + 1);
-      for (std::size_t i = 0; i < ids.size(); ++i)
-        ids[i] = static_cast<vtkIdType>(i);
-      trail->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
-    }
-    trailData[s]->SetLines(trail);
-    trailActors[s]->SetVisibility(trails);
-  }
+  trails->show(current, trailsVisible);
 
   char text[160];
   std::snprintf(text, sizeof text, "frame %d   t = %.2f s   state %d", frame.frame, frame.time,
                 frame.state);
-  status->setText(text);
+  overlay->setStatus(text);
+
+  // Each foot's velocity ellipse in the walker's sagittal plane: forward is the heading's.
+  const glm::dvec3 forward{std::cos(frame.heading), 0.0, -std::sin(frame.heading)};
+  for (Side side : detail::kSides) {
+    const LegFrame& leg = frame.leg(side);
+    detail::Rgb colour;
+    kneeColours->GetColor(leg.absSinKnee, colour.data());
+    ellipses->place(side, detail::ellipseAt(frame.joint(footOf(side)), forward, {0.0, 1.0, 0.0},
+                                            legs.upper, legs.lower, leg, colour));
+  }
 
   vtkCamera* camera = renderer->GetActiveCamera();
   const double focusX = frame.joint(Joint::Pelvis).x;
@@ -342,6 +323,33 @@ vtkRenderer* SkeletonView::renderer() const {
   return impl_->renderer;
 }
 
+void SkeletonView::setFrames(std::span<const FrameData> frames) {
+  Impl& d = *impl_;
+  d.frames = frames;
+  d.trails->setFrames(frames);
+  d.renderer->RemoveActor(d.ground);
+  d.ground = detail::makeGroundWithStepMarks(frames);
+  d.renderer->AddActor(d.ground);
+  d.current = detail::clampFrame(d.current, frames.size());
+  d.update();
+}
+
+std::vector<vtkTextActor*> SkeletonView::textActors() const {
+  return impl_->overlay->textActors();
+}
+
+vtkActor2D* SkeletonView::statusActor() const {
+  return impl_->overlay->statusActor();
+}
+
+DrawnEllipse SkeletonView::velocityEllipse(Side side) const {
+  return impl_->ellipses->drawn(side);
+}
+
+double SkeletonView::scaleBarPixels() const {
+  return impl_->overlay->scaleBarPixels();
+}
+
 void SkeletonView::setFrame(int index) {
   impl_->current = detail::clampFrame(index, impl_->frames.size());
   impl_->update();
@@ -354,6 +362,7 @@ int SkeletonView::frame() const {
 void SkeletonView::setSingularThreshold(double threshold) {
   impl_->threshold = threshold;
   detail::updateKneeColourMap(impl_->kneeColours, threshold);
+  impl_->overlay->refreshColours();
   impl_->update();
 }
 
@@ -372,7 +381,7 @@ DisplayMode SkeletonView::displayMode() const {
 }
 
 void SkeletonView::setFootTrailsVisible(bool visible) {
-  impl_->trails = visible;
+  impl_->trailsVisible = visible;
   impl_->update();
 }
 
@@ -393,10 +402,7 @@ bool SkeletonView::legHighlighted(Side side) const {
 }
 
 int SkeletonView::footTrailPointCount(Side side) const {
-  const auto& trail = impl_->trailData[static_cast<int>(side)];
-  if (trail->GetNumberOfLines() == 0)
-    return 0;
-  return static_cast<int>(trail->GetLines()->GetNumberOfConnectivityIds());
+  return impl_->trails->pointCount(side);
 }
 
 } // namespace gaitscope::views
