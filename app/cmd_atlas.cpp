@@ -1,7 +1,7 @@
 // `gaitscope atlas [CONFIG] [--set key=value]... --sweep KEY=MIN:MAX:COUNT [--sweep ...]
-// --out DIR [--force] [--threads N] [--quiet]`: the parameter atlas (docs/atlas.md). The
-// work is done by gaitscope::views::writeAtlas; this file parses the flags, maps errors to
-// exit codes and draws the progress bar; an interrupt removes the temporary folder
+// --out DIR [--force] [--threads N] [--quiet] [--realism]`: the parameter atlas (docs/atlas.md).
+// The work is done by gaitscope::views::writeAtlas; this file parses the flags, maps errors to exit
+// codes and draws the progress bar; an interrupt removes the temporary folder
 // (gaitscope_views/signal_cleanup.h). Like every command that writes files it reports on
 // stderr. Under mpirun every rank runs this; only rank 0
 // prints (a rank's own failure is printed by that rank).
@@ -21,6 +21,7 @@
 #include "gaitscope_atlas/process_group.h"
 #include "gaitscope_views/output_target.h"
 #include "progress_bar.h"
+#include "realism_options.h"
 
 namespace gaitscope::app {
 namespace {
@@ -34,6 +35,7 @@ struct AtlasCommandOptions {
   bool force = false;
   std::optional<std::string> threads;
   bool quiet = false;
+  bool realism = false; ///< fill the realism.* columns (the shipped normative data)
 };
 
 int parseThreads(const std::optional<std::string>& text) {
@@ -67,9 +69,14 @@ void runAtlas(const AtlasCommandOptions& options, const views::ProcessGroup& gro
     throw UsageError(e.what());
   }
 
+  std::optional<NormativeReference> reference;
+  if (options.realism)
+    reference = loadReference("");
+
   // 2. The cells, then the files.
   const bool root = group.rank() == 0;
   views::AtlasOptions atlasOptions;
+  atlasOptions.realism = reference ? &*reference : nullptr;
   atlasOptions.threads = threads;
   atlasOptions.force = options.force;
   atlasOptions.group = &group;
@@ -139,6 +146,10 @@ void registerAtlasCommand(CLI::App& app) {
                    "a machine)")
       ->type_name("N");
   command->add_flag("--quiet,-q", options->quiet, "No progress bar and no summary");
+  command->add_flag("--realism", options->realism,
+                    "Also fill the realism.* columns (sagittal GVS/GPS against normative data, "
+                    "the class nearest to each cell's speed, as check does; about as costly as "
+                    "the metrics)");
   command->callback([options] {
     // MPI starts here and only here (and only under an MPI launcher); it ends when `group`
     // goes, also when an exception leaves.

@@ -103,7 +103,8 @@ nlohmann::ordered_json realismJson(const CheckResult& result) {
     else
       out[std::string(metric.name)] = value;
   }
-  out["max_gps_deg"] = result.maxGpsDeg ? Json(*result.maxGpsDeg) : Json(nullptr);
+  if (result.maxGpsDeg) // a limit only when one was given, like the metric table's limits
+    out["max_gps_deg"] = *result.maxGpsDeg;
   return out;
 }
 

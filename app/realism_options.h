@@ -38,7 +38,7 @@ void printRealismSection(std::ostream& out, const CheckResult& result);
 
 /// The `realism` object of check --json: reference_class, reference_class_chosen_by
 /// ("speed" or "name"), every realism number of the metric table (null when not a number),
-/// max_gps_deg (null: not judged). Null when the result has no realism.
+/// and max_gps_deg when a GPS limit was given. Null when the result has no realism.
 nlohmann::ordered_json realismJson(const CheckResult& result);
 
 } // namespace gaitscope::app

@@ -62,7 +62,8 @@ std::span<const AtlasColumn> atlasValueColumns() {
   return columns;
 }
 
-AtlasCellText evaluateAtlasCell(const GaitParameters& parameters, std::span<double> values) {
+AtlasCellText evaluateAtlasCell(const GaitParameters& parameters, std::span<double> values,
+                                const NormativeReference* realism) {
   if (values.size() != atlasValueColumns().size())
     throw std::invalid_argument("evaluateAtlasCell: values has " + std::to_string(values.size()) +
                                 " entries, the atlas has " +
@@ -81,7 +82,9 @@ AtlasCellText evaluateAtlasCell(const GaitParameters& parameters, std::span<doub
     return text;
   }
   values[kFeasibleColumn] = 1.0;
-  const CheckResult result = checkWalk(*model);
+  CheckOptions options;
+  options.reference = realism;
+  const CheckResult result = checkWalk(*model, options);
   values[kCompletedColumn] = result.completed() ? 1.0 : 0.0;
   values[kPassedColumn] = result.passed() ? 1.0 : 0.0;
   if (!result.completed()) {

@@ -41,7 +41,8 @@ protected:
   fs::path parent_;
 };
 
-/// Every number of a JSON object by its dotted path (booleans and strings left out).
+/// Every number of a JSON object by its dotted path, null (a number that is not available)
+/// as NaN; booleans and strings left out.
 void flatten(const Json& json, const std::string& prefix, std::map<std::string, double>& out) {
   for (const auto& [key, value] : json.items()) {
     const std::string path = prefix.empty() ? key : prefix + "." + key;
@@ -49,6 +50,8 @@ void flatten(const Json& json, const std::string& prefix, std::map<std::string, 
       flatten(value, path, out);
     else if (value.is_number())
       out[path] = value.get<double>();
+    else if (value.is_null() && path != "error")
+      out[path] = std::nan("");
   }
 }
 
@@ -57,7 +60,8 @@ const char* kSweeps = "--set cycles=1 --sweep theta_max_deg=15:30:4 --sweep step
 } // namespace
 
 TEST_F(AtlasCli, EveryCellAgreesWithCheckJsonRunOnItsOwn) {
-  const CommandResult made = atlas(std::string(kSweeps) + " --out a");
+  // --realism: the cells compute the realism numbers too, as check does.
+  const CommandResult made = atlas(std::string(kSweeps) + " --realism --out a");
   ASSERT_EQ(made.exitCode, 0) << made.err;
   EXPECT_NE(made.err.find("wrote an atlas of 12 cells (4 theta_max_deg x 3 step_length)"),
             std::string::npos)
@@ -88,14 +92,45 @@ TEST_F(AtlasCli, EveryCellAgreesWithCheckJsonRunOnItsOwn) {
     ASSERT_FALSE(numbers.empty());
     for (const auto& [path, value] : numbers) {
       const std::string& field = row[csv.column(path)];
-      EXPECT_EQ(std::strtod(field.c_str(), nullptr), value)
-          << path << " at theta " << theta << ", step " << step;
+      if (std::isnan(value)) {
+        EXPECT_EQ(field, "") << path << " is null in check --json";
+      } else {
+        EXPECT_EQ(std::strtod(field.c_str(), nullptr), value)
+            << path << " at theta " << theta << ", step " << step;
+      }
     }
     // And nothing in the CSV that check does not report (beyond the keys and verdicts).
     EXPECT_EQ(csv.columns.size(), 7 + numbers.size());
   }
   EXPECT_GT(feasibleCells, 0);
   EXPECT_GT(infeasibleCells, 0);
+}
+
+// Without --realism the realism columns are there (check's table) but empty, and every
+// other column is what --realism gives.
+TEST_F(AtlasCli, RealismColumnsAreEmptyUnlessAskedFor) {
+  const std::string sweeps = "--sweep theta_max_deg=20:30:2 --sweep step_length=0.6:0.7:2";
+  ASSERT_EQ(atlas(sweeps + " --quiet --out plain").exitCode, 0);
+  ASSERT_EQ(atlas(sweeps + " --quiet --realism --out realism").exitCode, 0);
+  const CsvTable plain = parseCsv(readText(parent_ / "plain" / "atlas.csv"));
+  const CsvTable realism = parseCsv(readText(parent_ / "realism" / "atlas.csv"));
+  ASSERT_EQ(plain.columns, realism.columns);
+  ASSERT_EQ(plain.rows.size(), 4u);
+  int realismColumns = 0, filled = 0;
+  for (std::size_t c = 0; c < plain.columns.size(); ++c) {
+    const bool isRealism = plain.columns[c].rfind("realism.", 0) == 0;
+    realismColumns += isRealism ? 1 : 0;
+    for (std::size_t r = 0; r < plain.rows.size(); ++r) {
+      if (isRealism) {
+        EXPECT_EQ(plain.rows[r][c], "") << plain.columns[c];
+        filled += realism.rows[r][c].empty() ? 0 : 1;
+      } else {
+        EXPECT_EQ(plain.rows[r][c], realism.rows[r][c]) << plain.columns[c];
+      }
+    }
+  }
+  EXPECT_EQ(realismColumns, 14);
+  EXPECT_GT(filled, 0) << "--realism fills them for the passing cells";
 }
 
 TEST_F(AtlasCli, ThePaperSolversAtlasMarksSlippingAndLostWalks) {

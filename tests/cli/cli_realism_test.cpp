@@ -74,7 +74,7 @@ TEST_F(CliTest, CheckJsonHasTheRealismObjectOfTheIssue) {
   EXPECT_NEAR(realism.at("gps_sagittal_deg").get<double>(), 10.11, 0.005);
   EXPECT_EQ(realism.at("foot_off_percent_right").get<double>(), 50.0);
   EXPECT_EQ(realism.at("double_support_percent").get<double>(), 0.0);
-  EXPECT_TRUE(realism.at("max_gps_deg").is_null());
+  EXPECT_FALSE(realism.contains("max_gps_deg")) << "a limit only when given";
 
   const CommandResult text = run({"check"});
   EXPECT_NE(text.out.find("Realism (sagittal scores against the \"free\" class"), std::string::npos)

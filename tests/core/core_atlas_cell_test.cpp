@@ -68,8 +68,37 @@ TEST(AtlasCell, AFeasibleCellHasCheckVerdictAndEveryMetricOfCheck) {
       ++c;
     ASSERT_LT(c, columns.size()) << metric.path;
     EXPECT_EQ(columns[c].unit, metric.unit) << metric.path;
-    EXPECT_EQ(values[c], metric.value(check)) << metric.path; // bit for bit
+    if (metric.group == MetricGroup::Realism) {
+      EXPECT_TRUE(std::isnan(values[c])) << metric.path << ": realism only when asked for";
+    } else {
+      EXPECT_EQ(values[c], metric.value(check)) << metric.path; // bit for bit
+    }
   }
+}
+
+TEST(AtlasCell, WithAReferenceTheRealismColumnsAreChecksRealism) {
+  const NormativeReference reference = loadDefaultNormativeReference();
+  GaitParameters parameters;
+  parameters.thetaMaxDeg = 25.0;
+  std::vector<double> values(atlasValueColumns().size());
+  evaluateAtlasCell(parameters, values, &reference);
+  CheckOptions options;
+  options.reference = &reference;
+  const CheckResult check = checkWalk(GaitModel(parameters), options);
+  ASSERT_TRUE(check.realism);
+  const auto columns = atlasValueColumns();
+  int compared = 0;
+  for (std::size_t c = kFirstMetricColumn; c < columns.size(); ++c) {
+    const Metric* metric = findMetric(columns[c].name);
+    ASSERT_NE(metric, nullptr) << columns[c].name;
+    EXPECT_EQ(values[c], metric->value(check)) << metric->path; // bit for bit
+    compared += metric->group == MetricGroup::Realism ? 1 : 0;
+  }
+  EXPECT_EQ(compared, 14);
+  for (std::size_t c = 0; c < columns.size(); ++c)
+    if (columns[c].name == "realism.strides_left") {
+      EXPECT_EQ(values[c], 2.0) << "two complete left strides in three cycles";
+    }
 }
 
 TEST(AtlasCell, AnInfeasibleCellNamesTheFirstIssueAndHasNoMetrics) {

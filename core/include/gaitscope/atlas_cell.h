@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "gaitscope/atlas.h"
+#include "gaitscope/normative.h"
 #include "gaitscope/parameters.h"
 
 namespace gaitscope {
@@ -39,8 +40,12 @@ struct AtlasCellText {
 
 /// Evaluates one parameter set as `check` does. Writes atlasValueColumns().size() values
 /// into `values`: the flags as 1/0, the metrics of a completed walk, NaN for metrics that do
-/// not exist (the parameters are infeasible or the walk did not complete).
-AtlasCellText evaluateAtlasCell(const GaitParameters& parameters, std::span<double> values);
+/// not exist (the parameters are infeasible or the walk did not complete). The realism
+/// numbers (`realism.*`) are computed, as check computes them (the class nearest to the
+/// walk's speed), only with a `realism` reference: they cost about as much again as the
+/// metrics, so an atlas asks for them (`gaitscope atlas --realism`); otherwise NaN.
+AtlasCellText evaluateAtlasCell(const GaitParameters& parameters, std::span<double> values,
+                                const NormativeReference* realism = nullptr);
 
 /// The header of atlas.csv, without the line end.
 std::string atlasCsvHeader(const AtlasGrid& grid);

@@ -31,7 +31,9 @@ struct AtlasPiece {
 /// Evaluates every cell of `extent` with `threads` threads. `progress` (may be empty) is
 /// called with (done, total) at most every 50 ms from one thread at a time, and at the end.
 /// Each cell's result depends on its parameters only, never on the scheduling.
+/// `realism`: the reference of the realism columns (evaluateAtlasCell), or nullptr.
 AtlasPiece computePiece(const AtlasGrid& grid, const Extent& extent, int threads,
-                        const std::function<void(std::int64_t, std::int64_t)>& progress);
+                        const std::function<void(std::int64_t, std::int64_t)>& progress,
+                        const NormativeReference* realism = nullptr);
 
 } // namespace gaitscope::views::atlas_detail

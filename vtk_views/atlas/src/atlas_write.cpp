@@ -179,7 +179,8 @@ AtlasSummary writeAtlas(const AtlasGrid& grid, const fs::path& target,
   AtlasPiece piece;
   const auto started = Clock::now();
   together(group, "while computing its cells", [&] {
-    piece = computePiece(grid, pieceExtent(whole, rank, ranks), summary.threads, options.progress);
+    piece = computePiece(grid, pieceExtent(whole, rank, ranks), summary.threads, options.progress,
+                         options.realism);
   });
   summary.seconds = std::chrono::duration<double>(Clock::now() - started).count();
 

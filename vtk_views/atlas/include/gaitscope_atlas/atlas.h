@@ -13,6 +13,7 @@
 
 #include "gaitscope/atlas.h"
 #include "gaitscope/atlas_table.h"
+#include "gaitscope/normative.h"
 
 namespace gaitscope::views {
 
@@ -30,6 +31,10 @@ struct AtlasOptions {
   const ProcessGroup* group = nullptr;
   /// The command line that made the atlas, for README.txt.
   std::string commandLine;
+  /// Fill the `realism.*` columns against this normative data (the class nearest to each
+  /// cell's speed, as check does); nullptr: they stay empty (they cost about as much as
+  /// the metrics per cell). Read-only, shared by the threads.
+  const NormativeReference* realism = nullptr;
 };
 
 /// What an atlas run did (on rank 0: the whole atlas; elsewhere: that rank's piece).
