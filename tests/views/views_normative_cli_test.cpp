@@ -55,8 +55,8 @@ TEST_F(NormativeRenderCli, ChartIsTheBaselineEndToEnd) {
 
 TEST_F(NormativeRenderCli, DashboardUsesTheNormativeChartWhenAsked) {
   for (const char* name : {"plain.png", "normative.png"}) {
-    std::vector<std::string> args = {"render", "--view", "dashboard", "--size", "960x540",
-                                     "--cycle-percent", "55", "--out", name};
+    std::vector<std::string> args = {"render",          "--view", "dashboard", "--size", "960x540",
+                                     "--cycle-percent", "55",     "--out",     name};
     if (std::string(name) == "normative.png")
       args.push_back("--normative");
     const CommandResult result = run(args);
