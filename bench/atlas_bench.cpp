@@ -107,16 +107,31 @@ void BM_CellVsSolver(benchmark::State& state) {
 }
 BENCHMARK(BM_CellVsSolver)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
-double atlasWallSeconds(int threads) {
+/// One in-process run of the 100 x 100 atlas: wall time, the cells' wall time (the parallel
+/// part), and the process's CPU time (every thread).
+struct AtlasRun {
+  double wall = 0.0, cellsWall = 0.0, cpu = 0.0;
+};
+
+AtlasRun runAtlas(int threads) {
   const AtlasGrid grid(GaitParameters{}, parseSweeps(kSweeps));
   views::AtlasOptions options;
   options.threads = threads;
   options.force = true;
+  const double cpuStart = cpuSeconds();
   const auto start = Clock::now();
   const views::AtlasSummary summary = views::writeAtlas(grid, scratch("atlas"), options);
-  if (summary.passed != 10000)
+  AtlasRun run;
+  run.wall = std::chrono::duration<double>(Clock::now() - start).count();
+  run.cpu = cpuSeconds() - cpuStart;
+  run.cellsWall = summary.seconds;
+  if (summary.passed != 10000 || summary.threads != threads)
     throw std::runtime_error("the benchmark atlas should have 10000 passing cells");
-  return std::chrono::duration<double>(Clock::now() - start).count();
+  return run;
+}
+
+double atlasWallSeconds(int threads) {
+  return runAtlas(threads).wall;
 }
 
 /// The whole atlas (cells and files) in process, on `threads` threads, wall time.
@@ -130,23 +145,38 @@ void BM_Atlas(benchmark::State& state) {
 BENCHMARK(BM_Atlas)->Arg(1)->Arg(2)->UseManualTime()->Unit(benchmark::kMillisecond);
 
 /// 1 and 2 threads alternating in one loop: the speed-up is measured in the same moments.
+/// Also published, for a machine shared with other work (where a process rarely gets both
+/// cores): the cells' own speed-up, the serial share of a 1-thread run (files, set-up), the
+/// CPU the 2-thread run spends over the 1-thread run (parallel overhead), and the speed-up
+/// Amdahl's law gives on two free cores from those.
 void BM_ThreadScaling(benchmark::State& state) {
-  double one = 0.0, two = 0.0;
+  AtlasRun one, two;
   long rounds = 0;
+  const auto add = [](AtlasRun& sum, const AtlasRun& run) {
+    sum.wall += run.wall;
+    sum.cellsWall += run.cellsWall;
+    sum.cpu += run.cpu;
+  };
   for (auto _ : state) {
     if (rounds % 2 == 0) {
-      one += atlasWallSeconds(1);
-      two += atlasWallSeconds(2);
+      add(one, runAtlas(1));
+      add(two, runAtlas(2));
     } else {
-      two += atlasWallSeconds(2);
-      one += atlasWallSeconds(1);
+      add(two, runAtlas(2));
+      add(one, runAtlas(1));
     }
     ++rounds;
   }
-  state.counters["one_thread_s"] = one / rounds;
-  state.counters["two_threads_s"] = two / rounds;
-  state.counters["speedup"] = one / two;
-  state.counters["target_met"] = one / two >= 1.7 ? 1.0 : 0.0;
+  const double serial = (one.wall - one.cellsWall) / one.wall;
+  const double overhead = two.cpu / one.cpu;
+  state.counters["one_thread_s"] = one.wall / rounds;
+  state.counters["two_threads_s"] = two.wall / rounds;
+  state.counters["speedup"] = one.wall / two.wall;
+  state.counters["cells_speedup"] = one.cellsWall / two.cellsWall;
+  state.counters["serial_share"] = serial;
+  state.counters["cpu_2_over_1"] = overhead;
+  state.counters["amdahl_2_cores"] = 1.0 / (serial + (1.0 - serial) * overhead / 2.0);
+  state.counters["target_met"] = one.wall / two.wall >= 1.7 ? 1.0 : 0.0;
 }
 BENCHMARK(BM_ThreadScaling)->Unit(benchmark::kMillisecond)->Iterations(4);
 

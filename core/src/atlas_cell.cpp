@@ -115,7 +115,7 @@ void appendAtlasCsvRow(std::string& out, const AtlasGrid& grid, std::int64_t cel
                        std::span<const double> values, const AtlasCellText& text) {
   const auto indices = grid.indicesOf(cell);
   for (std::size_t a = 0; a < grid.axes().size(); ++a) {
-    appendNumber(out, grid.axes()[a].value(indices[a]));
+    appendNumber(out, grid.value(a, indices[a]));
     out += ',';
   }
   for (int c = 0; c < kFirstMetricColumn; ++c) {

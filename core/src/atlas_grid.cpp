@@ -243,6 +243,9 @@ AtlasGrid::AtlasGrid(GaitParameters base, std::vector<SweepAxis> axes)
     cellCount_ *= axes_[a].count;
     if (cellCount_ > kMaxAtlasCells)
       throw AtlasUsageError("the atlas has more than " + std::to_string(kMaxAtlasCells) + " cells");
+    auto& values = values_.emplace_back(static_cast<std::size_t>(axes_[a].count));
+    for (int i = 0; i < axes_[a].count; ++i)
+      values[static_cast<std::size_t>(i)] = axes_[a].value(i);
   }
 }
 
@@ -264,7 +267,7 @@ GaitParameters AtlasGrid::parametersOf(std::int64_t cell) const {
   GaitParameters parameters = base_;
   const auto indices = indicesOf(cell);
   for (std::size_t a = 0; a < axes_.size(); ++a)
-    atlas_detail::writeNumericKey(parameters, axes_[a].key, axes_[a].value(indices[a]));
+    atlas_detail::writeNumericKey(parameters, axes_[a].key, value(a, indices[a]));
   return parameters;
 }
 

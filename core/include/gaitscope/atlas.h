@@ -76,10 +76,13 @@ public:
   std::int64_t cellAt(const std::array<int, 3>& indices) const;
   /// The base configuration with every swept key set to the cell's value (not validated).
   GaitParameters parametersOf(std::int64_t cell) const;
+  /// axes()[axis].value(index), computed once per grid.
+  double value(std::size_t axis, int index) const { return values_[axis][index]; }
 
 private:
   GaitParameters base_;
   std::vector<SweepAxis> axes_;
+  std::vector<std::vector<double>> values_; ///< per axis, every value
   std::array<int, 3> dimensions_{1, 1, 1};
   std::int64_t cellCount_ = 1;
 };

@@ -20,6 +20,9 @@ namespace gaitscope::views::atlas_detail {
 namespace {
 
 constexpr std::size_t kCsvChunk = 1 << 20; // bytes buffered between writes
+// zlib level 1: the arrays are small and the writing is the serial part of a run (level 5,
+// VTK's default, took a third of it for 10^4 cells and compresses them only a little better).
+constexpr int kCompressionLevel = 1;
 
 struct FileCloser {
   void operator()(std::FILE* file) const { std::fclose(file); }
@@ -65,6 +68,7 @@ void writeAtlasImage(const fs::path& path, vtkImageData* image) {
   writer->SetDataModeToAppended();
   writer->EncodeAppendedDataOff(); // raw binary
   writer->SetCompressorTypeToZLib();
+  writer->SetCompressionLevel(kCompressionLevel);
   if (writer->Write() != 1 || writer->GetErrorCode() != 0)
     writeFailed(path, 0);
 }
@@ -88,6 +92,7 @@ bool writeAtlasPieces(const fs::path& path, vtkImageData* image, const Extent& w
   writer->SetDataModeToAppended();
   writer->EncodeAppendedDataOff();
   writer->SetCompressorTypeToZLib();
+  writer->SetCompressionLevel(kCompressionLevel);
   return writer->Write() == 1 && writer->GetErrorCode() == 0;
 }
 

@@ -11,6 +11,8 @@
 #include <limits>
 
 #include <tbb/info.h>
+#include <tbb/task_arena.h>
+#include <tbb/task_group.h>
 #include <vtkExtentTranslator.h>
 #include <vtkImageData.h>
 #include <vtkMultiProcessController.h>
@@ -73,11 +75,9 @@ template <typename Step> void together(const ProcessGroup* group, const char* wh
                            worst == 2);
 }
 
-/// Rank 0 receives every rank's piece and assembles the whole atlas in cell order.
+/// Rank 0 receives every rank's piece and assembles the whole atlas in cell order (MPI only).
 AtlasPiece gatherPieces(const AtlasGrid& grid, const AtlasPiece& own, const ProcessGroup* group) {
-  vtkMultiProcessController* controller = group ? group->controller() : nullptr;
-  if (!controller || controller->GetNumberOfProcesses() == 1)
-    return own;
+  vtkMultiProcessController* controller = group->controller();
   const int ranks = controller->GetNumberOfProcesses();
   const bool root = controller->GetLocalProcessId() == 0;
   const std::size_t columns = atlasValueColumns().size();
@@ -183,27 +183,46 @@ AtlasSummary writeAtlas(const AtlasGrid& grid, const fs::path& target,
   });
   summary.seconds = std::chrono::duration<double>(Clock::now() - started).count();
 
-  together(group, "to write its piece", [&] {
-    const auto image = makeAtlasImage(grid, piece, false);
-    if (!writeAtlasPieces(fs::path(staging) / "atlas.pvti", image, whole,
+  // The files are the serial part of a run: the independent ones are written side by side
+  // (on the --threads threads). VTK's parallel writer talks to the other ranks, so under MPI
+  // it runs alone on this thread.
+  const fs::path pvti = fs::path(staging) / "atlas.pvti";
+  const auto writePiece = [&] {
+    if (!writeAtlasPieces(pvti, makeAtlasImage(grid, piece, false), whole,
                           group ? group->controller() : nullptr, rank, ranks))
-      throw OutputWriteError("cannot write this process's piece of " +
-                             (fs::path(staging) / "atlas.pvti").string());
-  });
-
-  AtlasPiece all = gatherPieces(grid, piece, group);
-  together(group, "to write the atlas", [&] {
-    if (!root)
-      return;
-    writeAtlasCsv(folder->path() / "atlas.csv", grid, all);
-    writeAtlasImage(folder->path() / "atlas.vti", makeAtlasImage(grid, all, true));
-    writeAtlasReadme(folder->path() / "README.txt", grid, all);
-    writeAtlasParaViewScript(folder->path() / "open_in_paraview.py", grid);
+      throw OutputWriteError("cannot write this process's piece of " + pvti.string());
+  };
+  const auto writeMerged = [&](const AtlasPiece& all, bool withPiece) {
+    tbb::task_arena arena(summary.threads);
+    arena.execute([&] {
+      tbb::task_group files;
+      if (withPiece)
+        files.run(writePiece);
+      files.run([&] { writeAtlasCsv(folder->path() / "atlas.csv", grid, all); });
+      files.run([&] {
+        writeAtlasImage(folder->path() / "atlas.vti", makeAtlasImage(grid, all, true));
+        writeAtlasReadme(folder->path() / "README.txt", grid, all);
+        writeAtlasParaViewScript(folder->path() / "open_in_paraview.py", grid);
+      });
+      files.wait();
+    });
     summary.warning = folder->commit();
     summary.folder = folder->target();
-  });
+  };
 
-  const AtlasPiece& counted = root ? all : piece;
+  AtlasPiece gathered;
+  if (ranks == 1) {
+    together(group, "to write the atlas", [&] { writeMerged(piece, true); });
+  } else {
+    together(group, "to write its piece", writePiece);
+    gathered = gatherPieces(grid, piece, group);
+    together(group, "to write the atlas", [&] {
+      if (root)
+        writeMerged(gathered, false);
+    });
+  }
+
+  const AtlasPiece& counted = root && ranks > 1 ? gathered : piece;
   const std::size_t columns = atlasValueColumns().size();
   summary.cells = static_cast<std::int64_t>(counted.texts.size());
   for (std::size_t cell = 0; cell < counted.texts.size(); ++cell) {
