@@ -20,8 +20,8 @@ namespace gaitscope::views::atlas_detail {
 namespace {
 
 constexpr std::size_t kCsvChunk = 1 << 20; // bytes buffered between writes
-// zlib level 1: the arrays are small and the writing is the serial part of a run (level 5,
-// VTK's default, took a third of it for 10^4 cells and compresses them only a little better).
+// zlib level 1 (VTK's default is 5): writing the files is the serial part of a run, and
+// level 1 cuts zlib's time by a third (perf, 10^4 cells) for files 8 % larger.
 constexpr int kCompressionLevel = 1;
 
 struct FileCloser {
