@@ -28,6 +28,7 @@
 #include "gaitscope_views/offscreen.h"
 #include "gaitscope_views/output_target.h"
 #include "gaitscope_views/view_options.h"
+#include "realism_options.h"
 
 namespace gaitscope::app {
 namespace {
@@ -51,6 +52,8 @@ struct RenderOptions {
   std::string size = "1280x720";
   std::string mode = "full";
   std::optional<std::string> animation; ///< --animation FILE.ogv | DIR/ (replaces --out)
+  bool normative = false;               ///< the chart's normative mode
+  std::string reference;                ///< its reference class (empty: by speed)
   bool force = false;                   ///< replace a non-empty --frames / --animation folder
   std::optional<std::string> atlas;     ///< --view atlas: the atlas folder
   std::optional<std::string> metric;    ///< --view atlas: the metric shown
@@ -175,6 +178,33 @@ void checkDisplay() {
                      "gaitscope render ...");
 }
 
+/// --normative (chart and dashboard only) and --reference, checked before the walk runs.
+void checkNormativeFlags(const RenderOptions& options, views::ViewKind view) {
+  if (options.normative && view != ViewKind::Chart && view != ViewKind::Dashboard)
+    throw UsageError("--normative: only --view chart and --view dashboard have a normative mode "
+                     "(got --view " +
+                     quoted(options.view) + ")");
+  if (!options.reference.empty() && !options.normative)
+    throw UsageError("--reference " + quoted(options.reference) +
+                     ": only used with --normative (the chart's normative mode)");
+  if (options.normative)
+    loadReference(options.reference); // an unknown class or missing data, before the walk
+}
+
+/// The scene options of --normative: the realism analysis of the whole walk (streamed, as
+/// check does, so it covers every stride whatever frames the picture keeps).
+struct NormativeScene {
+  std::optional<RealismReport> report;
+  views::SceneOptions options;
+  NormativeScene(const NormativeScene&) = delete;
+  NormativeScene(const RenderOptions& flags, const GaitModel& model) {
+    if (flags.normative) {
+      report = analyseRealism(model, flags.reference);
+      options.normative = &*report;
+    }
+  }
+};
+
 /// `--animation FILE.ogv | DIR/`: every frame (or --frames A:B:STEP) as a video or PNG
 /// sequence at the walk's frame rate; the writer is views::writeAnimation.
 void runAnimation(const RenderOptions& options) {
@@ -194,6 +224,7 @@ void runAnimation(const RenderOptions& options) {
     throw UsageError("--animation: the atlas view is a still image; use --out FILE.png");
   const views::DisplayMode mode = parseMode(options.mode);
   const Size size = parseSize(options.size);
+  checkNormativeFlags(options, view);
   const std::optional<FrameRange> range =
       options.frames ? std::optional(parseFrameRange(*options.frames)) : std::nullopt;
 
@@ -210,7 +241,8 @@ void runAnimation(const RenderOptions& options) {
 
   checkDisplay();
   const std::vector<FrameData> frames = walkFor(model, indices.back(), "--frames");
-  views::OffscreenScene scene(view, frames, model, size.width, size.height);
+  const NormativeScene normative(options, model);
+  views::OffscreenScene scene(view, frames, model, size.width, size.height, normative.options);
   scene.setDisplayMode(mode);
   scene.setWalkFrameCount(walkFrames);
   const int rate = views::animationFrameRate(model.parameters().timeStep, shown.step);
@@ -230,6 +262,7 @@ void runAnimation(const RenderOptions& options) {
 /// `--view atlas --atlas DIR [--metric NAME] [--slice KEY=VALUE]`: the atlas's heat map, with
 /// the current configuration (CONFIG and --set, else the atlas's base) marked.
 void runAtlasRender(const RenderOptions& options) {
+  checkNormativeFlags(options, ViewKind::Atlas);
   if (!options.atlas)
     throw UsageError("--view atlas: give the atlas folder with --atlas DIR (made by gaitscope "
                      "atlas ... --out DIR)");
@@ -269,6 +302,7 @@ void runRender(const RenderOptions& options) {
   const views::ViewKind view = parseView(options.view);
   const views::DisplayMode mode = parseMode(options.mode);
   const Size size = parseSize(options.size);
+  checkNormativeFlags(options, view);
   std::optional<FrameRange> range;
   if (options.frames) {
     if (options.frame || options.cyclePercent)
@@ -336,7 +370,8 @@ void runRender(const RenderOptions& options) {
   checkDisplay();
   const std::vector<FrameData> frames =
       walkFor(model, toRender.back(), range ? "--frames" : "--frame");
-  views::OffscreenScene scene(view, frames, model, size.width, size.height);
+  const NormativeScene normative(options, model);
+  views::OffscreenScene scene(view, frames, model, size.width, size.height, normative.options);
   scene.setDisplayMode(mode);
   scene.setWalkFrameCount(walkFrames);
   const int digits = static_cast<int>(std::to_string(lastFrame).size());
@@ -405,6 +440,10 @@ void registerRenderCommand(CLI::App& app) {
   command->add_option("--size", options->size, "WIDTHxHEIGHT in pixels (default 1280x720)");
   command->add_option("--mode", options->mode,
                       "Skeleton display mode: full|stick|legs (default full)");
+  command->add_flag("--normative", options->normative,
+                    "Chart (and dashboard) in normative mode: a leg's theta and zeta over its "
+                    "gait cycle against normative data (mean, +-1 SD, foot off, GVS)");
+  addReferenceOption(*command, options->reference);
   command->add_flag(
       "--force", options->force,
       "Replace a non-empty folder given to --frames (--out DIR/) or --animation DIR/");

@@ -4,6 +4,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -62,6 +63,10 @@ inline bool hasConfiguration(const ConfigOptions& options) {
   return !options.configPath.empty() || !options.sets.empty();
 }
 
+/// The known key path closest to an unknown one (the same name in another group, else a
+/// near miss), or empty: the "did you mean" of every message about a key.
+std::string closestConfigKey(std::string_view unknownPath);
+
 void registerSimulateCommand(CLI::App& app);
 void registerCheckCommand(CLI::App& app);
 void registerRenderCommand(CLI::App& app);
@@ -69,5 +74,6 @@ void registerExportCommand(CLI::App& app);
 void registerViewCommand(CLI::App& app);
 void registerAtlasCommand(CLI::App& app);
 void registerKeysCommand(CLI::App& app);
+void registerFitCommand(CLI::App& app);
 
 } // namespace gaitscope::app

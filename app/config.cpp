@@ -217,6 +217,13 @@ void addConfigOptions(CLI::App& command, ConfigOptions& options) {
       ->allow_extra_args(false);
 }
 
+std::string closestConfigKey(std::string_view unknownPath) {
+  const auto dot = unknownPath.rfind('.');
+  const std::string group(dot == std::string_view::npos ? std::string_view()
+                                                        : unknownPath.substr(0, dot));
+  return closestKey(config::isGroup(group) ? group : std::string(), unknownPath);
+}
+
 namespace {
 /// CONFIG, then the --set options in order; `fromSets` gets the keys the --set options gave.
 GaitParameters readParameters(const ConfigOptions& options, std::vector<std::string>& fromSets) {

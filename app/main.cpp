@@ -45,6 +45,7 @@ int runCommand(int argc, char** argv) {
   registerViewCommand(app);
   registerAtlasCommand(app);
   registerKeysCommand(app);
+  registerFitCommand(app);
 
   // CLI11 would report "A subcommand is required" for a mistyped command: name it instead.
   std::string commands;

@@ -16,3 +16,4 @@ gaitscope_gtest(core_long_walk_test SOURCES core_long_walk_test.cpp LIBS gaitsco
 gaitscope_gtest(core_atlas_test SOURCES core_atlas_grid_test.cpp core_atlas_cell_test.cpp
                 LIBS gaitscope_core)
 gaitscope_gtest(core_keys_test SOURCES core_keys_test.cpp LIBS gaitscope_core)
+gaitscope_gtest(core_check_realism_test SOURCES core_check_realism_test.cpp LIBS gaitscope_core)

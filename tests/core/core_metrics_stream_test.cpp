@@ -14,6 +14,7 @@
 
 #include "core_metrics_reference.h"
 #include "gaitscope/check.h"
+#include "gaitscope/keys.h"
 #include "gaitscope/metrics.h"
 #include "gaitscope/walk.h"
 
@@ -68,21 +69,22 @@ std::vector<FrameData> framesUntilStop(const GaitModel& model) {
   return frames;
 }
 
-/// The keys the shipped presets use, onto GaitParameters. A preset with any other key fails
-/// the test (extend this map, the configuration's own parser lives in the app).
+/// A shipped preset onto GaitParameters through core's key table (the JSON parsing itself,
+/// with its messages, lives in the app). A key the table does not know fails the test.
 GaitParameters presetParameters(const std::filesystem::path& path) {
   using Json = nlohmann::json;
-  const std::map<std::string, std::function<void(GaitParameters&, const Json&)>> setters = {
-      {"step_length", [](GaitParameters& p, const Json& v) { p.stepLength = v.get<double>(); }},
-      {"theta_max_deg", [](GaitParameters& p, const Json& v) { p.thetaMaxDeg = v.get<double>(); }},
-      {"steps_per_state", [](GaitParameters& p, const Json& v) { p.stepsPerState = v.get<int>(); }},
-      {"lean.c0_deg", [](GaitParameters& p, const Json& v) { p.lean.c0Deg = v.get<double>(); }},
-      {"lean.c1", [](GaitParameters& p, const Json& v) { p.lean.c1DegPerS = v.get<double>(); }},
-      {"lean.c2", [](GaitParameters& p, const Json& v) { p.lean.c2DegPerS2 = v.get<double>(); }},
-      {"solver",
-       [](GaitParameters& p, const Json& v) {
-         p.solver = v.get<std::string>() == "paper" ? SolverMode::Paper : SolverMode::Corrected;
-       }},
+  const auto valueOf = [](const ConfigKey& key, const Json& v) -> KeyValue {
+    switch (key.kind) {
+    case KeyKind::Number:
+      return v.get<double>();
+    case KeyKind::Integer:
+      return v.get<int>();
+    case KeyKind::Word:
+      return v.get<std::string>();
+    case KeyKind::NullableInteger:
+      return v.is_null() ? std::optional<int>() : std::optional<int>(v.get<int>());
+    }
+    return {};
   };
   GaitParameters parameters;
   std::ifstream in(path);
@@ -95,12 +97,12 @@ GaitParameters presetParameters(const std::filesystem::path& path) {
         apply(value, name + ".");
         continue;
       }
-      const auto setter = setters.find(name);
-      if (setter == setters.end()) {
-        ADD_FAILURE() << path << ": key " << name << " is not mapped by this test";
+      const ConfigKey* configKey = findConfigKey(name);
+      if (!configKey) {
+        ADD_FAILURE() << path << ": key " << name << " is not a configuration key";
         continue;
       }
-      setter->second(parameters, value);
+      configKey->set(parameters, valueOf(*configKey, value));
     }
   };
   apply(document, "");

@@ -2,6 +2,7 @@
 // The small text files of an export: the ParaView script and the README.
 
 #include <filesystem>
+#include <string>
 
 #include "gaitscope/parameters.h"
 
@@ -11,8 +12,9 @@ namespace gaitscope::views::exporting {
 void writeParaViewScript(const std::filesystem::path& path);
 
 /// README.txt: what each file is, units and conventions, for this model and frame count
-/// (`every`: the .pvd holds every every-th frame).
+/// (`every`: the .pvd holds every every-th frame), then `gaitEvents` (the events and scores
+/// of the walk, see export_realism.h).
 void writeReadme(const std::filesystem::path& path, const GaitModel& model, int frames, int every,
-                 bool ascii);
+                 bool ascii, const std::string& gaitEvents);
 
 } // namespace gaitscope::views::exporting

@@ -12,6 +12,7 @@
 #include "export_body.h"
 #include "export_field.h"
 #include "export_files.h"
+#include "export_realism.h"
 #include "export_skeleton.h"
 #include "export_text.h"
 #include "export_xml.h"
@@ -63,6 +64,19 @@ ExportSummary exportWalk(const GaitModel& model, const fs::path& target,
     throw std::invalid_argument("every must be at least 1 (got " + std::to_string(options.every) +
                                 ")");
   ::mallopt(M_TRIM_THRESHOLD, 64 * 1024 * 1024);
+  NormativeReference shipped;
+  if (!options.reference) {
+    try {
+      shipped = loadDefaultNormativeReference();
+    } catch (const NormativeDataError& e) {
+      throw ExportWriteError(std::string("cannot read the normative data: ") + e.what());
+    }
+  }
+  const NormativeReference& reference = options.reference ? *options.reference : shipped;
+  if (!options.referenceClass.empty() && !reference.find(options.referenceClass)) {
+    throw ExportTargetError(
+        UnknownReferenceClassError(options.referenceClass, reference.classNames()).what());
+  }
   OutputFolder staging(target, options.force ? ExistingFolder::Replace : ExistingFolder::Refuse);
   const fs::path& folder = staging.path();
   makeFolder(folder / "frames");
@@ -78,6 +92,7 @@ ExportSummary exportWalk(const GaitModel& model, const fs::path& target,
   CheckedFile csv(folder / "angles.csv");
   csv.write(csvHeader() + "\n");
   TrajectoryRecorder trajectory(expected);
+  RealismRecorder realism(model, reference, options.referenceClass);
 
   int written = 0;
   int timeSteps = 0;
@@ -95,6 +110,7 @@ ExportSummary exportWalk(const GaitModel& model, const fs::path& target,
     csv.write(csvRow(frame) + "\n");
     mot.addFrame(frame);
     trajectory.add(frame);
+    realism.add(frame);
     ++written;
     if (options.progress) {
       options.progress(written, expected);
@@ -107,7 +123,9 @@ ExportSummary exportWalk(const GaitModel& model, const fs::path& target,
   xml.write(makeDetJField(model, trajectory.coveringRange()), folder / "detj_field.vti");
   xml.write(trajectory.build(), folder / "trajectory.vtp");
   writeParaViewScript(folder / "open_in_paraview.py");
-  writeReadme(folder / "README.txt", model, written, options.every, options.ascii);
+  realism.writeCycle(folder / "normalised_cycle.csv");
+  writeReadme(folder / "README.txt", model, written, options.every, options.ascii,
+              realism.readmeSection());
 
   ExportSummary summary;
   summary.frames = written;

@@ -110,6 +110,10 @@ public:
   static constexpr double kMaxThreshold = 0.5; ///< the validation limit of singular_threshold
   bool helpVisible() const { return help_; }
   void toggleHelp();
+  /// 'n': the chart in its normative mode (the right leg's theta and zeta over its own gait
+  /// cycle against normative data) or back to the gait cycle chart.
+  bool normativeChart() const { return normative_; }
+  void toggleNormativeChart();
 
   // --- walking direction ------------------------------------------------------------------
   /// +1 / −1: the direction the figure walks in (or will, once a stop or turn is over).
@@ -172,6 +176,7 @@ private:
   DisplayMode mode_ = DisplayMode::Full;
   double threshold_ = 0.1;
   bool help_ = false;
+  bool normative_ = false;
   bool quit_ = false;
   ViewerSelection selection_;
   std::shared_ptr<const AtlasTable> atlas_;

@@ -15,6 +15,7 @@
 #include "gaitscope/atlas_table.h"
 #include "gaitscope/frame.h"
 #include "gaitscope/parameters.h"
+#include "gaitscope/realism.h"
 #include "gaitscope_views/view_options.h"
 
 class vtkImageData;
@@ -25,6 +26,7 @@ namespace gaitscope::views {
 class Dashboard;
 class SkeletonView;
 class GaitChart;
+class NormativeChart;
 class DetJFieldView;
 class WorkspaceView;
 class AtlasView;
@@ -33,13 +35,20 @@ class AtlasView;
 /// through libX11 loaded at run time). Otherwise false, with the reason in `reason`.
 bool displayAvailable(std::string* reason = nullptr);
 
+/// What a scene shows besides its kind.
+struct SceneOptions {
+  /// The chart (ViewKind::Chart, and the dashboard's) in its normative mode: a NormativeChart
+  /// of this realism analysis of the frames (copied). nullptr: the gait chart.
+  const RealismReport* normative = nullptr;
+};
+
 /// One view (or the dashboard) in its own offscreen window of a fixed size.
 class OffscreenScene {
 public:
   /// `frames` must outlive the scene. Throws std::runtime_error when displayAvailable() is
   /// false (instead of letting VTK abort), std::invalid_argument for ViewKind::Atlas.
   OffscreenScene(ViewKind kind, std::span<const FrameData> frames, const GaitModel& model,
-                 int width, int height);
+                 int width, int height, const SceneOptions& options = {});
   /// The atlas view (ViewKind::Atlas) of `atlas`, which must outlive the scene; `metric` and
   /// `slice` as for AtlasView (AtlasUsageError for an unknown metric).
   OffscreenScene(const AtlasTable& atlas, std::string_view metric, int slice, int width,
@@ -65,6 +74,7 @@ public:
   Dashboard* dashboard() const;
   SkeletonView* skeleton() const;
   GaitChart* chart() const;
+  NormativeChart* normativeChart() const;
   DetJFieldView* detJField() const;
   WorkspaceView* workspace() const;
   AtlasView* atlasView() const;
