@@ -1,8 +1,8 @@
 // `gaitscope atlas [CONFIG] [--set key=value]... --sweep KEY=MIN:MAX:COUNT [--sweep ...]
-// --out DIR [--force] [--threads N] [--quiet]`: the parameter atlas (docs/atlas.md). The
-// work is done by gaitscope::views::writeAtlas; this file parses the flags, maps errors to
-// exit codes and draws the progress bar; an interrupt removes the temporary folder
-// (gaitscope_views/signal_cleanup.h). Like every command that writes files it reports on
+// --out DIR [--force] [--threads N] [--quiet] [--reference CLASS] [--max-gps DEG]`: the parameter
+// atlas (docs/atlas.md). The work is done by gaitscope::views::writeAtlas; this file parses the
+// flags, maps errors to exit codes and draws the progress bar; an interrupt removes the temporary
+// folder (gaitscope_views/signal_cleanup.h). Like every command that writes files it reports on
 // stderr. Under mpirun every rank runs this; only rank 0
 // prints (a rank's own failure is printed by that rank).
 #include <unistd.h>
@@ -21,6 +21,7 @@
 #include "gaitscope_atlas/process_group.h"
 #include "gaitscope_views/output_target.h"
 #include "progress_bar.h"
+#include "realism_options.h"
 
 namespace gaitscope::app {
 namespace {
@@ -34,6 +35,8 @@ struct AtlasCommandOptions {
   bool force = false;
   std::optional<std::string> threads;
   bool quiet = false;
+  std::string reference;        ///< --reference CLASS, as for check
+  std::optional<double> maxGps; ///< --max-gps DEG, as for check
 };
 
 int parseThreads(const std::optional<std::string>& text) {
@@ -60,12 +63,17 @@ void runAtlas(const AtlasCommandOptions& options, const views::ProcessGroup& gro
   const int threads = parseThreads(options.threads);
   if (options.out.empty())
     throw UsageError("--out: the folder name is empty; use --out DIR");
+  if (options.maxGps)
+    checkMaxGps(*options.maxGps);
   std::optional<AtlasGrid> grid;
   try {
     grid.emplace(loadParameters(options.config), parseSweeps(options.sweeps));
   } catch (const AtlasUsageError& e) {
     throw UsageError(e.what());
   }
+  // Each cell is scored against the normative data as check scores its walk.
+  const std::optional<NormativeReference> reference =
+      referenceForCheck(options.reference, options.maxGps.has_value());
 
   // 2. The cells, then the files.
   const bool root = group.rank() == 0;
@@ -73,6 +81,9 @@ void runAtlas(const AtlasCommandOptions& options, const views::ProcessGroup& gro
   atlasOptions.threads = threads;
   atlasOptions.force = options.force;
   atlasOptions.group = &group;
+  atlasOptions.check.reference = reference ? &*reference : nullptr;
+  atlasOptions.check.referenceClass = options.reference;
+  atlasOptions.check.maxGpsDeg = options.maxGps;
   views::AtlasSummary summary;
   {
     ProgressBar progress(group.size() > 1 ? "atlas (rank 0)" : "atlas", "cells",
@@ -139,6 +150,11 @@ void registerAtlasCommand(CLI::App& app) {
                    "a machine)")
       ->type_name("N");
   command->add_flag("--quiet,-q", options->quiet, "No progress bar and no summary");
+  addReferenceOption(*command, options->reference);
+  command
+      ->add_option("--max-gps", options->maxGps,
+                   "As for check: a cell passes only with a sagittal GPS of at most DEG degrees")
+      ->type_name("DEG");
   command->callback([options] {
     // MPI starts here and only here (and only under an MPI launcher); it ends when `group`
     // goes, also when an exception leaves.

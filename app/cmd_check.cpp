@@ -150,16 +150,8 @@ void registerCheckCommand(CLI::App& app) {
     const GaitModel model = loadModel(options->config);
     // Realism needs the shipped normative data; without it check still judges the limits,
     // unless realism was asked for by name.
-    std::optional<NormativeReference> reference;
-    if (!options->reference.empty() || options->maxGps) {
-      reference = loadReference(options->reference);
-    } else {
-      try {
-        reference = loadReference("");
-      } catch (const RuntimeFailure& e) {
-        std::cerr << "gaitscope: realism not reported: " << e.what() << "\n";
-      }
-    }
+    const std::optional<NormativeReference> reference =
+        referenceForCheck(options->reference, options->maxGps.has_value());
     CheckOptions checkOptions;
     checkOptions.reference = reference ? &*reference : nullptr;
     checkOptions.referenceClass = options->reference;

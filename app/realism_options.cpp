@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <iostream>
 
 #include "commands.h"
 #include "gaitscope/metric_table.h"
@@ -41,6 +42,18 @@ NormativeReference loadReference(const std::string& referenceClass) {
     throw UsageError("--reference '" + referenceClass + "': " +
                      UnknownReferenceClassError(referenceClass, reference.classNames()).what());
   return reference;
+}
+
+std::optional<NormativeReference> referenceForCheck(const std::string& referenceClass,
+                                                    bool gpsLimit) {
+  if (!referenceClass.empty() || gpsLimit)
+    return loadReference(referenceClass);
+  try {
+    return loadReference("");
+  } catch (const RuntimeFailure& e) {
+    std::cerr << "gaitscope: realism not reported: " << e.what() << "\n";
+    return std::nullopt;
+  }
 }
 
 RealismReport analyseRealism(const GaitModel& model, const std::string& referenceClass) {

@@ -24,6 +24,12 @@ void addReferenceOption(CLI::App& command, std::string& referenceClass);
 /// the data cannot be read.
 NormativeReference loadReference(const std::string& referenceClass);
 
+/// The normative data `check` (and every atlas cell) scores against: loadReference when a
+/// class or a GPS limit is asked for; otherwise the shipped data when it can be read, else
+/// nothing, with a warning on stderr (realism is then not reported).
+std::optional<NormativeReference> referenceForCheck(const std::string& referenceClass,
+                                                    bool gpsLimit);
+
 /// The realism analysis of the whole walk against the shipped data (the class named, or the
 /// nearest by speed), streamed as check runs it (constant memory), for the normative chart.
 /// Throws like loadReference.

@@ -1,9 +1,10 @@
 // Atlas benchmarks (issue 11; results in docs/performance.md, "Parameter atlas").
 //
 // Targets, each measured against its baseline in the same run:
-//   BM_CellVsSolver: one cell (evaluateAtlasCell: validation, the walk through the streaming
-//     metrics, the row of values) costs at most 1.2 x the solver alone for the same frames
-//     (a WalkSimulator run over the same validated model). Interleaved, CPU time.
+//   BM_CellVsSolver: one cell (evaluateAtlasCell as the command runs it: validation, the walk
+//     through the streaming metrics and the realism analysis against the shipped normative
+//     data, the row of values) costs at most 1.2 x the solver alone for the same frames (a
+//     WalkSimulator run over the same validated model). Interleaved, CPU time.
 //   BM_ThreadScaling: the 100 x 100 atlas of the default walk (10^4 cells, 3 cycles each) on
 //     2 threads at least 1.7 x faster than on 1 (wall time, interleaved in one loop).
 //   BM_AtlasCommand: the built `gaitscope atlas` for that atlas, on 2 threads, under 2 s wall
@@ -23,6 +24,7 @@
 
 #include "gaitscope/atlas.h"
 #include "gaitscope/atlas_cell.h"
+#include "gaitscope/normative.h"
 #include "gaitscope/walk.h"
 #include "gaitscope_atlas/atlas.h"
 
@@ -36,6 +38,18 @@ namespace {
 
 // 100 x 100 around the default walk, every cell feasible and walking its 3 cycles.
 const std::vector<std::string> kSweeps = {"theta_max_deg=20:40:100", "step_length=0.45:0.65:100"};
+
+/// What `check` (and so `gaitscope atlas`) gives every walk by default: the shipped normative
+/// data, the class chosen by speed, realism reported and not judged.
+const CheckOptions& checkOptions() {
+  static const NormativeReference reference = loadDefaultNormativeReference();
+  static const CheckOptions options = [] {
+    CheckOptions o;
+    o.reference = &reference;
+    return o;
+  }();
+  return options;
+}
 
 double cpuSeconds() {
   timespec t{};
@@ -64,7 +78,7 @@ void BM_Cell(benchmark::State& state) {
   const GaitParameters parameters;
   std::vector<double> values(atlasValueColumns().size());
   for (auto _ : state) {
-    const AtlasCellText text = evaluateAtlasCell(parameters, values);
+    const AtlasCellText text = evaluateAtlasCell(parameters, values, checkOptions());
     benchmark::DoNotOptimize(text.problem.data());
     benchmark::DoNotOptimize(values.data());
   }
@@ -89,7 +103,8 @@ void BM_CellVsSolver(benchmark::State& state) {
   for (auto _ : state) {
     double start = cpuSeconds();
     for (int i = 0; i < kBatch; ++i) {
-      benchmark::DoNotOptimize(evaluateAtlasCell(parameters, values).problem.data());
+      benchmark::DoNotOptimize(
+          evaluateAtlasCell(parameters, values, checkOptions()).problem.data());
       benchmark::DoNotOptimize(values.data());
     }
     cellSeconds += cpuSeconds() - start;
@@ -118,6 +133,7 @@ AtlasRun runAtlas(int threads) {
   views::AtlasOptions options;
   options.threads = threads;
   options.force = true;
+  options.check = checkOptions();
   const double cpuStart = cpuSeconds();
   const auto start = Clock::now();
   const views::AtlasSummary summary = views::writeAtlas(grid, scratch("atlas"), options);

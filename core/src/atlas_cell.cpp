@@ -30,6 +30,12 @@ std::string firstMissedLimit(const CheckResult& result) {
              ": above the limit " + formatAtlasNumber(*metric.limit) + " " +
              std::string(metric.unit);
   }
+  if (!result.meetsGpsLimit()) {
+    const double gps = result.realism ? result.realism->scores.gpsDeg : std::nan("");
+    return "realism.gps_sagittal_deg = " +
+           (std::isnan(gps) ? std::string("(none)") : formatAtlasNumber(gps) + " deg") +
+           ": above the limit --max-gps " + formatAtlasNumber(*result.maxGpsDeg) + " deg";
+  }
   return "the walk misses check's limits";
 }
 
@@ -62,7 +68,8 @@ std::span<const AtlasColumn> atlasValueColumns() {
   return columns;
 }
 
-AtlasCellText evaluateAtlasCell(const GaitParameters& parameters, std::span<double> values) {
+AtlasCellText evaluateAtlasCell(const GaitParameters& parameters, std::span<double> values,
+                                const CheckOptions& options) {
   if (values.size() != atlasValueColumns().size())
     throw std::invalid_argument("evaluateAtlasCell: values has " + std::to_string(values.size()) +
                                 " entries, the atlas has " +
@@ -81,7 +88,7 @@ AtlasCellText evaluateAtlasCell(const GaitParameters& parameters, std::span<doub
     return text;
   }
   values[kFeasibleColumn] = 1.0;
-  const CheckResult result = checkWalk(*model);
+  const CheckResult result = checkWalk(*model, options);
   values[kCompletedColumn] = result.completed() ? 1.0 : 0.0;
   values[kPassedColumn] = result.passed() ? 1.0 : 0.0;
   if (!result.completed()) {

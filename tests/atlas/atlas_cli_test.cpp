@@ -41,7 +41,8 @@ protected:
   fs::path parent_;
 };
 
-/// Every number of a JSON object by its dotted path (booleans and strings left out).
+/// Every number of a JSON object by its dotted path, null as NaN (a number that does not
+/// exist); booleans and strings left out, and the top-level "error" (a text or null).
 void flatten(const Json& json, const std::string& prefix, std::map<std::string, double>& out) {
   for (const auto& [key, value] : json.items()) {
     const std::string path = prefix.empty() ? key : prefix + "." + key;
@@ -49,6 +50,8 @@ void flatten(const Json& json, const std::string& prefix, std::map<std::string, 
       flatten(value, path, out);
     else if (value.is_number())
       out[path] = value.get<double>();
+    else if (value.is_null() && path != "error")
+      out[path] = std::nan("");
   }
 }
 
@@ -57,7 +60,9 @@ const char* kSweeps = "--set cycles=1 --sweep theta_max_deg=15:30:4 --sweep step
 } // namespace
 
 TEST_F(AtlasCli, EveryCellAgreesWithCheckJsonRunOnItsOwn) {
-  const CommandResult made = atlas(std::string(kSweeps) + " --out a");
+  // Two cycles: a complete stride of each leg, so check reports its realism numbers too.
+  const CommandResult made =
+      atlas("--set cycles=2 --sweep theta_max_deg=15:30:4 --sweep step_length=0.6:0.8:3 --out a");
   ASSERT_EQ(made.exitCode, 0) << made.err;
   EXPECT_NE(made.err.find("wrote an atlas of 12 cells (4 theta_max_deg x 3 step_length)"),
             std::string::npos)
@@ -70,7 +75,7 @@ TEST_F(AtlasCli, EveryCellAgreesWithCheckJsonRunOnItsOwn) {
     const std::string theta = row[csv.column("theta_max_deg")];
     const std::string step = row[csv.column("step_length")];
     const CommandResult check = gaitscope(
-        "check --json --set cycles=1 --set theta_max_deg=" + theta + " --set step_length=" + step);
+        "check --json --set cycles=2 --set theta_max_deg=" + theta + " --set step_length=" + step);
     if (row[csv.column("feasible")] == "0") {
       ++infeasibleCells;
       EXPECT_EQ(check.exitCode, 2) << check.err;
@@ -85,11 +90,17 @@ TEST_F(AtlasCli, EveryCellAgreesWithCheckJsonRunOnItsOwn) {
     EXPECT_EQ(check.exitCode, json["passed"].get<bool>() ? 0 : 1);
     std::map<std::string, double> numbers;
     flatten(json, "", numbers);
-    ASSERT_FALSE(numbers.empty());
+    // The --max-gps option itself (null here) is not a measurement of the walk.
+    numbers.erase("realism.max_gps_deg");
+    ASSERT_GT(numbers.size(), 40u);
+    ASSERT_FALSE(std::isnan(numbers["realism.gps_sagittal_deg"])) << "no realism in check";
     for (const auto& [path, value] : numbers) {
       const std::string& field = row[csv.column(path)];
-      EXPECT_EQ(std::strtod(field.c_str(), nullptr), value)
-          << path << " at theta " << theta << ", step " << step;
+      if (std::isnan(value))
+        EXPECT_EQ(field, "") << path;
+      else
+        EXPECT_EQ(std::strtod(field.c_str(), nullptr), value)
+            << path << " at theta " << theta << ", step " << step;
     }
     // And nothing in the CSV that check does not report (beyond the keys and verdicts).
     EXPECT_EQ(csv.columns.size(), 7 + numbers.size());

@@ -15,6 +15,7 @@
 #include "gaitscope/atlas_table.h"
 #include "gaitscope/check.h"
 #include "gaitscope/metric_table.h"
+#include "gaitscope/normative.h"
 
 using namespace gaitscope;
 
@@ -52,24 +53,50 @@ std::vector<std::string> csvFields(const std::string& line) {
 TEST(AtlasCell, AFeasibleCellHasCheckVerdictAndEveryMetricOfCheck) {
   GaitParameters parameters;
   parameters.thetaMaxDeg = 25.0;
-  AtlasCellText text;
-  const std::vector<double> values = evaluate(parameters, &text);
-  const CheckResult check = checkWalk(GaitModel(parameters));
-  EXPECT_EQ(values[kFeasibleColumn], 1.0);
-  EXPECT_EQ(values[kCompletedColumn], check.completed() ? 1.0 : 0.0);
-  EXPECT_EQ(values[kPassedColumn], check.passed() ? 1.0 : 0.0);
-  EXPECT_TRUE(text.problemKey.empty());
-  EXPECT_TRUE(text.problem.empty());
-  const auto columns = atlasValueColumns();
-  ASSERT_EQ(columns.size(), kFirstMetricColumn + checkMetrics().size());
-  for (const Metric& metric : checkMetrics()) {
-    std::size_t c = kFirstMetricColumn;
-    while (c < columns.size() && columns[c].name != metric.path)
-      ++c;
-    ASSERT_LT(c, columns.size()) << metric.path;
-    EXPECT_EQ(columns[c].unit, metric.unit) << metric.path;
-    EXPECT_EQ(values[c], metric.value(check)) << metric.path; // bit for bit
+  // With the shipped normative data (as check scores its walk) and without.
+  const NormativeReference reference = loadDefaultNormativeReference();
+  CheckOptions withRealism;
+  withRealism.reference = &reference;
+  for (const CheckOptions& options : {CheckOptions{}, withRealism}) {
+    std::vector<double> values(atlasValueColumns().size());
+    const AtlasCellText text = evaluateAtlasCell(parameters, values, options);
+    const CheckResult check = checkWalk(GaitModel(parameters), options);
+    EXPECT_EQ(values[kFeasibleColumn], 1.0);
+    EXPECT_EQ(values[kCompletedColumn], check.completed() ? 1.0 : 0.0);
+    EXPECT_EQ(values[kPassedColumn], check.passed() ? 1.0 : 0.0);
+    EXPECT_TRUE(text.problemKey.empty());
+    EXPECT_TRUE(text.problem.empty());
+    const auto columns = atlasValueColumns();
+    ASSERT_EQ(columns.size(), kFirstMetricColumn + checkMetrics().size());
+    int realismNumbers = 0;
+    for (const Metric& metric : checkMetrics()) {
+      std::size_t c = kFirstMetricColumn;
+      while (c < columns.size() && columns[c].name != metric.path)
+        ++c;
+      ASSERT_LT(c, columns.size()) << metric.path;
+      EXPECT_EQ(columns[c].unit, metric.unit) << metric.path;
+      const double expected = metric.value(check);
+      if (std::isnan(expected))
+        EXPECT_TRUE(std::isnan(values[c])) << metric.path;
+      else
+        EXPECT_EQ(values[c], expected) << metric.path; // bit for bit
+      realismNumbers += metric.group == MetricGroup::Realism && !std::isnan(values[c]);
+    }
+    EXPECT_EQ(realismNumbers > 0, options.reference != nullptr);
   }
+}
+
+TEST(AtlasCell, AGpsLimitIsPartOfTheVerdictAsInCheck) {
+  const NormativeReference reference = loadDefaultNormativeReference();
+  CheckOptions strict;
+  strict.reference = &reference;
+  strict.maxGpsDeg = 1.0; // the default walk's sagittal GPS is about 10 degrees
+  std::vector<double> values(atlasValueColumns().size());
+  const AtlasCellText text = evaluateAtlasCell(GaitParameters{}, values, strict);
+  EXPECT_EQ(values[kCompletedColumn], 1.0);
+  EXPECT_EQ(values[kPassedColumn], 0.0);
+  EXPECT_NE(text.problem.find("realism.gps_sagittal_deg"), std::string::npos) << text.problem;
+  EXPECT_NE(text.problem.find("--max-gps 1"), std::string::npos) << text.problem;
 }
 
 TEST(AtlasCell, AnInfeasibleCellNamesTheFirstIssueAndHasNoMetrics) {

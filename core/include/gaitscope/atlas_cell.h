@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "gaitscope/atlas.h"
+#include "gaitscope/check.h"
 #include "gaitscope/parameters.h"
 
 namespace gaitscope {
@@ -37,10 +38,12 @@ struct AtlasCellText {
   std::string problem;    ///< the first problem in words, "" when the cell passed
 };
 
-/// Evaluates one parameter set as `check` does. Writes atlasValueColumns().size() values
+/// Evaluates one parameter set as `check` does, with check's `options` (the normative
+/// reference of the realism numbers, a GPS limit). Writes atlasValueColumns().size() values
 /// into `values`: the flags as 1/0, the metrics of a completed walk, NaN for metrics that do
-/// not exist (the parameters are infeasible or the walk did not complete).
-AtlasCellText evaluateAtlasCell(const GaitParameters& parameters, std::span<double> values);
+/// not exist (the parameters are infeasible, the walk did not complete, no realism).
+AtlasCellText evaluateAtlasCell(const GaitParameters& parameters, std::span<double> values,
+                                const CheckOptions& options = {});
 
 /// The header of atlas.csv, without the line end.
 std::string atlasCsvHeader(const AtlasGrid& grid);

@@ -69,7 +69,8 @@ std::int64_t cellOf(const AtlasGrid& grid, const Extent& e, std::int64_t local) 
 }
 
 AtlasPiece computePiece(const AtlasGrid& grid, const Extent& extent, int threads,
-                        const std::function<void(std::int64_t, std::int64_t)>& progress) {
+                        const std::function<void(std::int64_t, std::int64_t)>& progress,
+                        const CheckOptions& check) {
   AtlasPiece piece;
   piece.extent = extent;
   const std::int64_t count = pointCount(extent);
@@ -85,7 +86,8 @@ AtlasPiece computePiece(const AtlasGrid& grid, const Extent& extent, int threads
                           const auto at = static_cast<std::size_t>(local);
                           piece.texts[at] = evaluateAtlasCell(
                               grid.parametersOf(cellOf(grid, extent, local)),
-                              std::span<double>(piece.values).subspan(at * columns, columns));
+                              std::span<double>(piece.values).subspan(at * columns, columns),
+                              check);
                           throttle.cellDone();
                         }
                       });

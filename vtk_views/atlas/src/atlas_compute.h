@@ -28,10 +28,12 @@ struct AtlasPiece {
   std::vector<AtlasCellText> texts;
 };
 
-/// Evaluates every cell of `extent` with `threads` threads. `progress` (may be empty) is
-/// called with (done, total) at most every 50 ms from one thread at a time, and at the end.
-/// Each cell's result depends on its parameters only, never on the scheduling.
+/// Evaluates every cell of `extent` with `threads` threads, each as check does with `check`.
+/// `progress` (may be empty) is called with (done, total) at most every 50 ms from one thread at a
+/// time, and at the end. Each cell's result depends on its parameters only, never on the
+/// scheduling.
 AtlasPiece computePiece(const AtlasGrid& grid, const Extent& extent, int threads,
-                        const std::function<void(std::int64_t, std::int64_t)>& progress);
+                        const std::function<void(std::int64_t, std::int64_t)>& progress,
+                        const CheckOptions& check = {});
 
 } // namespace gaitscope::views::atlas_detail

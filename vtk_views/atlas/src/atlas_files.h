@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "atlas_compute.h"
+#include "gaitscope/check.h"
 
 class vtkImageData;
 class vtkMultiProcessController;
@@ -26,9 +27,10 @@ void writeAtlasImage(const std::filesystem::path& path, vtkImageData* image);
 bool writeAtlasPieces(const std::filesystem::path& path, vtkImageData* image, const Extent& whole,
                       vtkMultiProcessController* controller, int piece, int pieces);
 
-/// README.txt: the files, the grid, the base configuration, units and conventions.
+/// README.txt: the files, the grid, the base configuration, what check was given (the
+/// normative reference), units and conventions.
 void writeAtlasReadme(const std::filesystem::path& path, const AtlasGrid& grid,
-                      const AtlasPiece& whole);
+                      const AtlasPiece& whole, const CheckOptions& check);
 /// open_in_paraview.py for this atlas's keys, units and metrics.
 void writeAtlasParaViewScript(const std::filesystem::path& path, const AtlasGrid& grid);
 

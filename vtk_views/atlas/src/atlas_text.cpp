@@ -203,7 +203,8 @@ void writeAtlasParaViewScript(const fs::path& path, const AtlasGrid& grid) {
   writeText(path, text);
 }
 
-void writeAtlasReadme(const fs::path& path, const AtlasGrid& grid, const AtlasPiece& whole) {
+void writeAtlasReadme(const fs::path& path, const AtlasGrid& grid, const AtlasPiece& whole,
+                      const CheckOptions& check) {
   const auto columns = atlasValueColumns();
   std::int64_t counts[3] = {0, 0, 0};
   for (std::int64_t cell = 0; cell < grid.cellCount(); ++cell)
@@ -216,6 +217,10 @@ void writeAtlasReadme(const fs::path& path, const AtlasGrid& grid, const AtlasPi
     shape += (shape.empty() ? "" : " x ") + std::to_string(axis.count) + " " + axis.key;
     sweeps += " --sweep " + sweepText(axis);
   }
+  if (!check.referenceClass.empty())
+    sweeps += " --reference " + check.referenceClass;
+  if (check.maxGpsDeg)
+    sweeps += " --max-gps " + formatAtlasNumber(*check.maxGpsDeg);
   text += std::to_string(grid.cellCount()) + " cells = " + shape +
           " (the first key varies fastest, in every file).\n";
   text += std::to_string(counts[0]) + " feasible (pass validation), " + std::to_string(counts[1]) +
@@ -228,9 +233,18 @@ void writeAtlasReadme(const fs::path& path, const AtlasGrid& grid, const AtlasPi
             (axis.unit.empty() ? "" : " (" + axis.unit + ")") + (axis.integer ? ", integers" : "") +
             "\n";
   text += "\nEvery cell runs what `gaitscope check` runs for the base configuration below with\n"
-          "the swept keys set to the cell's values: validation, the whole walk, the metrics.\n"
-          "Made with:  gaitscope atlas" +
-          sweeps +
+          "the swept keys set to the cell's values: validation, the whole walk, the metrics";
+  if (check.reference)
+    text += ",\nthe realism scores against the shipped normative data\n(" +
+            (check.referenceClass.empty() ? std::string("the class nearest each walk's speed")
+                                          : "class " + check.referenceClass) +
+            (check.maxGpsDeg ? "; a cell passes only with a sagittal GPS <= " +
+                                   formatAtlasNumber(*check.maxGpsDeg) + " deg"
+                             : std::string("; reported, not judged")) +
+            ").\n";
+  else
+    text += " (no realism: the normative data could not be read).\n";
+  text += "Made with:  gaitscope atlas" + sweeps +
           " --out DIR\n"
           "and the base configuration as CONFIG or --set key=value.\n\n"
           "Base configuration\n------------------\n";

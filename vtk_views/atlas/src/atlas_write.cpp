@@ -179,7 +179,8 @@ AtlasSummary writeAtlas(const AtlasGrid& grid, const fs::path& target,
   AtlasPiece piece;
   const auto started = Clock::now();
   together(group, "while computing its cells", [&] {
-    piece = computePiece(grid, pieceExtent(whole, rank, ranks), summary.threads, options.progress);
+    piece = computePiece(grid, pieceExtent(whole, rank, ranks), summary.threads, options.progress,
+                         options.check);
   });
   summary.seconds = std::chrono::duration<double>(Clock::now() - started).count();
 
@@ -201,7 +202,7 @@ AtlasSummary writeAtlas(const AtlasGrid& grid, const fs::path& target,
       files.run([&] { writeAtlasCsv(folder->path() / "atlas.csv", grid, all); });
       files.run([&] {
         writeAtlasImage(folder->path() / "atlas.vti", makeAtlasImage(grid, all, true));
-        writeAtlasReadme(folder->path() / "README.txt", grid, all);
+        writeAtlasReadme(folder->path() / "README.txt", grid, all, options.check);
         writeAtlasParaViewScript(folder->path() / "open_in_paraview.py", grid);
       });
       files.wait();

@@ -13,6 +13,7 @@
 
 #include "gaitscope/atlas.h"
 #include "gaitscope/atlas_table.h"
+#include "gaitscope/check.h"
 
 namespace gaitscope::views {
 
@@ -28,6 +29,9 @@ struct AtlasOptions {
   std::function<void(std::int64_t done, std::int64_t total)> progress;
   /// The ranks to split the cells over; null: this process alone.
   const ProcessGroup* group = nullptr;
+  /// What `check` is given for each cell: the normative reference (which must outlive the
+  /// call) and class of the realism numbers, a GPS limit.
+  CheckOptions check;
   /// The command line that made the atlas, for README.txt.
   std::string commandLine;
 };
