@@ -30,6 +30,12 @@ std::string firstMissedLimit(const CheckResult& result) {
              ": above the limit " + formatAtlasNumber(*metric.limit) + " " +
              std::string(metric.unit);
   }
+  if (!result.meetsGpsLimit()) {
+    const double gps = result.realism ? result.realism->scores.gpsDeg : std::nan("");
+    return "realism.gps_sagittal_deg = " +
+           (std::isnan(gps) ? std::string("(none)") : formatAtlasNumber(gps) + " deg") +
+           ": above the limit --max-gps " + formatAtlasNumber(*result.maxGpsDeg) + " deg";
+  }
   return "the walk misses check's limits";
 }
 
@@ -63,7 +69,7 @@ std::span<const AtlasColumn> atlasValueColumns() {
 }
 
 AtlasCellText evaluateAtlasCell(const GaitParameters& parameters, std::span<double> values,
-                                const NormativeReference* realism) {
+                                const CheckOptions& options) {
   if (values.size() != atlasValueColumns().size())
     throw std::invalid_argument("evaluateAtlasCell: values has " + std::to_string(values.size()) +
                                 " entries, the atlas has " +
@@ -82,8 +88,6 @@ AtlasCellText evaluateAtlasCell(const GaitParameters& parameters, std::span<doub
     return text;
   }
   values[kFeasibleColumn] = 1.0;
-  CheckOptions options;
-  options.reference = realism;
   const CheckResult result = checkWalk(*model, options);
   values[kCompletedColumn] = result.completed() ? 1.0 : 0.0;
   values[kPassedColumn] = result.passed() ? 1.0 : 0.0;
@@ -118,7 +122,7 @@ void appendAtlasCsvRow(std::string& out, const AtlasGrid& grid, std::int64_t cel
                        std::span<const double> values, const AtlasCellText& text) {
   const auto indices = grid.indicesOf(cell);
   for (std::size_t a = 0; a < grid.axes().size(); ++a) {
-    appendNumber(out, grid.axes()[a].value(indices[a]));
+    appendNumber(out, grid.value(a, indices[a]));
     out += ',';
   }
   for (int c = 0; c < kFirstMetricColumn; ++c) {

@@ -41,8 +41,8 @@ protected:
   fs::path parent_;
 };
 
-/// Every number of a JSON object by its dotted path, null (a number that is not available)
-/// as NaN; booleans and strings left out.
+/// Every number of a JSON object by its dotted path, null as NaN (a number that does not
+/// exist); booleans and strings left out, and the top-level "error" (a text or null).
 void flatten(const Json& json, const std::string& prefix, std::map<std::string, double>& out) {
   for (const auto& [key, value] : json.items()) {
     const std::string path = prefix.empty() ? key : prefix + "." + key;
@@ -60,8 +60,9 @@ const char* kSweeps = "--set cycles=1 --sweep theta_max_deg=15:30:4 --sweep step
 } // namespace
 
 TEST_F(AtlasCli, EveryCellAgreesWithCheckJsonRunOnItsOwn) {
-  // --realism: the cells compute the realism numbers too, as check does.
-  const CommandResult made = atlas(std::string(kSweeps) + " --realism --out a");
+  // Two cycles: a complete stride of each leg, so check reports its realism numbers too.
+  const CommandResult made =
+      atlas("--set cycles=2 --sweep theta_max_deg=15:30:4 --sweep step_length=0.6:0.8:3 --out a");
   ASSERT_EQ(made.exitCode, 0) << made.err;
   EXPECT_NE(made.err.find("wrote an atlas of 12 cells (4 theta_max_deg x 3 step_length)"),
             std::string::npos)
@@ -74,7 +75,7 @@ TEST_F(AtlasCli, EveryCellAgreesWithCheckJsonRunOnItsOwn) {
     const std::string theta = row[csv.column("theta_max_deg")];
     const std::string step = row[csv.column("step_length")];
     const CommandResult check = gaitscope(
-        "check --json --set cycles=1 --set theta_max_deg=" + theta + " --set step_length=" + step);
+        "check --json --set cycles=2 --set theta_max_deg=" + theta + " --set step_length=" + step);
     if (row[csv.column("feasible")] == "0") {
       ++infeasibleCells;
       EXPECT_EQ(check.exitCode, 2) << check.err;
@@ -89,48 +90,23 @@ TEST_F(AtlasCli, EveryCellAgreesWithCheckJsonRunOnItsOwn) {
     EXPECT_EQ(check.exitCode, json["passed"].get<bool>() ? 0 : 1);
     std::map<std::string, double> numbers;
     flatten(json, "", numbers);
-    ASSERT_FALSE(numbers.empty());
+    // The --max-gps option itself (null here) is not a measurement of the walk.
+    numbers.erase("realism.max_gps_deg");
+    ASSERT_GT(numbers.size(), 40u);
+    ASSERT_FALSE(std::isnan(numbers["realism.gps_sagittal_deg"])) << "no realism in check";
     for (const auto& [path, value] : numbers) {
       const std::string& field = row[csv.column(path)];
-      if (std::isnan(value)) {
-        EXPECT_EQ(field, "") << path << " is null in check --json";
-      } else {
+      if (std::isnan(value))
+        EXPECT_EQ(field, "") << path;
+      else
         EXPECT_EQ(std::strtod(field.c_str(), nullptr), value)
             << path << " at theta " << theta << ", step " << step;
-      }
     }
     // And nothing in the CSV that check does not report (beyond the keys and verdicts).
     EXPECT_EQ(csv.columns.size(), 7 + numbers.size());
   }
   EXPECT_GT(feasibleCells, 0);
   EXPECT_GT(infeasibleCells, 0);
-}
-
-// Without --realism the realism columns are there (check's table) but empty, and every
-// other column is what --realism gives.
-TEST_F(AtlasCli, RealismColumnsAreEmptyUnlessAskedFor) {
-  const std::string sweeps = "--sweep theta_max_deg=20:30:2 --sweep step_length=0.6:0.7:2";
-  ASSERT_EQ(atlas(sweeps + " --quiet --out plain").exitCode, 0);
-  ASSERT_EQ(atlas(sweeps + " --quiet --realism --out realism").exitCode, 0);
-  const CsvTable plain = parseCsv(readText(parent_ / "plain" / "atlas.csv"));
-  const CsvTable realism = parseCsv(readText(parent_ / "realism" / "atlas.csv"));
-  ASSERT_EQ(plain.columns, realism.columns);
-  ASSERT_EQ(plain.rows.size(), 4u);
-  int realismColumns = 0, filled = 0;
-  for (std::size_t c = 0; c < plain.columns.size(); ++c) {
-    const bool isRealism = plain.columns[c].rfind("realism.", 0) == 0;
-    realismColumns += isRealism ? 1 : 0;
-    for (std::size_t r = 0; r < plain.rows.size(); ++r) {
-      if (isRealism) {
-        EXPECT_EQ(plain.rows[r][c], "") << plain.columns[c];
-        filled += realism.rows[r][c].empty() ? 0 : 1;
-      } else {
-        EXPECT_EQ(plain.rows[r][c], realism.rows[r][c]) << plain.columns[c];
-      }
-    }
-  }
-  EXPECT_EQ(realismColumns, 14);
-  EXPECT_GT(filled, 0) << "--realism fills them for the passing cells";
 }
 
 TEST_F(AtlasCli, ThePaperSolversAtlasMarksSlippingAndLostWalks) {

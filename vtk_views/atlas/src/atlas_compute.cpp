@@ -70,7 +70,7 @@ std::int64_t cellOf(const AtlasGrid& grid, const Extent& e, std::int64_t local) 
 
 AtlasPiece computePiece(const AtlasGrid& grid, const Extent& extent, int threads,
                         const std::function<void(std::int64_t, std::int64_t)>& progress,
-                        const NormativeReference* realism) {
+                        const CheckOptions& check) {
   AtlasPiece piece;
   piece.extent = extent;
   const std::int64_t count = pointCount(extent);
@@ -87,7 +87,7 @@ AtlasPiece computePiece(const AtlasGrid& grid, const Extent& extent, int threads
                           piece.texts[at] = evaluateAtlasCell(
                               grid.parametersOf(cellOf(grid, extent, local)),
                               std::span<double>(piece.values).subspan(at * columns, columns),
-                              realism);
+                              check);
                           throttle.cellDone();
                         }
                       });

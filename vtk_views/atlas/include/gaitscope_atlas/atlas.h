@@ -13,7 +13,7 @@
 
 #include "gaitscope/atlas.h"
 #include "gaitscope/atlas_table.h"
-#include "gaitscope/normative.h"
+#include "gaitscope/check.h"
 
 namespace gaitscope::views {
 
@@ -29,12 +29,11 @@ struct AtlasOptions {
   std::function<void(std::int64_t done, std::int64_t total)> progress;
   /// The ranks to split the cells over; null: this process alone.
   const ProcessGroup* group = nullptr;
+  /// What `check` is given for each cell: the normative reference (which must outlive the
+  /// call) and class of the realism numbers, a GPS limit.
+  CheckOptions check;
   /// The command line that made the atlas, for README.txt.
   std::string commandLine;
-  /// Fill the `realism.*` columns against this normative data (the class nearest to each
-  /// cell's speed, as check does); nullptr: they stay empty (they cost about as much as
-  /// the metrics per cell). Read-only, shared by the threads.
-  const NormativeReference* realism = nullptr;
 };
 
 /// What an atlas run did (on rank 0: the whole atlas; elsewhere: that rank's piece).
