@@ -11,6 +11,7 @@ endif()
 
 option(GAITSCOPE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(GAITSCOPE_BUILD_BENCH "Build the Google Benchmark programs" ON)
+include(cmake/sanitizers.cmake)
 
 find_package(glm REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
@@ -36,3 +37,4 @@ endif()
 if(GAITSCOPE_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+gaitscope_sanitize_executables(${PROJECT_SOURCE_DIR})

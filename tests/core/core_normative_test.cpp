@@ -108,7 +108,9 @@ TEST(NormativeData, FirstRowIsReadFieldByField) {
     cells.push_back(cell);
   }
   ASSERT_EQ(cells.size(), 13u);
-  const NormativeClass& first = loadNormativeReference(shippedFile()).classes.front();
+  // Keep the reference alive: a reference into a temporary's vector dangles (ASan found it).
+  const NormativeReference reference = loadNormativeReference(shippedFile());
+  const NormativeClass& first = reference.classes.front();
   EXPECT_EQ(first.name, cells[0]);
   EXPECT_EQ(first.subjects, std::stoi(cells[1]));
   EXPECT_EQ(first.dimensionlessSpeedMean, std::stod(cells[2]));

@@ -175,9 +175,12 @@ TEST_F(ExportCli, TerminationSignalAbortsCleanly) {
   // A long walk, stopped after a moment with SIGTERM (SIGINT is ignored by background jobs
   // of a non-interactive shell, and the export keeps an ignored signal ignored).
   const CommandResult result =
-      runShell("cd " + shellQuote(parent_.string()) + " && " + gaitscopeCommand() +
+      runShell("cd " + shellQuote(parent_.string()) + " || exit 9; " + gaitscopeCommand() +
                " export --set cycles=2000 --out walk & pid=$!; "
-               // Signal only once the temporary folder exists (the handlers are installed by then).
+               // Signal only once the temporary folder exists (the handlers are installed by
+               // then). The cd is its own command: in `cd P && cmd &` it would only apply to the
+               // background job, `ls` would look at the test's folder and the signal would come
+               // after a fixed 0.3 s, before the handlers on a slow (sanitized) build.
                "n=0; while [ -z \"$(ls -A)\" ] && [ $n -lt 400 ]; do sleep 0.05; n=$((n+1)); done; "
                "sleep 0.3; kill -TERM $pid; wait $pid");
   EXPECT_EQ(result.exitCode, 3) << result.err;
