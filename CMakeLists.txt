@@ -9,32 +9,55 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+option(GAITSCOPE_FUZZ "Build the libFuzzer target fuzz_config (needs clang; see tests/fuzz/)" OFF)
+# A fuzz tree needs only core and the configuration library: no VTK unless asked for.
+if(GAITSCOPE_FUZZ)
+  set(_gaitscope_vtk_default OFF)
+else()
+  set(_gaitscope_vtk_default ON)
+endif()
+option(GAITSCOPE_WITH_VTK
+       "Build the VTK modules, the gaitscope executable, tests and benchmarks (OFF: only core and the configuration library)"
+       ${_gaitscope_vtk_default})
 option(GAITSCOPE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(GAITSCOPE_BUILD_BENCH "Build the Google Benchmark programs" ON)
 include(cmake/sanitizers.cmake)
+include(cmake/fuzz.cmake)
 
 find_package(glm REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
-find_package(CLI11 REQUIRED)
-find_package(VTK 9.1 REQUIRED COMPONENTS
-  CommonCore CommonDataModel CommonExecutionModel CommonColor
-  FiltersCore FiltersGeneral FiltersSources FiltersModeling FiltersGeometry
-  ImagingCore IOImage IOXML IOMovie IOOggTheora
-  RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation RenderingContext2D
-  RenderingContextOpenGL2 ChartsCore ViewsContext2D InteractionStyle InteractionWidgets
-  TestingRendering)
+if(GAITSCOPE_WITH_VTK)
+  find_package(CLI11 REQUIRED)
+  find_package(VTK 9.1 REQUIRED COMPONENTS
+    CommonCore CommonDataModel CommonExecutionModel CommonColor
+    FiltersCore FiltersGeneral FiltersSources FiltersModeling FiltersGeometry
+    ImagingCore IOImage IOXML IOMovie IOOggTheora
+    RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation RenderingContext2D
+    RenderingContextOpenGL2 ChartsCore ViewsContext2D InteractionStyle InteractionWidgets
+    TestingRendering)
+endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 
 add_subdirectory(core)
-add_subdirectory(vtk_views)
-add_subdirectory(app)
-
-if(GAITSCOPE_BUILD_TESTS)
-  enable_testing()
-  add_subdirectory(tests)
+if(GAITSCOPE_WITH_VTK)
+  add_subdirectory(vtk_views)
 endif()
-if(GAITSCOPE_BUILD_BENCH)
-  add_subdirectory(bench)
+add_subdirectory(app) # without VTK: only the configuration library
+
+# The tests and benchmarks run the executable and the views, so they need the VTK tree.
+if(GAITSCOPE_WITH_VTK)
+  if(GAITSCOPE_BUILD_TESTS)
+    enable_testing()
+    add_subdirectory(tests)
+  endif()
+  if(GAITSCOPE_BUILD_BENCH)
+    add_subdirectory(bench)
+  endif()
+else()
+  message(STATUS "gaitscope: GAITSCOPE_WITH_VTK=OFF: core and gaitscope_config only (no executable, tests or benchmarks)")
+endif()
+if(GAITSCOPE_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 gaitscope_sanitize_executables(${PROJECT_SOURCE_DIR})

@@ -1,7 +1,14 @@
+# The configuration reading (JSON, --set, messages) is its own library, gaitscope_config,
+# shared with the fuzz target; the executable is the rest (commands, flags, exit codes).
+add_subdirectory(config)
+if(NOT GAITSCOPE_WITH_VTK)
+  return()
+endif()
+
 # Each subcommand is its own cmd_*.cpp; the glob keeps the command list in one place (main.cpp).
 file(GLOB GAITSCOPE_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(gaitscope ${GAITSCOPE_APP_SOURCES})
 target_include_directories(gaitscope PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(gaitscope PRIVATE gaitscope_viewer gaitscope_export gaitscope_views gaitscope_core CLI11::CLI11
-                                        nlohmann_json::nlohmann_json)
+target_link_libraries(gaitscope PRIVATE gaitscope_viewer gaitscope_export gaitscope_views gaitscope_config
+                                        gaitscope_core CLI11::CLI11 nlohmann_json::nlohmann_json)
 vtk_module_autoinit(TARGETS gaitscope MODULES ${VTK_LIBRARIES})

@@ -9,8 +9,8 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
-#include "config_schema.h"
 #include "gaitscope/keys.h"
+#include "gaitscope_config/key_json.h"
 
 namespace gaitscope::app {
 namespace {

@@ -9,6 +9,7 @@
 #include <CLI/CLI.hpp>
 
 #include "gaitscope/parameters.h"
+#include "gaitscope_config/config.h" // UsageError, ConfigOptions, loadModel
 
 namespace gaitscope::app {
 
@@ -17,12 +18,6 @@ inline constexpr int kExitOk = 0;
 inline constexpr int kExitCheckFailed = 1; ///< `check`: the walk misses its limits
 inline constexpr int kExitUsage = 2;       ///< bad flags, config files, keys or values
 inline constexpr int kExitRuntime = 3;     ///< the run failed (reach lost, I/O error)
-
-/// A usage or configuration error: printed as "gaitscope: <message>", exit code 2.
-class UsageError : public std::runtime_error {
-public:
-  using std::runtime_error::runtime_error;
-};
 
 /// A run-time failure (reach lost, unwritable output): exit code 3.
 class RuntimeFailure : public std::runtime_error {
@@ -33,16 +28,8 @@ public:
 /// Thrown by `check` after printing, to exit with code 1.
 struct CheckFailed {};
 
-/// `[CONFIG] [--set key=value]…`, shared by every command that runs a walk.
-struct ConfigOptions {
-  std::string configPath;        ///< empty: the built-in defaults (= data/default.json)
-  std::vector<std::string> sets; ///< "key=value", applied after the file, in order
-};
+/// Adds `[CONFIG] [--set key=value]…` to a command that runs a walk.
 void addConfigOptions(CLI::App& command, ConfigOptions& options);
-
-/// Reads the configuration file and the --set overrides into parameters and validates
-/// them. Throws UsageError naming the key, the value and what is allowed.
-GaitModel loadModel(const ConfigOptions& options);
 
 void registerSimulateCommand(CLI::App& app);
 void registerCheckCommand(CLI::App& app);

@@ -5,8 +5,13 @@
 set(GAITSCOPE_SANITIZE "" CACHE STRING
     "Sanitizers to build everything with, e.g. address,undefined (empty: none)")
 
-if(GAITSCOPE_SANITIZE)
-  string(REPLACE " " "" _gaitscope_sanitizers "${GAITSCOPE_SANITIZE}")
+set(_gaitscope_sanitizers "${GAITSCOPE_SANITIZE}")
+if(GAITSCOPE_FUZZ AND NOT _gaitscope_sanitizers)
+  # A fuzz tree looks for memory errors and undefined behaviour too (cmake/fuzz.cmake).
+  set(_gaitscope_sanitizers address,undefined)
+endif()
+if(_gaitscope_sanitizers)
+  string(REPLACE " " "" _gaitscope_sanitizers "${_gaitscope_sanitizers}")
   string(REPLACE "," ";" _gaitscope_sanitizer_list "${_gaitscope_sanitizers}")
   foreach(s IN LISTS _gaitscope_sanitizer_list)
     if(NOT s MATCHES "^(address|undefined|leak|thread|memory)$")

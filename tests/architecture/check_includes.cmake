@@ -4,6 +4,7 @@
 #   vtk_views/views -> core
 #   vtk_views/export-> core, views' public headers
 #   vtk_views/viewer-> core, views
+#   app/config      -> core, nlohmann-json (no VTK, no CLI11: the fuzz tree builds it alone)
 #   app             -> anything
 # Usage: cmake -DROOT=<tree> -P check_includes.cmake
 if(NOT ROOT)
@@ -16,7 +17,8 @@ set(rules
   "core~nlohmann/~core reads no JSON (the app does)"
   "core~gaitscope_(views|export|viewer)/~core includes no module above it"
   "vtk_views/views~gaitscope_(viewer|export)/~views never include the viewer or export"
-  "vtk_views/export~gaitscope_viewer/~export never includes the viewer")
+  "vtk_views/export~gaitscope_viewer/~export never includes the viewer"
+  "app/config~vtk[A-Za-z0-9_]*\\.h|gaitscope_(views|export|viewer)/|CLI/~the configuration library is core and JSON only")
 
 set(violations "")
 foreach(rule IN LISTS rules)

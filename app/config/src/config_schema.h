@@ -26,10 +26,8 @@ std::vector<std::string> childrenOf(std::string_view group);
 void assignValue(const ConfigKey& key, const nlohmann::ordered_json& value,
                  GaitParameters& parameters, const std::string& source);
 
-/// The value as compact JSON text for messages, shortened when long.
+/// The value as compact JSON text for messages, shortened when long (at a character
+/// boundary); bytes that are not UTF-8 are shown as U+FFFD.
 std::string describeValue(const nlohmann::ordered_json& value);
-
-/// A key value as JSON (for `gaitscope keys --json`).
-nlohmann::ordered_json toJson(const KeyValue& value);
 
 } // namespace gaitscope::app::config

@@ -6,8 +6,8 @@
 #include <iterator>
 #include <vector>
 
-#include "commands.h"
 #include "gaitscope/keys.h"
+#include "gaitscope_config/config.h"
 
 namespace gaitscope::app::config {
 namespace {

@@ -10,9 +10,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "commands.h"
 #include "config_json.h"
 #include "config_schema.h"
+#include "gaitscope_config/config.h"
 
 namespace gaitscope::app {
 namespace {
@@ -160,9 +160,12 @@ std::string readFile(const std::string& path, const std::string& source) {
   return content.str();
 }
 
-void applyConfigFile(const std::string& path, GaitParameters& parameters) {
-  const std::string source = "config file " + inQuotes(path);
-  const std::string text = readFile(path, source);
+std::string fileSource(const std::string& path) {
+  return "config file " + inQuotes(path);
+}
+
+/// The configuration document's text (from the file or given) into the parameters.
+void applyConfigText(std::string_view text, const std::string& source, GaitParameters& parameters) {
   if (text.find_first_not_of(" \t\r\n") == std::string::npos)
     throw UsageError(source + ": malformed JSON: the file is empty; expected an object {...}");
   const config::JsonDocument document = config::parseJson(text, source);
@@ -226,32 +229,26 @@ std::string describeIssues(std::vector<ParameterIssue> issues,
 
 } // namespace
 
-void addConfigOptions(CLI::App& command, ConfigOptions& options) {
-  command
-      .add_option("config", options.configPath,
-                  "JSON configuration file; keys left out keep their defaults (the built-in "
-                  "defaults are data/default.json)")
-      ->type_name("CONFIG");
-  command
-      .add_option("--set", options.sets,
-                  "Override one key after CONFIG, by JSON path: --set lean.c2=-500, "
-                  "--set direction=left (repeatable, applied in order)")
-      ->type_name("KEY=VALUE")
-      ->allow_extra_args(false);
-}
-
-GaitModel loadModel(const ConfigOptions& options) {
+GaitModel loadModelFromText(const std::optional<std::string_view>& configText,
+                            const std::string& fileName, const std::vector<std::string>& sets) {
   GaitParameters parameters;
   std::vector<std::string> fromSets; // the keys the --set options gave a value, in order
-  if (!options.configPath.empty())
-    applyConfigFile(options.configPath, parameters);
-  for (const std::string& setting : options.sets)
+  if (configText)
+    applyConfigText(*configText, fileSource(fileName), parameters);
+  for (const std::string& setting : sets)
     applySetting(setting, parameters, fromSets);
   try {
     return GaitModel(parameters);
   } catch (const ParameterError& e) {
     throw UsageError(describeIssues(e.issues(), {fromSets.rbegin(), fromSets.rend()}));
   }
+}
+
+GaitModel loadModel(const ConfigOptions& options) {
+  if (options.configPath.empty())
+    return loadModelFromText(std::nullopt, "", options.sets);
+  const std::string text = readFile(options.configPath, fileSource(options.configPath));
+  return loadModelFromText(text, options.configPath, options.sets);
 }
 
 } // namespace gaitscope::app

@@ -1,11 +1,12 @@
 // The configuration keys seen from JSON: groups, and the type checks at the user's edge.
 #include "config_schema.h"
+#include "gaitscope_config/key_json.h"
 
 #include <algorithm>
 #include <climits>
 #include <cstdint>
 
-#include "commands.h"
+#include "gaitscope_config/config.h"
 
 namespace gaitscope::app::config {
 namespace {
@@ -77,9 +78,15 @@ std::vector<std::string> childrenOf(std::string_view group) {
 
 std::string describeValue(const Json& value) {
   constexpr std::size_t kMaxShown = 60;
-  std::string text = value.dump();
-  if (text.size() > kMaxShown)
-    text = text.substr(0, kMaxShown - 3) + "...";
+  // A bare --set word can be any bytes: invalid UTF-8 is shown as U+FFFD instead of making
+  // dump() throw nlohmann's type_error 316 (found by fuzz_config).
+  std::string text = value.dump(-1, ' ', false, Json::error_handler_t::replace);
+  if (text.size() > kMaxShown) {
+    std::size_t cut = kMaxShown - 3;
+    while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80)
+      --cut; // never split a UTF-8 sequence
+    text = text.substr(0, cut) + "...";
+  }
   return text;
 }
 
