@@ -4,3 +4,8 @@ gaitscope_gtest(cli_test
           cli_messages_test.cpp
   LIBS gaitscope_core nlohmann_json::nlohmann_json)
 add_dependencies(cli_test gaitscope)
+# fuzz_config's seeds and findings (tests/fuzz/), through the configuration library and the
+# executable.
+gaitscope_gtest(config_fuzz_test SOURCES config_fuzz_test.cpp LIBS gaitscope_config)
+target_include_directories(config_fuzz_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/fuzz)
+add_dependencies(config_fuzz_test gaitscope)

@@ -41,6 +41,7 @@ protected:
     EXPECT_EQ(result.exitCode, 2) << result.err;
     EXPECT_EQ(result.out, "");
     EXPECT_EQ(result.err.rfind("gaitscope: ", 0), 0u) << result.err;
+    EXPECT_EQ(result.err.find("json.exception"), std::string::npos) << result.err;
     for (const std::string& part : GetParam().expect)
       EXPECT_NE(result.err.find(part), std::string::npos)
           << "missing '" << part << "' in: " << result.err;

@@ -40,7 +40,7 @@ const char* kSmall = "--set cycles=1";
 TEST_F(ExportCli, WritesTheDocumentedFilesQuietlyWhenNotATerminal) {
   const CommandResult result = exportTo("walk", kSmall);
   ASSERT_EQ(result.exitCode, 0) << result.err;
-  EXPECT_EQ(result.out, "");                             // reports go to stderr
+  EXPECT_EQ(result.out, "");                           // reports go to stderr
   EXPECT_EQ(result.err.find('\r'), std::string::npos); // no progress bar when not a TTY
   EXPECT_NE(result.err.find("open_in_paraview.py"), std::string::npos) << result.err;
   EXPECT_EQ(listFolder(parent_), std::vector<std::string>{"walk"}); // no temporary left
