@@ -1,9 +1,13 @@
 // `gaitscope render [CONFIG] [--set key=value]... --out FILE.png [--view V] [--frame K |
 // --cycle-percent P] [--size WxH] [--mode M]`, or `--frames A:B:STEP --out DIR/` for a
-// numbered PNG sequence. Every flag is checked before the walk is run and before any VTK
-// window exists; each PNG is rendered to a temporary file beside its target and renamed, so
-// a failure never leaves a partial or wrong file behind.
+// numbered PNG sequence, or `--view atlas --atlas DIR [--metric NAME] [--slice KEY=VALUE]`
+// for the heat map of an atlas folder. Every flag is checked before the walk is run and before any
+// VTK window exists; outputs follow gaitscope_views/output_target.h (a PNG replaces its target only
+// when complete, a sequence appears as a whole folder), so a failure never leaves a partial or
+// wrong file behind. Only the frames the picture needs are computed (views::framesForPicture), so
+// memory does not grow with `cycles`.
 
+#include <algorithm>
 #include <charconv>
 #include <cstdio>
 #include <filesystem>
@@ -13,13 +17,18 @@
 #include <system_error>
 #include <vector>
 
+#include <vtkImageData.h>
+
+#include "atlas_input.h"
 #include "commands.h"
 #include "gaitscope/walk.h"
-#include "gaitscope_views/atomic_file.h"
+#include "gaitscope_viewer/viewer_animation.h"
+#include "gaitscope_views/atlas_view.h"
 #include "gaitscope_views/frame_choice.h"
 #include "gaitscope_views/offscreen.h"
+#include "gaitscope_views/output_target.h"
 #include "gaitscope_views/view_options.h"
-#include "gaitscope_viewer/viewer_animation.h"
+#include "realism_options.h"
 
 namespace gaitscope::app {
 namespace {
@@ -29,6 +38,9 @@ using views::DisplayMode;
 using views::ViewKind;
 
 constexpr int kMinSide = 64, kMaxSide = 4096; // pixels
+// render keeps every frame up to the last one it shows (about 0.6 kB each with the views'
+// copies): beyond this the memory, not the walk, is the limit.
+constexpr int kMaxKeptFrames = 1'000'000;
 
 struct RenderOptions {
   ConfigOptions config;
@@ -40,6 +52,12 @@ struct RenderOptions {
   std::string size = "1280x720";
   std::string mode = "full";
   std::optional<std::string> animation; ///< --animation FILE.ogv | DIR/ (replaces --out)
+  bool normative = false;               ///< the chart's normative mode
+  std::string reference;                ///< its reference class (empty: by speed)
+  bool force = false;                   ///< replace a non-empty --frames / --animation folder
+  std::optional<std::string> atlas;     ///< --view atlas: the atlas folder
+  std::optional<std::string> metric;    ///< --view atlas: the metric shown
+  std::optional<std::string> slice;     ///< --view atlas: KEY=VALUE of a 3-D atlas
 };
 
 std::string quoted(const std::string& text) {
@@ -103,6 +121,21 @@ bool hasPngExtension(const fs::path& path) {
   return extension == ".png";
 }
 
+/// --out FILE.png of a single picture: a file name ending in .png in an existing folder.
+void checkPngTarget(const std::string& text) {
+  const fs::path out(text);
+  if (text.back() == '/' || fs::is_directory(out))
+    throw UsageError("--out " + quoted(text) +
+                     ": is a folder; give a FILE.png (or use --frames A:B:STEP)");
+  if (!hasPngExtension(out))
+    throw UsageError("--out " + quoted(text) + ": expected a file name ending in .png");
+  try {
+    views::resolveOutput(out);
+  } catch (const views::OutputTargetError&) {
+    rethrowOutputError("--out");
+  }
+}
+
 /// --view and --mode, checked before anything runs.
 views::ViewKind parseView(const std::string& text) {
   const auto view = views::parseViewKind(text);
@@ -120,14 +153,21 @@ views::DisplayMode parseMode(const std::string& text) {
   return *mode;
 }
 
-/// Renders one PNG: to a temporary file beside `target`, then renamed onto it.
-void renderAtomically(views::OffscreenScene& scene, const fs::path& target) {
-  try {
-    views::writeAtomically(target, ".png",
-                           [&](const fs::path& temporary) { scene.writePng(temporary); });
-  } catch (const std::exception& e) {
-    throw RuntimeFailure("--out " + quoted(target.string()) + ": " + e.what());
-  }
+/// The frames a render of frames up to `lastShown` needs (see framesForPicture), after
+/// checking that keeping them fits in memory.
+std::vector<FrameData> walkFor(const GaitModel& model, int lastShown, const std::string& flag) {
+  if (lastShown >= kMaxKeptFrames)
+    throw UsageError(flag +
+                     ": render keeps every frame up to the last one it shows; allowed: "
+                     "frames up to " +
+                     std::to_string(kMaxKeptFrames - 1) + " (asked for frame " +
+                     std::to_string(lastShown) + ")");
+  return views::framesForPicture(model, lastShown);
+}
+
+/// The frame range of this walk, checked against `kMaxKeptFrames` too: "0..324".
+std::string frameRangeOf(int walkFrames) {
+  return "0.." + std::to_string(std::min(walkFrames, kMaxKeptFrames) - 1);
 }
 
 void checkDisplay() {
@@ -137,6 +177,33 @@ void checkDisplay() {
                      "); run it under Xvfb, e.g.: xvfb-run -a -s \"-screen 0 1280x1024x24\" "
                      "gaitscope render ...");
 }
+
+/// --normative (chart and dashboard only) and --reference, checked before the walk runs.
+void checkNormativeFlags(const RenderOptions& options, views::ViewKind view) {
+  if (options.normative && view != ViewKind::Chart && view != ViewKind::Dashboard)
+    throw UsageError("--normative: only --view chart and --view dashboard have a normative mode "
+                     "(got --view " +
+                     quoted(options.view) + ")");
+  if (!options.reference.empty() && !options.normative)
+    throw UsageError("--reference " + quoted(options.reference) +
+                     ": only used with --normative (the chart's normative mode)");
+  if (options.normative)
+    loadReference(options.reference); // an unknown class or missing data, before the walk
+}
+
+/// The scene options of --normative: the realism analysis of the whole walk (streamed, as
+/// check does, so it covers every stride whatever frames the picture keeps).
+struct NormativeScene {
+  std::optional<RealismReport> report;
+  views::SceneOptions options;
+  NormativeScene(const NormativeScene&) = delete;
+  NormativeScene(const RenderOptions& flags, const GaitModel& model) {
+    if (flags.normative) {
+      report = analyseRealism(model, flags.reference);
+      options.normative = &*report;
+    }
+  }
+};
 
 /// `--animation FILE.ogv | DIR/`: every frame (or --frames A:B:STEP) as a video or PNG
 /// sequence at the walk's frame rate; the writer is views::writeAnimation.
@@ -148,34 +215,41 @@ void runAnimation(const RenderOptions& options) {
                      "--frame or --cycle-percent");
   views::AnimationTarget target;
   try {
-    target = views::parseAnimationTarget(*options.animation);
+    target = views::parseAnimationTarget(*options.animation, options.force);
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
   }
   const views::ViewKind view = parseView(options.view);
+  if (view == ViewKind::Atlas)
+    throw UsageError("--animation: the atlas view is a still image; use --out FILE.png");
   const views::DisplayMode mode = parseMode(options.mode);
   const Size size = parseSize(options.size);
+  checkNormativeFlags(options, view);
   const std::optional<FrameRange> range =
       options.frames ? std::optional(parseFrameRange(*options.frames)) : std::nullopt;
 
   const GaitModel model = loadModel(options.config);
-  const std::vector<FrameData> frames = simulateWalk(model);
-  const int lastFrame = static_cast<int>(frames.size()) - 1;
-  const FrameRange shown = range.value_or(FrameRange{0, lastFrame, 1});
-  if (shown.last > lastFrame)
-    throw UsageError("--frames " + quoted(*options.frames) + ": frames must lie in 0.." +
-                     std::to_string(lastFrame) + " (this walk has " +
-                     std::to_string(frames.size()) + " frames)");
+  const int walkFrames = expectedFrameCount(model);
+  const FrameRange shown = range.value_or(FrameRange{0, walkFrames - 1, 1});
+  if (shown.last > walkFrames - 1 || shown.last >= kMaxKeptFrames)
+    throw UsageError((range ? "--frames " + quoted(*options.frames) : std::string("--animation")) +
+                     ": frames must lie in " + frameRangeOf(walkFrames) + " (this walk has " +
+                     std::to_string(walkFrames) + " frames)");
   std::vector<int> indices;
   for (int k = shown.first; k <= shown.last; k += shown.step)
     indices.push_back(k);
 
   checkDisplay();
-  views::OffscreenScene scene(view, frames, model, size.width, size.height);
+  const std::vector<FrameData> frames = walkFor(model, indices.back(), "--frames");
+  const NormativeScene normative(options, model);
+  views::OffscreenScene scene(view, frames, model, size.width, size.height, normative.options);
   scene.setDisplayMode(mode);
+  scene.setWalkFrameCount(walkFrames);
   const int rate = views::animationFrameRate(model.parameters().timeStep, shown.step);
   try {
     views::writeAnimation(scene, indices, target, rate);
+  } catch (const views::OutputWriteError&) {
+    rethrowOutputError("--animation");
   } catch (const std::runtime_error& e) {
     throw RuntimeFailure("--animation " + quoted(*options.animation) + ": " + e.what());
   }
@@ -185,7 +259,40 @@ void runAnimation(const RenderOptions& options) {
             << size.width << "x" << size.height << ")\n";
 }
 
+/// `--view atlas --atlas DIR [--metric NAME] [--slice KEY=VALUE]`: the atlas's heat map, with
+/// the current configuration (CONFIG and --set, else the atlas's base) marked.
+void runAtlasRender(const RenderOptions& options) {
+  checkNormativeFlags(options, ViewKind::Atlas);
+  if (!options.atlas)
+    throw UsageError("--view atlas: give the atlas folder with --atlas DIR (made by gaitscope "
+                     "atlas ... --out DIR)");
+  if (options.frame || options.cyclePercent || options.frames || options.animation)
+    throw UsageError("--view atlas draws the atlas, not frames of a walk: --frame, "
+                     "--cycle-percent, --frames and --animation do not apply; use --out FILE.png");
+  if (options.out.empty())
+    throw UsageError("--out FILE.png is required");
+  checkPngTarget(options.out);
+  const Size size = parseSize(options.size);
+  const AtlasInput atlas = readAtlasInput(*options.atlas, options.metric, options.slice);
+  const GaitParameters marked = markedParameters(options.config, *atlas.table);
+  const int slice = atlas.slice.value_or(views::AtlasView::sliceOf(*atlas.table, marked));
+  checkDisplay();
+  views::OffscreenScene scene(*atlas.table, atlas.metric, slice, size.width, size.height);
+  scene.atlasView()->setCurrentParameters(marked);
+  try {
+    scene.writePng(options.out);
+  } catch (const views::OutputWriteError&) {
+    rethrowOutputError("--out");
+  }
+  std::cerr << "gaitscope: wrote " << options.out << " (atlas of " << atlas.table->grid.cellCount()
+            << " cells, " << atlas.metric << ", " << size.width << "x" << size.height << ")\n";
+}
+
 void runRender(const RenderOptions& options) {
+  if (options.view == views::toString(ViewKind::Atlas))
+    return runAtlasRender(options);
+  if (options.atlas || options.metric || options.slice)
+    throw UsageError("--atlas, --metric and --slice go with --view atlas");
   if (options.animation)
     return runAnimation(options);
   if (options.out.empty())
@@ -195,6 +302,7 @@ void runRender(const RenderOptions& options) {
   const views::ViewKind view = parseView(options.view);
   const views::DisplayMode mode = parseMode(options.mode);
   const Size size = parseSize(options.size);
+  checkNormativeFlags(options, view);
   std::optional<FrameRange> range;
   if (options.frames) {
     if (options.frame || options.cyclePercent)
@@ -211,77 +319,84 @@ void runRender(const RenderOptions& options) {
   if (options.out.empty())
     throw UsageError("--out: the output name is empty");
   const fs::path out(options.out);
-  std::error_code error;
-  if (range) {
-    if (fs::exists(out, error) && !fs::is_directory(out, error))
-      throw UsageError("--out " + quoted(options.out) +
-                       ": with --frames, --out must be a folder (DIR/)");
-  } else {
-    if (fs::is_directory(out, error) || options.out.back() == '/')
-      throw UsageError("--out " + quoted(options.out) +
-                       ": is a folder; give a FILE.png (or use --frames A:B:STEP)");
-    if (!hasPngExtension(out))
-      throw UsageError("--out " + quoted(options.out) + ": expected a file name ending in .png");
-    const fs::path parent = out.parent_path().empty() ? fs::path(".") : out.parent_path();
-    if (!fs::is_directory(parent, error))
-      throw UsageError("--out " + quoted(options.out) + ": the folder " + quoted(parent.string()) +
-                       " does not exist");
+  const views::ExistingFolder existing =
+      options.force ? views::ExistingFolder::Replace : views::ExistingFolder::ReplaceIfEmpty;
+  try {
+    if (range) {
+      // A folder named like a picture is almost always a forgotten --frames: say so.
+      if (hasPngExtension(out) && options.out.back() != '/' && !fs::is_directory(out))
+        throw UsageError("--out " + quoted(options.out) +
+                         ": with --frames, --out names a folder of PNG files, not a .png file "
+                         "(write '" +
+                         options.out + "/' for a folder of that name)");
+      views::checkOutputFolder(out, existing);
+    }
+  } catch (const views::OutputTargetError&) {
+    rethrowOutputError("--out");
   }
+  if (!range)
+    checkPngTarget(options.out);
 
-  // 2. The walk, then the frame flags that depend on its length.
+  // 2. The frame flags, against the walk's length; then only the frames the picture needs.
   const GaitModel model = loadModel(options.config);
-  const std::vector<FrameData> frames = simulateWalk(model);
-  const int lastFrame = static_cast<int>(frames.size()) - 1;
-  const std::string frameRange = "0.." + std::to_string(lastFrame);
+  const int walkFrames = expectedFrameCount(model);
+  const int lastFrame = walkFrames - 1;
+  const std::string frameRange = frameRangeOf(walkFrames);
   std::vector<int> toRender;
   if (range) {
-    if (range->last > lastFrame)
+    if (range->last > lastFrame || range->last >= kMaxKeptFrames)
       throw UsageError("--frames " + quoted(*options.frames) + ": frames must lie in " +
-                       frameRange + " (this walk has " + std::to_string(frames.size()) +
-                       " frames)");
+                       frameRange + " (this walk has " + std::to_string(walkFrames) + " frames)");
     for (int k = range->first; k <= range->last; k += range->step)
       toRender.push_back(k);
   } else if (options.frame) {
     const auto k = parseNumber<int>(*options.frame);
-    if (!k || *k < 0 || *k > lastFrame)
+    if (!k || *k < 0 || *k > lastFrame || *k >= kMaxKeptFrames)
       throw UsageError("--frame " + quoted(*options.frame) + ": expected a frame index in " +
-                       frameRange + " (this walk has " + std::to_string(frames.size()) +
-                       " frames)");
+                       frameRange + " (this walk has " + std::to_string(walkFrames) + " frames)");
     toRender.push_back(*k);
   } else if (percent) {
-    const auto k = views::frameAtCyclePercent(frames, *percent);
+    const auto k = views::frameAtCyclePercent(model, *percent);
     if (!k)
       throw UsageError("--cycle-percent: this walk has no walking cycle");
     toRender.push_back(*k);
   } else {
     // Default: where the story is, the first frame with a singular knee while walking.
     toRender.push_back(
-        views::firstSingularEntryFrame(frames, model.singularThreshold()).value_or(0));
+        views::firstSingularEntryFrame(model, model.singularThreshold()).value_or(0));
   }
 
   // 3. VTK, only now and only with a display (VTK 9.1 aborts without one).
   checkDisplay();
-  if (range) {
-    fs::create_directories(out, error);
-    if (error)
-      throw RuntimeFailure("--out " + quoted(options.out) +
-                           ": cannot create the folder: " + error.message());
-  }
-  views::OffscreenScene scene(view, frames, model, size.width, size.height);
+  const std::vector<FrameData> frames =
+      walkFor(model, toRender.back(), range ? "--frames" : "--frame");
+  const NormativeScene normative(options, model);
+  views::OffscreenScene scene(view, frames, model, size.width, size.height, normative.options);
   scene.setDisplayMode(mode);
+  scene.setWalkFrameCount(walkFrames);
   const int digits = static_cast<int>(std::to_string(lastFrame).size());
-  for (int k : toRender) {
-    scene.setFrame(k);
-    fs::path target = out;
+  try {
     if (range) {
-      char name[32];
-      std::snprintf(name, sizeof name, "frame_%0*d.png", digits, k);
-      target = out / name;
+      views::OutputFolder folder(out, existing);
+      for (int k : toRender) {
+        scene.setFrame(k);
+        char name[32];
+        std::snprintf(name, sizeof name, "frame_%0*d.png", digits, k);
+        views::OutputFile png = views::OutputFile::insideTemporaryFolder(folder.path() / name);
+        png.write(views::encodePng(scene.capture()));
+        png.commit();
+      }
+      if (const std::string warning = folder.commit(); !warning.empty())
+        std::cerr << "gaitscope: warning: " << warning << "\n";
+    } else {
+      scene.setFrame(toRender.front());
+      scene.writePng(out);
+      std::cerr << "gaitscope: wrote " << out.string() << " (" << views::toString(view)
+                << ", frame " << toRender.front() << ", " << size.width << "x" << size.height
+                << ")\n";
     }
-    renderAtomically(scene, target);
-    if (!range)
-      std::cerr << "gaitscope: wrote " << target.string() << " (" << views::toString(view)
-                << ", frame " << k << ", " << size.width << "x" << size.height << ")\n";
+  } catch (const views::OutputWriteError&) {
+    rethrowOutputError("--out");
   }
   if (range)
     std::cerr << "gaitscope: wrote " << counted(toRender.size(), "PNG file") << " to "
@@ -302,7 +417,18 @@ void registerRenderCommand(CLI::App& app) {
                       "Write an animation instead: FILE.ogv (Ogg Theora) or DIR/ (PNG sequence), "
                       "all frames or --frames A:B:STEP, at 1/(dt*STEP) frames/s");
   command->add_option("--view", options->view,
-                      "dashboard|skeleton|chart|detj|workspace (default dashboard)");
+                      "dashboard|skeleton|chart|detj|workspace|atlas (default dashboard)");
+  command->add_option("--atlas", options->atlas, "--view atlas: the atlas folder to draw")
+      ->type_name("DIR");
+  command
+      ->add_option("--metric", options->metric,
+                   "--view atlas: the metric to colour by (default: the larger of the two "
+                   "legs' singular time per cycle)")
+      ->type_name("NAME");
+  command
+      ->add_option("--slice", options->slice,
+                   "--view atlas: KEY=VALUE of the third swept key of a 3-D atlas")
+      ->type_name("KEY=VALUE");
   auto* frame = command->add_option(
       "--frame", options->frame,
       "Frame index to show (default: the first frame with a singular knee while walking)");
@@ -314,6 +440,13 @@ void registerRenderCommand(CLI::App& app) {
   command->add_option("--size", options->size, "WIDTHxHEIGHT in pixels (default 1280x720)");
   command->add_option("--mode", options->mode,
                       "Skeleton display mode: full|stick|legs (default full)");
+  command->add_flag("--normative", options->normative,
+                    "Chart (and dashboard) in normative mode: a leg's theta and zeta over its "
+                    "gait cycle against normative data (mean, +-1 SD, foot off, GVS)");
+  addReferenceOption(*command, options->reference);
+  command->add_flag(
+      "--force", options->force,
+      "Replace a non-empty folder given to --frames (--out DIR/) or --animation DIR/");
   command->callback([options] { runRender(*options); });
 }
 

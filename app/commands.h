@@ -4,12 +4,13 @@
 
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <CLI/CLI.hpp>
 
 #include "gaitscope/parameters.h"
-#include "gaitscope_config/config.h" // UsageError, ConfigOptions, loadModel
+#include "gaitscope_config/config.h" // UsageError, ConfigOptions, loadModel, loadParameters
 
 namespace gaitscope::app {
 
@@ -28,6 +29,17 @@ public:
 /// Thrown by `check` after printing, to exit with code 1.
 struct CheckFailed {};
 
+/// Exit with `code` without printing: an MPI rank other than 0 whose failure rank 0 reports.
+struct QuietExit {
+  int code = kExitRuntime;
+};
+
+/// Call inside a catch block: turns the output error being handled into the command's
+/// error with `flag` in front of its message ("--csv 'x.csv': cannot write: No space left
+/// on device"): OutputTargetError -> UsageError, OutputWriteError -> RuntimeFailure; a
+/// closed reader (OutputReaderClosed) and every other exception propagate unchanged.
+[[noreturn]] void rethrowOutputError(const std::string& flag);
+
 /// Adds `[CONFIG] [--set key=value]…` to a command that runs a walk.
 void addConfigOptions(CLI::App& command, ConfigOptions& options);
 
@@ -36,6 +48,8 @@ void registerCheckCommand(CLI::App& app);
 void registerRenderCommand(CLI::App& app);
 void registerExportCommand(CLI::App& app);
 void registerViewCommand(CLI::App& app);
+void registerAtlasCommand(CLI::App& app);
 void registerKeysCommand(CLI::App& app);
+void registerFitCommand(CLI::App& app);
 
 } // namespace gaitscope::app

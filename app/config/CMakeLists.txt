@@ -6,6 +6,7 @@ add_library(gaitscope_config STATIC
   src/config.cpp
   src/config_json.cpp
   src/config_schema.cpp
+  src/suggestion.cpp
 )
 target_include_directories(gaitscope_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                             PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -13,6 +13,7 @@
 #include "config_json.h"
 #include "config_schema.h"
 #include "gaitscope_config/config.h"
+#include "gaitscope_config/suggestion.h"
 
 namespace gaitscope::app {
 namespace {
@@ -32,22 +33,6 @@ std::string lastSegment(std::string_view path) {
   return std::string(dot == std::string_view::npos ? path : path.substr(dot + 1));
 }
 
-std::size_t editDistance(std::string_view a, std::string_view b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j)
-    row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t above = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1] ? 1 : 0)});
-      diagonal = above;
-    }
-  }
-  return row[b.size()];
-}
-
 // The closest known path: the same name in another group (e.g. "c2" at the top level ->
 // "lean.c2"), else a near-miss at the same level (a third of the letters wrong at most).
 std::string closestKey(std::string_view group, std::string_view unknownPath) {
@@ -55,16 +40,8 @@ std::string closestKey(std::string_view group, std::string_view unknownPath) {
   for (const ConfigKey& key : configKeys())
     if (lastSegment(key.path) == name)
       return std::string(key.path);
-  std::string best;
-  std::size_t bestDistance = std::max<std::size_t>(1, name.size() / 3) + 1;
-  for (const std::string& child : config::childrenOf(group)) {
-    const std::size_t distance = editDistance(name, child);
-    if (distance < bestDistance) {
-      bestDistance = distance;
-      best = joinPath(group, child);
-    }
-  }
-  return best;
+  const std::string child = closestName(name, config::childrenOf(group));
+  return child.empty() ? child : joinPath(group, child);
 }
 
 [[noreturn]] void unknownKey(const std::string& source, std::string_view group,
@@ -229,26 +206,59 @@ std::string describeIssues(std::vector<ParameterIssue> issues,
 
 } // namespace
 
-GaitModel loadModelFromText(const std::optional<std::string_view>& configText,
-                            const std::string& fileName, const std::vector<std::string>& sets) {
+std::string closestConfigKey(std::string_view unknownPath) {
+  const auto dot = unknownPath.rfind('.');
+  const std::string group(dot == std::string_view::npos ? std::string_view()
+                                                        : unknownPath.substr(0, dot));
+  return closestKey(config::isGroup(group) ? group : std::string(), unknownPath);
+}
+
+namespace {
+/// The document (if any), then the --set options in order; `fromSets` gets the keys the
+/// --set options gave.
+GaitParameters readParameters(const std::optional<std::string_view>& configText,
+                              const std::string& fileName, const std::vector<std::string>& sets,
+                              std::vector<std::string>& fromSets) {
   GaitParameters parameters;
-  std::vector<std::string> fromSets; // the keys the --set options gave a value, in order
   if (configText)
     applyConfigText(*configText, fileSource(fileName), parameters);
   for (const std::string& setting : sets)
     applySetting(setting, parameters, fromSets);
+  return parameters;
+}
+
+GaitParameters readParameters(const ConfigOptions& options, std::vector<std::string>& fromSets) {
+  if (options.configPath.empty())
+    return readParameters(std::nullopt, "", options.sets, fromSets);
+  const std::string text = readFile(options.configPath, fileSource(options.configPath));
+  return readParameters(text, options.configPath, options.sets, fromSets);
+}
+
+GaitModel validated(const GaitParameters& parameters, const std::vector<std::string>& fromSets) {
   try {
     return GaitModel(parameters);
   } catch (const ParameterError& e) {
     throw UsageError(describeIssues(e.issues(), {fromSets.rbegin(), fromSets.rend()}));
   }
 }
+} // namespace
+
+GaitParameters loadParameters(const ConfigOptions& options) {
+  std::vector<std::string> fromSets;
+  return readParameters(options, fromSets);
+}
 
 GaitModel loadModel(const ConfigOptions& options) {
-  if (options.configPath.empty())
-    return loadModelFromText(std::nullopt, "", options.sets);
-  const std::string text = readFile(options.configPath, fileSource(options.configPath));
-  return loadModelFromText(text, options.configPath, options.sets);
+  std::vector<std::string> fromSets; // the keys the --set options gave a value, in order
+  const GaitParameters parameters = readParameters(options, fromSets);
+  return validated(parameters, fromSets);
+}
+
+GaitModel loadModelFromText(const std::optional<std::string_view>& configText,
+                            const std::string& fileName, const std::vector<std::string>& sets) {
+  std::vector<std::string> fromSets;
+  const GaitParameters parameters = readParameters(configText, fileName, sets, fromSets);
+  return validated(parameters, fromSets);
 }
 
 } // namespace gaitscope::app

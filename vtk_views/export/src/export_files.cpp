@@ -153,8 +153,8 @@ void writeParaViewScript(const std::filesystem::path& path) {
   file.close();
 }
 
-void writeReadme(const std::filesystem::path& path, const GaitModel& model, int frames,
-                 bool ascii) {
+void writeReadme(const std::filesystem::path& path, const GaitModel& model, int frames, int every,
+                 bool ascii, const std::string& gaitEvents) {
   const GaitParameters& p = model.parameters();
   std::string text;
   text += "gaitscope export\n================\n\n";
@@ -163,7 +163,17 @@ void writeReadme(const std::filesystem::path& path, const GaitModel& model, int 
           " m, shank L = " + formatNumber(p.lowerLegLength) + " m, singular when |sin zeta| < " +
           formatNumber(p.singularThreshold) + ".\n";
   text += std::string("VTK files: ") +
-          (ascii ? "ASCII XML." : "binary XML, zlib-compressed appended data.") + "\n\n";
+          (ascii ? "ASCII XML." : "binary XML, zlib-compressed appended data.") + "\n";
+  if (every > 1) {
+    const int steps = frames > 0 ? (frames - 1) / every + 1 : 0;
+    text += "Exported with --every " + std::to_string(every) +
+            ": gait.pvd, frames/ and body/ hold " + std::to_string(steps) + " of the " +
+            std::to_string(frames) + " frames\n(frames 0, " + std::to_string(every) + ", " +
+            std::to_string(2 * every) +
+            ", ...; file names carry the frame number); angles.csv, gait.mot\nand trajectory.vtp "
+            "hold every frame.\n";
+  }
+  text += "\n";
   text += R"TXT(Open in ParaView 5.x:  paraview --script=open_in_paraview.py
 (or File > Open gait.pvd, then press Play). Headless: pvpython open_in_paraview.py
 --screenshot walk.png. The folder can be moved or zipped: all paths are relative.
@@ -205,7 +215,15 @@ gait.mot            OpenSim motion (inDegrees=yes), coordinate names of OpenSim'
                     world axes), hip_flexion_r/l = theta, knee_angle_r/l = -zeta (negative
                     in flexion). Coordinates not listed keep the model's defaults.
 open_in_paraview.py ParaView Python script that sets up the views.
+normalised_cycle.csv Each leg's theta and zeta over its gait cycle (foot strike to foot
+                    strike), averaged over the complete strides, at cycle_percent 0, 1, ...,
+                    100 (columns thigh_right_deg, knee_right_deg, thigh_left_deg,
+                    knee_left_deg), with the normative reference's mean and SD
+                    (reference_thigh_mean_deg = hip flexion - pelvic tilt, reference_thigh_sd_deg
+                    = the hip flexion SD as a stand-in, reference_knee_mean_deg,
+                    reference_knee_sd_deg; odd percents interpolated linearly).
 )TXT";
+  text += gaitEvents;
   CheckedFile file(path);
   file.write(text);
   file.close();

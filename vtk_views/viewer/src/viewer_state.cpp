@@ -191,6 +191,13 @@ void ViewerState::toggleHelp() {
   help_ = !help_;
 }
 
+void ViewerState::toggleNormativeChart() {
+  normative_ = !normative_;
+  setMessage(normative_ ? "chart: normative mode (right leg over its gait cycle against "
+                          "normative data; n: back to the gait cycle chart)"
+                        : "chart: gait cycle (States 1-6)");
+}
+
 int ViewerState::direction() const {
   return timeline_->committedDirection(frame_);
 }
@@ -252,6 +259,50 @@ bool ViewerState::setParameter(ViewerParameter which, double value) {
   setMessage(format("%s = %g: walk recomputed (%d frames)", info(which).key, value, frameCount()));
   replaceWalk();
   return true;
+}
+
+void ViewerState::attachAtlas(std::shared_ptr<const AtlasTable> atlas, std::string_view metric) {
+  atlasMetric_ = findAtlasMetric(*atlas, metric);
+  atlas_ = std::move(atlas);
+}
+
+bool ViewerState::loadAtlasCell(std::int64_t cell) {
+  if (!atlas_ || cell < 0 || cell >= atlas_->grid.cellCount())
+    return false;
+  std::string where;
+  const auto indices = atlas_->grid.indicesOf(cell);
+  for (std::size_t a = 0; a < atlas_->grid.axes().size(); ++a)
+    where += (a ? ", " : "") + atlas_->grid.axes()[a].key + " = " +
+             formatAtlasNumber(atlas_->grid.axes()[a].value(indices[a]));
+  const std::string& problem = atlas_->texts[static_cast<std::size_t>(cell)].problem;
+  if (!atlas_->feasible(cell)) {
+    setMessage("atlas cell " + where + " is infeasible, the walk is unchanged: " + problem, true);
+    return false;
+  }
+  try {
+    const GaitModel model(atlas_->grid.parametersOf(cell));
+    timeline_ = std::make_unique<WalkTimeline>(model);
+  } catch (const ParameterError& e) {
+    setMessage("atlas cell " + where + " is rejected, the walk is unchanged: " + e.what(), true);
+    return false;
+  } catch (const ReachLostError& e) {
+    setMessage("atlas cell " + where + ": the walk stops (" + e.what() + "); the walk is unchanged",
+               true);
+    return false;
+  }
+  frame_ = 0;
+  playing_ = true;
+  pendingSeconds_ = 0.0;
+  setMessage("atlas cell " + where + ": walk restarted with these parameters (" +
+             std::to_string(frameCount()) + " frames)");
+  replaceWalk();
+  return true;
+}
+
+void ViewerState::selectAtlasCell(std::int64_t cell) {
+  selection_ = {};
+  selection_.kind = ViewerSelection::Kind::AtlasCell;
+  selection_.atlasCell = cell;
 }
 
 void ViewerState::replaceWalk() {
@@ -334,6 +385,8 @@ KeyResult ViewerState::handleKey(std::string_view key) {
     setFrame(timeline_->lastFrame());
   } else if (key == "h" || key == "H" || key == "question")
     toggleHelp();
+  else if (key == "n" || key == "N")
+    toggleNormativeChart();
   else if (key == "s" || key == "S")
     return KeyResult::Screenshot;
   else if (key == "r" || key == "R")
@@ -360,15 +413,17 @@ std::string viewerHelpText() {
          "  Home / End  first / last frame\n"
          "  s           screenshot gaitscope-<frame>.png in the current folder\n"
          "  r           reset the skeleton camera (zoom)\n"
+         "  n           chart: normative mode (right leg vs normative data) / gait cycle\n"
          "  h           this help\n"
          "  q / Esc     quit\n"
          "mouse\n"
          "  joint (skeleton)   that leg's theta, zeta, det J, |sin zeta|, cond J, IK branch\n"
          "  det J field        (theta, zeta) under the cursor and its det J\n"
          "  workspace map      |det J| where the foot would be\n"
-         "  chart (click/drag) move to that cycle percent\n"
+         "  chart (click/drag) move to that cycle percent (gait cycle chart only)\n"
          "  wheel on skeleton  zoom\n"
-         "  sliders            time; theta max, step length, lean c1, c2 (recomputes)";
+         "  sliders            time; theta max, step length, lean c1, c2 (recomputes)\n"
+         "  atlas (--atlas)    hover: a cell's values; click a feasible cell: walk with it";
 }
 
 } // namespace gaitscope::views

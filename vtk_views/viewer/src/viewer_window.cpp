@@ -24,9 +24,11 @@
 #include "gaitscope_views/dashboard.h"
 #include "gaitscope_views/detj_field_view.h"
 #include "gaitscope_views/gait_chart.h"
+#include "gaitscope_views/normative_chart.h"
 #include "gaitscope_views/offscreen.h"
 #include "gaitscope_views/skeleton_view.h"
 #include "gaitscope_views/workspace_view.h"
+#include "viewer_normative.h"
 #include "viewer_picking.h"
 #include "viewer_window_impl.h"
 
@@ -44,6 +46,7 @@ constexpr double kMaxTickSeconds = 0.25; // after a stall, do not jump ahead mor
 constexpr double kBannerSeconds = 4.0;   // information messages fade; errors stay
 constexpr double kJointPickPixels = 12.0;
 constexpr double kWheelZoom = 1.1;
+constexpr double kDashboardShare = 0.66; // of the window's width, when an atlas is shown
 
 /// Breaks lines longer than `columns` at spaces, indenting the continuation (the banner
 /// must fit the window).
@@ -75,7 +78,18 @@ void ViewerWindow::Impl::rebuildDashboard() {
     window->RemoveRenderer(renderer);
   dashboardRenderers.clear();
   dashboard.reset(); // its spans point into frames the state has replaced
-  dashboard = std::make_unique<Dashboard>(state.frames(), state.model());
+  realism.reset();
+  if (state.normativeChart()) {
+    std::string error;
+    realism = detail::viewerRealism(state.model(), state.frames(), error);
+    if (!realism) {
+      state.toggleNormativeChart();
+      state.setMessage(error, true);
+    }
+  }
+  dashboard =
+      std::make_unique<Dashboard>(state.frames(), state.model(), realism ? &*realism : nullptr);
+  builtNormative = state.normativeChart();
 
   std::set<vtkRenderer*> before;
   vtkRendererCollection* all = window->GetRenderers();
@@ -87,10 +101,12 @@ void ViewerWindow::Impl::rebuildDashboard() {
   while (vtkRenderer* r = all->GetNextItem()) {
     if (before.count(r))
       continue;
-    // Squeeze the dashboard's layout into the space above the control strip.
+    // Squeeze the dashboard's layout into the space above the control strip (and left of
+    // the atlas panel).
     double* v = r->GetViewport();
     const double k = detail::kControlStripHeight;
-    r->SetViewport(v[0], k + v[1] * (1.0 - k), v[2], k + v[3] * (1.0 - k));
+    const double width = atlasPanel ? kDashboardShare : 1.0;
+    r->SetViewport(v[0] * width, k + v[1] * (1.0 - k), v[2] * width, k + v[3] * (1.0 - k));
     dashboardRenderers.push_back(r);
   }
   defaultZoom = skeletonCamera()->GetParallelScale();
@@ -102,7 +118,7 @@ void ViewerWindow::Impl::rebuildDashboard() {
 }
 
 void ViewerWindow::Impl::sync() {
-  if (!built || builtRevision != state.walkRevision())
+  if (!built || builtRevision != state.walkRevision() || builtNormative != state.normativeChart())
     rebuildDashboard();
   if (appliedMode != state.displayMode()) {
     dashboard->setDisplayMode(state.displayMode());
@@ -113,6 +129,10 @@ void ViewerWindow::Impl::sync() {
     appliedThreshold = state.singularThreshold();
   }
   dashboard->setFrame(state.frame());
+  if (atlasPanel && markedRevision != state.walkRevision()) {
+    atlasPanel->setCurrentParameters(state.model().parameters());
+    markedRevision = state.walkRevision();
+  }
 
   if (!scrubbing)
     detail::setSliderValue(controls.timeSlider, state.frame());
@@ -158,6 +178,15 @@ ViewerWindow::ViewerWindow(ViewerState& state, const ViewerOptions& options)
   d.interactor->SetRenderWindow(d.window);
   d.interactor->SetInteractorStyle(d.style);
   d.controls = detail::makeViewerControls(d.window, d.interactor);
+  if (const AtlasTable* atlas = state.atlas()) {
+    const int slice =
+        options.atlasSlice.value_or(AtlasView::sliceOf(*atlas, state.model().parameters()));
+    d.atlasPanel = std::make_unique<AtlasView>(*atlas, state.atlasMetric()->name, slice);
+    d.atlasPanel->renderer()->SetViewport(kDashboardShare, detail::kControlStripHeight, 1.0, 1.0);
+    d.window->AddRenderer(d.atlasPanel->renderer());
+    d.atlasPanel->setCurrentParameters(state.model().parameters());
+    d.markedRevision = state.walkRevision();
+  }
   d.rebuildDashboard();
 
   d.style->handlers.keyPress = [&d] { d.onKey(); };
@@ -168,7 +197,8 @@ ViewerWindow::ViewerWindow(ViewerState& state, const ViewerOptions& options)
   };
   d.style->handlers.leftButtonDown = [&d] {
     const int* p = d.interactor->GetEventPosition();
-    d.chartDragging = d.dashboard->chart().renderer()->IsInViewport(p[0], p[1]);
+    d.chartDragging =
+        !d.dashboard->normativeChart() && d.dashboard->chart().renderer()->IsInViewport(p[0], p[1]);
     if (d.pick(p[0], p[1], true))
       d.window->Render();
   };
@@ -253,8 +283,11 @@ void ViewerWindow::Impl::onKey() {
 
 bool ViewerWindow::Impl::pick(int x, int y, bool click) {
   const ViewerSelection before = state.selection();
+  // The normative chart is not a timeline: clicks on it select nothing.
+  if (dashboard->normativeChart() && dashboard->normativeChart()->renderer()->IsInViewport(x, y))
+    return false;
   vtkRenderer* chart = dashboard->chart().renderer();
-  if (click && chart->IsInViewport(x, y)) {
+  if (click && !dashboard->normativeChart() && chart->IsInViewport(x, y)) {
     const auto area = detail::chartPlotArea(chart);
     if (!area || !area->contains(x, y))
       return false;
@@ -265,9 +298,21 @@ bool ViewerWindow::Impl::pick(int x, int y, bool click) {
     sync();
     return true;
   }
-  if (const auto joint =
-          detail::nearestJoint(dashboard->skeleton().renderer(), state.currentFrame(),
-                               state.displayMode(), x, y, kJointPickPixels)) {
+  if (atlasPanel && atlasPanel->renderer()->IsInViewport(x, y)) {
+    const auto w = detail::displayToWorldXY(atlasPanel->renderer(), x, y);
+    const auto cell = w ? atlasPanel->cellAt((*w)[0], (*w)[1]) : std::nullopt;
+    if (!cell)
+      return false;
+    if (click) {
+      state.loadAtlasCell(*cell);
+      state.selectAtlasCell(*cell);
+      sync();
+      return true;
+    }
+    state.selectAtlasCell(*cell);
+  } else if (const auto joint =
+                 detail::nearestJoint(dashboard->skeleton().renderer(), state.currentFrame(),
+                                      state.displayMode(), x, y, kJointPickPixels)) {
     state.selectJoint(*joint);
   } else if (const auto w = detail::displayToWorldXY(dashboard->detJField().renderer(), x, y);
              w && dashboard->detJField().fieldCovers((*w)[0], (*w)[1])) {
@@ -281,7 +326,8 @@ bool ViewerWindow::Impl::pick(int x, int y, bool click) {
   const ViewerSelection& after = state.selection();
   const bool changed = after.kind != before.kind || after.joint != before.joint ||
                        after.thetaDeg != before.thetaDeg || after.zetaDeg != before.zetaDeg ||
-                       after.forward != before.forward || after.up != before.up;
+                       after.forward != before.forward || after.up != before.up ||
+                       after.atlasCell != before.atlasCell;
   if (changed)
     controls.inspector->SetInput(state.inspectorText().c_str());
   return changed;

@@ -13,9 +13,11 @@
 #include <vtkRenderer.h>
 #include <vtkSliderWidget.h>
 
+#include "gaitscope/realism.h"
+#include "gaitscope_viewer/viewer_window.h"
+#include "gaitscope_views/atlas_view.h"
 #include "gaitscope_views/dashboard.h"
 #include "gaitscope_views/skeleton_view.h"
-#include "gaitscope_viewer/viewer_window.h"
 #include "viewer_controls.h"
 #include "viewer_style.h"
 
@@ -35,9 +37,13 @@ struct ViewerWindow::Impl {
   std::vector<vtkSmartPointer<detail::FunctionCommand>> commands;
 
   std::unique_ptr<Dashboard> dashboard;
+  std::unique_ptr<AtlasView> atlasPanel; ///< with an atlas: right of the dashboard
+  std::uint64_t markedRevision = 0;      ///< the walk whose parameters the panel marks
   std::vector<vtkRenderer*> dashboardRenderers;
   std::uint64_t builtRevision = 0;
   bool built = false;
+  bool builtNormative = false;          ///< the dashboard shows the normative chart
+  std::optional<RealismReport> realism; ///< its analysis of the walk on display
   std::optional<DisplayMode> appliedMode;
   std::optional<double> appliedThreshold;
   double defaultZoom = 1.0;

@@ -6,7 +6,6 @@
 #include <vtkImageData.h>
 #include <vtkTextActor.h>
 
-#include "gaitscope_views/atomic_file.h"
 #include "gaitscope_views/detj_field_view.h"
 #include "gaitscope_views/gait_chart.h"
 #include "gaitscope_views/offscreen.h"
@@ -30,8 +29,7 @@ vtkSmartPointer<vtkImageData> ViewerWindow::Impl::capture() {
 fs::path ViewerWindow::Impl::saveScreenshot() {
   const std::string name = "gaitscope-" + std::to_string(state.currentFrame().frame) + ".png";
   const fs::path target = fs::absolute(options.screenshotFolder / name);
-  writeAtomically(target, ".png",
-                  [&](const fs::path& temporary) { writePngImage(capture(), temporary); });
+  writePngImage(capture(), target); // replaced only by a complete file (output_target.h)
   return target;
 }
 
@@ -51,6 +49,9 @@ vtkRenderWindowInteractor* ViewerWindow::interactor() const {
 }
 Dashboard& ViewerWindow::dashboard() const {
   return *impl_->dashboard;
+}
+AtlasView* ViewerWindow::atlasPanel() const {
+  return impl_->atlasPanel.get();
 }
 double ViewerWindow::skeletonZoom() const {
   return impl_->skeletonCamera()->GetParallelScale();
@@ -78,11 +79,19 @@ std::array<int, 2> ViewerWindow::displayPositionOfWorkspace(double forward, doub
       detail::worldToDisplay(impl_->dashboard->workspace().renderer(), forward, up, 0.0));
 }
 std::array<int, 2> ViewerWindow::displayPositionOfChartPercent(double percent) const {
+  if (impl_->dashboard->normativeChart())
+    throw std::logic_error("the chart is in its normative mode: it is not a timeline");
   const auto area = detail::chartPlotArea(impl_->dashboard->chart().renderer());
   if (!area)
     throw std::logic_error("the chart is not laid out yet: render() first");
   return {static_cast<int>(std::lround(area->displayXAt(percent))),
           static_cast<int>(std::lround(0.5 * (area->bottom + area->top)))};
+}
+std::array<int, 2> ViewerWindow::displayPositionOfAtlasCell(std::int64_t cell) const {
+  if (!impl_->atlasPanel)
+    throw std::logic_error("no atlas panel: attach an atlas to the state first");
+  const glm::dvec2 centre = impl_->atlasPanel->cellCentre(cell);
+  return rounded(detail::worldToDisplay(impl_->atlasPanel->renderer(), centre.x, centre.y, 0.0));
 }
 std::array<int, 2> ViewerWindow::timeSliderPosition(double fraction) const {
   return detail::sliderTrackPosition(impl_->controls.timeSlider, impl_->controls.strip, fraction);

@@ -13,6 +13,7 @@
 #include "fixed_pitch_text.h"
 #include "gaitscope_views/detj_field_view.h"
 #include "gaitscope_views/gait_chart.h"
+#include "gaitscope_views/normative_chart.h"
 #include "gaitscope_views/skeleton_view.h"
 #include "gaitscope_views/workspace_view.h"
 #include "view_support.h"
@@ -45,8 +46,10 @@ struct Dashboard::Impl {
   double threshold = 0.0;
   int current = 0;
   int framesPerCycle = 1;
+  int walkFrames = 0; ///< shown after the slash in the header (minus one)
   std::unique_ptr<SkeletonView> skeleton;
   std::unique_ptr<GaitChart> chart;
+  std::unique_ptr<NormativeChart> normative; ///< shown instead of the chart when set
   std::unique_ptr<DetJFieldView> detJ;
   std::unique_ptr<WorkspaceView> workspace;
   vtkNew<vtkRenderer> header;
@@ -69,13 +72,12 @@ void Dashboard::Impl::updateText() {
     std::snprintf(
         text, sizeof text,
         "gaitscope   frame %d / %d   t = %.2f s   State 0 (rest / turn)   heading %.0f\xc2\xb0",
-        f.frame, static_cast<int>(frames.size()) - 1, f.time,
-        f.heading * 180.0 / 3.14159265358979323846);
+        f.frame, walkFrames - 1, f.time, f.heading * 180.0 / 3.14159265358979323846);
   else
     std::snprintf(
         text, sizeof text,
         "gaitscope   frame %d / %d   t = %.2f s   State %d   cycle %d at %.1f %%   walking %s",
-        f.frame, static_cast<int>(frames.size()) - 1, f.time, f.state, f.cycle, f.cyclePercent,
+        f.frame, walkFrames - 1, f.time, f.state, f.cycle, f.cyclePercent,
         f.direction > 0 ? "+x" : "-x");
   headerText = text;
   headerLine->setText(text);
@@ -99,13 +101,17 @@ void Dashboard::Impl::updateText() {
   thresholdLine->SetInput(text);
 }
 
-Dashboard::Dashboard(std::span<const FrameData> frames, const GaitModel& model)
+Dashboard::Dashboard(std::span<const FrameData> frames, const GaitModel& model,
+                     const RealismReport* normative)
     : impl_(std::make_unique<Impl>()) {
   Impl& d = *impl_;
   d.frames = frames;
+  d.walkFrames = static_cast<int>(frames.size());
   d.threshold = model.singularThreshold();
   d.skeleton = std::make_unique<SkeletonView>(frames, model);
   d.chart = std::make_unique<GaitChart>(frames, model);
+  if (normative)
+    d.normative = std::make_unique<NormativeChart>(frames, *normative);
   d.detJ = std::make_unique<DetJFieldView>(frames, model);
   d.workspace = std::make_unique<WorkspaceView>(frames, model);
 
@@ -138,9 +144,12 @@ void Dashboard::addToWindow(vtkRenderWindow* window) const {
   // The views drawn from snapshots come first: copying a snapshot into the window waits
   // for everything already drawn in this frame (software GL copies synchronously).
   const std::pair<vtkRenderer*, std::array<double, 4>> layout[] = {
-      {d.chart->renderer(), kChartViewport},         {d.detJ->renderer(), kDetJViewport},
-      {d.workspace->renderer(), kWorkspaceViewport}, {d.header, kHeaderViewport},
-      {d.skeleton->renderer(), kSkeletonViewport},   {d.readout, kReadoutViewport}};
+      {d.normative ? d.normative->renderer() : d.chart->renderer(), kChartViewport},
+      {d.detJ->renderer(), kDetJViewport},
+      {d.workspace->renderer(), kWorkspaceViewport},
+      {d.header, kHeaderViewport},
+      {d.skeleton->renderer(), kSkeletonViewport},
+      {d.readout, kReadoutViewport}};
   for (const auto& [renderer, viewport] : layout) {
     renderer->SetViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
     window->AddRenderer(renderer);
@@ -151,6 +160,8 @@ void Dashboard::setFrame(int index) {
   Impl& d = *impl_;
   d.skeleton->setFrame(index);
   d.chart->setFrame(index);
+  if (d.normative)
+    d.normative->setFrame(index);
   d.detJ->setFrame(index);
   d.workspace->setFrame(index);
   d.current = d.skeleton->frame(); // the clamped index
@@ -175,11 +186,19 @@ void Dashboard::setDisplayMode(DisplayMode mode) {
   impl_->skeleton->setDisplayMode(mode);
 }
 
+void Dashboard::setWalkFrameCount(int frames) {
+  impl_->walkFrames = frames;
+  impl_->updateText();
+}
+
 SkeletonView& Dashboard::skeleton() const {
   return *impl_->skeleton;
 }
 GaitChart& Dashboard::chart() const {
   return *impl_->chart;
+}
+NormativeChart* Dashboard::normativeChart() const {
+  return impl_->normative.get();
 }
 DetJFieldView& Dashboard::detJField() const {
   return *impl_->detJ;

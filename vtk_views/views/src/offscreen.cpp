@@ -13,12 +13,17 @@
 #include <vtkPNGWriter.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
+#include <vtkUnsignedCharArray.h>
 #include <vtkWindowToImageFilter.h>
 
+#include "gaitscope_views/atlas_view.h"
 #include "gaitscope_views/dashboard.h"
 #include "gaitscope_views/detj_field_view.h"
 #include "gaitscope_views/gait_chart.h"
+#include "gaitscope_views/normative_chart.h"
+#include "gaitscope_views/output_target.h"
 #include "gaitscope_views/skeleton_view.h"
+#include "gaitscope_views/vtk_messages.h"
 #include "gaitscope_views/workspace_view.h"
 
 // The object factories that make vtkRenderWindow an OpenGL window and give text, charts
@@ -76,26 +81,37 @@ struct OffscreenScene::Impl {
   std::unique_ptr<Dashboard> dashboard;
   std::unique_ptr<SkeletonView> skeleton;
   std::unique_ptr<GaitChart> chart;
+  std::unique_ptr<NormativeChart> normative;
   std::unique_ptr<DetJFieldView> detJ;
   std::unique_ptr<WorkspaceView> workspace;
+  std::unique_ptr<AtlasView> atlas;
+
+  void openWindow(int width, int height);
 };
 
-OffscreenScene::OffscreenScene(ViewKind kind, std::span<const FrameData> frames,
-                               const GaitModel& model, int width, int height)
-    : impl_(std::make_unique<Impl>()) {
-  Impl& s = *impl_;
-  s.kind = kind;
+void OffscreenScene::Impl::openWindow(int width, int height) {
   std::string why;
   if (!displayAvailable(&why)) // VTK would abort the process
     throw std::runtime_error("offscreen rendering needs an X display (" + why + ")");
-  s.window->SetOffScreenRendering(1);
-  s.window->SetMultiSamples(0); // deterministic pixels (Linux default is 8 samples)
-  s.window->SetSize(width, height);
-  s.window->SetWindowName("gaitscope");
+  window->SetOffScreenRendering(1);
+  window->SetMultiSamples(0); // deterministic pixels (Linux default is 8 samples)
+  window->SetSize(width, height);
+  window->SetWindowName("gaitscope");
+}
+
+OffscreenScene::OffscreenScene(ViewKind kind, std::span<const FrameData> frames,
+                               const GaitModel& model, int width, int height,
+                               const SceneOptions& options)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& s = *impl_;
+  s.kind = kind;
+  if (kind == ViewKind::Atlas)
+    throw std::invalid_argument("the atlas view shows an atlas, not a walk");
+  s.openWindow(width, height);
   vtkRenderer* single = nullptr;
   switch (kind) {
   case ViewKind::Dashboard:
-    s.dashboard = std::make_unique<Dashboard>(frames, model);
+    s.dashboard = std::make_unique<Dashboard>(frames, model, options.normative);
     s.dashboard->addToWindow(s.window);
     break;
   case ViewKind::Skeleton:
@@ -103,8 +119,13 @@ OffscreenScene::OffscreenScene(ViewKind kind, std::span<const FrameData> frames,
     single = s.skeleton->renderer();
     break;
   case ViewKind::Chart:
-    s.chart = std::make_unique<GaitChart>(frames, model);
-    single = s.chart->renderer();
+    if (options.normative) {
+      s.normative = std::make_unique<NormativeChart>(frames, *options.normative);
+      single = s.normative->renderer();
+    } else {
+      s.chart = std::make_unique<GaitChart>(frames, model);
+      single = s.chart->renderer();
+    }
     break;
   case ViewKind::DetJ:
     s.detJ = std::make_unique<DetJFieldView>(frames, model);
@@ -114,11 +135,24 @@ OffscreenScene::OffscreenScene(ViewKind kind, std::span<const FrameData> frames,
     s.workspace = std::make_unique<WorkspaceView>(frames, model);
     single = s.workspace->renderer();
     break;
+  case ViewKind::Atlas:
+    break;
   }
   if (single) {
     single->SetViewport(0.0, 0.0, 1.0, 1.0);
     s.window->AddRenderer(single);
   }
+}
+
+OffscreenScene::OffscreenScene(const AtlasTable& atlas, std::string_view metric, int slice,
+                               int width, int height)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& s = *impl_;
+  s.kind = ViewKind::Atlas;
+  s.atlas = std::make_unique<AtlasView>(atlas, metric, slice); // an unknown metric: no window
+  s.openWindow(width, height);
+  s.atlas->renderer()->SetViewport(0.0, 0.0, 1.0, 1.0);
+  s.window->AddRenderer(s.atlas->renderer());
 }
 
 OffscreenScene::~OffscreenScene() = default;
@@ -135,6 +169,8 @@ void OffscreenScene::setFrame(int index) {
     s.skeleton->setFrame(index);
   if (s.chart)
     s.chart->setFrame(index);
+  if (s.normative)
+    s.normative->setFrame(index);
   if (s.detJ)
     s.detJ->setFrame(index);
   if (s.workspace)
@@ -160,6 +196,11 @@ void OffscreenScene::setSingularThreshold(double threshold) {
     s.detJ->setSingularThreshold(threshold);
   if (s.workspace)
     s.workspace->setSingularThreshold(threshold);
+}
+
+void OffscreenScene::setWalkFrameCount(int frames) {
+  if (impl_->dashboard)
+    impl_->dashboard->setWalkFrameCount(frames);
 }
 
 vtkSmartPointer<vtkImageData> captureWindow(vtkRenderWindow* window) {
@@ -194,22 +235,35 @@ SkeletonView* OffscreenScene::skeleton() const {
 GaitChart* OffscreenScene::chart() const {
   return impl_->dashboard ? &impl_->dashboard->chart() : impl_->chart.get();
 }
+NormativeChart* OffscreenScene::normativeChart() const {
+  return impl_->dashboard ? impl_->dashboard->normativeChart() : impl_->normative.get();
+}
 DetJFieldView* OffscreenScene::detJField() const {
   return impl_->dashboard ? &impl_->dashboard->detJField() : impl_->detJ.get();
 }
 WorkspaceView* OffscreenScene::workspace() const {
   return impl_->dashboard ? &impl_->dashboard->workspace() : impl_->workspace.get();
 }
+AtlasView* OffscreenScene::atlasView() const {
+  return impl_->atlas.get();
+}
 
-void writePngImage(vtkImageData* image, const std::filesystem::path& path) {
+std::string encodePng(vtkImageData* image) {
+  VtkMessageCapture messages;
   vtkNew<vtkPNGWriter> writer;
-  writer->SetFileName(path.string().c_str());
+  writer->WriteToMemoryOn(); // written by writeOutputFile, whose writes are all checked
   writer->SetInputData(image);
   writer->Write();
-  std::error_code error;
-  if (writer->GetErrorCode() != 0 || !std::filesystem::exists(path, error) ||
-      std::filesystem::file_size(path, error) == 0)
-    throw std::runtime_error("cannot write PNG '" + path.string() + "'");
+  vtkUnsignedCharArray* bytes = writer->GetResult();
+  if (writer->GetErrorCode() != 0 || bytes == nullptr || bytes->GetNumberOfValues() == 0)
+    throw std::runtime_error("cannot encode the image as PNG" +
+                             (messages.last().empty() ? std::string() : ": " + messages.last()));
+  return std::string(reinterpret_cast<const char*>(bytes->GetPointer(0)),
+                     static_cast<std::size_t>(bytes->GetNumberOfValues()));
+}
+
+void writePngImage(vtkImageData* image, const std::filesystem::path& path) {
+  writeOutputFile(path, encodePng(image));
 }
 
 } // namespace gaitscope::views

@@ -30,6 +30,17 @@ struct ConfigOptions {
 /// Reads the configuration file and the --set overrides into parameters and validates
 /// them. Throws UsageError naming the key, the value and what is allowed.
 GaitModel loadModel(const ConfigOptions& options);
+/// The same parameters without the validation (types are checked; ranges and feasibility
+/// are not): the base of an atlas, whose cells are validated one by one.
+GaitParameters loadParameters(const ConfigOptions& options);
+/// True when CONFIG or a --set was given.
+inline bool hasConfiguration(const ConfigOptions& options) {
+  return !options.configPath.empty() || !options.sets.empty();
+}
+
+/// The known key path closest to an unknown one (the same name in another group, else a
+/// near miss), or empty: the "did you mean" of every message about a key.
+std::string closestConfigKey(std::string_view unknownPath);
 
 /// loadModel() on a configuration document already in memory: `configText` is what the
 /// file would contain (nothing: no file, the built-in defaults), `fileName` the name its

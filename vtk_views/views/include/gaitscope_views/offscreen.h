@@ -8,11 +8,14 @@
 #include <memory>
 #include <span>
 #include <string>
+#include <string_view>
 
 #include <vtkSmartPointer.h>
 
+#include "gaitscope/atlas_table.h"
 #include "gaitscope/frame.h"
 #include "gaitscope/parameters.h"
+#include "gaitscope/realism.h"
 #include "gaitscope_views/view_options.h"
 
 class vtkImageData;
@@ -23,20 +26,33 @@ namespace gaitscope::views {
 class Dashboard;
 class SkeletonView;
 class GaitChart;
+class NormativeChart;
 class DetJFieldView;
 class WorkspaceView;
+class AtlasView;
 
 /// True when an X display can be opened ($DISPLAY set and XOpenDisplay succeeds, probed
 /// through libX11 loaded at run time). Otherwise false, with the reason in `reason`.
 bool displayAvailable(std::string* reason = nullptr);
 
+/// What a scene shows besides its kind.
+struct SceneOptions {
+  /// The chart (ViewKind::Chart, and the dashboard's) in its normative mode: a NormativeChart
+  /// of this realism analysis of the frames (copied). nullptr: the gait chart.
+  const RealismReport* normative = nullptr;
+};
+
 /// One view (or the dashboard) in its own offscreen window of a fixed size.
 class OffscreenScene {
 public:
   /// `frames` must outlive the scene. Throws std::runtime_error when displayAvailable() is
-  /// false (instead of letting VTK abort).
+  /// false (instead of letting VTK abort), std::invalid_argument for ViewKind::Atlas.
   OffscreenScene(ViewKind kind, std::span<const FrameData> frames, const GaitModel& model,
-                 int width, int height);
+                 int width, int height, const SceneOptions& options = {});
+  /// The atlas view (ViewKind::Atlas) of `atlas`, which must outlive the scene; `metric` and
+  /// `slice` as for AtlasView (AtlasUsageError for an unknown metric).
+  OffscreenScene(const AtlasTable& atlas, std::string_view metric, int slice, int width,
+                 int height);
   ~OffscreenScene();
   OffscreenScene(const OffscreenScene&) = delete;
   OffscreenScene& operator=(const OffscreenScene&) = delete;
@@ -45,11 +61,12 @@ public:
   void setFrame(int index);
   void setDisplayMode(DisplayMode mode); ///< skeleton only; ignored by the other views
   void setSingularThreshold(double threshold);
+  /// The walk's length when `frames` are only its first frames (Dashboard::setWalkFrameCount).
+  void setWalkFrameCount(int frames);
 
   /// Renders and returns the pixels (RGB, width × height).
   vtkSmartPointer<vtkImageData> capture();
-  /// Renders and writes a PNG to `path` directly (callers wanting atomic output write to a
-  /// temporary name and rename). Throws std::runtime_error when the file cannot be written.
+  /// Renders and writes a PNG to `path` (writePngImage).
   void writePng(const std::filesystem::path& path);
 
   vtkRenderWindow* window() const;
@@ -57,15 +74,22 @@ public:
   Dashboard* dashboard() const;
   SkeletonView* skeleton() const;
   GaitChart* chart() const;
+  NormativeChart* normativeChart() const;
   DetJFieldView* detJField() const;
   WorkspaceView* workspace() const;
+  AtlasView* atlasView() const;
 
 private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
 
-/// Writes an RGB image as PNG; throws std::runtime_error on failure.
+/// The PNG file of an RGB image, in memory; throws std::runtime_error when VTK cannot encode it.
+std::string encodePng(vtkImageData* image);
+
+/// Writes an RGB image as PNG to `path` by the rules of output_target.h (a regular file is
+/// replaced only by a complete one, a device or FIFO is written directly). Throws
+/// std::runtime_error (encoding), OutputTargetError or OutputWriteError.
 void writePngImage(vtkImageData* image, const std::filesystem::path& path);
 
 /// Renders `window` and copies its back buffer as an RGB image (front-buffer reads under

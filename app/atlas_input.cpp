@@ -1,0 +1,26 @@
+#include "atlas_input.h"
+
+#include "gaitscope_atlas/atlas.h"
+
+namespace gaitscope::app {
+
+AtlasInput readAtlasInput(const std::string& folder, const std::optional<std::string>& metric,
+                          const std::optional<std::string>& slice) {
+  try {
+    AtlasInput input;
+    input.table = std::make_shared<const AtlasTable>(views::readAtlas(folder));
+    input.metric = metric.value_or(std::string(kDefaultAtlasMetric));
+    findAtlasMetric(*input.table, input.metric);
+    if (slice)
+      input.slice = parseAtlasSlice(input.table->grid, *slice);
+    return input;
+  } catch (const AtlasUsageError& e) {
+    throw UsageError(e.what());
+  }
+}
+
+GaitParameters markedParameters(const ConfigOptions& config, const AtlasTable& table) {
+  return hasConfiguration(config) ? loadParameters(config) : table.grid.base();
+}
+
+} // namespace gaitscope::app
