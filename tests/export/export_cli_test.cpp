@@ -41,20 +41,13 @@ const char* kSmall = "--set cycles=1";
 TEST_F(ExportCli, WritesTheDocumentedFilesQuietlyWhenNotATerminal) {
   const CommandResult result = exportTo("walk", kSmall);
   ASSERT_EQ(result.exitCode, 0) << result.err;
-  EXPECT_EQ(result.out, "");                           // reports go to stderr
+  EXPECT_EQ(result.out, "");                             // reports go to stderr
   EXPECT_EQ(result.err.find('\r'), std::string::npos); // no progress bar when not a TTY
   EXPECT_NE(result.err.find("open_in_paraview.py"), std::string::npos) << result.err;
   EXPECT_EQ(listFolder(parent_), std::vector<std::string>{"walk"}); // no temporary left
-  const std::vector<std::string> expected = {"README.txt",
-                                             "angles.csv",
-                                             "body",
-                                             "detj_field.vti",
-                                             "frames",
-                                             "gait.mot",
-                                             "gait.pvd",
-                                             "normalised_cycle.csv",
-                                             "open_in_paraview.py",
-                                             "trajectory.vtp"};
+  const std::vector<std::string> expected = {
+      "README.txt", "angles.csv",          "body",          "detj_field.vti", "frames", "gait.mot",
+      "gait.pvd",   "normalised_cycle.csv", "open_in_paraview.py", "trajectory.vtp"};
   EXPECT_EQ(listFolder(parent_ / "walk"), expected);
   GaitParameters parameters;
   parameters.cycles = 1;
