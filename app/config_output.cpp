@@ -1,9 +1,9 @@
 // A parameter set as a complete configuration file: every key of core's table at its path.
 #include "config_output.h"
 
-#include "config_schema.h"
 #include "dotted_json.h"
 #include "gaitscope/keys.h"
+#include "gaitscope_config/key_json.h"
 #include "gaitscope_views/output_target.h"
 
 namespace gaitscope::app {

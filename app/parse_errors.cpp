@@ -3,7 +3,7 @@
 // CLI11 puts first in it, then described from its own definition (name, type, help text).
 #include "parse_errors.h"
 
-#include "suggestion.h"
+#include "gaitscope_config/suggestion.h"
 
 #include <algorithm>
 #include <vector>

@@ -5,6 +5,7 @@
 #   vtk_views/export-> core, views' public headers
 #   vtk_views/viewer-> core, views
 #   vtk_views/atlas -> core, views' public headers (the output targets), TBB, MPI
+#   app/config      -> core, nlohmann-json (no VTK, no CLI11: the fuzz tree builds it alone)
 #   app             -> anything
 # Usage: cmake -DROOT=<tree> -P check_includes.cmake
 if(NOT ROOT)
@@ -20,7 +21,8 @@ set(rules
   "vtk_views/views~gaitscope_(viewer|export|atlas)/~views never include the viewer, export or atlas"
   "vtk_views/export~gaitscope_(viewer|atlas)/~export never includes the viewer or the atlas"
   "vtk_views/viewer~gaitscope_(export|atlas)/~the viewer never includes export or the atlas"
-  "vtk_views/atlas~gaitscope_(viewer|export)/~the atlas never includes the viewer or export")
+  "vtk_views/atlas~gaitscope_(viewer|export)/~the atlas never includes the viewer or export"
+  "app/config~vtk[A-Za-z0-9_]*\\.h|gaitscope_(views|export|viewer|atlas)/|CLI/~the configuration library is core and JSON only")
 
 set(violations "")
 foreach(rule IN LISTS rules)

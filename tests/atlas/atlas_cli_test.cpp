@@ -265,8 +265,11 @@ TEST_P(AtlasSignal, AnInterruptRemovesTheTemporaryFolderAndEndsWithTheSignal) {
   // restores its default action first.
   const int signal = GetParam();
   const CommandResult result =
+      // The cd is its own command: in `cd P && cmd &` it would only apply to the background
+      // job and `ls` would look at the test's folder (never empty), so the signal would come
+      // after a fixed 0.3 s, before the handlers on a slow (sanitized) build.
       runShell("cd " + shellQuote(parent_.string()) +
-               " && ulimit -c 0 && env --default-signal=INT " + gaitscopeCommand() +
+               " || exit 9; ulimit -c 0; env --default-signal=INT " + gaitscopeCommand() +
                " atlas --set cycles=1000 --sweep theta_max_deg=10:40:200 --threads 2 --out big & "
                "pid=$!; n=0; while [ -z \"$(ls -A)\" ] && [ $n -lt 6000 ]; do sleep 0.01; "
                "n=$((n+1)); done; sleep 0.3; kill -" +

@@ -182,9 +182,12 @@ TEST_P(ExportSignal, AnInterruptRemovesTheTemporaryFolderAndEndsWithTheSignal) {
   // non-interactive shell ignores SIGINT and SIGQUIT (gaitscope keeps an ignored signal
   // ignored): env restores their default action first.
   const CommandResult result = runShell(
-      "cd " + shellQuote(parent_.string()) + " && ulimit -c 0 && " +
+      "cd " + shellQuote(parent_.string()) + " || exit 9; ulimit -c 0; " +
       "env --default-signal=INT,QUIT " + gaitscopeCommand() +
       " export --set cycles=2000 --out walk & pid=$!; "
+      // The cd is its own command: in `cd P && cmd &` it would only apply to the background
+      // job, `ls` would look at the test's folder and the signal would come after a fixed
+      // 0.2 s, before the handlers on a slow (sanitized) build.
       "n=0; while [ -z \"$(ls -A)\" ] && [ $n -lt 6000 ]; do sleep 0.01; n=$((n+1)); done; "
       "sleep 0.2; kill -" +
       std::to_string(signal) + " $pid; wait $pid");

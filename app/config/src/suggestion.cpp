@@ -1,4 +1,4 @@
-#include "suggestion.h"
+#include "gaitscope_config/suggestion.h"
 
 #include <algorithm>
 

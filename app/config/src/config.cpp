@@ -10,10 +10,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "commands.h"
 #include "config_json.h"
 #include "config_schema.h"
-#include "suggestion.h"
+#include "gaitscope_config/config.h"
+#include "gaitscope_config/suggestion.h"
 
 namespace gaitscope::app {
 namespace {
@@ -137,9 +137,12 @@ std::string readFile(const std::string& path, const std::string& source) {
   return content.str();
 }
 
-void applyConfigFile(const std::string& path, GaitParameters& parameters) {
-  const std::string source = "config file " + inQuotes(path);
-  const std::string text = readFile(path, source);
+std::string fileSource(const std::string& path) {
+  return "config file " + inQuotes(path);
+}
+
+/// The configuration document's text (from the file or given) into the parameters.
+void applyConfigText(std::string_view text, const std::string& source, GaitParameters& parameters) {
   if (text.find_first_not_of(" \t\r\n") == std::string::npos)
     throw UsageError(source + ": malformed JSON: the file is empty; expected an object {...}");
   const config::JsonDocument document = config::parseJson(text, source);
@@ -203,20 +206,6 @@ std::string describeIssues(std::vector<ParameterIssue> issues,
 
 } // namespace
 
-void addConfigOptions(CLI::App& command, ConfigOptions& options) {
-  command
-      .add_option("config", options.configPath,
-                  "JSON configuration file; keys left out keep their defaults (the built-in "
-                  "defaults are data/default.json)")
-      ->type_name("CONFIG");
-  command
-      .add_option("--set", options.sets,
-                  "Override one key after CONFIG, by JSON path: --set lean.c2=-500, "
-                  "--set direction=left (repeatable, applied in order)")
-      ->type_name("KEY=VALUE")
-      ->allow_extra_args(false);
-}
-
 std::string closestConfigKey(std::string_view unknownPath) {
   const auto dot = unknownPath.rfind('.');
   const std::string group(dot == std::string_view::npos ? std::string_view()
@@ -225,14 +214,32 @@ std::string closestConfigKey(std::string_view unknownPath) {
 }
 
 namespace {
-/// CONFIG, then the --set options in order; `fromSets` gets the keys the --set options gave.
-GaitParameters readParameters(const ConfigOptions& options, std::vector<std::string>& fromSets) {
+/// The document (if any), then the --set options in order; `fromSets` gets the keys the
+/// --set options gave.
+GaitParameters readParameters(const std::optional<std::string_view>& configText,
+                              const std::string& fileName, const std::vector<std::string>& sets,
+                              std::vector<std::string>& fromSets) {
   GaitParameters parameters;
-  if (!options.configPath.empty())
-    applyConfigFile(options.configPath, parameters);
-  for (const std::string& setting : options.sets)
+  if (configText)
+    applyConfigText(*configText, fileSource(fileName), parameters);
+  for (const std::string& setting : sets)
     applySetting(setting, parameters, fromSets);
   return parameters;
+}
+
+GaitParameters readParameters(const ConfigOptions& options, std::vector<std::string>& fromSets) {
+  if (options.configPath.empty())
+    return readParameters(std::nullopt, "", options.sets, fromSets);
+  const std::string text = readFile(options.configPath, fileSource(options.configPath));
+  return readParameters(text, options.configPath, options.sets, fromSets);
+}
+
+GaitModel validated(const GaitParameters& parameters, const std::vector<std::string>& fromSets) {
+  try {
+    return GaitModel(parameters);
+  } catch (const ParameterError& e) {
+    throw UsageError(describeIssues(e.issues(), {fromSets.rbegin(), fromSets.rend()}));
+  }
 }
 } // namespace
 
@@ -244,11 +251,14 @@ GaitParameters loadParameters(const ConfigOptions& options) {
 GaitModel loadModel(const ConfigOptions& options) {
   std::vector<std::string> fromSets; // the keys the --set options gave a value, in order
   const GaitParameters parameters = readParameters(options, fromSets);
-  try {
-    return GaitModel(parameters);
-  } catch (const ParameterError& e) {
-    throw UsageError(describeIssues(e.issues(), {fromSets.rbegin(), fromSets.rend()}));
-  }
+  return validated(parameters, fromSets);
+}
+
+GaitModel loadModelFromText(const std::optional<std::string_view>& configText,
+                            const std::string& fileName, const std::vector<std::string>& sets) {
+  std::vector<std::string> fromSets;
+  const GaitParameters parameters = readParameters(configText, fileName, sets, fromSets);
+  return validated(parameters, fromSets);
 }
 
 } // namespace gaitscope::app
