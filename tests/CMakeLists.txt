@@ -4,7 +4,7 @@ include(GoogleTest)
 # gaitscope_gtest(NAME src... LIBS lib...): one GoogleTest executable, tests discovered at
 # ctest time (so VTK tests that need the X server never run during the build).
 function(gaitscope_gtest name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
@@ -14,7 +14,7 @@ function(gaitscope_gtest name)
     GAITSCOPE_BINARY_DIR="${PROJECT_BINARY_DIR}"
     GAITSCOPE_EXE="$<TARGET_FILE:gaitscope>")
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
-                       PROPERTIES TIMEOUT 300)
+                       PROPERTIES TIMEOUT 300 LABELS "${ARG_LABELS}")
 endfunction()
 
 # Tests mirror the modules: each folder registers its own tests.

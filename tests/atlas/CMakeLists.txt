@@ -5,6 +5,13 @@
 gaitscope_gtest(atlas_test
   SOURCES atlas_write_test.cpp atlas_cli_test.cpp atlas_paraview_test.cpp atlas_test_support.cpp
   LIBS gaitscope_atlas nlohmann_json::nlohmann_json)
-target_compile_definitions(atlas_test PRIVATE GAITSCOPE_WITH_MPI=$<BOOL:${GAITSCOPE_WITH_MPI}>)
-add_dependencies(atlas_test gaitscope)
-vtk_module_autoinit(TARGETS atlas_test MODULES ${VTK_LIBRARIES})
+# The tests that run `mpirun`: their own executable and label (scripts/test-sanitized).
+gaitscope_gtest(atlas_mpi_test
+  SOURCES atlas_mpi_test.cpp atlas_test_support.cpp
+  LIBS gaitscope_atlas
+  LABELS mpi)
+foreach(test IN ITEMS atlas_test atlas_mpi_test)
+  target_compile_definitions(${test} PRIVATE GAITSCOPE_WITH_MPI=$<BOOL:${GAITSCOPE_WITH_MPI}>)
+  add_dependencies(${test} gaitscope)
+  vtk_module_autoinit(TARGETS ${test} MODULES ${VTK_LIBRARIES})
+endforeach()
