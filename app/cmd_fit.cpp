@@ -14,6 +14,7 @@
 #include "config_output.h"
 #include "fit_keys.h"
 #include "fit_search.h"
+#include "flag_text.h"
 #include "gaitscope/normative.h"
 #include "gaitscope/realism.h"
 #include "gaitscope_views/output_target.h"
@@ -31,10 +32,6 @@ struct FitOptions {
   std::string reference;
   int maxEvaluations = FitSettings{}.maxEvaluations;
 };
-
-std::string quoted(const std::string& text) {
-  return "'" + text + "'";
-}
 
 std::string format(const char* pattern, double value) {
   if (std::isnan(value))

@@ -8,7 +8,6 @@
 // memory does not grow with `cycles`.
 
 #include <algorithm>
-#include <charconv>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -21,6 +20,7 @@
 
 #include "atlas_input.h"
 #include "commands.h"
+#include "flag_text.h"
 #include "gaitscope/walk.h"
 #include "gaitscope_viewer/viewer_animation.h"
 #include "gaitscope_views/atlas_view.h"
@@ -29,6 +29,7 @@
 #include "gaitscope_views/output_target.h"
 #include "gaitscope_views/view_options.h"
 #include "realism_options.h"
+#include "render_flags.h"
 
 namespace gaitscope::app {
 namespace {
@@ -37,7 +38,6 @@ namespace fs = std::filesystem;
 using views::DisplayMode;
 using views::ViewKind;
 
-constexpr int kMinSide = 64, kMaxSide = 4096; // pixels
 // render keeps every frame up to the last one it shows (about 0.6 kB each with the views'
 // copies): beyond this the memory, not the walk, is the limit.
 constexpr int kMaxKeptFrames = 1'000'000;
@@ -59,99 +59,6 @@ struct RenderOptions {
   std::optional<std::string> metric;    ///< --view atlas: the metric shown
   std::optional<std::string> slice;     ///< --view atlas: KEY=VALUE of a 3-D atlas
 };
-
-std::string quoted(const std::string& text) {
-  return "'" + text + "'";
-}
-
-/// "1 PNG file", "3 PNG files".
-std::string counted(std::size_t count, const std::string& noun) {
-  return std::to_string(count) + " " + noun + (count == 1 ? "" : "s");
-}
-
-template <typename Number> std::optional<Number> parseNumber(const std::string& text) {
-  Number value{};
-  const char* end = text.data() + text.size();
-  const auto [stop, error] = std::from_chars(text.data(), end, value);
-  if (error != std::errc() || stop != end || text.empty())
-    return std::nullopt;
-  return value;
-}
-
-struct Size {
-  int width = 0, height = 0;
-};
-
-Size parseSize(const std::string& text) {
-  const auto x = text.find('x');
-  const std::string allowed = "WIDTHxHEIGHT in pixels, each " + std::to_string(kMinSide) + ".." +
-                              std::to_string(kMaxSide) + " (e.g. 1280x720)";
-  if (x == std::string::npos)
-    throw UsageError("--size " + quoted(text) + ": expected " + allowed);
-  const auto width = parseNumber<int>(text.substr(0, x));
-  const auto height = parseNumber<int>(text.substr(x + 1));
-  if (!width || !height || *width < kMinSide || *width > kMaxSide || *height < kMinSide ||
-      *height > kMaxSide)
-    throw UsageError("--size " + quoted(text) + ": expected " + allowed);
-  return {*width, *height};
-}
-
-struct FrameRange {
-  int first = 0, last = 0, step = 1;
-};
-
-FrameRange parseFrameRange(const std::string& text) {
-  const std::string allowed = "A:B:STEP with integers 0 <= A <= B and STEP >= 1 (e.g. 0:100:5)";
-  const auto colon1 = text.find(':');
-  const auto colon2 = colon1 == std::string::npos ? colon1 : text.find(':', colon1 + 1);
-  if (colon2 == std::string::npos)
-    throw UsageError("--frames " + quoted(text) + ": expected " + allowed);
-  const auto first = parseNumber<int>(text.substr(0, colon1));
-  const auto last = parseNumber<int>(text.substr(colon1 + 1, colon2 - colon1 - 1));
-  const auto step = parseNumber<int>(text.substr(colon2 + 1));
-  if (!first || !last || !step || *first < 0 || *last < *first || *step < 1)
-    throw UsageError("--frames " + quoted(text) + ": expected " + allowed);
-  return {*first, *last, *step};
-}
-
-bool hasPngExtension(const fs::path& path) {
-  std::string extension = path.extension().string();
-  for (char& c : extension)
-    c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return extension == ".png";
-}
-
-/// --out FILE.png of a single picture: a file name ending in .png in an existing folder.
-void checkPngTarget(const std::string& text) {
-  const fs::path out(text);
-  if (text.back() == '/' || fs::is_directory(out))
-    throw UsageError("--out " + quoted(text) +
-                     ": is a folder; give a FILE.png (or use --frames A:B:STEP)");
-  if (!hasPngExtension(out))
-    throw UsageError("--out " + quoted(text) + ": expected a file name ending in .png");
-  try {
-    views::resolveOutput(out);
-  } catch (const views::OutputTargetError&) {
-    rethrowOutputError("--out");
-  }
-}
-
-/// --view and --mode, checked before anything runs.
-views::ViewKind parseView(const std::string& text) {
-  const auto view = views::parseViewKind(text);
-  if (!view)
-    throw UsageError("--view " + quoted(text) +
-                     ": unknown view (allowed: " + views::allowedViewKinds() + ")");
-  return *view;
-}
-
-views::DisplayMode parseMode(const std::string& text) {
-  const auto mode = views::parseDisplayMode(text);
-  if (!mode)
-    throw UsageError("--mode " + quoted(text) +
-                     ": unknown display mode (allowed: " + views::allowedDisplayModes() + ")");
-  return *mode;
-}
 
 /// The frames a render of frames up to `lastShown` needs (see framesForPicture), after
 /// checking that keeping them fits in memory.

@@ -3,6 +3,7 @@
 // CLI11 puts first in it, then described from its own definition (name, type, help text).
 #include "parse_errors.h"
 
+#include "flag_text.h"
 #include "gaitscope_config/suggestion.h"
 
 #include <algorithm>
@@ -10,10 +11,6 @@
 
 namespace gaitscope::app {
 namespace {
-
-std::string quoted(const std::string& text) {
-  return "'" + text + "'";
-}
 
 std::string joinQuoted(const std::vector<std::string>& values) {
   std::string text;
