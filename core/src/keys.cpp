@@ -165,7 +165,7 @@ const std::vector<ConfigKey>& table() {
         {"degrees per frame", "States 3/6: knee flexion added to the swing leg per frame (ΔζL)",
          "the knee bends backward only", "the swing foot stays above the ground (see Feasibility)"}),
     integer<&P::cycles>("cycles", between(1, 1000000),
-        {"cycles", "walking cycles (States 1–6 each), both directions together", {},
+        {"cycles", "walking cycles (States 1–6 each), both directions together; the viewer walks on until quit unless given --cycles N or an explicit --set cycles=N", {},
          "at least 2 with reverse_at_cycle; the whole walk at most 2147483647 frames"}),
     word<kDirectionWords, &P::direction>("direction",
         {"", "initial walking direction: right walks toward +x, left toward −x"}),
