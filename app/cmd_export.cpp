@@ -1,4 +1,5 @@
-// `gaitscope export [CONFIG] [--set key=value]... --out DIR [--force] [--ascii] [--quiet]`:
+// `gaitscope export [CONFIG] [--set key=value]... --out DIR [--force] [--ascii] [--quiet]
+// [--every N] [--reference CLASS]`:
 // a folder for ParaView and analysis tools (docs/export.md). The work is done by
 // gaitscope::views::exportWalk; this file maps its errors to exit codes and draws the
 // progress bar. An interrupt removes the temporary folder (gaitscope_views/signal_cleanup.h).
@@ -10,12 +11,14 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "commands.h"
 #include "gaitscope/walk.h"
 #include "gaitscope_export/export.h"
 #include "progress_bar.h"
+#include "realism_options.h"
 
 namespace gaitscope::app {
 namespace {
@@ -27,6 +30,7 @@ struct ExportCommandOptions {
   bool ascii = false;
   bool quiet = false;
   std::string every = "1";
+  std::string reference; ///< normalised_cycle.csv's class (empty: by speed)
 };
 
 /// --every N: a whole number of frames, at least 1.
@@ -46,8 +50,17 @@ void runExport(const ExportCommandOptions& options) {
   }
   const int every = parseEvery(options.every);
   const GaitModel model = loadModel(options.config); // UsageError before anything is created
+  // A named class is checked here, listing the classes (exit 2); by speed, exportWalk reads
+  // the shipped data itself.
+  std::optional<NormativeReference> reference;
+  if (!options.reference.empty())
+    reference = loadReference(options.reference);
 
   views::ExportOptions exportOptions;
+  if (reference) {
+    exportOptions.reference = &*reference;
+    exportOptions.referenceClass = options.reference;
+  }
   exportOptions.ascii = options.ascii;
   exportOptions.force = options.force;
   exportOptions.every = every;
@@ -102,6 +115,7 @@ void registerExportCommand(CLI::App& app) {
                    "Write every N-th frame to the gait.pvd time series (frames/, body/); "
                    "angles.csv and gait.mot keep every frame (default 1)")
       ->type_name("N");
+  addReferenceOption(*command, options->reference);
   command->callback([options] { runExport(*options); });
 }
 

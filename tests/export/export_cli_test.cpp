@@ -9,6 +9,7 @@
 #include <vtkPolyData.h>
 
 #include "export_test_support.h"
+#include "gaitscope/normative.h"
 #include "gaitscope/walk.h"
 
 namespace fs = std::filesystem;
@@ -41,13 +42,20 @@ const char* kSmall = "--set cycles=1";
 TEST_F(ExportCli, WritesTheDocumentedFilesQuietlyWhenNotATerminal) {
   const CommandResult result = exportTo("walk", kSmall);
   ASSERT_EQ(result.exitCode, 0) << result.err;
-  EXPECT_EQ(result.out, "");                             // reports go to stderr
+  EXPECT_EQ(result.out, "");                           // reports go to stderr
   EXPECT_EQ(result.err.find('\r'), std::string::npos); // no progress bar when not a TTY
   EXPECT_NE(result.err.find("open_in_paraview.py"), std::string::npos) << result.err;
   EXPECT_EQ(listFolder(parent_), std::vector<std::string>{"walk"}); // no temporary left
-  const std::vector<std::string> expected = {
-      "README.txt", "angles.csv",          "body",          "detj_field.vti", "frames", "gait.mot",
-      "gait.pvd",   "normalised_cycle.csv", "open_in_paraview.py", "trajectory.vtp"};
+  const std::vector<std::string> expected = {"README.txt",
+                                             "angles.csv",
+                                             "body",
+                                             "detj_field.vti",
+                                             "frames",
+                                             "gait.mot",
+                                             "gait.pvd",
+                                             "normalised_cycle.csv",
+                                             "open_in_paraview.py",
+                                             "trajectory.vtp"};
   EXPECT_EQ(listFolder(parent_ / "walk"), expected);
   GaitParameters parameters;
   parameters.cycles = 1;
@@ -209,6 +217,39 @@ TEST_F(ExportCli, ALinkToAFolderIsKeptAndTheFolderReplaced) {
   EXPECT_FALSE(fs::exists(parent_ / "real" / "old.txt"));
   EXPECT_TRUE(fs::is_regular_file(parent_ / "real" / "gait.pvd"));
   EXPECT_EQ(listFolder(parent_), (std::vector<std::string>{"real", "walk"}));
+}
+
+TEST_F(ExportCli, ReferenceNamesTheClassOfTheNormalisedCycle) {
+  const NormativeReference shipped = loadDefaultNormativeReference();
+  for (const char* name : {"very_slow", "fast"}) {
+    // The default walk: complete strides, so every cell of the table is a number.
+    const CommandResult result = exportTo(name, std::string("--reference ") + name);
+    ASSERT_EQ(result.exitCode, 0) << result.err;
+    const Table cycle = parseCsv(readText(parent_ / name / "normalised_cycle.csv"));
+    const NormativeClass* cls = shipped.find(name);
+    ASSERT_NE(cls, nullptr);
+    // 0 % and 100 % are samples of the data itself (no interpolation).
+    const auto& knee = cls->curve(NormativeQuantity::KneeFlexion);
+    const std::size_t mean = cycle.column("reference_knee_mean_deg");
+    const std::size_t sd = cycle.column("reference_knee_sd_deg");
+    ASSERT_EQ(cycle.rows.size(), 101u);
+    EXPECT_EQ(cycle.rows.front()[mean], knee.meanDeg.front()) << name;
+    EXPECT_EQ(cycle.rows.back()[mean], knee.meanDeg.back()) << name;
+    EXPECT_EQ(cycle.rows.front()[sd], knee.sdDeg.front()) << name;
+    const std::string quotedClass = std::string("\"") + name + "\" class";
+    EXPECT_NE(readText(parent_ / name / "README.txt").find(quotedClass), std::string::npos) << name;
+  }
+}
+
+TEST_F(ExportCli, AnUnknownReferenceClassExitsTwoListingTheClassesAndWritesNothing) {
+  const CommandResult result = exportTo("walk", std::string(kSmall) + " --reference quick");
+  EXPECT_EQ(result.exitCode, 2);
+  EXPECT_NE(result.err.find("--reference 'quick'"), std::string::npos) << result.err;
+  std::string classes;
+  for (const std::string& name : loadDefaultNormativeReference().classNames())
+    classes += (classes.empty() ? "" : ", ") + name;
+  EXPECT_NE(result.err.find("(allowed: " + classes + ")"), std::string::npos) << result.err;
+  EXPECT_TRUE(listFolder(parent_).empty());
 }
 
 TEST_F(ExportCli, ProgressBarIsDrawnOnATerminalOnly) {
