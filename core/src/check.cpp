@@ -1,5 +1,6 @@
 #include "gaitscope/check.h"
 
+#include <memory>
 #include <stdexcept>
 
 #include "gaitscope/walk.h"
@@ -15,7 +16,9 @@ CheckResult checkWalk(const GaitModel& model, const CheckOptions& options) {
     if (!options.referenceClass.empty()) {
       chooseReferenceClass(*options.reference, 0.0, options.referenceClass); // throws if unknown
     }
-    realism.emplace(*options.reference);
+    // Lent, not copied: the caller's reference outlives the walk (an empty owner).
+    realism.emplace(std::shared_ptr<const NormativeReference>(std::shared_ptr<const void>(),
+                                                              options.reference));
   }
   CheckResult result;
   result.singularThreshold = model.singularThreshold();

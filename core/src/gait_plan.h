@@ -54,18 +54,33 @@ inline LegAngles leaningStanceAngles(const GaitParameters& p, int frameInState) 
   return {leanAngle(p, frameInState) - std::numbers::pi / 2.0, 0.0};
 }
 
+/// What the stepping foot's line in States 2/5 depends on besides the frame: computed once
+/// for all the frames of a state (the same numbers as computing it per frame).
+struct SteppingLine {
+  glm::dvec2 hipStart; ///< the hip over the stance foot at the start of the state
+  glm::dvec2 start;    ///< the swing foot in the lifted pose
+  glm::dvec2 target;   ///< the step target (s, 0)
+  double hipTravel;    ///< the hip's forward travel over the state
+};
+inline SteppingLine steppingLine(const GaitParameters& p) {
+  const glm::dvec2 hipStart = leaningHipOverFoot(p, 0);
+  return {hipStart, hipStart + footRelativeToHip(legGeometry(p), liftedPose(p)),
+          glm::dvec2(p.stepLength, 0.0), leaningHipOverFoot(p, p.stepsPerState).x - hipStart.x};
+}
+
 /// Swing foot relative to the stance foot in States 2/5: a straight line from the lifted
 /// pose to the step target (s, 0), advanced in step with the hip's forward travel (not
 /// uniformly in time), so the foot never runs ahead of what the lean lets the leg reach.
+/// `hipOverFoot` is leaningHipOverFoot(p, frameInState).
+inline glm::dvec2 steppingFootOverStanceFoot(const GaitParameters& p, const SteppingLine& line,
+                                             int frameInState, glm::dvec2 hipOverFoot) {
+  const double tau =
+      frameInState >= p.stepsPerState ? 1.0 : (hipOverFoot.x - line.hipStart.x) / line.hipTravel;
+  return line.start + tau * (line.target - line.start);
+}
 inline glm::dvec2 steppingFootOverStanceFoot(const GaitParameters& p, int frameInState) {
-  const glm::dvec2 hipStart = leaningHipOverFoot(p, 0);
-  const glm::dvec2 start = hipStart + footRelativeToHip(legGeometry(p), liftedPose(p));
-  const glm::dvec2 target(p.stepLength, 0.0);
-  const double hipTravel = leaningHipOverFoot(p, p.stepsPerState).x - hipStart.x;
-  const double tau = frameInState >= p.stepsPerState
-                         ? 1.0
-                         : (leaningHipOverFoot(p, frameInState).x - hipStart.x) / hipTravel;
-  return start + tau * (target - start);
+  return steppingFootOverStanceFoot(p, steppingLine(p), frameInState,
+                                    leaningHipOverFoot(p, frameInState));
 }
 
 /// Exact two-link IK on the ζ ≥ 0 branch (used to plan and validate, never per frame).

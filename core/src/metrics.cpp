@@ -49,38 +49,24 @@ void MetricsAccumulator::add(const FrameData& frame) {
     LegTrack& track = tracks_[side];
     leg.maxPenetration = std::max(leg.maxPenetration, -foot.y);
     metrics_.maxIkResidual = std::max(metrics_.maxIkResidual, legFrame.ikResidual);
-    if (walking && legFrame.singular) {
-      ++track.bandFrames;
-    }
+    track.bandFrames += walking & legFrame.singular;
     if (!first) {
-      // Stance slip: the horizontal path of the foot over consecutive stance frames.
-      if (legFrame.stance && track.stance) {
-        track.slip += horizontalLength(foot.x - track.footX, foot.z - track.footZ);
-      }
-      if (!legFrame.stance && track.stance) {
-        leg.maxStanceSlip = std::max(leg.maxStanceSlip, track.slip);
-        ++leg.stances;
-        track.slip = 0.0;
-      }
-      // Landing: the last frame of a step (States 2/5), when the foot becomes a stance foot.
-      if (legFrame.stance && !track.stance && (frame.state == 2 || frame.state == 5)) {
-        ++leg.landings;
-        leg.maxLandingFloat = std::max(leg.maxLandingFloat, std::abs(foot.y));
-        // The target is s ahead of the stance foot along the heading (feet are apart laterally).
-        const double ahead =
-            glm::dot(foot - frame.joints[index(kFeet[1 - side])], body::forwardOf(frame.heading));
-        leg.maxLandingError = std::max(leg.maxLandingError, std::abs(ahead - stepLength_));
+      if (legFrame.stance == track.stance) {
+        // Stance slip: the horizontal path of the foot over consecutive stance frames.
+        if (legFrame.stance) {
+          track.slip += horizontalLength(foot.x - track.footX, foot.z - track.footZ);
+        }
+      } else {
+        addContactChange(side, frame); // a few frames per step
       }
       // Knee speed inside vs outside the singular band (skip the turn: angles are prescribed).
-      const double kneeStep = plan::degrees(std::abs(legFrame.kneeFlexion - track.kneeFlexion));
-      if (legFrame.singular || track.singular) {
-        leg.maxKneeStepInBandDeg = std::max(leg.maxKneeStepInBandDeg, kneeStep);
-      } else {
-        leg.maxKneeStepOutBandDeg = std::max(leg.maxKneeStepOutBandDeg, kneeStep);
-      }
-      if (walking && legFrame.singular && !track.singular) {
-        ++track.bandEntries;
-      }
+      // Radians here, degrees in result(): the conversion is monotonic, so it commutes with
+      // the maximum bit for bit, and it costs a division.
+      const double kneeStep = std::abs(legFrame.kneeFlexion - track.kneeFlexion);
+      double& maxKneeStep =
+          legFrame.singular || track.singular ? track.maxKneeStepInBand : track.maxKneeStepOutBand;
+      maxKneeStep = std::max(maxKneeStep, kneeStep);
+      track.bandEntries += walking & legFrame.singular & !track.singular;
     }
     track.footX = foot.x;
     track.footZ = foot.z;
@@ -102,6 +88,26 @@ void MetricsAccumulator::add(const FrameData& frame) {
   ++metrics_.frames;
 }
 
+void MetricsAccumulator::addContactChange(int side, const FrameData& frame) {
+  const glm::dvec3& foot = frame.joints[index(kFeet[side])];
+  LegMetrics& leg = metrics_.legs[side];
+  LegTrack& track = tracks_[side];
+  if (!frame.legs[side].stance) {
+    // The end of a stance.
+    leg.maxStanceSlip = std::max(leg.maxStanceSlip, track.slip);
+    ++leg.stances;
+    track.slip = 0.0;
+  } else if (frame.state == 2 || frame.state == 5) {
+    // Landing: the last frame of a step (States 2/5), when the foot becomes a stance foot.
+    ++leg.landings;
+    leg.maxLandingFloat = std::max(leg.maxLandingFloat, std::abs(foot.y));
+    // The target is s ahead of the stance foot along the heading (feet are apart laterally).
+    const double ahead =
+        glm::dot(foot - frame.joints[index(kFeet[1 - side])], body::forwardOf(frame.heading));
+    leg.maxLandingError = std::max(leg.maxLandingError, std::abs(ahead - stepLength_));
+  }
+}
+
 GaitMetrics MetricsAccumulator::result() const {
   GaitMetrics metrics = metrics_;
   metrics.cycleDuration = framesPerCycle_ * timeStep_;
@@ -114,6 +120,8 @@ GaitMetrics MetricsAccumulator::result() const {
     }
     leg.singularEntriesPerCycle = static_cast<double>(track.bandEntries) * perCycle;
     leg.singularTimePerCycle = static_cast<double>(track.bandFrames) * timeStep_ * perCycle;
+    leg.maxKneeStepInBandDeg = plan::degrees(track.maxKneeStepInBand);
+    leg.maxKneeStepOutBandDeg = plan::degrees(track.maxKneeStepOutBand);
   }
   const double walkingTime = static_cast<double>(walkingFrames_) * timeStep_;
   metrics.speed = walkingTime > 0.0 ? walkedDistance_ / walkingTime : 0.0;

@@ -18,10 +18,16 @@ double degrees(double radians) {
   return radians * 180.0 / std::numbers::pi;
 }
 
-double rmsDifference(const ScoreCurve& model, const ScoreCurve& reference) {
+/// Samples reserved per leg for a stride, so that a walk's first strides do not grow the
+/// buffer step by step (the default walk's stride has about 110 frames; longer ones grow it).
+constexpr std::size_t kReservedStrideSamples = 256;
+
+/// RMS over the score grid of (model − reference), the model given on the output grid
+/// (0, 1, …, 100 %) of which the score grid is every second sample.
+double rmsDifference(const CycleCurve& model101, const ScoreCurve& reference) {
   double sum = 0.0;
   for (std::size_t k = 0; k < kScoreCycleSamples; ++k) {
-    const double difference = model[k] - reference[k];
+    const double difference = model101[2 * k] - reference[k];
     sum += difference * difference;
   }
   return std::sqrt(sum / kScoreCycleSamples);
@@ -46,6 +52,9 @@ void resampleStride(const std::vector<Sample>& samples, CycleCurve& thigh, Cycle
   std::size_t segment = 0;
   for (std::size_t k = 0; k < last; ++k) {
     const double time = start + duration * static_cast<double>(k) / static_cast<double>(last);
+    // The last segment whose start is at or before `time`. A stride of fewer frames than
+    // output samples advances by at most one: that step without a branch to mispredict
+    // (samples[segment + 1] exists, segment ≤ size − 2), any further steps in the loop.
     while (segment + 2 < samples.size() && samples[segment + 1].time <= time) {
       ++segment;
     }
@@ -70,15 +79,19 @@ double RealismReport::doubleSupportPercent() const {
 }
 
 RealismAccumulator::RealismAccumulator(NormativeReference reference)
+    : RealismAccumulator(std::make_shared<const NormativeReference>(std::move(reference))) {}
+
+RealismAccumulator::RealismAccumulator(std::shared_ptr<const NormativeReference> reference)
     : reference_(std::move(reference)) {
-  if (reference_.classes.empty()) {
-    throw std::invalid_argument("normative reference " + reference_.source + " has no classes");
+  if (!reference_) {
+    throw std::invalid_argument("RealismAccumulator: no normative reference");
   }
-  for (const auto& cls : reference_.classes) {
-    thighMeanByClass_.push_back(cls.thighAngleMeanDeg());
+  if (reference_->classes.empty()) {
+    throw std::invalid_argument("normative reference " + reference_->source + " has no classes");
   }
   for (auto& leg : legs_) {
-    leg.gvsSumsByClass.assign(reference_.classes.size(), {0.0, 0.0});
+    leg.samples.reserve(kReservedStrideSamples);
+    leg.gvsSumsByClass.assign(reference_->classes.size(), {0.0, 0.0});
   }
 }
 
@@ -118,20 +131,16 @@ void RealismAccumulator::finishStride(Side side) {
   if (!leg.recording || leg.samples.size() < 2) {
     throw std::logic_error("RealismAccumulator: a stride completed that was not recorded");
   }
-  CycleCurve thigh101{}, knee101{};
+  CycleCurve thigh101, knee101; // every sample written below
   resampleStride(leg.samples, thigh101, knee101);
   // The score grid (0, 2, …, 100 %) is every second output sample: resampleCycle's time of
   // sample k of 51, duration·k/50, is bit for bit its time of sample 2k of 101,
   // duration·2k/100 (doubling is exact and both quotients are correctly rounded).
-  ScoreCurve thigh51{}, knee51{};
-  for (std::size_t k = 0; k < kScoreCycleSamples; ++k) {
-    thigh51[k] = thigh101[2 * k];
-    knee51[k] = knee101[2 * k];
-  }
-  for (std::size_t c = 0; c < reference_.classes.size(); ++c) {
-    const auto& kneeMean = reference_.classes[c].curve(NormativeQuantity::KneeFlexion).meanDeg;
-    leg.gvsSumsByClass[c][0] += rmsDifference(thigh51, thighMeanByClass_[c]);
-    leg.gvsSumsByClass[c][1] += rmsDifference(knee51, kneeMean);
+  const auto& classes = reference_->classes;
+  for (std::size_t c = 0; c < classes.size(); ++c) {
+    const auto& kneeMean = classes[c].curve(NormativeQuantity::KneeFlexion).meanDeg;
+    leg.gvsSumsByClass[c][0] += rmsDifference(thigh101, classes[c].thighAngleMeanDeg());
+    leg.gvsSumsByClass[c][1] += rmsDifference(knee101, kneeMean);
   }
   for (std::size_t k = 0; k < kOutputCycleSamples; ++k) {
     leg.thighSumDeg[k] += thigh101[k];
@@ -144,9 +153,10 @@ RealismReport RealismAccumulator::report(double speedMetresPerSecond, double leg
   RealismReport report;
   report.speedMetresPerSecond = speedMetresPerSecond;
   report.dimensionlessSpeed = dimensionlessSpeed(speedMetresPerSecond, legLengthMetres);
+  const NormativeReference& reference = *reference_;
   const NormativeClass& cls =
-      chooseReferenceClass(reference_, report.dimensionlessSpeed, referenceClass);
-  const auto c = static_cast<std::size_t>(&cls - reference_.classes.data());
+      chooseReferenceClass(reference, report.dimensionlessSpeed, referenceClass);
+  const auto c = static_cast<std::size_t>(&cls - reference.classes.data());
   report.referenceClass = cls.name;
   report.referenceClassByName = !referenceClass.empty();
   report.referenceDimensionlessSpeed = cls.dimensionlessSpeedMean;
@@ -167,7 +177,8 @@ RealismReport RealismAccumulator::report(double speedMetresPerSecond, double leg
     report.cycle.kneeDeg[s] = meanOf(leg.kneeSumDeg, strides);
   }
   report.scores.gpsDeg = std::sqrt(sumOfSquares / 4.0); // NaN when a GVS is
-  for (std::size_t k = 0; k < reference_.classes.size(); ++k) {
+  report.gpsByClassDeg.reserve(reference.classes.size());
+  for (std::size_t k = 0; k < reference.classes.size(); ++k) {
     double sum = 0.0;
     for (int s = 0; s < 2; ++s) {
       const int strides = report.events.legs[s].strides;
@@ -178,7 +189,7 @@ RealismReport RealismAccumulator::report(double speedMetresPerSecond, double leg
     }
     report.gpsByClassDeg.push_back(std::sqrt(sum / 4.0));
   }
-  report.cycle.referenceThighMeanDeg = toPercentSamples(thighMeanByClass_[c]);
+  report.cycle.referenceThighMeanDeg = toPercentSamples(cls.thighAngleMeanDeg());
   report.cycle.referenceThighSdDeg = toPercentSamples(cls.thighAngleSdStandInDeg());
   report.cycle.referenceKneeMeanDeg =
       toPercentSamples(cls.curve(NormativeQuantity::KneeFlexion).meanDeg);

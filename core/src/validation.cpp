@@ -57,8 +57,8 @@ void checkRanges(const GaitParameters& p, Checker& check) {
               "out of range: the reversal must leave a cycle to walk back", "cycles");
   }
   // Frame numbers are 32-bit: the whole walk must fit (about 68 years of walking at 0.01 s).
-  const bool countsInRange = std::none_of(
-      check.issues.begin(), check.issues.end(), [](const ParameterIssue& issue) {
+  const bool countsInRange =
+      std::none_of(check.issues.begin(), check.issues.end(), [](const ParameterIssue& issue) {
         return issue.field == "cycles" || issue.field == "steps_per_state" ||
                issue.field == "turn_frames" || issue.field == "reverse_at_cycle";
       });
@@ -69,8 +69,8 @@ void checkRanges(const GaitParameters& p, Checker& check) {
     if (frames > kMaxWalkFrames) {
       const long long mostCycles = (kMaxWalkFrames - extra) / perCycle;
       check.add("cycles", p,
-                "integer 1 … " + std::to_string(mostCycles) + " with steps_per_state = " +
-                    std::to_string(p.stepsPerState),
+                "integer 1 … " + std::to_string(mostCycles) +
+                    " with steps_per_state = " + std::to_string(p.stepsPerState),
                 "the walk would have " + std::to_string(frames) + " frames, more than the " +
                     std::to_string(kMaxWalkFrames) + " a walk can number",
                 "steps_per_state");
@@ -85,9 +85,10 @@ int firstUnreachableStepFrame(const GaitParameters& p) {
   const LegGeometry leg = plan::legGeometry(p);
   const double reach = leg.upper + leg.lower;
   const double innerReach = std::abs(leg.upper - leg.lower);
+  const plan::SteppingLine line = plan::steppingLine(p);
   for (int k = 1; k <= p.stepsPerState; ++k) {
-    const double distance =
-        glm::length(plan::steppingFootOverStanceFoot(p, k) - plan::leaningHipOverFoot(p, k));
+    const glm::dvec2 hip = plan::leaningHipOverFoot(p, k);
+    const double distance = glm::length(plan::steppingFootOverStanceFoot(p, line, k, hip) - hip);
     if (distance > reach * (1.0 - 1e-6) || distance < innerReach) {
       return k;
     }

@@ -93,6 +93,8 @@ private:
     std::optional<double> oppositeFootStrikeTime;
     double doubleSupportSeconds = 0.0;
   };
+  /// add() for the first frame and for frames where a foot's contact changes.
+  std::span<const GaitEvent> addContactChange(const FrameData& frame, std::array<bool, 2> planted);
   void emit(GaitEventType type, Side side, int frame, double timeSeconds);
   void startStride(Side side, const FrameData& frame);
   void finishStride(Side side, const FrameData& frame);

@@ -65,9 +65,14 @@ private:
     bool stance = false;             ///< previous frame's stance flag
     bool singular = false;           ///< previous frame's singular flag
     double slip = 0.0;               ///< Σ|Δx| of the stance going on
+    double maxKneeStepInBand = 0.0;  ///< max per-frame |Δζ| inside the band so far, radians
+    double maxKneeStepOutBand = 0.0; ///< max per-frame |Δζ| outside it so far, radians
     std::int64_t bandEntries = 0;    ///< walking entries into the singular band
     std::int64_t bandFrames = 0;     ///< walking frames inside the band
   };
+
+  /// add() for a leg whose foot lifts or lands (after the first frame).
+  void addContactChange(int side, const FrameData& frame);
 
   double timeStep_;
   double stepLength_;

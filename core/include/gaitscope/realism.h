@@ -16,6 +16,7 @@
 
 #include <array>
 #include <limits>
+#include <memory>
 #include <ostream>
 #include <span>
 #include <string>
@@ -83,14 +84,20 @@ struct RealismReport {
 /// Feeds a walk frame by frame; report() scores it against any class of the reference.
 class RealismAccumulator {
 public:
-  /// Throws std::invalid_argument when the reference has no classes.
+  /// Scores against its own copy of `reference`. Throws std::invalid_argument when the
+  /// reference has no classes.
   explicit RealismAccumulator(NormativeReference reference);
+  /// Scores against a shared, immutable reference, without copying it (one accumulator per
+  /// walk of many, e.g. atlas cells). A shared_ptr that owns nothing (the aliasing
+  /// constructor with an empty owner) lends a reference that outlives the accumulator.
+  /// Throws std::invalid_argument when `reference` is null or has no classes.
+  explicit RealismAccumulator(std::shared_ptr<const NormativeReference> reference);
 
   /// Feeds the next frame of the walk (frames in order, as WalkSimulator::advance() gives them).
   void add(const FrameData& frame);
   /// The event detector, e.g. for the events and strides of the last add().
   const GaitEventDetector& events() const { return detector_; }
-  const NormativeReference& reference() const { return reference_; }
+  const NormativeReference& reference() const { return *reference_; }
 
   /// The scores of the strides seen so far. The reference class is `referenceClass` when not
   /// empty (UnknownReferenceClassError, listing the classes, when the data has no such class),
@@ -115,8 +122,7 @@ private:
   };
   void finishStride(Side side);
 
-  NormativeReference reference_;
-  std::vector<std::array<double, kScoreCycleSamples>> thighMeanByClass_;
+  std::shared_ptr<const NormativeReference> reference_;
   GaitEventDetector detector_;
   std::array<LegRecord, 2> legs_;
 };
