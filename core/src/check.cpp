@@ -25,19 +25,22 @@ CheckResult checkWalk(const GaitModel& model, const CheckOptions& options) {
   result.maxGpsDeg = options.maxGpsDeg;
   MetricsAccumulator accumulator(model);
   WalkSimulator simulator(model);
-  const auto add = [&](const FrameData& frame) {
-    accumulator.add(frame);
-    if (realism) {
-      realism->add(frame);
+  // Every frame into each accumulator (a loop per set of accumulators: no test per frame).
+  const auto walk = [&](auto&... accumulators) {
+    (accumulators.add(simulator.current()), ...);
+    try {
+      while (!simulator.finished()) {
+        const FrameData& frame = simulator.advance();
+        (accumulators.add(frame), ...);
+      }
+    } catch (const ReachLostError& e) {
+      result.stopReason = e.what();
     }
   };
-  add(simulator.current());
-  try {
-    while (!simulator.finished()) {
-      add(simulator.advance());
-    }
-  } catch (const ReachLostError& e) {
-    result.stopReason = e.what();
+  if (realism) {
+    walk(accumulator, *realism);
+  } else {
+    walk(accumulator);
   }
   result.metrics = accumulator.result();
   if (realism) {

@@ -94,28 +94,6 @@ void GaitEventDetector::finishStride(Side side, const FrameData& frame) {
   addToMean(leg.durationSeconds, stride.durationSeconds(), n);
 }
 
-std::span<const GaitEvent> GaitEventDetector::add(const FrameData& frame) {
-  eventCount_ = 0;
-  completedCount_ = 0;
-  const std::array<bool, 2> planted = {frame.legs[0].stance, frame.legs[1].stance};
-  if (havePrevious_ && planted == previousPlanted_) {
-    // Most frames: no foot changes contact, so no event (and a turn frame after a turn frame
-    // finds swingValid_ already false); what the general path does then, in its order.
-    if (frame.state == 0) {
-      open_[0].open = open_[1].open = false;
-    }
-    if (planted[0] && planted[1]) {
-      for (auto& open : open_) {
-        open.doubleSupportSeconds += frame.time - previousTime_;
-      }
-    }
-    previousFrame_ = frame.frame;
-    previousTime_ = frame.time;
-    return {};
-  }
-  return addContactChange(frame, planted);
-}
-
 std::span<const GaitEvent> GaitEventDetector::addContactChange(const FrameData& frame,
                                                                std::array<bool, 2> planted) {
   const bool turnFrame = !planted[0] && !planted[1];

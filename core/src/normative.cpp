@@ -324,6 +324,7 @@ const NormativeClass& nearestReferenceClass(const NormativeReference& reference,
   // The classes in speed order (stable: equal speeds keep file order), then the first class
   // whose upper boundary, the midpoint to the next faster class, lies above the speed.
   std::vector<const NormativeClass*> bySpeed;
+  bySpeed.reserve(reference.classes.size());
   for (const auto& cls : reference.classes) {
     bySpeed.push_back(&cls);
   }

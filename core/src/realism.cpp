@@ -1,6 +1,7 @@
 // Sagittal scores of a walk against normative data, one stride per leg in memory.
 #include "gaitscope/realism.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -12,7 +13,21 @@ static_assert(kScoreCycleSamples == kNormativeSamples,
 
 namespace {
 
-using ScoreCurve = std::array<double, kScoreCycleSamples>;
+/// (thigh, knee), degrees.
+using AnglePair = std::array<double, 2>;
+/// A stride's angles at 0, 1, …, 100 %.
+using StrideCurve = std::array<AnglePair, kOutputCycleSamples>;
+/// A class's mean angles at 0, 2, …, 100 %.
+using ScoreReference = std::array<AnglePair, kScoreCycleSamples>;
+
+/// Output sample indices 0, 1, …, 100 as numbers, so that the times below vectorise.
+constexpr std::array<double, kOutputCycleSamples> kOutputIndices = [] {
+  std::array<double, kOutputCycleSamples> indices{};
+  for (std::size_t k = 0; k < kOutputCycleSamples; ++k) {
+    indices[k] = static_cast<double>(k);
+  }
+  return indices;
+}();
 
 double degrees(double radians) {
   return radians * 180.0 / std::numbers::pi;
@@ -22,15 +37,18 @@ double degrees(double radians) {
 /// buffer step by step (the default walk's stride has about 110 frames; longer ones grow it).
 constexpr std::size_t kReservedStrideSamples = 256;
 
-/// RMS over the score grid of (model − reference), the model given on the output grid
-/// (0, 1, …, 100 %) of which the score grid is every second sample.
-double rmsDifference(const CycleCurve& model101, const ScoreCurve& reference) {
-  double sum = 0.0;
+/// Both sums of squared differences (thigh, knee) over the score grid, the model given on
+/// the output grid (0, 1, …, 100 %) of which the score grid is every second sample. Each
+/// sum runs k = 0, 1, …, 50 like a sum of its own; side by side they vectorise.
+AnglePair sumsOfSquares(const StrideCurve& model101, const ScoreReference& reference) {
+  AnglePair sums = {0.0, 0.0};
   for (std::size_t k = 0; k < kScoreCycleSamples; ++k) {
-    const double difference = model101[2 * k] - reference[k];
-    sum += difference * difference;
+    for (std::size_t angle = 0; angle < 2; ++angle) {
+      const double difference = model101[2 * k][angle] - reference[k][angle];
+      sums[angle] += difference * difference;
+    }
   }
-  return std::sqrt(sum / kScoreCycleSamples);
+  return sums;
 }
 
 CycleCurve meanOf(const CycleCurve& sum, int count) {
@@ -41,31 +59,50 @@ CycleCurve meanOf(const CycleCurve& sum, int count) {
   return mean;
 }
 
-/// Both angles of one stride at 0, 1, …, 100 % in one pass: the same interpolation, in the
-/// same expressions, as resampleCycle (so the same bits), without its checks (the detector
-/// gives increasing times) and sharing each sample's time and fraction between the curves.
+/// Both angles of one stride at 0, 1, …, 100 %: the same interpolation, in the same
+/// expressions, as resampleCycle (so the same bits), without its checks (the detector gives
+/// increasing times), sharing each output's time and fraction between the angles, and in
+/// passes whose divisions do not wait for each other (the compiler pairs them).
 template <typename Sample>
-void resampleStride(const std::vector<Sample>& samples, CycleCurve& thigh, CycleCurve& knee) {
+void resampleStride(const std::vector<Sample>& samples, StrideCurve& curve) {
   const double start = samples.front().time;
   const double duration = samples.back().time - start;
   constexpr std::size_t last = kOutputCycleSamples - 1;
-  std::size_t segment = 0;
+  // Each written before it is read.
+  std::array<double, last> fromStart; // the output's time, then its time from `a` below
+  std::array<double, last> fraction;  // the segment's duration, then the fraction
+  std::array<std::size_t, last> segments;
   for (std::size_t k = 0; k < last; ++k) {
-    const double time = start + duration * static_cast<double>(k) / static_cast<double>(last);
-    // The last segment whose start is at or before `time`. A stride of fewer frames than
-    // output samples advances by at most one: that step without a branch to mispredict
-    // (samples[segment + 1] exists, segment ≤ size − 2), any further steps in the loop.
-    while (segment + 2 < samples.size() && samples[segment + 1].time <= time) {
+    fromStart[k] = start + duration * kOutputIndices[k] / static_cast<double>(last);
+  }
+  // The last segment whose start is at or before the output's time: guessed from the mean
+  // frame spacing (right, or a step away, for evenly spaced frames), then made exact.
+  const std::size_t lastSegment = samples.size() - 2;
+  const double segmentsPerSecond = static_cast<double>(lastSegment + 1) / duration;
+  for (std::size_t k = 0; k < last; ++k) {
+    const double time = fromStart[k];
+    std::size_t segment =
+        std::min(lastSegment, static_cast<std::size_t>((time - start) * segmentsPerSecond));
+    while (segment > 0 && samples[segment].time > time) {
+      --segment;
+    }
+    while (segment < lastSegment && samples[segment + 1].time <= time) {
       ++segment;
     }
-    const Sample& a = samples[segment];
-    const Sample& b = samples[segment + 1];
-    const double fraction = (time - a.time) / (b.time - a.time);
-    thigh[k] = a.thighDeg + fraction * (b.thighDeg - a.thighDeg);
-    knee[k] = a.kneeDeg + fraction * (b.kneeDeg - a.kneeDeg);
+    segments[k] = segment;
+    fromStart[k] = time - samples[segment].time;
+    fraction[k] = samples[segment + 1].time - samples[segment].time;
   }
-  thigh[last] = samples.back().thighDeg; // exactly the closing foot strike
-  knee[last] = samples.back().kneeDeg;
+  for (std::size_t k = 0; k < last; ++k) {
+    fraction[k] = fromStart[k] / fraction[k];
+  }
+  for (std::size_t k = 0; k < last; ++k) {
+    const Sample& a = samples[segments[k]];
+    const Sample& b = samples[segments[k] + 1];
+    curve[k] = {a.thighDeg + fraction[k] * (b.thighDeg - a.thighDeg),
+                a.kneeDeg + fraction[k] * (b.kneeDeg - a.kneeDeg)};
+  }
+  curve[last] = {samples.back().thighDeg, samples.back().kneeDeg}; // the closing foot strike
 }
 
 } // namespace
@@ -89,6 +126,15 @@ RealismAccumulator::RealismAccumulator(std::shared_ptr<const NormativeReference>
   if (reference_->classes.empty()) {
     throw std::invalid_argument("normative reference " + reference_->source + " has no classes");
   }
+  scoreReferenceByClass_.reserve(reference_->classes.size());
+  for (const NormativeClass& cls : reference_->classes) {
+    const auto thighMean = cls.thighAngleMeanDeg();
+    const auto& kneeMean = cls.curve(NormativeQuantity::KneeFlexion).meanDeg;
+    ScoreReference& reference = scoreReferenceByClass_.emplace_back();
+    for (std::size_t k = 0; k < kScoreCycleSamples; ++k) {
+      reference[k] = {thighMean[k], kneeMean[k]};
+    }
+  }
   for (auto& leg : legs_) {
     leg.samples.reserve(kReservedStrideSamples);
     leg.gvsSumsByClass.assign(reference_->classes.size(), {0.0, 0.0});
@@ -97,13 +143,24 @@ RealismAccumulator::RealismAccumulator(std::shared_ptr<const NormativeReference>
 
 void RealismAccumulator::add(const FrameData& frame) {
   const auto events = detector_.add(frame);
+  // Both legs' angles in degrees, side by side: the compiler converts them two at a time.
+  std::array<double, 4> angles = {frame.legs[0].hipAngle, frame.legs[0].kneeFlexion,
+                                  frame.legs[1].hipAngle, frame.legs[1].kneeFlexion};
+  for (double& angle : angles) {
+    angle = degrees(angle);
+  }
+  const auto sampleOf = [&](int s) {
+    return StrideSample{frame.time, angles[2 * s], angles[2 * s + 1]};
+  };
   // This frame belongs to every stride in progress (a stride ends with its closing strike).
   for (int s = 0; s < 2; ++s) {
     LegRecord& leg = legs_[s];
     if (leg.recording) {
-      leg.samples.push_back(
-          {frame.time, degrees(frame.legs[s].hipAngle), degrees(frame.legs[s].kneeFlexion)});
+      leg.samples.push_back(sampleOf(s));
     }
+  }
+  if (events.empty() && frame.state != 0) {
+    return; // most frames: no stride ends (that takes a foot strike) or starts or breaks
   }
   for (const Stride& stride : detector_.completedStrides()) {
     finishStride(stride.side);
@@ -113,8 +170,7 @@ void RealismAccumulator::add(const FrameData& frame) {
       continue;
     }
     LegRecord& leg = legs_[static_cast<int>(event.side)];
-    leg.samples.assign(1, {frame.time, degrees(frame.leg(event.side).hipAngle),
-                           degrees(frame.leg(event.side).kneeFlexion)});
+    leg.samples.assign(1, sampleOf(static_cast<int>(event.side)));
     leg.recording = true;
   }
   if (frame.state == 0) {
@@ -131,20 +187,19 @@ void RealismAccumulator::finishStride(Side side) {
   if (!leg.recording || leg.samples.size() < 2) {
     throw std::logic_error("RealismAccumulator: a stride completed that was not recorded");
   }
-  CycleCurve thigh101, knee101; // every sample written below
-  resampleStride(leg.samples, thigh101, knee101);
+  StrideCurve curve; // every sample written by resampleStride
+  resampleStride(leg.samples, curve);
   // The score grid (0, 2, …, 100 %) is every second output sample: resampleCycle's time of
   // sample k of 51, duration·k/50, is bit for bit its time of sample 2k of 101,
   // duration·2k/100 (doubling is exact and both quotients are correctly rounded).
-  const auto& classes = reference_->classes;
-  for (std::size_t c = 0; c < classes.size(); ++c) {
-    const auto& kneeMean = classes[c].curve(NormativeQuantity::KneeFlexion).meanDeg;
-    leg.gvsSumsByClass[c][0] += rmsDifference(thigh101, classes[c].thighAngleMeanDeg());
-    leg.gvsSumsByClass[c][1] += rmsDifference(knee101, kneeMean);
+  for (std::size_t c = 0; c < scoreReferenceByClass_.size(); ++c) {
+    const AnglePair sums = sumsOfSquares(curve, scoreReferenceByClass_[c]);
+    leg.gvsSumsByClass[c][0] += std::sqrt(sums[0] / kScoreCycleSamples);
+    leg.gvsSumsByClass[c][1] += std::sqrt(sums[1] / kScoreCycleSamples);
   }
   for (std::size_t k = 0; k < kOutputCycleSamples; ++k) {
-    leg.thighSumDeg[k] += thigh101[k];
-    leg.kneeSumDeg[k] += knee101[k];
+    leg.thighSumDeg[k] += curve[k][0];
+    leg.kneeSumDeg[k] += curve[k][1];
   }
 }
 

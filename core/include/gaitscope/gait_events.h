@@ -76,7 +76,16 @@ class GaitEventDetector {
 public:
   /// Feeds the next frame. Returns the events it revealed, in time order: a foot off at the
   /// previous frame, a foot strike at this one. Valid until the next call.
-  std::span<const GaitEvent> add(const FrameData& frame);
+  std::span<const GaitEvent> add(const FrameData& frame) {
+    eventCount_ = 0;
+    completedCount_ = 0;
+    const std::array<bool, 2> planted = {frame.legs[0].stance, frame.legs[1].stance};
+    if (havePrevious_ && planted == previousPlanted_) {
+      addSteadyFrame(frame, planted); // most frames: inline, no event
+      return {};
+    }
+    return addContactChange(frame, planted);
+  }
   /// The strides completed by the last add() (at most one per leg), valid until the next call.
   std::span<const Stride> completedStrides() const {
     return std::span<const Stride>(completed_.data(), completedCount_);
@@ -93,6 +102,21 @@ private:
     std::optional<double> oppositeFootStrikeTime;
     double doubleSupportSeconds = 0.0;
   };
+  /// add() for a frame where no foot changes contact (after the first frame).
+  void addSteadyFrame(const FrameData& frame, std::array<bool, 2> planted) {
+    // No event then (and a turn frame after a turn frame finds swingValid_ already false):
+    // what addContactChange does in that case, in its order.
+    if (frame.state == 0) {
+      open_[0].open = open_[1].open = false;
+    }
+    if (planted[0] && planted[1]) {
+      for (auto& open : open_) {
+        open.doubleSupportSeconds += frame.time - previousTime_;
+      }
+    }
+    previousFrame_ = frame.frame;
+    previousTime_ = frame.time;
+  }
   /// add() for the first frame and for frames where a foot's contact changes.
   std::span<const GaitEvent> addContactChange(const FrameData& frame, std::array<bool, 2> planted);
   void emit(GaitEventType type, Side side, int frame, double timeSeconds);

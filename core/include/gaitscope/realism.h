@@ -123,6 +123,8 @@ private:
   void finishStride(Side side);
 
   std::shared_ptr<const NormativeReference> reference_;
+  /// Per class, (thigh mean, knee mean) at 0, 2, …, 100 %, degrees: what finishStride reads.
+  std::vector<std::array<std::array<double, 2>, kScoreCycleSamples>> scoreReferenceByClass_;
   GaitEventDetector detector_;
   std::array<LegRecord, 2> legs_;
 };
