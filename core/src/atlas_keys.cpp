@@ -58,8 +58,8 @@ void writeNumericKey(GaitParameters& parameters, std::string_view path, double v
   setNumericValue(numericKey(path), parameters, value);
 }
 
-std::vector<std::pair<std::string, std::string>>
-describeConfiguration(const GaitParameters& parameters) {
+std::vector<std::pair<std::string, std::string>> describeConfiguration(
+    const GaitParameters& parameters) {
   std::vector<std::pair<std::string, std::string>> entries;
   for (const ConfigKey& key : configKeys())
     entries.emplace_back(std::string(key.path), formatValue(key.get(parameters)));
