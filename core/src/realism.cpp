@@ -2,6 +2,7 @@
 #include "gaitscope/realism.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -52,9 +53,20 @@ AnglePair sumsOfSquares(const StrideCurve& model101, const ScoreReference& refer
 }
 
 CycleCurve meanOf(const CycleCurve& sum, int count) {
-  CycleCurve mean{};
-  for (std::size_t k = 0; k < kOutputCycleSamples; ++k) {
-    mean[k] = count > 0 ? sum[k] / count : kNotAvailable;
+  CycleCurve mean;
+  if (count <= 0) {
+    mean.fill(kNotAvailable);
+  } else if (std::has_single_bit(static_cast<unsigned>(count))) {
+    // 1/count is exact, so sum·(1/count) is the correctly rounded sum/count: the same bits
+    // as the division, for the usual one, two or four strides, without a division.
+    const double reciprocal = 1.0 / count;
+    for (std::size_t k = 0; k < kOutputCycleSamples; ++k) {
+      mean[k] = sum[k] * reciprocal;
+    }
+  } else {
+    for (std::size_t k = 0; k < kOutputCycleSamples; ++k) {
+      mean[k] = sum[k] / count;
+    }
   }
   return mean;
 }
