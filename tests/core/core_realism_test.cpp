@@ -3,6 +3,7 @@
 // outputs (scalar keys, normalised_cycle.csv).
 #include <cmath>
 #include <filesystem>
+#include <memory>
 #include <numbers>
 #include <set>
 #include <sstream>
@@ -299,4 +300,46 @@ TEST(RealismOutput, NormalisedCycleCsvHasTheDocumentedColumnsAndRoundTrips) {
   std::ostringstream empty;
   writeNormalisedCycleCsv(empty, defaultWalkReport(1).cycle);
   EXPECT_NE(empty.str().find("\n50,,,,,"), std::string::npos); // no stride: empty model cells
+}
+
+TEST(Realism, SharedOrLentReferenceScoresBitForBitLikeAnOwnedCopy) {
+  // Four and five cycles: three and four strides per leg (means by division and by the
+  // exact reciprocal of a power of two).
+  for (const int cycles : {4, 5}) {
+    GaitParameters parameters;
+    parameters.cycles = cycles;
+    const GaitModel model(parameters);
+    const auto frames = simulateWalk(model);
+    const double speed = computeMetrics(model, frames).speed;
+    const auto shared = std::make_shared<const NormativeReference>(shippedReference());
+    // A lent reference: a shared_ptr with an empty owner, as checkWalk passes its caller's.
+    const std::shared_ptr<const NormativeReference> lent(std::shared_ptr<const void>(),
+                                                         &shippedReference());
+    RealismAccumulator owned(shippedReference()), sharing(shared), lending(lent);
+    EXPECT_EQ(&sharing.reference(), shared.get());
+    EXPECT_EQ(&lending.reference(), &shippedReference());
+    for (const FrameData& frame : frames) {
+      owned.add(frame);
+      sharing.add(frame);
+      lending.add(frame);
+    }
+    const RealismReport expected = owned.report(speed, model.legLength());
+    ASSERT_EQ(expected.strides(Side::Right), cycles - 1);
+    for (const RealismAccumulator* accumulator : {&sharing, &lending}) {
+      const RealismReport report = accumulator->report(speed, model.legLength());
+      EXPECT_EQ(report.referenceClass, expected.referenceClass);
+      EXPECT_EQ(report.scores.gvsThighDeg, expected.scores.gvsThighDeg);
+      EXPECT_EQ(report.scores.gvsKneeDeg, expected.scores.gvsKneeDeg);
+      EXPECT_EQ(report.scores.gpsDeg, expected.scores.gpsDeg);
+      EXPECT_EQ(report.gpsByClassDeg, expected.gpsByClassDeg);
+      EXPECT_EQ(report.cycle.thighDeg, expected.cycle.thighDeg);
+      EXPECT_EQ(report.cycle.kneeDeg, expected.cycle.kneeDeg);
+      EXPECT_EQ(report.cycle.referenceThighMeanDeg, expected.cycle.referenceThighMeanDeg);
+      EXPECT_EQ(report.kneePeakSwingDeg, expected.kneePeakSwingDeg);
+    }
+  }
+  EXPECT_THROW(RealismAccumulator(std::shared_ptr<const NormativeReference>()),
+               std::invalid_argument);
+  EXPECT_THROW(RealismAccumulator(std::make_shared<const NormativeReference>()),
+               std::invalid_argument);
 }
