@@ -30,10 +30,6 @@ constexpr std::array<double, kOutputCycleSamples> kOutputIndices = [] {
   return indices;
 }();
 
-double degrees(double radians) {
-  return radians * 180.0 / std::numbers::pi;
-}
-
 /// Samples reserved per leg for a stride, so that a walk's first strides do not grow the
 /// buffer step by step (the default walk's stride has about 110 frames; longer ones grow it).
 constexpr std::size_t kReservedStrideSamples = 256;
@@ -153,27 +149,8 @@ RealismAccumulator::RealismAccumulator(std::shared_ptr<const NormativeReference>
   }
 }
 
-void RealismAccumulator::add(const FrameData& frame) {
-  const auto events = detector_.add(frame);
-  // Both legs' angles in degrees, side by side: the compiler converts them two at a time.
-  std::array<double, 4> angles = {frame.legs[0].hipAngle, frame.legs[0].kneeFlexion,
-                                  frame.legs[1].hipAngle, frame.legs[1].kneeFlexion};
-  for (double& angle : angles) {
-    angle = degrees(angle);
-  }
-  const auto sampleOf = [&](int s) {
-    return StrideSample{frame.time, angles[2 * s], angles[2 * s + 1]};
-  };
-  // This frame belongs to every stride in progress (a stride ends with its closing strike).
-  for (int s = 0; s < 2; ++s) {
-    LegRecord& leg = legs_[s];
-    if (leg.recording) {
-      leg.samples.push_back(sampleOf(s));
-    }
-  }
-  if (events.empty() && frame.state != 0) {
-    return; // most frames: no stride ends (that takes a foot strike) or starts or breaks
-  }
+void RealismAccumulator::addEventFrame(const FrameData& frame, std::span<const GaitEvent> events) {
+  recordFrame(frame);
   for (const Stride& stride : detector_.completedStrides()) {
     finishStride(stride.side);
   }
@@ -182,7 +159,7 @@ void RealismAccumulator::add(const FrameData& frame) {
       continue;
     }
     LegRecord& leg = legs_[static_cast<int>(event.side)];
-    leg.samples.assign(1, sampleOf(static_cast<int>(event.side)));
+    leg.samples.assign(1, sampleOf(frame, static_cast<int>(event.side)));
     leg.recording = true;
   }
   if (frame.state == 0) {

@@ -17,6 +17,7 @@
 #include <array>
 #include <limits>
 #include <memory>
+#include <numbers>
 #include <ostream>
 #include <span>
 #include <string>
@@ -94,7 +95,14 @@ public:
   explicit RealismAccumulator(std::shared_ptr<const NormativeReference> reference);
 
   /// Feeds the next frame of the walk (frames in order, as WalkSimulator::advance() gives them).
-  void add(const FrameData& frame);
+  void add(const FrameData& frame) {
+    const auto events = detector_.add(frame);
+    if (events.empty() && frame.state != 0) {
+      recordFrame(frame); // most frames: no stride ends (at a foot strike), starts or breaks
+      return;
+    }
+    addEventFrame(frame, events);
+  }
   /// The event detector, e.g. for the events and strides of the last add().
   const GaitEventDetector& events() const { return detector_; }
   const NormativeReference& reference() const { return *reference_; }
@@ -120,6 +128,22 @@ private:
     CycleCurve kneeSumDeg{};
     std::vector<std::array<double, 2>> gvsSumsByClass; ///< Σ over strides of (thigh, knee) GVS
   };
+  /// A leg's sample of a frame: its angles in degrees.
+  static StrideSample sampleOf(const FrameData& frame, int side) {
+    const LegFrame& leg = frame.legs[side];
+    return {frame.time, leg.hipAngle * 180.0 / std::numbers::pi,
+            leg.kneeFlexion * 180.0 / std::numbers::pi};
+  }
+  /// The frame belongs to every stride in progress (a stride ends with its closing strike).
+  void recordFrame(const FrameData& frame) {
+    for (int s = 0; s < 2; ++s) {
+      if (legs_[s].recording) {
+        legs_[s].samples.push_back(sampleOf(frame, s));
+      }
+    }
+  }
+  /// add() for a frame with gait events or outside States 1–6.
+  void addEventFrame(const FrameData& frame, std::span<const GaitEvent> events);
   void finishStride(Side side);
 
   std::shared_ptr<const NormativeReference> reference_;
