@@ -89,8 +89,10 @@ void resampleStride(const std::vector<Sample>& samples, StrideCurve& curve) {
   const double segmentsPerSecond = static_cast<double>(lastSegment + 1) / duration;
   for (std::size_t k = 0; k < last; ++k) {
     const double time = fromStart[k];
-    std::size_t segment =
-        std::min(lastSegment, static_cast<std::size_t>((time - start) * segmentsPerSecond));
+    // Clamped before the conversion (which a NaN or an overflow would make undefined).
+    const double guess =
+        std::min((time - start) * segmentsPerSecond, static_cast<double>(lastSegment));
+    std::size_t segment = guess > 0.0 ? static_cast<std::size_t>(guess) : 0;
     while (segment > 0 && samples[segment].time > time) {
       --segment;
     }
