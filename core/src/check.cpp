@@ -1,5 +1,6 @@
 #include "gaitscope/check.h"
 
+#include <memory>
 #include <stdexcept>
 
 #include "gaitscope/walk.h"
@@ -15,26 +16,31 @@ CheckResult checkWalk(const GaitModel& model, const CheckOptions& options) {
     if (!options.referenceClass.empty()) {
       chooseReferenceClass(*options.reference, 0.0, options.referenceClass); // throws if unknown
     }
-    realism.emplace(*options.reference);
+    // Lent, not copied: the caller's reference outlives the walk (an empty owner).
+    realism.emplace(std::shared_ptr<const NormativeReference>(std::shared_ptr<const void>(),
+                                                              options.reference));
   }
   CheckResult result;
   result.singularThreshold = model.singularThreshold();
   result.maxGpsDeg = options.maxGpsDeg;
   MetricsAccumulator accumulator(model);
   WalkSimulator simulator(model);
-  const auto add = [&](const FrameData& frame) {
-    accumulator.add(frame);
-    if (realism) {
-      realism->add(frame);
+  // Every frame into each accumulator (a loop per set of accumulators: no test per frame).
+  const auto walk = [&](auto&... accumulators) {
+    (accumulators.add(simulator.current()), ...);
+    try {
+      while (!simulator.finished()) {
+        const FrameData& frame = simulator.advance();
+        (accumulators.add(frame), ...);
+      }
+    } catch (const ReachLostError& e) {
+      result.stopReason = e.what();
     }
   };
-  add(simulator.current());
-  try {
-    while (!simulator.finished()) {
-      add(simulator.advance());
-    }
-  } catch (const ReachLostError& e) {
-    result.stopReason = e.what();
+  if (realism) {
+    walk(accumulator, *realism);
+  } else {
+    walk(accumulator);
   }
   result.metrics = accumulator.result();
   if (realism) {

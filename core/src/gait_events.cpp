@@ -94,10 +94,8 @@ void GaitEventDetector::finishStride(Side side, const FrameData& frame) {
   addToMean(leg.durationSeconds, stride.durationSeconds(), n);
 }
 
-std::span<const GaitEvent> GaitEventDetector::add(const FrameData& frame) {
-  eventCount_ = 0;
-  completedCount_ = 0;
-  const std::array<bool, 2> planted = {frame.legs[0].stance, frame.legs[1].stance};
+std::span<const GaitEvent> GaitEventDetector::addContactChange(const FrameData& frame,
+                                                               std::array<bool, 2> planted) {
   const bool turnFrame = !planted[0] && !planted[1];
   if (!havePrevious_) {
     // A walk that starts mid-swing: the swing counts, its foot off was before the data.

@@ -1,6 +1,8 @@
 // Sagittal scores of a walk against normative data, one stride per leg in memory.
 #include "gaitscope/realism.h"
 
+#include <algorithm>
+#include <bit>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -12,51 +14,105 @@ static_assert(kScoreCycleSamples == kNormativeSamples,
 
 namespace {
 
-using ScoreCurve = std::array<double, kScoreCycleSamples>;
+/// (thigh, knee), degrees.
+using AnglePair = std::array<double, 2>;
+/// A stride's angles at 0, 1, …, 100 %.
+using StrideCurve = std::array<AnglePair, kOutputCycleSamples>;
+/// A class's mean angles at 0, 2, …, 100 %.
+using ScoreReference = std::array<AnglePair, kScoreCycleSamples>;
 
-double degrees(double radians) {
-  return radians * 180.0 / std::numbers::pi;
-}
-
-double rmsDifference(const ScoreCurve& model, const ScoreCurve& reference) {
-  double sum = 0.0;
-  for (std::size_t k = 0; k < kScoreCycleSamples; ++k) {
-    const double difference = model[k] - reference[k];
-    sum += difference * difference;
+/// Output sample indices 0, 1, …, 100 as numbers, so that the times below vectorise.
+constexpr std::array<double, kOutputCycleSamples> kOutputIndices = [] {
+  std::array<double, kOutputCycleSamples> indices{};
+  for (std::size_t k = 0; k < kOutputCycleSamples; ++k) {
+    indices[k] = static_cast<double>(k);
   }
-  return std::sqrt(sum / kScoreCycleSamples);
+  return indices;
+}();
+
+/// Samples reserved per leg for a stride, so that a walk's first strides do not grow the
+/// buffer step by step (the default walk's stride has about 110 frames; longer ones grow it).
+constexpr std::size_t kReservedStrideSamples = 256;
+
+/// Both sums of squared differences (thigh, knee) over the score grid, the model given on
+/// the output grid (0, 1, …, 100 %) of which the score grid is every second sample. Each
+/// sum runs k = 0, 1, …, 50 like a sum of its own; side by side they vectorise.
+AnglePair sumsOfSquares(const StrideCurve& model101, const ScoreReference& reference) {
+  AnglePair sums = {0.0, 0.0};
+  for (std::size_t k = 0; k < kScoreCycleSamples; ++k) {
+    for (std::size_t angle = 0; angle < 2; ++angle) {
+      const double difference = model101[2 * k][angle] - reference[k][angle];
+      sums[angle] += difference * difference;
+    }
+  }
+  return sums;
 }
 
 CycleCurve meanOf(const CycleCurve& sum, int count) {
-  CycleCurve mean{};
-  for (std::size_t k = 0; k < kOutputCycleSamples; ++k) {
-    mean[k] = count > 0 ? sum[k] / count : kNotAvailable;
+  CycleCurve mean;
+  if (count <= 0) {
+    mean.fill(kNotAvailable);
+  } else if (std::has_single_bit(static_cast<unsigned>(count))) {
+    // 1/count is exact, so sum·(1/count) is the correctly rounded sum/count: the same bits
+    // as the division, for the usual one, two or four strides, without a division.
+    const double reciprocal = 1.0 / count;
+    for (std::size_t k = 0; k < kOutputCycleSamples; ++k) {
+      mean[k] = sum[k] * reciprocal;
+    }
+  } else {
+    for (std::size_t k = 0; k < kOutputCycleSamples; ++k) {
+      mean[k] = sum[k] / count;
+    }
   }
   return mean;
 }
 
-/// Both angles of one stride at 0, 1, …, 100 % in one pass: the same interpolation, in the
-/// same expressions, as resampleCycle (so the same bits), without its checks (the detector
-/// gives increasing times) and sharing each sample's time and fraction between the curves.
+/// Both angles of one stride at 0, 1, …, 100 %: the same interpolation, in the same
+/// expressions, as resampleCycle (so the same bits), without its checks (the detector gives
+/// increasing times), sharing each output's time and fraction between the angles, and in
+/// passes whose divisions do not wait for each other (the compiler pairs them).
 template <typename Sample>
-void resampleStride(const std::vector<Sample>& samples, CycleCurve& thigh, CycleCurve& knee) {
+void resampleStride(const std::vector<Sample>& samples, StrideCurve& curve) {
   const double start = samples.front().time;
   const double duration = samples.back().time - start;
   constexpr std::size_t last = kOutputCycleSamples - 1;
-  std::size_t segment = 0;
+  // Each written before it is read.
+  std::array<double, last> fromStart; // the output's time, then its time from `a` below
+  std::array<double, last> fraction;  // the segment's duration, then the fraction
+  std::array<std::size_t, last> segments;
   for (std::size_t k = 0; k < last; ++k) {
-    const double time = start + duration * static_cast<double>(k) / static_cast<double>(last);
-    while (segment + 2 < samples.size() && samples[segment + 1].time <= time) {
+    fromStart[k] = start + duration * kOutputIndices[k] / static_cast<double>(last);
+  }
+  // The last segment whose start is at or before the output's time: guessed from the mean
+  // frame spacing (right, or a step away, for evenly spaced frames), then made exact.
+  const std::size_t lastSegment = samples.size() - 2;
+  const double segmentsPerSecond = static_cast<double>(lastSegment + 1) / duration;
+  for (std::size_t k = 0; k < last; ++k) {
+    const double time = fromStart[k];
+    // Clamped before the conversion (which a NaN or an overflow would make undefined).
+    const double guess =
+        std::min((time - start) * segmentsPerSecond, static_cast<double>(lastSegment));
+    std::size_t segment = guess > 0.0 ? static_cast<std::size_t>(guess) : 0;
+    while (segment > 0 && samples[segment].time > time) {
+      --segment;
+    }
+    while (segment < lastSegment && samples[segment + 1].time <= time) {
       ++segment;
     }
-    const Sample& a = samples[segment];
-    const Sample& b = samples[segment + 1];
-    const double fraction = (time - a.time) / (b.time - a.time);
-    thigh[k] = a.thighDeg + fraction * (b.thighDeg - a.thighDeg);
-    knee[k] = a.kneeDeg + fraction * (b.kneeDeg - a.kneeDeg);
+    segments[k] = segment;
+    fromStart[k] = time - samples[segment].time;
+    fraction[k] = samples[segment + 1].time - samples[segment].time;
   }
-  thigh[last] = samples.back().thighDeg; // exactly the closing foot strike
-  knee[last] = samples.back().kneeDeg;
+  for (std::size_t k = 0; k < last; ++k) {
+    fraction[k] = fromStart[k] / fraction[k];
+  }
+  for (std::size_t k = 0; k < last; ++k) {
+    const Sample& a = samples[segments[k]];
+    const Sample& b = samples[segments[k] + 1];
+    curve[k] = {a.thighDeg + fraction[k] * (b.thighDeg - a.thighDeg),
+                a.kneeDeg + fraction[k] * (b.kneeDeg - a.kneeDeg)};
+  }
+  curve[last] = {samples.back().thighDeg, samples.back().kneeDeg}; // the closing foot strike
 }
 
 } // namespace
@@ -70,28 +126,33 @@ double RealismReport::doubleSupportPercent() const {
 }
 
 RealismAccumulator::RealismAccumulator(NormativeReference reference)
+    : RealismAccumulator(std::make_shared<const NormativeReference>(std::move(reference))) {}
+
+RealismAccumulator::RealismAccumulator(std::shared_ptr<const NormativeReference> reference)
     : reference_(std::move(reference)) {
-  if (reference_.classes.empty()) {
-    throw std::invalid_argument("normative reference " + reference_.source + " has no classes");
+  if (!reference_) {
+    throw std::invalid_argument("RealismAccumulator: no normative reference");
   }
-  for (const auto& cls : reference_.classes) {
-    thighMeanByClass_.push_back(cls.thighAngleMeanDeg());
+  if (reference_->classes.empty()) {
+    throw std::invalid_argument("normative reference " + reference_->source + " has no classes");
+  }
+  scoreReferenceByClass_.reserve(reference_->classes.size());
+  for (const NormativeClass& cls : reference_->classes) {
+    const auto thighMean = cls.thighAngleMeanDeg();
+    const auto& kneeMean = cls.curve(NormativeQuantity::KneeFlexion).meanDeg;
+    ScoreReference& reference = scoreReferenceByClass_.emplace_back();
+    for (std::size_t k = 0; k < kScoreCycleSamples; ++k) {
+      reference[k] = {thighMean[k], kneeMean[k]};
+    }
   }
   for (auto& leg : legs_) {
-    leg.gvsSumsByClass.assign(reference_.classes.size(), {0.0, 0.0});
+    leg.samples.reserve(kReservedStrideSamples);
+    leg.gvsSumsByClass.assign(reference_->classes.size(), {0.0, 0.0});
   }
 }
 
-void RealismAccumulator::add(const FrameData& frame) {
-  const auto events = detector_.add(frame);
-  // This frame belongs to every stride in progress (a stride ends with its closing strike).
-  for (int s = 0; s < 2; ++s) {
-    LegRecord& leg = legs_[s];
-    if (leg.recording) {
-      leg.samples.push_back(
-          {frame.time, degrees(frame.legs[s].hipAngle), degrees(frame.legs[s].kneeFlexion)});
-    }
-  }
+void RealismAccumulator::addEventFrame(const FrameData& frame, std::span<const GaitEvent> events) {
+  recordFrame(frame);
   for (const Stride& stride : detector_.completedStrides()) {
     finishStride(stride.side);
   }
@@ -100,8 +161,7 @@ void RealismAccumulator::add(const FrameData& frame) {
       continue;
     }
     LegRecord& leg = legs_[static_cast<int>(event.side)];
-    leg.samples.assign(1, {frame.time, degrees(frame.leg(event.side).hipAngle),
-                           degrees(frame.leg(event.side).kneeFlexion)});
+    leg.samples.assign(1, sampleOf(frame, static_cast<int>(event.side)));
     leg.recording = true;
   }
   if (frame.state == 0) {
@@ -118,24 +178,19 @@ void RealismAccumulator::finishStride(Side side) {
   if (!leg.recording || leg.samples.size() < 2) {
     throw std::logic_error("RealismAccumulator: a stride completed that was not recorded");
   }
-  CycleCurve thigh101{}, knee101{};
-  resampleStride(leg.samples, thigh101, knee101);
+  StrideCurve curve; // every sample written by resampleStride
+  resampleStride(leg.samples, curve);
   // The score grid (0, 2, …, 100 %) is every second output sample: resampleCycle's time of
   // sample k of 51, duration·k/50, is bit for bit its time of sample 2k of 101,
   // duration·2k/100 (doubling is exact and both quotients are correctly rounded).
-  ScoreCurve thigh51{}, knee51{};
-  for (std::size_t k = 0; k < kScoreCycleSamples; ++k) {
-    thigh51[k] = thigh101[2 * k];
-    knee51[k] = knee101[2 * k];
-  }
-  for (std::size_t c = 0; c < reference_.classes.size(); ++c) {
-    const auto& kneeMean = reference_.classes[c].curve(NormativeQuantity::KneeFlexion).meanDeg;
-    leg.gvsSumsByClass[c][0] += rmsDifference(thigh51, thighMeanByClass_[c]);
-    leg.gvsSumsByClass[c][1] += rmsDifference(knee51, kneeMean);
+  for (std::size_t c = 0; c < scoreReferenceByClass_.size(); ++c) {
+    const AnglePair sums = sumsOfSquares(curve, scoreReferenceByClass_[c]);
+    leg.gvsSumsByClass[c][0] += std::sqrt(sums[0] / kScoreCycleSamples);
+    leg.gvsSumsByClass[c][1] += std::sqrt(sums[1] / kScoreCycleSamples);
   }
   for (std::size_t k = 0; k < kOutputCycleSamples; ++k) {
-    leg.thighSumDeg[k] += thigh101[k];
-    leg.kneeSumDeg[k] += knee101[k];
+    leg.thighSumDeg[k] += curve[k][0];
+    leg.kneeSumDeg[k] += curve[k][1];
   }
 }
 
@@ -144,9 +199,10 @@ RealismReport RealismAccumulator::report(double speedMetresPerSecond, double leg
   RealismReport report;
   report.speedMetresPerSecond = speedMetresPerSecond;
   report.dimensionlessSpeed = dimensionlessSpeed(speedMetresPerSecond, legLengthMetres);
+  const NormativeReference& reference = *reference_;
   const NormativeClass& cls =
-      chooseReferenceClass(reference_, report.dimensionlessSpeed, referenceClass);
-  const auto c = static_cast<std::size_t>(&cls - reference_.classes.data());
+      chooseReferenceClass(reference, report.dimensionlessSpeed, referenceClass);
+  const auto c = static_cast<std::size_t>(&cls - reference.classes.data());
   report.referenceClass = cls.name;
   report.referenceClassByName = !referenceClass.empty();
   report.referenceDimensionlessSpeed = cls.dimensionlessSpeedMean;
@@ -167,7 +223,8 @@ RealismReport RealismAccumulator::report(double speedMetresPerSecond, double leg
     report.cycle.kneeDeg[s] = meanOf(leg.kneeSumDeg, strides);
   }
   report.scores.gpsDeg = std::sqrt(sumOfSquares / 4.0); // NaN when a GVS is
-  for (std::size_t k = 0; k < reference_.classes.size(); ++k) {
+  report.gpsByClassDeg.reserve(reference.classes.size());
+  for (std::size_t k = 0; k < reference.classes.size(); ++k) {
     double sum = 0.0;
     for (int s = 0; s < 2; ++s) {
       const int strides = report.events.legs[s].strides;
@@ -178,7 +235,7 @@ RealismReport RealismAccumulator::report(double speedMetresPerSecond, double leg
     }
     report.gpsByClassDeg.push_back(std::sqrt(sum / 4.0));
   }
-  report.cycle.referenceThighMeanDeg = toPercentSamples(thighMeanByClass_[c]);
+  report.cycle.referenceThighMeanDeg = toPercentSamples(cls.thighAngleMeanDeg());
   report.cycle.referenceThighSdDeg = toPercentSamples(cls.thighAngleSdStandInDeg());
   report.cycle.referenceKneeMeanDeg =
       toPercentSamples(cls.curve(NormativeQuantity::KneeFlexion).meanDeg);

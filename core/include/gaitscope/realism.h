@@ -16,6 +16,8 @@
 
 #include <array>
 #include <limits>
+#include <memory>
+#include <numbers>
 #include <ostream>
 #include <span>
 #include <string>
@@ -83,14 +85,27 @@ struct RealismReport {
 /// Feeds a walk frame by frame; report() scores it against any class of the reference.
 class RealismAccumulator {
 public:
-  /// Throws std::invalid_argument when the reference has no classes.
+  /// Scores against its own copy of `reference`. Throws std::invalid_argument when the
+  /// reference has no classes.
   explicit RealismAccumulator(NormativeReference reference);
+  /// Scores against a shared, immutable reference, without copying it (one accumulator per
+  /// walk of many, e.g. atlas cells). A shared_ptr that owns nothing (the aliasing
+  /// constructor with an empty owner) lends a reference that outlives the accumulator.
+  /// Throws std::invalid_argument when `reference` is null or has no classes.
+  explicit RealismAccumulator(std::shared_ptr<const NormativeReference> reference);
 
   /// Feeds the next frame of the walk (frames in order, as WalkSimulator::advance() gives them).
-  void add(const FrameData& frame);
+  void add(const FrameData& frame) {
+    const auto events = detector_.add(frame);
+    if (events.empty() && frame.state != 0) {
+      recordFrame(frame); // most frames: no stride ends (at a foot strike), starts or breaks
+      return;
+    }
+    addEventFrame(frame, events);
+  }
   /// The event detector, e.g. for the events and strides of the last add().
   const GaitEventDetector& events() const { return detector_; }
-  const NormativeReference& reference() const { return reference_; }
+  const NormativeReference& reference() const { return *reference_; }
 
   /// The scores of the strides seen so far. The reference class is `referenceClass` when not
   /// empty (UnknownReferenceClassError, listing the classes, when the data has no such class),
@@ -113,10 +128,27 @@ private:
     CycleCurve kneeSumDeg{};
     std::vector<std::array<double, 2>> gvsSumsByClass; ///< Σ over strides of (thigh, knee) GVS
   };
+  /// A leg's sample of a frame: its angles in degrees.
+  static StrideSample sampleOf(const FrameData& frame, int side) {
+    const LegFrame& leg = frame.legs[side];
+    return {frame.time, leg.hipAngle * 180.0 / std::numbers::pi,
+            leg.kneeFlexion * 180.0 / std::numbers::pi};
+  }
+  /// The frame belongs to every stride in progress (a stride ends with its closing strike).
+  void recordFrame(const FrameData& frame) {
+    for (int s = 0; s < 2; ++s) {
+      if (legs_[s].recording) {
+        legs_[s].samples.push_back(sampleOf(frame, s));
+      }
+    }
+  }
+  /// add() for a frame with gait events or outside States 1–6.
+  void addEventFrame(const FrameData& frame, std::span<const GaitEvent> events);
   void finishStride(Side side);
 
-  NormativeReference reference_;
-  std::vector<std::array<double, kScoreCycleSamples>> thighMeanByClass_;
+  std::shared_ptr<const NormativeReference> reference_;
+  /// Per class, (thigh mean, knee mean) at 0, 2, …, 100 %, degrees: what finishStride reads.
+  std::vector<std::array<std::array<double, 2>, kScoreCycleSamples>> scoreReferenceByClass_;
   GaitEventDetector detector_;
   std::array<LegRecord, 2> legs_;
 };
