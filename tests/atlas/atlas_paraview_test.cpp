@@ -80,7 +80,7 @@ TEST_F(AtlasParaView, TheScriptRunsHeadlessAndSavesAScreenshot) {
     if (!onPath("xvfb-run"))
       GTEST_SKIP() << "ParaView needs an X display: no DISPLAY and no xvfb-run";
     display = "xvfb-run -a -n " + std::to_string(100 + ::getpid() % 800) +
-              " -s '-screen 0 1280x1024x24' ";
+              " -s '-screen 0 1280x1024x24 -noreset' ";
   }
   const fs::path screenshot = parent_ / "atlas.png";
   const CommandResult result = runShell("cd / && " + display + python + " " +

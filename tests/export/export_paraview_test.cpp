@@ -59,7 +59,7 @@ TEST(ExportParaView, OpenInParaViewScriptRunsHeadlessAndSavesTheLayout) {
     }
     // A start number of our own: concurrent `xvfb-run -a` calls all starting at :99 race.
     display = "xvfb-run -a -n " + std::to_string(100 + ::getpid() % 800) +
-              " -s '-screen 0 1280x1024x24' ";
+              " -s '-screen 0 1280x1024x24 -noreset' ";
   }
   const ExportedWalk& walk = exportedWalk();
   const fs::path screenshot = walk.folder.parent_path() / "paraview.png";
