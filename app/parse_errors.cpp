@@ -134,6 +134,20 @@ std::string describeParseError(const CLI::App& app, const CLI::ParseError& error
   // that looks missing), so it is reported first whatever CLI11 stopped at.
   if (const auto extras = command.remaining(); !extras.empty())
     return describeExtras(app, command, extras);
+  // Options before the command (`gaitscope --set k=v check`) stay with the top level.
+  if (found) {
+    const auto early = app.remaining();
+    const auto option = std::find_if(early.begin(), early.end(),
+                                     [](const std::string& arg) { return arg.starts_with("-"); });
+    if (option != early.end()) {
+      const bool ours = found->get_option_no_throw(*option) != nullptr;
+      return quoted(*option) +
+             (ours ? " is an option of '" + found->get_name() + "' and goes after it: gaitscope " +
+                         found->get_name() + " " + *option + " ..."
+                   : " before the command: unknown option (allowed there: "
+                     "--help); give the command's options after it");
+    }
+  }
   if (!found && dynamic_cast<const CLI::RequiredError*>(&error)) {
     std::string commands;
     for (const CLI::App* sub : app.get_subcommands({}))

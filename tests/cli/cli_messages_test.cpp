@@ -91,6 +91,7 @@ TEST_F(CliMessages, CliErrorsAreWordedByGaitscopeWithTheCommandsHelp) {
   struct Misuse {
     std::vector<std::string> args;
     std::vector<std::string> expect;
+    std::string command = {}; ///< whose --help the hint names, when not args[0]
   };
   const std::vector<Misuse> misuses = {
       {{"simulate", "--csv", "a.csv", "--csv", "b.csv"},
@@ -103,8 +104,14 @@ TEST_F(CliMessages, CliErrorsAreWordedByGaitscopeWithTheCommandsHelp) {
       {{"keys", "--json", "--markdown"}, {"--json and --markdown cannot be combined"}},
       {{"keys", "extra"}, {"keys takes no arguments"}},
       {{"view", "--exit-after", "abc"}, {"--exit-after 'abc'", "seconds from 0 to 3600"}},
-      {{}, {"a command is required (allowed: simulate, check, render, export, view, atlas, keys, fit)"}},
+      {{},
+       {"a command is required (allowed: simulate, check, render, export, view, atlas, keys, "
+        "fit)"}},
       {{"--frobnicate"}, {"unknown option '--frobnicate'"}},
+      {{"--set", "cycles=1", "check"},
+       {"'--set' is an option of 'check' and goes after it: gaitscope check --set"},
+       "check"},
+      {{"--bogus", "check"}, {"'--bogus' before the command: unknown option"}, "check"},
   };
   for (const Misuse& misuse : misuses) {
     const std::string message = expectUsageError(misuse.args, misuse.expect);
@@ -112,10 +119,12 @@ TEST_F(CliMessages, CliErrorsAreWordedByGaitscopeWithTheCommandsHelp) {
          {"At Most", "Could not convert", "not expected", "A subcommand", "excludes", "TEXT"})
       EXPECT_EQ(message.find(cli11), std::string::npos) << message;
     // The hint names the command's own help.
-    const bool command = !misuse.args.empty() && !misuse.args[0].starts_with("-");
+    std::string command = misuse.command;
+    if (command.empty() && !misuse.args.empty() && !misuse.args[0].starts_with("-"))
+      command = misuse.args[0];
     if (message.find("Run '") != std::string::npos) {
-      EXPECT_NE(message.find(command ? "Run 'gaitscope " + misuse.args[0] + " --help'"
-                                     : "Run 'gaitscope --help'"),
+      EXPECT_NE(message.find(!command.empty() ? "Run 'gaitscope " + command + " --help'"
+                                              : "Run 'gaitscope --help'"),
                 std::string::npos)
           << message;
     }
