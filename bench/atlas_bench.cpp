@@ -40,12 +40,16 @@ namespace {
 const std::vector<std::string> kSweeps = {"theta_max_deg=20:40:100", "step_length=0.45:0.65:100"};
 
 /// What `check` (and so `gaitscope atlas`) gives every walk by default: the shipped normative
-/// data, the class chosen by speed, realism reported and not judged.
+/// data, the class chosen by speed, realism reported and not judged; prepared once for all
+/// cells, as the atlas does.
 const CheckOptions& checkOptions() {
   static const NormativeReference reference = loadDefaultNormativeReference();
+  static const RealismReference prepared(
+      std::shared_ptr<const NormativeReference>(std::shared_ptr<const void>(), &reference));
   static const CheckOptions options = [] {
     CheckOptions o;
     o.reference = &reference;
+    o.preparedReference = &prepared;
     return o;
   }();
   return options;

@@ -8,17 +8,29 @@
 namespace gaitscope {
 
 CheckResult checkWalk(const GaitModel& model, const CheckOptions& options) {
-  if (options.maxGpsDeg && !options.reference) {
+  if (options.preparedReference && options.reference &&
+      options.reference != &options.preparedReference->normative()) {
+    throw std::invalid_argument("checkWalk: the prepared reference is not prepared from the "
+                                "normative reference given");
+  }
+  const NormativeReference* reference =
+      options.preparedReference ? &options.preparedReference->normative() : options.reference;
+  if (options.maxGpsDeg && !reference) {
     throw std::invalid_argument("checkWalk: a GPS limit needs a normative reference");
   }
   std::optional<RealismAccumulator> realism;
-  if (options.reference) {
+  if (reference) {
     if (!options.referenceClass.empty()) {
-      chooseReferenceClass(*options.reference, 0.0, options.referenceClass); // throws if unknown
+      chooseReferenceClass(*reference, 0.0, options.referenceClass); // throws if unknown
     }
     // Lent, not copied: the caller's reference outlives the walk (an empty owner).
-    realism.emplace(std::shared_ptr<const NormativeReference>(std::shared_ptr<const void>(),
-                                                              options.reference));
+    if (options.preparedReference) {
+      realism.emplace(std::shared_ptr<const RealismReference>(std::shared_ptr<const void>(),
+                                                              options.preparedReference));
+    } else {
+      realism.emplace(
+          std::shared_ptr<const NormativeReference>(std::shared_ptr<const void>(), reference));
+    }
   }
   CheckResult result;
   result.singularThreshold = model.singularThreshold();

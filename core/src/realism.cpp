@@ -125,10 +125,7 @@ double RealismReport::doubleSupportPercent() const {
   return events.strides() > 0 ? events.doubleSupportPercent() : kNotAvailable;
 }
 
-RealismAccumulator::RealismAccumulator(NormativeReference reference)
-    : RealismAccumulator(std::make_shared<const NormativeReference>(std::move(reference))) {}
-
-RealismAccumulator::RealismAccumulator(std::shared_ptr<const NormativeReference> reference)
+RealismReference::RealismReference(std::shared_ptr<const NormativeReference> reference)
     : reference_(std::move(reference)) {
   if (!reference_) {
     throw std::invalid_argument("RealismAccumulator: no normative reference");
@@ -136,18 +133,35 @@ RealismAccumulator::RealismAccumulator(std::shared_ptr<const NormativeReference>
   if (reference_->classes.empty()) {
     throw std::invalid_argument("normative reference " + reference_->source + " has no classes");
   }
-  scoreReferenceByClass_.reserve(reference_->classes.size());
+  scoreGridByClass_.reserve(reference_->classes.size());
+  cycleCurvesByClass_.reserve(reference_->classes.size());
   for (const NormativeClass& cls : reference_->classes) {
     const auto thighMean = cls.thighAngleMeanDeg();
-    const auto& kneeMean = cls.curve(NormativeQuantity::KneeFlexion).meanDeg;
-    ScoreReference& reference = scoreReferenceByClass_.emplace_back();
+    const NormativeCurve& knee = cls.curve(NormativeQuantity::KneeFlexion);
+    ScoreGrid& grid = scoreGridByClass_.emplace_back();
     for (std::size_t k = 0; k < kScoreCycleSamples; ++k) {
-      reference[k] = {thighMean[k], kneeMean[k]};
+      grid[k] = {thighMean[k], knee.meanDeg[k]};
     }
+    cycleCurvesByClass_.push_back({toPercentSamples(thighMean),
+                                   toPercentSamples(cls.thighAngleSdStandInDeg()),
+                                   toPercentSamples(knee.meanDeg), toPercentSamples(knee.sdDeg)});
+  }
+}
+
+RealismAccumulator::RealismAccumulator(NormativeReference reference)
+    : RealismAccumulator(std::make_shared<const NormativeReference>(std::move(reference))) {}
+
+RealismAccumulator::RealismAccumulator(std::shared_ptr<const NormativeReference> reference)
+    : RealismAccumulator(std::make_shared<const RealismReference>(std::move(reference))) {}
+
+RealismAccumulator::RealismAccumulator(std::shared_ptr<const RealismReference> reference)
+    : reference_(std::move(reference)) {
+  if (!reference_) {
+    throw std::invalid_argument("RealismAccumulator: no prepared normative reference");
   }
   for (auto& leg : legs_) {
     leg.samples.reserve(kReservedStrideSamples);
-    leg.gvsSumsByClass.assign(reference_->classes.size(), {0.0, 0.0});
+    leg.gvsSumsByClass.assign(reference_->normative().classes.size(), {0.0, 0.0});
   }
 }
 
@@ -183,8 +197,8 @@ void RealismAccumulator::finishStride(Side side) {
   // The score grid (0, 2, …, 100 %) is every second output sample: resampleCycle's time of
   // sample k of 51, duration·k/50, is bit for bit its time of sample 2k of 101,
   // duration·2k/100 (doubling is exact and both quotients are correctly rounded).
-  for (std::size_t c = 0; c < scoreReferenceByClass_.size(); ++c) {
-    const AnglePair sums = sumsOfSquares(curve, scoreReferenceByClass_[c]);
+  for (std::size_t c = 0; c < reference_->scoreGridByClass_.size(); ++c) {
+    const AnglePair sums = sumsOfSquares(curve, reference_->scoreGridByClass_[c]);
     leg.gvsSumsByClass[c][0] += std::sqrt(sums[0] / kScoreCycleSamples);
     leg.gvsSumsByClass[c][1] += std::sqrt(sums[1] / kScoreCycleSamples);
   }
@@ -199,7 +213,7 @@ RealismReport RealismAccumulator::report(double speedMetresPerSecond, double leg
   RealismReport report;
   report.speedMetresPerSecond = speedMetresPerSecond;
   report.dimensionlessSpeed = dimensionlessSpeed(speedMetresPerSecond, legLengthMetres);
-  const NormativeReference& reference = *reference_;
+  const NormativeReference& reference = reference_->normative();
   const NormativeClass& cls =
       chooseReferenceClass(reference, report.dimensionlessSpeed, referenceClass);
   const auto c = static_cast<std::size_t>(&cls - reference.classes.data());
@@ -235,12 +249,11 @@ RealismReport RealismAccumulator::report(double speedMetresPerSecond, double leg
     }
     report.gpsByClassDeg.push_back(std::sqrt(sum / 4.0));
   }
-  report.cycle.referenceThighMeanDeg = toPercentSamples(cls.thighAngleMeanDeg());
-  report.cycle.referenceThighSdDeg = toPercentSamples(cls.thighAngleSdStandInDeg());
-  report.cycle.referenceKneeMeanDeg =
-      toPercentSamples(cls.curve(NormativeQuantity::KneeFlexion).meanDeg);
-  report.cycle.referenceKneeSdDeg =
-      toPercentSamples(cls.curve(NormativeQuantity::KneeFlexion).sdDeg);
+  const RealismReference::CycleCurves& curves = reference_->cycleCurvesByClass_[c];
+  report.cycle.referenceThighMeanDeg = curves.thighMeanDeg;
+  report.cycle.referenceThighSdDeg = curves.thighSdDeg;
+  report.cycle.referenceKneeMeanDeg = curves.kneeMeanDeg;
+  report.cycle.referenceKneeSdDeg = curves.kneeSdDeg;
 
   // Peak knee flexion in swing: the averaged right knee after the mean foot off.
   if (report.strides(Side::Right) > 0) {

@@ -18,6 +18,10 @@ namespace gaitscope {
 struct CheckOptions {
   /// Scores the walk against this normative data (RealismAccumulator); nullptr: no realism.
   const NormativeReference* reference = nullptr;
+  /// The same reference prepared once for many walks (atlas cells): when set, realism is
+  /// scored against it without preparing the reference per walk. `reference` is then
+  /// nullptr or &preparedReference->normative(); nullptr: prepared per walk from `reference`.
+  const RealismReference* preparedReference = nullptr;
   /// The reference class; empty: the one nearest to the walk's dimensionless speed.
   std::string referenceClass;
   /// When set, the sagittal GPS must be at most this (degrees) for the walk to pass;
@@ -45,11 +49,12 @@ struct CheckResult {
 };
 
 /// Runs the whole walk of `model`, each frame straight into a MetricsAccumulator (constant
-/// memory whatever the number of cycles) and, with options.reference, a RealismAccumulator
+/// memory whatever the number of cycles) and, with options.reference (or preparedReference), a RealismAccumulator
 /// (one stride per leg in memory). A ReachLostError ends the run early: the numbers then
 /// cover the frames computed before it and stopReason says why. Throws
 /// UnknownReferenceClassError, before running, for a class the reference does not have, and
-/// std::invalid_argument for maxGpsDeg without a reference.
+/// std::invalid_argument for maxGpsDeg without a reference or for a preparedReference that is
+/// not prepared from `reference`.
 CheckResult checkWalk(const GaitModel& model, const CheckOptions& options = {});
 
 } // namespace gaitscope

@@ -82,6 +82,32 @@ struct RealismReport {
   bool complete() const { return strides(Side::Right) > 0 && strides(Side::Left) > 0; }
 };
 
+/// A normative reference prepared for scoring: per class, what every walk scored against it
+/// reads (the means on the score grid, the reference curves of the normalised cycle),
+/// computed once. Immutable; one is shared by many walks (atlas cells, searches) through
+/// CheckOptions::preparedReference or a RealismAccumulator constructor.
+class RealismReference {
+public:
+  /// Prepares `reference` (not copied; a shared_ptr that owns nothing lends one that outlives
+  /// this). Throws std::invalid_argument when `reference` is null or has no classes.
+  explicit RealismReference(std::shared_ptr<const NormativeReference> reference);
+
+  const NormativeReference& normative() const { return *reference_; }
+
+private:
+  friend class RealismAccumulator;
+  /// (thigh mean, knee mean) at 0, 2, …, 100 %, degrees: what a stride is scored against.
+  using ScoreGrid = std::array<std::array<double, 2>, kScoreCycleSamples>;
+  /// The reference curves of NormalisedCycle for one class.
+  struct CycleCurves {
+    CycleCurve thighMeanDeg, thighSdDeg, kneeMeanDeg, kneeSdDeg;
+  };
+
+  std::shared_ptr<const NormativeReference> reference_;
+  std::vector<ScoreGrid> scoreGridByClass_;      ///< in the reference's class order
+  std::vector<CycleCurves> cycleCurvesByClass_; ///< in the reference's class order
+};
+
 /// Feeds a walk frame by frame; report() scores it against any class of the reference.
 class RealismAccumulator {
 public:
@@ -93,6 +119,9 @@ public:
   /// constructor with an empty owner) lends a reference that outlives the accumulator.
   /// Throws std::invalid_argument when `reference` is null or has no classes.
   explicit RealismAccumulator(std::shared_ptr<const NormativeReference> reference);
+  /// Scores against a prepared reference, shared (or lent, as above) without preparing it
+  /// again: the cheapest for many walks. Throws std::invalid_argument when it is null.
+  explicit RealismAccumulator(std::shared_ptr<const RealismReference> reference);
 
   /// Feeds the next frame of the walk (frames in order, as WalkSimulator::advance() gives them).
   void add(const FrameData& frame) {
@@ -105,7 +134,7 @@ public:
   }
   /// The event detector, e.g. for the events and strides of the last add().
   const GaitEventDetector& events() const { return detector_; }
-  const NormativeReference& reference() const { return *reference_; }
+  const NormativeReference& reference() const { return reference_->normative(); }
 
   /// The scores of the strides seen so far. The reference class is `referenceClass` when not
   /// empty (UnknownReferenceClassError, listing the classes, when the data has no such class),
@@ -146,9 +175,7 @@ private:
   void addEventFrame(const FrameData& frame, std::span<const GaitEvent> events);
   void finishStride(Side side);
 
-  std::shared_ptr<const NormativeReference> reference_;
-  /// Per class, (thigh mean, knee mean) at 0, 2, …, 100 %, degrees: what finishStride reads.
-  std::vector<std::array<std::array<double, 2>, kScoreCycleSamples>> scoreReferenceByClass_;
+  std::shared_ptr<const RealismReference> reference_;
   GaitEventDetector detector_;
   std::array<LegRecord, 2> legs_;
 };

@@ -1,6 +1,8 @@
 #include "atlas_compute.h"
 
 #include <atomic>
+#include <memory>
+#include <optional>
 #include <chrono>
 #include <mutex>
 
@@ -77,6 +79,14 @@ AtlasPiece computePiece(const AtlasGrid& grid, const Extent& extent, int threads
   const std::size_t columns = atlasValueColumns().size();
   piece.values.resize(static_cast<std::size_t>(count) * columns);
   piece.texts.resize(static_cast<std::size_t>(count));
+  // The normative reference prepared once for all cells (lent: `check` outlives the piece).
+  std::optional<RealismReference> prepared;
+  CheckOptions cellCheck = check;
+  if (check.reference && !check.preparedReference) {
+    prepared.emplace(std::shared_ptr<const NormativeReference>(std::shared_ptr<const void>(),
+                                                               check.reference));
+    cellCheck.preparedReference = &*prepared;
+  }
   ProgressThrottle throttle(progress, count);
   tbb::task_arena arena(std::max(1, threads));
   arena.execute([&] {
@@ -87,7 +97,7 @@ AtlasPiece computePiece(const AtlasGrid& grid, const Extent& extent, int threads
                           piece.texts[at] = evaluateAtlasCell(
                               grid.parametersOf(cellOf(grid, extent, local)),
                               std::span<double>(piece.values).subspan(at * columns, columns),
-                              check);
+                              cellCheck);
                           throttle.cellDone();
                         }
                       });
