@@ -2,10 +2,22 @@
 
 #include <memory>
 #include <stdexcept>
+#include <type_traits>
 
 #include "gaitscope/walk.h"
 
 namespace gaitscope {
+namespace {
+
+/// Converts to what `make` returns by calling it: constructing an object from this in place
+/// (optional::emplace) makes the result there, with no move.
+template <typename Make>
+struct InPlace {
+  const Make& make;
+  operator std::invoke_result_t<const Make&>() const { return make(); }
+};
+
+} // namespace
 
 CheckResult checkWalk(const GaitModel& model, const CheckOptions& options) {
   if (options.preparedReference && options.reference &&
@@ -56,8 +68,12 @@ CheckResult checkWalk(const GaitModel& model, const CheckOptions& options) {
   }
   result.metrics = accumulator.result();
   if (realism) {
-    result.realism =
-        realism->report(result.metrics.speed, model.legLength(), options.referenceClass);
+    // Built in place: emplace converts through the lambda's result (guaranteed elision),
+    // instead of moving the report, its arrays included, into the optional.
+    const auto report = [&] {
+      return realism->report(result.metrics.speed, model.legLength(), options.referenceClass);
+    };
+    result.realism.emplace(InPlace<decltype(report)>{report});
   }
   return result;
 }

@@ -1,7 +1,6 @@
 // Sagittal scores of a walk against normative data, one stride per leg in memory.
 #include "gaitscope/realism.h"
 
-#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <numbers>
@@ -39,6 +38,9 @@ constexpr std::size_t kReservedStrideSamples = 256;
 /// sum runs k = 0, 1, …, 50 like a sum of its own; side by side they vectorise.
 AnglePair sumsOfSquares(const StrideCurve& model101, const ScoreReference& reference) {
   AnglePair sums = {0.0, 0.0};
+  // Unrolled (51 = 3 · 17) to spend fewer instructions on the loop than on the sums; each sum
+  // still adds its terms in the order of k.
+#pragma GCC unroll 3
   for (std::size_t k = 0; k < kScoreCycleSamples; ++k) {
     for (std::size_t angle = 0; angle < 2; ++angle) {
       const double difference = model101[2 * k][angle] - reference[k][angle];
@@ -83,19 +85,13 @@ void resampleStride(const std::vector<Sample>& samples, StrideCurve& curve) {
   for (std::size_t k = 0; k < last; ++k) {
     fromStart[k] = start + duration * kOutputIndices[k] / static_cast<double>(last);
   }
-  // The last segment whose start is at or before the output's time: guessed from the mean
-  // frame spacing (right, or a step away, for evenly spaced frames), then made exact.
+  // The last segment whose start is at or before the output's time. The output times do
+  // not decrease (start + duration·k/100 rounds monotonically in k), so each search goes on
+  // from the previous output's segment: one pass over the stride for all outputs.
   const std::size_t lastSegment = samples.size() - 2;
-  const double segmentsPerSecond = static_cast<double>(lastSegment + 1) / duration;
+  std::size_t segment = 0;
   for (std::size_t k = 0; k < last; ++k) {
     const double time = fromStart[k];
-    // Clamped before the conversion (which a NaN or an overflow would make undefined).
-    const double guess =
-        std::min((time - start) * segmentsPerSecond, static_cast<double>(lastSegment));
-    std::size_t segment = guess > 0.0 ? static_cast<std::size_t>(guess) : 0;
-    while (segment > 0 && samples[segment].time > time) {
-      --segment;
-    }
     while (segment < lastSegment && samples[segment + 1].time <= time) {
       ++segment;
     }
