@@ -1,6 +1,7 @@
 // Sagittal scores of a walk against normative data, one stride per leg in memory.
 #include "gaitscope/realism.h"
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <numbers>
@@ -29,9 +30,10 @@ constexpr std::array<double, kOutputCycleSamples> kOutputIndices = [] {
   return indices;
 }();
 
-/// Samples reserved per leg for a stride, so that a walk's first strides do not grow the
-/// buffer step by step (the default walk's stride has about 110 frames; longer ones grow it).
-constexpr std::size_t kReservedStrideSamples = 256;
+/// Frames reserved for the strides in progress, so that a walk's first strides do not grow
+/// the buffer step by step (a stride and a half of the default walk is about 165 frames;
+/// longer strides grow it).
+constexpr std::size_t kReservedFrameSamples = 384;
 
 /// Both sums of squared differences (thigh, knee) over the score grid, the model given on
 /// the output grid (0, 1, …, 100 %) of which the score grid is every second sample. Each
@@ -74,7 +76,7 @@ CycleCurve meanOf(const CycleCurve& sum, int count) {
 /// increasing times), sharing each output's time and fraction between the angles, and in
 /// passes whose divisions do not wait for each other (the compiler pairs them).
 template <typename Sample>
-void resampleStride(const std::vector<Sample>& samples, StrideCurve& curve) {
+void resampleStride(std::span<const Sample> samples, std::size_t side, StrideCurve& curve) {
   const double start = samples.front().time;
   const double duration = samples.back().time - start;
   constexpr std::size_t last = kOutputCycleSamples - 1;
@@ -105,10 +107,12 @@ void resampleStride(const std::vector<Sample>& samples, StrideCurve& curve) {
   for (std::size_t k = 0; k < last; ++k) {
     const Sample& a = samples[segments[k]];
     const Sample& b = samples[segments[k] + 1];
-    curve[k] = {a.thighDeg + fraction[k] * (b.thighDeg - a.thighDeg),
-                a.kneeDeg + fraction[k] * (b.kneeDeg - a.kneeDeg)};
+    const AnglePair& from = a.anglesDeg[side];
+    const AnglePair& to = b.anglesDeg[side];
+    curve[k] = {from[0] + fraction[k] * (to[0] - from[0]),
+                from[1] + fraction[k] * (to[1] - from[1])};
   }
-  curve[last] = {samples.back().thighDeg, samples.back().kneeDeg}; // the closing foot strike
+  curve[last] = samples.back().anglesDeg[side]; // the closing foot strike
 }
 
 } // namespace
@@ -155,41 +159,61 @@ RealismAccumulator::RealismAccumulator(std::shared_ptr<const RealismReference> r
   if (!reference_) {
     throw std::invalid_argument("RealismAccumulator: no prepared normative reference");
   }
+  frames_.reserve(kReservedFrameSamples);
   for (auto& leg : legs_) {
-    leg.samples.reserve(kReservedStrideSamples);
     leg.gvsSumsByClass.assign(reference_->normative().classes.size(), {0.0, 0.0});
   }
 }
 
 void RealismAccumulator::addEventFrame(const FrameData& frame, std::span<const GaitEvent> events) {
-  recordFrame(frame);
+  const bool strikes =
+      std::any_of(events.begin(), events.end(),
+                  [](const GaitEvent& event) { return event.type == GaitEventType::FootStrike; });
+  if (strikes || legs_[0].recording || legs_[1].recording) {
+    frames_.push_back(sampleOf(frame)); // a stride starting here needs it too
+  }
   for (const Stride& stride : detector_.completedStrides()) {
     finishStride(stride.side);
   }
   for (const GaitEvent& event : events) {
-    if (event.type != GaitEventType::FootStrike) {
-      continue;
+    if (event.type == GaitEventType::FootStrike) {
+      LegRecord& leg = legs_[static_cast<int>(event.side)];
+      leg.start = frames_.size() - 1;
+      leg.recording = true;
     }
-    LegRecord& leg = legs_[static_cast<int>(event.side)];
-    leg.samples.assign(1, sampleOf(frame, static_cast<int>(event.side)));
-    leg.recording = true;
   }
   if (frame.state == 0) {
     // Outside States 1–6 the detector ends the strides in progress (and starts none).
     for (auto& leg : legs_) {
       leg.recording = false;
-      leg.samples.clear();
+    }
+  }
+  // The frames before every stride in progress are no longer needed: dropped once they fill
+  // half the buffer (so that dropping moves few frames, rarely; a default walk never does).
+  std::size_t keep = frames_.size();
+  for (const LegRecord& leg : legs_) {
+    if (leg.recording) {
+      keep = std::min(keep, leg.start);
+    }
+  }
+  if (keep == frames_.size()) {
+    frames_.clear(); // no stride in progress
+  } else if (2 * keep >= frames_.capacity()) {
+    frames_.erase(frames_.begin(), frames_.begin() + static_cast<std::ptrdiff_t>(keep));
+    for (LegRecord& leg : legs_) {
+      leg.start = leg.recording ? leg.start - keep : 0;
     }
   }
 }
 
 void RealismAccumulator::finishStride(Side side) {
   LegRecord& leg = legs_[static_cast<int>(side)];
-  if (!leg.recording || leg.samples.size() < 2) {
+  if (!leg.recording || frames_.size() < leg.start + 2) {
     throw std::logic_error("RealismAccumulator: a stride completed that was not recorded");
   }
   StrideCurve curve; // every sample written by resampleStride
-  resampleStride(leg.samples, curve);
+  resampleStride(std::span<const FrameSample>(frames_).subspan(leg.start),
+                 static_cast<std::size_t>(side), curve);
   // The score grid (0, 2, …, 100 %) is every second output sample: resampleCycle's time of
   // sample k of 51, duration·k/50, is bit for bit its time of sample 2k of 101,
   // duration·2k/100 (doubling is exact and both quotients are correctly rounded).

@@ -3,7 +3,7 @@
 /// How human a walk looks: the model's sagittal angles over its normalised gait cycles
 /// against normative data (Gait Variable Scores and a *sagittal* Gait Profile Score, after
 /// Baker et al. 2009), plus the gait events. Streaming: frames come in one at a time, memory
-/// holds one stride per leg.
+/// holds the strides in progress.
 ///
 /// Compared quantities (the model has an upright pelvis):
 /// - thigh: the model's θ (thigh from the downward vertical, + when the knee is in front)
@@ -144,31 +144,33 @@ public:
                        std::string_view referenceClass = {}) const;
 
 private:
-  /// One frame of a stride: its time and the leg's angles, degrees.
-  struct StrideSample {
+  /// One frame of the strides in progress: its time and both legs' (thigh, knee) angles,
+  /// degrees, indexed by Side. Both legs in one record: one append per frame.
+  struct FrameSample {
     double time;
-    double thighDeg;
-    double kneeDeg;
+    std::array<std::array<double, 2>, 2> anglesDeg;
   };
   struct LegRecord {
-    bool recording = false;            ///< inside a stride that the detector has open
-    std::vector<StrideSample> samples; ///< the current stride, from its foot strike
+    bool recording = false; ///< inside a stride that the detector has open
+    std::size_t start = 0;  ///< the stride's foot strike in frames_
     CycleCurve thighSumDeg{};
     CycleCurve kneeSumDeg{};
     std::vector<std::array<double, 2>> gvsSumsByClass; ///< Σ over strides of (thigh, knee) GVS
   };
-  /// A leg's sample of a frame: its angles in degrees.
-  static StrideSample sampleOf(const FrameData& frame, int side) {
-    const LegFrame& leg = frame.legs[side];
-    return {frame.time, leg.hipAngle * 180.0 / std::numbers::pi,
-            leg.kneeFlexion * 180.0 / std::numbers::pi};
+  /// The frame's angles in degrees.
+  static FrameSample sampleOf(const FrameData& frame) {
+    FrameSample sample{frame.time, {}};
+    for (int s = 0; s < 2; ++s) {
+      const LegFrame& leg = frame.legs[s];
+      sample.anglesDeg[s] = {leg.hipAngle * 180.0 / std::numbers::pi,
+                             leg.kneeFlexion * 180.0 / std::numbers::pi};
+    }
+    return sample;
   }
   /// The frame belongs to every stride in progress (a stride ends with its closing strike).
   void recordFrame(const FrameData& frame) {
-    for (int s = 0; s < 2; ++s) {
-      if (legs_[s].recording) {
-        legs_[s].samples.push_back(sampleOf(frame, s));
-      }
+    if (legs_[0].recording || legs_[1].recording) {
+      frames_.push_back(sampleOf(frame));
     }
   }
   /// add() for a frame with gait events or outside States 1–6.
@@ -178,6 +180,8 @@ private:
   std::shared_ptr<const RealismReference> reference_;
   GaitEventDetector detector_;
   std::array<LegRecord, 2> legs_;
+  /// The frames since the earliest foot strike of a stride in progress, and some before it.
+  std::vector<FrameSample> frames_;
 };
 
 /// The whole analysis of stored frames at once (see RealismAccumulator::report).
