@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "fast_trig.h"
 #include "gait_plan.h"
 #include "gaitscope/keys.h"
 #include "gaitscope/parameters.h"
@@ -196,6 +197,67 @@ std::optional<Finding> checkStepReach(const GaitParameters& p, bool describe) {
                      formatDerived(p.upperLegLength + p.lowerLegLength) + " m"};
 }
 
+/// sin and cos of start + k·step for k = 1, 2, … in turn: a rotation by the step from the
+/// previous k (angle addition, no trigonometry), evaluated afresh every 64 steps, so that
+/// the error stays below about 1e-14.
+class SteppedAngle {
+public:
+  SteppedAngle(double start, double step)
+      : start_(start), step_(step), rotation_(detail::sinCos(step)), value_(detail::sinCos(start)) {}
+  /// Cosine at the next k.
+  double nextCos() {
+    ++k_;
+    if (k_ % 64 == 0) {
+      value_ = detail::sinCos(start_ + k_ * step_);
+    } else {
+      value_ = {value_.sin * rotation_.cos + value_.cos * rotation_.sin,
+                value_.cos * rotation_.cos - value_.sin * rotation_.sin};
+    }
+    return value_.cos;
+  }
+
+private:
+  double start_, step_;
+  detail::SinCos rotation_, value_;
+  int k_ = 0;
+};
+
+/// Foot height relative to the hip of a leg whose thigh (θ) and shank (θ − ζ) angles sweep
+/// linearly over the `frames` frames of a state: a quick estimate per frame (SteppedAngle)
+/// that is within margin() of the exact kinematics, so that only frames near the ground
+/// need the exact height.
+class SweptFootHeight {
+public:
+  SweptFootHeight(const LegGeometry& leg, const LegAngles& from, const LegAngles& perFrame,
+                  int frames)
+      : leg_(leg), thigh_(from.hipAngle, perFrame.hipAngle),
+        shank_(from.hipAngle - from.kneeFlexion, perFrame.hipAngle - perFrame.kneeFlexion) {
+    // The estimate differs from the exact height by a few hundred rounding errors of the
+    // angles (< 1e-13 of the largest) and of the height: 1e-9 of both is far more.
+    const double largestAngle =
+        std::max(std::abs(from.hipAngle), std::abs(from.hipAngle - from.kneeFlexion)) +
+        frames * std::max(std::abs(perFrame.hipAngle),
+                          std::abs(perFrame.hipAngle - perFrame.kneeFlexion));
+    margin_ = 1e-9 * (leg.upper + leg.lower) * (1.0 + largestAngle);
+  }
+  /// The next frame's foot height relative to the hip (−u cos θ − L cos(θ − ζ)), metres.
+  double next() { return -leg_.upper * thigh_.nextCos() - leg_.lower * shank_.nextCos(); }
+  double margin() const { return margin_; }
+
+private:
+  LegGeometry leg_;
+  SteppedAngle thigh_, shank_;
+  double margin_ = 0.0;
+};
+
+/// The per-frame change of plan::blend(from, to, k / n) over k.
+LegAngles blendStep(const LegAngles& from, const LegAngles& to, int n) {
+  return {(to.hipAngle - from.hipAngle) / n, (to.kneeFlexion - from.kneeFlexion) / n};
+}
+
+/// The clearance tolerance: a foot this far below the ground counts as touching it.
+constexpr double kClearanceTolerance = 1e-9;
+
 /// Pivot (State 3): the trailing swing leg, pulled forward, must clear the ground.
 std::optional<Finding> checkPivotClearance(const GaitParameters& p, bool describe) {
   const LegGeometry leg = plan::legGeometry(p);
@@ -203,12 +265,22 @@ std::optional<Finding> checkPivotClearance(const GaitParameters& p, bool describ
   LegAngles landing;
   plan::landingPose(p, landing); // reachable: checked before
   const glm::dvec2 pivot(p.stepLength, 0.0);
+  // Heights by the quick estimate; a frame near or below the tolerance by the exact
+  // kinematics (so the verdict is the exact one).
+  SweptFootHeight stance(leg, landing, blendStep(landing, plan::standingPose(), n), n);
+  const LegAngles pulled0 = plan::pulledSwingAngles(p, 0);
+  SweptFootHeight swing(leg, pulled0,
+                        {plan::radians(p.swingDthetaDeg), plan::radians(p.swingDzetaDeg)}, n);
+  const double margin = stance.margin() + swing.margin();
   for (int k = 1; k <= n; ++k) {
+    if (swing.next() - stance.next() >= -kClearanceTolerance + margin) {
+      continue;
+    }
     const double tau = static_cast<double>(k) / n;
     const glm::dvec2 hip =
         pivot - footRelativeToHip(leg, plan::blend(landing, plan::standingPose(), tau));
     const glm::dvec2 swingFoot = hip + footRelativeToHip(leg, plan::pulledSwingAngles(p, k));
-    if (swingFoot.y < -1e-9) {
+    if (swingFoot.y < -kClearanceTolerance) {
       if (!describe)
         return Finding{};
       return Finding{
@@ -229,11 +301,16 @@ std::optional<Finding> checkLiftClearance(const GaitParameters& p, bool describe
   const int n = p.stepsPerState;
   const LegAngles pulled = plan::pulledSwingAngles(p, n);
   const glm::dvec2 hipUpright(0.0, leg.upper + leg.lower);
+  // As in checkPivotClearance: the exact height only near the ground.
+  SweptFootHeight swing(leg, pulled, blendStep(pulled, plan::liftedPose(p), n), n);
   for (int k = 1; k <= n; ++k) {
+    if (hipUpright.y + swing.next() >= -kClearanceTolerance + swing.margin()) {
+      continue;
+    }
     const double tau = static_cast<double>(k) / n;
     const glm::dvec2 foot =
         hipUpright + footRelativeToHip(leg, plan::blend(pulled, plan::liftedPose(p), tau));
-    if (foot.y < -1e-9) {
+    if (foot.y < -kClearanceTolerance) {
       if (!describe)
         return Finding{};
       return Finding{involving({"theta_max_deg", "swing_dtheta_deg", "swing_dzeta_deg"},
