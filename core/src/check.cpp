@@ -11,8 +11,7 @@ namespace {
 
 /// Converts to what `make` returns by calling it: constructing an object from this in place
 /// (optional::emplace) makes the result there, with no move.
-template <typename Make>
-struct InPlace {
+template <typename Make> struct InPlace {
   const Make& make;
   operator std::invoke_result_t<const Make&>() const { return make(); }
 };

@@ -166,9 +166,9 @@ RealismAccumulator::RealismAccumulator(std::shared_ptr<const RealismReference> r
 }
 
 void RealismAccumulator::addEventFrame(const FrameData& frame, std::span<const GaitEvent> events) {
-  const bool strikes =
-      std::any_of(events.begin(), events.end(),
-                  [](const GaitEvent& event) { return event.type == GaitEventType::FootStrike; });
+  const bool strikes = std::any_of(events.begin(), events.end(), [](const GaitEvent& event) {
+    return event.type == GaitEventType::FootStrike;
+  });
   if (strikes || legs_[0].recording || legs_[1].recording) {
     frames_.push_back(sampleOf(frame)); // a stride starting here needs it too
   }

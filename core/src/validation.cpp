@@ -203,7 +203,8 @@ std::optional<Finding> checkStepReach(const GaitParameters& p, bool describe) {
 class SteppedAngle {
 public:
   SteppedAngle(double start, double step)
-      : start_(start), step_(step), rotation_(detail::sinCos(step)), value_(detail::sinCos(start)) {}
+      : start_(start), step_(step), rotation_(detail::sinCos(step)), value_(detail::sinCos(start)) {
+  }
   /// Cosine at the next k.
   double nextCos() {
     ++k_;

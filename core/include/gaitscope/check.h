@@ -49,9 +49,9 @@ struct CheckResult {
 };
 
 /// Runs the whole walk of `model`, each frame straight into a MetricsAccumulator (constant
-/// memory whatever the number of cycles) and, with options.reference (or preparedReference), a RealismAccumulator
-/// (one stride per leg in memory). A ReachLostError ends the run early: the numbers then
-/// cover the frames computed before it and stopReason says why. Throws
+/// memory whatever the number of cycles) and, with options.reference (or preparedReference), a
+/// RealismAccumulator (the strides in progress in memory). A ReachLostError ends the run early: the
+/// numbers then cover the frames computed before it and stopReason says why. Throws
 /// UnknownReferenceClassError, before running, for a class the reference does not have, and
 /// std::invalid_argument for maxGpsDeg without a reference or for a preparedReference that is
 /// not prepared from `reference`.

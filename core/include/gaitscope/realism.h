@@ -104,7 +104,7 @@ private:
   };
 
   std::shared_ptr<const NormativeReference> reference_;
-  std::vector<ScoreGrid> scoreGridByClass_;      ///< in the reference's class order
+  std::vector<ScoreGrid> scoreGridByClass_;     ///< in the reference's class order
   std::vector<CycleCurves> cycleCurvesByClass_; ///< in the reference's class order
 };
 

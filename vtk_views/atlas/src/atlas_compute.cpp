@@ -1,10 +1,10 @@
 #include "atlas_compute.h"
 
 #include <atomic>
-#include <memory>
-#include <optional>
 #include <chrono>
+#include <memory>
 #include <mutex>
+#include <optional>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -83,8 +83,8 @@ AtlasPiece computePiece(const AtlasGrid& grid, const Extent& extent, int threads
   std::optional<RealismReference> prepared;
   CheckOptions cellCheck = check;
   if (check.reference && !check.preparedReference) {
-    prepared.emplace(std::shared_ptr<const NormativeReference>(std::shared_ptr<const void>(),
-                                                               check.reference));
+    prepared.emplace(
+        std::shared_ptr<const NormativeReference>(std::shared_ptr<const void>(), check.reference));
     cellCheck.preparedReference = &*prepared;
   }
   ProgressThrottle throttle(progress, count);
