@@ -1,15 +1,20 @@
 // check with realism (checkWalk with a normative reference): the same report as the realism
 // analysis of the stored walk, the per-class GPS, the GPS limit in the verdict, and an
-// unknown class rejected before any frame is run.
+// unknown class rejected before any frame is run; a prepared reference scores the same, and
+// long strides average like the stored walk.
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <memory>
+#include <numbers>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
 
 #include "gaitscope/check.h"
+#include "gaitscope/gait_cycle.h"
+#include "gaitscope/gait_events.h"
 #include "gaitscope/metrics.h"
 #include "gaitscope/walk.h"
 
@@ -96,4 +101,97 @@ TEST(CheckRealism, UnknownClassOrALimitWithoutReferenceIsRejected) {
   CheckOptions noReference;
   noReference.maxGpsDeg = 7.0;
   EXPECT_THROW(checkWalk(GaitModel(GaitParameters{}), noReference), std::invalid_argument);
+}
+
+// A reference prepared once (as the atlas lends it to every cell) scores exactly as the
+// reference prepared per walk, for every class; one prepared from other data is refused.
+TEST(CheckRealism, PreparedReferenceGivesTheSameReportBitForBit) {
+  const RealismReference prepared(std::shared_ptr<const NormativeReference>(
+      std::shared_ptr<const void>(), &shippedReference()));
+  EXPECT_EQ(&prepared.normative(), &shippedReference());
+  GaitParameters parameters;
+  parameters.cycles = 4;
+  const GaitModel model(parameters);
+  for (const std::string referenceClass : {"", "slow", "fast"}) {
+    CheckOptions perWalk;
+    perWalk.reference = &shippedReference();
+    perWalk.referenceClass = referenceClass;
+    CheckOptions lent = perWalk;
+    lent.preparedReference = &prepared;
+    CheckOptions preparedOnly = lent;
+    preparedOnly.reference = nullptr;
+    const RealismReport expected = *checkWalk(model, perWalk).realism;
+    for (const CheckOptions* options : {&lent, &preparedOnly}) {
+      const RealismReport report = *checkWalk(model, *options).realism;
+      EXPECT_EQ(report.referenceClass, expected.referenceClass);
+      EXPECT_EQ(report.gpsByClassDeg, expected.gpsByClassDeg);
+      EXPECT_EQ(report.scores.gvsThighDeg, expected.scores.gvsThighDeg);
+      EXPECT_EQ(report.scores.gvsKneeDeg, expected.scores.gvsKneeDeg);
+      EXPECT_EQ(report.cycle.thighDeg, expected.cycle.thighDeg);
+      EXPECT_EQ(report.cycle.kneeDeg, expected.cycle.kneeDeg);
+      EXPECT_EQ(report.cycle.referenceThighMeanDeg, expected.cycle.referenceThighMeanDeg);
+      EXPECT_EQ(report.cycle.referenceThighSdDeg, expected.cycle.referenceThighSdDeg);
+      EXPECT_EQ(report.cycle.referenceKneeMeanDeg, expected.cycle.referenceKneeMeanDeg);
+      EXPECT_EQ(report.cycle.referenceKneeSdDeg, expected.cycle.referenceKneeSdDeg);
+    }
+  }
+  const NormativeReference copy = shippedReference();
+  CheckOptions mismatched;
+  mismatched.reference = &copy;
+  mismatched.preparedReference = &prepared;
+  EXPECT_THROW(checkWalk(model, mismatched), std::invalid_argument);
+}
+
+// Strides far longer than the frames the accumulator reserves (900 frames each), so that its
+// buffer grows and drops finished frames: the averaged cycle is still, bit for bit, the mean
+// of resampleCycle over each stride of the stored walk.
+TEST(CheckRealism, LongStridesAverageTheResampledStridesOfTheStoredWalk) {
+  GaitParameters parameters;
+  parameters.stepsPerState = 150;
+  parameters.timeStep *= 18.0 / 150.0; // the default lean over the same time
+  parameters.cycles = 4;
+  const GaitModel model(parameters);
+  const std::vector<FrameData> frames = simulateWalk(model);
+  CheckOptions options;
+  options.reference = &shippedReference();
+  const RealismReport report = *checkWalk(model, options).realism;
+
+  GaitEventDetector detector;
+  std::vector<Stride> strides;
+  for (const FrameData& frame : frames) {
+    detector.add(frame);
+    for (const Stride& stride : detector.completedStrides())
+      strides.push_back(stride);
+  }
+  for (const Side side : {Side::Right, Side::Left}) {
+    const int s = static_cast<int>(side);
+    std::array<double, kOutputCycleSamples> thighSum{}, kneeSum{};
+    int count = 0;
+    for (const Stride& stride : strides) {
+      if (stride.side != side)
+        continue;
+      std::vector<double> times, thigh, knee;
+      for (int f = stride.strikeFrame; f <= stride.nextStrikeFrame; ++f) {
+        ASSERT_EQ(frames[f].frame, f);
+        times.push_back(frames[f].time);
+        thigh.push_back(frames[f].legs[s].hipAngle * 180.0 / std::numbers::pi);
+        knee.push_back(frames[f].legs[s].kneeFlexion * 180.0 / std::numbers::pi);
+      }
+      ASSERT_GT(times.size(), 384u);
+      std::array<double, kOutputCycleSamples> thighCurve{}, kneeCurve{};
+      resampleCycle(times, thigh, thighCurve);
+      resampleCycle(times, knee, kneeCurve);
+      for (std::size_t k = 0; k < kOutputCycleSamples; ++k) {
+        thighSum[k] += thighCurve[k];
+        kneeSum[k] += kneeCurve[k];
+      }
+      ++count;
+    }
+    ASSERT_EQ(count, 3);
+    ASSERT_EQ(report.strides(side), count);
+    for (std::size_t k = 0; k < kOutputCycleSamples; ++k) {
+      EXPECT_EQ(report.cycle.thighDeg[s][k], thighSum[k] / count) << s << " " << k;
+      EXPECT_EQ(report.cycle.kneeDeg[s][k], kneeSum[k] / count) << s << " " << k;
+    }
+  }
 }
