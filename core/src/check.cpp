@@ -2,23 +2,46 @@
 
 #include <memory>
 #include <stdexcept>
+#include <type_traits>
 
 #include "gaitscope/walk.h"
 
 namespace gaitscope {
+namespace {
+
+/// Converts to what `make` returns by calling it: constructing an object from this in place
+/// (optional::emplace) makes the result there, with no move.
+template <typename Make> struct InPlace {
+  const Make& make;
+  operator std::invoke_result_t<const Make&>() const { return make(); }
+};
+
+} // namespace
 
 CheckResult checkWalk(const GaitModel& model, const CheckOptions& options) {
-  if (options.maxGpsDeg && !options.reference) {
+  if (options.preparedReference && options.reference &&
+      options.reference != &options.preparedReference->normative()) {
+    throw std::invalid_argument("checkWalk: the prepared reference is not prepared from the "
+                                "normative reference given");
+  }
+  const NormativeReference* reference =
+      options.preparedReference ? &options.preparedReference->normative() : options.reference;
+  if (options.maxGpsDeg && !reference) {
     throw std::invalid_argument("checkWalk: a GPS limit needs a normative reference");
   }
   std::optional<RealismAccumulator> realism;
-  if (options.reference) {
+  if (reference) {
     if (!options.referenceClass.empty()) {
-      chooseReferenceClass(*options.reference, 0.0, options.referenceClass); // throws if unknown
+      chooseReferenceClass(*reference, 0.0, options.referenceClass); // throws if unknown
     }
     // Lent, not copied: the caller's reference outlives the walk (an empty owner).
-    realism.emplace(std::shared_ptr<const NormativeReference>(std::shared_ptr<const void>(),
-                                                              options.reference));
+    if (options.preparedReference) {
+      realism.emplace(std::shared_ptr<const RealismReference>(std::shared_ptr<const void>(),
+                                                              options.preparedReference));
+    } else {
+      realism.emplace(
+          std::shared_ptr<const NormativeReference>(std::shared_ptr<const void>(), reference));
+    }
   }
   CheckResult result;
   result.singularThreshold = model.singularThreshold();
@@ -44,8 +67,12 @@ CheckResult checkWalk(const GaitModel& model, const CheckOptions& options) {
   }
   result.metrics = accumulator.result();
   if (realism) {
-    result.realism =
-        realism->report(result.metrics.speed, model.legLength(), options.referenceClass);
+    // Built in place: emplace converts through the lambda's result (guaranteed elision),
+    // instead of moving the report, its arrays included, into the optional.
+    const auto report = [&] {
+      return realism->report(result.metrics.speed, model.legLength(), options.referenceClass);
+    };
+    result.realism.emplace(InPlace<decltype(report)>{report});
   }
   return result;
 }

@@ -30,15 +30,19 @@ constexpr std::array<double, kOutputCycleSamples> kOutputIndices = [] {
   return indices;
 }();
 
-/// Samples reserved per leg for a stride, so that a walk's first strides do not grow the
-/// buffer step by step (the default walk's stride has about 110 frames; longer ones grow it).
-constexpr std::size_t kReservedStrideSamples = 256;
+/// Frames reserved for the strides in progress, so that a walk's first strides do not grow
+/// the buffer step by step (a stride and a half of the default walk is about 165 frames;
+/// longer strides grow it).
+constexpr std::size_t kReservedFrameSamples = 384;
 
 /// Both sums of squared differences (thigh, knee) over the score grid, the model given on
 /// the output grid (0, 1, …, 100 %) of which the score grid is every second sample. Each
 /// sum runs k = 0, 1, …, 50 like a sum of its own; side by side they vectorise.
 AnglePair sumsOfSquares(const StrideCurve& model101, const ScoreReference& reference) {
   AnglePair sums = {0.0, 0.0};
+  // Unrolled (51 = 3 · 17) to spend fewer instructions on the loop than on the sums; each sum
+  // still adds its terms in the order of k.
+#pragma GCC unroll 3
   for (std::size_t k = 0; k < kScoreCycleSamples; ++k) {
     for (std::size_t angle = 0; angle < 2; ++angle) {
       const double difference = model101[2 * k][angle] - reference[k][angle];
@@ -72,7 +76,7 @@ CycleCurve meanOf(const CycleCurve& sum, int count) {
 /// increasing times), sharing each output's time and fraction between the angles, and in
 /// passes whose divisions do not wait for each other (the compiler pairs them).
 template <typename Sample>
-void resampleStride(const std::vector<Sample>& samples, StrideCurve& curve) {
+void resampleStride(std::span<const Sample> samples, std::size_t side, StrideCurve& curve) {
   const double start = samples.front().time;
   const double duration = samples.back().time - start;
   constexpr std::size_t last = kOutputCycleSamples - 1;
@@ -83,19 +87,13 @@ void resampleStride(const std::vector<Sample>& samples, StrideCurve& curve) {
   for (std::size_t k = 0; k < last; ++k) {
     fromStart[k] = start + duration * kOutputIndices[k] / static_cast<double>(last);
   }
-  // The last segment whose start is at or before the output's time: guessed from the mean
-  // frame spacing (right, or a step away, for evenly spaced frames), then made exact.
+  // The last segment whose start is at or before the output's time. The output times do
+  // not decrease (start + duration·k/100 rounds monotonically in k), so each search goes on
+  // from the previous output's segment: one pass over the stride for all outputs.
   const std::size_t lastSegment = samples.size() - 2;
-  const double segmentsPerSecond = static_cast<double>(lastSegment + 1) / duration;
+  std::size_t segment = 0;
   for (std::size_t k = 0; k < last; ++k) {
     const double time = fromStart[k];
-    // Clamped before the conversion (which a NaN or an overflow would make undefined).
-    const double guess =
-        std::min((time - start) * segmentsPerSecond, static_cast<double>(lastSegment));
-    std::size_t segment = guess > 0.0 ? static_cast<std::size_t>(guess) : 0;
-    while (segment > 0 && samples[segment].time > time) {
-      --segment;
-    }
     while (segment < lastSegment && samples[segment + 1].time <= time) {
       ++segment;
     }
@@ -109,10 +107,12 @@ void resampleStride(const std::vector<Sample>& samples, StrideCurve& curve) {
   for (std::size_t k = 0; k < last; ++k) {
     const Sample& a = samples[segments[k]];
     const Sample& b = samples[segments[k] + 1];
-    curve[k] = {a.thighDeg + fraction[k] * (b.thighDeg - a.thighDeg),
-                a.kneeDeg + fraction[k] * (b.kneeDeg - a.kneeDeg)};
+    const AnglePair& from = a.anglesDeg[side];
+    const AnglePair& to = b.anglesDeg[side];
+    curve[k] = {from[0] + fraction[k] * (to[0] - from[0]),
+                from[1] + fraction[k] * (to[1] - from[1])};
   }
-  curve[last] = {samples.back().thighDeg, samples.back().kneeDeg}; // the closing foot strike
+  curve[last] = samples.back().anglesDeg[side]; // the closing foot strike
 }
 
 } // namespace
@@ -125,10 +125,7 @@ double RealismReport::doubleSupportPercent() const {
   return events.strides() > 0 ? events.doubleSupportPercent() : kNotAvailable;
 }
 
-RealismAccumulator::RealismAccumulator(NormativeReference reference)
-    : RealismAccumulator(std::make_shared<const NormativeReference>(std::move(reference))) {}
-
-RealismAccumulator::RealismAccumulator(std::shared_ptr<const NormativeReference> reference)
+RealismReference::RealismReference(std::shared_ptr<const NormativeReference> reference)
     : reference_(std::move(reference)) {
   if (!reference_) {
     throw std::invalid_argument("RealismAccumulator: no normative reference");
@@ -136,55 +133,92 @@ RealismAccumulator::RealismAccumulator(std::shared_ptr<const NormativeReference>
   if (reference_->classes.empty()) {
     throw std::invalid_argument("normative reference " + reference_->source + " has no classes");
   }
-  scoreReferenceByClass_.reserve(reference_->classes.size());
+  scoreGridByClass_.reserve(reference_->classes.size());
+  cycleCurvesByClass_.reserve(reference_->classes.size());
   for (const NormativeClass& cls : reference_->classes) {
     const auto thighMean = cls.thighAngleMeanDeg();
-    const auto& kneeMean = cls.curve(NormativeQuantity::KneeFlexion).meanDeg;
-    ScoreReference& reference = scoreReferenceByClass_.emplace_back();
+    const NormativeCurve& knee = cls.curve(NormativeQuantity::KneeFlexion);
+    ScoreGrid& grid = scoreGridByClass_.emplace_back();
     for (std::size_t k = 0; k < kScoreCycleSamples; ++k) {
-      reference[k] = {thighMean[k], kneeMean[k]};
+      grid[k] = {thighMean[k], knee.meanDeg[k]};
     }
+    cycleCurvesByClass_.push_back({toPercentSamples(thighMean),
+                                   toPercentSamples(cls.thighAngleSdStandInDeg()),
+                                   toPercentSamples(knee.meanDeg), toPercentSamples(knee.sdDeg)});
   }
+}
+
+RealismAccumulator::RealismAccumulator(NormativeReference reference)
+    : RealismAccumulator(std::make_shared<const NormativeReference>(std::move(reference))) {}
+
+RealismAccumulator::RealismAccumulator(std::shared_ptr<const NormativeReference> reference)
+    : RealismAccumulator(std::make_shared<const RealismReference>(std::move(reference))) {}
+
+RealismAccumulator::RealismAccumulator(std::shared_ptr<const RealismReference> reference)
+    : reference_(std::move(reference)) {
+  if (!reference_) {
+    throw std::invalid_argument("RealismAccumulator: no prepared normative reference");
+  }
+  frames_.reserve(kReservedFrameSamples);
   for (auto& leg : legs_) {
-    leg.samples.reserve(kReservedStrideSamples);
-    leg.gvsSumsByClass.assign(reference_->classes.size(), {0.0, 0.0});
+    leg.gvsSumsByClass.assign(reference_->normative().classes.size(), {0.0, 0.0});
   }
 }
 
 void RealismAccumulator::addEventFrame(const FrameData& frame, std::span<const GaitEvent> events) {
-  recordFrame(frame);
+  const bool strikes = std::any_of(events.begin(), events.end(), [](const GaitEvent& event) {
+    return event.type == GaitEventType::FootStrike;
+  });
+  if (strikes || legs_[0].recording || legs_[1].recording) {
+    frames_.push_back(sampleOf(frame)); // a stride starting here needs it too
+  }
   for (const Stride& stride : detector_.completedStrides()) {
     finishStride(stride.side);
   }
   for (const GaitEvent& event : events) {
-    if (event.type != GaitEventType::FootStrike) {
-      continue;
+    if (event.type == GaitEventType::FootStrike) {
+      LegRecord& leg = legs_[static_cast<int>(event.side)];
+      leg.start = frames_.size() - 1;
+      leg.recording = true;
     }
-    LegRecord& leg = legs_[static_cast<int>(event.side)];
-    leg.samples.assign(1, sampleOf(frame, static_cast<int>(event.side)));
-    leg.recording = true;
   }
   if (frame.state == 0) {
     // Outside States 1–6 the detector ends the strides in progress (and starts none).
     for (auto& leg : legs_) {
       leg.recording = false;
-      leg.samples.clear();
+    }
+  }
+  // The frames before every stride in progress are no longer needed: dropped once they fill
+  // half the buffer (so that dropping moves few frames, rarely; a default walk never does).
+  std::size_t keep = frames_.size();
+  for (const LegRecord& leg : legs_) {
+    if (leg.recording) {
+      keep = std::min(keep, leg.start);
+    }
+  }
+  if (keep == frames_.size()) {
+    frames_.clear(); // no stride in progress
+  } else if (2 * keep >= frames_.capacity()) {
+    frames_.erase(frames_.begin(), frames_.begin() + static_cast<std::ptrdiff_t>(keep));
+    for (LegRecord& leg : legs_) {
+      leg.start = leg.recording ? leg.start - keep : 0;
     }
   }
 }
 
 void RealismAccumulator::finishStride(Side side) {
   LegRecord& leg = legs_[static_cast<int>(side)];
-  if (!leg.recording || leg.samples.size() < 2) {
+  if (!leg.recording || frames_.size() < leg.start + 2) {
     throw std::logic_error("RealismAccumulator: a stride completed that was not recorded");
   }
   StrideCurve curve; // every sample written by resampleStride
-  resampleStride(leg.samples, curve);
+  resampleStride(std::span<const FrameSample>(frames_).subspan(leg.start),
+                 static_cast<std::size_t>(side), curve);
   // The score grid (0, 2, …, 100 %) is every second output sample: resampleCycle's time of
   // sample k of 51, duration·k/50, is bit for bit its time of sample 2k of 101,
   // duration·2k/100 (doubling is exact and both quotients are correctly rounded).
-  for (std::size_t c = 0; c < scoreReferenceByClass_.size(); ++c) {
-    const AnglePair sums = sumsOfSquares(curve, scoreReferenceByClass_[c]);
+  for (std::size_t c = 0; c < reference_->scoreGridByClass_.size(); ++c) {
+    const AnglePair sums = sumsOfSquares(curve, reference_->scoreGridByClass_[c]);
     leg.gvsSumsByClass[c][0] += std::sqrt(sums[0] / kScoreCycleSamples);
     leg.gvsSumsByClass[c][1] += std::sqrt(sums[1] / kScoreCycleSamples);
   }
@@ -199,7 +233,7 @@ RealismReport RealismAccumulator::report(double speedMetresPerSecond, double leg
   RealismReport report;
   report.speedMetresPerSecond = speedMetresPerSecond;
   report.dimensionlessSpeed = dimensionlessSpeed(speedMetresPerSecond, legLengthMetres);
-  const NormativeReference& reference = *reference_;
+  const NormativeReference& reference = reference_->normative();
   const NormativeClass& cls =
       chooseReferenceClass(reference, report.dimensionlessSpeed, referenceClass);
   const auto c = static_cast<std::size_t>(&cls - reference.classes.data());
@@ -235,12 +269,11 @@ RealismReport RealismAccumulator::report(double speedMetresPerSecond, double leg
     }
     report.gpsByClassDeg.push_back(std::sqrt(sum / 4.0));
   }
-  report.cycle.referenceThighMeanDeg = toPercentSamples(cls.thighAngleMeanDeg());
-  report.cycle.referenceThighSdDeg = toPercentSamples(cls.thighAngleSdStandInDeg());
-  report.cycle.referenceKneeMeanDeg =
-      toPercentSamples(cls.curve(NormativeQuantity::KneeFlexion).meanDeg);
-  report.cycle.referenceKneeSdDeg =
-      toPercentSamples(cls.curve(NormativeQuantity::KneeFlexion).sdDeg);
+  const RealismReference::CycleCurves& curves = reference_->cycleCurvesByClass_[c];
+  report.cycle.referenceThighMeanDeg = curves.thighMeanDeg;
+  report.cycle.referenceThighSdDeg = curves.thighSdDeg;
+  report.cycle.referenceKneeMeanDeg = curves.kneeMeanDeg;
+  report.cycle.referenceKneeSdDeg = curves.kneeSdDeg;
 
   // Peak knee flexion in swing: the averaged right knee after the mean foot off.
   if (report.strides(Side::Right) > 0) {

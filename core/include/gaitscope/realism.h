@@ -3,7 +3,7 @@
 /// How human a walk looks: the model's sagittal angles over its normalised gait cycles
 /// against normative data (Gait Variable Scores and a *sagittal* Gait Profile Score, after
 /// Baker et al. 2009), plus the gait events. Streaming: frames come in one at a time, memory
-/// holds one stride per leg.
+/// holds the strides in progress.
 ///
 /// Compared quantities (the model has an upright pelvis):
 /// - thigh: the model's θ (thigh from the downward vertical, + when the knee is in front)
@@ -82,6 +82,32 @@ struct RealismReport {
   bool complete() const { return strides(Side::Right) > 0 && strides(Side::Left) > 0; }
 };
 
+/// A normative reference prepared for scoring: per class, what every walk scored against it
+/// reads (the means on the score grid, the reference curves of the normalised cycle),
+/// computed once. Immutable; one is shared by many walks (atlas cells, searches) through
+/// CheckOptions::preparedReference or a RealismAccumulator constructor.
+class RealismReference {
+public:
+  /// Prepares `reference` (not copied; a shared_ptr that owns nothing lends one that outlives
+  /// this). Throws std::invalid_argument when `reference` is null or has no classes.
+  explicit RealismReference(std::shared_ptr<const NormativeReference> reference);
+
+  const NormativeReference& normative() const { return *reference_; }
+
+private:
+  friend class RealismAccumulator;
+  /// (thigh mean, knee mean) at 0, 2, …, 100 %, degrees: what a stride is scored against.
+  using ScoreGrid = std::array<std::array<double, 2>, kScoreCycleSamples>;
+  /// The reference curves of NormalisedCycle for one class.
+  struct CycleCurves {
+    CycleCurve thighMeanDeg, thighSdDeg, kneeMeanDeg, kneeSdDeg;
+  };
+
+  std::shared_ptr<const NormativeReference> reference_;
+  std::vector<ScoreGrid> scoreGridByClass_;     ///< in the reference's class order
+  std::vector<CycleCurves> cycleCurvesByClass_; ///< in the reference's class order
+};
+
 /// Feeds a walk frame by frame; report() scores it against any class of the reference.
 class RealismAccumulator {
 public:
@@ -93,6 +119,9 @@ public:
   /// constructor with an empty owner) lends a reference that outlives the accumulator.
   /// Throws std::invalid_argument when `reference` is null or has no classes.
   explicit RealismAccumulator(std::shared_ptr<const NormativeReference> reference);
+  /// Scores against a prepared reference, shared (or lent, as above) without preparing it
+  /// again: the cheapest for many walks. Throws std::invalid_argument when it is null.
+  explicit RealismAccumulator(std::shared_ptr<const RealismReference> reference);
 
   /// Feeds the next frame of the walk (frames in order, as WalkSimulator::advance() gives them).
   void add(const FrameData& frame) {
@@ -105,7 +134,7 @@ public:
   }
   /// The event detector, e.g. for the events and strides of the last add().
   const GaitEventDetector& events() const { return detector_; }
-  const NormativeReference& reference() const { return *reference_; }
+  const NormativeReference& reference() const { return reference_->normative(); }
 
   /// The scores of the strides seen so far. The reference class is `referenceClass` when not
   /// empty (UnknownReferenceClassError, listing the classes, when the data has no such class),
@@ -115,42 +144,44 @@ public:
                        std::string_view referenceClass = {}) const;
 
 private:
-  /// One frame of a stride: its time and the leg's angles, degrees.
-  struct StrideSample {
+  /// One frame of the strides in progress: its time and both legs' (thigh, knee) angles,
+  /// degrees, indexed by Side. Both legs in one record: one append per frame.
+  struct FrameSample {
     double time;
-    double thighDeg;
-    double kneeDeg;
+    std::array<std::array<double, 2>, 2> anglesDeg;
   };
   struct LegRecord {
-    bool recording = false;            ///< inside a stride that the detector has open
-    std::vector<StrideSample> samples; ///< the current stride, from its foot strike
+    bool recording = false; ///< inside a stride that the detector has open
+    std::size_t start = 0;  ///< the stride's foot strike in frames_
     CycleCurve thighSumDeg{};
     CycleCurve kneeSumDeg{};
     std::vector<std::array<double, 2>> gvsSumsByClass; ///< Σ over strides of (thigh, knee) GVS
   };
-  /// A leg's sample of a frame: its angles in degrees.
-  static StrideSample sampleOf(const FrameData& frame, int side) {
-    const LegFrame& leg = frame.legs[side];
-    return {frame.time, leg.hipAngle * 180.0 / std::numbers::pi,
-            leg.kneeFlexion * 180.0 / std::numbers::pi};
+  /// The frame's angles in degrees.
+  static FrameSample sampleOf(const FrameData& frame) {
+    FrameSample sample{frame.time, {}};
+    for (int s = 0; s < 2; ++s) {
+      const LegFrame& leg = frame.legs[s];
+      sample.anglesDeg[s] = {leg.hipAngle * 180.0 / std::numbers::pi,
+                             leg.kneeFlexion * 180.0 / std::numbers::pi};
+    }
+    return sample;
   }
   /// The frame belongs to every stride in progress (a stride ends with its closing strike).
   void recordFrame(const FrameData& frame) {
-    for (int s = 0; s < 2; ++s) {
-      if (legs_[s].recording) {
-        legs_[s].samples.push_back(sampleOf(frame, s));
-      }
+    if (legs_[0].recording || legs_[1].recording) {
+      frames_.push_back(sampleOf(frame));
     }
   }
   /// add() for a frame with gait events or outside States 1–6.
   void addEventFrame(const FrameData& frame, std::span<const GaitEvent> events);
   void finishStride(Side side);
 
-  std::shared_ptr<const NormativeReference> reference_;
-  /// Per class, (thigh mean, knee mean) at 0, 2, …, 100 %, degrees: what finishStride reads.
-  std::vector<std::array<std::array<double, 2>, kScoreCycleSamples>> scoreReferenceByClass_;
+  std::shared_ptr<const RealismReference> reference_;
   GaitEventDetector detector_;
   std::array<LegRecord, 2> legs_;
+  /// The frames since the earliest foot strike of a stride in progress, and some before it.
+  std::vector<FrameSample> frames_;
 };
 
 /// The whole analysis of stored frames at once (see RealismAccumulator::report).
