@@ -21,7 +21,11 @@ namespace {
 using Json = nlohmann::ordered_json;
 
 std::string inQuotes(std::string_view text) {
-  return "\"" + std::string(text) + "\"";
+  // Appended, not `"\"" + std::string(text)`: GCC 12 warns falsely on that (-Wrestrict, PR 105329).
+  std::string quoted;
+  quoted.reserve(text.size() + 2);
+  quoted.append(1, '"').append(text).append(1, '"');
+  return quoted;
 }
 
 std::string joinPath(std::string_view group, std::string_view key) {
