@@ -3,10 +3,6 @@
 // GAITSCOPE_PARAVIEW_PYTHONPATH names a folder holding paraview/simple.py or pvpython is on
 // PATH, and is skipped with the reason otherwise. Without ParaView, the script must still
 // be valid Python (checked with the system python3).
-#include <unistd.h>
-
-#include <cstdlib>
-
 #include <gtest/gtest.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
@@ -14,31 +10,16 @@
 
 #include "atlas_test_support.h"
 #include "gaitscope_atlas/atlas.h"
+#include "paraview_support.h"
 
 namespace fs = std::filesystem;
 using namespace gaitscope;
 using namespace gaitscope::atlastest;
+using gaitscope::testing::onPath;
+using gaitscope::testing::paraviewDisplay;
+using gaitscope::testing::paraviewPython;
 
 namespace {
-
-bool onPath(const std::string& program) {
-  return runShell("command -v " + program).exitCode == 0;
-}
-
-std::string paraviewPython(std::string& why) {
-  if (const char* path = std::getenv("GAITSCOPE_PARAVIEW_PYTHONPATH"); path && *path) {
-    if (!fs::is_regular_file(fs::path(path) / "paraview" / "simple.py")) {
-      why = std::string("GAITSCOPE_PARAVIEW_PYTHONPATH=") + path + " has no paraview/simple.py";
-      return {};
-    }
-    return "env PYTHONPATH=" + shellQuote(path) + " /usr/bin/python3";
-  }
-  if (onPath("pvpython"))
-    return "pvpython";
-  why = "no ParaView Python: set GAITSCOPE_PARAVIEW_PYTHONPATH to the dist-packages folder "
-        "of python3-paraview, or put pvpython on PATH (see docs/export.md)";
-  return {};
-}
 
 class AtlasParaView : public ::testing::Test {
 protected:
@@ -76,12 +57,8 @@ TEST_F(AtlasParaView, TheScriptRunsHeadlessAndSavesAScreenshot) {
   if (python.empty())
     GTEST_SKIP() << why;
   std::string display;
-  if (std::getenv("DISPLAY") == nullptr) {
-    if (!onPath("xvfb-run"))
-      GTEST_SKIP() << "ParaView needs an X display: no DISPLAY and no xvfb-run";
-    display = "xvfb-run -a -n " + std::to_string(100 + ::getpid() % 800) +
-              " -s '-screen 0 1280x1024x24 -noreset' ";
-  }
+  if (!paraviewDisplay(display, why))
+    GTEST_SKIP() << why;
   const fs::path screenshot = parent_ / "atlas.png";
   const CommandResult result = runShell("cd / && " + display + python + " " +
                                         shellQuote((folder_ / "open_in_paraview.py").string()) +

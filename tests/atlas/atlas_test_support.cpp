@@ -1,11 +1,7 @@
 #include "atlas_test_support.h"
 
-#include <sys/wait.h>
-
 #include <algorithm>
 #include <cstdlib>
-#include <fstream>
-#include <iterator>
 
 #include <gtest/gtest.h>
 #include <vtkImageData.h>
@@ -25,31 +21,6 @@ fs::path makeScratchFolder(const std::string& label) {
   return pattern;
 }
 
-std::vector<std::string> listFolder(const fs::path& folder) {
-  std::vector<std::string> names;
-  std::error_code error;
-  for (const auto& entry : fs::directory_iterator(folder, error))
-    names.push_back(entry.path().filename().string());
-  std::sort(names.begin(), names.end());
-  return names;
-}
-
-std::string readText(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-std::string shellQuote(const std::string& text) {
-  std::string quoted = "'";
-  for (char c : text)
-    quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return quoted + "'";
-}
-
-std::string gaitscopeCommand() {
-  return shellQuote(GAITSCOPE_EXE);
-}
-
 std::string mpirunCommand(int processes) {
   return "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 "
          "OMPI_MCA_rmaps_base_oversubscribe=1 "
@@ -59,14 +30,7 @@ std::string mpirunCommand(int processes) {
 
 CommandResult runShell(const std::string& command) {
   const fs::path scratch = makeScratchFolder("run");
-  const fs::path outPath = scratch / "stdout", errPath = scratch / "stderr";
-  const std::string full = "(" + command + ") >" + shellQuote(outPath.string()) + " 2>" +
-                           shellQuote(errPath.string()) + " </dev/null";
-  const int status = std::system(full.c_str());
-  CommandResult result;
-  result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  result.out = readText(outPath);
-  result.err = readText(errPath);
+  CommandResult result = gaitscope::testing::runCaptured(command, scratch);
   std::error_code ignored;
   fs::remove_all(scratch, ignored);
   return result;

@@ -9,6 +9,7 @@
 #include <vtkSmartPointer.h>
 
 #include "gaitscope/atlas.h"
+#include "shell_support.h"
 
 class vtkImageData;
 
@@ -16,19 +17,13 @@ namespace gaitscope::atlastest {
 
 /// A fresh empty folder under the build tree; remove it in TearDown.
 std::filesystem::path makeScratchFolder(const std::string& label);
-/// Names of the entries of a folder, sorted (hidden ones included).
-std::vector<std::string> listFolder(const std::filesystem::path& folder);
-std::string readText(const std::filesystem::path& path);
-
-struct CommandResult {
-  int exitCode = -1;
-  std::string out, err;
-};
+using gaitscope::testing::CommandResult;
+using gaitscope::testing::gaitscopeCommand;
+using gaitscope::testing::listFolder;
+using gaitscope::testing::readText;
+using gaitscope::testing::shellQuote;
 /// Runs `command` through /bin/sh, stdout/stderr captured, stdin from /dev/null.
 CommandResult runShell(const std::string& command);
-std::string shellQuote(const std::string& text);
-/// The gaitscope executable under test, quoted.
-std::string gaitscopeCommand();
 /// `mpirun -np K --oversubscribe` with what OpenMPI needs to run as root in a container.
 std::string mpirunCommand(int processes);
 

@@ -336,8 +336,9 @@ TEST_F(CliTest, CheckTableHasARowPerLabelledMetric) {
     });
     ASSERT_NE(line, lines.end()) << label << "\n" << result.out;
     if (metric.group == MetricGroup::Walk && !metric.unit.empty()) {
-      EXPECT_EQ(line->substr(line->size() - metric.unit.size() - 1), " " + std::string(metric.unit))
-          << *line;
+      const std::string unit =
+          std::string(" ").append(metric.unit); // not " " + …: GCC 12 -Wrestrict
+      EXPECT_EQ(line->substr(line->size() - unit.size()), unit) << *line;
     }
     if (metric.limit) {
       EXPECT_NE(line->find("PASS"), std::string::npos) << *line;

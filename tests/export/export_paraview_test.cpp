@@ -2,8 +2,6 @@
 // optional tool: the test runs when GAITSCOPE_PARAVIEW_PYTHONPATH names a folder holding
 // paraview/simple.py (e.g. an unpacked python3-paraview .deb, see docs/export.md) or when
 // pvpython is on PATH, and is skipped with the reason otherwise.
-#include <unistd.h>
-
 #include <algorithm>
 #include <cstdlib>
 #include <set>
@@ -17,34 +15,13 @@
 #include <vtkUnsignedCharArray.h>
 
 #include "export_test_support.h"
+#include "paraview_support.h"
 
 namespace fs = std::filesystem;
 using namespace gaitscope::exporttest;
 
-namespace {
-
-bool onPath(const std::string& program) {
-  return runShell("command -v " + program).exitCode == 0;
-}
-
-/// The command prefix that runs a ParaView Python script, or "" with `why` set.
-std::string paraviewPython(std::string& why) {
-  if (const char* path = std::getenv("GAITSCOPE_PARAVIEW_PYTHONPATH"); path && *path) {
-    if (!fs::is_regular_file(fs::path(path) / "paraview" / "simple.py")) {
-      why = std::string("GAITSCOPE_PARAVIEW_PYTHONPATH=") + path + " has no paraview/simple.py";
-      return {};
-    }
-    return "env PYTHONPATH=" + shellQuote(path) + " /usr/bin/python3";
-  }
-  if (onPath("pvpython")) {
-    return "pvpython";
-  }
-  why = "no ParaView Python: set GAITSCOPE_PARAVIEW_PYTHONPATH to the dist-packages folder "
-        "of python3-paraview, or put pvpython on PATH (see docs/export.md)";
-  return {};
-}
-
-} // namespace
+using gaitscope::testing::paraviewDisplay;
+using gaitscope::testing::paraviewPython;
 
 TEST(ExportParaView, OpenInParaViewScriptRunsHeadlessAndSavesTheLayout) {
   std::string why;
@@ -53,13 +30,8 @@ TEST(ExportParaView, OpenInParaViewScriptRunsHeadlessAndSavesTheLayout) {
     GTEST_SKIP() << why;
   }
   std::string display;
-  if (std::getenv("DISPLAY") == nullptr) {
-    if (!onPath("xvfb-run")) {
-      GTEST_SKIP() << "ParaView needs an X display: no DISPLAY and no xvfb-run";
-    }
-    // A start number of our own: concurrent `xvfb-run -a` calls all starting at :99 race.
-    display = "xvfb-run -a -n " + std::to_string(100 + ::getpid() % 800) +
-              " -s '-screen 0 1280x1024x24 -noreset' ";
+  if (!paraviewDisplay(display, why)) {
+    GTEST_SKIP() << why;
   }
   const ExportedWalk& walk = exportedWalk();
   const fs::path screenshot = walk.folder.parent_path() / "paraview.png";

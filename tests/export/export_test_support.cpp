@@ -119,20 +119,6 @@ double fieldValue(vtkDataObject* data, const char* name) {
   return array->GetComponent(0, 0);
 }
 
-std::string readText(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-std::vector<std::string> splitLines(const std::string& text) {
-  std::vector<std::string> lines;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) {
-    lines.push_back(line);
-  }
-  return lines;
-}
-
 std::vector<std::string> split(const std::string& line, char separator) {
   std::vector<std::string> parts;
   std::string::size_type start = 0;
@@ -217,51 +203,15 @@ std::vector<PvdEntry> parsePvd(const fs::path& path) {
   return entries;
 }
 
-std::string shellQuote(const std::string& text) {
-  std::string quoted = "'";
-  for (char c : text) {
-    quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  }
-  quoted += "'";
-  return quoted;
-}
-
-std::string gaitscopeCommand() {
-  return shellQuote(GAITSCOPE_EXE);
-}
-
 CommandResult runShell(const std::string& command) {
   const fs::path scratch = fs::path(GAITSCOPE_BINARY_DIR) / "test-output" / "export";
   fs::create_directories(scratch);
   std::string pattern = (scratch / "run-XXXXXX").string();
   EXPECT_NE(::mkdtemp(pattern.data()), nullptr);
-  const fs::path outPath = fs::path(pattern) / "stdout";
-  const fs::path errPath = fs::path(pattern) / "stderr";
-  std::string full = "(";
-  full.append(command)
-      .append(") >")
-      .append(shellQuote(outPath.string()))
-      .append(" 2>")
-      .append(shellQuote(errPath.string()))
-      .append(" </dev/null");
-  const int status = std::system(full.c_str());
-  CommandResult result;
-  result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  result.out = readText(outPath);
-  result.err = readText(errPath);
+  CommandResult result = gaitscope::testing::runCaptured(command, pattern);
   std::error_code ignored;
   fs::remove_all(pattern, ignored);
   return result;
-}
-
-std::vector<std::string> listFolder(const fs::path& folder) {
-  std::vector<std::string> names;
-  std::error_code error;
-  for (const auto& entry : fs::directory_iterator(folder, error)) {
-    names.push_back(entry.path().filename().string());
-  }
-  std::sort(names.begin(), names.end());
-  return names;
 }
 
 } // namespace gaitscope::exporttest

@@ -11,6 +11,7 @@
 
 #include "gaitscope/frame.h"
 #include "gaitscope/parameters.h"
+#include "shell_support.h"
 
 class vtkDataObject;
 class vtkImageData;
@@ -38,8 +39,8 @@ vtkSmartPointer<vtkImageData> readImageData(const std::filesystem::path& path);
 /// Field data value (tuple 0, component 0) of a named array; fails the test if missing.
 double fieldValue(vtkDataObject* data, const char* name);
 
-std::string readText(const std::filesystem::path& path);
-std::vector<std::string> splitLines(const std::string& text);
+using gaitscope::testing::readText;
+using gaitscope::testing::splitLines;
 std::vector<std::string> split(const std::string& line, char separator);
 /// strtod of the whole string; fails the test on trailing characters.
 double parseNumber(const std::string& text);
@@ -60,20 +61,12 @@ struct PvdEntry {
 };
 std::vector<PvdEntry> parsePvd(const std::filesystem::path& path);
 
-struct CommandResult {
-  int exitCode = -1;
-  std::string out;
-  std::string err;
-};
+using gaitscope::testing::CommandResult;
+using gaitscope::testing::gaitscopeCommand;
+using gaitscope::testing::listFolder;
+using gaitscope::testing::shellQuote;
 /// Runs `command` through /bin/sh with stdout/stderr captured and stdin from /dev/null.
 CommandResult runShell(const std::string& command);
-/// Single-quotes a word for /bin/sh.
-std::string shellQuote(const std::string& text);
-/// The gaitscope executable under test, quoted.
-std::string gaitscopeCommand();
-
-/// Names of the entries of a folder, sorted (hidden ones included).
-std::vector<std::string> listFolder(const std::filesystem::path& folder);
 
 inline constexpr double kDegreesPerRadian = 57.295779513082320876798154814105;
 
