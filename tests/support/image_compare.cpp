@@ -106,4 +106,13 @@ std::string keepFailure(vtkImageData* image, vtkImageData* difference, const std
          << keepFailure(image, difference->GetOutput(), name);
 }
 
+::testing::AssertionResult displayAvailableForTests() {
+  std::string why;
+  if (views::displayAvailable(&why))
+    return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure()
+         << "needs an X display (" << why
+         << "); run under xvfb-run -a -s \"-screen 0 1280x1024x24 -noreset\"";
+}
+
 } // namespace gaitscope::testing

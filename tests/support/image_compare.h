@@ -24,6 +24,10 @@ namespace gaitscope::testing {
 inline constexpr int kChannelTolerance = 16;
 inline constexpr double kMaxThresholdedError = 10.0;
 
+/// Passes when an X display is available (rendering tests need one: VTK 9.1 here renders
+/// offscreen only through X); else fails saying how to run the test.
+::testing::AssertionResult displayAvailableForTests();
+
 /// Passes when `image` matches tests/baselines/<name>.png (see the file comment).
 ::testing::AssertionResult matchesBaseline(vtkImageData* image, const std::string& name);
 

@@ -16,6 +16,7 @@
 #include "gaitscope_views/atlas_view.h"
 #include "gaitscope_views/dashboard.h"
 #include "gaitscope_views/offscreen.h"
+#include "viewer_test_support.h"
 
 namespace gaitscope::testing {
 namespace {
@@ -118,15 +119,9 @@ protected:
     window_->render();
   }
   void mouse(unsigned long event, std::array<int, 2> at) {
-    vtkRenderWindowInteractor* iren = window_->interactor();
-    iren->SetEventInformation(at[0], at[1], 0, 0);
-    iren->InvokeEvent(event, nullptr);
+    sendMouse(window_->interactor(), event, at);
   }
-  void click(std::array<int, 2> at) {
-    mouse(vtkCommand::MouseMoveEvent, at);
-    mouse(vtkCommand::LeftButtonPressEvent, at);
-    mouse(vtkCommand::LeftButtonReleaseEvent, at);
-  }
+  void click(std::array<int, 2> at) { clickAt(window_->interactor(), at); }
   std::unique_ptr<ViewerState> state_;
   std::unique_ptr<ViewerWindow> window_;
 };

@@ -9,6 +9,7 @@
 
 #include "gaitscope/walk.h"
 #include "gaitscope_viewer/viewer_state.h"
+#include "viewer_test_support.h"
 
 namespace gaitscope::testing {
 namespace {
@@ -21,16 +22,6 @@ GaitModel modelWithCycles(int cycles) {
   GaitParameters parameters;
   parameters.cycles = cycles;
   return GaitModel(parameters);
-}
-
-bool sameFrame(const FrameData& a, const FrameData& b) {
-  if (a.frame != b.frame || a.state != b.state || a.heading != b.heading)
-    return false;
-  for (std::size_t j = 0; j < kJointCount; ++j)
-    if (a.joints[j] != b.joints[j])
-      return false;
-  return a.legs[0].kneeFlexion == b.legs[0].kneeFlexion &&
-         a.legs[1].kneeFlexion == b.legs[1].kneeFlexion;
 }
 
 int windowCapacity(const GaitModel& model) {

@@ -20,6 +20,7 @@
 #include "gaitscope_views/normative_chart.h"
 #include "gaitscope_views/offscreen.h"
 #include "gaitscope_views/skeleton_view.h"
+#include "viewer_test_support.h"
 
 namespace gaitscope::testing {
 namespace {
@@ -77,12 +78,7 @@ protected:
     window_ = std::make_unique<ViewerWindow>(*state_, options);
     window_->render();
   }
-  void key(const char* symbol) {
-    vtkRenderWindowInteractor* iren = window_->interactor();
-    iren->SetKeyEventInformation(0, 0, 0, 0, symbol);
-    iren->InvokeEvent(vtkCommand::KeyPressEvent, nullptr);
-    iren->InvokeEvent(vtkCommand::KeyReleaseEvent, nullptr);
-  }
+  void key(const char* symbol) { pressKey(window_->interactor(), symbol); }
   vtkSmartPointer<vtkImageData> viewsImage() {
     state_->setMessage("");
     return window_->capture();

@@ -12,6 +12,7 @@
 #include "gaitscope/kinematics.h"
 #include "gaitscope/walk.h"
 #include "gaitscope_viewer/viewer_state.h"
+#include "viewer_test_support.h"
 
 namespace gaitscope::testing {
 namespace {
@@ -31,16 +32,6 @@ std::string fixed(const char* pattern, double value) {
   char text[64];
   std::snprintf(text, sizeof text, pattern, value);
   return text;
-}
-
-bool sameFrame(const FrameData& a, const FrameData& b) {
-  if (a.frame != b.frame || a.state != b.state || a.heading != b.heading)
-    return false;
-  for (std::size_t j = 0; j < kJointCount; ++j)
-    if (a.joints[j] != b.joints[j])
-      return false;
-  return a.legs[0].kneeFlexion == b.legs[0].kneeFlexion &&
-         a.legs[1].kneeFlexion == b.legs[1].kneeFlexion;
 }
 
 /// Band entries by a direct scan, for comparison with the state's jumps.

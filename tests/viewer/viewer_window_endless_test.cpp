@@ -18,6 +18,7 @@
 #include "gaitscope_views/skeleton_view.h"
 #include "gaitscope_views/velocity_ellipse.h"
 #include "gaitscope_views/workspace_view.h"
+#include "viewer_test_support.h"
 
 namespace gaitscope::testing {
 namespace {
@@ -39,14 +40,7 @@ protected:
     window_ = std::make_unique<ViewerWindow>(*state_, options);
     window_->render();
   }
-  void click(std::array<int, 2> at) {
-    vtkRenderWindowInteractor* iren = window_->interactor();
-    for (unsigned long event : {vtkCommand::MouseMoveEvent, vtkCommand::LeftButtonPressEvent,
-                                vtkCommand::LeftButtonReleaseEvent}) {
-      iren->SetEventInformation(at[0], at[1], 0, 0);
-      iren->InvokeEvent(event, nullptr);
-    }
-  }
+  void click(std::array<int, 2> at) { clickAt(window_->interactor(), at); }
   /// The skeleton's ellipses have the current frame's σ (lengths at the drawing scale).
   void expectEllipsesOfTheCurrentFrame() {
     const FrameData& frame = state_->currentFrame();

@@ -27,6 +27,7 @@
 #include "gaitscope_views/skeleton_view.h"
 #include "gaitscope_views/workspace_view.h"
 #include "image_compare.h"
+#include "viewer_test_support.h"
 
 namespace gaitscope::testing {
 namespace {
@@ -79,22 +80,11 @@ protected:
     window_->render();
   }
 
-  void key(const char* symbol) {
-    vtkRenderWindowInteractor* iren = window_->interactor();
-    iren->SetKeyEventInformation(0, 0, 0, 0, symbol);
-    iren->InvokeEvent(vtkCommand::KeyPressEvent, nullptr);
-    iren->InvokeEvent(vtkCommand::KeyReleaseEvent, nullptr);
-  }
+  void key(const char* symbol) { pressKey(window_->interactor(), symbol); }
   void mouse(unsigned long event, std::array<int, 2> at) {
-    vtkRenderWindowInteractor* iren = window_->interactor();
-    iren->SetEventInformation(at[0], at[1], 0, 0);
-    iren->InvokeEvent(event, nullptr);
+    sendMouse(window_->interactor(), event, at);
   }
-  void click(std::array<int, 2> at) {
-    mouse(vtkCommand::MouseMoveEvent, at);
-    mouse(vtkCommand::LeftButtonPressEvent, at);
-    mouse(vtkCommand::LeftButtonReleaseEvent, at);
-  }
+  void click(std::array<int, 2> at) { clickAt(window_->interactor(), at); }
   /// The views only: the message banner is cleared so images compare what the views draw.
   vtkSmartPointer<vtkImageData> viewsImage() {
     state_->setMessage("");

@@ -10,7 +10,7 @@ vtk_module_autoinit(TARGETS views_pipeline_test views_image_test views_render_cl
 gaitscope_gtest(views_output_test SOURCES views_output_test.cpp LIBS gaitscope_views)
 vtk_module_autoinit(TARGETS views_output_test MODULES ${VTK_LIBRARIES})
 # White-box: the glyph-atlas text is private to the views library.
-gaitscope_gtest(views_text_test SOURCES views_text_test.cpp LIBS gaitscope_views)
+gaitscope_gtest(views_text_test SOURCES views_text_test.cpp LIBS gaitscope_views gaitscope_test_images)
 target_include_directories(views_text_test PRIVATE ${PROJECT_SOURCE_DIR}/vtk_views/views/src)
 vtk_module_autoinit(TARGETS views_text_test MODULES ${VTK_LIBRARIES})
 # The chart's normative mode: pipeline facts and its image (needs Xvfb).
@@ -21,5 +21,5 @@ add_dependencies(views_normative_cli_test gaitscope)
 vtk_module_autoinit(TARGETS views_normative_cli_test MODULES ${VTK_LIBRARIES})
 gaitscope_gtest(views_layout_test SOURCES views_layout_test.cpp LIBS gaitscope_views)
 vtk_module_autoinit(TARGETS views_layout_test MODULES ${VTK_LIBRARIES})
-gaitscope_gtest(views_ellipse_test SOURCES views_ellipse_test.cpp LIBS gaitscope_views)
+gaitscope_gtest(views_ellipse_test SOURCES views_ellipse_test.cpp LIBS gaitscope_views gaitscope_test_images)
 vtk_module_autoinit(TARGETS views_ellipse_test MODULES ${VTK_LIBRARIES})

@@ -20,6 +20,7 @@
 #include "gaitscope_views/skeleton_view.h"
 #include "gaitscope_views/velocity_ellipse.h"
 #include "gaitscope_views/workspace_view.h"
+#include "image_compare.h"
 #include "views_test_support.h"
 
 namespace gaitscope::testing {
@@ -162,17 +163,8 @@ TEST(VelocityEllipse, ANewWalkReplacesTheEllipsesAtOnce) {
   expectWorkspaceEllipses(workspace, model, other[80]);
 }
 
-bool needDisplay() {
-  std::string why;
-  if (views::displayAvailable(&why))
-    return true;
-  ADD_FAILURE() << "needs an X display (" << why << "); run under xvfb-run";
-  return false;
-}
-
 TEST(VelocityEllipse, ScaleBarIsOneMetrePerSecondAtTheEllipsesScale) {
-  if (!needDisplay())
-    return;
+  ASSERT_TRUE(gaitscope::testing::displayAvailableForTests());
   const auto& walk = defaultWalk();
   views::OffscreenScene scene(views::ViewKind::Skeleton, walk.frames, walk.model, 400, 300);
   scene.capture();
@@ -203,8 +195,7 @@ double distance(const std::array<double, 3>& a, const std::array<double, 3>& b) 
 }
 
 TEST(WorkspaceBand, EdgesAreSeenOverTheRingsAtEveryThreshold) {
-  if (!needDisplay())
-    return;
+  ASSERT_TRUE(gaitscope::testing::displayAvailableForTests());
   const auto& walk = defaultWalk();
   const std::array<double, 3> orange{1.0, 0.55, 0.0}, red{0.75, 0.0, 0.0};
   for (double threshold : {0.01, 0.1, 0.3, 0.5}) {

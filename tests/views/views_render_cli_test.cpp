@@ -89,10 +89,7 @@ TEST_F(RenderCli, FramesWritesANumberedSequence) {
   const CommandResult result = run({"render", "--view", "skeleton", "--size", "160x120", "--frames",
                                     "0:20:10", "--out", "seq/"});
   ASSERT_EQ(result.exitCode, 0) << result.err;
-  std::vector<std::string> names;
-  for (const auto& entry : fs::directory_iterator(file("seq")))
-    names.push_back(entry.path().filename().string());
-  std::sort(names.begin(), names.end());
+  const std::vector<std::string> names = listFolder(file("seq"));
   // The default walk has 325 frames (0..324): three-digit numbers.
   EXPECT_EQ(names, (std::vector<std::string>{"frame_000.png", "frame_010.png", "frame_020.png"}));
   for (const auto& name : names)
@@ -176,10 +173,7 @@ TEST_F(RenderCli, FramesRefusesAPngNameAFileAndANonEmptyFolderUnlessForced) {
 
   result = with({"seq/", "--force"}); // replaced whole: no old file mixed with new frames
   ASSERT_EQ(result.exitCode, 0) << result.err;
-  std::vector<std::string> names;
-  for (const auto& entry : fs::directory_iterator(file("seq")))
-    names.push_back(entry.path().filename().string());
-  std::sort(names.begin(), names.end());
+  const std::vector<std::string> names = listFolder(file("seq"));
   EXPECT_EQ(names, (std::vector<std::string>{"frame_000.png", "frame_010.png", "frame_020.png"}));
   EXPECT_EQ(listFiles(), (std::vector<std::string>{"picture.png", "seq"})); // no temporaries
 

@@ -23,6 +23,7 @@
 #include "fixed_pitch_text.h"
 #include "gaitscope_views/offscreen.h"
 #include "gaitscope_views/text_layout.h"
+#include "image_compare.h"
 
 namespace gaitscope::testing {
 namespace {
@@ -85,17 +86,8 @@ double differingPixels(vtkImageData* a, vtkImageData* b) {
   return difference->GetThresholdedError();
 }
 
-bool needDisplay() {
-  std::string why;
-  if (views::displayAvailable(&why))
-    return true;
-  ADD_FAILURE() << "needs an X display (" << why << "); run under xvfb-run";
-  return false;
-}
-
 TEST(FixedPitchText, DrawsTheSamePixelsAsVtkTextActor) {
-  if (!needDisplay())
-    return;
+  ASSERT_TRUE(gaitscope::testing::displayAvailableForTests());
   struct Case {
     std::string text;
     int size;
@@ -140,8 +132,7 @@ TEST(FixedPitchText, DrawsTheSamePixelsAsVtkTextActor) {
 }
 
 TEST(FixedPitchText, OneQuadPerVisibleCharacterAndUnknownOnesAsQuestionMarks) {
-  if (!needDisplay())
-    return;
+  ASSERT_TRUE(gaitscope::testing::displayAvailableForTests());
   FixedPitchText text(13, 0.1, 0.5);
   text.setText("a b\n  c");
   auto* quads = vtkPolyDataMapper2D::SafeDownCast(text.actor()->GetMapper())->GetInput();
