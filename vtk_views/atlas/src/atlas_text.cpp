@@ -10,6 +10,7 @@
 #include "gaitscope/atlas_cell.h"
 #include "gaitscope/atlas_table.h"
 #include "gaitscope_views/output_target.h"
+#include "gaitscope_views/paraview_script.h"
 
 namespace fs = std::filesystem;
 
@@ -53,29 +54,9 @@ std::string pythonString(std::string_view text) {
   return quoted + "\"";
 }
 
-// ParaView 5.11 Python (paraview.simple); the atlas's keys, units and metrics are filled in
-// above it by writeAtlasParaViewScript.
-constexpr const char* kScriptBody = R"PY(
-import os
-import sys
-
-import paraview
-from paraview.simple import *  # noqa: F401,F403 (ParaView's scripting API)
-
-HERE = os.path.dirname(os.path.abspath(__file__))
-
-
-def option(name):
-    """Value following `name` on the command line, or None."""
-    argv = getattr(sys, "argv", None) or []
-    if name in argv:
-        position = argv.index(name)
-        if position + 1 < len(argv):
-            return argv[position + 1]
-    return None
-
-
-def title(name, unit):
+// ParaView 5.11 Python (paraview.simple), after the shared prelude (views::paraviewScriptPrelude);
+// the atlas's keys, units and metrics are filled in above both by writeAtlasParaViewScript.
+constexpr const char* kScriptBody = R"PY(def title(name, unit):
     return "%s (%s)" % (name, unit) if unit else name
 
 
@@ -199,6 +180,8 @@ void writeAtlasParaViewScript(const fs::path& path, const AtlasGrid& grid) {
   for (const AtlasColumn& column : atlasValueColumns())
     text += "    " + pythonString(column.name) + ": " + pythonString(column.unit) + ",\n";
   text += "}\n";
+  text += "\n";
+  text += paraviewScriptPrelude();
   text += kScriptBody;
   writeText(path, text);
 }

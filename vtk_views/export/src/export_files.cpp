@@ -4,13 +4,15 @@
 #include "export_files.h"
 #include "export_text.h"
 #include "gaitscope/csv.h"
+#include "gaitscope_views/paraview_script.h"
 
 namespace gaitscope::views::exporting {
 
 namespace {
 
 // ParaView 5.11 Python (paraview.simple). Tested headless by tests/export/export_paraview_test.cpp.
-constexpr const char* kParaViewScript = R"PY("""Open this gaitscope export in ParaView 5.11.
+constexpr const char* kParaViewScriptDocstring =
+    R"PY("""Open this gaitscope export in ParaView 5.11.
 
   paraview --script=open_in_paraview.py        (GUI: sets up the layout)
   pvpython open_in_paraview.py --screenshot walk.png [--time SECONDS]
@@ -21,27 +23,11 @@ marks parts without a leg Jacobian. Top right: the det J field over (theta, zeta
 with both legs' paths (trajectory.vtp; red = right, black = left). Bottom right: theta and
 zeta of both legs over time (angles.csv). Files are found next to this script.
 """
-import os
-import sys
+)PY";
 
-import paraview
-from paraview.simple import *  # noqa: F401,F403 (ParaView's scripting API)
-
-HERE = os.path.dirname(os.path.abspath(__file__))
-
-
-def here(name):
+// The layout, after the shared prelude (views::paraviewScriptPrelude).
+constexpr const char* kParaViewScriptBody = R"PY(def here(name):
     return os.path.join(HERE, name)
-
-
-def option(name):
-    """Value following `name` on the command line, or None."""
-    argv = getattr(sys, "argv", None) or []
-    if name in argv:
-        position = argv.index(name)
-        if position + 1 < len(argv):
-            return argv[position + 1]
-    return None
 
 
 paraview.simple._DisableFirstRenderCameraReset()
@@ -150,7 +136,9 @@ elif not paraview.fromGUI:
 
 void writeParaViewScript(const std::filesystem::path& path) {
   CheckedFile file(path);
-  file.write(kParaViewScript);
+  file.write(kParaViewScriptDocstring);
+  file.write(paraviewScriptPrelude());
+  file.write(kParaViewScriptBody);
   file.close();
 }
 
