@@ -7,7 +7,6 @@
 // prints (a rank's own failure is printed by that rank).
 #include <unistd.h>
 
-#include <charconv>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -16,6 +15,7 @@
 #include <vector>
 
 #include "commands.h"
+#include "flag_values.h"
 #include "gaitscope/atlas.h"
 #include "gaitscope_atlas/atlas.h"
 #include "gaitscope_atlas/process_group.h"
@@ -42,13 +42,11 @@ struct AtlasCommandOptions {
 int parseThreads(const std::optional<std::string>& text) {
   if (!text)
     return 0;
-  int value = 0;
-  const auto [end, error] = std::from_chars(text->data(), text->data() + text->size(), value);
-  if (text->empty() || error != std::errc() || end != text->data() + text->size() || value < 1 ||
-      value > kMaxThreads)
+  const auto value = parseNumber<int>(*text);
+  if (!value || *value < 1 || *value > kMaxThreads)
     throw UsageError("--threads '" + *text + "': expected an integer from 1 to " +
                      std::to_string(kMaxThreads) + " (threads per process; default: every core)");
-  return value;
+  return *value;
 }
 
 std::string shapeOf(const AtlasGrid& grid) {

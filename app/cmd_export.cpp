@@ -6,7 +6,6 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <charconv>
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -15,6 +14,7 @@
 #include <string>
 
 #include "commands.h"
+#include "flag_values.h"
 #include "gaitscope/walk.h"
 #include "gaitscope_export/export.h"
 #include "progress_bar.h"
@@ -35,13 +35,11 @@ struct ExportCommandOptions {
 
 /// --every N: a whole number of frames, at least 1.
 int parseEvery(const std::string& text) {
-  int every = 0;
-  const char* end = text.data() + text.size();
-  const auto [stop, error] = std::from_chars(text.data(), end, every);
-  if (text.empty() || error != std::errc() || stop != end || every < 1)
+  const auto every = parseNumber<int>(text);
+  if (!every || *every < 1)
     throw UsageError("--every '" + text +
                      "': expected a whole number of frames >= 1 (1 writes every frame)");
-  return every;
+  return *every;
 }
 
 void runExport(const ExportCommandOptions& options) {

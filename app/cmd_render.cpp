@@ -130,7 +130,7 @@ void runAnimation(const RenderOptions& options) {
   if (view == ViewKind::Atlas)
     throw UsageError("--animation: the atlas view is a still image; use --out FILE.png");
   const views::DisplayMode mode = parseMode(options.mode);
-  const Size size = parseSize(options.size);
+  const Size size = parseImageSize(options.size);
   checkNormativeFlags(options, view);
   const std::optional<FrameRange> range =
       options.frames ? std::optional(parseFrameRange(*options.frames)) : std::nullopt;
@@ -179,7 +179,7 @@ void runAtlasRender(const RenderOptions& options) {
   if (options.out.empty())
     throw UsageError("--out FILE.png is required");
   checkPngTarget(options.out);
-  const Size size = parseSize(options.size);
+  const Size size = parseImageSize(options.size);
   const AtlasInput atlas = readAtlasInput(*options.atlas, options.metric, options.slice);
   const GaitParameters marked = markedParameters(options.config, *atlas.table);
   const int slice = atlas.slice.value_or(views::AtlasView::sliceOf(*atlas.table, marked));
@@ -208,7 +208,7 @@ void runRender(const RenderOptions& options) {
   // 1. Flags that do not need the walk.
   const views::ViewKind view = parseView(options.view);
   const views::DisplayMode mode = parseMode(options.mode);
-  const Size size = parseSize(options.size);
+  const Size size = parseImageSize(options.size);
   checkNormativeFlags(options, view);
   std::optional<FrameRange> range;
   if (options.frames) {

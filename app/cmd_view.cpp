@@ -1,9 +1,8 @@
 // `gaitscope view [CONFIG] [--set key=value]... [--size WxH] [--cycles N] [--atlas DIR
 // [--metric NAME] [--slice KEY=VALUE]]`: the interactive singularity inspector
 // (docs/viewer.md), with an atlas panel when --atlas is given. It walks on for ever unless
-// `--cycles N` or an explicit `--set cycles=N` bounds the walk. The display is checked before any VTK window exists: VTK 9.1
-// here is X11-only and aborts the process without one.
-#include <charconv>
+// `--cycles N` or an explicit `--set cycles=N` bounds the walk. The display is checked before any
+// VTK window exists: VTK 9.1 here is X11-only and aborts the process without one.
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -11,6 +10,7 @@
 
 #include "atlas_input.h"
 #include "commands.h"
+#include "flag_values.h"
 #include "gaitscope/walk.h"
 #include "gaitscope_viewer/viewer_state.h"
 #include "gaitscope_viewer/viewer_window.h"
@@ -28,7 +28,7 @@ struct ViewOptions {
   std::optional<std::string> atlas;
   std::optional<std::string> metric;
   std::optional<std::string> slice;
-  std::optional<int> cycles; // play this many cycles and stop (default: endless)
+  std::optional<int> cycles;            // play this many cycles and stop (default: endless)
   std::optional<std::string> exitAfter; // testing: close after this many seconds of wall time
 };
 
@@ -41,35 +41,12 @@ bool setsCycles(const ConfigOptions& config) {
   return false;
 }
 
-std::optional<int> parseInt(const std::string& text) {
-  int value = 0;
-  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (error != std::errc() || end != text.data() + text.size() || text.empty())
-    return std::nullopt;
-  return value;
-}
-
-std::pair<int, int> parseWindowSize(const std::string& text) {
-  const auto x = text.find('x');
-  const auto width = x == std::string::npos ? std::nullopt : parseInt(text.substr(0, x));
-  const auto height = x == std::string::npos ? std::nullopt : parseInt(text.substr(x + 1));
-  if (!width || !height || *width < kMinSide || *width > kMaxSide || *height < kMinSide ||
-      *height > kMaxSide)
-    throw UsageError("--size '" + text + "': expected WIDTHxHEIGHT in pixels, each " +
-                     std::to_string(kMinSide) + ".." + std::to_string(kMaxSide) +
-                     " (e.g. 1280x900)");
-  return {*width, *height};
-}
-
 /// --exit-after SECONDS, 0 to 3600.
 std::optional<double> parseExitAfter(const std::optional<std::string>& text) {
   if (!text)
     return std::nullopt;
-  double seconds = 0.0;
-  const char* end = text->data() + text->size();
-  const auto [stop, error] = std::from_chars(text->data(), end, seconds);
-  if (text->empty() || error != std::errc() || stop != end ||
-      !(seconds >= 0.0 && seconds <= 3600.0))
+  const auto seconds = parseNumber<double>(*text);
+  if (!seconds || !(*seconds >= 0.0 && *seconds <= 3600.0))
     throw UsageError("--exit-after '" + *text + "': expected a number of seconds from 0 to 3600");
   return seconds;
 }
@@ -99,7 +76,8 @@ GaitModel startingModel(const ViewOptions& options, const ConfigOptions& config,
 
 void runView(const ViewOptions& options) {
   const auto [width, height] =
-      parseWindowSize(options.size.value_or(options.atlas ? "1600x900" : "1280x900"));
+      parseSize(options.size.value_or(options.atlas ? "1600x900" : "1280x900"), kMinSide, kMaxSide,
+                "1280x900");
   const std::optional<double> exitAfter = parseExitAfter(options.exitAfter);
   if (options.cycles && *options.cycles < 1)
     throw UsageError("--cycles " + std::to_string(*options.cycles) +

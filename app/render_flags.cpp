@@ -11,18 +11,8 @@ namespace gaitscope::app {
 
 namespace fs = std::filesystem;
 
-Size parseSize(const std::string& text) {
-  const auto x = text.find('x');
-  const std::string allowed = "WIDTHxHEIGHT in pixels, each " + std::to_string(kMinSide) + ".." +
-                              std::to_string(kMaxSide) + " (e.g. 1280x720)";
-  if (x == std::string::npos)
-    throw UsageError("--size " + quoted(text) + ": expected " + allowed);
-  const auto width = parseNumber<int>(text.substr(0, x));
-  const auto height = parseNumber<int>(text.substr(x + 1));
-  if (!width || !height || *width < kMinSide || *width > kMaxSide || *height < kMinSide ||
-      *height > kMaxSide)
-    throw UsageError("--size " + quoted(text) + ": expected " + allowed);
-  return {*width, *height};
+Size parseImageSize(const std::string& text) {
+  return parseSize(text, kMinSide, kMaxSide, "1280x720");
 }
 
 FrameRange parseFrameRange(const std::string& text) {

@@ -2,39 +2,23 @@
 // render's own flags, parsed and checked before the walk runs and before any VTK window
 // exists: each error names the flag, the value and what is allowed (UsageError, exit 2).
 
-#include <charconv>
 #include <filesystem>
-#include <optional>
 #include <string>
-#include <system_error>
 
+#include "flag_values.h"
 #include "gaitscope_views/view_options.h"
 
 namespace gaitscope::app {
 
 inline constexpr int kMinSide = 64, kMaxSide = 4096; ///< --size limits, pixels
 
-/// The whole text as a number of that type (no sign, space or suffix around it), else none.
-template <typename Number> std::optional<Number> parseNumber(const std::string& text) {
-  Number value{};
-  const char* end = text.data() + text.size();
-  const auto [stop, error] = std::from_chars(text.data(), end, value);
-  if (error != std::errc() || stop != end || text.empty())
-    return std::nullopt;
-  return value;
-}
-
-/// --size WxH, pixels.
-struct Size {
-  int width = 0, height = 0;
-};
 /// --frames A:B:STEP, frame numbers.
 struct FrameRange {
   int first = 0, last = 0, step = 1;
 };
 
-/// Parses --size: WIDTHxHEIGHT, each kMinSide..kMaxSide.
-Size parseSize(const std::string& text);
+/// Parses render's --size: WIDTHxHEIGHT, each kMinSide..kMaxSide.
+Size parseImageSize(const std::string& text);
 /// Parses --frames: integers 0 <= A <= B, STEP >= 1.
 FrameRange parseFrameRange(const std::string& text);
 /// True when the path ends in .png (any case).

@@ -1,0 +1,20 @@
+#include "flag_values.h"
+
+#include "flag_text.h"
+#include "gaitscope_config/config.h" // UsageError
+
+namespace gaitscope::app {
+
+Size parseSize(const std::string& text, int minSide, int maxSide, const std::string& example) {
+  const auto x = text.find('x');
+  const auto width = x == std::string::npos ? std::nullopt : parseNumber<int>(text.substr(0, x));
+  const auto height = x == std::string::npos ? std::nullopt : parseNumber<int>(text.substr(x + 1));
+  if (!width || !height || *width < minSide || *width > maxSide || *height < minSide ||
+      *height > maxSide)
+    throw UsageError("--size " + quoted(text) + ": expected WIDTHxHEIGHT in pixels, each " +
+                     std::to_string(minSide) + ".." + std::to_string(maxSide) + " (e.g. " +
+                     example + ")");
+  return {*width, *height};
+}
+
+} // namespace gaitscope::app
