@@ -22,7 +22,6 @@ using Json = nlohmann::json;
 
 namespace {
 
-
 /// Every number of a JSON object by its dotted path, null as NaN (a number that does not
 /// exist); booleans and strings left out, and the top-level "error" (a text or null).
 void flatten(const Json& json, const std::string& prefix, std::map<std::string, double>& out) {
@@ -215,7 +214,8 @@ INSTANTIATE_TEST_SUITE_P(Signals, AtlasSignal, ::testing::Values(SIGINT, SIGTERM
 
 TEST_F(AtlasCli, ProgressBarIsDrawnOnATerminalOnly) {
   if (runShell("command -v script").exitCode != 0)
-    GTEST_SKIP() << "util-linux 'script' (to run the atlas on a pseudo-terminal) is missing";
+    GTEST_SKIP() << "'script' (bsdutils, installed by scripts/setup; it runs the atlas on a "
+                    "pseudo-terminal) is missing";
   const fs::path log = parent_ / "tty.log";
   const auto onTerminal = [&](const std::string& flags) {
     const std::string command = "cd " + shellQuote(parent_.string()) + " && " + gaitscopeCommand() +

@@ -254,7 +254,8 @@ TEST_F(ExportCli, AnUnknownReferenceClassExitsTwoListingTheClassesAndWritesNothi
 
 TEST_F(ExportCli, ProgressBarIsDrawnOnATerminalOnly) {
   if (runShell("command -v script").exitCode != 0) {
-    GTEST_SKIP() << "util-linux 'script' (to run the export on a pseudo-terminal) is missing";
+    GTEST_SKIP() << "'script' (bsdutils, installed by scripts/setup; it runs the export on a "
+                    "pseudo-terminal) is missing";
   }
   const fs::path log = parent_ / "tty.log";
   const auto onTerminal = [&](const std::string& flags) {
