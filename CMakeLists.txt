@@ -44,7 +44,9 @@ add_subdirectory(core)
 if(GAITSCOPE_WITH_VTK)
   add_subdirectory(vtk_views)
 endif()
-add_subdirectory(app) # without VTK: only the configuration library
+if(GAITSCOPE_WITH_VTK)
+  add_subdirectory(app)
+endif()
 
 # The tests and benchmarks run the executable and the views, so they need the VTK tree.
 if(GAITSCOPE_WITH_VTK)

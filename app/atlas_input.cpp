@@ -2,6 +2,12 @@
 
 #include "gaitscope_atlas/atlas.h"
 
+using namespace gaitscope::params;
+using namespace gaitscope::solver;
+using namespace gaitscope::analysis;
+using namespace gaitscope::sweep;
+using namespace gaitscope::io;
+
 namespace gaitscope::app {
 
 AtlasInput readAtlasInput(const std::string& folder, const std::optional<std::string>& metric,

@@ -7,12 +7,12 @@
 #include <string>
 
 #include "commands.h"
-#include "gaitscope/atlas_table.h"
+#include "gaitscope/sweep/atlas_table.h"
 
 namespace gaitscope::app {
 
 struct AtlasInput {
-  std::shared_ptr<const AtlasTable> table;
+  std::shared_ptr<const sweep::AtlasTable> table;
   std::string metric;       ///< checked against the atlas (default: the larger leg's singular time)
   std::optional<int> slice; ///< from --slice, when given
 };
@@ -23,6 +23,7 @@ AtlasInput readAtlasInput(const std::string& folder, const std::optional<std::st
 
 /// What an atlas view marks (and the viewer starts from): CONFIG and --set when given, else
 /// the atlas's base configuration.
-GaitParameters markedParameters(const ConfigOptions& config, const AtlasTable& table);
+params::GaitParameters markedParameters(const io::ConfigOptions& config,
+                                        const sweep::AtlasTable& table);
 
 } // namespace gaitscope::app

@@ -16,12 +16,18 @@
 
 #include "commands.h"
 #include "flag_values.h"
-#include "gaitscope/atlas.h"
+#include "gaitscope/io/output_target.h"
+#include "gaitscope/sweep/atlas.h"
 #include "gaitscope_atlas/atlas.h"
 #include "gaitscope_atlas/process_group.h"
-#include "gaitscope_views/output_target.h"
 #include "progress_bar.h"
 #include "realism_options.h"
+
+using namespace gaitscope::params;
+using namespace gaitscope::solver;
+using namespace gaitscope::analysis;
+using namespace gaitscope::sweep;
+using namespace gaitscope::io;
 
 namespace gaitscope::app {
 namespace {
@@ -91,9 +97,9 @@ void runAtlas(const AtlasCommandOptions& options, const views::ProcessGroup& gro
     };
     try {
       summary = views::writeAtlas(*grid, options.out, atlasOptions);
-    } catch (const views::OutputTargetError&) {
+    } catch (const io::OutputTargetError&) {
       rethrowOutputError("--out");
-    } catch (const views::OutputWriteError& e) {
+    } catch (const io::OutputWriteError& e) {
       throw RuntimeFailure("--out " + std::string(e.what()) + "; nothing was written");
     } catch (const views::AtlasPeerFailure& e) {
       // The failing rank said why; rank 0 says that the run stopped, the others nothing.

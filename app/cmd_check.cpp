@@ -13,10 +13,15 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
-#include "dotted_json.h"
-#include "gaitscope/check.h"
-#include "gaitscope/metric_table.h"
+#include "gaitscope/analysis/check.h"
+#include "gaitscope/analysis/metric_table.h"
+#include "gaitscope/io/dotted_json.h"
 #include "realism_options.h"
+
+using namespace gaitscope::params;
+using namespace gaitscope::solver;
+using namespace gaitscope::analysis;
+using namespace gaitscope::io;
 
 namespace gaitscope::app {
 namespace {

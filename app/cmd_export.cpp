@@ -15,10 +15,15 @@
 
 #include "commands.h"
 #include "flag_values.h"
-#include "gaitscope/walk.h"
+#include "gaitscope/solver/walk.h"
 #include "gaitscope_export/export.h"
 #include "progress_bar.h"
 #include "realism_options.h"
+
+using namespace gaitscope::params;
+using namespace gaitscope::solver;
+using namespace gaitscope::analysis;
+using namespace gaitscope::io;
 
 namespace gaitscope::app {
 namespace {

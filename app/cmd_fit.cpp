@@ -11,14 +11,21 @@
 #include <string>
 
 #include "commands.h"
-#include "config_output.h"
-#include "fit_keys.h"
-#include "fit_search.h"
 #include "flag_text.h"
-#include "gaitscope/normative.h"
-#include "gaitscope/realism.h"
-#include "gaitscope_views/output_target.h"
+#include "gaitscope/analysis/normative.h"
+#include "gaitscope/analysis/realism.h"
+#include "gaitscope/fit/fit_error.h"
+#include "gaitscope/fit/fit_keys.h"
+#include "gaitscope/fit/fit_search.h"
+#include "gaitscope/io/config_output.h"
+#include "gaitscope/io/output_target.h"
 #include "realism_options.h"
+
+using namespace gaitscope::params;
+using namespace gaitscope::solver;
+using namespace gaitscope::analysis;
+using namespace gaitscope::fit;
+using namespace gaitscope::io;
 
 namespace gaitscope::app {
 namespace {
@@ -57,7 +64,7 @@ void checkOutput(const std::string& text) {
   if (fs::path(text).extension() != ".json" && text.back() != '/')
     throw UsageError("--out " + quoted(text) + ": expected a file name ending in .json");
   try {
-    views::resolveOutput(text);
+    io::resolveOutput(text);
   } catch (...) {
     rethrowOutputError("--out");
   }
@@ -143,7 +150,21 @@ void registerFitCommand(CLI::App& app) {
                    "Walks the search may run (default " + std::to_string(options->maxEvaluations) +
                        ")")
       ->type_name("N");
-  command->callback([options] { runFit(*options); });
+  command->callback([options] {
+    try {
+      runFit(*options);
+    } catch (const fit::FitError& error) {
+      // The library names its inputs; the command line names them by their flags.
+      switch (error.input()) {
+      case fit::FitError::Input::Keys:
+        throw UsageError("--keys" + error.detail());
+      case fit::FitError::Input::MaxEvaluations:
+        throw UsageError("--max-evaluations" + error.detail());
+      default:
+        throw UsageError(error.detail());
+      }
+    }
+  });
 }
 
 } // namespace gaitscope::app

@@ -9,8 +9,12 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
-#include "gaitscope/keys.h"
-#include "gaitscope_config/key_json.h"
+#include "gaitscope/io/key_json.h"
+#include "gaitscope/params/keys.h"
+
+using namespace gaitscope::params;
+using namespace gaitscope::io;
+using namespace gaitscope::solver;
 
 namespace gaitscope::app {
 namespace {

@@ -21,15 +21,21 @@
 #include "atlas_input.h"
 #include "commands.h"
 #include "flag_text.h"
-#include "gaitscope/walk.h"
+#include "gaitscope/io/output_target.h"
+#include "gaitscope/solver/walk.h"
 #include "gaitscope_viewer/viewer_animation.h"
 #include "gaitscope_views/atlas_view.h"
 #include "gaitscope_views/frame_choice.h"
 #include "gaitscope_views/offscreen.h"
-#include "gaitscope_views/output_target.h"
 #include "gaitscope_views/view_options.h"
 #include "realism_options.h"
 #include "render_flags.h"
+
+using namespace gaitscope::params;
+using namespace gaitscope::solver;
+using namespace gaitscope::analysis;
+using namespace gaitscope::sweep;
+using namespace gaitscope::io;
 
 namespace gaitscope::app {
 namespace {
@@ -155,7 +161,7 @@ void runAnimation(const RenderOptions& options) {
   const int rate = views::animationFrameRate(model.parameters().timeStep, shown.step);
   try {
     views::writeAnimation(scene, indices, target, rate);
-  } catch (const views::OutputWriteError&) {
+  } catch (const io::OutputWriteError&) {
     rethrowOutputError("--animation");
   } catch (const std::runtime_error& e) {
     throw RuntimeFailure("--animation " + quoted(*options.animation) + ": " + e.what());
@@ -188,7 +194,7 @@ void runAtlasRender(const RenderOptions& options) {
   scene.atlasView()->setCurrentParameters(marked);
   try {
     scene.writePng(options.out);
-  } catch (const views::OutputWriteError&) {
+  } catch (const io::OutputWriteError&) {
     rethrowOutputError("--out");
   }
   std::cerr << "gaitscope: wrote " << options.out << " (atlas of " << atlas.table->grid.cellCount()
@@ -226,8 +232,8 @@ void runRender(const RenderOptions& options) {
   if (options.out.empty())
     throw UsageError("--out: the output name is empty");
   const fs::path out(options.out);
-  const views::ExistingFolder existing =
-      options.force ? views::ExistingFolder::Replace : views::ExistingFolder::ReplaceIfEmpty;
+  const io::ExistingFolder existing =
+      options.force ? io::ExistingFolder::Replace : io::ExistingFolder::ReplaceIfEmpty;
   try {
     if (range) {
       // A folder named like a picture is almost always a forgotten --frames: say so.
@@ -236,9 +242,9 @@ void runRender(const RenderOptions& options) {
                          ": with --frames, --out names a folder of PNG files, not a .png file "
                          "(write '" +
                          options.out + "/' for a folder of that name)");
-      views::checkOutputFolder(out, existing);
+      io::checkOutputFolder(out, existing);
     }
-  } catch (const views::OutputTargetError&) {
+  } catch (const io::OutputTargetError&) {
     rethrowOutputError("--out");
   }
   if (!range)
@@ -284,12 +290,12 @@ void runRender(const RenderOptions& options) {
   const int digits = static_cast<int>(std::to_string(lastFrame).size());
   try {
     if (range) {
-      views::OutputFolder folder(out, existing);
+      io::OutputFolder folder(out, existing);
       for (int k : toRender) {
         scene.setFrame(k);
         char name[32];
         std::snprintf(name, sizeof name, "frame_%0*d.png", digits, k);
-        views::OutputFile png = views::OutputFile::insideTemporaryFolder(folder.path() / name);
+        io::OutputFile png = io::OutputFile::insideTemporaryFolder(folder.path() / name);
         png.write(views::encodePng(scene.capture()));
         png.commit();
       }
@@ -302,7 +308,7 @@ void runRender(const RenderOptions& options) {
                 << ", frame " << toRender.front() << ", " << size.width << "x" << size.height
                 << ")\n";
     }
-  } catch (const views::OutputWriteError&) {
+  } catch (const io::OutputWriteError&) {
     rethrowOutputError("--out");
   }
   if (range)

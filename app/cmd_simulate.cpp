@@ -7,9 +7,13 @@
 #include <string>
 
 #include "commands.h"
-#include "gaitscope/csv.h"
-#include "gaitscope/walk.h"
-#include "gaitscope_views/output_target.h"
+#include "gaitscope/io/csv.h"
+#include "gaitscope/io/output_target.h"
+#include "gaitscope/solver/walk.h"
+
+using namespace gaitscope::params;
+using namespace gaitscope::solver;
+using namespace gaitscope::io;
 
 namespace gaitscope::app {
 namespace {
@@ -30,8 +34,7 @@ void writeCsv(const GaitModel& model, const std::string& path) {
   int frames = 0;
   bool replaced = true;
   try {
-    views::OutputFile csv =
-        toStdout ? views::OutputFile::standardOutput() : views::OutputFile(path);
+    io::OutputFile csv = toStdout ? io::OutputFile::standardOutput() : io::OutputFile(path);
     replaced = csv.replacesTarget();
     csv.write(csvHeader() + "\n");
     simulateWalk(model, [&](const FrameData& frame) {

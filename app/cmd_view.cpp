@@ -11,11 +11,17 @@
 #include "atlas_input.h"
 #include "commands.h"
 #include "flag_values.h"
-#include "gaitscope/walk.h"
+#include "gaitscope/solver/walk.h"
 #include "gaitscope_viewer/viewer_state.h"
 #include "gaitscope_viewer/viewer_window.h"
 #include "gaitscope_views/atlas_view.h"
 #include "gaitscope_views/offscreen.h"
+
+using namespace gaitscope::params;
+using namespace gaitscope::solver;
+using namespace gaitscope::analysis;
+using namespace gaitscope::sweep;
+using namespace gaitscope::io;
 
 namespace gaitscope::app {
 namespace {

@@ -9,8 +9,8 @@
 
 #include <CLI/CLI.hpp>
 
-#include "gaitscope/parameters.h"
-#include "gaitscope_config/config.h" // UsageError, ConfigOptions, loadModel, loadParameters
+#include "gaitscope/io/config.h" // UsageError, ConfigOptions, loadModel, loadParameters
+#include "gaitscope/params/parameters.h"
 
 namespace gaitscope::app {
 
@@ -41,7 +41,7 @@ struct QuietExit {
 [[noreturn]] void rethrowOutputError(const std::string& flag);
 
 /// Adds `[CONFIG] [--set key=value]…` to a command that runs a walk.
-void addConfigOptions(CLI::App& command, ConfigOptions& options);
+void addConfigOptions(CLI::App& command, io::ConfigOptions& options);
 
 void registerSimulateCommand(CLI::App& app);
 void registerCheckCommand(CLI::App& app);

@@ -1,6 +1,10 @@
 // `[CONFIG] [--set key=value]...` on a command; reading them is gaitscope_config's job.
 #include "commands.h"
 
+using namespace gaitscope::params;
+using namespace gaitscope::io;
+using namespace gaitscope::solver;
+
 namespace gaitscope::app {
 
 void addConfigOptions(CLI::App& command, ConfigOptions& options) {

@@ -1,7 +1,11 @@
 #include "flag_values.h"
 
 #include "flag_text.h"
-#include "gaitscope_config/config.h" // UsageError
+#include "gaitscope/io/config.h" // UsageError
+
+using namespace gaitscope::params;
+using namespace gaitscope::io;
+using namespace gaitscope::solver;
 
 namespace gaitscope::app {
 

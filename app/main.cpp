@@ -8,16 +8,20 @@
 #include <CLI/CLI.hpp>
 
 #include "commands.h"
-#include "gaitscope/version.h"
-#include "gaitscope_views/output_target.h"
-#include "gaitscope_views/signal_cleanup.h"
+#include "gaitscope/io/output_target.h"
+#include "gaitscope/io/signal_cleanup.h"
+#include "gaitscope/params/version.h"
 #include "gaitscope_views/vtk_messages.h"
 #include "parse_errors.h"
 #include "standard_output.h"
 
+using namespace gaitscope::params;
+using namespace gaitscope::io;
+
 namespace {
 
 using namespace gaitscope::app;
+using namespace gaitscope::solver;
 
 /// The exit status once the command is done: whatever it printed must have reached standard
 /// output (`check > /dev/full` fails with exit 3 and the reason). A reader that closed the
@@ -36,7 +40,7 @@ int runCommand(int argc, char** argv) {
   CLI::App app{"gaitscope: kinematics of human walking, with its singularities in view.\n"
                "Run 'gaitscope <command> --help' for a command's options.",
                "gaitscope"};
-  app.set_version_flag("--version", std::string("gaitscope ") + gaitscope::kVersion);
+  app.set_version_flag("--version", std::string("gaitscope ") + gaitscope::params::kVersion);
   app.require_subcommand(1);
   registerSimulateCommand(app);
   registerCheckCommand(app);
@@ -80,9 +84,9 @@ int runCommand(int argc, char** argv) {
     return kExitCheckFailed;
   } catch (const QuietExit& exit) {
     return exit.code;
-  } catch (const gaitscope::views::OutputReaderClosed&) {
+  } catch (const gaitscope::io::OutputReaderClosed&) {
     return kExitOk; // the consumer took what it wanted (README, "Output conventions")
-  } catch (const gaitscope::views::OutputTargetError& e) {
+  } catch (const gaitscope::io::OutputTargetError& e) {
     std::cerr << "gaitscope: " << e.what() << "\n";
     return kExitUsage;
   } catch (const std::exception& e) {
@@ -96,7 +100,7 @@ int runCommand(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   // Interrupts remove unfinished outputs; VTK speaks in gaitscope's messages.
-  gaitscope::views::installSignalCleanup();
+  gaitscope::io::installSignalCleanup();
   gaitscope::views::routeVtkMessages();
   StandardOutputBuffer out;
   const int status = runCommand(argc, argv);

@@ -4,10 +4,12 @@
 #include "parse_errors.h"
 
 #include "flag_text.h"
-#include "gaitscope_config/suggestion.h"
+#include "gaitscope/params/suggestion.h"
 
 #include <algorithm>
 #include <vector>
+
+using namespace gaitscope::params;
 
 namespace gaitscope::app {
 namespace {

@@ -8,7 +8,13 @@
 #include <iostream>
 
 #include "commands.h"
-#include "gaitscope/metric_table.h"
+#include "gaitscope/analysis/metric_table.h"
+#include "gaitscope/io/data_paths.h"
+
+using namespace gaitscope::params;
+using namespace gaitscope::solver;
+using namespace gaitscope::analysis;
+using namespace gaitscope::io;
 
 namespace gaitscope::app {
 namespace {

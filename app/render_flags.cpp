@@ -5,7 +5,11 @@
 
 #include "commands.h"
 #include "flag_text.h"
-#include "gaitscope_views/output_target.h"
+#include "gaitscope/io/output_target.h"
+
+using namespace gaitscope::params;
+using namespace gaitscope::io;
+using namespace gaitscope::solver;
 
 namespace gaitscope::app {
 
@@ -44,8 +48,8 @@ void checkPngTarget(const std::string& text) {
   if (!hasPngExtension(out))
     throw UsageError("--out " + quoted(text) + ": expected a file name ending in .png");
   try {
-    views::resolveOutput(out);
-  } catch (const views::OutputTargetError&) {
+    io::resolveOutput(out);
+  } catch (const io::OutputTargetError&) {
     rethrowOutputError("--out");
   }
 }

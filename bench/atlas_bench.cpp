@@ -22,11 +22,18 @@
 #include <string>
 #include <vector>
 
-#include "gaitscope/atlas.h"
-#include "gaitscope/atlas_cell.h"
-#include "gaitscope/normative.h"
-#include "gaitscope/walk.h"
+#include "gaitscope/analysis/normative.h"
+#include "gaitscope/io/data_paths.h"
+#include "gaitscope/solver/walk.h"
+#include "gaitscope/sweep/atlas.h"
+#include "gaitscope/sweep/atlas_cell.h"
 #include "gaitscope_atlas/atlas.h"
+
+using namespace gaitscope::params;
+using namespace gaitscope::solver;
+using namespace gaitscope::analysis;
+using namespace gaitscope::sweep;
+using namespace gaitscope::io;
 
 extern char** environ;
 

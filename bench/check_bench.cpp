@@ -25,18 +25,22 @@
 #include <string>
 #include <vector>
 
-#include "gaitscope/check.h"
-#include "gaitscope/metrics.h"
-#include "gaitscope/walk.h"
+#include "gaitscope/analysis/check.h"
+#include "gaitscope/analysis/metrics.h"
+#include "gaitscope/solver/walk.h"
+
+using namespace gaitscope::params;
+using namespace gaitscope::solver;
+using namespace gaitscope::analysis;
 
 extern char** environ;
 
 namespace {
 
-using gaitscope::GaitModel;
-using gaitscope::GaitParameters;
-using gaitscope::MetricsAccumulator;
-using gaitscope::WalkSimulator;
+using gaitscope::analysis::MetricsAccumulator;
+using gaitscope::params::GaitParameters;
+using gaitscope::solver::GaitModel;
+using gaitscope::solver::WalkSimulator;
 
 constexpr double kRatioTarget = 1.3;
 constexpr int kLongCycles = 2000; ///< the long walk of the marginal measurement
@@ -45,7 +49,8 @@ constexpr int kShortCycles = 1;   ///< the short one
 GaitModel modelWithCycles(int cycles, bool left = false) {
   GaitParameters parameters;
   parameters.cycles = cycles;
-  parameters.direction = left ? gaitscope::WalkDirection::Left : gaitscope::WalkDirection::Right;
+  parameters.direction =
+      left ? gaitscope::params::WalkDirection::Left : gaitscope::params::WalkDirection::Right;
   return GaitModel(parameters);
 }
 
@@ -58,8 +63,8 @@ WalkSimulator steadyWalk(const GaitModel& model) {
   return walk;
 }
 
-const gaitscope::FrameData& advanceFrame(WalkSimulator& walk) {
-  const gaitscope::FrameData& frame = walk.advance();
+const gaitscope::solver::FrameData& advanceFrame(WalkSimulator& walk) {
+  const gaitscope::solver::FrameData& frame = walk.advance();
   benchmark::DoNotOptimize(frame.joints.data());
   benchmark::ClobberMemory();
   return frame;
@@ -137,7 +142,7 @@ Times accumulatedWalk(const GaitModel& model) {
 }
 
 Times checkInProcess(const GaitModel& model) {
-  return timed([&] { benchmark::DoNotOptimize(gaitscope::checkWalk(model)); });
+  return timed([&] { benchmark::DoNotOptimize(gaitscope::analysis::checkWalk(model)); });
 }
 
 /// The command timed end to end: the one built with this benchmark, or another build's
@@ -195,8 +200,8 @@ void BM_CheckStreamingRatio(benchmark::State& state) {
   const bool left = state.range(0) == 1;
   const GaitModel longModel = modelWithCycles(kLongCycles, left);
   const GaitModel shortModel = modelWithCycles(kShortCycles, left);
-  const double extraFrames =
-      gaitscope::expectedFrameCount(longModel) - gaitscope::expectedFrameCount(shortModel);
+  const double extraFrames = gaitscope::solver::expectedFrameCount(longModel) -
+                             gaitscope::solver::expectedFrameCount(shortModel);
   Marginal bare, accumulated, inProcess, command;
   const std::array<std::function<void()>, 4> ways = {
       [&] {

@@ -14,18 +14,22 @@
 #include <kdl/frames.hpp>
 #include <kdl/jntarray.hpp>
 
-#include "gaitscope/kinematics.h"
-#include "gaitscope/parameters.h"
-#include "gaitscope/walk.h"
+#include "gaitscope/params/parameters.h"
+#include "gaitscope/solver/gait_model.h"
+#include "gaitscope/solver/kinematics.h"
+#include "gaitscope/solver/walk.h"
+
+using namespace gaitscope::params;
+using namespace gaitscope::solver;
 
 namespace {
 
 constexpr double kDegree = std::numbers::pi / 180.0;
 
 /// The default leg and a typical bent configuration of the swing leg (regular branch).
-const gaitscope::GaitParameters kDefaults{};
-const gaitscope::LegGeometry kLeg{kDefaults.upperLegLength, kDefaults.lowerLegLength};
-const gaitscope::LegAngles kBent{20.0 * kDegree, 30.0 * kDegree};
+const gaitscope::params::GaitParameters kDefaults{};
+const gaitscope::solver::LegGeometry kLeg{kDefaults.upperLegLength, kDefaults.lowerLegLength};
+const gaitscope::solver::LegAngles kBent{20.0 * kDegree, 30.0 * kDegree};
 /// A small foot displacement (metres, forward/up), the size of one frame's motion.
 const glm::dvec2 kTipDelta{0.004, 0.002};
 
@@ -33,7 +37,7 @@ const glm::dvec2 kTipDelta{0.004, 0.002};
 constexpr double kRatioTarget = 0.1;
 
 /// The same leg as a KDL chain: two revolute joints about z, links along −y when straight,
-/// so KDL's q = (θ, −ζ) puts the foot where gaitscope::footRelativeToHip does.
+/// so KDL's q = (θ, −ζ) puts the foot where gaitscope::solver::footRelativeToHip does.
 struct KdlLeg {
   KDL::Chain chain;
   KDL::JntArray q{2};
@@ -52,8 +56,8 @@ struct KdlLeg {
 };
 
 /// A default walk past its first cycle, endless so it never finishes.
-gaitscope::WalkSimulator steadyWalk(const gaitscope::GaitModel& model) {
-  gaitscope::WalkSimulator walk(model);
+gaitscope::solver::WalkSimulator steadyWalk(const gaitscope::solver::GaitModel& model) {
+  gaitscope::solver::WalkSimulator walk(model);
   walk.setEndless(true);
   for (int i = 0; i < model.framesPerCycle(); ++i) {
     walk.advance();
@@ -62,8 +66,8 @@ gaitscope::WalkSimulator steadyWalk(const gaitscope::GaitModel& model) {
 }
 
 /// One frame; DoNotOptimize on the frame keeps its (whole-body) output live.
-void advanceFrame(gaitscope::WalkSimulator& walk) {
-  const gaitscope::FrameData& frame = walk.advance();
+void advanceFrame(gaitscope::solver::WalkSimulator& walk) {
+  const gaitscope::solver::FrameData& frame = walk.advance();
   benchmark::DoNotOptimize(frame.joints.data());
   benchmark::ClobberMemory();
 }
@@ -86,8 +90,8 @@ void BM_KdlPinvStep(benchmark::State& state) {
 BENCHMARK(BM_KdlPinvStep);
 
 void BM_IkStep(benchmark::State& state) {
-  gaitscope::LegGeometry leg = kLeg;
-  gaitscope::LegAngles q = kBent;
+  gaitscope::solver::LegGeometry leg = kLeg;
+  gaitscope::solver::LegAngles q = kBent;
   glm::dvec2 tipDelta = kTipDelta;
   double threshold = kDefaults.singularThreshold;
   for (auto _ : state) {
@@ -96,7 +100,8 @@ void BM_IkStep(benchmark::State& state) {
     benchmark::DoNotOptimize(q);
     benchmark::DoNotOptimize(tipDelta);
     benchmark::DoNotOptimize(threshold);
-    gaitscope::IkStep step = gaitscope::inverseJacobianStep(leg, q, tipDelta, threshold);
+    gaitscope::solver::IkStep step =
+        gaitscope::solver::inverseJacobianStep(leg, q, tipDelta, threshold);
     benchmark::DoNotOptimize(step);
   }
   state.SetItemsProcessed(state.iterations());
@@ -104,9 +109,9 @@ void BM_IkStep(benchmark::State& state) {
 BENCHMARK(BM_IkStep);
 
 void BM_SolveFootTarget(benchmark::State& state) {
-  gaitscope::LegGeometry leg = kLeg;
-  gaitscope::LegAngles start = kBent;
-  glm::dvec2 target = gaitscope::footRelativeToHip(kLeg, kBent) + kTipDelta;
+  gaitscope::solver::LegGeometry leg = kLeg;
+  gaitscope::solver::LegAngles start = kBent;
+  glm::dvec2 target = gaitscope::solver::footRelativeToHip(kLeg, kBent) + kTipDelta;
   double threshold = kDefaults.singularThreshold;
   int iterations = 0;
   for (auto _ : state) {
@@ -114,7 +119,8 @@ void BM_SolveFootTarget(benchmark::State& state) {
     benchmark::DoNotOptimize(start);
     benchmark::DoNotOptimize(target);
     benchmark::DoNotOptimize(threshold);
-    gaitscope::IkSolution solution = gaitscope::solveFootTarget(leg, start, target, threshold);
+    gaitscope::solver::IkSolution solution =
+        gaitscope::solver::solveFootTarget(leg, start, target, threshold);
     benchmark::DoNotOptimize(solution);
     iterations = solution.iterations;
   }
@@ -126,8 +132,8 @@ BENCHMARK(BM_SolveFootTarget);
 /// One WalkSimulator::advance(): both legs solved, the whole body's 13 joints placed.
 /// Averaged over the states of the cycle (the loop runs through many cycles).
 void BM_WalkFrame(benchmark::State& state) {
-  const gaitscope::GaitModel model{gaitscope::GaitParameters{}};
-  gaitscope::WalkSimulator walk = steadyWalk(model);
+  const gaitscope::solver::GaitModel model{gaitscope::params::GaitParameters{}};
+  gaitscope::solver::WalkSimulator walk = steadyWalk(model);
   for (auto _ : state) {
     advanceFrame(walk);
   }
@@ -137,8 +143,8 @@ BENCHMARK(BM_WalkFrame);
 
 /// One full gait cycle: States 1–6, 6 × stepsPerState frames.
 void BM_GaitCycle(benchmark::State& state) {
-  const gaitscope::GaitModel model{gaitscope::GaitParameters{}};
-  gaitscope::WalkSimulator walk = steadyWalk(model);
+  const gaitscope::solver::GaitModel model{gaitscope::params::GaitParameters{}};
+  gaitscope::solver::WalkSimulator walk = steadyWalk(model);
   const int framesPerCycle = model.framesPerCycle();
   for (auto _ : state) {
     for (int i = 0; i < framesPerCycle; ++i) {
@@ -167,8 +173,8 @@ void BM_FrameVsKdlRatio(benchmark::State& state) {
   constexpr int kBatch = 2000; // large enough that the clock reads cost nothing
   KdlLeg kdl;
   KDL::ChainIkSolverVel_pinv solver(kdl.chain);
-  const gaitscope::GaitModel model{gaitscope::GaitParameters{}};
-  gaitscope::WalkSimulator walk = steadyWalk(model);
+  const gaitscope::solver::GaitModel model{gaitscope::params::GaitParameters{}};
+  gaitscope::solver::WalkSimulator walk = steadyWalk(model);
 
   struct Totals {
     double cpuNs = 0.0;

@@ -27,8 +27,13 @@
 
 #include "export_body.h"
 #include "export_skeleton.h"
-#include "gaitscope/walk.h"
+#include "gaitscope/solver/walk.h"
 #include "gaitscope_export/export.h"
+
+using namespace gaitscope::params;
+using namespace gaitscope::solver;
+using namespace gaitscope::analysis;
+using namespace gaitscope::io;
 
 extern char** environ;
 

@@ -23,8 +23,14 @@
 
 #include <benchmark/benchmark.h>
 
-#include "gaitscope/check.h"
-#include "gaitscope/normative.h"
+#include "gaitscope/analysis/check.h"
+#include "gaitscope/analysis/normative.h"
+#include "gaitscope/io/data_paths.h"
+
+using namespace gaitscope::params;
+using namespace gaitscope::solver;
+using namespace gaitscope::analysis;
+using namespace gaitscope::io;
 
 extern char** environ;
 
@@ -111,12 +117,13 @@ BENCHMARK(BM_DefaultFitCommand)
 
 /// One evaluation of the search in process: the default walk through check with realism.
 void BM_OneEvaluation(benchmark::State& state) {
-  const gaitscope::NormativeReference reference = gaitscope::loadDefaultNormativeReference();
-  const gaitscope::GaitModel model{gaitscope::GaitParameters{}};
-  gaitscope::CheckOptions options;
+  const gaitscope::analysis::NormativeReference reference =
+      gaitscope::io::loadDefaultNormativeReference();
+  const gaitscope::solver::GaitModel model{gaitscope::params::GaitParameters{}};
+  gaitscope::analysis::CheckOptions options;
   options.reference = &reference;
   for (auto _ : state)
-    benchmark::DoNotOptimize(gaitscope::checkWalk(model, options));
+    benchmark::DoNotOptimize(gaitscope::analysis::checkWalk(model, options));
 }
 BENCHMARK(BM_OneEvaluation)->Unit(benchmark::kMicrosecond);
 

@@ -22,8 +22,13 @@
 #include <vtkSphereSource.h>
 #include <vtkTubeFilter.h>
 
-#include "gaitscope/walk.h"
+#include "gaitscope/solver/walk.h"
 #include "gaitscope_views/offscreen.h"
+
+using namespace gaitscope::params;
+using namespace gaitscope::solver;
+using namespace gaitscope::analysis;
+using namespace gaitscope::sweep;
 
 namespace {
 
@@ -36,8 +41,8 @@ constexpr const char* kRendererNames[] = {"chart",  "detj",     "workspace",
                                           "header", "skeleton", "readout"};
 
 struct Walk {
-  gaitscope::GaitModel model{gaitscope::GaitParameters{}};
-  std::vector<gaitscope::FrameData> frames = gaitscope::simulateWalk(model);
+  gaitscope::solver::GaitModel model{gaitscope::params::GaitParameters{}};
+  std::vector<gaitscope::solver::FrameData> frames = gaitscope::solver::simulateWalk(model);
 };
 const Walk& walk() {
   static const Walk w;
@@ -197,9 +202,9 @@ void BM_BareSpheresAndTubes(benchmark::State& state) {
   points->SetNumberOfPoints(kGlyphSpheres);
   joints->SetPoints(points);
   vtkNew<vtkCellArray> bones;
-  for (const auto& bone : gaitscope::kBones) {
-    const vtkIdType ids[2] = {static_cast<vtkIdType>(gaitscope::index(bone[0])),
-                              static_cast<vtkIdType>(gaitscope::index(bone[1]))};
+  for (const auto& bone : gaitscope::solver::kBones) {
+    const vtkIdType ids[2] = {static_cast<vtkIdType>(gaitscope::solver::index(bone[0])),
+                              static_cast<vtkIdType>(gaitscope::solver::index(bone[1]))};
     bones->InsertNextCell(2, ids);
   }
   vtkNew<vtkPolyData> skeleton;
@@ -252,7 +257,7 @@ void BM_BareSpheresAndTubes(benchmark::State& state) {
     frame = (frame + 1) % static_cast<int>(w.frames.size());
   }
   state.SetItemsProcessed(state.iterations());
-  static_assert(kTubes == static_cast<int>(gaitscope::kBoneCount));
+  static_assert(kTubes == static_cast<int>(gaitscope::solver::kBoneCount));
 }
 BENCHMARK(BM_BareSpheresAndTubes)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 

@@ -1,32 +1,15 @@
-# The solver: standard library + GLM only (no VTK).
-add_library(gaitscope_core STATIC
-  src/parameters.cpp
-  src/keys.cpp
-  src/validation.cpp
-  src/kinematics.cpp
-  src/walk.cpp
-  src/walk_states.cpp
-  src/body.cpp
-  src/metrics.cpp
-  src/check.cpp
-  src/metric_table.cpp
-  src/csv.cpp
-  src/normative.cpp
-  src/normative_paths.cpp
-  src/gait_events.cpp
-  src/gait_cycle.cpp
-  src/realism.cpp
-  src/realism_output.cpp
-  src/atlas_grid.cpp
-  src/atlas_cell.cpp
-  src/atlas_table.cpp
-  src/atlas_keys.cpp
-)
-target_include_directories(gaitscope_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
-                                          PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(gaitscope_core PUBLIC glm::glm)
-target_compile_definitions(gaitscope_core PUBLIC GLM_FORCE_XYZW_ONLY)
-# Where the shipped data (data/normative/) is found from the build tree; see
-# normativeDataDirectoryCandidates() for the installed and overridden locations.
-set_source_files_properties(src/normative_paths.cpp PROPERTIES COMPILE_DEFINITIONS
-  GAITSCOPE_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+# The layers without VTK, each its own library (docs/architecture.md), lowest first:
+#   params   - parameters, the key table, range validation           (standard library)
+#   solver   - frames, kinematics, the walk and its model variants     (model, GLM)
+#   analysis - metrics, check, gait events and cycles, realism         (solver)
+#   sweep    - the atlas grid, its cells and table                     (analysis)
+#   fit      - the NLopt search for the most human-looking walk        (analysis, NLopt)
+#   io       - output targets, signal clean-up, CSV, configuration JSON, installed data
+#                                                                       (analysis, nlohmann-json)
+include(${PROJECT_SOURCE_DIR}/cmake/gaitscope_library.cmake)
+add_subdirectory(params)
+add_subdirectory(solver)
+add_subdirectory(analysis)
+add_subdirectory(sweep)
+add_subdirectory(fit)
+add_subdirectory(io)

@@ -16,6 +16,9 @@
 
 #include "atlas_cli_fixture.h"
 
+using namespace gaitscope::params;
+using namespace gaitscope::sweep;
+
 namespace fs = std::filesystem;
 using namespace gaitscope::atlastest;
 using Json = nlohmann::json;

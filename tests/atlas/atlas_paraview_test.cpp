@@ -12,6 +12,11 @@
 #include "gaitscope_atlas/atlas.h"
 #include "paraview_support.h"
 
+using namespace gaitscope::params;
+using namespace gaitscope::solver;
+using namespace gaitscope::analysis;
+using namespace gaitscope::sweep;
+
 namespace fs = std::filesystem;
 using namespace gaitscope;
 using namespace gaitscope::atlastest;

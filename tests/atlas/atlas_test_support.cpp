@@ -9,6 +9,9 @@
 #include <vtkXMLImageDataReader.h>
 #include <vtkXMLPImageDataReader.h>
 
+using namespace gaitscope::params;
+using namespace gaitscope::sweep;
+
 namespace fs = std::filesystem;
 
 namespace gaitscope::atlastest {

@@ -8,7 +8,7 @@
 
 #include <vtkSmartPointer.h>
 
-#include "gaitscope/atlas.h"
+#include "gaitscope/sweep/atlas.h"
 #include "shell_support.h"
 
 class vtkImageData;

@@ -14,9 +14,15 @@
 #include <vtkStringArray.h>
 
 #include "atlas_test_support.h"
-#include "gaitscope/atlas_cell.h"
+#include "gaitscope/io/output_target.h"
+#include "gaitscope/sweep/atlas_cell.h"
 #include "gaitscope_atlas/atlas.h"
-#include "gaitscope_views/output_target.h"
+
+using namespace gaitscope::params;
+using namespace gaitscope::solver;
+using namespace gaitscope::analysis;
+using namespace gaitscope::sweep;
+using namespace gaitscope::io;
 
 namespace fs = std::filesystem;
 using namespace gaitscope;
@@ -279,7 +285,7 @@ TEST_F(AtlasWrite, AnAbortLeavesNothingAndAnExistingFolderNeedsForce) {
 
   const fs::path folder = write("atlas", smallGrid());
   std::ofstream(folder / "mine.txt") << "keep";
-  EXPECT_THROW(write("atlas", smallGrid()), views::OutputTargetError);
+  EXPECT_THROW(write("atlas", smallGrid()), io::OutputTargetError);
   EXPECT_TRUE(fs::exists(folder / "mine.txt"));
   views::AtlasOptions force;
   force.force = true;

@@ -6,12 +6,18 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_support.h"
-#include "gaitscope/check.h"
-#include "gaitscope/csv.h"
-#include "gaitscope/metric_table.h"
-#include "gaitscope/metrics.h"
-#include "gaitscope/version.h"
-#include "gaitscope/walk.h"
+#include "gaitscope/analysis/check.h"
+#include "gaitscope/analysis/metric_table.h"
+#include "gaitscope/analysis/metrics.h"
+#include "gaitscope/io/csv.h"
+#include "gaitscope/io/data_paths.h"
+#include "gaitscope/params/version.h"
+#include "gaitscope/solver/walk.h"
+
+using namespace gaitscope::params;
+using namespace gaitscope::solver;
+using namespace gaitscope::analysis;
+using namespace gaitscope::io;
 
 namespace gaitscope::testing {
 namespace {

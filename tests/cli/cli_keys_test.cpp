@@ -3,7 +3,9 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_support.h"
-#include "gaitscope/keys.h"
+#include "gaitscope/params/keys.h"
+
+using namespace gaitscope::params;
 
 namespace gaitscope::testing {
 namespace {

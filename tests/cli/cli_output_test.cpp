@@ -8,8 +8,12 @@
 #include <string>
 
 #include "cli_support.h"
-#include "gaitscope/csv.h"
-#include "gaitscope/walk.h"
+#include "gaitscope/io/csv.h"
+#include "gaitscope/solver/walk.h"
+
+using namespace gaitscope::params;
+using namespace gaitscope::solver;
+using namespace gaitscope::io;
 
 namespace gaitscope::testing {
 namespace {

@@ -11,8 +11,14 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_support.h"
-#include "gaitscope/check.h"
-#include "gaitscope/normative.h"
+#include "gaitscope/analysis/check.h"
+#include "gaitscope/analysis/normative.h"
+#include "gaitscope/io/data_paths.h"
+
+using namespace gaitscope::params;
+using namespace gaitscope::solver;
+using namespace gaitscope::analysis;
+using namespace gaitscope::io;
 
 namespace gaitscope::testing {
 namespace {

@@ -8,6 +8,11 @@
 #include "cli_support.h"
 #include "config_input.h"
 
+using namespace gaitscope::params;
+using namespace gaitscope::solver;
+using namespace gaitscope::analysis;
+using namespace gaitscope::io;
+
 namespace gaitscope::testing {
 namespace {
 

@@ -10,12 +10,19 @@
 #include <gtest/gtest.h>
 
 #include "core_atlas_test_support.h"
-#include "gaitscope/atlas.h"
-#include "gaitscope/atlas_cell.h"
-#include "gaitscope/atlas_table.h"
-#include "gaitscope/check.h"
-#include "gaitscope/metric_table.h"
-#include "gaitscope/normative.h"
+#include "gaitscope/analysis/check.h"
+#include "gaitscope/analysis/metric_table.h"
+#include "gaitscope/analysis/normative.h"
+#include "gaitscope/io/data_paths.h"
+#include "gaitscope/sweep/atlas.h"
+#include "gaitscope/sweep/atlas_cell.h"
+#include "gaitscope/sweep/atlas_table.h"
+
+using namespace gaitscope::params;
+using namespace gaitscope::solver;
+using namespace gaitscope::analysis;
+using namespace gaitscope::sweep;
+using namespace gaitscope::io;
 
 using namespace gaitscope;
 

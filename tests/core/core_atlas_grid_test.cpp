@@ -8,7 +8,10 @@
 #include <gtest/gtest.h>
 
 #include "core_atlas_test_support.h"
-#include "gaitscope/atlas.h"
+#include "gaitscope/sweep/atlas.h"
+
+using namespace gaitscope::params;
+using namespace gaitscope::sweep;
 
 using namespace gaitscope;
 

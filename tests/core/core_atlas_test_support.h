@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "gaitscope/atlas.h"
+#include "gaitscope/sweep/atlas.h"
 
 namespace gaitscope {
 
@@ -12,7 +12,7 @@ namespace gaitscope {
 template <typename F> std::string usageError(F&& f) {
   try {
     f();
-  } catch (const AtlasUsageError& e) {
+  } catch (const sweep::AtlasUsageError& e) {
     return e.what();
   }
   ADD_FAILURE() << "no AtlasUsageError";

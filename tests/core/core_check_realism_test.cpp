@@ -12,11 +12,17 @@
 
 #include <gtest/gtest.h>
 
-#include "gaitscope/check.h"
-#include "gaitscope/gait_cycle.h"
-#include "gaitscope/gait_events.h"
-#include "gaitscope/metrics.h"
-#include "gaitscope/walk.h"
+#include "gaitscope/analysis/check.h"
+#include "gaitscope/analysis/gait_cycle.h"
+#include "gaitscope/analysis/gait_events.h"
+#include "gaitscope/analysis/metrics.h"
+#include "gaitscope/io/data_paths.h"
+#include "gaitscope/solver/walk.h"
+
+using namespace gaitscope::params;
+using namespace gaitscope::solver;
+using namespace gaitscope::analysis;
+using namespace gaitscope::io;
 
 using namespace gaitscope;
 

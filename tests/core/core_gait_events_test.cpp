@@ -6,9 +6,13 @@
 
 #include <gtest/gtest.h>
 
-#include "gaitscope/gait_cycle.h"
-#include "gaitscope/gait_events.h"
-#include "gaitscope/walk.h"
+#include "gaitscope/analysis/gait_cycle.h"
+#include "gaitscope/analysis/gait_events.h"
+#include "gaitscope/solver/walk.h"
+
+using namespace gaitscope::params;
+using namespace gaitscope::solver;
+using namespace gaitscope::analysis;
 
 using namespace gaitscope;
 

@@ -6,8 +6,10 @@
 
 #include <gtest/gtest.h>
 
-#include "gaitscope/keys.h"
-#include "gaitscope/parameters.h"
+#include "gaitscope/params/keys.h"
+#include "gaitscope/params/parameters.h"
+
+using namespace gaitscope::params;
 
 using namespace gaitscope;
 

@@ -5,7 +5,9 @@
 
 #include <gtest/gtest.h>
 
-#include "gaitscope/kinematics.h"
+#include "gaitscope/solver/kinematics.h"
+
+using namespace gaitscope::solver;
 
 using namespace gaitscope;
 

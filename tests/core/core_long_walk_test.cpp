@@ -12,9 +12,13 @@
 
 #include <gtest/gtest.h>
 
-#include "gaitscope/check.h"
-#include "gaitscope/metrics.h"
-#include "gaitscope/walk.h"
+#include "gaitscope/analysis/check.h"
+#include "gaitscope/analysis/metrics.h"
+#include "gaitscope/solver/walk.h"
+
+using namespace gaitscope::params;
+using namespace gaitscope::solver;
+using namespace gaitscope::analysis;
 
 using namespace gaitscope;
 

@@ -14,8 +14,14 @@
 
 #include <gtest/gtest.h>
 
-#include "gaitscope/check.h"
-#include "gaitscope/metric_table.h"
+#include "gaitscope/analysis/check.h"
+#include "gaitscope/analysis/metric_table.h"
+#include "gaitscope/io/data_paths.h"
+
+using namespace gaitscope::params;
+using namespace gaitscope::solver;
+using namespace gaitscope::analysis;
+using namespace gaitscope::io;
 
 using namespace gaitscope;
 

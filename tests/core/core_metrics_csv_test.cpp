@@ -4,9 +4,14 @@
 #include <gtest/gtest.h>
 
 #include "core_test_support.h"
-#include "gaitscope/csv.h"
-#include "gaitscope/metrics.h"
-#include "gaitscope/walk.h"
+#include "gaitscope/analysis/metrics.h"
+#include "gaitscope/io/csv.h"
+#include "gaitscope/solver/walk.h"
+
+using namespace gaitscope::params;
+using namespace gaitscope::solver;
+using namespace gaitscope::analysis;
+using namespace gaitscope::io;
 
 using namespace gaitscope;
 

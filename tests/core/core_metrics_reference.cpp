@@ -5,6 +5,10 @@
 
 #include "core_test_support.h"
 
+using namespace gaitscope::params;
+using namespace gaitscope::solver;
+using namespace gaitscope::analysis;
+
 namespace gaitscope::test_support {
 
 namespace {

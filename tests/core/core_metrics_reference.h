@@ -4,10 +4,11 @@
 // the streaming MetricsAccumulator must reproduce bit for bit.
 #include <span>
 
-#include "gaitscope/metrics.h"
+#include "gaitscope/analysis/metrics.h"
 
 namespace gaitscope::test_support {
 
-GaitMetrics referenceMetrics(const GaitModel& model, std::span<const FrameData> frames);
+analysis::GaitMetrics referenceMetrics(const solver::GaitModel& model,
+                                       std::span<const solver::FrameData> frames);
 
 } // namespace gaitscope::test_support

@@ -13,10 +13,14 @@
 #include <nlohmann/json.hpp>
 
 #include "core_metrics_reference.h"
-#include "gaitscope/check.h"
-#include "gaitscope/keys.h"
-#include "gaitscope/metrics.h"
-#include "gaitscope/walk.h"
+#include "gaitscope/analysis/check.h"
+#include "gaitscope/analysis/metrics.h"
+#include "gaitscope/params/keys.h"
+#include "gaitscope/solver/walk.h"
+
+using namespace gaitscope::params;
+using namespace gaitscope::solver;
+using namespace gaitscope::analysis;
 
 using namespace gaitscope;
 

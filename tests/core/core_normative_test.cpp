@@ -10,7 +10,11 @@
 
 #include <gtest/gtest.h>
 
-#include "gaitscope/normative.h"
+#include "gaitscope/analysis/normative.h"
+#include "gaitscope/io/data_paths.h"
+
+using namespace gaitscope::analysis;
+using namespace gaitscope::io;
 
 using namespace gaitscope;
 

@@ -10,9 +10,15 @@
 #include <vector>
 
 #include "cli_support.h"
-#include "gaitscope/metrics.h"
-#include "gaitscope/realism.h"
-#include "gaitscope/walk.h"
+#include "gaitscope/analysis/metrics.h"
+#include "gaitscope/analysis/realism.h"
+#include "gaitscope/io/data_paths.h"
+#include "gaitscope/solver/walk.h"
+
+using namespace gaitscope::params;
+using namespace gaitscope::solver;
+using namespace gaitscope::analysis;
+using namespace gaitscope::io;
 
 using namespace gaitscope;
 using gaitscope::testing::CliTest;

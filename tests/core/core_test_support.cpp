@@ -3,6 +3,9 @@
 #include <numbers>
 #include <stdexcept>
 
+using namespace gaitscope::params;
+using namespace gaitscope::solver;
+
 namespace gaitscope::test_support {
 
 std::vector<FrameData> framesOf(const std::vector<FrameData>& frames, int cycle, int state) {

@@ -2,15 +2,17 @@
 // Small helpers shared by the core tests.
 #include <vector>
 
-#include "gaitscope/frame.h"
-#include "gaitscope/parameters.h"
+#include "gaitscope/params/parameters.h"
+#include "gaitscope/solver/frame.h"
 
 namespace gaitscope::test_support {
 
 /// Frames of one state of one cycle, in order.
-std::vector<FrameData> framesOf(const std::vector<FrameData>& frames, int cycle, int state);
+std::vector<solver::FrameData> framesOf(const std::vector<solver::FrameData>& frames, int cycle,
+                                        int state);
 /// The last frame of a state in a cycle (fails the test if absent).
-const FrameData& lastFrameOf(const std::vector<FrameData>& frames, int cycle, int state);
+const solver::FrameData& lastFrameOf(const std::vector<solver::FrameData>& frames, int cycle,
+                                     int state);
 double degrees(double radians);
 double radians(double degrees);
 

@@ -7,7 +7,9 @@
 
 #include "fast_trig.h"
 
-using gaitscope::detail::sinCos;
+using namespace gaitscope::solver;
+
+using gaitscope::solver::detail::sinCos;
 
 TEST(FastTrig, AgreesWithTheLibraryToAFewUlp) {
   double worst = 0.0;

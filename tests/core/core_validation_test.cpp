@@ -4,8 +4,12 @@
 
 #include <gtest/gtest.h>
 
-#include "gaitscope/parameters.h"
-#include "gaitscope/walk.h"
+#include "gaitscope/params/parameters.h"
+#include "gaitscope/solver/gait_model.h"
+#include "gaitscope/solver/walk.h"
+
+using namespace gaitscope::params;
+using namespace gaitscope::solver;
 
 using namespace gaitscope;
 

@@ -7,8 +7,11 @@
 
 #include <gtest/gtest.h>
 
-#include "gaitscope/kinematics.h"
-#include "gaitscope/walk.h"
+#include "gaitscope/solver/kinematics.h"
+#include "gaitscope/solver/walk.h"
+
+using namespace gaitscope::params;
+using namespace gaitscope::solver;
 
 using namespace gaitscope;
 

@@ -6,8 +6,12 @@
 #include <gtest/gtest.h>
 
 #include "core_test_support.h"
-#include "gaitscope/metrics.h"
-#include "gaitscope/walk.h"
+#include "gaitscope/analysis/metrics.h"
+#include "gaitscope/solver/walk.h"
+
+using namespace gaitscope::params;
+using namespace gaitscope::solver;
+using namespace gaitscope::analysis;
 
 using namespace gaitscope;
 using gaitscope::test_support::framesOf;

@@ -9,12 +9,18 @@
 #include <vtkPolyData.h>
 
 #include "export_test_support.h"
-#include "gaitscope/normative.h"
-#include "gaitscope/walk.h"
+#include "gaitscope/analysis/normative.h"
+#include "gaitscope/io/data_paths.h"
+#include "gaitscope/solver/walk.h"
+
+using namespace gaitscope::params;
+using namespace gaitscope::solver;
+using namespace gaitscope::analysis;
 
 namespace fs = std::filesystem;
 using namespace gaitscope;
 using namespace gaitscope::exporttest;
+using namespace gaitscope::io;
 
 namespace {
 

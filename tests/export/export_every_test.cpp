@@ -9,7 +9,10 @@
 #include <vtkPolyData.h>
 
 #include "export_test_support.h"
-#include "gaitscope/walk.h"
+#include "gaitscope/solver/walk.h"
+
+using namespace gaitscope::params;
+using namespace gaitscope::solver;
 
 namespace fs = std::filesystem;
 using namespace gaitscope;

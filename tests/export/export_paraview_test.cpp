@@ -17,6 +17,9 @@
 #include "export_test_support.h"
 #include "paraview_support.h"
 
+using namespace gaitscope::params;
+using namespace gaitscope::solver;
+
 namespace fs = std::filesystem;
 using namespace gaitscope::exporttest;
 

@@ -9,11 +9,17 @@
 #include <gtest/gtest.h>
 
 #include "export_test_support.h"
-#include "gaitscope/gait_events.h"
-#include "gaitscope/metrics.h"
-#include "gaitscope/realism.h"
-#include "gaitscope/walk.h"
+#include "gaitscope/analysis/gait_events.h"
+#include "gaitscope/analysis/metrics.h"
+#include "gaitscope/analysis/realism.h"
+#include "gaitscope/io/data_paths.h"
+#include "gaitscope/solver/walk.h"
 #include "gaitscope_export/export.h"
+
+using namespace gaitscope::params;
+using namespace gaitscope::solver;
+using namespace gaitscope::analysis;
+using namespace gaitscope::io;
 
 namespace fs = std::filesystem;
 using namespace gaitscope;

@@ -21,6 +21,9 @@
 
 #include "export_test_support.h"
 
+using namespace gaitscope::params;
+using namespace gaitscope::solver;
+
 namespace fs = std::filesystem;
 using namespace gaitscope;
 using namespace gaitscope::exporttest;

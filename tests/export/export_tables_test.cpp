@@ -10,7 +10,11 @@
 #include <glm/geometric.hpp>
 
 #include "export_test_support.h"
-#include "gaitscope/csv.h"
+#include "gaitscope/io/csv.h"
+
+using namespace gaitscope::params;
+using namespace gaitscope::solver;
+using namespace gaitscope::io;
 
 using namespace gaitscope;
 using namespace gaitscope::exporttest;

@@ -21,8 +21,13 @@
 #include <vtkXMLImageDataReader.h>
 #include <vtkXMLPolyDataReader.h>
 
-#include "gaitscope/walk.h"
+#include "gaitscope/solver/walk.h"
 #include "gaitscope_export/export.h"
+
+using namespace gaitscope::params;
+using namespace gaitscope::solver;
+using namespace gaitscope::analysis;
+using namespace gaitscope::io;
 
 namespace fs = std::filesystem;
 

@@ -9,8 +9,8 @@
 
 #include <vtkSmartPointer.h>
 
-#include "gaitscope/frame.h"
-#include "gaitscope/parameters.h"
+#include "gaitscope/params/parameters.h"
+#include "gaitscope/solver/frame.h"
 #include "shell_support.h"
 
 class vtkDataObject;
@@ -20,14 +20,14 @@ class vtkPolyData;
 namespace gaitscope::exporttest {
 
 /// Parameters of the small walks used by the tests (one cycle; optionally with a turn).
-GaitParameters smallWalk(bool withTurn = false);
+params::GaitParameters smallWalk(bool withTurn = false);
 
 /// An export of a walk, written once and shared by the tests of a program, with the
 /// core's frames for the same parameters.
 struct ExportedWalk {
   std::filesystem::path folder;
-  GaitParameters parameters;
-  std::vector<FrameData> frames;
+  params::GaitParameters parameters;
+  std::vector<solver::FrameData> frames;
 };
 const ExportedWalk& exportedWalk(bool withTurn = false);
 

@@ -20,10 +20,10 @@
 #include <string_view>
 #include <vector>
 
-#include "gaitscope/csv.h"
-#include "gaitscope/metrics.h"
-#include "gaitscope/walk.h"
-#include "gaitscope_config/config.h"
+#include "gaitscope/analysis/metrics.h"
+#include "gaitscope/io/config.h"
+#include "gaitscope/io/csv.h"
+#include "gaitscope/solver/walk.h"
 
 namespace gaitscope::fuzz {
 
@@ -76,10 +76,10 @@ inline std::string checkMessage(const std::string& message, std::string_view inp
   return {};
 }
 
-inline bool finiteFrame(const FrameData& frame) {
+inline bool finiteFrame(const solver::FrameData& frame) {
   bool finite = std::isfinite(frame.time) && std::isfinite(frame.cyclePercent) &&
                 std::isfinite(frame.heading);
-  for (const LegFrame& leg : frame.legs)
+  for (const solver::LegFrame& leg : frame.legs)
     finite = finite && std::isfinite(leg.hipAngle) && std::isfinite(leg.kneeFlexion) &&
              std::isfinite(leg.detJ) && std::isfinite(leg.absSinKnee) &&
              !std::isnan(leg.conditionNumber) /* ∞ when the knee is straight */ &&
@@ -90,15 +90,15 @@ inline bool finiteFrame(const FrameData& frame) {
 }
 
 /// The first frames as `simulate` and `check` would use them (CSV rows, metrics).
-inline void walkFirstFrames(const GaitModel& model, ConfigOutcome& outcome) {
-  WalkSimulator walk(model);
-  MetricsAccumulator metrics(model);
-  const auto use = [&](const FrameData& frame) {
+inline void walkFirstFrames(const solver::GaitModel& model, ConfigOutcome& outcome) {
+  solver::WalkSimulator walk(model);
+  analysis::MetricsAccumulator metrics(model);
+  const auto use = [&](const solver::FrameData& frame) {
     if (outcome.finding.empty() && !finiteFrame(frame))
       outcome.finding = "frame " + std::to_string(frame.frame) +
-                        " of an accepted walk is not finite: " + csvRow(frame);
+                        " of an accepted walk is not finite: " + io::csvRow(frame);
     metrics.add(frame);
-    (void)csvRow(frame);
+    (void)io::csvRow(frame);
   };
   use(walk.current());
   while (outcome.frames < kMaxFrames && !walk.finished()) {
@@ -115,12 +115,13 @@ inline ConfigOutcome runConfigInput(std::string_view text) {
   const ConfigInput input = splitConfigInput(text);
   ConfigOutcome outcome;
   try {
-    const GaitModel model = app::loadModelFromText(input.document, kDocumentName, input.sets);
+    const solver::GaitModel model =
+        io::loadModelFromText(input.document, kDocumentName, input.sets);
     detail::walkFirstFrames(model, outcome);
-  } catch (const app::UsageError& error) {
+  } catch (const io::UsageError& error) {
     outcome.kind = ConfigOutcome::Kind::UsageError;
     outcome.message = error.what();
-  } catch (const ReachLostError& error) {
+  } catch (const solver::ReachLostError& error) {
     outcome.kind = ConfigOutcome::Kind::ReachLost;
     outcome.message = error.what();
   }

@@ -8,6 +8,11 @@
 
 #include "config_input.h"
 
+using namespace gaitscope::params;
+using namespace gaitscope::solver;
+using namespace gaitscope::analysis;
+using namespace gaitscope::io;
+
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const gaitscope::fuzz::ConfigOutcome outcome =
       gaitscope::fuzz::runConfigInput(std::string_view(reinterpret_cast<const char*>(data), size));

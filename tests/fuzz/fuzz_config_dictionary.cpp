@@ -6,7 +6,9 @@
 #include <string>
 #include <string_view>
 
-#include "gaitscope/keys.h"
+#include "gaitscope/params/keys.h"
+
+using namespace gaitscope::params;
 
 namespace {
 
@@ -61,7 +63,7 @@ int main() {
                                   "9223372036854775807",
                                   "18446744073709551616",
                                   "\xEF\xBB\xBF"};
-  for (const gaitscope::ConfigKey& key : gaitscope::configKeys()) {
+  for (const gaitscope::params::ConfigKey& key : gaitscope::configKeys()) {
     const std::string path(key.path);
     tokens.insert(path + "=");
     tokens.insert("--set " + path + "=");
@@ -80,7 +82,7 @@ int main() {
     }
     for (const auto& end : {key.minimum, key.maximum})
       if (end)
-        tokens.insert(gaitscope::formatNumber(*end));
+        tokens.insert(gaitscope::params::formatNumber(*end));
   }
   for (const std::string& token : tokens)
     std::printf("%s\n", entry(token).c_str());

@@ -10,13 +10,18 @@
 #include <vtkRenderWindowInteractor.h>
 
 #include "atlas_support.h"
-#include "gaitscope/walk.h"
+#include "gaitscope/solver/walk.h"
 #include "gaitscope_viewer/viewer_state.h"
 #include "gaitscope_viewer/viewer_window.h"
 #include "gaitscope_views/atlas_view.h"
 #include "gaitscope_views/dashboard.h"
 #include "gaitscope_views/offscreen.h"
 #include "viewer_test_support.h"
+
+using namespace gaitscope::params;
+using namespace gaitscope::solver;
+using namespace gaitscope::analysis;
+using namespace gaitscope::sweep;
 
 namespace gaitscope::testing {
 namespace {

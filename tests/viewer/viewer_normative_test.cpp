@@ -13,14 +13,21 @@
 #include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>
 
-#include "gaitscope/metrics.h"
-#include "gaitscope/walk.h"
+#include "gaitscope/analysis/metrics.h"
+#include "gaitscope/io/data_paths.h"
+#include "gaitscope/solver/walk.h"
 #include "gaitscope_viewer/viewer_window.h"
 #include "gaitscope_views/dashboard.h"
 #include "gaitscope_views/normative_chart.h"
 #include "gaitscope_views/offscreen.h"
 #include "gaitscope_views/skeleton_view.h"
 #include "viewer_test_support.h"
+
+using namespace gaitscope::params;
+using namespace gaitscope::solver;
+using namespace gaitscope::analysis;
+using namespace gaitscope::sweep;
+using namespace gaitscope::io;
 
 namespace gaitscope::testing {
 namespace {

@@ -9,10 +9,15 @@
 
 #include <gtest/gtest.h>
 
-#include "gaitscope/kinematics.h"
-#include "gaitscope/walk.h"
+#include "gaitscope/solver/kinematics.h"
+#include "gaitscope/solver/walk.h"
 #include "gaitscope_viewer/viewer_state.h"
 #include "viewer_test_support.h"
+
+using namespace gaitscope::params;
+using namespace gaitscope::solver;
+using namespace gaitscope::analysis;
+using namespace gaitscope::sweep;
 
 namespace gaitscope::testing {
 namespace {

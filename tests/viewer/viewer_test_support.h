@@ -7,16 +7,16 @@
 #include <vtkCommand.h>
 #include <vtkRenderWindowInteractor.h>
 
-#include "gaitscope/frame.h"
+#include "gaitscope/solver/frame.h"
 
 namespace gaitscope::testing {
 
 /// The same frame, bit for bit, in what the viewer shows (number, state, heading, joints,
 /// knee flexions).
-inline bool sameFrame(const FrameData& a, const FrameData& b) {
+inline bool sameFrame(const solver::FrameData& a, const solver::FrameData& b) {
   if (a.frame != b.frame || a.state != b.state || a.heading != b.heading)
     return false;
-  for (std::size_t j = 0; j < kJointCount; ++j)
+  for (std::size_t j = 0; j < solver::kJointCount; ++j)
     if (a.joints[j] != b.joints[j])
       return false;
   return a.legs[0].kneeFlexion == b.legs[0].kneeFlexion &&

@@ -11,7 +11,7 @@
 #include <vtkCommand.h>
 #include <vtkRenderWindowInteractor.h>
 
-#include "gaitscope/walk.h"
+#include "gaitscope/solver/walk.h"
 #include "gaitscope_viewer/viewer_window.h"
 #include "gaitscope_views/dashboard.h"
 #include "gaitscope_views/offscreen.h"
@@ -19,6 +19,11 @@
 #include "gaitscope_views/velocity_ellipse.h"
 #include "gaitscope_views/workspace_view.h"
 #include "viewer_test_support.h"
+
+using namespace gaitscope::params;
+using namespace gaitscope::solver;
+using namespace gaitscope::analysis;
+using namespace gaitscope::sweep;
 
 namespace gaitscope::testing {
 namespace {

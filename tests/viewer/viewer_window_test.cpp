@@ -17,8 +17,8 @@
 #include <vtkPNGReader.h>
 #include <vtkRenderWindowInteractor.h>
 
-#include "gaitscope/kinematics.h"
-#include "gaitscope/walk.h"
+#include "gaitscope/solver/kinematics.h"
+#include "gaitscope/solver/walk.h"
 #include "gaitscope_viewer/viewer_window.h"
 #include "gaitscope_views/dashboard.h"
 #include "gaitscope_views/detj_field_view.h"
@@ -28,6 +28,11 @@
 #include "gaitscope_views/workspace_view.h"
 #include "image_compare.h"
 #include "viewer_test_support.h"
+
+using namespace gaitscope::params;
+using namespace gaitscope::solver;
+using namespace gaitscope::analysis;
+using namespace gaitscope::sweep;
 
 namespace gaitscope::testing {
 namespace {

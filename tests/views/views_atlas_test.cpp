@@ -8,6 +8,11 @@
 #include "gaitscope_views/atlas_view.h"
 #include "views_test_support.h"
 
+using namespace gaitscope::params;
+using namespace gaitscope::solver;
+using namespace gaitscope::analysis;
+using namespace gaitscope::sweep;
+
 namespace gaitscope::testing {
 namespace {
 

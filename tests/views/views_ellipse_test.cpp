@@ -14,7 +14,7 @@
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 
-#include "gaitscope/kinematics.h"
+#include "gaitscope/solver/kinematics.h"
 #include "gaitscope_views/frame_choice.h"
 #include "gaitscope_views/offscreen.h"
 #include "gaitscope_views/skeleton_view.h"
@@ -22,6 +22,11 @@
 #include "gaitscope_views/workspace_view.h"
 #include "image_compare.h"
 #include "views_test_support.h"
+
+using namespace gaitscope::params;
+using namespace gaitscope::solver;
+using namespace gaitscope::analysis;
+using namespace gaitscope::sweep;
 
 namespace gaitscope::testing {
 namespace {

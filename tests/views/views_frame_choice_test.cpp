@@ -5,9 +5,13 @@
 
 #include <gtest/gtest.h>
 
-#include "gaitscope/walk.h"
+#include "gaitscope/solver/walk.h"
 #include "gaitscope_views/dashboard.h"
 #include "gaitscope_views/frame_choice.h"
+
+using namespace gaitscope::params;
+using namespace gaitscope::solver;
+using namespace gaitscope::analysis;
 
 namespace gaitscope::views {
 namespace {

@@ -17,6 +17,11 @@
 #include "image_compare.h"
 #include "views_test_support.h"
 
+using namespace gaitscope::params;
+using namespace gaitscope::solver;
+using namespace gaitscope::analysis;
+using namespace gaitscope::sweep;
+
 namespace gaitscope::testing {
 namespace {
 

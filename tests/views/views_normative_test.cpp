@@ -11,8 +11,9 @@
 #include <vtkRenderWindow.h>
 #include <vtkRendererCollection.h>
 
-#include "gaitscope/gait_events.h"
-#include "gaitscope/metrics.h"
+#include "gaitscope/analysis/gait_events.h"
+#include "gaitscope/analysis/metrics.h"
+#include "gaitscope/io/data_paths.h"
 #include "gaitscope_views/dashboard.h"
 #include "gaitscope_views/frame_choice.h"
 #include "gaitscope_views/gait_chart.h"
@@ -20,6 +21,12 @@
 #include "gaitscope_views/offscreen.h"
 #include "image_compare.h"
 #include "views_test_support.h"
+
+using namespace gaitscope::params;
+using namespace gaitscope::solver;
+using namespace gaitscope::analysis;
+using namespace gaitscope::sweep;
+using namespace gaitscope::io;
 
 namespace gaitscope::testing {
 namespace {

@@ -24,9 +24,11 @@
 #include <vtkPNGReader.h>
 #include <vtkSetGet.h>
 
-#include "gaitscope_views/output_target.h"
-#include "gaitscope_views/signal_cleanup.h"
+#include "gaitscope/io/output_target.h"
+#include "gaitscope/io/signal_cleanup.h"
 #include "gaitscope_views/vtk_messages.h"
+
+using namespace gaitscope::io;
 
 namespace gaitscope::views {
 namespace {

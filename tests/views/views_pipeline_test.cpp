@@ -16,6 +16,11 @@
 #include "gaitscope_views/workspace_view.h"
 #include "views_test_support.h"
 
+using namespace gaitscope::params;
+using namespace gaitscope::solver;
+using namespace gaitscope::analysis;
+using namespace gaitscope::sweep;
+
 namespace gaitscope::testing {
 namespace {
 

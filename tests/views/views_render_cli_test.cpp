@@ -22,6 +22,11 @@
 #include "cli_support.h"
 #include "gaitscope_views/offscreen.h"
 
+using namespace gaitscope::params;
+using namespace gaitscope::solver;
+using namespace gaitscope::analysis;
+using namespace gaitscope::sweep;
+
 namespace gaitscope::testing {
 namespace {
 

@@ -3,14 +3,15 @@
 #include <vector>
 
 #include "atlas_support.h"
-#include "gaitscope/parameters.h"
-#include "gaitscope/walk.h"
+#include "gaitscope/params/parameters.h"
+#include "gaitscope/solver/gait_model.h"
+#include "gaitscope/solver/walk.h"
 
 namespace gaitscope::testing {
 
 struct DefaultWalk {
-  GaitModel model{GaitParameters{}};
-  std::vector<FrameData> frames = simulateWalk(model);
+  solver::GaitModel model{params::GaitParameters{}};
+  std::vector<solver::FrameData> frames = solver::simulateWalk(model);
 };
 
 inline const DefaultWalk& defaultWalk() {

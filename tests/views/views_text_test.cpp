@@ -25,6 +25,11 @@
 #include "gaitscope_views/text_layout.h"
 #include "image_compare.h"
 
+using namespace gaitscope::params;
+using namespace gaitscope::solver;
+using namespace gaitscope::analysis;
+using namespace gaitscope::sweep;
+
 namespace gaitscope::testing {
 namespace {
 

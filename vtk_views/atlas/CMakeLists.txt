@@ -22,7 +22,7 @@ file(GLOB GAITSCOPE_ATLAS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/
 add_library(gaitscope_atlas STATIC ${GAITSCOPE_ATLAS_SOURCES})
 target_include_directories(gaitscope_atlas PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(gaitscope_atlas PUBLIC gaitscope_core gaitscope_views
+target_link_libraries(gaitscope_atlas PUBLIC gaitscope_sweep gaitscope_views
                                              VTK::CommonCore VTK::CommonDataModel VTK::IOXML
                                              VTK::IOParallelXML VTK::ParallelCore
                                       PRIVATE TBB::tbb)

@@ -5,4 +5,4 @@ file(GLOB GAITSCOPE_EXPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}
 add_library(gaitscope_export STATIC ${GAITSCOPE_EXPORT_SOURCES})
 target_include_directories(gaitscope_export PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                             PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(gaitscope_export PUBLIC gaitscope_views gaitscope_core ${VTK_LIBRARIES})
+target_link_libraries(gaitscope_export PUBLIC gaitscope_views ${VTK_LIBRARIES})

@@ -4,4 +4,4 @@ file(GLOB GAITSCOPE_VIEWER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}
 add_library(gaitscope_viewer STATIC ${GAITSCOPE_VIEWER_SOURCES})
 target_include_directories(gaitscope_viewer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                             PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(gaitscope_viewer PUBLIC gaitscope_views gaitscope_core ${VTK_LIBRARIES})
+target_link_libraries(gaitscope_viewer PUBLIC gaitscope_views ${VTK_LIBRARIES})

@@ -6,4 +6,4 @@ file(GLOB GAITSCOPE_VIEWS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/
 add_library(gaitscope_views STATIC ${GAITSCOPE_VIEWS_SOURCES})
 target_include_directories(gaitscope_views PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(gaitscope_views PUBLIC gaitscope_core ${VTK_LIBRARIES} Threads::Threads)
+target_link_libraries(gaitscope_views PUBLIC gaitscope_io gaitscope_sweep ${VTK_LIBRARIES} Threads::Threads)

@@ -6,8 +6,8 @@
 #include <functional>
 #include <vector>
 
-#include "gaitscope/atlas.h"
-#include "gaitscope/atlas_cell.h"
+#include "gaitscope/sweep/atlas.h"
+#include "gaitscope/sweep/atlas_cell.h"
 
 namespace gaitscope::views::atlas_detail {
 
@@ -16,24 +16,24 @@ using Extent = std::array<int, 6>;
 
 std::int64_t pointCount(const Extent& extent);
 /// The whole grid's extent.
-Extent wholeExtent(const AtlasGrid& grid);
+Extent wholeExtent(const sweep::AtlasGrid& grid);
 /// Global cell number of the local-th point of `extent` (x fastest).
-std::int64_t cellOf(const AtlasGrid& grid, const Extent& extent, std::int64_t local);
+std::int64_t cellOf(const sweep::AtlasGrid& grid, const Extent& extent, std::int64_t local);
 
 /// The cells of one extent with their values (cell-major, atlasValueColumns() per cell)
 /// and texts, in the extent's x-fastest order.
 struct AtlasPiece {
   Extent extent{0, -1, 0, -1, 0, -1};
   std::vector<double> values;
-  std::vector<AtlasCellText> texts;
+  std::vector<sweep::AtlasCellText> texts;
 };
 
 /// Evaluates every cell of `extent` with `threads` threads, each as check does with `check`.
 /// `progress` (may be empty) is called with (done, total) at most every 50 ms from one thread at a
 /// time, and at the end. Each cell's result depends on its parameters only, never on the
 /// scheduling.
-AtlasPiece computePiece(const AtlasGrid& grid, const Extent& extent, int threads,
+AtlasPiece computePiece(const sweep::AtlasGrid& grid, const Extent& extent, int threads,
                         const std::function<void(std::int64_t, std::int64_t)>& progress,
-                        const CheckOptions& check = {});
+                        const analysis::CheckOptions& check = {});
 
 } // namespace gaitscope::views::atlas_detail

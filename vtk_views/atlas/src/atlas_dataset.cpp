@@ -11,7 +11,12 @@
 #include <vtkStringArray.h>
 #include <vtkUnsignedCharArray.h>
 
-#include "gaitscope/version.h"
+#include "gaitscope/params/version.h"
+
+using namespace gaitscope::params;
+using namespace gaitscope::solver;
+using namespace gaitscope::analysis;
+using namespace gaitscope::sweep;
 
 namespace gaitscope::views::atlas_detail {
 namespace {
@@ -104,7 +109,7 @@ vtkSmartPointer<vtkImageData> makeAtlasImage(const AtlasGrid& grid, const AtlasP
 
   vtkFieldData* field = image->GetFieldData();
   addNumbers<vtkIntArray>(field, kFormat, std::vector<int>{kFormatVersion});
-  addStrings(field, kVersionField, {std::string(gaitscope::kVersion)});
+  addStrings(field, kVersionField, {std::string(gaitscope::params::kVersion)});
   std::vector<std::string> keys, units;
   std::vector<double> minimum, maximum;
   std::vector<int> count, integer;

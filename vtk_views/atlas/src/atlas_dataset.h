@@ -10,18 +10,18 @@
 #include <vtkSmartPointer.h>
 
 #include "atlas_compute.h"
-#include "gaitscope/atlas_table.h"
+#include "gaitscope/sweep/atlas_table.h"
 
 class vtkImageData;
 
 namespace gaitscope::views::atlas_detail {
 
 /// The image data of `piece`; `withTexts` adds the per-cell problem_key/problem field arrays.
-vtkSmartPointer<vtkImageData> makeAtlasImage(const AtlasGrid& grid, const AtlasPiece& piece,
+vtkSmartPointer<vtkImageData> makeAtlasImage(const sweep::AtlasGrid& grid, const AtlasPiece& piece,
                                              bool withTexts);
 
 /// The atlas stored in `image` (a complete atlas.vti). Throws AtlasUsageError starting with
 /// `source` when an array is missing or inconsistent.
-AtlasTable atlasFromImage(vtkImageData* image, const std::string& source);
+sweep::AtlasTable atlasFromImage(vtkImageData* image, const std::string& source);
 
 } // namespace gaitscope::views::atlas_detail

@@ -12,7 +12,13 @@
 #include <vtkXMLImageDataWriter.h>
 #include <vtkXMLPImageDataWriter.h>
 
-#include "gaitscope_views/output_target.h"
+#include "gaitscope/io/output_target.h"
+
+using namespace gaitscope::params;
+using namespace gaitscope::solver;
+using namespace gaitscope::analysis;
+using namespace gaitscope::sweep;
+using namespace gaitscope::io;
 
 namespace fs = std::filesystem;
 

@@ -6,7 +6,7 @@
 #include <filesystem>
 
 #include "atlas_compute.h"
-#include "gaitscope/check.h"
+#include "gaitscope/analysis/check.h"
 
 class vtkImageData;
 class vtkMultiProcessController;
@@ -14,7 +14,7 @@ class vtkMultiProcessController;
 namespace gaitscope::views::atlas_detail {
 
 /// atlas.csv of the complete atlas (`whole` covers every cell, in cell order).
-void writeAtlasCsv(const std::filesystem::path& path, const AtlasGrid& grid,
+void writeAtlasCsv(const std::filesystem::path& path, const sweep::AtlasGrid& grid,
                    const AtlasPiece& whole);
 
 /// A complete .vti (zlib-compressed appended binary).
@@ -29,9 +29,9 @@ bool writeAtlasPieces(const std::filesystem::path& path, vtkImageData* image, co
 
 /// README.txt: the files, the grid, the base configuration, what check was given (the
 /// normative reference), units and conventions.
-void writeAtlasReadme(const std::filesystem::path& path, const AtlasGrid& grid,
-                      const AtlasPiece& whole, const CheckOptions& check);
+void writeAtlasReadme(const std::filesystem::path& path, const sweep::AtlasGrid& grid,
+                      const AtlasPiece& whole, const analysis::CheckOptions& check);
 /// open_in_paraview.py for this atlas's keys, units and metrics.
-void writeAtlasParaViewScript(const std::filesystem::path& path, const AtlasGrid& grid);
+void writeAtlasParaViewScript(const std::filesystem::path& path, const sweep::AtlasGrid& grid);
 
 } // namespace gaitscope::views::atlas_detail

@@ -6,6 +6,11 @@
 #include "atlas_dataset.h"
 #include "gaitscope_atlas/atlas.h"
 
+using namespace gaitscope::params;
+using namespace gaitscope::solver;
+using namespace gaitscope::analysis;
+using namespace gaitscope::sweep;
+
 namespace fs = std::filesystem;
 
 namespace gaitscope::views {

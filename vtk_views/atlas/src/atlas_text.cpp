@@ -7,10 +7,16 @@
 #include <string>
 
 #include "atlas_files.h"
-#include "gaitscope/atlas_cell.h"
-#include "gaitscope/atlas_table.h"
-#include "gaitscope_views/output_target.h"
-#include "gaitscope_views/paraview_script.h"
+#include "gaitscope/io/output_target.h"
+#include "gaitscope/io/paraview_script.h"
+#include "gaitscope/sweep/atlas_cell.h"
+#include "gaitscope/sweep/atlas_table.h"
+
+using namespace gaitscope::params;
+using namespace gaitscope::solver;
+using namespace gaitscope::analysis;
+using namespace gaitscope::sweep;
+using namespace gaitscope::io;
 
 namespace fs = std::filesystem;
 
@@ -54,7 +60,7 @@ std::string pythonString(std::string_view text) {
   return quoted + "\"";
 }
 
-// ParaView 5.11 Python (paraview.simple), after the shared prelude (views::paraviewScriptPrelude);
+// ParaView 5.11 Python (paraview.simple), after the shared prelude (io::paraviewScriptPrelude);
 // the atlas's keys, units and metrics are filled in above both by writeAtlasParaViewScript.
 constexpr const char* kScriptBody = R"PY(def title(name, unit):
     return "%s (%s)" % (name, unit) if unit else name

@@ -21,9 +21,15 @@
 #include "atlas_compute.h"
 #include "atlas_dataset.h"
 #include "atlas_files.h"
+#include "gaitscope/io/output_target.h"
 #include "gaitscope_atlas/atlas.h"
 #include "gaitscope_atlas/process_group.h"
-#include "gaitscope_views/output_target.h"
+
+using namespace gaitscope::params;
+using namespace gaitscope::solver;
+using namespace gaitscope::analysis;
+using namespace gaitscope::sweep;
+using namespace gaitscope::io;
 
 namespace fs = std::filesystem;
 

@@ -16,6 +16,9 @@
 
 #include "export_skeleton.h"
 
+using namespace gaitscope::params;
+using namespace gaitscope::solver;
+
 namespace gaitscope::views::exporting {
 
 namespace {

@@ -8,13 +8,13 @@
 #include <vtkNew.h>
 #include <vtkPolyData.h>
 
-#include "gaitscope/frame.h"
-#include "gaitscope/parameters.h"
+#include "gaitscope/params/parameters.h"
+#include "gaitscope/solver/frame.h"
 
 namespace gaitscope::views::exporting {
 
 /// Body surface ids (cell data `part_id`): 0–11 are the tubes of kBones, then these.
-inline constexpr int kTorsoPartId = static_cast<int>(kBoneCount);
+inline constexpr int kTorsoPartId = static_cast<int>(solver::kBoneCount);
 inline constexpr int kHeadPartId = kTorsoPartId + 1;
 
 /// Tube radius of a bone, metres (0 for the spine, which the torso box replaces).
@@ -22,8 +22,8 @@ double boneTubeRadius(std::size_t bone);
 
 class BodySurfaces {
 public:
-  explicit BodySurfaces(const BodyDimensions& body);
-  void update(const FrameData& frame);
+  explicit BodySurfaces(const params::BodyDimensions& body);
+  void update(const solver::FrameData& frame);
   vtkPolyData* data() const { return polyData_.Get(); }
 
 private:
@@ -31,7 +31,7 @@ private:
     std::size_t bone;
     vtkIdType firstPoint;
   };
-  BodyDimensions body_;
+  params::BodyDimensions body_;
   std::vector<Tube> tubes_;
   vtkIdType torsoFirstPoint_ = 0;
   vtkIdType headFirstPoint_ = 0;

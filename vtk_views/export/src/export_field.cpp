@@ -13,7 +13,10 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 
-#include "gaitscope/kinematics.h"
+#include "gaitscope/solver/kinematics.h"
+
+using namespace gaitscope::params;
+using namespace gaitscope::solver;
 
 namespace gaitscope::views::exporting {
 

@@ -6,8 +6,9 @@
 
 #include <vtkSmartPointer.h>
 
-#include "gaitscope/frame.h"
-#include "gaitscope/parameters.h"
+#include "gaitscope/params/parameters.h"
+#include "gaitscope/solver/frame.h"
+#include "gaitscope/solver/gait_model.h"
 
 class vtkImageData;
 class vtkPolyData;
@@ -27,7 +28,8 @@ inline constexpr double kFieldSpacingDeg = 0.5;
 
 /// Point arrays detJ (m²), abs_sin_zeta and singular (0/1) over `range`, from the core's
 /// describeLeg for the model's leg lengths and singular threshold.
-vtkSmartPointer<vtkImageData> makeDetJField(const GaitModel& model, const AngleRange& range);
+vtkSmartPointer<vtkImageData> makeDetJField(const solver::GaitModel& model,
+                                            const AngleRange& range);
 
 /// Collects each leg's (θ, ζ) per frame (5 doubles + flags per frame: the only per-frame
 /// memory an export keeps) and builds the trajectory polylines at the end.
@@ -35,7 +37,7 @@ class TrajectoryRecorder {
 public:
   /// Reserves room for `frames` samples (no doubling of the buffer on long runs).
   explicit TrajectoryRecorder(int frames) { samples_.reserve(static_cast<std::size_t>(frames)); }
-  void add(const FrameData& frame);
+  void add(const solver::FrameData& frame);
   /// The default field range widened (in steps of 10°) to contain every recorded angle.
   AngleRange coveringRange() const;
   /// Two polylines (right leg first, cell data `side` 0/1) with point data frame, time,

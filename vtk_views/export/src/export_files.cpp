@@ -3,8 +3,12 @@
 
 #include "export_files.h"
 #include "export_text.h"
-#include "gaitscope/csv.h"
-#include "gaitscope_views/paraview_script.h"
+#include "gaitscope/io/csv.h"
+#include "gaitscope/io/paraview_script.h"
+
+using namespace gaitscope::params;
+using namespace gaitscope::solver;
+using namespace gaitscope::io;
 
 namespace gaitscope::views::exporting {
 
@@ -25,7 +29,7 @@ zeta of both legs over time (angles.csv). Files are found next to this script.
 """
 )PY";
 
-// The layout, after the shared prelude (views::paraviewScriptPrelude).
+// The layout, after the shared prelude (io::paraviewScriptPrelude).
 constexpr const char* kParaViewScriptBody = R"PY(def here(name):
     return os.path.join(HERE, name)
 

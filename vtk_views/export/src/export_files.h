@@ -4,7 +4,8 @@
 #include <filesystem>
 #include <string>
 
-#include "gaitscope/parameters.h"
+#include "gaitscope/params/parameters.h"
+#include "gaitscope/solver/gait_model.h"
 
 namespace gaitscope::views::exporting {
 
@@ -14,7 +15,7 @@ void writeParaViewScript(const std::filesystem::path& path);
 /// README.txt: what each file is, units and conventions, for this model and frame count
 /// (`every`: the .pvd holds every every-th frame), then `gaitEvents` (the events and scores
 /// of the walk, see export_realism.h).
-void writeReadme(const std::filesystem::path& path, const GaitModel& model, int frames, int every,
-                 bool ascii, const std::string& gaitEvents);
+void writeReadme(const std::filesystem::path& path, const solver::GaitModel& model, int frames,
+                 int every, bool ascii, const std::string& gaitEvents);
 
 } // namespace gaitscope::views::exporting

@@ -7,6 +7,10 @@
 
 #include "export_text.h"
 
+using namespace gaitscope::params;
+using namespace gaitscope::solver;
+using namespace gaitscope::analysis;
+
 namespace gaitscope::views::exporting {
 namespace {
 

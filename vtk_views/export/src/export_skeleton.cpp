@@ -13,7 +13,10 @@
 #include <vtkPoints.h>
 #include <vtkStringArray.h>
 
-#include "gaitscope/csv.h"
+#include "gaitscope/io/csv.h"
+
+using namespace gaitscope::solver;
+using namespace gaitscope::io;
 
 namespace gaitscope::views::exporting {
 

@@ -7,7 +7,7 @@
 #include <vtkNew.h>
 #include <vtkPolyData.h>
 
-#include "gaitscope/frame.h"
+#include "gaitscope/solver/frame.h"
 
 namespace gaitscope::views::exporting {
 
@@ -24,14 +24,14 @@ inline constexpr const char* kBoneNames = "bone_names";
 } // namespace arrays
 
 /// The leg a joint belongs to, if any (hip, knee and foot of each side).
-bool legOfJoint(Joint joint, Side& side);
+bool legOfJoint(solver::Joint joint, solver::Side& side);
 
 /// Skeleton polydata of one frame.
 class SkeletonDataset {
 public:
   SkeletonDataset();
   /// Replaces points, per-joint leg readouts and field data with those of `frame`.
-  void update(const FrameData& frame);
+  void update(const solver::FrameData& frame);
   vtkPolyData* data() const { return polyData_.Get(); }
 
 private:
@@ -40,6 +40,6 @@ private:
 
 /// Adds the frame's field data (TimeValue, frame, state, angles in degrees, det J, flags)
 /// to `target`, creating the arrays on first use and overwriting them afterwards.
-void setFrameFieldData(vtkPolyData* target, const FrameData& frame);
+void setFrameFieldData(vtkPolyData* target, const solver::FrameData& frame);
 
 } // namespace gaitscope::views::exporting

@@ -10,6 +10,11 @@
 
 #include "gaitscope_export/export.h"
 
+using namespace gaitscope::params;
+using namespace gaitscope::solver;
+using namespace gaitscope::analysis;
+using namespace gaitscope::io;
+
 namespace gaitscope::views::exporting {
 
 namespace {

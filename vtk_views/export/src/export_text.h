@@ -9,7 +9,7 @@
 #include <string_view>
 #include <vector>
 
-#include "gaitscope/frame.h"
+#include "gaitscope/solver/frame.h"
 
 namespace gaitscope::views::exporting {
 
@@ -55,7 +55,7 @@ public:
   /// `rows` is the number of frames that will be added (the header needs it first).
   MotWriter(std::filesystem::path path, int rows);
   /// Appends one row; throws ExportWriteError if time does not strictly increase.
-  void addFrame(const FrameData& frame);
+  void addFrame(const solver::FrameData& frame);
   /// Closes; throws ExportWriteError if the number of rows differs from the header's.
   void finish();
 

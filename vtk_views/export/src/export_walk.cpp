@@ -16,9 +16,15 @@
 #include "export_skeleton.h"
 #include "export_text.h"
 #include "export_xml.h"
-#include "gaitscope/csv.h"
-#include "gaitscope/walk.h"
+#include "gaitscope/io/csv.h"
+#include "gaitscope/io/data_paths.h"
+#include "gaitscope/solver/walk.h"
 #include "gaitscope_export/export.h"
+
+using namespace gaitscope::params;
+using namespace gaitscope::solver;
+using namespace gaitscope::analysis;
+using namespace gaitscope::io;
 
 namespace fs = std::filesystem;
 

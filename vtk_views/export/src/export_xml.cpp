@@ -12,6 +12,11 @@
 #include "export_text.h"
 #include "gaitscope_export/export.h"
 
+using namespace gaitscope::params;
+using namespace gaitscope::solver;
+using namespace gaitscope::analysis;
+using namespace gaitscope::io;
+
 namespace gaitscope::views::exporting {
 
 /// Keeps the last error VTK reported instead of printing it (an observed ErrorEvent is not

@@ -10,9 +10,15 @@
 #include <vtkNew.h>
 #include <vtkOggTheoraWriter.h>
 
+#include "gaitscope/io/output_target.h"
 #include "gaitscope_views/offscreen.h"
-#include "gaitscope_views/output_target.h"
 #include "gaitscope_views/vtk_messages.h"
+
+using namespace gaitscope::params;
+using namespace gaitscope::solver;
+using namespace gaitscope::analysis;
+using namespace gaitscope::sweep;
+using namespace gaitscope::io;
 
 namespace gaitscope::views {
 namespace {

@@ -3,6 +3,11 @@
 
 #include "gaitscope_viewer/viewer_state.h"
 
+using namespace gaitscope::params;
+using namespace gaitscope::solver;
+using namespace gaitscope::analysis;
+using namespace gaitscope::sweep;
+
 namespace gaitscope::views {
 
 std::string viewerHelpText() {

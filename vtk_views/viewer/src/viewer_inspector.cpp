@@ -4,8 +4,13 @@
 #include <numbers>
 #include <string>
 
-#include "gaitscope/kinematics.h"
+#include "gaitscope/solver/kinematics.h"
 #include "gaitscope_viewer/viewer_state.h"
+
+using namespace gaitscope::params;
+using namespace gaitscope::solver;
+using namespace gaitscope::analysis;
+using namespace gaitscope::sweep;
 
 namespace gaitscope::views {
 namespace {

@@ -1,7 +1,13 @@
 #include "viewer_normative.h"
 
-#include "gaitscope/metrics.h"
-#include "gaitscope/normative.h"
+#include "gaitscope/analysis/metrics.h"
+#include "gaitscope/analysis/normative.h"
+#include "gaitscope/io/data_paths.h"
+
+using namespace gaitscope::params;
+using namespace gaitscope::solver;
+using namespace gaitscope::analysis;
+using namespace gaitscope::io;
 
 namespace gaitscope::views::detail {
 

@@ -5,15 +5,17 @@
 #include <span>
 #include <string>
 
-#include "gaitscope/frame.h"
-#include "gaitscope/parameters.h"
-#include "gaitscope/realism.h"
+#include "gaitscope/analysis/realism.h"
+#include "gaitscope/params/parameters.h"
+#include "gaitscope/solver/frame.h"
+#include "gaitscope/solver/gait_model.h"
 
 namespace gaitscope::views::detail {
 
 /// The walk's realism against the shipped normative data (the class nearest to its speed),
 /// or nullopt with the reason in `error` when the data cannot be read. The data is read once.
-std::optional<RealismReport> viewerRealism(const GaitModel& model,
-                                           std::span<const FrameData> frames, std::string& error);
+std::optional<analysis::RealismReport> viewerRealism(const solver::GaitModel& model,
+                                                     std::span<const solver::FrameData> frames,
+                                                     std::string& error);
 
 } // namespace gaitscope::views::detail

@@ -10,6 +10,8 @@
 #include <vtkPropCollection.h>
 #include <vtkRenderer.h>
 
+using namespace gaitscope::solver;
+
 namespace gaitscope::views::detail {
 
 std::array<double, 3> worldToDisplay(vtkRenderer* renderer, double x, double y, double z) {

@@ -4,7 +4,7 @@
 #include <array>
 #include <optional>
 
-#include "gaitscope/frame.h"
+#include "gaitscope/solver/frame.h"
 #include "gaitscope_views/view_options.h"
 
 class vtkRenderer;
@@ -18,8 +18,8 @@ std::optional<std::array<double, 2>> displayToWorldXY(vtkRenderer* renderer, int
 
 /// The joint drawn nearest to display pixel (x, y) within `maxPixels`, among those the
 /// display mode shows; overlapping joints (both hips in a side view) go to the nearer one.
-std::optional<Joint> nearestJoint(vtkRenderer* skeleton, const FrameData& frame, DisplayMode mode,
-                                  int x, int y, double maxPixels);
+std::optional<solver::Joint> nearestJoint(vtkRenderer* skeleton, const solver::FrameData& frame,
+                                          DisplayMode mode, int x, int y, double maxPixels);
 
 /// The plot area of the gait chart in display pixels and its x range (cycle percent).
 struct ChartPlotArea {

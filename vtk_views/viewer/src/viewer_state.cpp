@@ -5,7 +5,12 @@
 #include <cstdio>
 #include <numbers>
 
-#include "gaitscope/walk.h"
+#include "gaitscope/solver/walk.h"
+
+using namespace gaitscope::params;
+using namespace gaitscope::solver;
+using namespace gaitscope::analysis;
+using namespace gaitscope::sweep;
 
 namespace gaitscope::views {
 namespace {

@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
-#include "gaitscope/walk.h"
+#include "gaitscope/solver/walk.h"
+
+using namespace gaitscope::params;
+using namespace gaitscope::solver;
 
 namespace gaitscope::views {
 namespace {

@@ -32,6 +32,11 @@
 #include "viewer_picking.h"
 #include "viewer_window_impl.h"
 
+using namespace gaitscope::params;
+using namespace gaitscope::solver;
+using namespace gaitscope::analysis;
+using namespace gaitscope::sweep;
+
 // The X11 interactor (event loop, timers) is an object-factory override in RenderingUI.
 VTK_MODULE_INIT(vtkRenderingUI);
 

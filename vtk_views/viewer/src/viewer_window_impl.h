@@ -13,7 +13,7 @@
 #include <vtkRenderer.h>
 #include <vtkSliderWidget.h>
 
-#include "gaitscope/realism.h"
+#include "gaitscope/analysis/realism.h"
 #include "gaitscope_viewer/viewer_window.h"
 #include "gaitscope_views/atlas_view.h"
 #include "gaitscope_views/dashboard.h"
@@ -42,8 +42,8 @@ struct ViewerWindow::Impl {
   std::vector<vtkRenderer*> dashboardRenderers;
   std::uint64_t builtRevision = 0, builtModelRevision = 0;
   bool built = false;
-  bool builtNormative = false;          ///< the dashboard shows the normative chart
-  std::optional<RealismReport> realism; ///< its analysis of the walk on display
+  bool builtNormative = false;                    ///< the dashboard shows the normative chart
+  std::optional<analysis::RealismReport> realism; ///< its analysis of the walk on display
   std::optional<DisplayMode> appliedMode;
   std::optional<double> appliedThreshold;
   double defaultZoom = 1.0;

@@ -13,6 +13,11 @@
 #include "viewer_picking.h"
 #include "viewer_window_impl.h"
 
+using namespace gaitscope::params;
+using namespace gaitscope::solver;
+using namespace gaitscope::analysis;
+using namespace gaitscope::sweep;
+
 namespace gaitscope::views {
 
 namespace fs = std::filesystem;

@@ -29,6 +29,11 @@
 #include "gaitscope_views/text_layout.h"
 #include "view_support.h"
 
+using namespace gaitscope::params;
+using namespace gaitscope::solver;
+using namespace gaitscope::analysis;
+using namespace gaitscope::sweep;
+
 namespace gaitscope::views {
 namespace {
 
@@ -167,8 +172,7 @@ void AtlasView::Impl::layout(int width, int viewportHeight) {
   frameRectangle(renderer, 0.0, kWidth, 0.0, height, width, viewportHeight, left, right, bottom,
                  top);
   if (verticalTitle)
-    verticalTitle->SetPosition(kPadPixels + 0.6 * labelFont,
-                               0.5 * (bottom + viewportHeight - top));
+    verticalTitle->SetPosition(kPadPixels + 0.6 * labelFont, 0.5 * (bottom + viewportHeight - top));
   bar->place(width - kPadPixels, bottom, viewportHeight - top);
 }
 

@@ -14,9 +14,11 @@
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 
-#include "gaitscope/frame.h"
+#include "gaitscope/solver/frame.h"
 #include "gaitscope_views/text_layout.h"
 #include "view_support.h"
+
+using namespace gaitscope::solver;
 
 namespace gaitscope::views::detail {
 

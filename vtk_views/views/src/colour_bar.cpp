@@ -21,6 +21,8 @@
 #include "gaitscope_views/text_layout.h"
 #include "view_support.h"
 
+using namespace gaitscope::solver;
+
 namespace gaitscope::views::detail {
 namespace {
 constexpr int kCells = 128; // fine enough for the knee map's sharp band edge

@@ -19,6 +19,10 @@
 #include "gaitscope_views/workspace_view.h"
 #include "view_support.h"
 
+using namespace gaitscope::params;
+using namespace gaitscope::solver;
+using namespace gaitscope::analysis;
+
 namespace gaitscope::views {
 namespace {
 

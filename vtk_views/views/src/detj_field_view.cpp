@@ -25,12 +25,15 @@
 #include <vtkTextProperty.h>
 
 #include "colour_bar.h"
-#include "gaitscope/kinematics.h"
+#include "gaitscope/solver/kinematics.h"
 #include "gaitscope_views/text_layout.h"
 #include "plot_axes.h"
 #include "view_support.h"
 #include "viewport_snapshot.h"
 #include "world_overlay.h"
+
+using namespace gaitscope::params;
+using namespace gaitscope::solver;
 
 namespace gaitscope::views {
 namespace {

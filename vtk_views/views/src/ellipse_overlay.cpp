@@ -13,8 +13,10 @@
 #include <vtkProperty2D.h>
 #include <vtkUnsignedCharArray.h>
 
-#include "gaitscope/kinematics.h"
+#include "gaitscope/solver/kinematics.h"
 #include "world_overlay.h"
+
+using namespace gaitscope::solver;
 
 namespace gaitscope::views::detail {
 namespace {

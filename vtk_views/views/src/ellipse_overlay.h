@@ -20,8 +20,10 @@ public:
   EllipseOverlay();
   vtkActor2D* actor() const { return actor_; }
   /// Outline centre + major·cos φ + minor·sin φ, and both axes through the centre.
-  void place(Side side, const DrawnEllipse& ellipse);
-  const DrawnEllipse& drawn(Side side) const { return drawn_[static_cast<std::size_t>(side)]; }
+  void place(solver::Side side, const DrawnEllipse& ellipse);
+  const DrawnEllipse& drawn(solver::Side side) const {
+    return drawn_[static_cast<std::size_t>(side)];
+  }
 
 private:
   std::array<DrawnEllipse, 2> drawn_;
@@ -32,6 +34,7 @@ private:
 /// The drawn ellipse of one leg at a frame: `foot` and the sagittal directions `forward`
 /// and `up` in world coordinates, and the colour for its |sin ζ|.
 DrawnEllipse ellipseAt(const glm::dvec3& foot, const glm::dvec3& forward, const glm::dvec3& up,
-                       double upperLeg, double lowerLeg, const LegFrame& leg, const Rgb& colour);
+                       double upperLeg, double lowerLeg, const solver::LegFrame& leg,
+                       const Rgb& colour);
 
 } // namespace gaitscope::views::detail

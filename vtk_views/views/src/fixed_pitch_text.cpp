@@ -27,6 +27,8 @@
 #include <vtkTexture.h>
 #include <vtkTexturedActor2D.h>
 
+using namespace gaitscope::solver;
+
 namespace gaitscope::views::detail {
 namespace {
 

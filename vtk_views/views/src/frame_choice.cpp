@@ -4,7 +4,10 @@
 #include <stdexcept>
 #include <string>
 
-#include "gaitscope/walk.h"
+#include "gaitscope/solver/walk.h"
+
+using namespace gaitscope::params;
+using namespace gaitscope::solver;
 
 namespace gaitscope::views {
 

@@ -38,6 +38,9 @@
 #include "view_support.h"
 #include "viewport_snapshot.h"
 
+using namespace gaitscope::params;
+using namespace gaitscope::solver;
+
 namespace gaitscope::views {
 namespace {
 

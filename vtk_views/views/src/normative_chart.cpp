@@ -28,11 +28,14 @@
 #include <vtkTextProperty.h>
 #include <vtkVector.h>
 
-#include "gaitscope/gait_events.h"
+#include "gaitscope/analysis/gait_events.h"
 #include "gaitscope_views/text_layout.h"
 #include "normative_panel.h"
 #include "view_support.h"
 #include "viewport_snapshot.h"
+
+using namespace gaitscope::solver;
+using namespace gaitscope::analysis;
 
 namespace gaitscope::views {
 namespace {

@@ -14,6 +14,9 @@
 #include <vtkTable.h>
 #include <vtkTextProperty.h>
 
+using namespace gaitscope::solver;
+using namespace gaitscope::analysis;
+
 namespace gaitscope::views::detail {
 namespace {
 

@@ -6,7 +6,7 @@
 #include <utility>
 #include <vector>
 
-#include "gaitscope/realism.h"
+#include "gaitscope/analysis/realism.h"
 #include "view_support.h"
 
 class vtkChartXY;
@@ -23,9 +23,9 @@ struct PanelMark {
 
 /// What one panel shows.
 struct PanelContent {
-  const CycleCurve* model = nullptr; ///< nullptr: no complete stride, the reference only
-  const CycleCurve* mean = nullptr;
-  const CycleCurve* sd = nullptr;
+  const analysis::CycleCurve* model = nullptr; ///< nullptr: no complete stride, the reference only
+  const analysis::CycleCurve* mean = nullptr;
+  const analysis::CycleCurve* sd = nullptr;
   Rgb modelColour{};
   std::string modelLabel; ///< legend entry of the model's curve (its GVS)
   std::string meanLabel;  ///< legend entry of the mean (and its band)

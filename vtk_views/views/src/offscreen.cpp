@@ -16,15 +16,21 @@
 #include <vtkUnsignedCharArray.h>
 #include <vtkWindowToImageFilter.h>
 
+#include "gaitscope/io/output_target.h"
 #include "gaitscope_views/atlas_view.h"
 #include "gaitscope_views/dashboard.h"
 #include "gaitscope_views/detj_field_view.h"
 #include "gaitscope_views/gait_chart.h"
 #include "gaitscope_views/normative_chart.h"
-#include "gaitscope_views/output_target.h"
 #include "gaitscope_views/skeleton_view.h"
 #include "gaitscope_views/vtk_messages.h"
 #include "gaitscope_views/workspace_view.h"
+
+using namespace gaitscope::params;
+using namespace gaitscope::solver;
+using namespace gaitscope::analysis;
+using namespace gaitscope::sweep;
+using namespace gaitscope::io;
 
 // The object factories that make vtkRenderWindow an OpenGL window and give text, charts
 // and interactors their implementations, registered by the library itself so any program

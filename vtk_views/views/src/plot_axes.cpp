@@ -19,6 +19,8 @@
 #include "view_support.h"
 #include "world_overlay.h"
 
+using namespace gaitscope::solver;
+
 namespace gaitscope::views::detail {
 namespace {
 

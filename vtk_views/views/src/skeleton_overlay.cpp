@@ -17,6 +17,8 @@
 #include "gaitscope_views/velocity_ellipse.h"
 #include "view_support.h"
 
+using namespace gaitscope::solver;
+
 namespace gaitscope::views::detail {
 
 SkeletonOverlay::SkeletonOverlay(vtkRenderer* renderer, vtkScalarsToColors* kneeColours)

@@ -18,6 +18,8 @@
 
 #include "view_support.h"
 
+using namespace gaitscope::solver;
+
 namespace gaitscope::views::detail {
 namespace {
 Joint footOf(Side side) {

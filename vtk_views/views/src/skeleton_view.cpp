@@ -33,12 +33,15 @@
 #include <vtkUnsignedCharArray.h>
 
 #include "ellipse_overlay.h"
-#include "gaitscope/kinematics.h"
+#include "gaitscope/solver/kinematics.h"
 #include "gaitscope_views/text_layout.h"
 #include "knee_colour_map.h"
 #include "skeleton_overlay.h"
 #include "skeleton_parts.h"
 #include "view_support.h"
+
+using namespace gaitscope::params;
+using namespace gaitscope::solver;
 
 namespace gaitscope::views {
 namespace {

@@ -7,14 +7,16 @@
 
 #include <vtkAxisActor2D.h>
 #include <vtkCamera.h>
-#include <vtkCoordinate.h>
-#include <vtkProperty2D.h>
 #include <vtkColorTransferFunction.h>
+#include <vtkCoordinate.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
+#include <vtkProperty2D.h>
 #include <vtkRenderer.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
+
+using namespace gaitscope::solver;
 
 namespace gaitscope::views::detail {
 namespace {

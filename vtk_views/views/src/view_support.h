@@ -12,7 +12,7 @@
 
 #include <vtkSmartPointer.h>
 
-#include "gaitscope/frame.h"
+#include "gaitscope/solver/frame.h"
 
 class vtkActor2D;
 class vtkColorTransferFunction;
@@ -33,24 +33,24 @@ inline constexpr Rgb kSingularColour{1.00, 0.55, 0.00}; // the band and highligh
 inline constexpr Rgb kBackground{0.97, 0.97, 0.97};
 inline constexpr Rgb kTextColour{0.05, 0.05, 0.05};
 
-constexpr const Rgb& legColour(Side side) {
-  return side == Side::Right ? kRightLegColour : kLeftLegColour;
+constexpr const Rgb& legColour(solver::Side side) {
+  return side == solver::Side::Right ? kRightLegColour : kLeftLegColour;
 }
-constexpr const char* legName(Side side) {
-  return side == Side::Right ? "right" : "left";
+constexpr const char* legName(solver::Side side) {
+  return side == solver::Side::Right ? "right" : "left";
 }
-constexpr std::array<Side, 2> kSides{Side::Right, Side::Left};
+constexpr std::array<solver::Side, 2> kSides{solver::Side::Right, solver::Side::Left};
 
 /// The knee is singular when |sin ζ| < threshold. Recomputed from absSinKnee so a live
 /// threshold change is followed (FrameData::singular holds the solver's threshold).
-inline bool isSingular(const FrameData& frame, Side side, double threshold) {
+inline bool isSingular(const solver::FrameData& frame, solver::Side side, double threshold) {
   return frame.leg(side).absSinKnee < threshold;
 }
 
 /// Foot minus hip of one leg in the walker's sagittal plane: (forward, up), metres.
-glm::dvec2 footRelativeToHipSagittal(const FrameData& frame, Side side);
+glm::dvec2 footRelativeToHipSagittal(const solver::FrameData& frame, solver::Side side);
 /// Knee minus hip, same plane.
-glm::dvec2 kneeRelativeToHipSagittal(const FrameData& frame, Side side);
+glm::dvec2 kneeRelativeToHipSagittal(const solver::FrameData& frame, solver::Side side);
 
 /// Whether world (x, y) lies within the bounds of a 2D image (the fields' picking test).
 bool imageCovers(vtkImageData* image, double x, double y);

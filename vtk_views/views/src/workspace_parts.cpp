@@ -19,6 +19,8 @@
 #include "view_support.h"
 #include "world_overlay.h"
 
+using namespace gaitscope::solver;
+
 namespace gaitscope::views::detail {
 namespace {
 constexpr int kBandDashes = 60; // dashes around each band edge (3° on, 3° off)

@@ -30,7 +30,7 @@
 
 #include "colour_bar.h"
 #include "ellipse_overlay.h"
-#include "gaitscope/kinematics.h"
+#include "gaitscope/solver/kinematics.h"
 #include "gaitscope_views/text_layout.h"
 #include "knee_colour_map.h"
 #include "plot_axes.h"
@@ -38,6 +38,9 @@
 #include "viewport_snapshot.h"
 #include "workspace_parts.h"
 #include "world_overlay.h"
+
+using namespace gaitscope::params;
+using namespace gaitscope::solver;
 
 namespace gaitscope::views {
 namespace {

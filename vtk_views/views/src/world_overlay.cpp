@@ -12,6 +12,8 @@
 #include <vtkPolyDataMapper2D.h>
 #include <vtkProperty2D.h>
 
+using namespace gaitscope::solver;
+
 namespace gaitscope::views::detail {
 namespace {
 constexpr int kDiscSides = 24;

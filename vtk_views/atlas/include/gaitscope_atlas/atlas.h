@@ -11,9 +11,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "gaitscope/atlas.h"
-#include "gaitscope/atlas_table.h"
-#include "gaitscope/check.h"
+#include "gaitscope/analysis/check.h"
+#include "gaitscope/sweep/atlas.h"
+#include "gaitscope/sweep/atlas_table.h"
 
 namespace gaitscope::views {
 
@@ -31,7 +31,7 @@ struct AtlasOptions {
   const ProcessGroup* group = nullptr;
   /// What `check` is given for each cell: the normative reference (which must outlive the
   /// call) and class of the realism numbers, a GPS limit.
-  CheckOptions check;
+  analysis::CheckOptions check;
   /// The command line that made the atlas, for README.txt.
   std::string commandLine;
 };
@@ -64,11 +64,11 @@ private:
 /// of `options.progress` through; in every error case (and on SIGINT/SIGTERM, through
 /// signal_cleanup.h) no target and no temporary folder is left behind. Collective: under MPI every
 /// rank must call it with the same grid.
-AtlasSummary writeAtlas(const AtlasGrid& grid, const std::filesystem::path& target,
+AtlasSummary writeAtlas(const sweep::AtlasGrid& grid, const std::filesystem::path& target,
                         const AtlasOptions& options = {});
 
 /// Loads the atlas folder `folder` (its atlas.vti). Throws AtlasUsageError naming
 /// `--atlas 'folder'` when it is missing or not a gaitscope atlas.
-AtlasTable readAtlas(const std::filesystem::path& folder);
+sweep::AtlasTable readAtlas(const std::filesystem::path& folder);
 
 } // namespace gaitscope::views

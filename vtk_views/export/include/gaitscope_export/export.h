@@ -13,19 +13,21 @@
 #include <stdexcept>
 #include <string>
 
-#include "gaitscope/normative.h"
-#include "gaitscope/parameters.h"
-#include "gaitscope_views/output_target.h"
+#include "gaitscope/analysis/normative.h"
+#include "gaitscope/io/data_paths.h"
+#include "gaitscope/io/output_target.h"
+#include "gaitscope/params/parameters.h"
+#include "gaitscope/solver/gait_model.h"
 
 namespace gaitscope::views {
 
 /// The target folder cannot be used (it exists and --force was not given, it is not a
 /// folder, its parent does not exist). Nothing was written. A usage error.
-using ExportTargetError = OutputTargetError;
+using ExportTargetError = io::OutputTargetError;
 
 /// Writing failed part-way (I/O error, full disk, unwritable parent). The temporary folder
 /// was removed and an existing target left untouched. A run-time error.
-using ExportWriteError = OutputWriteError;
+using ExportWriteError = io::OutputWriteError;
 
 /// How to write an export.
 struct ExportOptions {
@@ -39,7 +41,7 @@ struct ExportOptions {
   std::function<void(int framesWritten, int framesExpected)> progress;
   /// Normative data for normalised_cycle.csv and the README's scores; nullptr: the shipped
   /// data (loadDefaultNormativeReference).
-  const NormativeReference* reference = nullptr;
+  const analysis::NormativeReference* reference = nullptr;
   /// The reference class; empty: the one nearest to the walk's dimensionless speed.
   std::string referenceClass;
 };
@@ -58,7 +60,7 @@ struct ExportSummary {
 /// I/O failure (or when the shipped normative data cannot be read), and lets ReachLostError
 /// and exceptions thrown by `options.progress` through; in every error case no target and no
 /// temporary folder is left behind.
-ExportSummary exportWalk(const GaitModel& model, const std::filesystem::path& target,
+ExportSummary exportWalk(const solver::GaitModel& model, const std::filesystem::path& target,
                          const ExportOptions& options = {});
 
 } // namespace gaitscope::views

@@ -13,9 +13,10 @@
 #include <string>
 #include <string_view>
 
-#include "gaitscope/atlas_table.h"
-#include "gaitscope/frame.h"
-#include "gaitscope/parameters.h"
+#include "gaitscope/params/parameters.h"
+#include "gaitscope/solver/frame.h"
+#include "gaitscope/solver/gait_model.h"
+#include "gaitscope/sweep/atlas_table.h"
 #include "gaitscope_viewer/viewer_timeline.h"
 #include "gaitscope_views/view_options.h"
 
@@ -39,10 +40,10 @@ const std::array<ViewerParameterInfo, 4>& viewerParameters();
 struct ViewerSelection {
   enum class Kind { None, Joint, DetJField, Workspace, AtlasCell };
   Kind kind = Kind::None;
-  Joint joint = Joint::Pelvis; ///< Kind::Joint
-  double thetaDeg = 0.0;       ///< Kind::DetJField: hip angle under the cursor, degrees
-  double zetaDeg = 0.0;        ///< Kind::DetJField: knee flexion under the cursor, degrees
-  double forward = 0.0;        ///< Kind::Workspace: foot position relative to the hip, metres
+  solver::Joint joint = solver::Joint::Pelvis; ///< Kind::Joint
+  double thetaDeg = 0.0; ///< Kind::DetJField: hip angle under the cursor, degrees
+  double zetaDeg = 0.0;  ///< Kind::DetJField: knee flexion under the cursor, degrees
+  double forward = 0.0;  ///< Kind::Workspace: foot position relative to the hip, metres
   double up = 0.0;
   std::int64_t atlasCell = -1; ///< Kind::AtlasCell: the cell under the cursor
 };
@@ -63,12 +64,13 @@ public:
   /// Runs the configured walk of `model`; an endless one then walks on as it plays (a
   /// moving window of the last WalkTimeline::kWindowCycles cycles is kept). Throws
   /// ReachLostError like simulateWalk.
-  explicit ViewerState(const GaitModel& model, WalkLength length = WalkLength::ConfiguredCycles);
+  explicit ViewerState(const solver::GaitModel& model,
+                       WalkLength length = WalkLength::ConfiguredCycles);
   ~ViewerState();
 
   // --- the walk ---------------------------------------------------------------------------
-  const GaitModel& model() const;
-  std::span<const FrameData> frames() const;
+  const solver::GaitModel& model() const;
+  std::span<const solver::FrameData> frames() const;
   int frameCount() const;
   /// True when the walk goes on for ever (frames() is then a moving window).
   bool endless() const;
@@ -84,7 +86,7 @@ public:
 
   // --- time -------------------------------------------------------------------------------
   int frame() const { return frame_; }
-  const FrameData& currentFrame() const;
+  const solver::FrameData& currentFrame() const;
   /// Moves to `index`, clamped to the walk. Returns true when the frame changed.
   bool setFrame(int index);
   bool playing() const { return playing_; }
@@ -148,10 +150,10 @@ public:
 
   // --- atlas ------------------------------------------------------------------------------
   /// Shows an atlas beside the walk, coloured by `metric` (AtlasUsageError when unknown).
-  void attachAtlas(std::shared_ptr<const AtlasTable> atlas, std::string_view metric);
+  void attachAtlas(std::shared_ptr<const sweep::AtlasTable> atlas, std::string_view metric);
   /// The attached atlas and its metric, or null.
-  const AtlasTable* atlas() const { return atlas_.get(); }
-  const AtlasMetric* atlasMetric() const { return atlasMetric_ ? &*atlasMetric_ : nullptr; }
+  const sweep::AtlasTable* atlas() const { return atlas_.get(); }
+  const sweep::AtlasMetric* atlasMetric() const { return atlasMetric_ ? &*atlasMetric_ : nullptr; }
   /// Click on a cell: a feasible cell's parameters (the atlas's base with the cell's values)
   /// replace the walk, which restarts from frame 0 and plays; an infeasible cell, or one
   /// whose walk stops, leaves the walk alone with the reason in message(). Returns true
@@ -160,7 +162,7 @@ public:
 
   // --- inspection -------------------------------------------------------------------------
   const ViewerSelection& selection() const { return selection_; }
-  void selectJoint(Joint joint);
+  void selectJoint(solver::Joint joint);
   void selectDetJPoint(double thetaDeg, double zetaDeg);
   void selectWorkspacePoint(double forward, double up);
   void selectAtlasCell(std::int64_t cell);
@@ -195,8 +197,8 @@ private:
   bool normative_ = false;
   bool quit_ = false;
   ViewerSelection selection_;
-  std::shared_ptr<const AtlasTable> atlas_;
-  std::optional<AtlasMetric> atlasMetric_;
+  std::shared_ptr<const sweep::AtlasTable> atlas_;
+  std::optional<sweep::AtlasMetric> atlasMetric_;
   std::string message_;
   bool messageIsError_ = false;
 };

@@ -7,9 +7,10 @@
 #include <span>
 #include <vector>
 
-#include "gaitscope/frame.h"
-#include "gaitscope/parameters.h"
-#include "gaitscope/walk.h"
+#include "gaitscope/params/parameters.h"
+#include "gaitscope/solver/frame.h"
+#include "gaitscope/solver/gait_model.h"
+#include "gaitscope/solver/walk.h"
 #include "gaitscope_views/frame_choice.h"
 
 namespace gaitscope::views {
@@ -39,12 +40,13 @@ public:
   static constexpr int kWindowCycles = 10;
 
   /// Runs the configured walk. Throws ReachLostError like simulateWalk.
-  explicit WalkTimeline(const GaitModel& model, WalkLength length = WalkLength::ConfiguredCycles);
+  explicit WalkTimeline(const solver::GaitModel& model,
+                        WalkLength length = WalkLength::ConfiguredCycles);
 
-  const GaitModel& model() const { return model_; }
+  const solver::GaitModel& model() const { return model_; }
   WalkLength length() const { return length_; }
   bool endless() const { return length_ == WalkLength::Endless; }
-  std::span<const FrameData> frames() const { return frames_; }
+  std::span<const solver::FrameData> frames() const { return frames_; }
   int frameCount() const { return static_cast<int>(frames_.size()); }
   int lastFrame() const { return frameCount() - 1; }
   /// Frame number (FrameData::frame) of frames()[0]: 0 until an endless walk drops frames.
@@ -97,14 +99,14 @@ private:
   /// Endless: drops the frames beyond the window from the front; returns how many.
   int dropOldest();
 
-  GaitModel model_;
+  solver::GaitModel model_;
   WalkLength length_;
   /// The simulator at frames_[0], before the requests made at index 0: re-simulation starts
   /// from a copy of it.
-  WalkSimulator base_;
+  solver::WalkSimulator base_;
   /// The simulator at frames_.back(), every request applied: an endless walk grows from it.
-  WalkSimulator live_;
-  std::vector<FrameData> frames_;
+  solver::WalkSimulator live_;
+  std::vector<solver::FrameData> frames_;
   std::vector<int> requests_;
 };
 

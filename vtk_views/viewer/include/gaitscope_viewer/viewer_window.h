@@ -13,7 +13,7 @@
 
 #include <vtkSmartPointer.h>
 
-#include "gaitscope/frame.h"
+#include "gaitscope/solver/frame.h"
 #include "gaitscope_viewer/viewer_state.h"
 
 class vtkImageData;
@@ -67,7 +67,7 @@ public:
 
   // Where things are on the screen (display pixels, origin bottom-left), valid after render():
   // for tests and for scripted interaction.
-  std::array<int, 2> displayPositionOf(Joint joint) const;
+  std::array<int, 2> displayPositionOf(solver::Joint joint) const;
   std::array<int, 2> displayPositionOfDetJ(double thetaDeg, double zetaDeg) const;
   std::array<int, 2> displayPositionOfWorkspace(double forward, double up) const;
   /// On the chart's plot area at `percent` of the cycle, halfway up.

@@ -13,8 +13,8 @@
 
 #include <glm/vec2.hpp>
 
-#include "gaitscope/atlas_table.h"
-#include "gaitscope/parameters.h"
+#include "gaitscope/params/parameters.h"
+#include "gaitscope/sweep/atlas_table.h"
 
 class vtkRenderer;
 
@@ -24,22 +24,22 @@ class AtlasView {
 public:
   /// `atlas` must outlive the view. `slice` is the index along the third swept key (ignored
   /// for 1-D and 2-D atlases). Throws AtlasUsageError for an unknown metric.
-  AtlasView(const AtlasTable& atlas, std::string_view metric, int slice = 0);
+  AtlasView(const sweep::AtlasTable& atlas, std::string_view metric, int slice = 0);
   ~AtlasView();
   AtlasView(const AtlasView&) = delete;
   AtlasView& operator=(const AtlasView&) = delete;
 
   /// The slice that holds `parameters`' value of the third key (nearest, clamped); 0 for
   /// atlases of fewer keys.
-  static int sliceOf(const AtlasTable& atlas, const GaitParameters& parameters);
+  static int sliceOf(const sweep::AtlasTable& atlas, const params::GaitParameters& parameters);
 
   vtkRenderer* renderer() const;
-  const AtlasTable& atlas() const;
-  const AtlasMetric& metric() const;
+  const sweep::AtlasTable& atlas() const;
+  const sweep::AtlasMetric& metric() const;
   int slice() const;
   /// Moves the ring to where `parameters` lie; hidden when they lie outside the atlas (or off
   /// the shown slice).
-  void setCurrentParameters(const GaitParameters& parameters);
+  void setCurrentParameters(const params::GaitParameters& parameters);
   bool markerVisible() const;
   glm::dvec2 markerPosition() const; ///< world coordinates
 

@@ -11,9 +11,10 @@
 #include <utility>
 #include <vector>
 
-#include "gaitscope/frame.h"
-#include "gaitscope/parameters.h"
-#include "gaitscope/realism.h"
+#include "gaitscope/analysis/realism.h"
+#include "gaitscope/params/parameters.h"
+#include "gaitscope/solver/frame.h"
+#include "gaitscope/solver/gait_model.h"
 #include "gaitscope_views/view_options.h"
 
 class vtkActor2D;
@@ -35,8 +36,8 @@ public:
   /// `frames` must outlive the dashboard. Shows frame 0. With `normative` (the realism
   /// analysis of these frames, copied) the chart's place shows its NormativeChart instead
   /// of the gait chart.
-  Dashboard(std::span<const FrameData> frames, const GaitModel& model,
-            const RealismReport* normative = nullptr);
+  Dashboard(std::span<const solver::FrameData> frames, const solver::GaitModel& model,
+            const analysis::RealismReport* normative = nullptr);
   ~Dashboard();
   Dashboard(const Dashboard&) = delete;
   Dashboard& operator=(const Dashboard&) = delete;
@@ -48,7 +49,7 @@ public:
   void setFrame(int index);
   /// Takes a new walk (same model), which must outlive the dashboard: the viewer's walk
   /// grew, moved its window or turned. Keeps the current index, clamped.
-  void setFrames(std::span<const FrameData> frames);
+  void setFrames(std::span<const solver::FrameData> frames);
   int frame() const;
   /// Changes the singular threshold of every view and readout.
   void setSingularThreshold(double threshold);

@@ -9,8 +9,9 @@
 
 #include <glm/vec2.hpp>
 
-#include "gaitscope/frame.h"
-#include "gaitscope/parameters.h"
+#include "gaitscope/params/parameters.h"
+#include "gaitscope/solver/frame.h"
+#include "gaitscope/solver/gait_model.h"
 
 class vtkRenderer;
 class vtkTextActor;
@@ -28,7 +29,7 @@ public:
   static constexpr double kSampleStepDeg = 1.0; ///< grid spacing of the field image
 
   /// `frames` must outlive the view. Shows frame 0.
-  DetJFieldView(std::span<const FrameData> frames, const GaitModel& model);
+  DetJFieldView(std::span<const solver::FrameData> frames, const solver::GaitModel& model);
   ~DetJFieldView();
   DetJFieldView(const DetJFieldView&) = delete;
   DetJFieldView& operator=(const DetJFieldView&) = delete;
@@ -36,7 +37,7 @@ public:
   vtkRenderer* renderer() const;
   /// Takes a new walk (same model) in place of the frames it holds, which must outlive it
   /// (the viewer's walk grew, moved or turned); keeps the current index, clamped.
-  void setFrames(std::span<const FrameData> frames);
+  void setFrames(std::span<const solver::FrameData> frames);
   void setFrame(int index);
   int frame() const;
   void setSingularThreshold(double threshold);
@@ -49,9 +50,9 @@ public:
   /// Grid points of the field image.
   int fieldSampleCount() const;
   /// Points in the trajectory polyline of `side` (one per frame).
-  int trajectoryPointCount(Side side) const;
+  int trajectoryPointCount(solver::Side side) const;
   /// The current-point marker of `side`, (θ, ζ) in degrees.
-  glm::dvec2 currentPointDeg(Side side) const;
+  glm::dvec2 currentPointDeg(solver::Side side) const;
   /// ζ (degrees) of every point on the band's contour lines (|sin ζ| = threshold).
   std::vector<double> bandContourZetaDeg() const;
 

@@ -10,8 +10,9 @@
 #include <span>
 #include <vector>
 
-#include "gaitscope/frame.h"
-#include "gaitscope/parameters.h"
+#include "gaitscope/params/parameters.h"
+#include "gaitscope/solver/frame.h"
+#include "gaitscope/solver/gait_model.h"
 
 class vtkRenderer;
 class vtkTextActor;
@@ -30,7 +31,7 @@ struct PercentInterval {
 class GaitChart {
 public:
   /// `frames` must outlive the chart. Shows frame 0.
-  GaitChart(std::span<const FrameData> frames, const GaitModel& model);
+  GaitChart(std::span<const solver::FrameData> frames, const solver::GaitModel& model);
   ~GaitChart();
   GaitChart(const GaitChart&) = delete;
   GaitChart& operator=(const GaitChart&) = delete;
@@ -38,7 +39,7 @@ public:
   vtkRenderer* renderer() const;
   /// Takes a new walk (same model) in place of the frames it holds, which must outlive it
   /// (the viewer's walk grew, moved or turned); keeps the current index, clamped.
-  void setFrames(std::span<const FrameData> frames);
+  void setFrames(std::span<const solver::FrameData> frames);
   void setFrame(int index);
   int frame() const;
   void setSingularThreshold(double threshold);
@@ -52,7 +53,7 @@ public:
   std::optional<double> cursorPercent() const;
   /// Shaded intervals of `side`: each run of consecutive singular frames, widened by half a
   /// frame on both sides (so one singular frame is a visible strip), clipped to [0, 100].
-  std::vector<PercentInterval> shadedIntervals(Side side) const;
+  std::vector<PercentInterval> shadedIntervals(solver::Side side) const;
   /// The fixed y range of the chart, degrees.
   std::pair<double, double> angleRangeDeg() const;
   /// The plot area and the legend box as last painted: {left, right, bottom, top},

@@ -14,8 +14,8 @@
 #include <utility>
 #include <vector>
 
-#include "gaitscope/frame.h"
-#include "gaitscope/realism.h"
+#include "gaitscope/analysis/realism.h"
+#include "gaitscope/solver/frame.h"
 
 class vtkRenderer;
 
@@ -28,8 +28,8 @@ class NormativeChart {
 public:
   /// `frames` must outlive the chart; `report` is the realism analysis of these frames (see
   /// gaitscope/realism.h) and is copied. Shows frame 0.
-  NormativeChart(std::span<const FrameData> frames, const RealismReport& report,
-                 Side leg = Side::Right);
+  NormativeChart(std::span<const solver::FrameData> frames, const analysis::RealismReport& report,
+                 solver::Side leg = solver::Side::Right);
   ~NormativeChart();
   NormativeChart(const NormativeChart&) = delete;
   NormativeChart& operator=(const NormativeChart&) = delete;
@@ -37,8 +37,8 @@ public:
   vtkRenderer* renderer() const;
   void setFrame(int index);
   int frame() const;
-  Side leg() const;
-  const RealismReport& report() const;
+  solver::Side leg() const;
+  const analysis::RealismReport& report() const;
 
   // Pipeline facts for tests.
   /// Where the current frame is in the leg's stride that contains it, % (0 at its foot

@@ -12,10 +12,11 @@
 
 #include <vtkSmartPointer.h>
 
-#include "gaitscope/atlas_table.h"
-#include "gaitscope/frame.h"
-#include "gaitscope/parameters.h"
-#include "gaitscope/realism.h"
+#include "gaitscope/analysis/realism.h"
+#include "gaitscope/params/parameters.h"
+#include "gaitscope/solver/frame.h"
+#include "gaitscope/solver/gait_model.h"
+#include "gaitscope/sweep/atlas_table.h"
 #include "gaitscope_views/view_options.h"
 
 class vtkImageData;
@@ -39,7 +40,7 @@ bool displayAvailable(std::string* reason = nullptr);
 struct SceneOptions {
   /// The chart (ViewKind::Chart, and the dashboard's) in its normative mode: a NormativeChart
   /// of this realism analysis of the frames (copied). nullptr: the gait chart.
-  const RealismReport* normative = nullptr;
+  const analysis::RealismReport* normative = nullptr;
 };
 
 /// One view (or the dashboard) in its own offscreen window of a fixed size.
@@ -47,11 +48,12 @@ class OffscreenScene {
 public:
   /// `frames` must outlive the scene. Throws std::runtime_error when displayAvailable() is
   /// false (instead of letting VTK abort), std::invalid_argument for ViewKind::Atlas.
-  OffscreenScene(ViewKind kind, std::span<const FrameData> frames, const GaitModel& model,
-                 int width, int height, const SceneOptions& options = {});
+  OffscreenScene(ViewKind kind, std::span<const solver::FrameData> frames,
+                 const solver::GaitModel& model, int width, int height,
+                 const SceneOptions& options = {});
   /// The atlas view (ViewKind::Atlas) of `atlas`, which must outlive the scene; `metric` and
   /// `slice` as for AtlasView (AtlasUsageError for an unknown metric).
-  OffscreenScene(const AtlasTable& atlas, std::string_view metric, int slice, int width,
+  OffscreenScene(const sweep::AtlasTable& atlas, std::string_view metric, int slice, int width,
                  int height);
   ~OffscreenScene();
   OffscreenScene(const OffscreenScene&) = delete;

@@ -8,8 +8,9 @@
 #include <span>
 #include <vector>
 
-#include "gaitscope/frame.h"
-#include "gaitscope/parameters.h"
+#include "gaitscope/params/parameters.h"
+#include "gaitscope/solver/frame.h"
+#include "gaitscope/solver/gait_model.h"
 #include "gaitscope_views/velocity_ellipse.h"
 #include "gaitscope_views/view_options.h"
 
@@ -26,7 +27,7 @@ namespace gaitscope::views {
 class SkeletonView {
 public:
   /// `frames` must outlive the view (it is not copied). Shows frame 0.
-  SkeletonView(std::span<const FrameData> frames, const GaitModel& model);
+  SkeletonView(std::span<const solver::FrameData> frames, const solver::GaitModel& model);
   ~SkeletonView();
   SkeletonView(const SkeletonView&) = delete;
   SkeletonView& operator=(const SkeletonView&) = delete;
@@ -35,7 +36,7 @@ public:
   vtkRenderer* renderer() const;
   /// Takes a new walk (same model) in place of the frames it holds, which must outlive it
   /// (the viewer's walk grew, moved or turned); keeps the current index, clamped.
-  void setFrames(std::span<const FrameData> frames);
+  void setFrames(std::span<const solver::FrameData> frames);
 
   /// Shows frame `index` (0-based position in `frames`); clamped to the valid range.
   void setFrame(int index);
@@ -54,13 +55,13 @@ public:
   /// Number of bone line cells fed to the tube filter.
   int boneCount() const;
   /// Joints drawn enlarged as singular at the current frame (the knees in the band).
-  std::vector<Joint> highlightedJoints() const;
+  std::vector<solver::Joint> highlightedJoints() const;
   /// True when the leg's thigh and shank are drawn in the highlight colour.
-  bool legHighlighted(Side side) const;
+  bool legHighlighted(solver::Side side) const;
   /// Points in the foot trail of `side` (current frame + 1 when trails are on, else 0).
-  int footTrailPointCount(Side side) const;
+  int footTrailPointCount(solver::Side side) const;
   /// The foot velocity ellipse of `side` as drawn (world coordinates, metres).
-  DrawnEllipse velocityEllipse(Side side) const;
+  DrawnEllipse velocityEllipse(solver::Side side) const;
   /// Length of the "1 m/s" scale bar in pixels at the last render (-1 before one).
   double scaleBarPixels() const;
   /// The status line's prop (atlas text), for layout tests.

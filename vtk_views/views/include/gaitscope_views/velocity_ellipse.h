@@ -3,7 +3,7 @@
 /// The foot velocity ellipse as the skeleton view and the workspace map draw it: the image
 /// of the unit circle of joint velocities (θ̇, ζ̇) under the leg's Jacobian J, centred on
 /// the foot, with semi-axes σmax and σmin along J's left singular vectors
-/// (gaitscope::footVelocityEllipse), coloured like the leg's |sin ζ|.
+/// (gaitscope::solver::footVelocityEllipse), coloured like the leg's |sin ζ|.
 
 #include <array>
 

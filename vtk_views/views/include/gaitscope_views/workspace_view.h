@@ -12,8 +12,9 @@
 
 #include <glm/vec2.hpp>
 
-#include "gaitscope/frame.h"
-#include "gaitscope/parameters.h"
+#include "gaitscope/params/parameters.h"
+#include "gaitscope/solver/frame.h"
+#include "gaitscope/solver/gait_model.h"
 #include "gaitscope_views/velocity_ellipse.h"
 
 class vtkRenderer;
@@ -27,7 +28,7 @@ public:
   static constexpr double kSampleStep = 0.01; ///< grid spacing of the map, metres
 
   /// `frames` must outlive the view. Shows frame 0.
-  WorkspaceView(std::span<const FrameData> frames, const GaitModel& model);
+  WorkspaceView(std::span<const solver::FrameData> frames, const solver::GaitModel& model);
   ~WorkspaceView();
   WorkspaceView(const WorkspaceView&) = delete;
   WorkspaceView& operator=(const WorkspaceView&) = delete;
@@ -35,7 +36,7 @@ public:
   vtkRenderer* renderer() const;
   /// Takes a new walk (same model) in place of the frames it holds, which must outlive it
   /// (the viewer's walk grew, moved or turned); keeps the current index, clamped.
-  void setFrames(std::span<const FrameData> frames);
+  void setFrames(std::span<const solver::FrameData> frames);
   void setFrame(int index);
   int frame() const;
   void setSingularThreshold(double threshold);
@@ -46,16 +47,16 @@ public:
   /// |det J| (m²) at the map sample nearest to (forward, up) metres; NaN out of reach.
   double fieldValueAt(double forward, double up) const;
   /// Points in the foot path of `side` (one per frame).
-  int footPathPointCount(Side side) const;
+  int footPathPointCount(solver::Side side) const;
   /// The current foot marker of `side`, (forward, up) metres from its hip.
-  glm::dvec2 currentFootPosition(Side side) const;
+  glm::dvec2 currentFootPosition(solver::Side side) const;
   /// Radii of the drawn singular rings, metres: {|u − L|, u + L}.
   std::pair<double, double> ringRadii() const;
   /// Radii of the drawn band edges |sin ζ| = threshold, metres: {near the straight leg
   /// (just inside u + L), near the folded leg (just outside |u − L|)}.
   std::pair<double, double> bandEdgeRadii() const;
   /// The foot velocity ellipse of `side` as drawn (x forward, y up from its hip, metres).
-  DrawnEllipse velocityEllipse(Side side) const;
+  DrawnEllipse velocityEllipse(solver::Side side) const;
 
   /// Every text actor the view draws (titles, notes, axes, legends), for layout tests.
   std::vector<vtkTextActor*> textActors() const;

@@ -1,0 +1,100 @@
+#pragma once
+/// @file atlas.h
+/// The parameter atlas's grid: one to three swept configuration keys, each over COUNT
+/// evenly spaced values from MIN to MAX inclusive, every other key from a base
+/// configuration. Cells are numbered with the first swept key varying fastest (the order of
+/// atlas.csv's rows and of a VTK image's points). Plain data; see atlas_cell.h for what is
+/// computed per cell and docs/atlas.md for the files.
+
+#include <array>
+#include <cstdint>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "gaitscope/params/parameters.h"
+
+namespace gaitscope::sweep {
+
+/// A --sweep, --slice or atlas file the user gave is not usable. The message names the
+/// flag and its value and says what is allowed.
+class AtlasUsageError : public std::invalid_argument {
+public:
+  using std::invalid_argument::invalid_argument;
+};
+
+/// One swept configuration key.
+struct SweepAxis {
+  std::string key;      ///< configuration key, as a JSON path ("lean.c2")
+  double minimum = 0.0; ///< first value, in the key's unit
+  double maximum = 0.0; ///< last value (equal to minimum when count is 1)
+  int count = 1;        ///< number of values, ≥ 1
+  bool integer = false; ///< an integer key: every value is a whole number
+  std::string unit;     ///< the key's unit, for labels ("degrees"); may be empty
+
+  /// The index-th value: (minimum·(count−1−index) + maximum·index) / (count−1), computed
+  /// exactly from the decimals of MIN and MAX and rounded once: exact at both ends, and the
+  /// numbers a user reads in the range (0.5:0.8:4 gives 0.6 and 0.7, not 0.7000000000000001);
+  /// integer keys get exact integers.
+  double value(int index) const;
+  /// Distance between neighbouring values; 1 when count is 1 (VTK spacing must not be 0).
+  double step() const;
+};
+
+/// The swept key and range of one `--sweep KEY=MIN:MAX:COUNT` text. Throws
+/// AtlasUsageError naming `--sweep 'text'`: not KEY=MIN:MAX:COUNT, an unknown key, a key
+/// that takes words, a MIN or MAX that is not a finite number, COUNT not an integer
+/// 1…kMaxSweepCount, MIN > MAX, MIN = MAX with COUNT > 1, MIN < MAX with COUNT 1, or an
+/// integer key whose values would not all be integers.
+SweepAxis parseSweep(std::string_view text);
+
+/// The axes of 1 to 3 `--sweep` texts, in order. Throws AtlasUsageError for any of
+/// parseSweep's reasons, no --sweep, more than three, a key given twice or more than
+/// kMaxAtlasCells cells in total.
+std::vector<SweepAxis> parseSweeps(std::span<const std::string> texts);
+
+inline constexpr int kMaxSweepAxes = 3;
+inline constexpr int kMaxSweepCount = 1'000'000;
+inline constexpr std::int64_t kMaxAtlasCells = 1'000'000; ///< e.g. 100 × 100 × 100
+
+/// The cells of an atlas: the axes and the base configuration every cell starts from.
+class AtlasGrid {
+public:
+  /// Checks 1…3 axes, no key twice and at most kMaxAtlasCells cells (AtlasUsageError).
+  AtlasGrid(params::GaitParameters base, std::vector<SweepAxis> axes);
+
+  const params::GaitParameters& base() const { return base_; }
+  const std::vector<SweepAxis>& axes() const { return axes_; }
+  std::int64_t cellCount() const { return cellCount_; }
+  /// Points per dimension (x, y, z): the sweep counts, 1 for axes not swept.
+  std::array<int, 3> dimensions() const { return dimensions_; }
+  /// Per-axis value indices of a cell (0 for axes not swept).
+  std::array<int, 3> indicesOf(std::int64_t cell) const;
+  /// The cell at per-axis indices (each within its dimension).
+  std::int64_t cellAt(const std::array<int, 3>& indices) const;
+  /// The base configuration with every swept key set to the cell's value (not validated).
+  params::GaitParameters parametersOf(std::int64_t cell) const;
+  /// axes()[axis].value(index), computed once per grid.
+  double value(std::size_t axis, int index) const { return values_[axis][index]; }
+
+private:
+  params::GaitParameters base_;
+  std::vector<SweepAxis> axes_;
+  std::vector<std::vector<double>> values_; ///< per axis, every value
+  std::array<int, 3> dimensions_{1, 1, 1};
+  std::int64_t cellCount_ = 1;
+};
+
+/// The numeric key of a configuration as a double (for marking where parameters lie on
+/// an atlas). Throws std::invalid_argument for keys that are not numbers.
+double sweptValueOf(const params::GaitParameters& parameters, std::string_view key);
+
+/// Every key of a configuration as "key=value" text, in the key table's order (stored in
+/// atlas files so a cell's parameters can be rebuilt exactly), and back.
+std::vector<std::string> configurationLines(const params::GaitParameters& parameters);
+/// Throws AtlasUsageError naming the line when a line is not key=value of a known key.
+params::GaitParameters parametersFromLines(std::span<const std::string> lines);
+
+} // namespace gaitscope::sweep

@@ -1,0 +1,70 @@
+#pragma once
+/// @file atlas_table.h
+/// A computed atlas in memory (as read back from its folder): the grid, the numeric
+/// columns per cell and the problem texts, with the questions the atlas views ask of it:
+/// which metric to show, which slice of a 3-D atlas, which cell lies where.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "gaitscope/sweep/atlas.h"
+#include "gaitscope/sweep/atlas_cell.h"
+
+namespace gaitscope::sweep {
+
+/// Every cell's values and texts on its grid.
+struct AtlasTable {
+  AtlasGrid grid;
+  std::vector<AtlasColumn> columns; ///< numeric columns (flags, then metrics), file order
+  std::vector<double> values;       ///< cellCount × columns.size(), cell-major
+  std::vector<AtlasCellText> texts; ///< per cell
+
+  double value(std::int64_t cell, std::size_t column) const {
+    return values[static_cast<std::size_t>(cell) * columns.size() + column];
+  }
+  /// Column index by name, or nullopt.
+  std::optional<std::size_t> column(std::string_view name) const;
+  bool feasible(std::int64_t cell) const;
+  bool completed(std::int64_t cell) const;
+  bool passed(std::int64_t cell) const;
+};
+
+/// The metric shown by default: the larger of the two legs' singular time per cycle.
+inline constexpr std::string_view kDefaultAtlasMetric = "legs.max.singular_time_per_cycle_s";
+
+/// A quantity an atlas view can colour cells by: a numeric column, or `legs.max.<name>`,
+/// the larger of `legs.right.<name>` and `legs.left.<name>`.
+struct AtlasMetric {
+  std::string name;
+  std::string unit;
+  std::vector<std::size_t> columns; ///< one column, or the two legs' columns
+  /// NaN where the value does not exist.
+  double value(const AtlasTable& table, std::int64_t cell) const;
+};
+
+/// Every name findAtlasMetric accepts for `table`: its numeric columns, then the legs.max.*.
+std::vector<std::string> atlasMetricNames(const AtlasTable& table);
+/// The metric called `name`; throws AtlasUsageError naming `--metric 'name'` and listing
+/// the available names otherwise.
+AtlasMetric findAtlasMetric(const AtlasTable& table, std::string_view name);
+
+/// The index along the third swept key selected by `--slice KEY=VALUE`: the grid value
+/// nearest to VALUE, which must lie within half a step of the key's range. Throws
+/// AtlasUsageError naming `--slice 'text'` when the atlas has no third key, KEY is not it,
+/// or VALUE is not a number in range.
+int parseAtlasSlice(const AtlasGrid& grid, std::string_view text);
+
+/// A few lines about one cell, for hovering it in the viewer: its swept values with units,
+/// the verdicts (feasible, completed, passed) with the problem, and `metric`'s value.
+std::string describeAtlasCell(const AtlasTable& table, std::int64_t cell,
+                              const AtlasMetric& metric);
+
+/// Where `parameters` lie on the grid, as fractional per-axis indices (0 … count − 1 inside
+/// the atlas; may lie outside). Axes not swept are 0.
+std::array<double, 3> gridPositionOf(const AtlasGrid& grid,
+                                     const params::GaitParameters& parameters);
+
+} // namespace gaitscope::sweep

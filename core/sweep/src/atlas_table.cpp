@@ -1,0 +1,164 @@
+// Questions the atlas views ask of a computed atlas: metrics, slices, positions.
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "gaitscope/sweep/atlas_table.h"
+
+using namespace gaitscope::params;
+using namespace gaitscope::solver;
+using namespace gaitscope::analysis;
+
+namespace gaitscope::sweep {
+namespace {
+
+constexpr std::string_view kLegsMax = "legs.max.";
+constexpr std::string_view kLegRight = "legs.right.";
+constexpr std::string_view kLegLeft = "legs.left.";
+
+std::string quoted(std::string_view flag, std::string_view text) {
+  return std::string(flag) + " '" + std::string(text) + "'";
+}
+
+std::string keyList(const AtlasGrid& grid) {
+  std::string list;
+  for (const SweepAxis& axis : grid.axes())
+    list += (list.empty() ? "" : ", ") + axis.key;
+  return list;
+}
+
+} // namespace
+
+std::optional<std::size_t> AtlasTable::column(std::string_view name) const {
+  for (std::size_t c = 0; c < columns.size(); ++c)
+    if (columns[c].name == name)
+      return c;
+  return std::nullopt;
+}
+
+bool AtlasTable::feasible(std::int64_t cell) const {
+  return value(cell, kFeasibleColumn) != 0.0;
+}
+bool AtlasTable::completed(std::int64_t cell) const {
+  return value(cell, kCompletedColumn) != 0.0;
+}
+bool AtlasTable::passed(std::int64_t cell) const {
+  return value(cell, kPassedColumn) != 0.0;
+}
+
+double AtlasMetric::value(const AtlasTable& table, std::int64_t cell) const {
+  double result = std::numeric_limits<double>::quiet_NaN();
+  for (std::size_t column : columns) {
+    const double v = table.value(cell, column);
+    if (std::isnan(v))
+      return v; // a leg without the number: the maximum does not exist either
+    result = std::isnan(result) ? v : std::max(result, v);
+  }
+  return result;
+}
+
+std::vector<std::string> atlasMetricNames(const AtlasTable& table) {
+  std::vector<std::string> names;
+  for (const AtlasColumn& column : table.columns)
+    names.push_back(column.name);
+  for (const AtlasColumn& column : table.columns) {
+    const std::string_view name = column.name;
+    if (!name.starts_with(kLegRight))
+      continue;
+    const std::string rest(name.substr(kLegRight.size()));
+    if (table.column(std::string(kLegLeft) + rest))
+      names.push_back(std::string(kLegsMax) + rest);
+  }
+  return names;
+}
+
+AtlasMetric findAtlasMetric(const AtlasTable& table, std::string_view name) {
+  if (const auto column = table.column(name))
+    return {std::string(name), table.columns[*column].unit, {*column}};
+  if (name.starts_with(kLegsMax)) {
+    const std::string rest(name.substr(kLegsMax.size()));
+    const auto right = table.column(std::string(kLegRight) + rest);
+    const auto left = table.column(std::string(kLegLeft) + rest);
+    if (right && left)
+      return {std::string(name), table.columns[*right].unit, {*right, *left}};
+  }
+  std::string names;
+  for (const std::string& known : atlasMetricNames(table))
+    names += (names.empty() ? "" : ", ") + known;
+  throw AtlasUsageError(quoted("--metric", name) +
+                        ": not a metric of this atlas; available: " + names);
+}
+
+int parseAtlasSlice(const AtlasGrid& grid, std::string_view text) {
+  const auto& axes = grid.axes();
+  if (axes.size() < 3)
+    throw AtlasUsageError(quoted("--slice", text) + ": this atlas sweeps " +
+                          std::to_string(axes.size()) + " key" + (axes.size() == 1 ? "" : "s") +
+                          " (" + keyList(grid) +
+                          "); --slice picks a value of the third swept key of a 3-D atlas");
+  const SweepAxis& third = axes[2];
+  const auto equals = text.find('=');
+  const std::string allowed =
+      "allowed: " + third.key + "=VALUE with VALUE from " + formatAtlasNumber(third.minimum) +
+      " to " + formatAtlasNumber(third.maximum) + " (" + std::to_string(third.count) + " values)";
+  if (equals == std::string_view::npos || text.substr(0, equals) != third.key)
+    throw AtlasUsageError(quoted("--slice", text) +
+                          ": expected KEY=VALUE for the third swept key; " + allowed);
+  std::string_view valueText = text.substr(equals + 1);
+  if (!valueText.empty() && valueText.front() == '+')
+    valueText.remove_prefix(1);
+  double value = 0.0;
+  const auto [end, error] =
+      std::from_chars(valueText.data(), valueText.data() + valueText.size(), value);
+  const double step = third.step();
+  if (valueText.empty() || error != std::errc() || end != valueText.data() + valueText.size() ||
+      !std::isfinite(value) || value < third.minimum - 0.5 * step ||
+      value > third.maximum + 0.5 * step)
+    throw AtlasUsageError(quoted("--slice", text) + ": " + allowed);
+  const long index = std::lround((value - third.minimum) / step);
+  return static_cast<int>(std::clamp<long>(index, 0, third.count - 1));
+}
+
+std::string describeAtlasCell(const AtlasTable& table, std::int64_t cell,
+                              const AtlasMetric& metric) {
+  const auto indices = table.grid.indicesOf(cell);
+  std::string text = "atlas cell " + std::to_string(cell) + ":";
+  for (std::size_t a = 0; a < table.grid.axes().size(); ++a) {
+    const SweepAxis& axis = table.grid.axes()[a];
+    text += (a == 0 ? " " : ", ") + axis.key + " = " + formatAtlasNumber(axis.value(indices[a]));
+    if (!axis.unit.empty())
+      text += " " + axis.unit;
+  }
+  const std::string& problem = table.texts[static_cast<std::size_t>(cell)].problem;
+  if (!table.feasible(cell))
+    text += "\ninfeasible: " + problem;
+  else if (!table.completed(cell))
+    text += "\nfeasible, the walk did not complete: " + problem;
+  else if (!table.passed(cell))
+    text += "\nfeasible, completed, check fails: " + problem;
+  else
+    text += "\nfeasible, completed, check passes";
+  const double value = metric.value(table, cell);
+  char number[32];
+  std::snprintf(number, sizeof number, "%.4g", value);
+  text += "\n" + metric.name + " = " + (std::isnan(value) ? std::string("(none)") : number) +
+          (metric.unit.empty() || std::isnan(value) ? "" : " " + metric.unit);
+  return text;
+}
+
+std::array<double, 3> gridPositionOf(const AtlasGrid& grid, const GaitParameters& parameters) {
+  std::array<double, 3> position{0.0, 0.0, 0.0};
+  for (std::size_t a = 0; a < grid.axes().size(); ++a) {
+    const SweepAxis& axis = grid.axes()[a];
+    const double value = sweptValueOf(parameters, axis.key);
+    if (axis.count > 1)
+      position[a] = (value - axis.minimum) / axis.step();
+    else
+      position[a] = value == axis.minimum ? 0.0 : (value < axis.minimum ? -1.0 : 1.0);
+  }
+  return position;
+}
+
+} // namespace gaitscope::sweep
