@@ -19,7 +19,11 @@ endfunction()
 
 # Tests mirror the modules: each folder registers its own tests.
 add_subdirectory(support)
-add_subdirectory(core)
+add_subdirectory(params)
+add_subdirectory(solver)
+add_subdirectory(analysis)
+add_subdirectory(sweep)
+add_subdirectory(io)
 add_subdirectory(views)
 add_subdirectory(export)
 add_subdirectory(viewer)

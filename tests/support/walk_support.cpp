@@ -1,4 +1,4 @@
-#include "core_test_support.h"
+#include "walk_support.h"
 
 #include <numbers>
 #include <stdexcept>

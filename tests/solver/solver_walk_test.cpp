@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "core_test_support.h"
+#include "walk_support.h"
 #include "gaitscope/analysis/metrics.h"
 #include "gaitscope/solver/walk.h"
 

@@ -1,9 +1,9 @@
-#include "core_metrics_reference.h"
+#include "analysis_metrics_reference.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "core_test_support.h"
+#include "walk_support.h"
 
 using namespace gaitscope::params;
 using namespace gaitscope::solver;

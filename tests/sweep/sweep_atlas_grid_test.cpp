@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 
-#include "core_atlas_test_support.h"
+#include "sweep_atlas_test_support.h"
 #include "gaitscope/sweep/atlas.h"
 
 using namespace gaitscope::params;

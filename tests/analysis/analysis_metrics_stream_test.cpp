@@ -12,7 +12,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "core_metrics_reference.h"
+#include "analysis_metrics_reference.h"
 #include "gaitscope/analysis/check.h"
 #include "gaitscope/analysis/metrics.h"
 #include "gaitscope/params/keys.h"

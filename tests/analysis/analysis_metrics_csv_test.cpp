@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-#include "core_test_support.h"
+#include "walk_support.h"
 #include "gaitscope/analysis/metrics.h"
 #include "gaitscope/io/csv.h"
 #include "gaitscope/solver/walk.h"

@@ -9,7 +9,7 @@
 
 #include <gtest/gtest.h>
 
-#include "core_atlas_test_support.h"
+#include "sweep_atlas_test_support.h"
 #include "gaitscope/analysis/check.h"
 #include "gaitscope/analysis/metric_table.h"
 #include "gaitscope/analysis/normative.h"

@@ -1,0 +1,2 @@
+# gaitscope_params: the key table, ranges, messages.
+gaitscope_gtest(params_keys_test SOURCES params_keys_test.cpp LIBS gaitscope_params gaitscope_solver)
