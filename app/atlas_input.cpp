@@ -15,7 +15,7 @@ AtlasInput readAtlasInput(const std::string& folder, const std::optional<std::st
       input.slice = parseAtlasSlice(input.table->grid, *slice);
     return input;
   } catch (const AtlasUsageError& e) {
-    throw UsageError(e.what());
+    throw FlagError(e.what());
   }
 }
 

@@ -17,6 +17,7 @@
 #include "commands.h"
 #include "flag_values.h"
 #include "gaitscope/atlas.h"
+#include "gaitscope/keys.h"
 #include "gaitscope_atlas/atlas.h"
 #include "gaitscope_atlas/process_group.h"
 #include "gaitscope_views/output_target.h"
@@ -35,8 +36,8 @@ struct AtlasCommandOptions {
   bool force = false;
   std::optional<std::string> threads;
   bool quiet = false;
-  std::string reference;        ///< --reference CLASS, as for check
-  std::optional<double> maxGps; ///< --max-gps DEG, as for check
+  std::string reference;             ///< --reference CLASS, as for check
+  std::optional<std::string> maxGps; ///< --max-gps DEG, as for check (parseMaxGps)
 };
 
 int parseThreads(const std::optional<std::string>& text) {
@@ -44,9 +45,27 @@ int parseThreads(const std::optional<std::string>& text) {
     return 0;
   const auto value = parseNumber<int>(*text);
   if (!value || *value < 1 || *value > kMaxThreads)
-    throw UsageError("--threads '" + *text + "': expected an integer from 1 to " +
-                     std::to_string(kMaxThreads) + " (threads per process; default: every core)");
+    throw FlagError("--threads '" + *text + "': expected an integer from 1 to " +
+                    std::to_string(kMaxThreads) + " (threads per process; default: every core)");
   return *value;
+}
+
+/// The swept axes; a mistyped key gets "did you mean", as in --set and fit --keys.
+std::vector<SweepAxis> parseSweepFlags(const std::vector<std::string>& texts) {
+  try {
+    return parseSweeps(texts);
+  } catch (const AtlasUsageError& e) {
+    std::string message = e.what();
+    for (const std::string& text : texts) {
+      const std::string key = text.substr(0, text.find('='));
+      if (findConfigKey(key) || message.find("'" + text + "'") == std::string::npos)
+        continue;
+      if (const std::string suggestion = closestConfigKey(key); !suggestion.empty())
+        message += "; did you mean \"" + suggestion + "\"?";
+      break;
+    }
+    throw FlagError(message);
+  }
 }
 
 std::string shapeOf(const AtlasGrid& grid) {
@@ -60,18 +79,18 @@ void runAtlas(const AtlasCommandOptions& options, const views::ProcessGroup& gro
   // 1. Everything that needs no computation, identical on every rank.
   const int threads = parseThreads(options.threads);
   if (options.out.empty())
-    throw UsageError("--out: the folder name is empty; use --out DIR");
-  if (options.maxGps)
-    checkMaxGps(*options.maxGps);
+    throw FlagError("--out: the folder name is empty; use --out DIR");
+  const std::optional<double> maxGps = parseMaxGps(options.maxGps);
+  std::vector<SweepAxis> axes = parseSweepFlags(options.sweeps);
   std::optional<AtlasGrid> grid;
   try {
-    grid.emplace(loadParameters(options.config), parseSweeps(options.sweeps));
+    grid.emplace(loadParameters(options.config), std::move(axes));
   } catch (const AtlasUsageError& e) {
     throw UsageError(e.what());
   }
   // Each cell is scored against the normative data as check scores its walk.
   const std::optional<NormativeReference> reference =
-      referenceForCheck(options.reference, options.maxGps.has_value());
+      referenceForCheck(options.reference, maxGps.has_value());
 
   // 2. The cells, then the files.
   const bool root = group.rank() == 0;
@@ -81,7 +100,7 @@ void runAtlas(const AtlasCommandOptions& options, const views::ProcessGroup& gro
   atlasOptions.group = &group;
   atlasOptions.check.reference = reference ? &*reference : nullptr;
   atlasOptions.check.referenceClass = options.reference;
-  atlasOptions.check.maxGpsDeg = options.maxGps;
+  atlasOptions.check.maxGpsDeg = maxGps;
   views::AtlasSummary summary;
   {
     ProgressBar progress(group.size() > 1 ? "atlas (rank 0)" : "atlas", "cells",
@@ -109,16 +128,22 @@ void runAtlas(const AtlasCommandOptions& options, const views::ProcessGroup& gro
     std::cerr << "gaitscope: warning: " << summary.warning << "\n";
   if (!root || options.quiet)
     return;
-  char timing[128];
+  // The threads that evaluated cells (rank 0's under MPI), and why fewer than asked.
+  char timing[160];
   std::snprintf(timing, sizeof timing, " in %.2f s on %d thread%s%s", summary.seconds,
                 summary.threads, summary.threads == 1 ? "" : "s",
                 group.size() > 1 ? (" x " + std::to_string(group.size()) + " processes").c_str()
                                  : "");
+  std::string capped;
+  if (threads > summary.threadsAllowed)
+    capped = " (--threads " + std::to_string(threads) + ": this process may use " +
+             std::to_string(summary.threadsAllowed) + " core" +
+             (summary.threadsAllowed == 1 ? "" : "s") + ")";
   const std::string folder = summary.folder.string();
   std::cerr << "gaitscope: wrote an atlas of " << summary.cells
             << (summary.cells == 1 ? " cell (" : " cells (") << shapeOf(*grid) << ") to " << folder
-            << "/" << timing << ": " << summary.feasible << " feasible, " << summary.completed
-            << " completed, " << summary.passed << " passed\n"
+            << "/" << timing << capped << ": " << summary.feasible << " feasible, "
+            << summary.completed << " completed, " << summary.passed << " passed\n"
             << "Open it with:  gaitscope view --atlas " << folder
             << "   or   paraview --script=" << folder << "/open_in_paraview.py\n";
 }
@@ -149,10 +174,8 @@ void registerAtlasCommand(CLI::App& app) {
       ->type_name("N");
   command->add_flag("--quiet,-q", options->quiet, "No progress bar and no summary");
   addReferenceOption(*command, options->reference);
-  command
-      ->add_option("--max-gps", options->maxGps,
-                   "As for check: a cell passes only with a sagittal GPS of at most DEG degrees")
-      ->type_name("DEG");
+  addMaxGpsOption(*command, options->maxGps,
+                  "As for check: a cell passes only with a sagittal GPS of at most DEG degrees");
   command->callback([options] {
     // MPI starts here and only here (and only under an MPI launcher); it ends when `group`
     // goes, also when an exception leaves.

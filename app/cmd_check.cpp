@@ -130,7 +130,7 @@ void registerCheckCommand(CLI::App& app) {
     ConfigOptions config;
     bool json = false;
     std::string reference;
-    std::optional<double> maxGps;
+    std::optional<std::string> maxGps; ///< --max-gps DEG as given (parseMaxGps)
   };
   auto options = std::make_shared<Options>();
   auto* command = app.add_subcommand(
@@ -139,23 +139,20 @@ void registerCheckCommand(CLI::App& app) {
   addConfigOptions(*command, options->config);
   command->add_flag("--json", options->json, "Print the metrics as one JSON object");
   addReferenceOption(*command, options->reference);
-  command
-      ->add_option("--max-gps", options->maxGps,
-                   "Make the sagittal GPS part of the verdict: fail above DEG degrees "
-                   "(otherwise realism is reported, not judged)")
-      ->type_name("DEG");
+  addMaxGpsOption(*command, options->maxGps,
+                  "Make the sagittal GPS part of the verdict: fail above DEG degrees "
+                  "(otherwise realism is reported, not judged)");
   command->callback([options] {
-    if (options->maxGps)
-      checkMaxGps(*options->maxGps);
+    const std::optional<double> maxGps = parseMaxGps(options->maxGps);
     const GaitModel model = loadModel(options->config);
     // Realism needs the shipped normative data; without it check still judges the limits,
     // unless realism was asked for by name.
     const std::optional<NormativeReference> reference =
-        referenceForCheck(options->reference, options->maxGps.has_value());
+        referenceForCheck(options->reference, maxGps.has_value());
     CheckOptions checkOptions;
     checkOptions.reference = reference ? &*reference : nullptr;
     checkOptions.referenceClass = options->reference;
-    checkOptions.maxGpsDeg = options->maxGps;
+    checkOptions.maxGpsDeg = maxGps;
     const CheckResult result = checkWalk(model, checkOptions);
     if (options->json)
       std::cout << checkJson(model, result).dump(2) << "\n";

@@ -37,14 +37,14 @@ struct ExportCommandOptions {
 int parseEvery(const std::string& text) {
   const auto every = parseNumber<int>(text);
   if (!every || *every < 1)
-    throw UsageError("--every '" + text +
-                     "': expected a whole number of frames >= 1 (1 writes every frame)");
+    throw FlagError("--every '" + text +
+                    "': expected a whole number of frames >= 1 (1 writes every frame)");
   return *every;
 }
 
 void runExport(const ExportCommandOptions& options) {
   if (options.out.empty()) {
-    throw UsageError("--out: the folder name is empty; use --out DIR");
+    throw FlagError("--out: the folder name is empty; use --out DIR");
   }
   const int every = parseEvery(options.every);
   const GaitModel model = loadModel(options.config); // UsageError before anything is created

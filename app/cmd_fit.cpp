@@ -2,6 +2,12 @@
 // [--reference CLASS] [--max-evaluations N]`: searches the keys for the walk closest to the
 // normative data (lowest sagittal GPS) that still passes check, writes it as a complete
 // configuration and prints what changed. Every flag is checked before the search runs.
+// FITTED.json follows the output rules (README, "Output conventions"); `--out -` (or
+// /dev/stdout) writes the configuration to standard output, and the table then goes to
+// standard error so that standard output carries the configuration alone.
+#include <unistd.h>
+
+#include <climits>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -15,6 +21,7 @@
 #include "fit_keys.h"
 #include "fit_search.h"
 #include "flag_text.h"
+#include "flag_values.h"
 #include "gaitscope/normative.h"
 #include "gaitscope/realism.h"
 #include "gaitscope_views/output_target.h"
@@ -30,7 +37,7 @@ struct FitOptions {
   std::string out;
   std::optional<std::string> keys;
   std::string reference;
-  int maxEvaluations = FitSettings{}.maxEvaluations;
+  std::optional<std::string> maxEvaluations; ///< as given (parseMaxEvaluations)
 };
 
 std::string format(const char* pattern, double value) {
@@ -49,22 +56,47 @@ void printRow(std::ostream& out, const std::string& label, const std::string& be
   out << line << "\n";
 }
 
-/// The output: a FILE.json that the output rules accept (README, "Output conventions"),
-/// checked before the search.
-void checkOutput(const std::string& text) {
+/// Where the fitted configuration goes, checked before the search.
+struct FitOutput {
+  std::string name;
+  bool standardOutput = false; ///< `-`, /dev/stdout or /dev/fd/1
+};
+
+/// --out by the output rules (README, "Output conventions"): `-` is standard output; a
+/// device, FIFO or open descriptor is written as it is; a regular file or a new name must
+/// end in .json (a name without it is a forgotten part of the name, as render's .png).
+FitOutput checkOutput(const std::string& text) {
   if (text.empty())
-    throw UsageError("--out FITTED.json is required (where the fitted configuration goes)");
-  if (fs::path(text).extension() != ".json" && text.back() != '/')
-    throw UsageError("--out " + quoted(text) + ": expected a file name ending in .json");
+    throw FlagError("--out FITTED.json is required (where the fitted configuration goes; "
+                    "- for standard output)");
+  if (text == "-")
+    return {text, true};
+  views::ResolvedOutput resolved;
   try {
-    views::resolveOutput(text);
+    resolved = views::resolveOutput(text);
   } catch (...) {
     rethrowOutputError("--out");
   }
+  if (resolved.kind == views::ResolvedOutput::Kind::Replace &&
+      fs::path(text).extension() != ".json")
+    throw FlagError("--out " + quoted(text) +
+                    ": expected a file name ending in .json (or - for standard output)");
+  return {text, resolved.descriptor == STDOUT_FILENO};
+}
+
+/// --max-evaluations N: a whole number from 1 to INT_MAX, one message for every bad value.
+int parseMaxEvaluations(const std::optional<std::string>& text) {
+  if (!text)
+    return FitSettings{}.maxEvaluations;
+  const std::optional<int> value = parseNumber<int>(*text);
+  if (!value || *value < 1)
+    throw FlagError("--max-evaluations " + quoted(*text) + ": allowed: an integer from 1 to " +
+                    std::to_string(INT_MAX) + " (walks run by the search)");
+  return *value;
 }
 
 void printReport(std::ostream& out, const FitResult& fit, const std::vector<FitKey>& keys,
-                 const std::string& referenceName, const fs::path& written) {
+                 const std::string& referenceName, const std::string& written) {
   const RealismReport& before = fit.before.realism;
   const RealismReport& after = fit.after.realism;
   out << "gaitscope fit: sagittal GPS over " << keys.size() << " keys, "
@@ -97,29 +129,40 @@ void printReport(std::ostream& out, const FitResult& fit, const std::vector<FitK
   out << "Sagittal GPS " << format("%.3f", before.scores.gpsDeg) << " -> "
       << format("%.3f", after.scores.gpsDeg) << " deg (" << format("%.1f", gain)
       << " % lower, against \"" << after.referenceClass << "\"); the fitted walk passes check.\n";
-  std::cerr << "gaitscope: wrote " << written.string() << "\n";
+  std::cerr << "gaitscope: wrote " << written << "\n";
 }
 
 void runFit(const FitOptions& options) {
-  checkOutput(options.out);
-  if (options.maxEvaluations < 1)
-    throw UsageError("--max-evaluations " + std::to_string(options.maxEvaluations) +
-                     ": allowed: an integer ≥ 1 (walks run by the search)");
-  const std::vector<FitKey> keys =
-      options.keys ? parseFitKeys(*options.keys) : fitKeys(defaultFitKeyPaths());
+  const FitOutput output = checkOutput(options.out);
+  const int maxEvaluations = parseMaxEvaluations(options.maxEvaluations);
+  std::vector<FitKey> keys;
+  try {
+    keys = options.keys ? parseFitKeys(*options.keys) : fitKeys(defaultFitKeyPaths());
+  } catch (const UsageError& e) {
+    throw FlagError(e.what());
+  }
   const GaitModel start = loadModel(options.config);
   const NormativeReference reference = loadReference(options.reference);
 
   FitSettings settings;
   settings.referenceClass = options.reference;
-  settings.maxEvaluations = options.maxEvaluations;
+  settings.maxEvaluations = maxEvaluations;
   const FitResult fit = fitWalk(start.parameters(), keys, reference, settings);
   try {
-    writeConfiguration(options.out, fit.best);
+    if (output.name == "-") {
+      views::OutputFile out = views::OutputFile::standardOutput();
+      out.write(configurationJson(fit.best).dump(2) + "\n");
+      out.commit();
+    } else {
+      writeConfiguration(output.name, fit.best);
+    }
   } catch (...) {
     rethrowOutputError("--out");
   }
-  printReport(std::cout, fit, keys, options.reference, options.out);
+  // Standard output carries one result: the configuration when it went there.
+  printReport(output.standardOutput ? std::cerr : std::cout, fit, keys, options.reference,
+              output.name == "-" ? std::string("the fitted configuration to standard output")
+                                 : output.name);
 }
 
 } // namespace
@@ -130,7 +173,9 @@ void registerFitCommand(CLI::App& app) {
       "fit", "Search configuration keys for the most human-looking walk (lowest sagittal Gait "
              "Profile Score against normative data) that still passes check");
   addConfigOptions(*command, options->config);
-  command->add_option("--out", options->out, "Where the fitted configuration goes (FILE.json)")
+  command
+      ->add_option("--out", options->out,
+                   "Where the fitted configuration goes (FILE.json; - for standard output)")
       ->type_name("FITTED.json");
   command
       ->add_option("--keys", options->keys,
@@ -140,8 +185,8 @@ void registerFitCommand(CLI::App& app) {
   addReferenceOption(*command, options->reference);
   command
       ->add_option("--max-evaluations", options->maxEvaluations,
-                   "Walks the search may run (default " + std::to_string(options->maxEvaluations) +
-                       ")")
+                   "Walks the search may run (default " +
+                       std::to_string(FitSettings{}.maxEvaluations) + ")")
       ->type_name("N");
   command->callback([options] { runFit(*options); });
 }

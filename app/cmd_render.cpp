@@ -64,11 +64,11 @@ struct RenderOptions {
 /// checking that keeping them fits in memory.
 std::vector<FrameData> walkFor(const GaitModel& model, int lastShown, const std::string& flag) {
   if (lastShown >= kMaxKeptFrames)
-    throw UsageError(flag +
-                     ": render keeps every frame up to the last one it shows; allowed: "
-                     "frames up to " +
-                     std::to_string(kMaxKeptFrames - 1) + " (asked for frame " +
-                     std::to_string(lastShown) + ")");
+    throw FlagError(flag +
+                    ": render keeps every frame up to the last one it shows; allowed: "
+                    "frames up to " +
+                    std::to_string(kMaxKeptFrames - 1) + " (asked for frame " +
+                    std::to_string(lastShown) + ")");
   return views::framesForPicture(model, lastShown);
 }
 
@@ -88,12 +88,12 @@ void checkDisplay() {
 /// --normative (chart and dashboard only) and --reference, checked before the walk runs.
 void checkNormativeFlags(const RenderOptions& options, views::ViewKind view) {
   if (options.normative && view != ViewKind::Chart && view != ViewKind::Dashboard)
-    throw UsageError("--normative: only --view chart and --view dashboard have a normative mode "
-                     "(got --view " +
-                     quoted(options.view) + ")");
+    throw FlagError("--normative: only --view chart and --view dashboard have a normative mode "
+                    "(got --view " +
+                    quoted(options.view) + ")");
   if (!options.reference.empty() && !options.normative)
-    throw UsageError("--reference " + quoted(options.reference) +
-                     ": only used with --normative (the chart's normative mode)");
+    throw FlagError("--reference " + quoted(options.reference) +
+                    ": only used with --normative (the chart's normative mode)");
   if (options.normative)
     loadReference(options.reference); // an unknown class or missing data, before the walk
 }
@@ -116,19 +116,19 @@ struct NormativeScene {
 /// sequence at the walk's frame rate; the writer is views::writeAnimation.
 void runAnimation(const RenderOptions& options) {
   if (!options.out.empty())
-    throw UsageError("--animation cannot be combined with --out: --animation names the output");
+    throw FlagError("--animation cannot be combined with --out: --animation names the output");
   if (options.frame || options.cyclePercent)
-    throw UsageError("--animation renders a range of frames: use --frames A:B:STEP instead of "
-                     "--frame or --cycle-percent");
+    throw FlagError("--animation renders a range of frames: use --frames A:B:STEP instead of "
+                    "--frame or --cycle-percent");
   views::AnimationTarget target;
   try {
     target = views::parseAnimationTarget(*options.animation, options.force);
   } catch (const std::invalid_argument& e) {
-    throw UsageError(e.what());
+    throw FlagError(e.what());
   }
   const views::ViewKind view = parseView(options.view);
   if (view == ViewKind::Atlas)
-    throw UsageError("--animation: the atlas view is a still image; use --out FILE.png");
+    throw FlagError("--animation: the atlas view is a still image; use --out FILE.png");
   const views::DisplayMode mode = parseMode(options.mode);
   const Size size = parseImageSize(options.size);
   checkNormativeFlags(options, view);
@@ -139,9 +139,9 @@ void runAnimation(const RenderOptions& options) {
   const int walkFrames = expectedFrameCount(model);
   const FrameRange shown = range.value_or(FrameRange{0, walkFrames - 1, 1});
   if (shown.last > walkFrames - 1 || shown.last >= kMaxKeptFrames)
-    throw UsageError((range ? "--frames " + quoted(*options.frames) : std::string("--animation")) +
-                     ": frames must lie in " + frameRangeOf(walkFrames) + " (this walk has " +
-                     std::to_string(walkFrames) + " frames)");
+    throw FlagError((range ? "--frames " + quoted(*options.frames) : std::string("--animation")) +
+                    ": frames must lie in " + frameRangeOf(walkFrames) + " (this walk has " +
+                    std::to_string(walkFrames) + " frames)");
   std::vector<int> indices;
   for (int k = shown.first; k <= shown.last; k += shown.step)
     indices.push_back(k);
@@ -171,13 +171,13 @@ void runAnimation(const RenderOptions& options) {
 void runAtlasRender(const RenderOptions& options) {
   checkNormativeFlags(options, ViewKind::Atlas);
   if (!options.atlas)
-    throw UsageError("--view atlas: give the atlas folder with --atlas DIR (made by gaitscope "
-                     "atlas ... --out DIR)");
+    throw FlagError("--view atlas: give the atlas folder with --atlas DIR (made by gaitscope "
+                    "atlas ... --out DIR)");
   if (options.frame || options.cyclePercent || options.frames || options.animation)
-    throw UsageError("--view atlas draws the atlas, not frames of a walk: --frame, "
-                     "--cycle-percent, --frames and --animation do not apply; use --out FILE.png");
+    throw FlagError("--view atlas draws the atlas, not frames of a walk: --frame, "
+                    "--cycle-percent, --frames and --animation do not apply; use --out FILE.png");
   if (options.out.empty())
-    throw UsageError("--out FILE.png is required");
+    throw FlagError("--out FILE.png is required");
   checkPngTarget(options.out);
   const Size size = parseImageSize(options.size);
   const AtlasInput atlas = readAtlasInput(*options.atlas, options.metric, options.slice);
@@ -199,12 +199,12 @@ void runRender(const RenderOptions& options) {
   if (options.view == views::toString(ViewKind::Atlas))
     return runAtlasRender(options);
   if (options.atlas || options.metric || options.slice)
-    throw UsageError("--atlas, --metric and --slice go with --view atlas");
+    throw FlagError("--atlas, --metric and --slice go with --view atlas");
   if (options.animation)
     return runAnimation(options);
   if (options.out.empty())
-    throw UsageError("--out FILE.png (or DIR/ with --frames) or --animation FILE.ogv|DIR/ is "
-                     "required");
+    throw FlagError("--out FILE.png (or DIR/ with --frames) or --animation FILE.ogv|DIR/ is "
+                    "required");
   // 1. Flags that do not need the walk.
   const views::ViewKind view = parseView(options.view);
   const views::DisplayMode mode = parseMode(options.mode);
@@ -213,18 +213,18 @@ void runRender(const RenderOptions& options) {
   std::optional<FrameRange> range;
   if (options.frames) {
     if (options.frame || options.cyclePercent)
-      throw UsageError("--frames cannot be combined with --frame or --cycle-percent");
+      throw FlagError("--frames cannot be combined with --frame or --cycle-percent");
     range = parseFrameRange(*options.frames);
   }
   std::optional<double> percent;
   if (options.cyclePercent) {
     percent = parseNumber<double>(*options.cyclePercent);
     if (!percent || !(*percent >= 0.0 && *percent <= 100.0))
-      throw UsageError("--cycle-percent " + quoted(*options.cyclePercent) +
-                       ": expected a number from 0 to 100 (percent of the gait cycle)");
+      throw FlagError("--cycle-percent " + quoted(*options.cyclePercent) +
+                      ": expected a number from 0 to 100 (percent of the gait cycle)");
   }
   if (options.out.empty())
-    throw UsageError("--out: the output name is empty");
+    throw FlagError("--out: the output name is empty");
   const fs::path out(options.out);
   const views::ExistingFolder existing =
       options.force ? views::ExistingFolder::Replace : views::ExistingFolder::ReplaceIfEmpty;
@@ -232,10 +232,10 @@ void runRender(const RenderOptions& options) {
     if (range) {
       // A folder named like a picture is almost always a forgotten --frames: say so.
       if (hasPngExtension(out) && options.out.back() != '/' && !fs::is_directory(out))
-        throw UsageError("--out " + quoted(options.out) +
-                         ": with --frames, --out names a folder of PNG files, not a .png file "
-                         "(write '" +
-                         options.out + "/' for a folder of that name)");
+        throw FlagError("--out " + quoted(options.out) +
+                        ": with --frames, --out names a folder of PNG files, not a .png file "
+                        "(write '" +
+                        options.out + "/' for a folder of that name)");
       views::checkOutputFolder(out, existing);
     }
   } catch (const views::OutputTargetError&) {
@@ -252,20 +252,20 @@ void runRender(const RenderOptions& options) {
   std::vector<int> toRender;
   if (range) {
     if (range->last > lastFrame || range->last >= kMaxKeptFrames)
-      throw UsageError("--frames " + quoted(*options.frames) + ": frames must lie in " +
-                       frameRange + " (this walk has " + std::to_string(walkFrames) + " frames)");
+      throw FlagError("--frames " + quoted(*options.frames) + ": frames must lie in " + frameRange +
+                      " (this walk has " + std::to_string(walkFrames) + " frames)");
     for (int k = range->first; k <= range->last; k += range->step)
       toRender.push_back(k);
   } else if (options.frame) {
     const auto k = parseNumber<int>(*options.frame);
     if (!k || *k < 0 || *k > lastFrame || *k >= kMaxKeptFrames)
-      throw UsageError("--frame " + quoted(*options.frame) + ": expected a frame index in " +
-                       frameRange + " (this walk has " + std::to_string(walkFrames) + " frames)");
+      throw FlagError("--frame " + quoted(*options.frame) + ": expected a frame index in " +
+                      frameRange + " (this walk has " + std::to_string(walkFrames) + " frames)");
     toRender.push_back(*k);
   } else if (percent) {
     const auto k = views::frameAtCyclePercent(model, *percent);
     if (!k)
-      throw UsageError("--cycle-percent: this walk has no walking cycle");
+      throw FlagError("--cycle-percent: this walk has no walking cycle");
     toRender.push_back(*k);
   } else {
     // Default: where the story is, the first frame with a singular knee while walking.

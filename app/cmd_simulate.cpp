@@ -26,7 +26,7 @@ void writeCsv(const GaitModel& model, const std::string& path) {
   const bool toStdout = path == "-";
   const std::string flag = toStdout ? "--csv -:" : "--csv";
   if (path.empty())
-    throw UsageError("--csv: the file name is empty; use --csv FILE or --csv -");
+    throw FlagError("--csv: the file name is empty; use --csv FILE or --csv -");
   int frames = 0;
   bool replaced = true;
   try {

@@ -47,14 +47,14 @@ std::optional<double> parseExitAfter(const std::optional<std::string>& text) {
     return std::nullopt;
   const auto seconds = parseNumber<double>(*text);
   if (!seconds || !(*seconds >= 0.0 && *seconds <= 3600.0))
-    throw UsageError("--exit-after '" + *text + "': expected a number of seconds from 0 to 3600");
+    throw FlagError("--exit-after '" + *text + "': expected a number of seconds from 0 to 3600");
   return seconds;
 }
 
 std::optional<AtlasInput> loadAtlas(const ViewOptions& options) {
   if (!options.atlas) {
     if (options.metric || options.slice)
-      throw UsageError("--metric and --slice go with --atlas DIR");
+      throw FlagError("--metric and --slice go with --atlas DIR");
     return std::nullopt;
   }
   return readAtlasInput(*options.atlas, options.metric, options.slice);
@@ -80,8 +80,8 @@ void runView(const ViewOptions& options) {
                 "1280x900");
   const std::optional<double> exitAfter = parseExitAfter(options.exitAfter);
   if (options.cycles && *options.cycles < 1)
-    throw UsageError("--cycles " + std::to_string(*options.cycles) +
-                     ": expected a whole number of gait cycles, at least 1");
+    throw FlagError("--cycles " + std::to_string(*options.cycles) +
+                    ": expected a whole number of gait cycles, at least 1");
   ConfigOptions config = options.config;
   if (options.cycles) // after the other settings, so it wins (the key's range still applies)
     config.sets.push_back("cycles=" + std::to_string(*options.cycles));

@@ -20,6 +20,14 @@ inline constexpr int kExitCheckFailed = 1; ///< `check`: the walk misses its lim
 inline constexpr int kExitUsage = 2;       ///< bad flags, config files, keys or values
 inline constexpr int kExitRuntime = 3;     ///< the run failed (reach lost, I/O error)
 
+/// A bad flag or flag value (the message names the flag, the value given and what is
+/// allowed): exit code 2, and the command's usage hint follows the message, as it follows
+/// CLI11's parse errors ("Run 'gaitscope atlas --help' for usage.").
+class FlagError : public UsageError {
+public:
+  using UsageError::UsageError;
+};
+
 /// A run-time failure (reach lost, unwritable output): exit code 3.
 class RuntimeFailure : public std::runtime_error {
 public:

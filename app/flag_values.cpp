@@ -1,7 +1,7 @@
 #include "flag_values.h"
 
+#include "commands.h" // FlagError
 #include "flag_text.h"
-#include "gaitscope_config/config.h" // UsageError
 
 namespace gaitscope::app {
 
@@ -11,9 +11,9 @@ Size parseSize(const std::string& text, int minSide, int maxSide, const std::str
   const auto height = x == std::string::npos ? std::nullopt : parseNumber<int>(text.substr(x + 1));
   if (!width || !height || *width < minSide || *width > maxSide || *height < minSide ||
       *height > maxSide)
-    throw UsageError("--size " + quoted(text) + ": expected WIDTHxHEIGHT in pixels, each " +
-                     std::to_string(minSide) + ".." + std::to_string(maxSide) + " (e.g. " +
-                     example + ")");
+    throw FlagError("--size " + quoted(text) + ": expected WIDTHxHEIGHT in pixels, each " +
+                    std::to_string(minSide) + ".." + std::to_string(maxSide) + " (e.g. " + example +
+                    ")");
   return {*width, *height};
 }
 

@@ -70,6 +70,9 @@ int runCommand(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     std::cerr << "gaitscope: " << describeParseError(app, e) << "\n" << usageHint(app) << "\n";
     return kExitUsage;
+  } catch (const FlagError& e) {
+    std::cerr << "gaitscope: " << e.what() << "\n" << usageHint(app) << "\n";
+    return kExitUsage;
   } catch (const UsageError& e) {
     std::cerr << "gaitscope: " << e.what() << "\n";
     return kExitUsage;

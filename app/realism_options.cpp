@@ -8,6 +8,8 @@
 #include <iostream>
 
 #include "commands.h"
+#include "flag_text.h"
+#include "flag_values.h"
 #include "gaitscope/metric_table.h"
 
 namespace gaitscope::app {
@@ -28,7 +30,35 @@ void addReferenceOption(CLI::App& command, std::string& referenceClass) {
       .add_option("--reference", referenceClass,
                   "Normative speed class to compare with (very_slow, slow, free, fast, "
                   "very_fast; default: the one nearest to the walk's dimensionless speed)")
-      ->type_name("CLASS");
+      ->type_name("CLASS")
+      ->each([](const std::string& value) {
+        // Empty would mean "by speed" below: given on purpose, it is a mistake.
+        if (!value.empty())
+          return;
+        std::string classes;
+        try {
+          for (const std::string& name : loadDefaultNormativeReference().classNames())
+            classes += (classes.empty() ? "" : ", ") + name;
+        } catch (const NormativeDataError&) {
+          classes = "the classes of the normative data";
+        }
+        throw FlagError("--reference '': the class name is empty; allowed: " + classes +
+                        " (or no --reference: the class nearest the walk's speed)");
+      });
+}
+
+void addMaxGpsOption(CLI::App& command, std::optional<std::string>& text, const std::string& help) {
+  command.add_option("--max-gps", text, help)->type_name("DEG");
+}
+
+std::optional<double> parseMaxGps(const std::optional<std::string>& text) {
+  if (!text)
+    return std::nullopt;
+  const std::optional<double> degrees = parseNumber<double>(*text);
+  if (!degrees || !(std::isfinite(*degrees) && *degrees >= 0.0))
+    throw FlagError("--max-gps " + quoted(*text) +
+                    ": allowed: a finite number ≥ 0, the largest sagittal GPS in degrees");
+  return degrees;
 }
 
 NormativeReference loadReference(const std::string& referenceClass) {
@@ -39,8 +69,8 @@ NormativeReference loadReference(const std::string& referenceClass) {
     throw RuntimeFailure(std::string("cannot read the normative data: ") + e.what());
   }
   if (!referenceClass.empty() && !reference.find(referenceClass))
-    throw UsageError("--reference '" + referenceClass + "': " +
-                     UnknownReferenceClassError(referenceClass, reference.classNames()).what());
+    throw FlagError("--reference '" + referenceClass + "': " +
+                    UnknownReferenceClassError(referenceClass, reference.classNames()).what());
   return reference;
 }
 
@@ -62,12 +92,6 @@ RealismReport analyseRealism(const GaitModel& model, const std::string& referenc
   options.reference = &reference;
   options.referenceClass = referenceClass;
   return std::move(*checkWalk(model, options).realism);
-}
-
-void checkMaxGps(double degrees) {
-  if (!(std::isfinite(degrees) && degrees >= 0.0))
-    throw UsageError("--max-gps " + format("%g", degrees) +
-                     ": allowed: a number ≥ 0, the largest sagittal GPS in degrees");
 }
 
 void printRealismSection(std::ostream& out, const CheckResult& result) {

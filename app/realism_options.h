@@ -16,8 +16,16 @@
 
 namespace gaitscope::app {
 
-/// Adds `--reference CLASS` (empty: chosen by speed).
+/// Adds `--reference CLASS`; `referenceClass` stays empty when the flag is not given (the
+/// class is then chosen by speed). An empty CLASS (`--reference ''`) is a FlagError.
 void addReferenceOption(CLI::App& command, std::string& referenceClass);
+
+/// Adds `--max-gps DEG` (the text as given; parseMaxGps reads it) with `help`.
+void addMaxGpsOption(CLI::App& command, std::optional<std::string>& text, const std::string& help);
+
+/// The value of --max-gps: a finite number ≥ 0 (degrees), none when not given. Throws
+/// FlagError naming the text given (`--max-gps '1e400'`, `--max-gps ''`).
+std::optional<double> parseMaxGps(const std::optional<std::string>& text);
 
 /// The shipped normative data (data/normative/), with `referenceClass` checked against its
 /// classes. Throws UsageError listing the classes for an unknown class, RuntimeFailure when
@@ -34,9 +42,6 @@ std::optional<NormativeReference> referenceForCheck(const std::string& reference
 /// nearest by speed), streamed as check runs it (constant memory), for the normative chart.
 /// Throws like loadReference.
 RealismReport analyseRealism(const GaitModel& model, const std::string& referenceClass);
-
-/// Checks a --max-gps value: a finite number ≥ 0 (degrees). Throws UsageError.
-void checkMaxGps(double degrees);
 
 /// check's realism section: the class, then every realism number of the metric table, and
 /// the GPS limit when set. Nothing when the result has no realism.

@@ -20,12 +20,12 @@ FrameRange parseFrameRange(const std::string& text) {
   const auto colon1 = text.find(':');
   const auto colon2 = colon1 == std::string::npos ? colon1 : text.find(':', colon1 + 1);
   if (colon2 == std::string::npos)
-    throw UsageError("--frames " + quoted(text) + ": expected " + allowed);
+    throw FlagError("--frames " + quoted(text) + ": expected " + allowed);
   const auto first = parseNumber<int>(text.substr(0, colon1));
   const auto last = parseNumber<int>(text.substr(colon1 + 1, colon2 - colon1 - 1));
   const auto step = parseNumber<int>(text.substr(colon2 + 1));
   if (!first || !last || !step || *first < 0 || *last < *first || *step < 1)
-    throw UsageError("--frames " + quoted(text) + ": expected " + allowed);
+    throw FlagError("--frames " + quoted(text) + ": expected " + allowed);
   return {*first, *last, *step};
 }
 
@@ -39,10 +39,10 @@ bool hasPngExtension(const std::filesystem::path& path) {
 void checkPngTarget(const std::string& text) {
   const fs::path out(text);
   if (text.back() == '/' || fs::is_directory(out))
-    throw UsageError("--out " + quoted(text) +
-                     ": is a folder; give a FILE.png (or use --frames A:B:STEP)");
+    throw FlagError("--out " + quoted(text) +
+                    ": is a folder; give a FILE.png (or use --frames A:B:STEP)");
   if (!hasPngExtension(out))
-    throw UsageError("--out " + quoted(text) + ": expected a file name ending in .png");
+    throw FlagError("--out " + quoted(text) + ": expected a file name ending in .png");
   try {
     views::resolveOutput(out);
   } catch (const views::OutputTargetError&) {
@@ -53,16 +53,16 @@ void checkPngTarget(const std::string& text) {
 views::ViewKind parseView(const std::string& text) {
   const auto view = views::parseViewKind(text);
   if (!view)
-    throw UsageError("--view " + quoted(text) +
-                     ": unknown view (allowed: " + views::allowedViewKinds() + ")");
+    throw FlagError("--view " + quoted(text) +
+                    ": unknown view (allowed: " + views::allowedViewKinds() + ")");
   return *view;
 }
 
 views::DisplayMode parseMode(const std::string& text) {
   const auto mode = views::parseDisplayMode(text);
   if (!mode)
-    throw UsageError("--mode " + quoted(text) +
-                     ": unknown display mode (allowed: " + views::allowedDisplayModes() + ")");
+    throw FlagError("--mode " + quoted(text) +
+                    ": unknown display mode (allowed: " + views::allowedDisplayModes() + ")");
   return *mode;
 }
 

@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <limits>
 #include <optional>
+#include <tuple>
 
 #include "atlas_keys.h"
 #include "gaitscope/atlas.h"
@@ -191,8 +192,16 @@ SweepAxis parseSweep(std::string_view text) {
     const std::string integerRule = "key \"" + axis.key +
                                     "\" takes integers: MIN and MAX must be whole numbers and "
                                     "(MAX - MIN) a multiple of COUNT - 1";
-    if (!isWholeInt(axis.minimum) || !isWholeInt(axis.maximum))
-      sweepError(text, integerRule);
+    for (const auto& [value, valueText, name] :
+         {std::tuple{axis.minimum, minText, "MIN"}, std::tuple{axis.maximum, maxText, "MAX"}}) {
+      if (std::floor(value) != value)
+        sweepError(text, integerRule);
+      if (!isWholeInt(value)) // whole, but beyond what the key can hold
+        sweepError(text, std::string(name) + " " + std::string(valueText) +
+                             " does not fit the integer range of key \"" + axis.key + "\" (" +
+                             std::to_string(std::numeric_limits<int>::min()) + " to " +
+                             std::to_string(std::numeric_limits<int>::max()) + ")");
+    }
     if (axis.count > 1) {
       const double span = axis.maximum - axis.minimum;
       if (std::fmod(span, axis.count - 1) != 0.0)

@@ -7,6 +7,8 @@
 #include <cstring>
 #include <fstream>
 #include <map>
+#include <sched.h>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -124,35 +126,56 @@ TEST_F(AtlasCli, ThePaperSolversAtlasMarksSlippingAndLostWalks) {
 }
 
 TEST_F(AtlasCli, BadSweepsExitTwoNamingTheFlagAndLeaveNothing) {
+  const std::string hint = "\nRun 'gaitscope atlas --help' for usage.\n";
   const struct {
     const char* arguments;
-    const char* names;
+    std::vector<std::string> names;
+    bool flag = true; ///< a flag error (followed by the usage hint), not the configuration's
   } cases[] = {
-      {"--sweep thetamax=10:40:4", "--sweep 'thetamax=10:40:4'"},
-      {"--sweep theta_max_deg=10:40:0", "--sweep 'theta_max_deg=10:40:0'"},
-      {"--sweep theta_max_deg=40:10:4", "--sweep 'theta_max_deg=40:10:4'"},
-      {"--sweep theta_max_deg=ten:40:4", "--sweep 'theta_max_deg=ten:40:4'"},
+      {"--sweep thetamax=10:40:4", {"--sweep 'thetamax=10:40:4'"}},
+      {"--sweep theta_max_dg=10:40:4", {"did you mean \"theta_max_deg\"?"}},
+      // A key typed without its unit gets the same suggestion as --set and fit --keys.
+      {"--sweep theta_max=10:40:3", {"key \"theta_max\"", "did you mean \"theta_max_deg\"?"}},
+      {"--sweep theta_max_deg=10:40:0", {"--sweep 'theta_max_deg=10:40:0'"}},
+      {"--sweep theta_max_deg=40:10:4", {"--sweep 'theta_max_deg=40:10:4'"}},
+      {"--sweep theta_max_deg=ten:40:4", {"--sweep 'theta_max_deg=ten:40:4'"}},
       {"--sweep theta_max_deg=10:40:4 --sweep theta_max_deg=10:20:3",
-       "--sweep 'theta_max_deg=10:20:3'"},
+       {"--sweep 'theta_max_deg=10:20:3'"}},
       {"--sweep theta_max_deg=10:40:2 --sweep step_length=0.5:0.6:2 --sweep lean.c1=-9:0:2 "
        "--sweep lean.c2=-9:0:2",
-       "--sweep 'lean.c2=-9:0:2'"},
-      {"--sweep direction=0:1:2", "--sweep 'direction=0:1:2'"},
-      {"--sweep steps_per_state=10:20:4", "--sweep 'steps_per_state=10:20:4'"},
-      {"", "--sweep"},
-      {"--sweep theta_max_deg=10:40:4 --threads 0", "--threads '0'"},
-      {"--sweep theta_max_deg=10:40:4 --set theta_max_deg=abc", "theta_max_deg"},
+       {"--sweep 'lean.c2=-9:0:2'"}},
+      {"--sweep direction=0:1:2", {"--sweep 'direction=0:1:2'"}},
+      {"--sweep steps_per_state=10:20:4",
+       {"--sweep 'steps_per_state=10:20:4'", "a multiple of COUNT - 1"}},
+      // Whole numbers beyond an int: the range, not divisibility.
+      {"--sweep steps_per_state=2147483646:2147483648:3",
+       {"MAX 2147483648 does not fit the integer range of key \"steps_per_state\" "
+        "(-2147483648 to 2147483647)"}},
+      {"--sweep turn_frames=-2147483649:1:3", {"MIN -2147483649 does not fit the integer range"}},
+      {"", {"--sweep"}},
+      {"--sweep theta_max_deg=10:40:4 --threads 0", {"--threads '0'"}},
+      {"--sweep theta_max_deg=10:40:4 --max-gps ''", {"--max-gps '':"}},
+      {"--sweep theta_max_deg=10:40:4 --max-gps 1e400", {"--max-gps '1e400':"}},
+      {"--sweep theta_max_deg=10:40:4 --max-gps nan", {"--max-gps 'nan':"}},
+      {"--sweep theta_max_deg=10:40:4 --reference ''", {"--reference '': the class name is empty"}},
+      {"--sweep theta_max_deg=10:40:4 --set theta_max_deg=abc", {"theta_max_deg"}, false},
   };
   for (const auto& c : cases) {
     const CommandResult result = atlas(std::string(c.arguments) + " --out bad");
     EXPECT_EQ(result.exitCode, 2) << c.arguments << "\n" << result.err;
-    EXPECT_NE(result.err.find(c.names), std::string::npos) << c.arguments << "\n" << result.err;
-    EXPECT_EQ(result.err.find("\n"), result.err.size() - 1) << "one line: " << result.err;
+    EXPECT_EQ(result.err.rfind("gaitscope: ", 0), 0u) << result.err;
+    for (const std::string& name : c.names)
+      EXPECT_NE(result.err.find(name), std::string::npos) << c.arguments << "\n" << result.err;
+    // One line of message, then the hint for a flag error.
+    const std::string firstLine = result.err.substr(0, result.err.find('\n') + 1);
+    EXPECT_EQ(result.err, c.flag ? firstLine.substr(0, firstLine.size() - 1) + hint : firstLine)
+        << c.arguments;
     EXPECT_TRUE(listFolder(parent_).empty()) << c.arguments;
   }
   const CommandResult noOut = atlas("--sweep theta_max_deg=10:40:4");
   EXPECT_EQ(noOut.exitCode, 2);
   EXPECT_NE(noOut.err.find("--out"), std::string::npos) << noOut.err;
+  EXPECT_NE(noOut.err.find(hint), std::string::npos) << noOut.err;
 }
 
 TEST_F(AtlasCli, TheBaseMayBeInfeasibleWhereTheSweepOverridesIt) {
@@ -172,6 +195,32 @@ TEST_F(AtlasCli, ThreadCountsGiveIdenticalFiles) {
   for (const char* name :
        {"atlas.csv", "atlas.vti", "atlas.pvti", "README.txt", "open_in_paraview.py"})
     EXPECT_EQ(readText(parent_ / "one" / name), readText(parent_ / "four" / name)) << name;
+}
+
+// More threads than cores: oneTBB would run fewer and print its own warning; gaitscope caps
+// the request at the cores the process may use (its affinity mask) and says how many threads
+// evaluated cells.
+TEST_F(AtlasCli, MoreThreadsThanCoresRunOnTheCoresAndTheSummarySaysHowMany) {
+  cpu_set_t mask;
+  ASSERT_EQ(sched_getaffinity(0, sizeof mask, &mask), 0);
+  const int cores = CPU_COUNT(&mask);
+  const CommandResult many = atlas(std::string(kSweeps) + " --threads 1024 --out many");
+  ASSERT_EQ(many.exitCode, 0) << many.err;
+  EXPECT_EQ(many.err.find("TBB"), std::string::npos) << many.err;
+  EXPECT_EQ(many.err.find("1024 threads"), std::string::npos) << many.err;
+  const std::string capped = "(--threads 1024: this process may use " + std::to_string(cores) +
+                             (cores == 1 ? " core)" : " cores)");
+  EXPECT_NE(many.err.find(capped), std::string::npos) << many.err;
+  const auto on = many.err.find(" s on ");
+  ASSERT_NE(on, std::string::npos) << many.err;
+  const int ran = std::atoi(many.err.c_str() + on + 6);
+  EXPECT_GE(ran, 1);
+  EXPECT_LE(ran, cores) << many.err;
+
+  const CommandResult one = atlas(std::string(kSweeps) + " --threads 1 --out one");
+  ASSERT_EQ(one.exitCode, 0) << one.err;
+  EXPECT_NE(one.err.find(" s on 1 thread: "), std::string::npos) << one.err;
+  EXPECT_EQ(readText(parent_ / "one" / "atlas.csv"), readText(parent_ / "many" / "atlas.csv"));
 }
 
 TEST_F(AtlasCli, AnExistingFolderIsKeptWithoutForceAndReplacedWithIt) {

@@ -2,6 +2,7 @@
 // key a feasibility problem is blamed on, CLI11's errors reworded, the usage hint of the
 // command at hand, and one convention for the streams (reports on stderr, results on
 // stdout).
+#include <algorithm>
 #include <cstdlib>
 
 #include "cli_support.h"
@@ -128,6 +129,44 @@ TEST_F(CliMessages, CliErrorsAreWordedByGaitscopeWithTheCommandsHelp) {
                 std::string::npos)
           << message;
     }
+  }
+}
+
+// A bad flag value found by a command (not by CLI11) is worded the same way: one line naming
+// the flag, the value and what is allowed, then the command's own help hint; a configuration
+// error (CONFIG, --set) has no hint: the help would not tell what the key allows.
+TEST_F(CliMessages, FlagErrorsOfEveryCommandEndWithItsUsageHint) {
+  const std::vector<std::vector<std::string>> flagErrors = {
+      {"simulate", "--csv", ""},
+      {"check", "--max-gps", "-1"},
+      {"check", "--reference", ""},
+      {"export", "--every", "0", "--out", "x"},
+      {"export", "--reference", "", "--out", "x"},
+      {"render", "--view", "nothing", "--out", "x.png"},
+      {"render", "--size", "1x1", "--out", "x.png"},
+      {"view", "--cycles", "0"},
+      {"atlas", "--sweep", "theta_max_deg=1:2", "--out", "a"},
+      {"atlas", "--sweep", "theta_max_deg=10:20:3", "--threads", "many", "--out", "a"},
+      {"atlas", "--out", "a"},
+      {"fit", "--out", "fitted.txt"},
+      {"fit", "--out", "f.json", "--max-evaluations", "0"},
+      {"fit", "--out", "f.json", "--keys", "cycles"},
+      {"fit", "--out", "f.json", "--reference", "brisk"},
+  };
+  for (const auto& args : flagErrors) {
+    const std::string message = expectUsageError(args, {});
+    const std::string hint = "Run 'gaitscope " + args[0] + " --help' for usage.\n";
+    ASSERT_GE(message.size(), hint.size()) << message;
+    EXPECT_EQ(message.substr(message.size() - hint.size()), hint) << message;
+    EXPECT_EQ(std::count(message.begin(), message.end(), '\n'), 2) << message;
+    EXPECT_EQ(listFiles(), std::vector<std::string>{}) << args[0];
+  }
+  for (const auto& args : std::vector<std::vector<std::string>>{
+           {"check", "--set", "step_length=9"},
+           {"atlas", "--sweep", "theta_max_deg=10:20:3", "--set", "cycles=x", "--out", "a"},
+           {"fit", "--out", "f.json", "--set", "lean.c9=1"}}) {
+    const std::string message = expectUsageError(args, {});
+    EXPECT_EQ(message.find("--help"), std::string::npos) << message;
   }
 }
 

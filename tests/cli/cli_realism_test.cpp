@@ -152,10 +152,37 @@ TEST_F(CliTest, MaxGpsMakesTheGpsPartOfTheVerdict) {
   EXPECT_NE(text.out.find("Result: FAIL"), std::string::npos);
   EXPECT_EQ(run({"check", "--max-gps", "10.2"}).exitCode, 0);
 
-  for (const char* bad : {"-1", "nan", "inf"}) {
+  // The message names the value as given (CLI11 would have read 1e400 as inf).
+  for (const char* bad : {"-1", "nan", "inf", "1e400", "", "7 deg"}) {
     const CommandResult result = run({"check", "--max-gps", bad});
     EXPECT_EQ(result.exitCode, 2) << bad;
-    EXPECT_NE(result.err.find("--max-gps"), std::string::npos) << result.err;
+    EXPECT_NE(result.err.find("--max-gps '" + std::string(bad) + "': allowed: a finite number"),
+              std::string::npos)
+        << result.err;
+  }
+}
+
+// An empty --reference or --max-gps is a mistake, not "no value": without the check, the GPS
+// limit would vanish and the class would silently fall back to the speed.
+TEST_F(CliTest, AnEmptyReferenceOrGpsLimitIsRefusedByEveryCommand) {
+  const std::vector<std::vector<std::string>> cases = {
+      {"check", "--reference", ""},
+      {"check", "--max-gps", ""},
+      {"export", "--reference", "", "--out", "walk"},
+      {"atlas", "--sweep", "theta_max_deg=10:20:3", "--reference", "", "--out", "a"},
+      {"atlas", "--sweep", "theta_max_deg=10:20:3", "--max-gps", "", "--out", "a"},
+      {"fit", "--reference", "", "--out", "f.json"},
+  };
+  for (const auto& args : cases) {
+    const CommandResult result = run(args);
+    const bool reference = std::find(args.begin(), args.end(), "--reference") != args.end();
+    EXPECT_EQ(result.exitCode, 2) << args[0] << " " << args[1];
+    EXPECT_EQ(result.out, "");
+    const std::string expected = reference ? "--reference '': the class name is empty; allowed: "
+                                             "very_slow, slow, free, fast, very_fast"
+                                           : "--max-gps '':";
+    EXPECT_NE(result.err.find(expected), std::string::npos) << result.err;
+    EXPECT_EQ(listFiles(), std::vector<std::string>{}) << args[0];
   }
 }
 
@@ -255,9 +282,10 @@ TEST_F(CliTest, FitRejectsAStartItCannotScoreAndBadOutputs) {
       {{"fit", sourcePath("data/presets/paper-reproduction.json").string(), "--out", "f.json"},
        "fit starts from a walk that passes check"},
       {{"fit"}, "--out FITTED.json is required"},
-      {{"fit", "--out", "f.txt"}, "expected a file name ending in .json"},
+      {{"fit", "--out", "f.txt"},
+       "expected a file name ending in .json (or - for standard output)"},
+      {{"fit", "--out", "f/"}, "--out 'f/'"},
       {{"fit", "--out", "missing/f.json"}, "the folder 'missing' does not exist"},
-      {{"fit", "--out", "f.json", "--max-evaluations", "0"}, "--max-evaluations 0"},
   };
   for (const auto& [args, message] : cases) {
     const CommandResult result = run(args);
@@ -265,6 +293,49 @@ TEST_F(CliTest, FitRejectsAStartItCannotScoreAndBadOutputs) {
     EXPECT_NE(result.err.find(message), std::string::npos) << result.err;
     EXPECT_EQ(listFiles(), std::vector<std::string>{}) << message;
   }
+}
+
+// One wording for every bad --max-evaluations, whether CLI11 or fit would have refused it.
+TEST_F(CliTest, FitMaxEvaluationsHasOneMessageForEveryBadValue) {
+  for (const char* bad : {"0", "-5", "99999999999", "1e3", "", "ten"}) {
+    const CommandResult result = run({"fit", "--out", "f.json", "--max-evaluations", bad});
+    EXPECT_EQ(result.exitCode, 2) << bad;
+    EXPECT_EQ(result.err, "gaitscope: --max-evaluations '" + std::string(bad) +
+                              "': allowed: an integer from 1 to 2147483647 (walks run by the "
+                              "search)\nRun 'gaitscope fit --help' for usage.\n");
+    EXPECT_EQ(listFiles(), std::vector<std::string>{}) << bad;
+  }
+}
+
+// fit --out follows the output rules: '-' and /dev/stdout carry the configuration alone on
+// standard output (the table goes to standard error), a device is written directly and a
+// full one is a write failure (exit 3).
+TEST_F(CliTest, FitOutFollowsTheOutputRules) {
+  const std::vector<std::string> quick = {"--keys", "theta_max_deg", "--max-evaluations", "20"};
+  const auto fit = [&](const std::string& out) {
+    std::vector<std::string> args = {"fit", "--out", out};
+    args.insert(args.end(), quick.begin(), quick.end());
+    return run(args);
+  };
+  const CommandResult toFile = fit("fitted.json");
+  ASSERT_EQ(toFile.exitCode, 0) << toFile.err;
+  const std::string expected = readText(file("fitted.json"));
+  std::filesystem::remove(file("fitted.json"));
+  for (const char* out : {"-", "/dev/stdout"}) {
+    const CommandResult result = fit(out);
+    ASSERT_EQ(result.exitCode, 0) << out << ": " << result.err;
+    EXPECT_EQ(result.out, expected) << out << ": the configuration alone";
+    EXPECT_NE(result.err.find("Sagittal GPS "), std::string::npos) << "the table on stderr";
+    EXPECT_EQ(listFiles(), std::vector<std::string>{}) << out;
+  }
+  const CommandResult null = fit("/dev/null");
+  EXPECT_EQ(null.exitCode, 0) << null.err;
+  EXPECT_NE(null.out.find("Sagittal GPS "), std::string::npos) << "the table on stdout";
+  const CommandResult full = fit("/dev/full");
+  EXPECT_EQ(full.exitCode, 3) << full.err;
+  EXPECT_NE(full.err.find("--out '/dev/full': cannot write: No space left on device"),
+            std::string::npos)
+      << full.err;
 }
 
 } // namespace

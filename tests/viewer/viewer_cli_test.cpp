@@ -133,6 +133,7 @@ TEST_F(ViewerCli, ViewWithAnAtlasStartsFromItsBaseAndChecksItsFlags) {
     EXPECT_EQ(listFiles(), std::vector<std::string>{"a"}) << "nothing but the atlas";
   };
   refused({"view", "--atlas", "nowhere"}, "--atlas 'nowhere'");
+  refused({"view", "--atlas", "a/README.txt"}, "is a file, not an atlas folder");
   refused({"view", "--metric", "frames"}, "--metric and --slice go with --atlas");
   refused({"view", "--atlas", "a", "--metric", "slip"}, "--metric 'slip'");
   refused({"view", "--atlas", "a", "--slice", "lean.c1=0"}, "--slice 'lean.c1=0'");

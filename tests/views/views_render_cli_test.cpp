@@ -338,7 +338,16 @@ TEST_F(RenderAtlasCli, BadAtlasFlagsAreUsageErrorsThatWriteNothing) {
       "available: feasible, completed, passed, frames");
   expectUsageError({"render", "--view", "atlas", "--out", "atlas.png"}, "--atlas DIR");
   expectUsageError({"render", "--view", "atlas", "--atlas", "nowhere", "--out", "atlas.png"},
-                   "--atlas 'nowhere'");
+                   "--atlas 'nowhere': no such folder");
+  // A file is not a folder, and a file of the folder names the folder to give.
+  expectUsageError(
+      {"render", "--view", "atlas", "--atlas", "a/atlas.csv", "--out", "atlas.png"},
+      "--atlas 'a/atlas.csv': is a file, not an atlas folder (give the folder that gaitscope "
+      "atlas ... --out DIR made)");
+  expectUsageError(
+      {"render", "--view", "atlas", "--atlas", "a/atlas.vti", "--out", "atlas.png"},
+      "is a file, not an atlas folder (give the folder that gaitscope atlas ... --out DIR made: "
+      "a)");
   expectUsageError(
       {"render", "--view", "atlas", "--atlas", "a", "--slice", "lean.c1=0", "--out", "atlas.png"},
       "--slice 'lean.c1=0'");

@@ -25,7 +25,10 @@ std::string closestName(std::string_view typed, const std::vector<std::string>& 
   std::string best;
   std::size_t bestDistance = std::max(minimumAllowed, typed.size() / 3) + 1;
   for (const std::string& candidate : candidates) {
-    const std::size_t distance = editDistance(typed, candidate);
+    // A name typed without its unit suffix ("theta_max" for "theta_max_deg") is one edit off.
+    const bool unitLeftOut = typed.size() >= 3 && candidate.size() > typed.size() + 1 &&
+                             candidate.starts_with(typed) && candidate[typed.size()] == '_';
+    const std::size_t distance = unitLeftOut ? 1 : editDistance(typed, candidate);
     if (distance < bestDistance) {
       bestDistance = distance;
       best = candidate;

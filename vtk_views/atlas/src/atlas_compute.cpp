@@ -9,6 +9,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
+#include <vector>
 
 namespace gaitscope::views::atlas_detail {
 namespace {
@@ -89,20 +90,27 @@ AtlasPiece computePiece(const AtlasGrid& grid, const Extent& extent, int threads
   }
   ProgressThrottle throttle(progress, count);
   tbb::task_arena arena(std::max(1, threads));
+  // Which of the arena's slots evaluated cells: the threads that really ran.
+  std::vector<std::atomic<bool>> ran(static_cast<std::size_t>(std::max(1, threads)));
   arena.execute([&] {
-    tbb::parallel_for(tbb::blocked_range<std::int64_t>(0, count),
-                      [&](const tbb::blocked_range<std::int64_t>& range) {
-                        for (std::int64_t local = range.begin(); local != range.end(); ++local) {
-                          const auto at = static_cast<std::size_t>(local);
-                          piece.texts[at] = evaluateAtlasCell(
-                              grid.parametersOf(cellOf(grid, extent, local)),
-                              std::span<double>(piece.values).subspan(at * columns, columns),
-                              cellCheck);
-                          throttle.cellDone();
-                        }
-                      });
+    tbb::parallel_for(
+        tbb::blocked_range<std::int64_t>(0, count),
+        [&](const tbb::blocked_range<std::int64_t>& range) {
+          const int slot = tbb::this_task_arena::current_thread_index();
+          if (slot >= 0 && static_cast<std::size_t>(slot) < ran.size())
+            ran[static_cast<std::size_t>(slot)].store(true, std::memory_order_relaxed);
+          for (std::int64_t local = range.begin(); local != range.end(); ++local) {
+            const auto at = static_cast<std::size_t>(local);
+            piece.texts[at] = evaluateAtlasCell(
+                grid.parametersOf(cellOf(grid, extent, local)),
+                std::span<double>(piece.values).subspan(at * columns, columns), cellCheck);
+            throttle.cellDone();
+          }
+        });
   });
   throttle.finish();
+  for (const auto& slot : ran)
+    piece.threads += slot.load();
   return piece;
 }
 

@@ -26,9 +26,11 @@ struct AtlasPiece {
   Extent extent{0, -1, 0, -1, 0, -1};
   std::vector<double> values;
   std::vector<AtlasCellText> texts;
+  int threads = 0; ///< threads that evaluated its cells (computePiece)
 };
 
-/// Evaluates every cell of `extent` with `threads` threads, each as check does with `check`.
+/// Evaluates every cell of `extent` with up to `threads` threads (at most the cores oneTBB
+/// may use), each as check does with `check`.
 /// `progress` (may be empty) is called with (done, total) at most every 50 ms from one thread at a
 /// time, and at the end. Each cell's result depends on its parameters only, never on the
 /// scheduling.

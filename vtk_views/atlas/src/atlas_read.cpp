@@ -13,7 +13,20 @@ namespace gaitscope::views {
 AtlasTable readAtlas(const fs::path& folder) {
   const std::string source = "--atlas '" + folder.string() + "'";
   std::error_code error;
-  if (!fs::is_directory(folder, error))
+  const fs::file_status status = fs::status(folder, error);
+  if (fs::is_regular_file(status))
+    throw AtlasUsageError(
+        source +
+        ": is a file, not an atlas folder (give the folder that "
+        "gaitscope atlas ... --out DIR made" +
+        (folder.filename() == "atlas.vti" || folder.filename() == "atlas.pvti"
+             ? ": " + (folder.has_parent_path() ? folder.parent_path().string() : std::string("."))
+             : std::string()) +
+        ")");
+  if (fs::exists(status) && !fs::is_directory(status))
+    throw AtlasUsageError(source + ": is not a folder (an atlas is the folder that gaitscope "
+                                   "atlas ... --out DIR made)");
+  if (!fs::is_directory(status))
     throw AtlasUsageError(source + ": no such folder (make one with gaitscope atlas ... --out " +
                           folder.string() + ")");
   const fs::path file = folder / "atlas.vti";

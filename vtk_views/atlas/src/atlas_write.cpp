@@ -47,8 +47,13 @@ Extent pieceExtent(const Extent& whole, int piece, int pieces) {
   return {extent[0], extent[1], extent[2], extent[3], extent[4], extent[5]};
 }
 
-int defaultThreads(const ProcessGroup* group) {
+/// The threads a process runs on: `requested`, at most the cores oneTBB may use (more would
+/// only make oneTBB print its own warning and run fewer); 0: those cores shared by the
+/// machine's ranks.
+int allowedThreads(int requested, const ProcessGroup* group) {
   const int cores = std::max(1, tbb::info::default_concurrency());
+  if (requested > 0)
+    return std::min(requested, cores);
   return std::max(1, cores / (group ? group->localSize() : 1));
 }
 
@@ -173,15 +178,16 @@ AtlasSummary writeAtlas(const AtlasGrid& grid, const fs::path& target,
            [&] { probeWritable(fs::path(staging) / "atlas", rank); });
 
   AtlasSummary summary;
-  summary.threads = options.threads > 0 ? options.threads : defaultThreads(group);
+  summary.threadsAllowed = allowedThreads(options.threads, group);
   summary.processes = ranks;
   const Extent whole = wholeExtent(grid);
   AtlasPiece piece;
   const auto started = Clock::now();
   together(group, "while computing its cells", [&] {
-    piece = computePiece(grid, pieceExtent(whole, rank, ranks), summary.threads, options.progress,
-                         options.check);
+    piece = computePiece(grid, pieceExtent(whole, rank, ranks), summary.threadsAllowed,
+                         options.progress, options.check);
   });
+  summary.threads = std::max(1, piece.threads);
   summary.seconds = std::chrono::duration<double>(Clock::now() - started).count();
 
   // The files are the serial part of a run: the independent ones are written side by side
@@ -194,7 +200,7 @@ AtlasSummary writeAtlas(const AtlasGrid& grid, const fs::path& target,
       throw OutputWriteError("cannot write this process's piece of " + pvti.string());
   };
   const auto writeMerged = [&](const AtlasPiece& all, bool withPiece) {
-    tbb::task_arena arena(summary.threads);
+    tbb::task_arena arena(summary.threadsAllowed);
     arena.execute([&] {
       tbb::task_group files;
       if (withPiece)

@@ -21,7 +21,9 @@ class ProcessGroup;
 
 /// How to compute and write an atlas.
 struct AtlasOptions {
-  int threads = 0;    ///< threads per process; 0: the machine's cores shared by its ranks
+  /// Threads per process, at most the cores the process may use (tbb::info); 0: those cores
+  /// shared by the machine's ranks.
+  int threads = 0;
   bool force = false; ///< replace an existing target folder
   /// Called from time to time (and at the end) with this process's cells done and its
   /// total, from any thread but never concurrently. May throw to abort (Ctrl-C): the
@@ -40,10 +42,11 @@ struct AtlasOptions {
 struct AtlasSummary {
   std::filesystem::path folder;
   std::int64_t cells = 0, feasible = 0, completed = 0, passed = 0;
-  int threads = 1;     ///< threads this process used
-  int processes = 1;   ///< ranks
-  double seconds = 0;  ///< wall time of the computation on this process
-  std::string warning; ///< non-fatal (a replaced folder that could not be deleted)
+  int threads = 1;        ///< threads of this process that evaluated cells
+  int threadsAllowed = 1; ///< the most it could use: AtlasOptions::threads, capped at the cores
+  int processes = 1;      ///< ranks
+  double seconds = 0;     ///< wall time of the computation on this process
+  std::string warning;    ///< non-fatal (a replaced folder that could not be deleted)
 };
 
 /// Thrown on every rank when another rank failed (that rank reports why).
