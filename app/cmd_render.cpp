@@ -191,8 +191,9 @@ void runAtlasRender(const RenderOptions& options) {
   } catch (const views::OutputWriteError&) {
     rethrowOutputError("--out");
   }
-  std::cerr << "gaitscope: wrote " << options.out << " (atlas of " << atlas.table->grid.cellCount()
-            << " cells, " << atlas.metric << ", " << size.width << "x" << size.height << ")\n";
+  std::cerr << "gaitscope: wrote " << options.out << " (atlas of "
+            << counted(static_cast<std::size_t>(atlas.table->grid.cellCount()), "cell") << ", "
+            << atlas.metric << ", " << size.width << "x" << size.height << ")\n";
 }
 
 void runRender(const RenderOptions& options) {

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "gaitscope/atlas_table.h"
+#include "gaitscope/metric_table.h"
 
 namespace gaitscope {
 namespace {
@@ -71,20 +72,52 @@ std::vector<std::string> atlasMetricNames(const AtlasTable& table) {
 }
 
 AtlasMetric findAtlasMetric(const AtlasTable& table, std::string_view name) {
-  if (const auto column = table.column(name))
-    return {std::string(name), table.columns[*column].unit, {*column}};
+  if (const auto column = table.column(name)) {
+    std::string words = metricWords(name);
+    if (words.empty()) // a flag column
+      words = std::string(name) + " (1 = yes)";
+    return {std::string(name), table.columns[*column].unit, words, {*column}};
+  }
   if (name.starts_with(kLegsMax)) {
     const std::string rest(name.substr(kLegsMax.size()));
     const auto right = table.column(std::string(kLegRight) + rest);
     const auto left = table.column(std::string(kLegLeft) + rest);
-    if (right && left)
-      return {std::string(name), table.columns[*right].unit, {*right, *left}};
+    if (right && left) {
+      std::string words = metricWords(std::string(kLegRight) + rest);
+      words = words.substr(0, words.rfind(", right leg")) + ", max of both legs";
+      return {std::string(name), table.columns[*right].unit, words, {*right, *left}};
+    }
   }
   std::string names;
   for (const std::string& known : atlasMetricNames(table))
     names += (names.empty() ? "" : ", ") + known;
   throw AtlasUsageError(quoted("--metric", name) +
                         ": not a metric of this atlas; available: " + names);
+}
+
+std::string atlasMetricTitle(const AtlasMetric& metric) {
+  return metric.unit.empty() ? metric.words : metric.words + " (" + metric.unit + ")";
+}
+
+std::vector<int> atlasLabelIndices(int count, int maxLabels) {
+  std::vector<int> indices;
+  if (count <= 0)
+    return indices;
+  maxLabels = std::max(1, maxLabels);
+  int step = 1;
+  if (count > maxLabels) {
+    // The smallest step with at most maxLabels labels: ceil((count - 1) / (maxLabels - 1)),
+    // or the whole range with one label.
+    step = maxLabels > 1 ? (count - 1 + maxLabels - 2) / (maxLabels - 1) : count;
+    for (int k = step; k <= 2 * step && k < count; ++k)
+      if ((count - 1) % k == 0) { // the last value labelled too
+        step = k;
+        break;
+      }
+  }
+  for (int i = 0; i < count; i += step)
+    indices.push_back(i);
+  return indices;
 }
 
 int parseAtlasSlice(const AtlasGrid& grid, std::string_view text) {
@@ -139,8 +172,9 @@ std::string describeAtlasCell(const AtlasTable& table, std::int64_t cell,
   const double value = metric.value(table, cell);
   char number[32];
   std::snprintf(number, sizeof number, "%.4g", value);
-  text += "\n" + metric.name + " = " + (std::isnan(value) ? std::string("(none)") : number) +
-          (metric.unit.empty() || std::isnan(value) ? "" : " " + metric.unit);
+  text += "\n" + metric.words + " = " + (std::isnan(value) ? std::string("(none)") : number) +
+          (metric.unit.empty() || std::isnan(value) ? "" : " " + metric.unit) + " (" +
+          metric.name + ")";
   return text;
 }
 

@@ -201,6 +201,25 @@ const Metric* findMetric(std::string_view path) {
   return nullptr;
 }
 
+std::string metricWords(std::string_view path) {
+  const Metric* metric = findMetric(path);
+  if (!metric)
+    return {};
+  // A limit reads as the leg metric it limits (it has no row of its own).
+  const Metric* labelled = metric->group == MetricGroup::Limit
+                               ? findMetric("legs.right." + std::string(metric->name))
+                               : metric;
+  std::string words(labelled->label);
+  if (words.empty()) // no row of its own (singular_threshold): the name, spaced
+    for (char c : metric->name)
+      words += c == '_' ? ' ' : c;
+  if (metric->group == MetricGroup::Limit)
+    return "limit of " + words;
+  if (metric->group == MetricGroup::Leg)
+    return words + (metric->leg == Side::Right ? ", right leg" : ", left leg");
+  return words;
+}
+
 std::vector<NamedValue> flattenMetrics(const CheckResult& result) {
   std::vector<NamedValue> values;
   values.reserve(table().size());

@@ -254,8 +254,14 @@ TEST(AtlasTable, MetricsAreColumnsOrTheLargerOfTwoLegs) {
   EXPECT_EQ(legs.value(table, 0), 0.25);
   EXPECT_EQ(legs.value(table, 4), 0.4);
   EXPECT_TRUE(std::isnan(legs.value(table, 5)));
+  // Titles in words with the unit; the dotted name stays the name.
+  EXPECT_EQ(legs.words, "singular-band time per cycle, max of both legs");
+  EXPECT_EQ(atlasMetricTitle(legs), "singular-band time per cycle, max of both legs (s)");
+  EXPECT_EQ(legs.name, kDefaultAtlasMetric);
   const AtlasMetric speed = findAtlasMetric(table, "speed_m_per_s");
   EXPECT_EQ(speed.unit, "m/s");
+  EXPECT_EQ(atlasMetricTitle(speed), "speed (m/s)");
+  EXPECT_EQ(findAtlasMetric(table, "feasible").words, "feasible (1 = yes)");
   EXPECT_EQ(speed.value(table, 3), 4.0);
   const auto names = atlasMetricNames(table);
   EXPECT_EQ(names.back(), kDefaultAtlasMetric);
@@ -263,6 +269,31 @@ TEST(AtlasTable, MetricsAreColumnsOrTheLargerOfTwoLegs) {
   EXPECT_EQ(message.rfind("--metric 'speed': ", 0), 0u) << message;
   for (const std::string& name : names)
     EXPECT_NE(message.find(name), std::string::npos) << name;
+}
+
+// Axis labels are values of the grid: every k-th from the first, as many as fit, the last
+// one too when a step up to twice the smallest reaches it.
+TEST(AtlasTable, LabelIndicesAreEveryKthValueAndFit) {
+  EXPECT_EQ(atlasLabelIndices(1, 5), (std::vector<int>{0}));
+  EXPECT_EQ(atlasLabelIndices(4, 5), (std::vector<int>{0, 1, 2, 3}));
+  EXPECT_EQ(atlasLabelIndices(6, 5), (std::vector<int>{0, 2, 4})); // 10..60: 10, 30, 50
+  EXPECT_EQ(atlasLabelIndices(7, 5), (std::vector<int>{0, 2, 4, 6}));
+  EXPECT_EQ(atlasLabelIndices(31, 7), (std::vector<int>{0, 5, 10, 15, 20, 25, 30}));
+  EXPECT_EQ(atlasLabelIndices(8, 4), (std::vector<int>{0, 3, 6}));
+  EXPECT_EQ(atlasLabelIndices(5, 1), (std::vector<int>{0}));
+  for (int count = 1; count <= 60; ++count)
+    for (int most = 1; most <= 12; ++most) {
+      const std::vector<int> indices = atlasLabelIndices(count, most);
+      ASSERT_FALSE(indices.empty());
+      EXPECT_LE(static_cast<int>(indices.size()), std::max(1, most)) << count << " " << most;
+      EXPECT_EQ(indices.front(), 0);
+      EXPECT_LT(indices.back(), count);
+      for (std::size_t i = 1; i < indices.size(); ++i)
+        EXPECT_EQ(indices[i] - indices[i - 1], indices[1] - indices[0]) << "evenly spaced";
+      if (count <= most) {
+        EXPECT_EQ(static_cast<int>(indices.size()), count);
+      }
+    }
 }
 
 TEST(AtlasTable, SlicesPickTheNearestValueOfTheThirdKey) {

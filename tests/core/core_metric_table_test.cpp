@@ -303,3 +303,25 @@ TEST(MetricTable, DocsListExactlyTheTable) {
     documented.push_back(line);
   EXPECT_EQ(documented, expected);
 }
+
+// Titles show a metric in words: every entry has words, different ones (so two metrics
+// never read alike), each leg's naming its leg, a limit naming what it limits.
+TEST(MetricTable, EveryMetricHasItsOwnWords) {
+  std::set<std::string> seen;
+  for (const Metric& metric : checkMetrics()) {
+    const std::string words = metricWords(metric.path);
+    EXPECT_FALSE(words.empty()) << metric.path;
+    EXPECT_EQ(words.find('_'), std::string::npos) << metric.path << ": " << words;
+    EXPECT_TRUE(seen.insert(words).second) << metric.path << " reads like another: " << words;
+    if (metric.group == MetricGroup::Leg)
+      EXPECT_TRUE(words.ends_with(*metric.leg == Side::Right ? ", right leg" : ", left leg"))
+          << words;
+    if (!metric.label.empty() && metric.group != MetricGroup::Limit)
+      EXPECT_EQ(words.rfind(std::string(metric.label), 0), 0u) << words;
+  }
+  EXPECT_EQ(metricWords("legs.right.singular_time_per_cycle_s"),
+            "singular-band time per cycle, right leg");
+  EXPECT_EQ(metricWords("limits.max_stance_slip_m"), "limit of max stance slip");
+  EXPECT_EQ(metricWords("singular_threshold"), "singular threshold");
+  EXPECT_EQ(metricWords("no_such_metric"), "");
+}

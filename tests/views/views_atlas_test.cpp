@@ -1,6 +1,9 @@
 // The atlas view's pipeline without pixels: cell colours, the feasibility boundary, the
 // crosses of walks that stopped, picking, the ring of the current configuration, slices.
 #include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
 #include <optional>
 
 #include <gtest/gtest.h>
@@ -114,6 +117,33 @@ TEST(AtlasView, AThreeKeyAtlasShowsOneSliceOfTheThirdKey) {
   AtlasView first(atlas, "frames", 0);
   first.setCurrentParameters(p);
   EXPECT_FALSE(first.markerVisible()) << "the parameters lie on another slice";
+}
+
+// One cell (or one value everywhere): the bar spans a little either side of the value, not
+// below 0 for a time that is not, with that value its only label.
+TEST(AtlasView, AMetricWithOneValueGetsABarAroundThatValue) {
+  GaitParameters base;
+  base.cycles = 1;
+  const AtlasTable one = computeAtlas(base, {"theta_max_deg=30:30:1"});
+  const AtlasView view(one, kDefaultAtlasMetric);
+  const double value = view.metric().value(one, 0);
+  ASSERT_GT(value, 0.0);
+  const auto [low, high] = view.colourRange();
+  EXPECT_GE(low, 0.0);
+  EXPECT_LT(low, value);
+  EXPECT_GT(high, value);
+  EXPECT_NEAR(0.5 * (low + high), value, 1e-12) << "in the middle of the colours";
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", value);
+  EXPECT_EQ(view.colourBarLabels(), std::vector<std::string>{text});
+  // A zero everywhere: from 0 up.
+  const AtlasView zero(one, "legs.right.max_penetration_m");
+  if (zero.metric().value(one, 0) == 0.0) {
+    EXPECT_EQ(zero.colourRange(), (std::array<double, 2>{0.0, 1.0}));
+    EXPECT_EQ(zero.colourBarLabels(), std::vector<std::string>{"0"});
+  }
+  // Several values: five labels from the lowest to the highest.
+  EXPECT_EQ(AtlasView(paperAtlas(), "speed_m_per_s").colourBarLabels().size(), 5u);
 }
 
 TEST(AtlasView, AnUnknownMetricListsTheAvailableOnes) {

@@ -40,6 +40,9 @@ inline constexpr std::string_view kDefaultAtlasMetric = "legs.max.singular_time_
 struct AtlasMetric {
   std::string name;
   std::string unit;
+  /// In words, for titles (metricWords; "…, max of both legs" for legs.max.*, the flags as
+  /// "feasible (1 = yes)"); the dotted name is `name`.
+  std::string words;
   std::vector<std::size_t> columns; ///< one column, or the two legs' columns
   /// NaN where the value does not exist.
   double value(const AtlasTable& table, std::int64_t cell) const;
@@ -57,8 +60,18 @@ AtlasMetric findAtlasMetric(const AtlasTable& table, std::string_view name);
 /// or VALUE is not a number in range.
 int parseAtlasSlice(const AtlasGrid& grid, std::string_view text);
 
+/// "words (unit)", or the words alone for a metric without a unit.
+std::string atlasMetricTitle(const AtlasMetric& metric);
+
+/// Which of an axis's `count` values to label when at most `maxLabels` fit: indices 0, k,
+/// 2k, … with the smallest step k that keeps them within `maxLabels`, preferring (within
+/// twice that) a k that also reaches the last value. Every label is then a value of the
+/// grid, at a cell's centre. All of them when they fit; {0} for a single value.
+std::vector<int> atlasLabelIndices(int count, int maxLabels);
+
 /// A few lines about one cell, for hovering it in the viewer: its swept values with units,
-/// the verdicts (feasible, completed, passed) with the problem, and `metric`'s value.
+/// the verdicts (feasible, completed, passed) with the problem, and `metric`'s value (in
+/// words, then its dotted name).
 std::string describeAtlasCell(const AtlasTable& table, std::int64_t cell,
                               const AtlasMetric& metric);
 

@@ -56,6 +56,11 @@ std::span<const Metric> checkMetrics();
 /// The metric with this dotted path, or nullptr.
 const Metric* findMetric(std::string_view path);
 
+/// The metric at `path` in words, for titles: its report label (or its name, spaced, when it
+/// has no row of its own), ", right leg" / ", left leg" for a per-leg metric, "limit of …"
+/// for a limit ("singular-band time per cycle, right leg"). Empty for an unknown path.
+std::string metricWords(std::string_view path);
+
 /// One metric's value under its dotted name.
 struct NamedValue {
   std::string_view path; ///< as Metric::path (points into the table: valid for the program)

@@ -25,6 +25,7 @@
 #include <vtkTextProperty.h>
 #include <vtkUnsignedCharArray.h>
 
+#include "atlas_axes.h"
 #include "colour_bar.h"
 #include "gaitscope_views/text_layout.h"
 #include "view_support.h"
@@ -39,10 +40,11 @@ constexpr double kLinesZ = 0.3, kMarkerZ = 0.6;
 constexpr detail::Rgb kInfeasibleColour{0.80, 0.80, 0.80};
 constexpr detail::Rgb kIncompleteColour{0.55, 0.55, 0.58};
 constexpr detail::Rgb kLineColour{0.05, 0.05, 0.05};
-
-std::string withUnit(const std::string& name, const std::string& unit) {
-  return unit.empty() ? name : name + " (" + unit + ")";
-}
+/// Fonts follow the viewport's height, but at most this share of its width: a tall, narrow
+/// panel (the viewer's) keeps the fonts of the views beside it and the room for the map.
+constexpr double kFontBasisPerWidth = 0.6;
+/// A metric with one value everywhere: the colour bar spans that value ± this share of it.
+constexpr double kFlatRangeShare = 0.05;
 
 /// A sequential map (viridis) on [low, high].
 vtkSmartPointer<vtkColorTransferFunction> makeSequentialMap(double low, double high) {
@@ -96,7 +98,9 @@ struct AtlasView::Impl {
   vtkSmartPointer<vtkActor> markerOuter, markerInner;
   int boundarySegments = 0, incompleteMarks = 0;
   std::unique_ptr<detail::ColourBar> bar;
-  vtkSmartPointer<vtkTextActor> title, note, verticalTitle;
+  std::vector<double> barLabels;
+  std::unique_ptr<detail::AtlasAxes> axes;
+  vtkSmartPointer<vtkTextActor> title, note;
   std::string titleText, noteText;
   std::unique_ptr<ResizeHook> resize;
 
@@ -129,10 +133,22 @@ void AtlasView::Impl::build() {
       high = std::max(high, v);
     }
   }
-  if (!(low <= high))
+  barLabels.clear();
+  if (!(low <= high)) { // no value anywhere: an empty bar
     low = 0.0, high = 1.0;
-  if (high == low) // one value everywhere: centre it on the map
-    low -= 0.5 * std::max(1.0, std::abs(low)), high += 0.5 * std::max(1.0, std::abs(high));
+  } else if (high == low) {
+    // One value everywhere: a bar around it (never below 0 for a value that is not), with
+    // that one value labelled, in the middle of the map's colours.
+    const double value = low;
+    const double pad = value != 0.0 ? kFlatRangeShare * std::abs(value) : 0.5;
+    low = value - pad, high = value + pad;
+    if (value == 0.0)
+      low = 0.0, high = 1.0;
+    barLabels = {value};
+  } else {
+    for (int i = 0; i <= 4; ++i)
+      barLabels.push_back(low + (high - low) * i / 4.0);
+  }
   renderer->SetBackground(detail::kBackground[0], detail::kBackground[1], detail::kBackground[2]);
   paintCells();
   drawMarks();
@@ -141,35 +157,34 @@ void AtlasView::Impl::build() {
   resize = std::make_unique<ResizeHook>(renderer, [this](int w, int h) { layout(w, h); });
 }
 
-// Fonts follow the viewport height; the cells take what the title, notes, axis labels and
-// colour bar leave (measured, so nothing overlaps at any size).
+// Fonts follow the viewport height (at most kFontBasisPerWidth of its width); the cells take
+// what the title, notes, axis labels and colour bar leave (measured, so nothing overlaps or
+// leaves the viewport at any size).
 void AtlasView::Impl::layout(int width, int viewportHeight) {
   using namespace detail;
-  const int titleFont = scaledFontSize(kTitleFont, kTitleFloor, viewportHeight);
-  const int noteFont = scaledFontSize(kNoteFont, kNoteFloor, viewportHeight);
-  const int labelFont = scaledFontSize(kLabelFont, kLabelFloor, viewportHeight);
+  const int basis =
+      std::min(viewportHeight, static_cast<int>(std::lround(kFontBasisPerWidth * width)));
+  const int titleFont = scaledFontSize(kTitleFont, kTitleFloor, basis);
+  const int noteFont = scaledFontSize(kNoteFont, kNoteFloor, basis);
+  const int labelFont = scaledFontSize(kLabelFont, kLabelFloor, basis);
   const int textWidth = width - 2 * kPadPixels;
   title->GetTextProperty()->SetFontSize(titleFont);
-  const int titleHeight = fitText(title, {titleText, metric.name}, textWidth);
+  const int titleHeight = fitText(title, {titleText}, textWidth); // wrapped when too wide
   placeText(title, kPadPixels, viewportHeight - kPadPixels);
   note->GetTextProperty()->SetFontSize(noteFont);
   const int noteHeight = fitText(note, {noteText}, textWidth);
   placeText(note, kPadPixels, viewportHeight - kPadPixels - titleHeight - 2);
   const int barWidth = bar->layout(labelFont);
-  int left = kPadPixels + 5 * labelFont; // the value labels of the vertical axis
-  if (verticalTitle) {
-    verticalTitle->GetTextProperty()->SetFontSize(labelFont);
-    left += labelFont + kPadPixels;
-  }
-  const int bottom = kPadPixels + 4 * labelFont; // value labels and the key under the axis
-  const int top = kPadPixels + titleHeight + 2 + noteHeight + 2 * kPadPixels;
-  const int right = 2 * kPadPixels + barWidth + kPadPixels;
-  frameRectangle(renderer, 0.0, kWidth, 0.0, height, width, viewportHeight, left, right, bottom,
-                 top);
-  if (verticalTitle)
-    verticalTitle->SetPosition(kPadPixels + 0.6 * labelFont,
-                               0.5 * (bottom + viewportHeight - top));
-  bar->place(width - kPadPixels, bottom, viewportHeight - top);
+  const AtlasAxes::Margins margins = axes->layout(labelFont, labelFont);
+  const int left = kPadPixels + margins.left;
+  const int bottom = kPadPixels + margins.bottom;
+  const int textTop = kPadPixels + titleHeight + 2 + noteHeight + 2 * kPadPixels;
+  const int top = textTop + margins.top;
+  const int right = 2 * kPadPixels + barWidth + kPadPixels + margins.right;
+  const double worldPerPixel = frameRectangle(renderer, 0.0, kWidth, 0.0, height, width,
+                                              viewportHeight, left, right, bottom, top);
+  axes->setWorldPerPixel(worldPerPixel);
+  bar->place(width - kPadPixels, bottom, viewportHeight - textTop);
 }
 
 void AtlasView::Impl::paintCells() {
@@ -209,11 +224,8 @@ void AtlasView::Impl::paintCells() {
   actor->GetProperty()->LightingOff();
   renderer->AddActor(actor);
 
-  std::vector<double> labels;
-  for (int i = 0; i <= 4; ++i)
-    labels.push_back(low + (high - low) * i / 4.0);
   // Atlas ranges can be narrow: one more digit than the views.
-  bar = std::make_unique<detail::ColourBar>(renderer, colours, low, high, labels,
+  bar = std::make_unique<detail::ColourBar>(renderer, colours, low, high, barLabels,
                                             metric.unit.empty() ? "value" : metric.unit, "%.3g");
 }
 
@@ -257,33 +269,19 @@ void AtlasView::Impl::drawMarks() {
 }
 
 void AtlasView::Impl::addAxes() {
-  const auto& axes = atlas.grid.axes();
-  const auto labels = [](const SweepAxis& axis) { return std::clamp(axis.count, 2, 5); };
-  const double w = cellWidth(), h = cellHeight();
-  renderer->AddActor2D(detail::makeHorizontalValueAxis(
-      0.0, 0.5 * w, kWidth - 0.5 * w, axes[0].minimum, axes[0].maximum, labels(axes[0]),
-      withUnit(axes[0].key, axes[0].unit)));
-  if (axes.size() > 1) {
-    renderer->AddActor2D(detail::makeVerticalValueAxis(
-        0.0, 0.5 * h, height - 0.5 * h, axes[1].minimum, axes[1].maximum, labels(axes[1]), ""));
-    // The key names the axis along it (a horizontal title would not fit left of the labels).
-    verticalTitle = detail::makeText(13);
-    verticalTitle->GetTextProperty()->SetOrientation(90.0);
-    verticalTitle->GetTextProperty()->SetJustificationToCentered();
-    verticalTitle->GetTextProperty()->SetVerticalJustificationToCentered();
-    verticalTitle->SetInput(forDisplay(withUnit(axes[1].key, axes[1].unit)).c_str());
-    renderer->AddActor2D(verticalTitle);
-  }
-  titleText = forDisplay(withUnit(metric.name, metric.unit));
+  const auto& keys = atlas.grid.axes();
+  axes = std::make_unique<detail::AtlasAxes>(renderer, keys[0], keys.size() > 1 ? &keys[1] : nullptr,
+                                             kWidth, height);
+  titleText = atlasMetricTitle(metric);
   title = detail::makeTitle();
   renderer->AddActor2D(title);
   std::string note;
-  if (axes.size() > 2)
-    note = "slice " + axes[2].key + " = " + formatAtlasNumber(axes[2].value(slice)) +
-           (axes[2].unit.empty() ? "" : " " + axes[2].unit) + " (" + std::to_string(slice + 1) +
-           " of " + std::to_string(axes[2].count) + ")\n";
-  note += "grey: infeasible, X: walk stopped, line: feasibility boundary";
-  noteText = forDisplay(note);
+  if (keys.size() > 2)
+    note = "slice " + keys[2].key + " = " + formatAtlasNumber(keys[2].value(slice)) +
+           (keys[2].unit.empty() ? "" : " " + keys[2].unit) + " (" + std::to_string(slice + 1) +
+           " of " + std::to_string(keys[2].count) + ")\n";
+  note += "grey: infeasible, X: walk stopped, line: feasibility boundary\n--metric " + metric.name;
+  noteText = note;
   this->note = detail::makeText(11);
   this->note->GetTextProperty()->SetVerticalJustificationToTop(); // placed by its top edge
   renderer->AddActor2D(this->note);
@@ -388,6 +386,31 @@ int AtlasView::incompleteMarkCount() const {
 }
 std::array<double, 2> AtlasView::colourRange() const {
   return {impl_->low, impl_->high};
+}
+
+std::vector<std::string> AtlasView::colourBarLabels() const {
+  std::vector<std::string> texts;
+  const auto actors = impl_->bar->textActors();
+  for (std::size_t i = 0; i + 1 < actors.size(); ++i) // the last one is the title
+    texts.emplace_back(actors[i]->GetInput());
+  return texts;
+}
+
+std::vector<AtlasView::AxisLabel> AtlasView::axisLabels() const {
+  std::vector<AxisLabel> labels;
+  for (const auto& label : impl_->axes->labels())
+    labels.push_back({label.xAxis, {label.worldX, label.worldY}, label.text});
+  return labels;
+}
+
+std::vector<vtkTextActor*> AtlasView::textActors() const {
+  const Impl& d = *impl_;
+  std::vector<vtkTextActor*> all = {d.title, d.note};
+  for (vtkTextActor* text : d.axes->textActors())
+    all.push_back(text);
+  for (vtkTextActor* text : d.bar->textActors())
+    all.push_back(text);
+  return all;
 }
 
 } // namespace gaitscope::views

@@ -99,19 +99,25 @@ int scaledFontSize(double fraction, int floorPixels, int viewportHeight) {
 }
 
 std::string wrapToWidth(vtkTextProperty* property, const std::string& text, int maxWidth) {
-  std::istringstream words(text);
-  std::string out, line, word;
-  while (words >> word) {
-    const std::string longer = line.empty() ? word : line + " " + word;
-    if (!line.empty() && measureText(property, longer)[0] > maxWidth) {
-      out += (out.empty() ? "" : "\n") + line;
-      line = word;
-    } else {
-      line = longer;
+  // Each line of `text` on its own: its line breaks stay.
+  std::string out;
+  std::istringstream lines(text);
+  for (std::string paragraph; std::getline(lines, paragraph);) {
+    std::istringstream words(paragraph);
+    std::string wrapped, line, word;
+    while (words >> word) {
+      const std::string longer = line.empty() ? word : line + " " + word;
+      if (!line.empty() && measureText(property, longer)[0] > maxWidth) {
+        wrapped += (wrapped.empty() ? "" : "\n") + line;
+        line = word;
+      } else {
+        line = longer;
+      }
     }
+    if (!line.empty())
+      wrapped += (wrapped.empty() ? "" : "\n") + line;
+    out += (out.empty() ? "" : "\n") + wrapped;
   }
-  if (!line.empty())
-    out += (out.empty() ? "" : "\n") + line;
   return out;
 }
 

@@ -9,7 +9,9 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <string>
 #include <string_view>
+#include <vector>
 
 #include <glm/vec2.hpp>
 
@@ -17,6 +19,7 @@
 #include "gaitscope/parameters.h"
 
 class vtkRenderer;
+class vtkTextActor;
 
 namespace gaitscope::views {
 
@@ -55,8 +58,21 @@ public:
   int boundarySegmentCount() const;
   /// Cells marked as not completed (feasible, the walk stopped).
   int incompleteMarkCount() const;
-  /// The colour bar's range (the metric's finite values over the whole atlas).
+  /// The colour bar's range: the metric's finite values over the whole atlas, or, when they
+  /// are all one value, a little either side of it (not below 0 for a value that is not).
   std::array<double, 2> colourRange() const;
+  /// The colour bar's value labels, bottom to top (one for a metric with one value).
+  std::vector<std::string> colourBarLabels() const;
+  /// A value label of an axis: where it is anchored (world, on the map's bottom or left
+  /// edge) and its text, a value of that swept key. Valid after a render.
+  struct AxisLabel {
+    bool horizontal; ///< on the x axis (the first key), else the y axis (the second)
+    glm::dvec2 world;
+    std::string text;
+  };
+  std::vector<AxisLabel> axisLabels() const;
+  /// Every text of the view: title, notes, axis labels and titles, colour bar.
+  std::vector<vtkTextActor*> textActors() const;
 
 private:
   struct Impl;
