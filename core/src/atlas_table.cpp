@@ -99,6 +99,18 @@ std::string atlasMetricTitle(const AtlasMetric& metric) {
   return metric.unit.empty() ? metric.words : metric.words + " (" + metric.unit + ")";
 }
 
+std::array<double, 2> atlasColourRange(double lowest, double highest) {
+  constexpr double kFlatRangeShare = 0.05;
+  if (!(lowest <= highest))
+    return {0.0, 1.0};
+  if (lowest < highest)
+    return {lowest, highest};
+  if (lowest == 0.0)
+    return {0.0, 1.0};
+  const double pad = kFlatRangeShare * std::abs(lowest);
+  return {lowest - pad, lowest + pad};
+}
+
 std::vector<int> atlasLabelIndices(int count, int maxLabels) {
   std::vector<int> indices;
   if (count <= 0)

@@ -63,6 +63,12 @@ int parseAtlasSlice(const AtlasGrid& grid, std::string_view text);
 /// "words (unit)", or the words alone for a metric without a unit.
 std::string atlasMetricTitle(const AtlasMetric& metric);
 
+/// The colour scale of a metric whose finite values over the atlas run from `lowest` to
+/// `highest` (the atlas views and open_in_paraview.py): that range; for one value, a little
+/// either side of it (±5 %; from 0 to 1 for 0, so that a value ≥ 0 stays on a scale ≥ 0);
+/// 0 to 1 when there is no finite value (lowest > highest).
+std::array<double, 2> atlasColourRange(double lowest, double highest);
+
 /// Which of an axis's `count` values to label when at most `maxLabels` fit: indices 0, k,
 /// 2k, … with the smallest step k that keeps them within `maxLabels`, preferring (within
 /// twice that) a k that also reaches the last value. Every label is then a value of the

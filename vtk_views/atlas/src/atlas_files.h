@@ -4,6 +4,7 @@
 // OutputWriteError naming the file.
 
 #include <filesystem>
+#include <string>
 
 #include "atlas_compute.h"
 #include "gaitscope/check.h"
@@ -12,6 +13,9 @@ class vtkImageData;
 class vtkMultiProcessController;
 
 namespace gaitscope::views::atlas_detail {
+
+/// Writes `text` to `path` (a file inside the staging folder), checked.
+void writeAtlasText(const std::filesystem::path& path, const std::string& text);
 
 /// atlas.csv of the complete atlas (`whole` covers every cell, in cell order).
 void writeAtlasCsv(const std::filesystem::path& path, const AtlasGrid& grid,
@@ -31,7 +35,9 @@ bool writeAtlasPieces(const std::filesystem::path& path, vtkImageData* image, co
 /// normative reference), units and conventions.
 void writeAtlasReadme(const std::filesystem::path& path, const AtlasGrid& grid,
                       const AtlasPiece& whole, const CheckOptions& check);
-/// open_in_paraview.py for this atlas's keys, units and metrics.
-void writeAtlasParaViewScript(const std::filesystem::path& path, const AtlasGrid& grid);
+/// open_in_paraview.py for this atlas's keys, values, units and metrics with their colour
+/// scales over `whole` (every cell, in cell order) (atlas_script.cpp).
+void writeAtlasParaViewScript(const std::filesystem::path& path, const AtlasGrid& grid,
+                              const AtlasPiece& whole);
 
 } // namespace gaitscope::views::atlas_detail

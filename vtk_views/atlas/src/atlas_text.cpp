@@ -1,4 +1,4 @@
-// The text files of an atlas folder: README.txt and open_in_paraview.py.
+// The text files of an atlas folder: README.txt (open_in_paraview.py: atlas_script.cpp).
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -10,14 +10,12 @@
 #include "gaitscope/atlas_cell.h"
 #include "gaitscope/atlas_table.h"
 #include "gaitscope_views/output_target.h"
-#include "gaitscope_views/paraview_script.h"
 
 namespace fs = std::filesystem;
 
 namespace gaitscope::views::atlas_detail {
-namespace {
 
-void writeText(const fs::path& path, const std::string& text) {
+void writeAtlasText(const fs::path& path, const std::string& text) {
   std::FILE* file = std::fopen(path.c_str(), "wb");
   const auto fail = [&](int error) {
     throw OutputWriteError("cannot write " + path.string() + ": " +
@@ -30,6 +28,8 @@ void writeText(const fs::path& path, const std::string& text) {
   if (std::fclose(file) != 0 || !written)
     fail(written ? errno : error);
 }
+
+namespace {
 
 std::string sweepText(const SweepAxis& axis) {
   return axis.key + "=" + formatAtlasNumber(axis.minimum) + ":" + formatAtlasNumber(axis.maximum) +
@@ -44,147 +44,7 @@ std::string roundedStep(const SweepAxis& axis) {
   return text;
 }
 
-std::string pythonString(std::string_view text) {
-  std::string quoted = "\"";
-  for (char c : text) {
-    if (c == '\\' || c == '"')
-      quoted += '\\';
-    quoted += c;
-  }
-  return quoted + "\"";
-}
-
-// ParaView 5.11 Python (paraview.simple), after the shared prelude (views::paraviewScriptPrelude);
-// the atlas's keys, units and metrics are filled in above both by writeAtlasParaViewScript.
-constexpr const char* kScriptBody = R"PY(def title(name, unit):
-    return "%s (%s)" % (name, unit) if unit else name
-
-
-server = option("--connect")  # HOST:PORT of a running pvserver (e.g. mpirun -np 8 pvserver)
-if server:
-    host, _, port = server.rpartition(":")
-    Connect(host or "localhost", int(port or 11111))  # files are read where pvserver runs
-paraview.simple._DisableFirstRenderCameraReset()
-metric = option("--metric") or DEFAULT_METRIC
-leg_max = metric.startswith("legs.max.")
-known = set(UNITS) | set("legs.max." + n[len("legs.right."):] for n in UNITS
-                         if n.startswith("legs.right."))
-if metric not in known:
-    sys.exit("open_in_paraview.py: --metric %s: not a column of this atlas; available: %s"
-             % (metric, ", ".join(sorted(known))))
-unit = UNITS.get(metric) or UNITS.get("legs.right." + metric[len("legs.max."):], "")
-
-# atlas.pvti: one piece per process that computed it (read in parallel by pvserver);
-# --serial reads the single-file atlas.vti instead (the same arrays).
-name = "atlas.vti" if "--serial" in (getattr(sys, "argv", None) or []) else "atlas.pvti"
-atlas = OpenDataFile(os.path.join(HERE, name))
-atlas.UpdatePipeline()
-coloured = atlas
-if leg_max:
-    # The larger of the two legs' values (what `gaitscope render --view atlas` shows).
-    rest = metric[len("legs.max."):]
-    coloured = PythonCalculator(Input=atlas, ArrayName=metric, Expression=(
-        'numpy.maximum(inputs[0].PointData["legs.right.%s"], '
-        'inputs[0].PointData["legs.left.%s"])' % (rest, rest)))
-feasible = Threshold(registrationName="feasible cells", Input=coloured)
-feasible.Scalars = ["POINTS", "feasible"]
-try:
-    feasible.LowerThreshold = 0.5
-    feasible.UpperThreshold = 1.0
-except AttributeError:  # ParaView before 5.10
-    feasible.ThresholdRange = [0.5, 1.0]
-boundary = Contour(registrationName="feasibility boundary", Input=atlas)
-boundary.ContourBy = ["POINTS", "feasible"]
-boundary.Isosurfaces = [0.5]
-
-view = CreateView("RenderView")
-try:
-    view.UseColorPaletteForBackground = 0
-except AttributeError:
-    pass
-view.Background = [1.0, 1.0, 1.0]
-view.OrientationAxesVisibility = 0
-# Each key gets the same length on screen whatever its unit; the axes grid shows the values.
-scale = [1.0 / (MAXIMUM[a] - MINIMUM[a]) if a < len(KEYS) and MAXIMUM[a] > MINIMUM[a] else 1.0
-         for a in range(3)]
-flat = len(KEYS) < 3
-
-grid = Show(atlas, view)
-grid.SetRepresentationType("Slice" if flat else "Outline")
-grid.ColorArrayName = ["POINTS", ""]
-grid.AmbientColor = grid.DiffuseColor = [0.75, 0.75, 0.75]  # infeasible cells: grey
-shown = Show(feasible, view)
-ColorBy(shown, ("POINTS", metric))
-colours = GetColorTransferFunction(metric)
-colours.ApplyPreset("Viridis (matplotlib)", True)
-colours.NanColor = [0.55, 0.55, 0.55]
-shown.SetScalarBarVisibility(view, True)
-bar = GetScalarBar(colours, view)
-bar.Title = title(metric, unit)
-bar.ComponentTitle = ""
-line = Show(boundary, view)
-line.ColorArrayName = ["POINTS", ""]
-line.AmbientColor = line.DiffuseColor = [0.0, 0.0, 0.0]
-line.LineWidth = 2.0
-for display, lift in ((grid, 0.0), (shown, 0.001), (line, 0.002)):
-    display.Scale = scale
-    if flat:
-        display.Position = [0.0, 0.0, lift]  # boundary over the cells over the grey grid
-axes = grid.DataAxesGrid
-axes.GridAxesVisibility = 1
-axes.XTitle = title(KEYS[0], KEY_UNITS[0])
-axes.YTitle = title(KEYS[1], KEY_UNITS[1]) if len(KEYS) > 1 else ""
-axes.ZTitle = title(KEYS[2], KEY_UNITS[2]) if len(KEYS) > 2 else ""
-for colour in ("XTitleColor", "YTitleColor", "ZTitleColor", "XLabelColor", "YLabelColor",
-               "ZLabelColor", "GridColor"):
-    setattr(axes, colour, [0.0, 0.0, 0.0])
-if flat:
-    view.InteractionMode = "2D"
-view.ResetCamera(False)
-Render(view)
-
-screenshot = option("--screenshot") or os.environ.get("GAITSCOPE_PARAVIEW_SCREENSHOT")
-summary = "open_in_paraview.py: %d cells over %s, coloured by %s" % (
-    CELLS, " x ".join(KEYS), metric)
-if screenshot:
-    SaveScreenshot(screenshot, view, ImageResolution=[1000, 700])
-    print(summary + ", screenshot " + screenshot)
-elif not paraview.fromGUI:
-    print(summary + "; run 'paraview --script=%s' for the GUI, or pass --screenshot FILE"
-          % os.path.basename(__file__))
-)PY";
-
 } // namespace
-
-void writeAtlasParaViewScript(const fs::path& path, const AtlasGrid& grid) {
-  std::string text =
-      "\"\"\"Open this gaitscope atlas in ParaView 5.11.\n\n"
-      "  paraview --script=open_in_paraview.py [--metric NAME]   (GUI)\n"
-      "  pvpython open_in_paraview.py --screenshot atlas.png [--metric NAME] [--serial]\n"
-      "  pvpython open_in_paraview.py --connect HOST:11111 ...   (on a running pvserver)\n\n"
-      "Shows the cells coloured by a metric (default: the larger of the two legs' singular\n"
-      "time per cycle), infeasible cells grey, the feasibility boundary black, the axes\n"
-      "labelled by the swept keys and their units. Files are found next to this script.\n"
-      "\"\"\"\n";
-  std::string keys, keyUnits, minimum, maximum;
-  for (const SweepAxis& axis : grid.axes()) {
-    const std::string separator = keys.empty() ? "" : ", ";
-    keys += separator + pythonString(axis.key);
-    keyUnits += separator + pythonString(axis.unit);
-    minimum += separator + formatAtlasNumber(axis.minimum);
-    maximum += separator + formatAtlasNumber(axis.maximum);
-  }
-  text += "KEYS = [" + keys + "]\nKEY_UNITS = [" + keyUnits + "]\nMINIMUM = [" + minimum +
-          "]\nMAXIMUM = [" + maximum + "]\nCELLS = " + std::to_string(grid.cellCount()) +
-          "\nDEFAULT_METRIC = " + pythonString(kDefaultAtlasMetric) + "\nUNITS = {\n";
-  for (const AtlasColumn& column : atlasValueColumns())
-    text += "    " + pythonString(column.name) + ": " + pythonString(column.unit) + ",\n";
-  text += "}\n";
-  text += "\n";
-  text += paraviewScriptPrelude();
-  text += kScriptBody;
-  writeText(path, text);
-}
 
 void writeAtlasReadme(const fs::path& path, const AtlasGrid& grid, const AtlasPiece& whole,
                       const CheckOptions& check) {
@@ -204,7 +64,8 @@ void writeAtlasReadme(const fs::path& path, const AtlasGrid& grid, const AtlasPi
     sweeps += " --reference " + check.referenceClass;
   if (check.maxGpsDeg)
     sweeps += " --max-gps " + formatAtlasNumber(*check.maxGpsDeg);
-  text += std::to_string(grid.cellCount()) + " cells = " + shape +
+  text += std::to_string(grid.cellCount()) + (grid.cellCount() == 1 ? " cell = " : " cells = ") +
+          shape +
           " (the first key varies fastest, in every file).\n";
   text += std::to_string(counts[0]) + " feasible (pass validation), " + std::to_string(counts[1]) +
           " completed (walked to the end), " + std::to_string(counts[2]) +
@@ -234,7 +95,7 @@ void writeAtlasReadme(const fs::path& path, const AtlasGrid& grid, const AtlasPi
   for (const std::string& line : configurationLines(grid.base()))
     text += "  " + line + "\n";
   text += R"TXT(
-Open in ParaView 5.x:  paraview --script=open_in_paraview.py [--metric NAME]
+Open in ParaView 5.x:  paraview --script=open_in_paraview.py [--metric NAME] [--slice VALUE]
 (or File > Open atlas.pvti). In gaitscope:  gaitscope view --atlas DIR, or
 gaitscope render --view atlas --atlas DIR [--metric NAME] --out atlas.png.
 
@@ -257,8 +118,9 @@ atlas.pvti          The same point arrays split into pieces (atlas/atlas_N.vti),
                     process that computed the atlas; read in parallel by ParaView's pvserver.
                     These are the only files that depend on the number of processes: the
                     others are identical whatever the thread or process count.
-open_in_paraview.py ParaView Python script: the atlas coloured by a metric, infeasible cells
-                    grey, the feasibility boundary, axes named by key and unit.
+open_in_paraview.py ParaView Python script: the heat map of a metric (a slice of a 3-key
+                    atlas), infeasible cells grey, the feasibility boundary, the axes
+                    labelled with the keys' values, a titled colour bar.
 
 Columns after the flags (unit)
 -------------------------------
@@ -266,7 +128,7 @@ Columns after the flags (unit)
   for (std::size_t c = kFirstMetricColumn; c < columns.size(); ++c)
     text += "  " + columns[c].name + (columns[c].unit.empty() ? "" : " (" + columns[c].unit + ")") +
             "\n";
-  writeText(path, text);
+  writeAtlasText(path, text);
 }
 
 } // namespace gaitscope::views::atlas_detail

@@ -209,7 +209,7 @@ AtlasSummary writeAtlas(const AtlasGrid& grid, const fs::path& target,
       files.run([&] {
         writeAtlasImage(folder->path() / "atlas.vti", makeAtlasImage(grid, all, true));
         writeAtlasReadme(folder->path() / "README.txt", grid, all, options.check);
-        writeAtlasParaViewScript(folder->path() / "open_in_paraview.py", grid);
+        writeAtlasParaViewScript(folder->path() / "open_in_paraview.py", grid, all);
       });
       files.wait();
     });

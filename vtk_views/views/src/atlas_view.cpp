@@ -43,8 +43,6 @@ constexpr detail::Rgb kLineColour{0.05, 0.05, 0.05};
 /// Fonts follow the viewport's height, but at most this share of its width: a tall, narrow
 /// panel (the viewer's) keeps the fonts of the views beside it and the room for the map.
 constexpr double kFontBasisPerWidth = 0.6;
-/// A metric with one value everywhere: the colour bar spans that value ± this share of it.
-constexpr double kFlatRangeShare = 0.05;
 
 /// A sequential map (viridis) on [low, high].
 vtkSmartPointer<vtkColorTransferFunction> makeSequentialMap(double low, double high) {
@@ -133,22 +131,16 @@ void AtlasView::Impl::build() {
       high = std::max(high, v);
     }
   }
+  // One value everywhere: that value is the bar's one label, in the middle of its colours.
   barLabels.clear();
-  if (!(low <= high)) { // no value anywhere: an empty bar
-    low = 0.0, high = 1.0;
-  } else if (high == low) {
-    // One value everywhere: a bar around it (never below 0 for a value that is not), with
-    // that one value labelled, in the middle of the map's colours.
-    const double value = low;
-    const double pad = value != 0.0 ? kFlatRangeShare * std::abs(value) : 0.5;
-    low = value - pad, high = value + pad;
-    if (value == 0.0)
-      low = 0.0, high = 1.0;
-    barLabels = {value};
-  } else {
+  if (low == high)
+    barLabels = {low};
+  const bool anyValue = low <= high;
+  const auto range = atlasColourRange(low, high);
+  low = range[0], high = range[1];
+  if (anyValue && barLabels.empty())
     for (int i = 0; i <= 4; ++i)
       barLabels.push_back(low + (high - low) * i / 4.0);
-  }
   renderer->SetBackground(detail::kBackground[0], detail::kBackground[1], detail::kBackground[2]);
   paintCells();
   drawMarks();
