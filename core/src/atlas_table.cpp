@@ -185,8 +185,8 @@ std::string describeAtlasCell(const AtlasTable& table, std::int64_t cell,
   char number[32];
   std::snprintf(number, sizeof number, "%.4g", value);
   text += "\n" + metric.words + " = " + (std::isnan(value) ? std::string("(none)") : number) +
-          (metric.unit.empty() || std::isnan(value) ? "" : " " + metric.unit) + " (" +
-          metric.name + ")";
+          (metric.unit.empty() || std::isnan(value) ? "" : " " + metric.unit) + " (" + metric.name +
+          ")";
   return text;
 }
 

@@ -55,8 +55,8 @@ Picture readPicture(const fs::path& path) {
   const auto* data = static_cast<const unsigned char*>(image->GetScalarPointer());
   const int green = std::min(1, components - 1), blue = std::min(2, components - 1);
   for (int i = 0; i < picture.width * picture.height; ++i)
-    picture.pixels.push_back({data[i * components], data[i * components + green],
-                              data[i * components + blue]});
+    picture.pixels.push_back(
+        {data[i * components], data[i * components + green], data[i * components + blue]});
   return picture;
 }
 

@@ -3,6 +3,7 @@
 gaitscope_gtest(viewer_state_test SOURCES viewer_state_test.cpp LIBS gaitscope_viewer)
 gaitscope_gtest(viewer_endless_test SOURCES viewer_endless_test.cpp LIBS gaitscope_viewer)
 gaitscope_gtest(viewer_window_test SOURCES viewer_window_test.cpp viewer_atlas_test.cpp
+                viewer_layout_test.cpp
                 LIBS gaitscope_viewer gaitscope_test_images)
 vtk_module_autoinit(TARGETS viewer_window_test MODULES ${VTK_LIBRARIES})
 gaitscope_gtest(viewer_window_endless_test SOURCES viewer_window_endless_test.cpp

@@ -2,11 +2,14 @@
 // keeps a bounded moving window, is the same walk as a long simulateWalk, and reversals
 // still keep the past once the window has moved. The configured length stops as before.
 #include <algorithm>
+#include <memory>
 #include <numbers>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
 
+#include "atlas_support.h"
 #include "gaitscope/walk.h"
 #include "gaitscope_viewer/viewer_state.h"
 #include "viewer_test_support.h"
@@ -109,6 +112,76 @@ TEST(EndlessViewer, ParameterChangesKeepTheWalkEndless) {
     state.tick(0.1);
   EXPECT_TRUE(state.playing());
   EXPECT_GT(state.currentFrame().frame, expectedFrameCount(model));
+}
+
+// Once the window has moved, every number the viewer shows is the frame number since the
+// start (FrameData::frame), as the header, slider and inspector show it, not an index into
+// the window.
+TEST(EndlessViewer, MessagesGiveFrameNumbersNotWindowIndices) {
+  const GaitModel model = modelWithCycles(3);
+  ViewerState state(model, WalkLength::Endless);
+  for (int i = 0; i < 120; ++i) // 12 s: more than the 10-cycle window
+    state.tick(0.1);
+  ASSERT_GT(state.firstFrameNumber(), 0);
+  state.setPlaying(false);
+  for (const char* key : {"bracketright", "bracketleft"}) {
+    ASSERT_TRUE(key == std::string("bracketright") ? state.jumpToNextBandEntry()
+                                                   : state.jumpToPreviousBandEntry());
+    const std::string expected = "frame " + std::to_string(state.currentFrame().frame) + ":";
+    EXPECT_EQ(state.message().rfind(expected, 0), 0u) << state.message();
+    EXPECT_NE(state.currentFrame().frame, state.frame()) << "index and number differ here";
+  }
+  // Nothing before the window's first entry: the message names the frame on display.
+  while (state.jumpToPreviousBandEntry()) {
+  }
+  EXPECT_NE(state.message().find("before frame " + std::to_string(state.currentFrame().frame)),
+            std::string::npos)
+      << state.message();
+  // A recomputed endless walk has no length to give: it walks on.
+  ASSERT_TRUE(state.setParameter(views::ViewerParameter::ThetaMax, 25.0));
+  EXPECT_NE(state.message().find("walk recomputed (walking on from frame " +
+                                 std::to_string(state.currentFrame().frame) + ")"),
+            std::string::npos)
+      << state.message();
+  EXPECT_EQ(state.message().find(" frames)"), std::string::npos) << state.message();
+}
+
+// A click on an atlas cell keeps the walk's length: the endless walk walks on with the
+// cell's parameters (it used to become the cell's 3-cycle walk and stop after 3.24 s); a
+// --cycles walk keeps its cycles.
+TEST(EndlessViewer, AnAtlasCellKeepsTheWalkEndless) {
+  GaitParameters base;
+  base.cycles = 3;
+  const auto atlas = std::make_shared<const AtlasTable>(
+      computeAtlas(base, {"theta_max_deg=20:30:2", "step_length=0.6:0.6:1"}));
+  ViewerState state(GaitModel(base), WalkLength::Endless);
+  state.attachAtlas(atlas, kDefaultAtlasMetric);
+  ASSERT_TRUE(state.loadAtlasCell(1));
+  EXPECT_TRUE(state.endless());
+  EXPECT_EQ(state.model().parameters().thetaMaxDeg, 30.0);
+  EXPECT_NE(state.message().find("(walking on from frame 0)"), std::string::npos)
+      << state.message();
+  for (int i = 0; i < 60; ++i) // 6 s: past the cell's 3 cycles (325 frames)
+    state.tick(0.1);
+  EXPECT_TRUE(state.playing());
+  EXPECT_EQ(state.currentFrame().frame, 600);
+
+  ViewerState bounded(modelWithCycles(2), WalkLength::ConfiguredCycles);
+  bounded.attachAtlas(atlas, kDefaultAtlasMetric);
+  ASSERT_TRUE(bounded.loadAtlasCell(0));
+  EXPECT_FALSE(bounded.endless());
+  EXPECT_EQ(bounded.model().parameters().cycles, 2) << "--cycles, not the atlas's base";
+  EXPECT_EQ(bounded.frameCount(), expectedFrameCount(modelWithCycles(2)));
+  const std::string frames = std::to_string(bounded.frameCount()) + " frames)";
+  EXPECT_NE(bounded.message().find(frames), std::string::npos) << bounded.message();
+
+  // An atlas over cycles gives each cell its own length.
+  const auto overCycles = std::make_shared<const AtlasTable>(computeAtlas(base, {"cycles=1:2:2"}));
+  ViewerState swept(GaitModel(base), WalkLength::Endless);
+  swept.attachAtlas(overCycles, kDefaultAtlasMetric);
+  ASSERT_TRUE(swept.loadAtlasCell(0));
+  EXPECT_FALSE(swept.endless());
+  EXPECT_EQ(swept.model().parameters().cycles, 1);
 }
 
 TEST(ConfiguredViewer, StopsAtTheConfiguredLastFrame) {

@@ -69,8 +69,8 @@ const AtlasTable& atlasOf(int keys) {
     return std::array<AtlasTable, 3>{
         computeAtlas(base, {"theta_max_deg=10:40:31"}),
         computeAtlas(base, {"theta_max_deg=10:60:6", "step_length=0.3:1:8"}),
-        computeAtlas(base, {"theta_max_deg=15:35:5", "step_length=0.5:0.8:4",
-                            "lean.c2=-700:-400:3"})};
+        computeAtlas(base,
+                     {"theta_max_deg=15:35:5", "step_length=0.5:0.8:4", "lean.c2=-700:-400:3"})};
   }();
   return atlases[static_cast<std::size_t>(keys - 1)];
 }
@@ -153,7 +153,8 @@ TEST(HeatMapAxes, LabelsAreTheValuesOfTheCellsTheySitOn) {
         EXPECT_TRUE(found) << label.text << " is not at a cell centre of " << key.key;
         ++labelled[axis];
       }
-      for (std::size_t axis = 0; axis < std::min<std::size_t>(2, atlas.grid.axes().size()); ++axis) {
+      for (std::size_t axis = 0; axis < std::min<std::size_t>(2, atlas.grid.axes().size());
+           ++axis) {
         EXPECT_GE(labelled[axis], std::min(2, atlas.grid.axes()[axis].count)) << keys << " keys";
         EXPECT_TRUE(firstLabelled[axis]);
       }

@@ -2,9 +2,9 @@
 // crosses of walks that stopped, picking, the ring of the current configuration, slices.
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <string>
 #include <vector>
-#include <optional>
 
 #include <gtest/gtest.h>
 

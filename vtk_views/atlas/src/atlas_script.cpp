@@ -333,19 +333,20 @@ void writeAtlasParaViewScript(const fs::path& path, const AtlasGrid& grid,
   }
   // The default slice: the one holding the base configuration (AtlasView::sliceOf).
   const int slice =
-      axes.size() < 3 ? 0
-                      : static_cast<int>(std::clamp<long>(
-                            std::lround(gridPositionOf(grid, grid.base())[2]), 0, axes[2].count - 1));
-  text += "KEYS = " + pythonList(keys, pythonString) + "\nKEY_UNITS = " +
-          pythonList(units, pythonString) + "\nMINIMUM = " + pythonList(minimum, number) +
-          "\nMAXIMUM = " + pythonList(maximum, number) +
-          "\nCOUNTS = " + pythonList(counts, [](int n) { return std::to_string(n); }) +
-          "\nTICKS = " + pythonList(ticks, [](const std::string& t) { return t; }) +
-          "\nSLICE = " + std::to_string(slice) +
-          "\nCELL_COUNT = " + std::to_string(grid.cellCount()) +
-          "\nDEFAULT_METRIC = " + pythonString(kDefaultAtlasMetric) +
-          "\n# Every metric: (words, unit, colour scale from, to), as the atlas views show it."
-          "\nMETRICS = {\n";
+      axes.size() < 3
+          ? 0
+          : static_cast<int>(std::clamp<long>(std::lround(gridPositionOf(grid, grid.base())[2]), 0,
+                                              axes[2].count - 1));
+  text +=
+      "KEYS = " + pythonList(keys, pythonString) +
+      "\nKEY_UNITS = " + pythonList(units, pythonString) +
+      "\nMINIMUM = " + pythonList(minimum, number) + "\nMAXIMUM = " + pythonList(maximum, number) +
+      "\nCOUNTS = " + pythonList(counts, [](int n) { return std::to_string(n); }) +
+      "\nTICKS = " + pythonList(ticks, [](const std::string& t) { return t; }) +
+      "\nSLICE = " + std::to_string(slice) + "\nCELL_COUNT = " + std::to_string(grid.cellCount()) +
+      "\nDEFAULT_METRIC = " + pythonString(kDefaultAtlasMetric) +
+      "\n# Every metric: (words, unit, colour scale from, to), as the atlas views show it."
+      "\nMETRICS = {\n";
   // The metrics of an atlas of these columns (no values needed for their names and words),
   // each with its colour scale over the whole atlas (so the slices of a 3-key atlas compare).
   const auto columns = atlasValueColumns();
@@ -365,8 +366,7 @@ void writeAtlasParaViewScript(const fs::path& path, const AtlasGrid& grid,
     }
     const auto range = atlasColourRange(lowest, highest);
     text += "    " + pythonString(name) + ": (" + pythonString(metric.words) + ", " +
-            pythonString(metric.unit) + ", " + number(range[0]) + ", " + number(range[1]) +
-            "),\n";
+            pythonString(metric.unit) + ", " + number(range[0]) + ", " + number(range[1]) + "),\n";
   }
   text += "}\n\n";
   text += paraviewScriptPrelude();

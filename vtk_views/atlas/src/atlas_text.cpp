@@ -65,8 +65,7 @@ void writeAtlasReadme(const fs::path& path, const AtlasGrid& grid, const AtlasPi
   if (check.maxGpsDeg)
     sweeps += " --max-gps " + formatAtlasNumber(*check.maxGpsDeg);
   text += std::to_string(grid.cellCount()) + (grid.cellCount() == 1 ? " cell = " : " cells = ") +
-          shape +
-          " (the first key varies fastest, in every file).\n";
+          shape + " (the first key varies fastest, in every file).\n";
   text += std::to_string(counts[0]) + " feasible (pass validation), " + std::to_string(counts[1]) +
           " completed (walked to the end), " + std::to_string(counts[2]) +
           " passed (check's verdict).\n\nSwept keys\n----------\n";

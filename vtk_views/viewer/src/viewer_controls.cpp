@@ -3,8 +3,14 @@
 #include <algorithm>
 #include <cmath>
 
+#include <utility>
+
+#include <vtkActor2D.h>
 #include <vtkCoordinate.h>
 #include <vtkNew.h>
+#include <vtkPoints.h>
+#include <vtkPolyDataMapper2D.h>
+#include <vtkPolyLineSource.h>
 #include <vtkProperty2D.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderWindowInteractor.h>
@@ -101,9 +107,9 @@ ViewerControls makeViewerControls(vtkRenderWindow* window, vtkRenderWindowIntera
   }
 
   // Text on the right half: one status line, then the inspector (up to five lines).
-  c.status = makeText(0.52, 0.95, 12, Font::SansBold);
+  c.status = makeText(kInspectorLeft, 0.95, 12, Font::SansBold);
   c.strip->AddActor2D(c.status);
-  c.inspector = makeText(0.52, 0.80, 11, Font::Mono);
+  c.inspector = makeText(kInspectorLeft, kInspectorTop, 11, Font::Mono);
   c.strip->AddActor2D(c.inspector);
 
   // The banner sits under the header, across the dashboard's upper row.
@@ -113,26 +119,99 @@ ViewerControls makeViewerControls(vtkRenderWindow* window, vtkRenderWindowIntera
   c.banner->GetTextProperty()->SetFrame(1);
   c.overlay->AddActor2D(c.banner);
 
-  c.help = makeText(0.1, 0.9, 14, Font::Mono);
-  c.help->GetTextProperty()->SetBackgroundColor(1.0, 1.0, 1.0);
-  c.help->GetTextProperty()->SetBackgroundOpacity(0.95);
-  c.help->GetTextProperty()->SetFrame(1);
+  // The help: its own renderer, which clears its box to an opaque background (a renderer of
+  // a higher layer keeps the pixels under it unless told otherwise), and the text inside.
+  c.helpPanel = vtkSmartPointer<vtkRenderer>::New();
+  c.helpPanel->SetLayer(1);
+  c.helpPanel->SetInteractive(0);
+  c.helpPanel->SetPreserveColorBuffer(0);
+  c.helpPanel->SetBackground(1.0, 1.0, 0.97);
+  c.helpPanel->SetDraw(0);
+  window->AddRenderer(c.helpPanel); // after the overlay, whose layout places it
+  vtkNew<vtkPoints> corners;        // the panel's edge, in its normalised viewport
+  for (const auto& [x, y] : {std::pair{0.0, 0.0}, {1.0, 0.0}, {1.0, 1.0}, {0.0, 1.0}, {0.0, 0.0}})
+    corners->InsertNextPoint(x, y, 0.0);
+  vtkNew<vtkPolyLineSource> edge;
+  edge->SetPoints(corners);
+  vtkNew<vtkCoordinate> normalised;
+  normalised->SetCoordinateSystemToNormalizedViewport();
+  vtkNew<vtkPolyDataMapper2D> edgeMapper;
+  edgeMapper->SetInputConnection(edge->GetOutputPort());
+  edgeMapper->SetTransformCoordinate(normalised);
+  vtkNew<vtkActor2D> edgeActor;
+  edgeActor->SetMapper(edgeMapper);
+  edgeActor->GetProperty()->SetColor(0.35, 0.35, 0.4);
+  edgeActor->GetProperty()->SetLineWidth(2.0);
+  c.helpPanel->AddActor2D(edgeActor);
+  c.help = makeText(0.0, 0.0, 14, Font::Mono);
+  c.help->GetPositionCoordinate()->SetCoordinateSystemToViewport();
   c.help->SetInput(forDisplay(viewerHelpText()).c_str());
   c.help->SetVisibility(0);
-  c.overlay->AddActor2D(c.help);
+  c.helpPanel->AddActor2D(c.help);
 
-  // Sizes in proportion to the strip (1280x900: 12 and 11 pixels) and the window (13, 14).
-  c.stripFonts = std::make_unique<ResizeHook>(
-      c.strip, [status = c.status, inspector = c.inspector](int, int height) {
-        status->GetTextProperty()->SetFontSize(scaledFontSize(0.067, 10, height));
-        inspector->GetTextProperty()->SetFontSize(scaledFontSize(0.061, 9, height));
-      });
-  c.overlayFonts =
-      std::make_unique<ResizeHook>(c.overlay, [banner = c.banner, help = c.help](int, int height) {
+  // Sizes in proportion to the strip (1280x900: 12 pixels; the inspector: inspectorFontSize)
+  // and the window (13).
+  c.stripFonts = std::make_unique<ResizeHook>(c.strip, [status = c.status](int, int height) {
+    status->GetTextProperty()->SetFontSize(scaledFontSize(0.067, 10, height));
+  });
+  c.overlayFonts = std::make_unique<ResizeHook>(
+      c.overlay, [banner = c.banner, help = c.help, panel = c.helpPanel](int width, int height) {
         banner->GetTextProperty()->SetFontSize(scaledFontSize(0.0145, 11, height));
-        help->GetTextProperty()->SetFontSize(scaledFontSize(0.0155, 10, height));
+        // The panel: the text's box and a padding, centred over the dashboard.
+        const std::string text = help->GetInput();
+        vtkTextProperty* font = help->GetTextProperty();
+        font->SetFontSize(helpFontSize(text, width, height));
+        const auto box = measureText(font, text);
+        const int pad = std::max(6, font->GetFontSize() / 2);
+        const double w = std::min(1.0, static_cast<double>(box[0] + 2 * pad) / width);
+        const double h = std::min(1.0, static_cast<double>(box[1] + 2 * pad) / height);
+        const double x0 = 0.5 * (1.0 - w);
+        const double y0 = std::clamp(0.5 * (1.0 + kControlStripHeight) - 0.5 * h, 0.0, 1.0 - h);
+        panel->SetViewport(x0, y0, x0 + w, y0 + h);
+        help->SetPosition(pad, std::min(height, box[1] + 2 * pad) - pad);
       });
   return c;
+}
+
+int helpFontSize(const std::string& text, int width, int height) {
+  vtkNew<vtkTextProperty> probe;
+  applyFont(probe, Font::Mono);
+  int size = scaledFontSize(0.0155, 10, height);
+  for (; size > 8; --size) {
+    probe->SetFontSize(size);
+    const auto box = measureText(probe, text);
+    const int pad = std::max(6, size / 2);
+    if (box[0] + 2 * pad <= width && box[1] + 2 * pad <= height)
+      break;
+  }
+  return size;
+}
+
+std::string fitInspector(vtkTextActor* inspector, const std::string& text, int width, int height) {
+  if (width <= 0 || height <= 0)
+    return text;
+  // The text starts at kInspectorTop of the strip and may reach its bottom edge.
+  const int wide = static_cast<int>((1.0 - kInspectorLeft) * width) - 8;
+  const int tall = static_cast<int>(kInspectorTop * height) - 3;
+  vtkTextProperty* font = inspector->GetTextProperty();
+  std::string wrapped;
+  for (int size = scaledFontSize(0.061, 9, height);; --size) {
+    font->SetFontSize(size);
+    wrapped = wrapToWidth(font, text, wide);
+    if (measureText(font, wrapped)[1] <= tall || size <= kInspectorFloor)
+      break;
+  }
+  // Still too long at the smallest size: the lines that fit, and a mark that more follows.
+  while (measureText(font, wrapped)[1] > tall && wrapped.find('\n') != std::string::npos)
+    wrapped = wrapped.substr(0, wrapped.rfind('\n'));
+  if (wrapped.size() < text.size() && measureText(font, wrapToWidth(font, text, wide))[1] > tall)
+    wrapped += " \xe2\x80\xa6";
+  return wrapped;
+}
+
+void showHelp(ViewerControls& controls, bool shown) {
+  controls.help->SetVisibility(shown);
+  controls.helpPanel->SetDraw(shown);
 }
 
 void setSliderTitle(vtkSliderWidget* slider, const std::string& title) {

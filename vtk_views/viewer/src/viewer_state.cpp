@@ -167,12 +167,12 @@ bool ViewerState::jumpToNextBandEntry() {
       playing_ = false;
       setFrame(entry.frame);
       selectJoint(entry.side == Side::Right ? Joint::KneeR : Joint::KneeL);
-      setMessage(format("frame %d: the %s knee enters the singular band", entry.frame,
+      setMessage(format("frame %d: the %s knee enters the singular band", currentFrame().frame,
                         entry.side == Side::Right ? "right" : "left"));
       return true;
     }
   setMessage(format("no entry into the singular band (|sin \xce\xb6| < %.2f) after frame %d",
-                    threshold_, frame_));
+                    threshold_, currentFrame().frame));
   return false;
 }
 
@@ -183,12 +183,12 @@ bool ViewerState::jumpToPreviousBandEntry() {
       playing_ = false;
       setFrame(it->frame);
       selectJoint(it->side == Side::Right ? Joint::KneeR : Joint::KneeL);
-      setMessage(format("frame %d: the %s knee enters the singular band", it->frame,
+      setMessage(format("frame %d: the %s knee enters the singular band", currentFrame().frame,
                         it->side == Side::Right ? "right" : "left"));
       return true;
     }
   setMessage(format("no entry into the singular band (|sin \xce\xb6| < %.2f) before frame %d",
-                    threshold_, frame_));
+                    threshold_, currentFrame().frame));
   return false;
 }
 
@@ -293,9 +293,15 @@ bool ViewerState::setParameter(ViewerParameter which, double value) {
                true);
     return false;
   }
-  setMessage(format("%s = %g: walk recomputed (%d frames)", info(which).key, value, frameCount()));
   replaceWalk();
+  setMessage(format("%s = %g: walk recomputed (%s)", info(which).key, value, lengthText().c_str()));
   return true;
+}
+
+std::string ViewerState::lengthText() const {
+  if (endless())
+    return format("walking on from frame %d", currentFrame().frame);
+  return format("%d frames", frameCount());
 }
 
 void ViewerState::attachAtlas(std::shared_ptr<const AtlasTable> atlas, std::string_view metric) {
@@ -317,8 +323,19 @@ bool ViewerState::loadAtlasCell(std::int64_t cell) {
     return false;
   }
   try {
-    const GaitModel model(atlas_->grid.parametersOf(cell));
-    timeline_ = std::make_unique<WalkTimeline>(model);
+    // The cell's parameters, walked as long as the walk it replaces (endless stays endless;
+    // --cycles N stays N cycles) unless the atlas sweeps cycles itself.
+    GaitParameters parameters = atlas_->grid.parametersOf(cell);
+    const bool cyclesSwept =
+        std::any_of(atlas_->grid.axes().begin(), atlas_->grid.axes().end(),
+                    [](const SweepAxis& axis) { return axis.key == "cycles"; });
+    WalkLength length = timeline_->length();
+    if (cyclesSwept)
+      length = WalkLength::ConfiguredCycles;
+    else if (length == WalkLength::ConfiguredCycles)
+      parameters.cycles = model().parameters().cycles;
+    const GaitModel model(parameters);
+    timeline_ = std::make_unique<WalkTimeline>(model, length);
   } catch (const ParameterError& e) {
     setMessage("atlas cell " + where + " is rejected, the walk is unchanged: " + e.what(), true);
     return false;
@@ -330,9 +347,9 @@ bool ViewerState::loadAtlasCell(std::int64_t cell) {
   frame_ = 0;
   playing_ = true;
   pendingSeconds_ = 0.0;
-  setMessage("atlas cell " + where + ": walk restarted with these parameters (" +
-             std::to_string(frameCount()) + " frames)");
   replaceWalk();
+  setMessage("atlas cell " + where + ": walk restarted with these parameters (" + lengthText() +
+             ")");
   return true;
 }
 

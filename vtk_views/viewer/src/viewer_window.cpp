@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <iostream>
 #include <set>
 #include <stdexcept>
 
@@ -160,7 +161,7 @@ void ViewerWindow::Impl::sync() {
                              state.parameter(parameters[i].parameter));
 
   controls.status->SetInput(forDisplay(state.statusText()).c_str());
-  controls.inspector->SetInput(forDisplay(state.inspectorText()).c_str());
+  showInspector();
   if (state.message() != bannerMessage) {
     bannerMessage = state.message();
     bannerSince = Clock::now();
@@ -175,7 +176,15 @@ void ViewerWindow::Impl::sync() {
   controls.banner->GetTextProperty()->SetColor(red[0], red[1], red[2]);
   controls.banner->GetTextProperty()->SetBold(state.messageIsError());
   controls.banner->SetVisibility(bannerShown);
-  controls.help->SetVisibility(state.helpVisible());
+  detail::showHelp(controls, state.helpVisible());
+}
+
+void ViewerWindow::Impl::showInspector() {
+  // Fitted into the strip's right part (long problem texts of an atlas cell stay inside).
+  const int* size = controls.strip->GetSize();
+  controls.inspector->SetInput(
+      detail::fitInspector(controls.inspector, forDisplay(state.inspectorText()), size[0], size[1])
+          .c_str());
 }
 
 void ViewerWindow::Impl::observe(vtkSliderWidget* slider, unsigned long event,
@@ -184,6 +193,13 @@ void ViewerWindow::Impl::observe(vtkSliderWidget* slider, unsigned long event,
   command->function = std::move(f);
   slider->AddObserver(event, command);
   commands.push_back(command);
+}
+
+void ViewerWindow::Impl::report(const std::string& message) const {
+  if (options.report)
+    options.report(message);
+  else
+    std::cerr << "gaitscope: " << message << "\n" << std::flush;
 }
 
 ViewerWindow::ViewerWindow(ViewerState& state, const ViewerOptions& options)
@@ -207,6 +223,9 @@ ViewerWindow::ViewerWindow(ViewerState& state, const ViewerOptions& options)
     d.markedRevision = state.walkRevision();
   }
   d.rebuildDashboard();
+  // The inspector's text is fitted again whenever the strip changes size.
+  d.inspectorLayout =
+      std::make_unique<ResizeHook>(d.controls.strip, [&d](int, int) { d.showInspector(); });
 
   d.style->handlers.keyPress = [&d] { d.onKey(); };
   d.style->handlers.mouseMove = [&d] {
@@ -282,10 +301,15 @@ void ViewerWindow::Impl::onKey() {
   case KeyResult::Handled:
     break;
   case KeyResult::Screenshot:
+    // On standard error too, as every command reports what it wrote.
     try {
-      state.setMessage("screenshot saved to " + saveScreenshot().string());
+      const std::string path = saveScreenshot().string();
+      state.setMessage("screenshot saved to " + path);
+      report("wrote " + path + " (screenshot of frame " +
+             std::to_string(state.currentFrame().frame) + ")");
     } catch (const std::exception& e) {
       state.setMessage(std::string("screenshot failed: ") + e.what(), true);
+      report(std::string("screenshot failed: ") + e.what());
     }
     break;
   case KeyResult::ResetCamera:
@@ -349,7 +373,7 @@ bool ViewerWindow::Impl::pick(int x, int y, bool click) {
                        after.forward != before.forward || after.up != before.up ||
                        after.atlasCell != before.atlasCell;
   if (changed)
-    controls.inspector->SetInput(forDisplay(state.inspectorText()).c_str());
+    showInspector();
   return changed;
 }
 

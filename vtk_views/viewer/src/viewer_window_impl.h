@@ -34,6 +34,7 @@ struct ViewerWindow::Impl {
   vtkNew<vtkRenderWindowInteractor> interactor;
   vtkNew<detail::ViewerInteractorStyle> style;
   detail::ViewerControls controls;
+  std::unique_ptr<ResizeHook> inspectorLayout; ///< fits the inspector to the strip's size
   std::vector<vtkSmartPointer<detail::FunctionCommand>> commands;
 
   std::unique_ptr<Dashboard> dashboard;
@@ -65,6 +66,10 @@ struct ViewerWindow::Impl {
   void updateTimeSlider();
   void sync();
   void onKey();
+  /// The inspector's text for the selection, wrapped to its part of the strip.
+  void showInspector();
+  /// options.report, or "gaitscope: <message>" on standard error.
+  void report(const std::string& message) const;
   bool pick(int x, int y, bool click);
   void onTimer();
   vtkSmartPointer<vtkImageData> capture();

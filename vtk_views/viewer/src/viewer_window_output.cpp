@@ -3,7 +3,9 @@
 #include <stdexcept>
 
 #include <vtkCamera.h>
+#include <vtkCoordinate.h>
 #include <vtkImageData.h>
+#include <vtkRenderer.h>
 #include <vtkTextActor.h>
 
 #include "gaitscope_views/detj_field_view.h"
@@ -64,7 +66,39 @@ namespace {
 std::array<int, 2> rounded(const std::array<double, 3>& d) {
   return {static_cast<int>(std::lround(d[0])), static_cast<int>(std::lround(d[1]))};
 }
+
+ViewerWindow::ScreenBox rendererBox(vtkRenderer* renderer) {
+  const int* origin = renderer->GetOrigin();
+  const int* size = renderer->GetSize();
+  return {static_cast<double>(origin[0]), static_cast<double>(origin[0] + size[0]),
+          static_cast<double>(origin[1]), static_cast<double>(origin[1] + size[1])};
+}
+
+/// A text actor's box on the screen (vtkTextActor::GetBoundingBox is relative to its anchor).
+ViewerWindow::ScreenBox textBox(vtkTextActor* text, vtkRenderer* renderer) {
+  double box[4];
+  text->GetBoundingBox(renderer, box);
+  const double* anchor = text->GetPositionCoordinate()->GetComputedDoubleViewportValue(renderer);
+  const int* origin = renderer->GetOrigin();
+  return {origin[0] + anchor[0] + box[0], origin[0] + anchor[0] + box[1] + 1,
+          origin[1] + anchor[1] + box[2], origin[1] + anchor[1] + box[3] + 1};
+}
 } // namespace
+
+ViewerWindow::ScreenBox ViewerWindow::helpPanelBox() const {
+  return rendererBox(impl_->controls.helpPanel);
+}
+ViewerWindow::ScreenBox ViewerWindow::helpTextBox() const {
+  return textBox(impl_->controls.help, impl_->controls.helpPanel);
+}
+ViewerWindow::ScreenBox ViewerWindow::inspectorTextBox() const {
+  return textBox(impl_->controls.inspector, impl_->controls.strip);
+}
+ViewerWindow::ScreenBox ViewerWindow::inspectorArea() const {
+  ScreenBox strip = rendererBox(impl_->controls.strip);
+  strip.x0 += detail::kInspectorLeft * (strip.x1 - strip.x0);
+  return strip;
+}
 
 std::array<int, 2> ViewerWindow::displayPositionOf(Joint joint) const {
   const glm::dvec3& p = impl_->state.currentFrame().joint(joint);

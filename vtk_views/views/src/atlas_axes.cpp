@@ -53,7 +53,7 @@ void anchorAt(vtkTextActor* text, double worldX, double worldY) {
 struct AtlasAxes::Axis {
   const SweepAxis* key = nullptr;
   bool x = true;
-  double cellSize = 1.0; ///< world
+  double cellSize = 1.0;                             ///< world
   std::vector<vtkSmartPointer<vtkTextActor>> labels; ///< a pool; unused ones are empty
   std::vector<int> shown;                            ///< indices of the labelled values
   vtkSmartPointer<vtkTextActor> title;
@@ -187,10 +187,9 @@ void AtlasAxes::rebuildTicks() {
   for (const Axis& axis : axes_)
     for (int index : axis.shown) {
       const auto at = axis.anchor(index);
-      const vtkIdType ids[2] = {
-          points->InsertNextPoint(at[0], at[1], 0.0),
-          points->InsertNextPoint(at[0] - (axis.x ? 0.0 : tick), at[1] - (axis.x ? tick : 0.0),
-                                  0.0)};
+      const vtkIdType ids[2] = {points->InsertNextPoint(at[0], at[1], 0.0),
+                                points->InsertNextPoint(at[0] - (axis.x ? 0.0 : tick),
+                                                        at[1] - (axis.x ? tick : 0.0), 0.0)};
       cells->InsertNextCell(2, ids);
     }
   ticks_->SetPoints(points);

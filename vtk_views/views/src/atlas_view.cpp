@@ -262,8 +262,8 @@ void AtlasView::Impl::drawMarks() {
 
 void AtlasView::Impl::addAxes() {
   const auto& keys = atlas.grid.axes();
-  axes = std::make_unique<detail::AtlasAxes>(renderer, keys[0], keys.size() > 1 ? &keys[1] : nullptr,
-                                             kWidth, height);
+  axes = std::make_unique<detail::AtlasAxes>(renderer, keys[0],
+                                             keys.size() > 1 ? &keys[1] : nullptr, kWidth, height);
   titleText = atlasMetricTitle(metric);
   title = detail::makeTitle();
   renderer->AddActor2D(title);

@@ -99,22 +99,29 @@ int scaledFontSize(double fraction, int floorPixels, int viewportHeight) {
 }
 
 std::string wrapToWidth(vtkTextProperty* property, const std::string& text, int maxWidth) {
-  // Each line of `text` on its own: its line breaks stay.
+  // Each line of `text` on its own: its line breaks stay, a line that fits stays as it is,
+  // and the pieces of one that does not keep its indentation.
   std::string out;
   std::istringstream lines(text);
   for (std::string paragraph; std::getline(lines, paragraph);) {
+    if (measureText(property, paragraph)[0] <= maxWidth) {
+      out += (out.empty() ? "" : "\n") + paragraph;
+      continue;
+    }
+    const std::string indent = paragraph.substr(0, paragraph.find_first_not_of(' '));
     std::istringstream words(paragraph);
-    std::string wrapped, line, word;
+    std::string wrapped, line = indent, word;
     while (words >> word) {
-      const std::string longer = line.empty() ? word : line + " " + word;
-      if (!line.empty() && measureText(property, longer)[0] > maxWidth) {
+      const bool fresh = line.size() == indent.size();
+      const std::string longer = fresh ? line + word : line + " " + word;
+      if (!fresh && measureText(property, longer)[0] > maxWidth) {
         wrapped += (wrapped.empty() ? "" : "\n") + line;
-        line = word;
+        line = indent + word;
       } else {
         line = longer;
       }
     }
-    if (!line.empty())
+    if (line.size() > indent.size())
       wrapped += (wrapped.empty() ? "" : "\n") + line;
     out += (out.empty() ? "" : "\n") + wrapped;
   }

@@ -153,9 +153,10 @@ public:
   const AtlasTable* atlas() const { return atlas_.get(); }
   const AtlasMetric* atlasMetric() const { return atlasMetric_ ? &*atlasMetric_ : nullptr; }
   /// Click on a cell: a feasible cell's parameters (the atlas's base with the cell's values)
-  /// replace the walk, which restarts from frame 0 and plays; an infeasible cell, or one
-  /// whose walk stops, leaves the walk alone with the reason in message(). Returns true
-  /// when the walk was replaced.
+  /// replace the walk, which restarts from frame 0 and plays as long as the walk it replaces
+  /// (an endless walk stays endless, a bounded one keeps its cycles; an atlas that sweeps
+  /// `cycles` gives the cell's); an infeasible cell, or one whose walk stops, leaves the walk
+  /// alone with the reason in message(). Returns true when the walk was replaced.
   bool loadAtlasCell(std::int64_t cell);
 
   // --- inspection -------------------------------------------------------------------------
@@ -180,6 +181,9 @@ public:
 
 private:
   void replaceWalk();
+  /// "325 frames", or "walking on from frame N" for an endless walk (whose frame count is
+  /// only its window).
+  std::string lengthText() const;
   /// Endless: grows the walk so that it reaches past `index`; returns the frames dropped.
   int growPast(int index);
   std::unique_ptr<WalkTimeline> timeline_;

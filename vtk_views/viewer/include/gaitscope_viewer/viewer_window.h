@@ -8,8 +8,10 @@
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
+#include <string>
 
 #include <vtkSmartPointer.h>
 
@@ -29,6 +31,10 @@ struct ViewerOptions {
   int width = 1280, height = 900; ///< window size, pixels
   bool offscreen = false;         ///< tests: render offscreen (still needs an X display)
   std::filesystem::path screenshotFolder = "."; ///< where 's' writes gaitscope-<frame>.png
+  /// Reports what the window wrote or failed to write (a screenshot), as every command
+  /// reports its outputs; the message has no "gaitscope: " prefix. Default: that prefix and
+  /// the message on standard error.
+  std::function<void(const std::string& message)> report;
   /// With an atlas attached to the state: the slice of a 3-D atlas to show (default: the
   /// one holding the walk's parameters).
   std::optional<int> atlasSlice;
@@ -77,6 +83,18 @@ public:
   /// On the time slider's track, `fraction` 0..1 from its left end.
   std::array<int, 2> timeSliderPosition(double fraction) const;
   std::array<int, 2> parameterSliderPosition(ViewerParameter which, double fraction) const;
+
+  /// A box on the screen, display pixels [x0, x1) × [y0, y1) (origin bottom-left).
+  struct ScreenBox {
+    double x0 = 0, x1 = 0, y0 = 0, y1 = 0;
+  };
+  /// The help's panel and its text (after render() with the help shown).
+  ScreenBox helpPanelBox() const;
+  ScreenBox helpTextBox() const;
+  /// The inspector's text and the part of the control strip it may use (right of the
+  /// sliders, to the window's edge).
+  ScreenBox inspectorTextBox() const;
+  ScreenBox inspectorArea() const;
 
   /// Text on display, for tests.
   std::string statusText() const;

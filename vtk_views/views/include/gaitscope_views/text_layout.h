@@ -43,7 +43,8 @@ int scaledFontSize(double fraction, int floorPixels, int viewportHeight);
 /// input and returns the text block's height in pixels.
 int fitText(vtkTextActor* actor, const std::vector<std::string>& candidates, int maxWidth);
 /// Words of `text` broken into lines no wider than `maxWidth` pixels (a word wider than
-/// that stays whole on its line); the line breaks of `text` stay.
+/// that stays whole on its line); the line breaks of `text` stay, a line that fits is kept
+/// as it is, and the pieces of a wrapped line keep its indentation.
 std::string wrapToWidth(vtkTextProperty* property, const std::string& text, int maxWidth);
 
 /// Calls `layout(width, height)` (viewport pixels) at the start of a render of `renderer`
