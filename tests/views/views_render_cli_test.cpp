@@ -332,6 +332,20 @@ TEST_F(RenderAtlasCli, WritesTheHeatMapOfTheRequestedSize) {
   EXPECT_EQ(dims[1], 240);
 }
 
+// A one-cell atlas: "1 cell" in what render reports and in the atlas's README.
+TEST_F(RenderAtlasCli, AOneCellAtlasIsCountedAsOneCell) {
+  std::string why;
+  ASSERT_TRUE(views::displayAvailable(&why)) << why;
+  const CommandResult made = run({"atlas", "--set", "cycles=1", "--sweep", "theta_max_deg=30:30:1",
+                                  "--out", "one", "--quiet"});
+  ASSERT_EQ(made.exitCode, 0) << made.err;
+  const CommandResult result =
+      run({"render", "--view", "atlas", "--atlas", "one", "--size", "320x240", "--out", "one.png"});
+  ASSERT_EQ(result.exitCode, 0) << result.err;
+  EXPECT_NE(result.err.find("(atlas of 1 cell, "), std::string::npos) << result.err;
+  EXPECT_NE(readText(file("one/README.txt")).find("1 cell = 1 theta_max_deg"), std::string::npos);
+}
+
 TEST_F(RenderAtlasCli, BadAtlasFlagsAreUsageErrorsThatWriteNothing) {
   expectUsageError(
       {"render", "--view", "atlas", "--atlas", "a", "--metric", "slip", "--out", "atlas.png"},
