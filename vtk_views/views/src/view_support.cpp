@@ -5,10 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include <vtkAxisActor2D.h>
 #include <vtkCamera.h>
 #include <vtkCoordinate.h>
-#include <vtkProperty2D.h>
 #include <vtkColorTransferFunction.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
@@ -90,48 +88,6 @@ double frameRectangle(vtkRenderer* renderer, double xMin, double xMax, double yM
   camera->SetParallelScale(scale);
   camera->SetClippingRange(1.0, 20.0);
   return perPixel;
-}
-
-namespace {
-
-/// A labelled axis between two world points whose labels run from `from` to `to` (VTK's
-/// vtkAxisActor2D scales its fonts with the viewport). Labels land on the right-hand side of
-/// the direction from point 1 to point 2.
-vtkSmartPointer<vtkAxisActor2D> makeAxis(double x1, double y1, double x2, double y2, double from,
-                                         double to, int labels, const std::string& title) {
-  auto axis = vtkSmartPointer<vtkAxisActor2D>::New();
-  axis->GetPositionCoordinate()->SetCoordinateSystemToWorld();
-  axis->GetPositionCoordinate()->SetValue(x1, y1, 0.0);
-  axis->GetPosition2Coordinate()->SetCoordinateSystemToWorld();
-  axis->GetPosition2Coordinate()->SetValue(x2, y2, 0.0);
-  axis->SetRange(from, to);
-  axis->SetNumberOfLabels(labels);
-  axis->AdjustLabelsOff();
-  axis->SetTitle(forDisplay(title).c_str());
-  axis->SetLabelFormat("%g");
-  axis->SetFontFactor(0.9);
-  axis->SetLabelFactor(0.8);
-  axis->GetProperty()->SetColor(kTextColour[0], kTextColour[1], kTextColour[2]);
-  for (vtkTextProperty* text : {axis->GetTitleTextProperty(), axis->GetLabelTextProperty()}) {
-    text->SetColor(kTextColour[0], kTextColour[1], kTextColour[2]);
-    applyFont(text, Font::Sans);
-    text->ShadowOff();
-    text->ItalicOff();
-  }
-  return axis;
-}
-
-} // namespace
-
-vtkSmartPointer<vtkActor2D> makeHorizontalValueAxis(double y, double xMin, double xMax, double from,
-                                                    double to, int labels,
-                                                    const std::string& title) {
-  return makeAxis(xMin, y, xMax, y, from, to, labels, title);
-}
-
-vtkSmartPointer<vtkActor2D> makeVerticalValueAxis(double x, double yMin, double yMax, double from,
-                                                  double to, int labels, const std::string& title) {
-  return makeAxis(x, yMax, x, yMin, to, from, labels, title);
 }
 
 vtkSmartPointer<vtkColorTransferFunction> makeDivergingMap(double extent) {

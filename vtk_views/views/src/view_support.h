@@ -14,7 +14,6 @@
 
 #include "gaitscope/frame.h"
 
-class vtkActor2D;
 class vtkColorTransferFunction;
 class vtkImageData;
 class vtkRenderer;
@@ -82,14 +81,6 @@ void placeText(vtkTextActor* text, int x, int y);
 double frameRectangle(vtkRenderer* renderer, double xMin, double xMax, double yMin, double yMax,
                       int width, int height, int marginLeft, int marginRight, int marginBottom,
                       int marginTop);
-
-/// Axes whose labels are not the world coordinates: from world xMin to xMax (or yMin to
-/// yMax) the labels run from `from` to `to` (the atlas's key values over its cells).
-vtkSmartPointer<vtkActor2D> makeHorizontalValueAxis(double y, double xMin, double xMax, double from,
-                                                    double to, int labels,
-                                                    const std::string& title);
-vtkSmartPointer<vtkActor2D> makeVerticalValueAxis(double x, double yMin, double yMax, double from,
-                                                  double to, int labels, const std::string& title);
 
 /// Diverging colour map (blue, white at 0, red) on [−extent, extent].
 vtkSmartPointer<vtkColorTransferFunction> makeDivergingMap(double extent);
