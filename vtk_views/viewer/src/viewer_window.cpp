@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <iostream>
 #include <set>
 #include <stdexcept>
 
@@ -179,27 +178,12 @@ void ViewerWindow::Impl::sync() {
   detail::showHelp(controls, state.helpVisible());
 }
 
-void ViewerWindow::Impl::showInspector() {
-  // Fitted into the strip's right part (long problem texts of an atlas cell stay inside).
-  const int* size = controls.strip->GetSize();
-  controls.inspector->SetInput(
-      detail::fitInspector(controls.inspector, forDisplay(state.inspectorText()), size[0], size[1])
-          .c_str());
-}
-
 void ViewerWindow::Impl::observe(vtkSliderWidget* slider, unsigned long event,
                                  std::function<void()> f) {
   auto command = vtkSmartPointer<detail::FunctionCommand>::New();
   command->function = std::move(f);
   slider->AddObserver(event, command);
   commands.push_back(command);
-}
-
-void ViewerWindow::Impl::report(const std::string& message) const {
-  if (options.report)
-    options.report(message);
-  else
-    std::cerr << "gaitscope: " << message << "\n" << std::flush;
 }
 
 ViewerWindow::ViewerWindow(ViewerState& state, const ViewerOptions& options)

@@ -1,5 +1,6 @@
 
 #include <cmath>
+#include <iostream>
 #include <stdexcept>
 
 #include <vtkCamera.h>
@@ -21,6 +22,21 @@ namespace fs = std::filesystem;
 
 vtkCamera* ViewerWindow::Impl::skeletonCamera() const {
   return dashboard->skeleton().renderer()->GetActiveCamera();
+}
+
+void ViewerWindow::Impl::showInspector() {
+  // Fitted into the strip's right part (long problem texts of an atlas cell stay inside).
+  const int* size = controls.strip->GetSize();
+  controls.inspector->SetInput(
+      detail::fitInspector(controls.inspector, forDisplay(state.inspectorText()), size[0], size[1])
+          .c_str());
+}
+
+void ViewerWindow::Impl::report(const std::string& message) const {
+  if (options.report)
+    options.report(message);
+  else
+    std::cerr << "gaitscope: " << message << "\n" << std::flush;
 }
 
 vtkSmartPointer<vtkImageData> ViewerWindow::Impl::capture() {
