@@ -337,13 +337,36 @@ TEST_F(RenderAtlasCli, WritesTheHeatMapOfTheRequestedSize) {
   EXPECT_EQ(dims[1], 240);
 }
 
+// A one-cell atlas: "1 cell" in what render reports and in the atlas's README.
+TEST_F(RenderAtlasCli, AOneCellAtlasIsCountedAsOneCell) {
+  std::string why;
+  ASSERT_TRUE(views::displayAvailable(&why)) << why;
+  const CommandResult made = run({"atlas", "--set", "cycles=1", "--sweep", "theta_max_deg=30:30:1",
+                                  "--out", "one", "--quiet"});
+  ASSERT_EQ(made.exitCode, 0) << made.err;
+  const CommandResult result =
+      run({"render", "--view", "atlas", "--atlas", "one", "--size", "320x240", "--out", "one.png"});
+  ASSERT_EQ(result.exitCode, 0) << result.err;
+  EXPECT_NE(result.err.find("(atlas of 1 cell, "), std::string::npos) << result.err;
+  EXPECT_NE(readText(file("one/README.txt")).find("1 cell = 1 theta_max_deg"), std::string::npos);
+}
+
 TEST_F(RenderAtlasCli, BadAtlasFlagsAreUsageErrorsThatWriteNothing) {
   expectUsageError(
       {"render", "--view", "atlas", "--atlas", "a", "--metric", "slip", "--out", "atlas.png"},
       "available: feasible, completed, passed, frames");
   expectUsageError({"render", "--view", "atlas", "--out", "atlas.png"}, "--atlas DIR");
   expectUsageError({"render", "--view", "atlas", "--atlas", "nowhere", "--out", "atlas.png"},
-                   "--atlas 'nowhere'");
+                   "--atlas 'nowhere': no such folder");
+  // A file is not a folder, and a file of the folder names the folder to give.
+  expectUsageError(
+      {"render", "--view", "atlas", "--atlas", "a/atlas.csv", "--out", "atlas.png"},
+      "--atlas 'a/atlas.csv': is a file, not an atlas folder (give the folder that gaitscope "
+      "atlas ... --out DIR made)");
+  expectUsageError(
+      {"render", "--view", "atlas", "--atlas", "a/atlas.vti", "--out", "atlas.png"},
+      "is a file, not an atlas folder (give the folder that gaitscope atlas ... --out DIR made: "
+      "a)");
   expectUsageError(
       {"render", "--view", "atlas", "--atlas", "a", "--slice", "lean.c1=0", "--out", "atlas.png"},
       "--slice 'lean.c1=0'");

@@ -165,7 +165,7 @@ void ViewerWindow::Impl::sync() {
                              state.parameter(parameters[i].parameter));
 
   controls.status->SetInput(forDisplay(state.statusText()).c_str());
-  controls.inspector->SetInput(forDisplay(state.inspectorText()).c_str());
+  showInspector();
   if (state.message() != bannerMessage) {
     bannerMessage = state.message();
     bannerSince = Clock::now();
@@ -180,7 +180,7 @@ void ViewerWindow::Impl::sync() {
   controls.banner->GetTextProperty()->SetColor(red[0], red[1], red[2]);
   controls.banner->GetTextProperty()->SetBold(state.messageIsError());
   controls.banner->SetVisibility(bannerShown);
-  controls.help->SetVisibility(state.helpVisible());
+  detail::showHelp(controls, state.helpVisible());
 }
 
 void ViewerWindow::Impl::observe(vtkSliderWidget* slider, unsigned long event,
@@ -212,6 +212,9 @@ ViewerWindow::ViewerWindow(ViewerState& state, const ViewerOptions& options)
     d.markedRevision = state.walkRevision();
   }
   d.rebuildDashboard();
+  // The inspector's text is fitted again whenever the strip changes size.
+  d.inspectorLayout =
+      std::make_unique<ResizeHook>(d.controls.strip, [&d](int, int) { d.showInspector(); });
 
   d.style->handlers.keyPress = [&d] { d.onKey(); };
   d.style->handlers.mouseMove = [&d] {
@@ -287,10 +290,15 @@ void ViewerWindow::Impl::onKey() {
   case KeyResult::Handled:
     break;
   case KeyResult::Screenshot:
+    // On standard error too, as every command reports what it wrote.
     try {
-      state.setMessage("screenshot saved to " + saveScreenshot().string());
+      const std::string path = saveScreenshot().string();
+      state.setMessage("screenshot saved to " + path);
+      report("wrote " + path + " (screenshot of frame " +
+             std::to_string(state.currentFrame().frame) + ")");
     } catch (const std::exception& e) {
       state.setMessage(std::string("screenshot failed: ") + e.what(), true);
+      report(std::string("screenshot failed: ") + e.what());
     }
     break;
   case KeyResult::ResetCamera:
@@ -354,7 +362,7 @@ bool ViewerWindow::Impl::pick(int x, int y, bool click) {
                        after.forward != before.forward || after.up != before.up ||
                        after.atlasCell != before.atlasCell;
   if (changed)
-    controls.inspector->SetInput(forDisplay(state.inspectorText()).c_str());
+    showInspector();
   return changed;
 }
 
