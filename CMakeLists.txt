@@ -21,6 +21,10 @@ option(GAITSCOPE_WITH_VTK
        ${_gaitscope_vtk_default})
 option(GAITSCOPE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(GAITSCOPE_BUILD_BENCH "Build the Google Benchmark programs" ON)
+include(cmake/python.cmake)
+option(GAITSCOPE_WITH_PYTHON
+       "Build the Python module (import gaitscope; build/python/) and its ParaView plugin"
+       ${GAITSCOPE_PYTHON_FOUND})
 include(cmake/sanitizers.cmake)
 include(cmake/fuzz.cmake)
 
@@ -46,6 +50,12 @@ if(GAITSCOPE_WITH_VTK)
 endif()
 if(GAITSCOPE_WITH_VTK)
   add_subdirectory(app)
+endif()
+if(GAITSCOPE_WITH_PYTHON)
+  if(NOT GAITSCOPE_PYTHON_FOUND)
+    message(FATAL_ERROR "GAITSCOPE_WITH_PYTHON is ON but ${_gaitscope_python_missing} was not found")
+  endif()
+  add_subdirectory(python)
 endif()
 
 # The tests and benchmarks run the executable and the views, so they need the VTK tree.

@@ -128,27 +128,4 @@ void printRealismSection(std::ostream& out, const CheckResult& result) {
            "one of that foot; walk at least 2 cycles)\n";
 }
 
-nlohmann::ordered_json realismJson(const CheckResult& result) {
-  using Json = nlohmann::ordered_json;
-  if (!result.realism)
-    return nullptr;
-  Json out;
-  out["reference_class"] = result.realism->referenceClass;
-  out["reference_class_chosen_by"] = result.realism->referenceClassByName ? "name" : "speed";
-  for (const Metric& metric : checkMetrics()) {
-    if (metric.group != MetricGroup::Realism)
-      continue;
-    const double value = metric.value(result);
-    if (!std::isfinite(value))
-      out[std::string(metric.name)] = nullptr;
-    else if (metric.kind == MetricKind::Integer)
-      out[std::string(metric.name)] = static_cast<std::int64_t>(value);
-    else
-      out[std::string(metric.name)] = value;
-  }
-  if (result.maxGpsDeg) // a limit only when one was given, like the metric table's limits
-    out["max_gps_deg"] = *result.maxGpsDeg;
-  return out;
-}
-
 } // namespace gaitscope::app

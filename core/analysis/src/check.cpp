@@ -54,10 +54,17 @@ CheckResult checkWalk(const GaitModel& model, const CheckOptions& options) {
   // Every frame into each accumulator (a loop per set of accumulators: no test per frame).
   const auto walk = [&](auto&... accumulators) {
     (accumulators.add(simulator.current()), ...);
+    const bool poll = static_cast<bool>(options.cancelled);
+    int untilPoll = kCancelPollFrames;
     try {
       while (!simulator.finished()) {
         const FrameData& frame = simulator.advance();
         (accumulators.add(frame), ...);
+        if (poll && --untilPoll == 0) {
+          untilPoll = kCancelPollFrames;
+          if (options.cancelled())
+            throw WalkCancelled();
+        }
       }
     } catch (const ReachLostError& e) {
       result.stopReason = e.what();

@@ -49,7 +49,8 @@ struct Search {
   std::vector<double> scale;  ///< their typical steps
   int evaluations = 0;
   int rejected = 0;
-  double bestGps = 0.0; ///< as check reports it
+  bool cancelled = false; ///< settings->cancelled said so (NLopt's forced stop carries no type)
+  double bestGps = 0.0;   ///< as check reports it
   GaitParameters best;
   WalkScore bestScore;
   // The stage running now.
@@ -68,7 +69,15 @@ struct Search {
 
   double evaluate(const std::vector<double>& scaled) {
     const GaitParameters parameters = at(scaled);
-    WalkScore score = scoreWalk(parameters, *reference, settings->referenceClass);
+    WalkScore score;
+    try {
+      if (settings->cancelled && settings->cancelled())
+        throw WalkCancelled();
+      score = scoreWalk(parameters, *reference, settings->referenceClass, settings->cancelled);
+    } catch (const WalkCancelled&) {
+      cancelled = true;
+      throw nlopt::forced_stop();
+    }
     ++evaluations;
     ++stage->evaluations;
     if (!score.usable()) {
@@ -143,7 +152,7 @@ FitResult fitWalk(const GaitParameters& start, const std::vector<FitKey>& keys,
                        ": allowed: an integer ≥ 1 (walks run by the search)");
   FitResult result;
   result.start = start;
-  result.before = scoreWalk(start, reference, settings.referenceClass);
+  result.before = scoreWalk(start, reference, settings.referenceClass, settings.cancelled);
   if (!result.before.passed)
     throw FitError(FitError::Input::Start,
                    "fit starts from a walk that passes check; this one does not: " +
@@ -221,9 +230,13 @@ FitResult fitWalk(const GaitParameters& start, const std::vector<FitKey>& keys,
         value = optimiser.last_optimum_value();
         stage.stopReason = describeStop(stop, budget);
       } catch (const std::exception& e) {
+        if (search.cancelled)
+          throw WalkCancelled();
         stage.stopReason = std::string("the optimiser failed: ") + e.what();
         break;
       }
+      if (search.cancelled) // a forced stop returned rather than thrown
+        throw WalkCancelled();
       ++stage.runs;
       const bool gained = value < stageValue - kRestartGainDeg;
       stageValue = std::min(stageValue, value);

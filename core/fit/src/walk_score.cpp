@@ -10,7 +10,7 @@ using namespace gaitscope::analysis;
 namespace gaitscope::fit {
 
 WalkScore scoreWalk(const GaitParameters& parameters, const NormativeReference& reference,
-                    std::string_view referenceClass) {
+                    std::string_view referenceClass, const CancelHook& cancelled) {
   WalkScore score;
   if (const auto issues = validateParameters(parameters); !issues.empty()) {
     score.problem = issues.front().message();
@@ -20,6 +20,7 @@ WalkScore scoreWalk(const GaitParameters& parameters, const NormativeReference& 
   CheckOptions options;
   options.reference = &reference;
   options.referenceClass = std::string(referenceClass);
+  options.cancelled = cancelled;
   CheckResult result = checkWalk(GaitModel(parameters), options);
   score.passed = result.passed();
   if (result.stopReason)

@@ -241,4 +241,11 @@ GaitModel loadModelFromText(const std::optional<std::string_view>& configText,
   return validated(parameters, fromSets);
 }
 
+GaitParameters loadParametersFromText(const std::optional<std::string_view>& configText,
+                                      const std::string& fileName,
+                                      const std::vector<std::string>& sets) {
+  std::vector<std::string> fromSets;
+  return readParameters(configText, fileName, sets, fromSets);
+}
+
 } // namespace gaitscope::io

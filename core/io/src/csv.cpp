@@ -22,10 +22,6 @@ void appendInt(std::string& out, long long value) {
   out.append(text, result.ptr);
 }
 
-double toDegrees(double radians) {
-  return radians * 180.0 / std::numbers::pi;
-}
-
 // Per-leg values appended after the joint columns (later additions go at the end, so the
 // columns before them keep their positions).
 constexpr LegValueColumn kTrailingLegColumns[] = {
@@ -41,20 +37,67 @@ std::span<const LegValueColumn> trailingLegColumns() {
   return kTrailingLegColumns;
 }
 
+namespace {
+
+/// Byte offset of `member` inside `frame`.
+std::size_t offsetIn(const FrameData& frame, const void* member) {
+  return static_cast<std::size_t>(reinterpret_cast<const char*>(member) -
+                                  reinterpret_cast<const char*>(&frame));
+}
+
+std::vector<FrameColumn> makeFrameColumns() {
+  using F = FrameColumn::Field;
+  constexpr auto I = FrameColumnKind::Integer, N = FrameColumnKind::Number,
+                 W = FrameColumnKind::Word;
+  static const FrameData f;
+  const LegFrame& r = f.leg(Side::Right);
+  const LegFrame& l = f.leg(Side::Left);
+  const auto at = [](const void* member) { return offsetIn(f, member); };
+  std::vector<FrameColumn> columns = {
+      {"frame", I, F::Int, at(&f.frame)},
+      {"time", N, F::Double, at(&f.time)},
+      {"state", I, F::Int, at(&f.state)},
+      {"cycle_percent", N, F::Double, at(&f.cyclePercent)},
+      {"direction", I, F::Int, at(&f.direction)},
+      {"theta_r_deg", N, F::Degrees, at(&r.hipAngle)},
+      {"zeta_r_deg", N, F::Degrees, at(&r.kneeFlexion)},
+      {"theta_l_deg", N, F::Degrees, at(&l.hipAngle)},
+      {"zeta_l_deg", N, F::Degrees, at(&l.kneeFlexion)},
+      {"detj_r", N, F::Double, at(&r.detJ)},
+      {"detj_l", N, F::Double, at(&l.detJ)},
+      {"singular_r", I, F::Bool, at(&r.singular)},
+      {"singular_l", I, F::Bool, at(&l.singular)},
+      {"branch_r", W, F::Branch, at(&r.branch)},
+      {"branch_l", W, F::Branch, at(&l.branch)},
+  };
+  constexpr const char* kAxes[] = {"_x", "_y", "_z"};
+  for (std::size_t joint = 0; joint < kJointCount; ++joint)
+    for (int axis = 0; axis < 3; ++axis)
+      columns.push_back({std::string(kJointNames[joint]) + kAxes[axis], N, F::Double,
+                         at(&f.joints[joint][axis])});
+  for (const LegValueColumn& column : kTrailingLegColumns)
+    columns.push_back(
+        {std::string(column.name), N, F::Double, at(&(f.leg(column.side).*column.value))});
+  return columns;
+}
+
+} // namespace
+
+std::span<const FrameColumn> frameColumns() {
+  static const std::vector<FrameColumn> columns = makeFrameColumns();
+  return columns;
+}
+
+const char* frameWord(const FrameColumn& column, const FrameData& frame) {
+  return toString(frameValue(column, frame) != 0.0 ? IkBranch::Singular : IkBranch::Regular);
+}
+
 std::string csvHeader() {
-  std::string header =
-      "frame,time,state,cycle_percent,direction,theta_r_deg,zeta_r_deg,theta_l_deg,"
-      "zeta_l_deg,detj_r,detj_l,singular_r,singular_l,branch_r,branch_l";
-  for (const auto name : kJointNames) {
-    for (const char* axis : {"_x", "_y", "_z"}) {
+  std::string header;
+  for (const FrameColumn& column : frameColumns()) {
+    if (!header.empty())
       header += ',';
-      header.append(name);
-      header += axis;
-    }
-  }
-  for (const LegValueColumn& column : kTrailingLegColumns) {
-    header += ',';
-    header.append(column.name);
+    header += column.name;
   }
   return header;
 }
@@ -62,38 +105,22 @@ std::string csvHeader() {
 std::string csvRow(const FrameData& frame) {
   std::string row;
   row.reserve(1000);
-  const LegFrame& right = frame.leg(Side::Right);
-  const LegFrame& left = frame.leg(Side::Left);
-  appendInt(row, frame.frame);
-  row += ',';
-  appendNumber(row, frame.time);
-  row += ',';
-  appendInt(row, frame.state);
-  row += ',';
-  appendNumber(row, frame.cyclePercent);
-  row += ',';
-  appendInt(row, frame.direction);
-  for (double value :
-       {toDegrees(right.hipAngle), toDegrees(right.kneeFlexion), toDegrees(left.hipAngle),
-        toDegrees(left.kneeFlexion), right.detJ, left.detJ}) {
-    row += ',';
-    appendNumber(row, value);
-  }
-  row += right.singular ? ",1" : ",0";
-  row += left.singular ? ",1" : ",0";
-  row += ',';
-  row += toString(right.branch);
-  row += ',';
-  row += toString(left.branch);
-  for (const auto& joint : frame.joints) {
-    for (int axis = 0; axis < 3; ++axis) {
+  bool first = true;
+  for (const FrameColumn& column : frameColumns()) {
+    if (!first)
       row += ',';
-      appendNumber(row, joint[axis]);
+    first = false;
+    switch (column.kind) {
+    case FrameColumnKind::Integer:
+      appendInt(row, static_cast<long long>(frameValue(column, frame)));
+      break;
+    case FrameColumnKind::Number:
+      appendNumber(row, frameValue(column, frame));
+      break;
+    case FrameColumnKind::Word:
+      row += frameWord(column, frame);
+      break;
     }
-  }
-  for (const LegValueColumn& column : kTrailingLegColumns) {
-    row += ',';
-    appendNumber(row, frame.leg(column.side).*column.value);
   }
   return row;
 }

@@ -13,6 +13,8 @@ using namespace walk_detail;
 ReachLostError::ReachLostError(int frame, Side side, const std::string& what)
     : std::runtime_error(what), frame_(frame), side_(side) {}
 
+WalkCancelled::WalkCancelled() : std::runtime_error("the walk was cancelled") {}
+
 WalkSimulator::Impl::Impl(const GaitModel& m)
     : model(m), p(model.parameters()), leg(plan::legGeometry(p)) {
   placement.setHeading(p.direction == WalkDirection::Left ? std::numbers::pi : 0.0);

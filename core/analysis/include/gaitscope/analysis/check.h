@@ -12,6 +12,7 @@
 #include "gaitscope/analysis/realism.h"
 #include "gaitscope/params/parameters.h"
 #include "gaitscope/solver/gait_model.h"
+#include "gaitscope/solver/walk.h"
 
 namespace gaitscope::analysis {
 
@@ -28,6 +29,9 @@ struct CheckOptions {
   /// When set, the sagittal GPS must be at most this (degrees) for the walk to pass;
   /// otherwise realism is reported, not judged. Needs `reference`.
   std::optional<double> maxGpsDeg;
+  /// Polled every solver::kCancelPollFrames frames; when it returns true checkWalk throws
+  /// solver::WalkCancelled. Empty (the default): never polled.
+  solver::CancelHook cancelled;
 };
 
 /// The outcome of checking one walk.
@@ -55,7 +59,7 @@ struct CheckResult {
 /// numbers then cover the frames computed before it and stopReason says why. Throws
 /// UnknownReferenceClassError, before running, for a class the reference does not have, and
 /// std::invalid_argument for maxGpsDeg without a reference or for a preparedReference that is
-/// not prepared from `reference`.
+/// not prepared from `reference`; solver::WalkCancelled when options.cancelled says so.
 CheckResult checkWalk(const solver::GaitModel& model, const CheckOptions& options = {});
 
 } // namespace gaitscope::analysis

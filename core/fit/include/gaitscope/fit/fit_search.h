@@ -11,6 +11,7 @@
 #include "gaitscope/fit/fit_keys.h"
 #include "gaitscope/fit/walk_score.h"
 #include "gaitscope/params/parameters.h"
+#include "gaitscope/solver/walk.h"
 
 namespace gaitscope::fit {
 
@@ -18,6 +19,9 @@ namespace gaitscope::fit {
 struct FitSettings {
   std::string referenceClass; ///< empty: the class nearest to each walk's speed, as check does
   int maxEvaluations = 20000; ///< walks run at most (the start included)
+  /// Polled before every walk of the search and inside it (checkWalk): true stops the search
+  /// with solver::WalkCancelled. Empty: never cancelled.
+  solver::CancelHook cancelled;
 };
 
 /// One local search of the fit: against one reference class.
@@ -57,7 +61,8 @@ inline constexpr double kSpeedBandPenaltyDeg = 100.0;
 /// the start's class: one local search per class instead (the start's class first, then by
 /// distance of speed), each against its class inside its speed band, all from the start.
 /// The result is the best point of all stages. Throws FitError when the start itself
-/// cannot be scored (it fails check, or has no complete stride of each leg).
+/// cannot be scored (it fails check, or has no complete stride of each leg), and
+/// solver::WalkCancelled when settings.cancelled says so.
 FitResult fitWalk(const params::GaitParameters& start, const std::vector<FitKey>& keys,
                   const analysis::NormativeReference& reference, const FitSettings& settings);
 

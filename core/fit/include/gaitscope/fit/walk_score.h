@@ -9,6 +9,7 @@
 #include "gaitscope/analysis/normative.h"
 #include "gaitscope/analysis/realism.h"
 #include "gaitscope/params/parameters.h"
+#include "gaitscope/solver/walk.h"
 
 namespace gaitscope::fit {
 
@@ -25,8 +26,10 @@ struct WalkScore {
 
 /// Validates `parameters`, runs the walk and scores it against `reference` (the class named
 /// `referenceClass`, or the one nearest to the walk's speed when empty). Throws only
-/// UnknownReferenceClassError for an unknown class name.
+/// UnknownReferenceClassError for an unknown class name, and solver::WalkCancelled when
+/// `cancelled` (polled as checkWalk polls it) says so.
 WalkScore scoreWalk(const params::GaitParameters& parameters,
-                    const analysis::NormativeReference& reference, std::string_view referenceClass);
+                    const analysis::NormativeReference& reference, std::string_view referenceClass,
+                    const solver::CancelHook& cancelled = {});
 
 } // namespace gaitscope::fit

@@ -45,5 +45,9 @@ inline bool hasConfiguration(const ConfigOptions& options) {
 solver::GaitModel loadModelFromText(const std::optional<std::string_view>& configText,
                                     const std::string& fileName,
                                     const std::vector<std::string>& sets);
+/// loadParameters() on a configuration document already in memory (see loadModelFromText).
+params::GaitParameters loadParametersFromText(const std::optional<std::string_view>& configText,
+                                              const std::string& fileName,
+                                              const std::vector<std::string>& sets);
 
 } // namespace gaitscope::io

@@ -27,6 +27,19 @@ private:
   Side side_;
 };
 
+/// Asked by a long loop (checkWalk, the atlas's cells, fit's search) every kCancelPollFrames
+/// frames or once per walk: true stops the loop with WalkCancelled. Empty: never cancelled.
+/// Called from the loop's own threads, so it must be cheap and thread-safe (an atomic flag).
+using CancelHook = std::function<bool()>;
+inline constexpr int kCancelPollFrames = 4096;
+
+/// Thrown by a long loop whose CancelHook returned true (e.g. Ctrl-C in Python): the work is
+/// abandoned and nothing it would have produced is kept.
+class WalkCancelled : public std::runtime_error {
+public:
+  WalkCancelled();
+};
+
 /// Steps the walk frame by frame. Frame 0 is the rest pose (State 0).
 class WalkSimulator {
 public:

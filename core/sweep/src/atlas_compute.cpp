@@ -1,4 +1,4 @@
-#include "atlas_compute.h"
+#include "gaitscope/sweep/atlas_compute.h"
 
 #include <atomic>
 #include <chrono>
@@ -14,9 +14,8 @@
 using namespace gaitscope::params;
 using namespace gaitscope::solver;
 using namespace gaitscope::analysis;
-using namespace gaitscope::sweep;
 
-namespace gaitscope::views::atlas_detail {
+namespace gaitscope::sweep {
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -105,6 +104,8 @@ AtlasPiece computePiece(const AtlasGrid& grid, const Extent& extent, int threads
           if (slot >= 0 && static_cast<std::size_t>(slot) < ran.size())
             ran[static_cast<std::size_t>(slot)].store(true, std::memory_order_relaxed);
           for (std::int64_t local = range.begin(); local != range.end(); ++local) {
+            if (check.cancelled && check.cancelled())
+              throw WalkCancelled(); // oneTBB cancels the loop and rethrows it in the caller
             const auto at = static_cast<std::size_t>(local);
             piece.texts[at] = evaluateAtlasCell(
                 grid.parametersOf(cellOf(grid, extent, local)),
@@ -119,4 +120,4 @@ AtlasPiece computePiece(const AtlasGrid& grid, const Extent& extent, int threads
   return piece;
 }
 
-} // namespace gaitscope::views::atlas_detail
+} // namespace gaitscope::sweep

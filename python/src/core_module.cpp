@@ -1,0 +1,241 @@
+// gaitscope._core: the walking part of the Python module (no VTK). A thin skin over the
+// libraries: the key table, the walk into one numpy block (the frame-column table's
+// columns), check's JSON, the atlas's cells and fit. The Python package (gaitscope/) checks
+// the arguments and shapes the results; every call that runs long releases the GIL and
+// stops on Ctrl-C (interrupt.h).
+#include <cmath>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include "config_input.h"
+#include "errors.h"
+#include "gaitscope/analysis/check.h"
+#include "gaitscope/analysis/normative.h"
+#include "gaitscope/fit/fit_keys.h"
+#include "gaitscope/fit/fit_search.h"
+#include "gaitscope/io/check_report.h"
+#include "gaitscope/io/config_output.h"
+#include "gaitscope/io/csv.h"
+#include "gaitscope/io/data_paths.h"
+#include "gaitscope/io/key_json.h"
+#include "gaitscope/params/version.h"
+#include "gaitscope/solver/walk.h"
+#include "gaitscope/sweep/atlas.h"
+#include "gaitscope/sweep/atlas_cell.h"
+#include "gaitscope/sweep/atlas_compute.h"
+#include "interrupt.h"
+
+namespace py = pybind11;
+using namespace gaitscope;
+using namespace gaitscope::python;
+
+namespace {
+
+ConfigInput configInput(std::optional<std::string> path, std::optional<std::string> text,
+                        std::string textName, std::vector<std::string> sets) {
+  return {std::move(path), std::move(text), std::move(textName), std::move(sets)};
+}
+
+/// The frame columns as (name, kind) pairs, kind "integer", "number" or "word".
+py::list frameColumnList() {
+  py::list out;
+  for (const io::FrameColumn& column : io::frameColumns()) {
+    const char* kind = column.kind == io::FrameColumnKind::Integer  ? "integer"
+                       : column.kind == io::FrameColumnKind::Number ? "number"
+                                                                    : "word";
+    out.append(py::make_tuple(column.name, kind));
+  }
+  return out;
+}
+
+/// The whole walk as an (frames, columns) float64 block, one row per frame in the frame-column
+/// table's order (words as 0/1). Frames are written straight into the array.
+py::array_t<double> simulate(const ConfigInput& input) {
+  const solver::GaitModel model = modelOf(input);
+  const auto columns = io::frameColumns();
+  const auto frames = static_cast<py::ssize_t>(solver::expectedFrameCount(model));
+  const auto width = static_cast<py::ssize_t>(columns.size());
+  py::array_t<double> block({frames, width});
+  double* out = block.mutable_data();
+  Interrupt interrupt;
+  interrupt.run([&] {
+    solver::WalkSimulator simulator(model);
+    int untilPoll = solver::kCancelPollFrames;
+    for (py::ssize_t row = 0;; ++row) {
+      const solver::FrameData& frame = row == 0 ? simulator.current() : simulator.advance();
+      if (row >= frames)
+        throw std::logic_error("gaitscope: the walk has more frames than expectedFrameCount");
+      double* at = out + row * width;
+      for (const io::FrameColumn& column : columns)
+        *at++ = io::frameValue(column, frame);
+      if (simulator.finished()) {
+        if (row + 1 != frames)
+          throw std::logic_error("gaitscope: the walk has fewer frames than expectedFrameCount");
+        break;
+      }
+      if (--untilPoll == 0) {
+        untilPoll = solver::kCancelPollFrames;
+        if (interrupt.poll())
+          throw solver::WalkCancelled();
+      }
+    }
+  });
+  return block;
+}
+
+/// The normative data a check (or an atlas cell) scores against, as `gaitscope check` loads
+/// it: required when a class or a GPS limit is asked for, otherwise used when it can be read.
+std::optional<analysis::NormativeReference> referenceFor(const std::string& referenceClass,
+                                                         bool gpsLimit, std::string* warning) {
+  try {
+    analysis::NormativeReference reference = io::loadDefaultNormativeReference();
+    if (!referenceClass.empty() && !reference.find(referenceClass))
+      throw ReferenceClassError(
+          "reference '" + referenceClass + "': " +
+          analysis::UnknownReferenceClassError(referenceClass, reference.classNames()).what());
+    return reference;
+  } catch (const analysis::NormativeDataError& e) {
+    if (!referenceClass.empty() || gpsLimit)
+      throw;
+    if (warning)
+      *warning = std::string("realism not reported: cannot read the normative data: ") + e.what();
+    return std::nullopt;
+  }
+}
+
+/// check --json's text, and a warning ("" if none).
+py::tuple checkJson(const ConfigInput& input, const std::string& referenceClass,
+                    std::optional<double> maxGpsDeg) {
+  const solver::GaitModel model = modelOf(input);
+  std::string warning;
+  const auto reference = referenceFor(referenceClass, maxGpsDeg.has_value(), &warning);
+  Interrupt interrupt;
+  analysis::CheckOptions options;
+  options.reference = reference ? &*reference : nullptr;
+  options.referenceClass = referenceClass;
+  options.maxGpsDeg = maxGpsDeg;
+  options.cancelled = interrupt.hook();
+  const analysis::CheckResult result =
+      interrupt.run([&] { return analysis::checkWalk(model, options); });
+  return py::make_tuple(io::checkReportJson(model, result).dump(2), warning);
+}
+
+/// An atlas: (column names, swept values (cells × axes), values (cells × value columns),
+/// problem keys, problems, threads used, warning).
+py::tuple atlas(const ConfigInput& input, const std::vector<std::string>& sweeps, int threads,
+                const std::string& referenceClass, std::optional<double> maxGpsDeg) {
+  std::vector<sweep::SweepAxis> axes = sweep::parseSweeps(sweeps);
+  const sweep::AtlasGrid grid(parametersOf(input), std::move(axes));
+  std::string warning;
+  const auto reference = referenceFor(referenceClass, maxGpsDeg.has_value(), &warning);
+  Interrupt interrupt;
+  analysis::CheckOptions check;
+  check.reference = reference ? &*reference : nullptr;
+  check.referenceClass = referenceClass;
+  check.maxGpsDeg = maxGpsDeg;
+  check.cancelled = interrupt.hook();
+  const sweep::AtlasPiece piece = interrupt.run(
+      [&] { return sweep::computePiece(grid, sweep::wholeExtent(grid), threads, {}, check); });
+  // The piece is the whole grid in cell order (x fastest), as atlas.csv's rows.
+  const auto cells = static_cast<py::ssize_t>(grid.cellCount());
+  const auto naxes = static_cast<py::ssize_t>(grid.axes().size());
+  py::array_t<double> swept({cells, naxes});
+  double* at = swept.mutable_data();
+  for (std::int64_t cell = 0; cell < grid.cellCount(); ++cell) {
+    const auto indices = grid.indicesOf(cell);
+    for (std::size_t axis = 0; axis < grid.axes().size(); ++axis)
+      *at++ = grid.value(axis, indices[axis]);
+  }
+  const auto width = static_cast<py::ssize_t>(sweep::atlasValueColumns().size());
+  py::array_t<double> values({cells, width});
+  std::copy(piece.values.begin(), piece.values.end(), values.mutable_data());
+  py::list names, problemKeys, problems;
+  for (const sweep::SweepAxis& axis : grid.axes())
+    names.append(axis.key);
+  for (const sweep::AtlasColumn& column : sweep::atlasValueColumns())
+    names.append(column.name);
+  for (const sweep::AtlasCellText& text : piece.texts) {
+    problemKeys.append(text.problemKey);
+    problems.append(text.problem);
+  }
+  return py::make_tuple(names, swept, values, problemKeys, problems, piece.threads, warning);
+}
+
+/// fit: (the fitted configuration as JSON text, the report as JSON text).
+py::tuple fitWalk(const ConfigInput& input, std::optional<std::string> keysText,
+                  const std::string& referenceClass, int maxEvaluations) {
+  const std::vector<fit::FitKey> keys =
+      keysText ? fit::parseFitKeys(*keysText) : fit::fitKeys(fit::defaultFitKeyPaths());
+  const solver::GaitModel start = modelOf(input);
+  const auto reference = referenceFor(referenceClass, true, nullptr);
+  Interrupt interrupt;
+  fit::FitSettings settings;
+  settings.referenceClass = referenceClass;
+  settings.maxEvaluations = maxEvaluations;
+  settings.cancelled = interrupt.hook();
+  const fit::FitResult result =
+      interrupt.run([&] { return fit::fitWalk(start.parameters(), keys, *reference, settings); });
+  nlohmann::ordered_json report;
+  nlohmann::ordered_json before, after;
+  for (const fit::FitKey& key : keys) {
+    before[key.path] = key.get(result.start);
+    after[key.path] = key.get(result.best);
+  }
+  report["keys"] = nlohmann::ordered_json::array();
+  for (const fit::FitKey& key : keys)
+    report["keys"].push_back(key.path);
+  report["before"] = before;
+  report["after"] = after;
+  const auto realism = [](const analysis::RealismReport& r) {
+    nlohmann::ordered_json out;
+    out["reference_class"] = r.referenceClass;
+    for (const analysis::RealismScalar& scalar : analysis::realismScalars()) {
+      const double value = scalar.value(r);
+      out[std::string(scalar.key)] =
+          std::isfinite(value) ? nlohmann::ordered_json(value) : nlohmann::ordered_json(nullptr);
+    }
+    return out;
+  };
+  report["realism_before"] = realism(result.before.realism);
+  report["realism_after"] = realism(result.after.realism);
+  report["evaluations"] = result.evaluations;
+  report["rejected"] = result.rejected;
+  report["algorithm"] = result.algorithm;
+  report["stages"] = nlohmann::ordered_json::array();
+  for (const fit::FitStage& stage : result.stages)
+    report["stages"].push_back(
+        {{"reference_class", stage.referenceClass},
+         {"within_speed_band", stage.withinSpeedBand},
+         {"evaluations", stage.evaluations},
+         {"runs", stage.runs},
+         {"best_gps_deg", std::isfinite(stage.bestGpsDeg) ? nlohmann::ordered_json(stage.bestGpsDeg)
+                                                          : nlohmann::ordered_json(nullptr)},
+         {"stop_reason", stage.stopReason}});
+  report["wall_seconds"] = result.wallSeconds;
+  return py::make_tuple(io::configurationJson(result.best).dump(2), report.dump());
+}
+
+} // namespace
+
+PYBIND11_MODULE(_core, m) {
+  m.doc() = "gaitscope's C++ core (private: use the gaitscope package)";
+  registerErrors(m);
+  py::class_<ConfigInput>(m, "ConfigInput", py::module_local())
+      .def(py::init(&configInput), py::arg("path"), py::arg("text"), py::arg("text_name"),
+           py::arg("sets"));
+  m.def("version", [] { return std::string(params::kVersion); });
+  m.def("keys_json", [] { return io::keysJson().dump(); });
+  m.def("frame_columns", &frameColumnList);
+  m.def("simulate", &simulate, py::arg("config"));
+  m.def("check_json", &checkJson, py::arg("config"), py::arg("reference"), py::arg("max_gps_deg"));
+  m.def("atlas", &atlas, py::arg("config"), py::arg("sweeps"), py::arg("threads"),
+        py::arg("reference"), py::arg("max_gps_deg"));
+  m.def("fit", &fitWalk, py::arg("config"), py::arg("keys"), py::arg("reference"),
+        py::arg("max_evaluations"));
+}
