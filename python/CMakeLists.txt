@@ -3,16 +3,22 @@
 #   gaitscope/__init__.py ...  the Python API (copied from python/gaitscope/)
 #   gaitscope/_core.*.so       keys, simulate, check, atlas, fit: core libraries only, no VTK
 #   gaitscope/_render.*.so     render and export (VTK), imported on first use only
-# plus the ParaView plugin python/paraview/gaitscope_paraview.py (copied to build/python/).
+# plus the ParaView plugin (python/paraview/gaitscope_paraview.py -> build/python/plugins/) and
+# the sitecustomize.py that lets ParaView 5.11 load it under Python 3.11
+# (-> build/python/paraview-site/; scripts/paraview-gaitscope puts both in place).
+include(GNUInstallDirs)
 set(GAITSCOPE_PYTHON_DIR ${PROJECT_BINARY_DIR}/python)
 set(package_dir ${GAITSCOPE_PYTHON_DIR}/gaitscope)
 
 file(GLOB package_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gaitscope/*.py)
 set(package_copies "")
-foreach(source IN LISTS package_sources ${CMAKE_CURRENT_SOURCE_DIR}/paraview/gaitscope_paraview.py)
+foreach(source IN LISTS package_sources ITEMS ${CMAKE_CURRENT_SOURCE_DIR}/paraview/gaitscope_paraview.py
+                             ${CMAKE_CURRENT_SOURCE_DIR}/paraview/sitecustomize.py)
   get_filename_component(name ${source} NAME)
   if(name STREQUAL "gaitscope_paraview.py")
-    set(copy ${GAITSCOPE_PYTHON_DIR}/${name})
+    set(copy ${GAITSCOPE_PYTHON_DIR}/plugins/${name})
+  elseif(name STREQUAL "sitecustomize.py")
+    set(copy ${GAITSCOPE_PYTHON_DIR}/paraview-site/${name})
   else()
     set(copy ${package_dir}/${name})
   endif()
@@ -55,4 +61,5 @@ install(TARGETS gaitscope_python_core LIBRARY DESTINATION ${GAITSCOPE_PYTHON_INS
 if(GAITSCOPE_PYTHON_RENDER)
   install(TARGETS gaitscope_python_render LIBRARY DESTINATION ${GAITSCOPE_PYTHON_INSTALL_DIR}/gaitscope)
 endif()
-install(FILES paraview/gaitscope_paraview.py DESTINATION ${GAITSCOPE_PYTHON_INSTALL_DIR})
+install(FILES paraview/gaitscope_paraview.py DESTINATION ${CMAKE_INSTALL_DATADIR}/gaitscope/paraview-plugins)
+install(FILES paraview/sitecustomize.py DESTINATION ${CMAKE_INSTALL_DATADIR}/gaitscope/paraview-site)

@@ -25,6 +25,7 @@
 #include "gaitscope/io/data_paths.h"
 #include "gaitscope/io/key_json.h"
 #include "gaitscope/params/version.h"
+#include "gaitscope/solver/kinematics.h"
 #include "gaitscope/solver/walk.h"
 #include "gaitscope/sweep/atlas.h"
 #include "gaitscope/sweep/atlas_cell.h"
@@ -37,15 +38,18 @@ using namespace gaitscope::python;
 
 namespace {
 
+constexpr double kDegreesPerRadian = 180.0 / 3.14159265358979323846; // as the export's field
+
 ConfigInput configInput(std::optional<std::string> path, std::optional<std::string> text,
                         std::string textName, std::vector<std::string> sets) {
   return {std::move(path), std::move(text), std::move(textName), std::move(sets)};
 }
 
-/// The frame columns as (name, kind) pairs, kind "integer", "number" or "word".
-py::list frameColumnList() {
+/// The frame columns (the CSV's, then the export's extra ones) as (name, kind) pairs, kind
+/// "integer", "number" or "word".
+py::list frameColumnList(bool extra) {
   py::list out;
-  for (const io::FrameColumn& column : io::frameColumns()) {
+  for (const io::FrameColumn& column : extra ? io::extraFrameColumns() : io::frameColumns()) {
     const char* kind = column.kind == io::FrameColumnKind::Integer  ? "integer"
                        : column.kind == io::FrameColumnKind::Number ? "number"
                                                                     : "word";
@@ -56,9 +60,9 @@ py::list frameColumnList() {
 
 /// The whole walk as an (frames, columns) float64 block, one row per frame in the frame-column
 /// table's order (words as 0/1). Frames are written straight into the array.
-py::array_t<double> simulate(const ConfigInput& input) {
+py::array_t<double> simulate(const ConfigInput& input, bool extra) {
   const solver::GaitModel model = modelOf(input);
-  const auto columns = io::frameColumns();
+  const auto columns = extra ? io::extraFrameColumns() : io::frameColumns();
   const auto frames = static_cast<py::ssize_t>(solver::expectedFrameCount(model));
   const auto width = static_cast<py::ssize_t>(columns.size());
   py::array_t<double> block({frames, width});
@@ -87,6 +91,32 @@ py::array_t<double> simulate(const ConfigInput& input) {
     }
   });
   return block;
+}
+
+/// The det J field of the export (detj_field.vti) at the given θ and ζ values (degrees):
+/// (detJ, abs_sin_zeta, singular) as (len(zeta), len(theta)) arrays, from core's describeLeg
+/// for the model's legs and singular threshold.
+py::tuple detJField(const ConfigInput& input, const std::vector<double>& thetaDeg,
+                    const std::vector<double>& zetaDeg) {
+  const solver::GaitModel model = modelOf(input);
+  const solver::LegGeometry leg{model.upperLeg(), model.lowerLeg()};
+  const auto rows = static_cast<py::ssize_t>(zetaDeg.size());
+  const auto cols = static_cast<py::ssize_t>(thetaDeg.size());
+  py::array_t<double> detJ({rows, cols}), absSin({rows, cols});
+  py::array_t<std::int32_t> singular({rows, cols});
+  double* d = detJ.mutable_data();
+  double* a = absSin.mutable_data();
+  std::int32_t* s = singular.mutable_data();
+  for (const double zeta : zetaDeg) {
+    for (const double theta : thetaDeg) {
+      const solver::LegAngles angles{theta / kDegreesPerRadian, zeta / kDegreesPerRadian};
+      const solver::LegFrame readout = solver::describeLeg(leg, angles, model.singularThreshold());
+      *d++ = readout.detJ;
+      *a++ = readout.absSinKnee;
+      *s++ = readout.singular ? 1 : 0;
+    }
+  }
+  return py::make_tuple(detJ, absSin, singular);
 }
 
 /// The normative data a check (or an atlas cell) scores against, as `gaitscope check` loads
@@ -231,8 +261,9 @@ PYBIND11_MODULE(_core, m) {
            py::arg("sets"));
   m.def("version", [] { return std::string(params::kVersion); });
   m.def("keys_json", [] { return io::keysJson().dump(); });
-  m.def("frame_columns", &frameColumnList);
-  m.def("simulate", &simulate, py::arg("config"));
+  m.def("frame_columns", &frameColumnList, py::arg("extra") = false);
+  m.def("simulate", &simulate, py::arg("config"), py::arg("extra") = false);
+  m.def("detj_field", &detJField, py::arg("config"), py::arg("theta_deg"), py::arg("zeta_deg"));
   m.def("check_json", &checkJson, py::arg("config"), py::arg("reference"), py::arg("max_gps_deg"));
   m.def("atlas", &atlas, py::arg("config"), py::arg("sweeps"), py::arg("threads"),
         py::arg("reference"), py::arg("max_gps_deg"));

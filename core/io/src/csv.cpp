@@ -81,7 +81,29 @@ std::vector<FrameColumn> makeFrameColumns() {
   return columns;
 }
 
+std::vector<FrameColumn> makeExtraFrameColumns() {
+  using F = FrameColumn::Field;
+  constexpr auto I = FrameColumnKind::Integer, N = FrameColumnKind::Number;
+  static const FrameData f;
+  const auto at = [](const void* member) { return offsetIn(f, member); };
+  const LegFrame& r = f.leg(Side::Right);
+  const LegFrame& l = f.leg(Side::Left);
+  return {
+      {"cycle", I, F::Int, at(&f.cycle)},
+      {"heading_deg", N, F::Degrees, at(&f.heading)},
+      {"abs_sin_zeta_r", N, F::Double, at(&r.absSinKnee)},
+      {"abs_sin_zeta_l", N, F::Double, at(&l.absSinKnee)},
+      {"stance_r", I, F::Bool, at(&r.stance)},
+      {"stance_l", I, F::Bool, at(&l.stance)},
+  };
+}
+
 } // namespace
+
+std::span<const FrameColumn> extraFrameColumns() {
+  static const std::vector<FrameColumn> columns = makeExtraFrameColumns();
+  return columns;
+}
 
 std::span<const FrameColumn> frameColumns() {
   static const std::vector<FrameColumn> columns = makeFrameColumns();

@@ -49,6 +49,9 @@ struct FrameColumn {
 
 /// Every column of the CSV, in order.
 std::span<const FrameColumn> frameColumns();
+/// The per-frame numbers an export's frames carry as field data besides the CSV's columns
+/// (cycle, heading_deg, abs_sin_zeta_r/l, stance_r/l): the ParaView plugin's extra arrays.
+std::span<const FrameColumn> extraFrameColumns();
 /// A column's number in `frame` (Word columns: 0 regular, 1 singular).
 inline double frameValue(const FrameColumn& column, const solver::FrameData& frame) {
   const char* at = reinterpret_cast<const char*>(&frame) + column.offset;
