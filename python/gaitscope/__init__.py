@@ -29,7 +29,7 @@ from ._core import ConfigError, FitError, NormativeDataError, WalkError
 from ._walk import Walk
 
 __version__ = _core.version()
-__all__ = ["keys", "simulate", "check", "atlas", "fit", "render", "export", "Walk",
+__all__ = ["keys", "simulate", "check", "normalised_cycle", "atlas", "fit", "render", "export", "Walk",
            "ConfigError", "FitError", "NormativeDataError", "WalkError"]
 
 
@@ -64,6 +64,17 @@ def check(config=None, overrides=None, reference=None, max_gps=None):
     text, warning = _core.check_json(config_input(config, overrides), reference, max_gps)
     _warn(warning)
     return json.loads(text)
+
+
+def normalised_cycle(config=None, overrides=None, reference=None):
+    """The walk's θ and ζ per side averaged over its strides on 0-100 % of the gait cycle,
+    with the normative class's mean and SD (the curves of ``render --view chart
+    --normative``): a dict of numpy arrays (cycle_percent, thigh_r_deg, thigh_l_deg,
+    knee_r_deg, knee_l_deg, reference_thigh_mean_deg, reference_thigh_sd_deg,
+    reference_knee_mean_deg, reference_knee_sd_deg) and numbers (reference_class, foot off
+    per side, gps_sagittal_deg). NaN where the walk has no complete stride (walk 2 cycles or
+    more)."""
+    return _core.normalised_cycle(config_input(config, overrides), check_reference(reference))
 
 
 def _sweep_text(sweep):

@@ -156,6 +156,44 @@ py::tuple checkJson(const ConfigInput& input, const std::string& referenceClass,
   return py::make_tuple(io::checkReportJson(model, result).dump(2), warning);
 }
 
+/// The walk's cycle-normalised θ and ζ per side with the reference class's mean and SD (the
+/// normative chart's curves), 0…100 % of the cycle: a dict of numpy arrays and numbers.
+py::dict normalisedCycle(const ConfigInput& input, const std::string& referenceClass) {
+  const solver::GaitModel model = modelOf(input);
+  const auto reference = referenceFor(referenceClass, true, nullptr);
+  Interrupt interrupt;
+  analysis::CheckOptions options;
+  options.reference = &*reference;
+  options.referenceClass = referenceClass;
+  options.cancelled = interrupt.hook();
+  const analysis::CheckResult result =
+      interrupt.run([&] { return analysis::checkWalk(model, options); });
+  const analysis::RealismReport& realism = *result.realism;
+  const analysis::NormalisedCycle& cycle = realism.cycle;
+  const auto array = [](const auto& curve) {
+    return py::array_t<double>(static_cast<py::ssize_t>(curve.size()), curve.data());
+  };
+  py::dict out;
+  std::vector<double> percent(cycle.thighDeg[0].size());
+  for (std::size_t i = 0; i < percent.size(); ++i)
+    percent[i] = 100.0 * static_cast<double>(i) / static_cast<double>(percent.size() - 1);
+  out["cycle_percent"] = array(percent);
+  out["thigh_r_deg"] = array(cycle.thighDeg[0]);
+  out["thigh_l_deg"] = array(cycle.thighDeg[1]);
+  out["knee_r_deg"] = array(cycle.kneeDeg[0]);
+  out["knee_l_deg"] = array(cycle.kneeDeg[1]);
+  out["reference_thigh_mean_deg"] = array(cycle.referenceThighMeanDeg);
+  out["reference_thigh_sd_deg"] = array(cycle.referenceThighSdDeg);
+  out["reference_knee_mean_deg"] = array(cycle.referenceKneeMeanDeg);
+  out["reference_knee_sd_deg"] = array(cycle.referenceKneeSdDeg);
+  out["reference_class"] = realism.referenceClass;
+  out["foot_off_r_percent"] = realism.footOffPercent(solver::Side::Right);
+  out["foot_off_l_percent"] = realism.footOffPercent(solver::Side::Left);
+  out["reference_foot_off_percent"] = realism.referenceFootOffPercent;
+  out["gps_sagittal_deg"] = realism.scores.gpsDeg;
+  return out;
+}
+
 /// An atlas: (column names, swept values (cells × axes), values (cells × value columns),
 /// problem keys, problems, threads used, warning).
 py::tuple atlas(const ConfigInput& input, const std::vector<std::string>& sweeps, int threads,
@@ -265,6 +303,7 @@ PYBIND11_MODULE(_core, m) {
   m.def("simulate", &simulate, py::arg("config"), py::arg("extra") = false);
   m.def("detj_field", &detJField, py::arg("config"), py::arg("theta_deg"), py::arg("zeta_deg"));
   m.def("check_json", &checkJson, py::arg("config"), py::arg("reference"), py::arg("max_gps_deg"));
+  m.def("normalised_cycle", &normalisedCycle, py::arg("config"), py::arg("reference"));
   m.def("atlas", &atlas, py::arg("config"), py::arg("sweeps"), py::arg("threads"),
         py::arg("reference"), py::arg("max_gps_deg"));
   m.def("fit", &fitWalk, py::arg("config"), py::arg("keys"), py::arg("reference"),
