@@ -3,8 +3,11 @@
 // columns), check's JSON, the atlas's cells and fit. The Python package (gaitscope/) checks
 // the arguments and shapes the results; every call that runs long releases the GIL and
 // stops on Ctrl-C (interrupt.h).
+#include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
+#include <span>
 #include <optional>
 #include <string>
 #include <vector>
@@ -58,6 +61,27 @@ py::list frameColumnList(bool extra) {
   return out;
 }
 
+/// Consecutive columns that are plain doubles lying side by side in a FrameData (the joints)
+/// are copied as one block; every other column through frameValue.
+struct ColumnRun {
+  const io::FrameColumn* column; ///< the first column of the run
+  std::size_t count;
+};
+
+std::vector<ColumnRun> columnRuns(std::span<const io::FrameColumn> columns) {
+  std::vector<ColumnRun> runs;
+  for (const io::FrameColumn& column : columns) {
+    const bool plain = column.field == io::FrameColumn::Field::Double;
+    if (plain && !runs.empty() && runs.back().column->field == io::FrameColumn::Field::Double &&
+        runs.back().column->offset + runs.back().count * sizeof(double) == column.offset) {
+      ++runs.back().count;
+    } else {
+      runs.push_back({&column, 1});
+    }
+  }
+  return runs;
+}
+
 /// The whole walk as an (frames, columns) float64 block, one row per frame in the frame-column
 /// table's order (words as 0/1). Frames are written straight into the array.
 py::array_t<double> simulate(const ConfigInput& input, bool extra) {
@@ -67,6 +91,7 @@ py::array_t<double> simulate(const ConfigInput& input, bool extra) {
   const auto width = static_cast<py::ssize_t>(columns.size());
   py::array_t<double> block({frames, width});
   double* out = block.mutable_data();
+  const std::vector<ColumnRun> runs = columnRuns(columns);
   Interrupt interrupt;
   interrupt.run([&] {
     solver::WalkSimulator simulator(model);
@@ -76,8 +101,15 @@ py::array_t<double> simulate(const ConfigInput& input, bool extra) {
       if (row >= frames)
         throw std::logic_error("gaitscope: the walk has more frames than expectedFrameCount");
       double* at = out + row * width;
-      for (const io::FrameColumn& column : columns)
-        *at++ = io::frameValue(column, frame);
+      for (const ColumnRun& run : runs) {
+        if (run.count == 1) {
+          *at++ = io::frameValue(*run.column, frame);
+        } else {
+          std::memcpy(at, reinterpret_cast<const char*>(&frame) + run.column->offset,
+                      run.count * sizeof(double));
+          at += run.count;
+        }
+      }
       if (simulator.finished()) {
         if (row + 1 != frames)
           throw std::logic_error("gaitscope: the walk has fewer frames than expectedFrameCount");
@@ -289,6 +321,19 @@ py::tuple fitWalk(const ConfigInput& input, std::optional<std::string> keysText,
   return py::make_tuple(io::configurationJson(result.best).dump(2), report.dump());
 }
 
+/// For bench/python_bench.py: seconds per frame of the library's own simulateWalk(model) (all
+/// frames into a std::vector), the C++ baseline a frame delivered into numpy is compared with.
+double timeSimulateWalk(const ConfigInput& input, int repeats) {
+  const solver::GaitModel model = modelOf(input);
+  py::gil_scoped_release release;
+  std::size_t frames = 0;
+  const auto began = std::chrono::steady_clock::now();
+  for (int r = 0; r < repeats; ++r)
+    frames += solver::simulateWalk(model).size();
+  const std::chrono::duration<double> seconds = std::chrono::steady_clock::now() - began;
+  return seconds.count() / static_cast<double>(frames);
+}
+
 } // namespace
 
 PYBIND11_MODULE(_core, m) {
@@ -303,6 +348,7 @@ PYBIND11_MODULE(_core, m) {
   m.def("simulate", &simulate, py::arg("config"), py::arg("extra") = false);
   m.def("detj_field", &detJField, py::arg("config"), py::arg("theta_deg"), py::arg("zeta_deg"));
   m.def("check_json", &checkJson, py::arg("config"), py::arg("reference"), py::arg("max_gps_deg"));
+  m.def("time_simulate_walk", &timeSimulateWalk, py::arg("config"), py::arg("repeats"));
   m.def("normalised_cycle", &normalisedCycle, py::arg("config"), py::arg("reference"));
   m.def("atlas", &atlas, py::arg("config"), py::arg("sweeps"), py::arg("threads"),
         py::arg("reference"), py::arg("max_gps_deg"));

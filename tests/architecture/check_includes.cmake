@@ -12,6 +12,8 @@
 #   vtk_views/viewer-> core, views
 #   vtk_views/atlas -> core, views' public headers
 #   app             -> anything
+#   python/src      -> core, pybind11 (gaitscope._core must never load VTK)
+#   python/render   -> anything below the app (gaitscope._render, loaded on first use)
 # Usage: cmake -DROOT=<tree> -P check_includes.cmake
 if(NOT ROOT)
   message(FATAL_ERROR "check_includes.cmake: pass -DROOT=<source tree>")
@@ -31,7 +33,8 @@ set(rules
   "vtk_views/views~gaitscope_(viewer|export|atlas)/~views never include the viewer, export or atlas"
   "vtk_views/export~gaitscope_(viewer|atlas)/~export never includes the viewer or the atlas"
   "vtk_views/viewer~gaitscope_(export|atlas)/~the viewer never includes export or the atlas"
-  "vtk_views/atlas~gaitscope_(viewer|export)/~the atlas never includes the viewer or export")
+  "vtk_views/atlas~gaitscope_(viewer|export)/~the atlas never includes the viewer or export"
+  "python/src~vtk[A-Za-z0-9_]*\\.h|gaitscope_(views|export|viewer|atlas)/~gaitscope._core (python/src) never loads VTK, rendering is python/render")
 
 set(violations "")
 foreach(rule IN LISTS rules)
