@@ -5,7 +5,10 @@ import sys
 from paraview.simple import *  # noqa: F401,F403
 
 plugin, screenshot = sys.argv[1], sys.argv[2]
-LoadPlugin(plugin, ns=globals())
+# scripts/paraview-gaitscope puts the plugin on PV_PLUGIN_PATH: loaded at start-up.
+autoloaded = "GaitscopeWalk" in globals()
+if not autoloaded:
+    LoadPlugin(plugin, ns=globals())  # noqa: F405
 walk = GaitscopeWalk()  # noqa: F405
 walk.cycles = 2
 walk.step_length = 0.55
@@ -13,7 +16,7 @@ walk.UpdatePipelineInformation()
 walk.UpdatePipeline(walk.TimestepValues[40])
 skeleton = walk.GetDataInformation().GetNumberOfPoints()
 field = servermanager.Fetch(walk, idx=1)
-result = {"steps": len(walk.TimestepValues), "points": skeleton,
+result = {"autoloaded": autoloaded, "steps": len(walk.TimestepValues), "points": skeleton,
           "field_points": field.GetNumberOfPoints(),
           "field_arrays": [field.GetPointData().GetArrayName(i)
                            for i in range(field.GetPointData().GetNumberOfArrays())]}

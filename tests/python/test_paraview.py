@@ -33,6 +33,7 @@ def test_plugin_walks_in_pvbatch():
     assert run.returncode == 0 and lines, run.stdout + run.stderr
     result = json.loads(lines[0][len("RESULT "):])
     expected = gaitscope.simulate(overrides={"cycles": 2, "step_length": 0.55})
+    assert result["autoloaded"]  # by scripts/paraview-gaitscope (PV_PLUGIN_PATH + getargspec)
     assert result["steps"] == expected.frames
     assert result["points"] == 13
     assert result["field_points"] > 1000 and "detJ" in result["field_arrays"]
