@@ -5,7 +5,8 @@
    Target: at most 1.3x.
 2. An atlas from Python (gaitscope.atlas) against the command (gaitscope atlas --out, which
    also writes its files and starts a process). Target: as fast.
-3. Two Python threads walking at once against one. Target: well under 2x.
+3. Two Python threads walking at once against one (target: well under 2x), next to the same
+   for the library's simulateWalk called from two threads (the machine's own scaling).
 
 Usage: PYTHONPATH=build/python /usr/bin/python3 bench/python_bench.py GAITSCOPE_EXE [OUT.json]
 """
@@ -62,25 +63,30 @@ results["atlas_python_s"] = min(python_atlas)
 results["atlas_command_s"] = min(command_atlas)
 results["atlas_ratio"] = results["atlas_python_s"] / results["atlas_command_s"]
 
-# 3. two threads
-long_walk = {"cycles": 4000}
-def one():
-    gaitscope.simulate(overrides=long_walk)
-singles, doubles = [], []
-for _ in range(3):
+# 3. two threads: 40 walks of 50 cycles each, alone and two at once; the same with the library's
+# simulateWalk alone (which needs no GIL at all), as the machine's own scaling in this run
+small = {"cycles": 50}
+def python_walks():
+    for _ in range(40):
+        gaitscope.simulate(overrides=small)
+def cpp_walks():
+    _core.time_simulate_walk(config_input(None, small), 40)
+def timed(work, threads):
+    pool = [threading.Thread(target=work) for _ in range(threads)]
     start = time.perf_counter()
-    one()
-    singles.append(time.perf_counter() - start)
-    threads = [threading.Thread(target=one) for _ in range(2)]
-    start = time.perf_counter()
-    for t in threads:
+    for t in pool:
         t.start()
-    for t in threads:
+    for t in pool:
         t.join()
-    doubles.append(time.perf_counter() - start)
-results["one_thread_s"] = min(singles)
-results["two_threads_s"] = min(doubles)
-results["two_threads_ratio"] = results["two_threads_s"] / results["one_thread_s"]
+    return time.perf_counter() - start
+for name, work in (("python", python_walks), ("cpp", cpp_walks)):
+    ones, twos = [], []
+    for _ in range(5):
+        ones.append(timed(work, 1))
+        twos.append(timed(work, 2))
+    results[f"{name}_one_thread_s"] = min(ones)
+    results[f"{name}_two_threads_s"] = min(twos)
+    results[f"{name}_two_threads_ratio"] = min(twos) / min(ones)
 
 for name, value in results.items():
     print(f"{name:28s} {value:10.4g}")

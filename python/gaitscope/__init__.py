@@ -103,8 +103,12 @@ def atlas(config=None, overrides=None, sweeps=(), threads=None, reference=None, 
     where the CSV is empty). ``threads``: None for every core. Raises ValueError for a bad
     sweep (the command line's message) and ConfigError for a bad base configuration."""
     import numpy as np
-    if isinstance(sweeps, (str, tuple)) and len(sweeps) == 4 and not isinstance(sweeps[0], (tuple, list)):
-        sweeps = [sweeps]
+    if isinstance(sweeps, str) or (isinstance(sweeps, tuple) and len(sweeps) == 4
+                                   and isinstance(sweeps[0], str) and "=" not in sweeps[0]):
+        sweeps = [sweeps]  # one sweep given alone
+    if not isinstance(sweeps, (list, tuple)):
+        raise TypeError(f"sweeps: expected a list of (key, minimum, maximum, count), got "
+                        f"{sweeps!r}")
     texts = [_sweep_text(sweep) for sweep in sweeps]
     threads = check_int("threads", threads, 1, 1024)
     reference = check_reference(reference)

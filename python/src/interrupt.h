@@ -21,7 +21,15 @@ class Interrupt {
 public:
   static constexpr auto kSignalCheckInterval = std::chrono::milliseconds(50);
 
-  Interrupt() : caller_(std::this_thread::get_id()) {}
+  /// Call with the GIL held, on the thread that makes the call.
+  Interrupt()
+      : caller_(std::this_thread::get_id()),
+        // Python runs signal handlers in its main thread only: elsewhere nothing to check.
+        signalThread_(PyThread_get_thread_ident() ==
+                      pybind11::module_::import("threading")
+                          .attr("main_thread")()
+                          .attr("ident")
+                          .cast<unsigned long>()) {}
 
   /// The hook for the C++ loops (copyable: it refers to this object, which outlives the call).
   solver::CancelHook hook() {
@@ -32,7 +40,7 @@ public:
   bool poll() {
     if (raised_.load(std::memory_order_relaxed))
       return true;
-    if (std::this_thread::get_id() != caller_)
+    if (!signalThread_ || std::this_thread::get_id() != caller_)
       return false;
     const auto now = std::chrono::steady_clock::now();
     if (now - lastCheck_ < kSignalCheckInterval)
@@ -67,6 +75,7 @@ public:
 
 private:
   std::thread::id caller_;
+  bool signalThread_;
   std::atomic<bool> raised_{false};
   std::chrono::steady_clock::time_point lastCheck_ = std::chrono::steady_clock::now();
   std::optional<pybind11::error_already_set> error_;
