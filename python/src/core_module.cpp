@@ -7,8 +7,8 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <span>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 

@@ -25,11 +25,10 @@ public:
   Interrupt()
       : caller_(std::this_thread::get_id()),
         // Python runs signal handlers in its main thread only: elsewhere nothing to check.
-        signalThread_(PyThread_get_thread_ident() ==
-                      pybind11::module_::import("threading")
-                          .attr("main_thread")()
-                          .attr("ident")
-                          .cast<unsigned long>()) {}
+        signalThread_(PyThread_get_thread_ident() == pybind11::module_::import("threading")
+                                                         .attr("main_thread")()
+                                                         .attr("ident")
+                                                         .cast<unsigned long>()) {}
 
   /// The hook for the C++ loops (copyable: it refers to this object, which outlives the call).
   solver::CancelHook hook() {
