@@ -22,9 +22,14 @@ option(GAITSCOPE_WITH_VTK
 option(GAITSCOPE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(GAITSCOPE_BUILD_BENCH "Build the Google Benchmark programs" ON)
 include(cmake/python.cmake)
+# Not in sanitized or fuzz trees: an instrumented extension cannot load into /usr/bin/python3.
+set(_gaitscope_python_default ${GAITSCOPE_PYTHON_FOUND})
+if(GAITSCOPE_SANITIZE OR GAITSCOPE_FUZZ)
+  set(_gaitscope_python_default OFF)
+endif()
 option(GAITSCOPE_WITH_PYTHON
        "Build the Python module (import gaitscope; build/python/) and its ParaView plugin"
-       ${GAITSCOPE_PYTHON_FOUND})
+       ${_gaitscope_python_default})
 include(cmake/sanitizers.cmake)
 include(cmake/fuzz.cmake)
 
