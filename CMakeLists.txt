@@ -10,32 +10,38 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(GAITSCOPE_FUZZ "Build the libFuzzer target fuzz_config (needs clang; see tests/fuzz/)" OFF)
-# A fuzz tree needs only core and the configuration library: no VTK unless asked for.
+# A fuzz tree needs only the libraries without VTK (fuzz_config reads configurations).
 if(GAITSCOPE_FUZZ)
   set(_gaitscope_vtk_default OFF)
 else()
   set(_gaitscope_vtk_default ON)
 endif()
 option(GAITSCOPE_WITH_VTK
-       "Build the VTK modules, the gaitscope executable, tests and benchmarks (OFF: only core and the configuration library)"
+       "Build the VTK modules and the commands that need them (OFF: the libraries without VTK, the gaitscope executable with simulate, check, keys and fit, and their tests)"
        ${_gaitscope_vtk_default})
 option(GAITSCOPE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(GAITSCOPE_BUILD_BENCH "Build the Google Benchmark programs" ON)
 include(cmake/sanitizers.cmake)
 include(cmake/fuzz.cmake)
+include(GNUInstallDirs)
+# The installed data (normative/, presets/, default.json), relative to the install prefix;
+# the executable finds it from where it is installed (core/io, data_paths.h).
+set(GAITSCOPE_INSTALL_DATA_SUBDIR ${CMAKE_INSTALL_DATADIR}/gaitscope)
 
 find_package(glm REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
-if(GAITSCOPE_WITH_VTK)
-  find_package(CLI11 REQUIRED)
-  find_package(Threads REQUIRED)
-  find_package(VTK 9.1 REQUIRED COMPONENTS
+find_package(CLI11 REQUIRED)
+# The VTK modules gaitscope's VTK libraries use (also what the installed package asks for).
+set(GAITSCOPE_VTK_COMPONENTS
     CommonCore CommonDataModel CommonExecutionModel CommonColor
     FiltersCore FiltersGeneral FiltersSources FiltersModeling FiltersGeometry
     ImagingCore IOImage IOXML IOParallelXML IOMovie IOOggTheora ParallelCore
     RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation RenderingContext2D
     RenderingContextOpenGL2 ChartsCore ViewsContext2D InteractionStyle InteractionWidgets
     TestingRendering)
+if(GAITSCOPE_WITH_VTK)
+  find_package(Threads REQUIRED)
+  find_package(VTK 9.1 REQUIRED COMPONENTS ${GAITSCOPE_VTK_COMPONENTS})
 endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic)
@@ -43,24 +49,22 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 add_subdirectory(core)
 if(GAITSCOPE_WITH_VTK)
   add_subdirectory(vtk_views)
-endif()
-if(GAITSCOPE_WITH_VTK)
-  add_subdirectory(app)
-endif()
-
-# The tests and benchmarks run the executable and the views, so they need the VTK tree.
-if(GAITSCOPE_WITH_VTK)
-  if(GAITSCOPE_BUILD_TESTS)
-    enable_testing()
-    add_subdirectory(tests)
-  endif()
-  if(GAITSCOPE_BUILD_BENCH)
-    add_subdirectory(bench)
-  endif()
 else()
-  message(STATUS "gaitscope: GAITSCOPE_WITH_VTK=OFF: core and gaitscope_config only (no executable, tests or benchmarks)")
+  message(STATUS "gaitscope: GAITSCOPE_WITH_VTK=OFF: no VTK libraries; the executable has "
+                 "simulate, check, keys and fit; no benchmarks")
+endif()
+add_subdirectory(app)
+
+if(GAITSCOPE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+# The benchmarks measure the views and the executable's commands as well: VTK tree only.
+if(GAITSCOPE_WITH_VTK AND GAITSCOPE_BUILD_BENCH)
+  add_subdirectory(bench)
 endif()
 if(GAITSCOPE_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()
+include(cmake/gaitscope_install.cmake)
 gaitscope_sanitize_executables(${PROJECT_SOURCE_DIR})

@@ -2,18 +2,32 @@
 #include <cerrno>
 #include <cstring>
 #include <exception>
+#include <filesystem>
 #include <iostream>
 #include <string>
+#include <string_view>
+#include <system_error>
 
 #include <CLI/CLI.hpp>
 
 #include "commands.h"
+#include "gaitscope/io/data_paths.h"
 #include "gaitscope/io/output_target.h"
 #include "gaitscope/io/signal_cleanup.h"
 #include "gaitscope/params/version.h"
-#include "gaitscope_views/vtk_messages.h"
 #include "parse_errors.h"
 #include "standard_output.h"
+
+#if !defined(GAITSCOPE_WITH_VTK)
+#error "GAITSCOPE_WITH_VTK must be 0 or 1 (app/CMakeLists.txt)"
+#endif
+#if GAITSCOPE_WITH_VTK
+#include "gaitscope_views/vtk_messages.h"
+/// A command that needs VTK: registered in a build with VTK, named as missing without.
+#define GAITSCOPE_VTK_COMMAND(add) add
+#else
+#define GAITSCOPE_VTK_COMMAND(add) nullptr
+#endif
 
 using namespace gaitscope::params;
 using namespace gaitscope::io;
@@ -22,6 +36,43 @@ namespace {
 
 using namespace gaitscope::app;
 using namespace gaitscope::solver;
+
+/// Every command, in the order of the help. `add` is null for a command this build lacks
+/// (built with GAITSCOPE_WITH_VTK=OFF): typed, it says it needs VTK.
+struct CommandEntry {
+  const char* name;
+  void (*add)(CLI::App&);
+};
+constexpr CommandEntry kCommands[] = {
+    {"simulate", registerSimulateCommand},
+    {"check", registerCheckCommand},
+    {"render", GAITSCOPE_VTK_COMMAND(registerRenderCommand)},
+    {"export", GAITSCOPE_VTK_COMMAND(registerExportCommand)},
+    {"view", GAITSCOPE_VTK_COMMAND(registerViewCommand)},
+    {"atlas", GAITSCOPE_VTK_COMMAND(registerAtlasCommand)},
+    {"keys", registerKeysCommand},
+    {"fit", registerFitCommand},
+};
+
+/// The commands of kCommands this build lacks, comma-separated (empty: none).
+std::string missingCommands() {
+  std::string missing;
+  for (const CommandEntry& command : kCommands)
+    if (!command.add)
+      missing += (missing.empty() ? "" : ", ") + std::string(command.name);
+  return missing;
+}
+
+/// An installed executable (<prefix>/bin/gaitscope) reads the data installed beside it
+/// (<prefix>/share/gaitscope), wherever the prefix was put; a build tree's is not installed.
+void useInstalledData() {
+  std::error_code error;
+  const std::filesystem::path executable = std::filesystem::read_symlink("/proc/self/exe", error);
+  if (error)
+    return;
+  if (const auto data = installedDataDirectoryOf(executable))
+    setInstalledDataDirectory(*data);
+}
 
 /// The exit status once the command is done: whatever it printed must have reached standard
 /// output (`check > /dev/full` fails with exit 3 and the reason). A reader that closed the
@@ -42,14 +93,12 @@ int runCommand(int argc, char** argv) {
                "gaitscope"};
   app.set_version_flag("--version", std::string("gaitscope ") + gaitscope::params::kVersion);
   app.require_subcommand(1);
-  registerSimulateCommand(app);
-  registerCheckCommand(app);
-  registerRenderCommand(app);
-  registerExportCommand(app);
-  registerViewCommand(app);
-  registerAtlasCommand(app);
-  registerKeysCommand(app);
-  registerFitCommand(app);
+  for (const CommandEntry& command : kCommands)
+    if (command.add)
+      command.add(app);
+  const std::string missing = missingCommands();
+  if (!missing.empty())
+    app.footer("Not in this build (it was built without VTK): " + missing + ".");
 
   // CLI11 would report "A subcommand is required" for a mistyped command: name it instead.
   std::string commands;
@@ -57,6 +106,15 @@ int runCommand(int argc, char** argv) {
   for (const auto* command : app.get_subcommands({})) {
     commands += (commands.empty() ? "" : ", ") + command->get_name();
     known = known || (argc > 1 && command->check_name(argv[1]));
+  }
+  for (const CommandEntry& command : kCommands) {
+    if (argc > 1 && !command.add && std::string_view(argv[1]) == command.name) {
+      std::cerr << "gaitscope: '" << command.name
+                << "' needs a build with VTK (this one was built with GAITSCOPE_WITH_VTK=OFF; "
+                   "available: "
+                << commands << ")\n";
+      return kExitUsage;
+    }
   }
   if (argc > 1 && argv[1][0] != '-' && !known) {
     std::cerr << "gaitscope: unknown command '" << argv[1] << "' (allowed: " << commands
@@ -101,7 +159,10 @@ int runCommand(int argc, char** argv) {
 int main(int argc, char** argv) {
   // Interrupts remove unfinished outputs; VTK speaks in gaitscope's messages.
   gaitscope::io::installSignalCleanup();
+#if GAITSCOPE_WITH_VTK
   gaitscope::views::routeVtkMessages();
+#endif
+  useInstalledData();
   StandardOutputBuffer out;
   const int status = runCommand(argc, argv);
   return finishStandardOutput(out, status);

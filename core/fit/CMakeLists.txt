@@ -12,3 +12,5 @@ else()
   set(GAITSCOPE_NLOPT PkgConfig::NLOPT)
 endif()
 gaitscope_library(NAME fit PUBLIC gaitscope_analysis PRIVATE ${GAITSCOPE_NLOPT})
+# The installed package finds the same NLopt for gaitscope::fit (cmake/gaitscope_install.cmake).
+set_property(GLOBAL PROPERTY GAITSCOPE_NLOPT_TARGET ${GAITSCOPE_NLOPT})

@@ -9,3 +9,25 @@ add_test(NAME architecture_includes_detects_violations
 set_tests_properties(architecture_includes_detects_violations PROPERTIES
   PASS_REGULAR_EXPRESSION
   "core/solver/src/uses_vtk.cpp.*core/io/src/uses_cli.cpp.*core/params/src/uses_solver.cpp.*core/analysis/src/uses_io.cpp.*vtk_views/views/src/uses_export.cpp.*vtk_views/export/src/uses_viewer.cpp.*vtk_views/atlas/src/uses_viewer.cpp")
+
+# The test programs of the layers without VTK (tests/CMakeLists.txt lists them) link no VTK
+# library, nor does the executable of a build without VTK. The check must catch one that does:
+# the executable of a build with VTK.
+set(_no_vtk_programs)
+foreach(test IN LISTS GAITSCOPE_TESTS_WITHOUT_VTK)
+  list(APPEND _no_vtk_programs $<TARGET_FILE:${test}>)
+endforeach()
+if(NOT GAITSCOPE_WITH_VTK)
+  list(APPEND _no_vtk_programs $<TARGET_FILE:gaitscope>)
+endif()
+list(JOIN _no_vtk_programs "|" _no_vtk_programs) # add_test would split a ;-list
+add_test(NAME architecture_no_vtk_links
+         COMMAND ${CMAKE_COMMAND} "-DPROGRAMS=${_no_vtk_programs}" -P
+                 ${CMAKE_CURRENT_SOURCE_DIR}/check_no_vtk_links.cmake)
+if(GAITSCOPE_WITH_VTK)
+  add_test(NAME architecture_no_vtk_links_detects_vtk
+           COMMAND ${CMAKE_COMMAND} "-DPROGRAMS=$<TARGET_FILE:gaitscope>" -P
+                   ${CMAKE_CURRENT_SOURCE_DIR}/check_no_vtk_links.cmake)
+  set_tests_properties(architecture_no_vtk_links_detects_vtk PROPERTIES
+    PASS_REGULAR_EXPRESSION "gaitscope links VTK \\([0-9]+ libraries, e\\.g\\. libvtk")
+endif()

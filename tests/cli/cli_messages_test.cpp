@@ -2,7 +2,6 @@
 // key a feasibility problem is blamed on, CLI11's errors reworded, the usage hint of the
 // command at hand, and one convention for the streams (reports on stderr, results on
 // stdout).
-#include <cstdlib>
 
 #include "cli_support.h"
 
@@ -93,7 +92,7 @@ TEST_F(CliMessages, CliErrorsAreWordedByGaitscopeWithTheCommandsHelp) {
     std::vector<std::string> expect;
     std::string command = {}; ///< whose --help the hint names, when not args[0]
   };
-  const std::vector<Misuse> misuses = {
+  std::vector<Misuse> misuses = {
       {{"simulate", "--csv", "a.csv", "--csv", "b.csv"},
        {"simulate: --csv was given 2 times ('a.csv', 'b.csv'); give it once"}},
       {{"simulate"}, {"simulate needs --csv FILE"}},
@@ -103,16 +102,23 @@ TEST_F(CliMessages, CliErrorsAreWordedByGaitscopeWithTheCommandsHelp) {
       {{"check", "--json=maybe"}, {"--json is a flag and takes no value (given 'maybe')"}},
       {{"keys", "--json", "--markdown"}, {"--json and --markdown cannot be combined"}},
       {{"keys", "extra"}, {"keys takes no arguments"}},
-      {{"view", "--exit-after", "abc"}, {"--exit-after 'abc'", "seconds from 0 to 3600"}},
-      {{},
-       {"a command is required (allowed: simulate, check, render, export, view, atlas, keys, "
-        "fit)"}},
       {{"--frobnicate"}, {"unknown option '--frobnicate'"}},
       {{"--set", "cycles=1", "check"},
        {"'--set' is an option of 'check' and goes after it: gaitscope check --set"},
        "check"},
       {{"--bogus", "check"}, {"'--bogus' before the command: unknown option"}, "check"},
   };
+  // The commands of this build: one without VTK has no render, export, view or atlas.
+#if GAITSCOPE_WITH_VTK
+  misuses.push_back(
+      {{"view", "--exit-after", "abc"}, {"--exit-after 'abc'", "seconds from 0 to 3600"}});
+  misuses.push_back(
+      {{},
+       {"a command is required (allowed: simulate, check, render, export, view, atlas, keys, "
+        "fit)"}});
+#else
+  misuses.push_back({{}, {"a command is required (allowed: simulate, check, keys, fit)"}});
+#endif
   for (const Misuse& misuse : misuses) {
     const std::string message = expectUsageError(misuse.args, misuse.expect);
     for (const std::string cli11 :
@@ -142,27 +148,40 @@ TEST_F(CliMessages, ReportsGoToStderrAndResultsToStdout) {
   ASSERT_EQ(keys.exitCode, 0) << keys.err;
   EXPECT_EQ(keys.err, "");
   EXPECT_EQ(keys.out.rfind("[", 0), 0u);
-
-  const CommandResult exported = run({"export", "--set", "cycles=1", "--out", "walk"});
-  ASSERT_EQ(exported.exitCode, 0) << exported.err;
-  EXPECT_EQ(exported.out, "");
-  EXPECT_NE(exported.err.find("wrote 109 frames to walk/"), std::string::npos) << exported.err;
-  EXPECT_NE(exported.err.find("open_in_paraview.py"), std::string::npos) << exported.err;
+  // export's report: cli_vtk_messages_test.cpp.
 }
 
-TEST_F(CliMessages, RenderCountsItsFilesInTheRightNumber) {
-  const char* display = std::getenv("DISPLAY");
-  ASSERT_TRUE(display && *display) << "render needs an X display: run under xvfb-run -a";
-  const CommandResult one = run(
-      {"render", "--view", "skeleton", "--size", "64x64", "--frames", "0:0:1", "--out", "one/"});
-  ASSERT_EQ(one.exitCode, 0) << one.err;
-  EXPECT_EQ(one.out, "");
-  EXPECT_NE(one.err.find("wrote 1 PNG file to"), std::string::npos) << one.err;
-  const CommandResult two = run(
-      {"render", "--view", "skeleton", "--size", "64x64", "--frames", "0:1:1", "--out", "two/"});
-  ASSERT_EQ(two.exitCode, 0) << two.err;
-  EXPECT_NE(two.err.find("wrote 2 PNG files to"), std::string::npos) << two.err;
+#if !GAITSCOPE_WITH_VTK
+// A build without VTK: the commands that need it are named, not unknown, and write nothing.
+TEST_F(CliMessages, CommandsThatNeedVtkSaySoInABuildWithout) {
+  for (const std::string command : {"render", "export", "view", "atlas"}) {
+    for (const std::vector<std::string>& args :
+         {std::vector<std::string>{command}, {command, "--out", "x.png"}, {command, "--help"}}) {
+      const std::string message = expectUsageError(
+          args, {"'" + command + "' needs a build with VTK",
+                 "GAITSCOPE_WITH_VTK=OFF; available: simulate, check, keys, fit)"});
+      EXPECT_EQ(message.find("unknown command"), std::string::npos) << message;
+    }
+  }
+  EXPECT_EQ(listFiles(), std::vector<std::string>{});
+  const CommandResult help = run({"--help"});
+  ASSERT_EQ(help.exitCode, 0) << help.err;
+  EXPECT_NE(help.out.find("Not in this build (it was built without VTK): render, export, view, "
+                          "atlas."),
+            std::string::npos)
+      << help.out;
 }
+#else
+TEST_F(CliMessages, TheHelpOfABuildWithVtkListsEveryCommand) {
+  const CommandResult help = run({"--help"});
+  ASSERT_EQ(help.exitCode, 0) << help.err;
+  for (const std::string command :
+       {"simulate", "check", "render", "export", "view", "atlas", "keys", "fit"})
+    EXPECT_NE(help.out.find("  " + command + " "), std::string::npos) << command << "\n"
+                                                                      << help.out;
+  EXPECT_EQ(help.out.find("Not in this build"), std::string::npos) << help.out;
+}
+#endif
 
 } // namespace
 } // namespace gaitscope::testing

@@ -3,3 +3,8 @@
 gaitscope_gtest(io_config_fuzz_test SOURCES io_config_fuzz_test.cpp LIBS gaitscope_io)
 target_include_directories(io_config_fuzz_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/fuzz)
 add_dependencies(io_config_fuzz_test gaitscope)
+# Finding the installed data from the executable's place (the layout as CMake has it).
+gaitscope_gtest(io_data_paths_test SOURCES io_data_paths_test.cpp LIBS gaitscope_io)
+target_compile_definitions(io_data_paths_test PRIVATE
+  GAITSCOPE_TEST_INSTALL_BINDIR="${CMAKE_INSTALL_BINDIR}"
+  GAITSCOPE_TEST_INSTALL_DATA_SUBDIR="${CMAKE_INSTALL_DATADIR}/gaitscope")

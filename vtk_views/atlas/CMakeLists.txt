@@ -20,8 +20,9 @@ message(STATUS "gaitscope atlas: MPI ${GAITSCOPE_WITH_MPI}")
 
 file(GLOB GAITSCOPE_ATLAS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(gaitscope_atlas STATIC ${GAITSCOPE_ATLAS_SOURCES})
-target_include_directories(gaitscope_atlas PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
-                                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_include_directories(gaitscope_atlas PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+gaitscope_install_library(gaitscope_atlas NAME atlas FOLDER ${CMAKE_CURRENT_SOURCE_DIR}
+                          EXPORT gaitscopeVtkTargets)
 target_link_libraries(gaitscope_atlas PUBLIC gaitscope_sweep gaitscope_views
                                              VTK::CommonCore VTK::CommonDataModel VTK::IOXML
                                              VTK::IOParallelXML VTK::ParallelCore

@@ -4,6 +4,7 @@
 # headers: include/gaitscope_views/.
 file(GLOB GAITSCOPE_VIEWS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(gaitscope_views STATIC ${GAITSCOPE_VIEWS_SOURCES})
-target_include_directories(gaitscope_views PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
-                                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_include_directories(gaitscope_views PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+gaitscope_install_library(gaitscope_views NAME views FOLDER ${CMAKE_CURRENT_SOURCE_DIR}
+                          EXPORT gaitscopeVtkTargets)
 target_link_libraries(gaitscope_views PUBLIC gaitscope_io gaitscope_sweep ${VTK_LIBRARIES} Threads::Threads)
