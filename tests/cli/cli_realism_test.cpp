@@ -171,14 +171,16 @@ TEST_F(CliTest, MaxGpsMakesTheGpsPartOfTheVerdict) {
 // An empty --reference or --max-gps is a mistake, not "no value": without the check, the GPS
 // limit would vanish and the class would silently fall back to the speed.
 TEST_F(CliTest, AnEmptyReferenceOrGpsLimitIsRefusedByEveryCommand) {
-  const std::vector<std::vector<std::string>> cases = {
+  std::vector<std::vector<std::string>> cases = {
       {"check", "--reference", ""},
       {"check", "--max-gps", ""},
-      {"export", "--reference", "", "--out", "walk"},
-      {"atlas", "--sweep", "theta_max_deg=10:20:3", "--reference", "", "--out", "a"},
-      {"atlas", "--sweep", "theta_max_deg=10:20:3", "--max-gps", "", "--out", "a"},
       {"fit", "--reference", "", "--out", "f.json"},
   };
+#if GAITSCOPE_WITH_VTK // the commands of a build with VTK
+  cases.push_back({"export", "--reference", "", "--out", "walk"});
+  cases.push_back({"atlas", "--sweep", "theta_max_deg=10:20:3", "--reference", "", "--out", "a"});
+  cases.push_back({"atlas", "--sweep", "theta_max_deg=10:20:3", "--max-gps", "", "--out", "a"});
+#endif
   for (const auto& args : cases) {
     const CommandResult result = run(args);
     const bool reference = std::find(args.begin(), args.end(), "--reference") != args.end();
