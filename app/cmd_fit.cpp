@@ -141,8 +141,8 @@ void registerFitCommand(CLI::App& app) {
       ->type_name("FITTED.json");
   command
       ->add_option("--keys", options->keys,
-                   "Comma-separated real-valued keys to search (default: theta_max_deg, "
-                   "step_length, lean.c1, lean.c2, swing_dtheta_deg, swing_dzeta_deg)")
+                   "Comma-separated real-valued keys to search (default: " +
+                       joined(defaultFitKeyPaths(), ", ") + ")")
       ->type_name("K1,K2,...");
   addReferenceOption(*command, options->reference);
   command

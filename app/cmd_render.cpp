@@ -28,6 +28,7 @@
 #include "gaitscope_views/frame_choice.h"
 #include "gaitscope_views/offscreen.h"
 #include "gaitscope_views/view_options.h"
+#include "gaitscope_views/view_registry.h"
 #include "realism_options.h"
 #include "render_flags.h"
 
@@ -51,12 +52,12 @@ constexpr int kMaxKeptFrames = 1'000'000;
 struct RenderOptions {
   ConfigOptions config;
   std::string out;
-  std::string view = "dashboard";
+  std::string view = views::toString(ViewKind::Dashboard);
   std::optional<std::string> frame;
   std::optional<std::string> cyclePercent;
   std::optional<std::string> frames;
   std::string size = "1280x720";
-  std::string mode = "full";
+  std::string mode = views::toString(DisplayMode::Full);
   std::optional<std::string> animation; ///< --animation FILE.ogv | DIR/ (replaces --out)
   bool normative = false;               ///< the chart's normative mode
   std::string reference;                ///< its reference class (empty: by speed)
@@ -91,12 +92,12 @@ void checkDisplay() {
                      "gaitscope render ...");
 }
 
-/// --normative (chart and dashboard only) and --reference, checked before the walk runs.
+/// --normative (the views with a normative mode only) and --reference, checked before the
+/// walk runs.
 void checkNormativeFlags(const RenderOptions& options, views::ViewKind view) {
-  if (options.normative && view != ViewKind::Chart && view != ViewKind::Dashboard)
-    throw UsageError("--normative: only --view chart and --view dashboard have a normative mode "
-                     "(got --view " +
-                     quoted(options.view) + ")");
+  if (options.normative && !views::viewRegistration(view).normativeMode)
+    throw UsageError("--normative: only --view " + views::normativeViewNames(" and --view ") +
+                     " have a normative mode (got --view " + quoted(options.view) + ")");
   if (!options.reference.empty() && !options.normative)
     throw UsageError("--reference " + quoted(options.reference) +
                      ": only used with --normative (the chart's normative mode)");
@@ -133,8 +134,9 @@ void runAnimation(const RenderOptions& options) {
     throw UsageError(e.what());
   }
   const views::ViewKind view = parseView(options.view);
-  if (view == ViewKind::Atlas)
-    throw UsageError("--animation: the atlas view is a still image; use --out FILE.png");
+  if (views::viewRegistration(view).subject != views::ViewSubject::Walk)
+    throw UsageError("--animation: the " + options.view +
+                     " view is a still image; use --out FILE.png");
   const views::DisplayMode mode = parseMode(options.mode);
   const Size size = parseImageSize(options.size);
   checkNormativeFlags(options, view);
@@ -191,7 +193,7 @@ void runAtlasRender(const RenderOptions& options) {
   const int slice = atlas.slice.value_or(views::AtlasView::sliceOf(*atlas.table, marked));
   checkDisplay();
   views::OffscreenScene scene(*atlas.table, atlas.metric, slice, size.width, size.height);
-  scene.atlasView()->setCurrentParameters(marked);
+  scene.find<views::AtlasView>()->setCurrentParameters(marked);
   try {
     scene.writePng(options.out);
   } catch (const io::OutputWriteError&) {
@@ -330,7 +332,7 @@ void registerRenderCommand(CLI::App& app) {
                       "Write an animation instead: FILE.ogv (Ogg Theora) or DIR/ (PNG sequence), "
                       "all frames or --frames A:B:STEP, at 1/(dt*STEP) frames/s");
   command->add_option("--view", options->view,
-                      "dashboard|skeleton|chart|detj|workspace|atlas (default dashboard)");
+                      views::allowedViewKinds() + " (default " + options->view + ")");
   command->add_option("--atlas", options->atlas, "--view atlas: the atlas folder to draw")
       ->type_name("DIR");
   command
@@ -352,10 +354,12 @@ void registerRenderCommand(CLI::App& app) {
                       "A:B:STEP: render frames A..B every STEP into --out DIR/");
   command->add_option("--size", options->size, "WIDTHxHEIGHT in pixels (default 1280x720)");
   command->add_option("--mode", options->mode,
-                      "Skeleton display mode: full|stick|legs (default full)");
+                      "Skeleton display mode: " + views::allowedDisplayModes() + " (default " +
+                          options->mode + ")");
   command->add_flag("--normative", options->normative,
-                    "Chart (and dashboard) in normative mode: a leg's theta and zeta over its "
-                    "gait cycle against normative data (mean, +-1 SD, foot off, GVS)");
+                    "Normative mode of --view " + views::normativeViewNames() +
+                        ": the chart shows a leg's theta and zeta over its gait cycle against "
+                        "normative data (mean, +-1 SD, foot off, GVS)");
   addReferenceOption(*command, options->reference);
   command->add_flag(
       "--force", options->force,

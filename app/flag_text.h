@@ -3,6 +3,8 @@
 
 #include <cstddef>
 #include <string>
+#include <string_view>
+#include <vector>
 
 namespace gaitscope::app {
 
@@ -14,6 +16,17 @@ inline std::string quoted(const std::string& text) {
 /// A count and its noun: "1 PNG file", "3 PNG files".
 inline std::string counted(std::size_t count, const std::string& noun) {
   return std::to_string(count) + " " + noun + (count == 1 ? "" : "s");
+}
+
+/// The items of a list from the code (keys, classes) joined for a message or help text.
+inline std::string joined(const std::vector<std::string>& items, std::string_view separator) {
+  std::string text;
+  for (const std::string& item : items) {
+    if (!text.empty())
+      text += separator;
+    text += item;
+  }
+  return text;
 }
 
 } // namespace gaitscope::app

@@ -12,6 +12,7 @@
 #include "gaitscope/io/signal_cleanup.h"
 #include "gaitscope/params/version.h"
 #include "gaitscope_views/vtk_messages.h"
+#include "help_texts.h"
 #include "parse_errors.h"
 #include "standard_output.h"
 
@@ -66,8 +67,10 @@ int runCommand(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
+    fillDeferredHelpTexts();
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
+    fillDeferredHelpTexts();
     return app.exit(e);
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);

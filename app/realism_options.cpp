@@ -8,8 +8,10 @@
 #include <iostream>
 
 #include "commands.h"
+#include "flag_text.h"
 #include "gaitscope/analysis/metric_table.h"
 #include "gaitscope/io/data_paths.h"
+#include "help_texts.h"
 
 using namespace gaitscope::params;
 using namespace gaitscope::solver;
@@ -30,11 +32,23 @@ std::string format(std::string_view pattern, double value) {
 } // namespace
 
 void addReferenceOption(CLI::App& command, std::string& referenceClass) {
-  command
-      .add_option("--reference", referenceClass,
-                  "Normative speed class to compare with (very_slow, slow, free, fast, "
-                  "very_fast; default: the one nearest to the walk's dimensionless speed)")
-      ->type_name("CLASS");
+  static const std::string kDefault = "default: the one nearest to the walk's dimensionless speed";
+  CLI::Option* option =
+      command
+          .add_option("--reference", referenceClass,
+                      "Normative speed class to compare with (a class of the normative data, "
+                      "data/normative/; " +
+                          kDefault + ")")
+          ->type_name("CLASS");
+  // The classes are the data's: read only when help is printed.
+  describeWhenHelpIsShown(option, [] {
+    try {
+      return "Normative speed class to compare with (" +
+             joined(loadDefaultNormativeReference().classNames(), ", ") + "; " + kDefault + ")";
+    } catch (const NormativeDataError&) {
+      return std::string();
+    }
+  });
 }
 
 NormativeReference loadReference(const std::string& referenceClass) {

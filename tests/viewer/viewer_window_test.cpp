@@ -243,15 +243,16 @@ TEST_F(ViewerWindowTest, HoverOnTheFieldsShowsTheirValues) {
 TEST_F(ViewerWindowTest, ChartClickMovesEveryViewToThatPercent) {
   state_->setFrame(150); // cycle 2
   window_->render();
-  const int cycle = window_->dashboard().chart().displayedCycle();
+  const views::GaitChart* chart = window_->dashboard().chart();
+  ASSERT_NE(chart, nullptr);
+  const int cycle = chart->displayedCycle();
   ASSERT_EQ(cycle, state_->currentFrame().cycle);
   click(window_->displayPositionOfChartPercent(40.0));
   EXPECT_EQ(state_->currentFrame().cycle, cycle);
   EXPECT_NEAR(state_->currentFrame().cyclePercent, 40.0, 1.5);
   EXPECT_EQ(window_->dashboard().frame(), state_->frame());
-  ASSERT_TRUE(window_->dashboard().chart().cursorPercent().has_value());
-  EXPECT_NEAR(*window_->dashboard().chart().cursorPercent(), state_->currentFrame().cyclePercent,
-              1e-9);
+  ASSERT_TRUE(chart->cursorPercent().has_value());
+  EXPECT_NEAR(*chart->cursorPercent(), state_->currentFrame().cyclePercent, 1e-9);
 }
 
 TEST_F(ViewerWindowTest, ParameterSliderRecomputesOrShowsTheValidationMessage) {

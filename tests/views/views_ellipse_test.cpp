@@ -173,14 +173,14 @@ TEST(VelocityEllipse, ScaleBarIsOneMetrePerSecondAtTheEllipsesScale) {
   const auto& walk = defaultWalk();
   views::OffscreenScene scene(views::ViewKind::Skeleton, walk.frames, walk.model, 400, 300);
   scene.capture();
-  vtkRenderer* renderer = scene.skeleton()->renderer();
+  vtkRenderer* renderer = scene.find<views::SkeletonView>()->renderer();
   const double metresPerPixel = 2.0 * renderer->GetActiveCamera()->GetParallelScale() / 300.0;
-  EXPECT_NEAR(scene.skeleton()->scaleBarPixels(), kScale / metresPerPixel, 1e-9);
+  EXPECT_NEAR(scene.find<views::SkeletonView>()->scaleBarPixels(), kScale / metresPerPixel, 1e-9);
   // Zoomed (the viewer's wheel): the bar follows on the next render.
   renderer->GetActiveCamera()->SetParallelScale(0.5 *
                                                 renderer->GetActiveCamera()->GetParallelScale());
   scene.capture();
-  EXPECT_NEAR(scene.skeleton()->scaleBarPixels(), 2.0 * kScale / metresPerPixel, 1e-9);
+  EXPECT_NEAR(scene.find<views::SkeletonView>()->scaleBarPixels(), 2.0 * kScale / metresPerPixel, 1e-9);
 }
 
 /// The pixel of `image` at world point (x, y) of `renderer`.
@@ -208,12 +208,12 @@ TEST(WorkspaceBand, EdgesAreSeenOverTheRingsAtEveryThreshold) {
     views::OffscreenScene scene(views::ViewKind::Workspace, walk.frames, walk.model, 400, 300);
     scene.setSingularThreshold(threshold);
     const auto image = scene.capture();
-    vtkRenderer* renderer = scene.workspace()->renderer();
-    const auto [straight, folded] = scene.workspace()->bandEdgeRadii();
+    vtkRenderer* renderer = scene.find<views::WorkspaceView>()->renderer();
+    const auto [straight, folded] = scene.find<views::WorkspaceView>()->bandEdgeRadii();
     const double expected =
         std::sqrt(0.46 * 0.46 + 0.45 * 0.45 + 2 * 0.46 * 0.45 * std::cos(std::asin(threshold)));
     EXPECT_NEAR(straight, expected, 1e-12);
-    const double outer = scene.workspace()->ringRadii().second;
+    const double outer = scene.find<views::WorkspaceView>()->ringRadii().second;
     // Above the hip nothing else is drawn: a dash spans 90°–93°, a gap 93°–96°.
     auto polar = [](double r, double degrees) {
       return std::array{r * std::cos(degrees * std::numbers::pi / 180.0),

@@ -176,8 +176,8 @@ TEST(AtlasImage, HeatMapMatchesBaseline) {
   ASSERT_TRUE(views::displayAvailable(&why)) << "needs an X display (" << why << ")";
   const AtlasTable& atlas = paperAtlas();
   views::OffscreenScene scene(atlas, "legs.max.max_stance_slip_m", 0, 600, 450);
-  scene.atlasView()->setCurrentParameters(atlas.grid.base());
-  ASSERT_TRUE(scene.atlasView()->markerVisible());
+  scene.find<views::AtlasView>()->setCurrentParameters(atlas.grid.base());
+  ASSERT_TRUE(scene.find<views::AtlasView>()->markerVisible());
   EXPECT_TRUE(matchesBaseline(scene.capture(), "AtlasHeatMap"));
 }
 

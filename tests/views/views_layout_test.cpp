@@ -92,7 +92,7 @@ struct Layout {
 Layout measure(views::OffscreenScene& scene) {
   Layout layout;
   vtkRenderWindow* window = scene.window();
-  const views::Dashboard& dashboard = *scene.dashboard();
+  const views::Dashboard& dashboard = *scene.find<views::Dashboard>();
   for (vtkTextActor* text : dashboard.textActors()) {
     const char* input = text->GetInput();
     // (Not by visibility: a snapshot hides the static layer's props between its paints.)
@@ -122,10 +122,10 @@ Layout measure(views::OffscreenScene& scene) {
     layout.texts.push_back(b);
     layout.textAndViewport.emplace_back(b, viewportBox(renderer));
   }
-  vtkRenderer* chart = dashboard.chart().renderer();
+  vtkRenderer* chart = dashboard.chart()->renderer();
   const int* origin = chart->GetOrigin();
-  const auto plot = dashboard.chart().plotAreaPixels();
-  const auto legend = dashboard.chart().legendAreaPixels();
+  const auto plot = dashboard.chart()->plotAreaPixels();
+  const auto legend = dashboard.chart()->legendAreaPixels();
   layout.chartPlot = {"chart plot", origin[0] + plot[0], origin[0] + plot[1], origin[1] + plot[2],
                       origin[1] + plot[3]};
   layout.chartLegend = {"chart legend", origin[0] + legend[0], origin[0] + legend[1],
@@ -175,7 +175,7 @@ int titleFontSize(int width, int height) {
   views::OffscreenScene scene(views::ViewKind::Dashboard, walk.frames, walk.model, width, height);
   scene.capture();
   int size = 0;
-  for (vtkTextActor* text : scene.dashboard()->textActors())
+  for (vtkTextActor* text : scene.view().textActors())
     size = std::max(size, text->GetTextProperty()->GetFontSize());
   return size;
 }
@@ -199,15 +199,7 @@ void expectTextInsideWithoutOverlaps(views::ViewKind kind, const GaitModel& mode
     views::OffscreenScene scene(kind, frames, model, width, height);
     scene.setFrame(*views::frameAtCyclePercent(frames, 55.0));
     scene.capture();
-    std::vector<vtkTextActor*> texts;
-    if (scene.skeleton())
-      texts = scene.skeleton()->textActors();
-    if (scene.chart())
-      texts = scene.chart()->textActors();
-    if (scene.detJField())
-      texts = scene.detJField()->textActors();
-    if (scene.workspace())
-      texts = scene.workspace()->textActors();
+    const std::vector<vtkTextActor*> texts = scene.view().textActors();
     std::vector<Box> boxes;
     for (vtkTextActor* text : texts) {
       if (!text->GetInput() || !*text->GetInput())

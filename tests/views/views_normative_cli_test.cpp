@@ -89,7 +89,8 @@ TEST_F(NormativeRenderCli, DashboardUsesTheNormativeChartWhenAsked) {
 TEST_F(NormativeRenderCli, BadCombinationsAreUsageErrorsThatWriteNothing) {
   const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
       {{"render", "--view", "skeleton", "--normative", "--out", "a.png"},
-       "--normative: only --view chart and --view dashboard"},
+       "--normative: only --view dashboard and --view chart have a normative mode (got --view "
+       "'skeleton')"},
       {{"render", "--view", "chart", "--reference", "slow", "--out", "a.png"},
        "--reference 'slow': only used with --normative"},
       {{"render", "--view", "chart", "--normative", "--reference", "brisk", "--out", "a.png"},

@@ -163,20 +163,24 @@ TEST(NormativeChart, TheDashboardShowsItInTheChartsPlaceWhenAsked) {
   ASSERT_TRUE(views::displayAvailable(&why)) << "needs an X display (" << why << ")";
   views::Dashboard plain(walk.frames, walk.model);
   EXPECT_EQ(plain.normativeChart(), nullptr);
+  ASSERT_NE(plain.chart(), nullptr);
   views::Dashboard normative(walk.frames, walk.model, &defaultRealism());
   ASSERT_NE(normative.normativeChart(), nullptr);
+  EXPECT_EQ(normative.chart(), nullptr); // no gait chart behind it
   vtkNew<vtkRenderWindow> window;
   window->SetOffScreenRendering(1);
   normative.addToWindow(window);
-  bool hasNormative = false, hasChart = false;
+  bool hasNormative = false;
+  std::size_t count = 0;
   vtkRendererCollection* renderers = window->GetRenderers();
   renderers->InitTraversal();
   while (vtkRenderer* r = renderers->GetNextItem()) {
     hasNormative = hasNormative || r == normative.normativeChart()->renderer();
-    hasChart = hasChart || r == normative.chart().renderer();
+    ++count;
   }
   EXPECT_TRUE(hasNormative);
-  EXPECT_FALSE(hasChart);
+  EXPECT_EQ(count, normative.renderers().size());
+  EXPECT_EQ(count, plain.renderers().size());
   normative.setFrame(100);
   EXPECT_EQ(normative.normativeChart()->frame(), 100);
 }
@@ -194,8 +198,8 @@ TEST(NormativeChartImage, MatchesBaseline) {
   views::SceneOptions options;
   options.normative = &defaultRealism();
   views::OffscreenScene scene(views::ViewKind::Chart, walk.frames, walk.model, 480, 400, options);
-  ASSERT_NE(scene.normativeChart(), nullptr);
-  EXPECT_EQ(scene.chart(), nullptr);
+  ASSERT_NE(scene.find<views::NormativeChart>(), nullptr);
+  EXPECT_EQ(scene.find<views::GaitChart>(), nullptr);
   scene.setFrame(*frame);
   EXPECT_TRUE(matchesBaseline(scene.capture(), "NormativeChart"));
 

@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <set>
 #include <stdexcept>
 
 #include <vtkAutoInit.h>
@@ -15,7 +14,6 @@
 #include <vtkRenderWindow.h>
 #include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>
-#include <vtkRendererCollection.h>
 #include <vtkSliderWidget.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
@@ -79,9 +77,8 @@ std::string wrapLines(const std::string& text, std::size_t columns) {
 } // namespace
 
 void ViewerWindow::Impl::rebuildDashboard() {
-  for (vtkRenderer* renderer : dashboardRenderers)
-    window->RemoveRenderer(renderer);
-  dashboardRenderers.clear();
+  if (dashboard)
+    dashboard->removeFromWindow(window);
   dashboard.reset(); // its spans point into frames the state has replaced
   realism.reset();
   if (state.normativeChart()) {
@@ -95,25 +92,9 @@ void ViewerWindow::Impl::rebuildDashboard() {
   dashboard =
       std::make_unique<Dashboard>(state.frames(), state.model(), realism ? &*realism : nullptr);
   builtNormative = state.normativeChart();
-
-  std::set<vtkRenderer*> before;
-  vtkRendererCollection* all = window->GetRenderers();
-  all->InitTraversal();
-  while (vtkRenderer* r = all->GetNextItem())
-    before.insert(r);
-  dashboard->addToWindow(window);
-  all->InitTraversal();
-  while (vtkRenderer* r = all->GetNextItem()) {
-    if (before.count(r))
-      continue;
-    // Squeeze the dashboard's layout into the space above the control strip (and left of
-    // the atlas panel).
-    double* v = r->GetViewport();
-    const double k = detail::kControlStripHeight;
-    const double width = atlasPanel ? kDashboardShare : 1.0;
-    r->SetViewport(v[0] * width, k + v[1] * (1.0 - k), v[2] * width, k + v[3] * (1.0 - k));
-    dashboardRenderers.push_back(r);
-  }
+  // Above the control strip (and left of the atlas panel).
+  dashboard->addToWindow(
+      window, {0.0, detail::kControlStripHeight, atlasPanel ? kDashboardShare : 1.0, 1.0});
   defaultZoom = skeletonCamera()->GetParallelScale();
   appliedMode.reset();
   appliedThreshold.reset();
@@ -206,8 +187,7 @@ ViewerWindow::ViewerWindow(ViewerState& state, const ViewerOptions& options)
     const int slice =
         options.atlasSlice.value_or(AtlasView::sliceOf(*atlas, state.model().parameters()));
     d.atlasPanel = std::make_unique<AtlasView>(*atlas, state.atlasMetric()->name, slice);
-    d.atlasPanel->renderer()->SetViewport(kDashboardShare, detail::kControlStripHeight, 1.0, 1.0);
-    d.window->AddRenderer(d.atlasPanel->renderer());
+    d.atlasPanel->addToWindow(d.window, {kDashboardShare, detail::kControlStripHeight, 1.0, 1.0});
     d.atlasPanel->setCurrentParameters(state.model().parameters());
     d.markedRevision = state.walkRevision();
   }
@@ -222,7 +202,7 @@ ViewerWindow::ViewerWindow(ViewerState& state, const ViewerOptions& options)
   d.style->handlers.leftButtonDown = [&d] {
     const int* p = d.interactor->GetEventPosition();
     d.chartDragging =
-        !d.dashboard->normativeChart() && d.dashboard->chart().renderer()->IsInViewport(p[0], p[1]);
+        d.dashboard->chart() && d.dashboard->chart()->renderer()->IsInViewport(p[0], p[1]);
     if (d.pick(p[0], p[1], true))
       d.window->Render();
   };
@@ -311,13 +291,13 @@ bool ViewerWindow::Impl::pick(int x, int y, bool click) {
   // The normative chart is not a timeline: clicks on it select nothing.
   if (dashboard->normativeChart() && dashboard->normativeChart()->renderer()->IsInViewport(x, y))
     return false;
-  vtkRenderer* chart = dashboard->chart().renderer();
-  if (click && !dashboard->normativeChart() && chart->IsInViewport(x, y)) {
-    const auto area = detail::chartPlotArea(chart);
+  GaitChart* chart = dashboard->chart();
+  if (click && chart && chart->renderer()->IsInViewport(x, y)) {
+    const auto area = detail::chartPlotArea(chart->renderer());
     if (!area || !area->contains(x, y))
       return false;
     const double percent = std::clamp(area->percentAt(x), 0.0, 100.0);
-    const int cycle = dashboard->chart().displayedCycle();
+    const int cycle = chart->displayedCycle();
     if (!state.setFrameAtCyclePercent(cycle, percent))
       return false;
     sync();

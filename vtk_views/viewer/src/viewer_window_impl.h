@@ -39,7 +39,6 @@ struct ViewerWindow::Impl {
   std::unique_ptr<Dashboard> dashboard;
   std::unique_ptr<AtlasView> atlasPanel; ///< with an atlas: right of the dashboard
   std::uint64_t markedRevision = 0;      ///< the walk whose parameters the panel marks
-  std::vector<vtkRenderer*> dashboardRenderers;
   std::uint64_t builtRevision = 0, builtModelRevision = 0;
   bool built = false;
   bool builtNormative = false;                    ///< the dashboard shows the normative chart

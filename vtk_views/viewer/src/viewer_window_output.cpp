@@ -84,9 +84,10 @@ std::array<int, 2> ViewerWindow::displayPositionOfWorkspace(double forward, doub
       detail::worldToDisplay(impl_->dashboard->workspace().renderer(), forward, up, 0.0));
 }
 std::array<int, 2> ViewerWindow::displayPositionOfChartPercent(double percent) const {
-  if (impl_->dashboard->normativeChart())
+  const GaitChart* chart = impl_->dashboard->chart();
+  if (!chart)
     throw std::logic_error("the chart is in its normative mode: it is not a timeline");
-  const auto area = detail::chartPlotArea(impl_->dashboard->chart().renderer());
+  const auto area = detail::chartPlotArea(chart->renderer());
   if (!area)
     throw std::logic_error("the chart is not laid out yet: render() first");
   return {static_cast<int>(std::lround(area->displayXAt(percent))),

@@ -394,4 +394,13 @@ std::array<double, 2> AtlasView::colourRange() const {
   return {impl_->low, impl_->high};
 }
 
+std::vector<vtkTextActor*> AtlasView::textActors() const {
+  std::vector<vtkTextActor*> all{impl_->title, impl_->note};
+  if (impl_->verticalTitle)
+    all.push_back(impl_->verticalTitle);
+  for (vtkTextActor* text : impl_->bar->textActors())
+    all.push_back(text);
+  return all;
+}
+
 } // namespace gaitscope::views

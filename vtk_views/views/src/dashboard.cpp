@@ -16,6 +16,7 @@
 #include "gaitscope_views/normative_chart.h"
 #include "gaitscope_views/skeleton_view.h"
 #include "gaitscope_views/text_layout.h"
+#include "gaitscope_views/view_registry.h"
 #include "gaitscope_views/workspace_view.h"
 #include "view_support.h"
 
@@ -35,6 +36,12 @@ constexpr std::array<double, 4> kChartViewport{0.5, kRowSplit, 1.0, kHeaderBotto
 constexpr std::array<double, 4> kDetJViewport{0.0, 0.0, 0.36, kRowSplit};
 constexpr std::array<double, 4> kWorkspaceViewport{0.36, 0.0, 0.72, kRowSplit};
 constexpr std::array<double, 4> kReadoutViewport{0.72, 0.0, 1.0, kRowSplit};
+// The walk views in their places, made by the view registry (a new panel: one row); the
+// header and the readout are the dashboard's own.
+constexpr std::pair<ViewKind, Viewport> kPanels[] = {{ViewKind::Skeleton, kSkeletonViewport},
+                                                     {ViewKind::Chart, kChartViewport},
+                                                     {ViewKind::DetJ, kDetJViewport},
+                                                     {ViewKind::Workspace, kWorkspaceViewport}};
 
 std::string formatCondition(double value) {
   if (!std::isfinite(value))
@@ -54,11 +61,17 @@ struct Dashboard::Impl {
   /// Shown after the slash in the header (minus one) when render computed only part of the
   /// walk; 0: the last frame held (an endless walk keeps a moving window).
   int walkFrames = 0;
-  std::unique_ptr<SkeletonView> skeleton;
-  std::unique_ptr<GaitChart> chart;
-  std::unique_ptr<NormativeChart> normative; ///< shown instead of the chart when set
-  std::unique_ptr<DetJFieldView> detJ;
-  std::unique_ptr<WorkspaceView> workspace;
+  struct Panel {
+    std::unique_ptr<View> view;
+    Viewport viewport;
+  };
+  std::vector<Panel> panels; ///< kPanels' views
+  // The panels by type, for what only one of them has.
+  SkeletonView* skeleton = nullptr;
+  GaitChart* chart = nullptr;          ///< nullptr when the normative chart is shown
+  NormativeChart* normative = nullptr; ///< shown in the chart's place when set
+  DetJFieldView* detJ = nullptr;
+  WorkspaceView* workspace = nullptr;
   vtkNew<vtkRenderer> header;
   vtkNew<vtkRenderer> readout;
   // Live text: drawn from glyph atlases, no FreeType per frame (see fixed_pitch_text.h).
@@ -69,6 +82,22 @@ struct Dashboard::Impl {
   bool compactHeader = false; // the short header where the long one does not fit
   std::string headerText, readoutText;
 
+  template <class V> V* panel() const {
+    for (const Panel& p : panels)
+      if (auto* view = dynamic_cast<V*>(p.view.get()))
+        return view;
+    return nullptr;
+  }
+  /// Each renderer or panel with its place, in window order: the panels drawn from
+  /// snapshots first (copying a snapshot into the window waits for everything already drawn
+  /// in this frame, software GL copies synchronously), then the others in kPanels' order
+  /// between the header and the readout.
+  struct Placement {
+    const View* view; ///< nullptr: `renderer`
+    vtkRenderer* renderer;
+    Viewport viewport;
+  };
+  std::vector<Placement> windowOrder() const;
   void updateText();
   void layoutHeader(int width, int height);
   void layoutReadout(int width, int height);
@@ -171,12 +200,14 @@ Dashboard::Dashboard(std::span<const FrameData> frames, const GaitModel& model,
   Impl& d = *impl_;
   d.frames = frames;
   d.threshold = model.singularThreshold();
-  d.skeleton = std::make_unique<SkeletonView>(frames, model);
-  d.chart = std::make_unique<GaitChart>(frames, model);
-  if (normative)
-    d.normative = std::make_unique<NormativeChart>(frames, *normative);
-  d.detJ = std::make_unique<DetJFieldView>(frames, model);
-  d.workspace = std::make_unique<WorkspaceView>(frames, model);
+  const ViewSource source{.frames = frames, .model = &model, .normative = normative};
+  for (const auto& [kind, viewport] : kPanels)
+    d.panels.push_back({makeView(kind, source), viewport});
+  d.skeleton = d.panel<SkeletonView>();
+  d.chart = d.panel<GaitChart>();
+  d.normative = d.panel<NormativeChart>();
+  d.detJ = d.panel<DetJFieldView>();
+  d.workspace = d.panel<WorkspaceView>();
 
   // Text only: no depth to clear (a scissored clear is a full pass in software GL).
   d.header->SetBackground(0.16, 0.18, 0.22);
@@ -207,31 +238,45 @@ Dashboard::Dashboard(std::span<const FrameData> frames, const GaitModel& model,
 
 Dashboard::~Dashboard() = default;
 
-void Dashboard::addToWindow(vtkRenderWindow* window) const {
-  const Impl& d = *impl_;
-  // The views drawn from snapshots come first: copying a snapshot into the window waits
-  // for everything already drawn in this frame (software GL copies synchronously).
-  const std::pair<vtkRenderer*, std::array<double, 4>> layout[] = {
-      {d.normative ? d.normative->renderer() : d.chart->renderer(), kChartViewport},
-      {d.detJ->renderer(), kDetJViewport},
-      {d.workspace->renderer(), kWorkspaceViewport},
-      {d.header, kHeaderViewport},
-      {d.skeleton->renderer(), kSkeletonViewport},
-      {d.readout, kReadoutViewport}};
-  for (const auto& [renderer, viewport] : layout) {
-    renderer->SetViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
-    window->AddRenderer(renderer);
+std::vector<Dashboard::Impl::Placement> Dashboard::Impl::windowOrder() const {
+  std::vector<Placement> all{{nullptr, header, kHeaderViewport}};
+  for (const Panel& p : panels)
+    all.push_back({p.view.get(), nullptr, p.viewport});
+  all.push_back({nullptr, readout, kReadoutViewport});
+  std::stable_partition(all.begin(), all.end(),
+                        [](const Placement& p) { return p.view && p.view->drawsFromSnapshot(); });
+  return all;
+}
+
+std::vector<vtkRenderer*> Dashboard::renderers() const {
+  std::vector<vtkRenderer*> all;
+  for (const Impl::Placement& p : impl_->windowOrder()) {
+    if (!p.view) {
+      all.push_back(p.renderer);
+      continue;
+    }
+    const std::vector<vtkRenderer*> own = p.view->renderers();
+    all.insert(all.end(), own.begin(), own.end());
+  }
+  return all;
+}
+
+void Dashboard::addToWindow(vtkRenderWindow* window, const Viewport& area) const {
+  for (const Impl::Placement& p : impl_->windowOrder()) {
+    const Viewport place = viewportWithin(area, p.viewport);
+    if (p.view) {
+      p.view->addToWindow(window, place);
+    } else {
+      p.renderer->SetViewport(place[0], place[1], place[2], place[3]);
+      window->AddRenderer(p.renderer);
+    }
   }
 }
 
 void Dashboard::setFrame(int index) {
   Impl& d = *impl_;
-  d.skeleton->setFrame(index);
-  d.chart->setFrame(index);
-  if (d.normative)
-    d.normative->setFrame(index);
-  d.detJ->setFrame(index);
-  d.workspace->setFrame(index);
+  for (Impl::Panel& p : d.panels)
+    p.view->setFrame(index);
   d.current = d.skeleton->frame(); // the clamped index
   d.updateText();
 }
@@ -239,20 +284,26 @@ void Dashboard::setFrame(int index) {
 void Dashboard::setFrames(std::span<const FrameData> frames) {
   Impl& d = *impl_;
   d.frames = frames;
-  d.skeleton->setFrames(frames);
-  d.chart->setFrames(frames);
-  d.detJ->setFrames(frames);
-  d.workspace->setFrames(frames);
+  for (Impl::Panel& p : d.panels)
+    p.view->setFrames(frames);
   d.current = d.skeleton->frame();
   d.updateText();
+}
+
+std::vector<View*> Dashboard::children() const {
+  std::vector<View*> all;
+  for (const Impl::Panel& p : impl_->panels)
+    all.push_back(p.view.get());
+  return all;
 }
 
 std::vector<vtkTextActor*> Dashboard::textActors() const {
   const Impl& d = *impl_;
   std::vector<vtkTextActor*> all;
-  for (const auto& view : {d.skeleton->textActors(), d.chart->textActors(), d.detJ->textActors(),
-                           d.workspace->textActors()})
+  for (const Impl::Panel& p : d.panels) {
+    const std::vector<vtkTextActor*> view = p.view->textActors();
     all.insert(all.end(), view.begin(), view.end());
+  }
   all.push_back(d.readoutTitle);
   all.push_back(d.thresholdLine);
   return all;
@@ -273,30 +324,31 @@ int Dashboard::frame() const {
 void Dashboard::setSingularThreshold(double threshold) {
   Impl& d = *impl_;
   d.threshold = threshold;
-  d.skeleton->setSingularThreshold(threshold);
-  d.chart->setSingularThreshold(threshold);
-  d.detJ->setSingularThreshold(threshold);
-  d.workspace->setSingularThreshold(threshold);
+  for (Impl::Panel& p : d.panels)
+    p.view->setSingularThreshold(threshold);
   d.updateText();
 }
 
 void Dashboard::setDisplayMode(DisplayMode mode) {
-  impl_->skeleton->setDisplayMode(mode);
+  for (Impl::Panel& p : impl_->panels)
+    p.view->setDisplayMode(mode);
 }
 
 void Dashboard::setWalkFrameCount(int frames) {
   impl_->walkFrames = frames;
+  for (Impl::Panel& p : impl_->panels)
+    p.view->setWalkFrameCount(frames);
   impl_->updateText();
 }
 
 SkeletonView& Dashboard::skeleton() const {
   return *impl_->skeleton;
 }
-GaitChart& Dashboard::chart() const {
-  return *impl_->chart;
+GaitChart* Dashboard::chart() const {
+  return impl_->chart;
 }
 NormativeChart* Dashboard::normativeChart() const {
-  return impl_->normative.get();
+  return impl_->normative;
 }
 DetJFieldView& Dashboard::detJField() const {
   return *impl_->detJ;

@@ -86,6 +86,8 @@ struct NormativeChart::Impl {
   std::array<std::array<double, 4>, 2> plotAreas{};
 
   void build();
+  /// The leg's strides and foot strikes in `frames`.
+  void findStrides();
   /// The content of a panel: the leg's curve against the reference, with both foot offs.
   detail::PanelContent panelContent(NormativePanel panel) const;
   void readPlotAreas();
@@ -129,7 +131,9 @@ detail::PanelContent NormativeChart::Impl::panelContent(NormativePanel panel) co
   return content;
 }
 
-void NormativeChart::Impl::build() {
+void NormativeChart::Impl::findStrides() {
+  strides.clear();
+  strikes.clear();
   const GaitEventLog log = detectGaitEvents(frames);
   for (const Stride& stride : log.strides)
     if (stride.side == leg)
@@ -137,6 +141,10 @@ void NormativeChart::Impl::build() {
   for (const GaitEvent& event : log.events)
     if (event.side == leg && event.type == GaitEventType::FootStrike)
       strikes.push_back(event);
+}
+
+void NormativeChart::Impl::build() {
+  findStrides();
 
   renderer->SetBackground(1.0, 1.0, 1.0);
   contextActor->GetScene()->AddItem(matrix);
@@ -289,6 +297,12 @@ vtkRenderer* NormativeChart::renderer() const {
   return impl_->renderer;
 }
 
+void NormativeChart::setFrames(std::span<const FrameData> frames) {
+  impl_->frames = frames;
+  impl_->findStrides();
+  setFrame(impl_->current);
+}
+
 void NormativeChart::setFrame(int index) {
   impl_->current = detail::clampFrame(index, impl_->frames.size());
   impl_->update();
@@ -324,6 +338,10 @@ std::pair<double, double> NormativeChart::angleRangeDeg(NormativePanel panel) co
 
 std::array<double, 2> NormativeChart::footOffMarksPercent() const {
   return {impl_->report.footOffPercent(impl_->leg), impl_->report.referenceFootOffPercent};
+}
+
+std::vector<vtkTextActor*> NormativeChart::textActors() const {
+  return {impl_->title, impl_->note};
 }
 
 } // namespace gaitscope::views

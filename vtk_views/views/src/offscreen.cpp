@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <stdexcept>
+#include <string>
 #include <thread>
 
 #include <vtkAutoInit.h>
@@ -17,14 +18,7 @@
 #include <vtkWindowToImageFilter.h>
 
 #include "gaitscope/io/output_target.h"
-#include "gaitscope_views/atlas_view.h"
-#include "gaitscope_views/dashboard.h"
-#include "gaitscope_views/detj_field_view.h"
-#include "gaitscope_views/gait_chart.h"
-#include "gaitscope_views/normative_chart.h"
-#include "gaitscope_views/skeleton_view.h"
 #include "gaitscope_views/vtk_messages.h"
-#include "gaitscope_views/workspace_view.h"
 
 using namespace gaitscope::params;
 using namespace gaitscope::solver;
@@ -84,82 +78,36 @@ bool displayAvailable(std::string* reason) {
 struct OffscreenScene::Impl {
   ViewKind kind = ViewKind::Dashboard;
   vtkNew<vtkRenderWindow> window;
-  std::unique_ptr<Dashboard> dashboard;
-  std::unique_ptr<SkeletonView> skeleton;
-  std::unique_ptr<GaitChart> chart;
-  std::unique_ptr<NormativeChart> normative;
-  std::unique_ptr<DetJFieldView> detJ;
-  std::unique_ptr<WorkspaceView> workspace;
-  std::unique_ptr<AtlasView> atlas;
-
-  void openWindow(int width, int height);
+  std::unique_ptr<View> view;
 };
 
-void OffscreenScene::Impl::openWindow(int width, int height) {
+OffscreenScene::OffscreenScene(ViewKind kind, const ViewSource& source, int width, int height)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& s = *impl_;
+  s.kind = kind;
+  s.view = makeView(kind, source); // a bad source or an unknown atlas metric: no window
   std::string why;
   if (!displayAvailable(&why)) // VTK would abort the process
     throw std::runtime_error("offscreen rendering needs an X display (" + why + ")");
-  window->SetOffScreenRendering(1);
-  window->SetMultiSamples(0); // deterministic pixels (Linux default is 8 samples)
-  window->SetSize(width, height);
-  window->SetWindowName("gaitscope");
+  s.window->SetOffScreenRendering(1);
+  s.window->SetMultiSamples(0); // deterministic pixels (Linux default is 8 samples)
+  s.window->SetSize(width, height);
+  s.window->SetWindowName("gaitscope");
+  s.view->addToWindow(s.window);
 }
 
 OffscreenScene::OffscreenScene(ViewKind kind, std::span<const FrameData> frames,
                                const GaitModel& model, int width, int height,
                                const SceneOptions& options)
-    : impl_(std::make_unique<Impl>()) {
-  Impl& s = *impl_;
-  s.kind = kind;
-  if (kind == ViewKind::Atlas)
-    throw std::invalid_argument("the atlas view shows an atlas, not a walk");
-  s.openWindow(width, height);
-  vtkRenderer* single = nullptr;
-  switch (kind) {
-  case ViewKind::Dashboard:
-    s.dashboard = std::make_unique<Dashboard>(frames, model, options.normative);
-    s.dashboard->addToWindow(s.window);
-    break;
-  case ViewKind::Skeleton:
-    s.skeleton = std::make_unique<SkeletonView>(frames, model);
-    single = s.skeleton->renderer();
-    break;
-  case ViewKind::Chart:
-    if (options.normative) {
-      s.normative = std::make_unique<NormativeChart>(frames, *options.normative);
-      single = s.normative->renderer();
-    } else {
-      s.chart = std::make_unique<GaitChart>(frames, model);
-      single = s.chart->renderer();
-    }
-    break;
-  case ViewKind::DetJ:
-    s.detJ = std::make_unique<DetJFieldView>(frames, model);
-    single = s.detJ->renderer();
-    break;
-  case ViewKind::Workspace:
-    s.workspace = std::make_unique<WorkspaceView>(frames, model);
-    single = s.workspace->renderer();
-    break;
-  case ViewKind::Atlas:
-    break;
-  }
-  if (single) {
-    single->SetViewport(0.0, 0.0, 1.0, 1.0);
-    s.window->AddRenderer(single);
-  }
-}
+    : OffscreenScene(kind,
+                     ViewSource{.frames = frames, .model = &model, .normative = options.normative},
+                     width, height) {}
 
 OffscreenScene::OffscreenScene(const AtlasTable& atlas, std::string_view metric, int slice,
                                int width, int height)
-    : impl_(std::make_unique<Impl>()) {
-  Impl& s = *impl_;
-  s.kind = ViewKind::Atlas;
-  s.atlas = std::make_unique<AtlasView>(atlas, metric, slice); // an unknown metric: no window
-  s.openWindow(width, height);
-  s.atlas->renderer()->SetViewport(0.0, 0.0, 1.0, 1.0);
-  s.window->AddRenderer(s.atlas->renderer());
-}
+    : OffscreenScene(ViewKind::Atlas,
+                     ViewSource{.atlas = &atlas, .atlasMetric = metric, .atlasSlice = slice}, width,
+                     height) {}
 
 OffscreenScene::~OffscreenScene() = default;
 
@@ -167,46 +115,24 @@ ViewKind OffscreenScene::kind() const {
   return impl_->kind;
 }
 
+View& OffscreenScene::view() const {
+  return *impl_->view;
+}
+
 void OffscreenScene::setFrame(int index) {
-  Impl& s = *impl_;
-  if (s.dashboard)
-    s.dashboard->setFrame(index);
-  if (s.skeleton)
-    s.skeleton->setFrame(index);
-  if (s.chart)
-    s.chart->setFrame(index);
-  if (s.normative)
-    s.normative->setFrame(index);
-  if (s.detJ)
-    s.detJ->setFrame(index);
-  if (s.workspace)
-    s.workspace->setFrame(index);
+  impl_->view->setFrame(index);
 }
 
 void OffscreenScene::setDisplayMode(DisplayMode mode) {
-  if (impl_->dashboard)
-    impl_->dashboard->setDisplayMode(mode);
-  if (impl_->skeleton)
-    impl_->skeleton->setDisplayMode(mode);
+  impl_->view->setDisplayMode(mode);
 }
 
 void OffscreenScene::setSingularThreshold(double threshold) {
-  Impl& s = *impl_;
-  if (s.dashboard)
-    s.dashboard->setSingularThreshold(threshold);
-  if (s.skeleton)
-    s.skeleton->setSingularThreshold(threshold);
-  if (s.chart)
-    s.chart->setSingularThreshold(threshold);
-  if (s.detJ)
-    s.detJ->setSingularThreshold(threshold);
-  if (s.workspace)
-    s.workspace->setSingularThreshold(threshold);
+  impl_->view->setSingularThreshold(threshold);
 }
 
 void OffscreenScene::setWalkFrameCount(int frames) {
-  if (impl_->dashboard)
-    impl_->dashboard->setWalkFrameCount(frames);
+  impl_->view->setWalkFrameCount(frames);
 }
 
 vtkSmartPointer<vtkImageData> captureWindow(vtkRenderWindow* window) {
@@ -231,27 +157,6 @@ void OffscreenScene::writePng(const std::filesystem::path& path) {
 
 vtkRenderWindow* OffscreenScene::window() const {
   return impl_->window;
-}
-Dashboard* OffscreenScene::dashboard() const {
-  return impl_->dashboard.get();
-}
-SkeletonView* OffscreenScene::skeleton() const {
-  return impl_->dashboard ? &impl_->dashboard->skeleton() : impl_->skeleton.get();
-}
-GaitChart* OffscreenScene::chart() const {
-  return impl_->dashboard ? &impl_->dashboard->chart() : impl_->chart.get();
-}
-NormativeChart* OffscreenScene::normativeChart() const {
-  return impl_->dashboard ? impl_->dashboard->normativeChart() : impl_->normative.get();
-}
-DetJFieldView* OffscreenScene::detJField() const {
-  return impl_->dashboard ? &impl_->dashboard->detJField() : impl_->detJ.get();
-}
-WorkspaceView* OffscreenScene::workspace() const {
-  return impl_->dashboard ? &impl_->dashboard->workspace() : impl_->workspace.get();
-}
-AtlasView* OffscreenScene::atlasView() const {
-  return impl_->atlas.get();
 }
 
 std::string encodePng(vtkImageData* image) {

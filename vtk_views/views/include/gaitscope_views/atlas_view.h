@@ -10,17 +10,21 @@
 #include <memory>
 #include <optional>
 #include <string_view>
+#include <vector>
 
 #include <glm/vec2.hpp>
 
 #include "gaitscope/params/parameters.h"
 #include "gaitscope/sweep/atlas_table.h"
+#include "gaitscope_views/view.h"
 
 class vtkRenderer;
+class vtkTextActor;
 
 namespace gaitscope::views {
 
-class AtlasView {
+/// Shows an atlas, not a walk: it ignores the walk calls of View.
+class AtlasView : public View {
 public:
   /// `atlas` must outlive the view. `slice` is the index along the third swept key (ignored
   /// for 1-D and 2-D atlases). Throws AtlasUsageError for an unknown metric.
@@ -34,6 +38,7 @@ public:
   static int sliceOf(const sweep::AtlasTable& atlas, const params::GaitParameters& parameters);
 
   vtkRenderer* renderer() const;
+  std::vector<vtkRenderer*> renderers() const override { return {renderer()}; }
   const sweep::AtlasTable& atlas() const;
   const sweep::AtlasMetric& metric() const;
   int slice() const;
@@ -57,6 +62,8 @@ public:
   int incompleteMarkCount() const;
   /// The colour bar's range (the metric's finite values over the whole atlas).
   std::array<double, 2> colourRange() const;
+  /// The title, the note, the vertical key's name and the colour bar's text.
+  std::vector<vtkTextActor*> textActors() const override;
 
 private:
   struct Impl;

@@ -12,6 +12,7 @@
 #include "gaitscope/params/parameters.h"
 #include "gaitscope/solver/frame.h"
 #include "gaitscope/solver/gait_model.h"
+#include "gaitscope_views/view.h"
 
 class vtkRenderer;
 class vtkTextActor;
@@ -19,7 +20,7 @@ class vtkTextActor;
 namespace gaitscope::views {
 
 /// The det J field view. World coordinates are degrees: x = θ, y = ζ.
-class DetJFieldView {
+class DetJFieldView : public View {
 public:
   /// Field extent, degrees (widened when a trajectory leaves it). ζ < 0 is not reachable
   /// (the knee bends one way) but is drawn so the band around ζ = 0 and the sign change of
@@ -35,12 +36,14 @@ public:
   DetJFieldView& operator=(const DetJFieldView&) = delete;
 
   vtkRenderer* renderer() const;
+  std::vector<vtkRenderer*> renderers() const override { return {renderer()}; }
+  bool drawsFromSnapshot() const override { return true; }
   /// Takes a new walk (same model) in place of the frames it holds, which must outlive it
   /// (the viewer's walk grew, moved or turned); keeps the current index, clamped.
-  void setFrames(std::span<const solver::FrameData> frames);
-  void setFrame(int index);
-  int frame() const;
-  void setSingularThreshold(double threshold);
+  void setFrames(std::span<const solver::FrameData> frames) override;
+  void setFrame(int index) override;
+  int frame() const override;
+  void setSingularThreshold(double threshold) override;
   /// Whether (θ, ζ) in degrees lies on the drawn field (picking in the viewer).
   bool fieldCovers(double thetaDeg, double zetaDeg) const;
 
@@ -57,7 +60,7 @@ public:
   std::vector<double> bandContourZetaDeg() const;
 
   /// Every text actor the view draws (titles, notes, axes, legends), for layout tests.
-  std::vector<vtkTextActor*> textActors() const;
+  std::vector<vtkTextActor*> textActors() const override;
 
 private:
   struct Impl;

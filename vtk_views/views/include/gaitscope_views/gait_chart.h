@@ -13,6 +13,7 @@
 #include "gaitscope/params/parameters.h"
 #include "gaitscope/solver/frame.h"
 #include "gaitscope/solver/gait_model.h"
+#include "gaitscope_views/view.h"
 
 class vtkRenderer;
 class vtkTextActor;
@@ -28,7 +29,7 @@ struct PercentInterval {
 /// The gait-cycle chart (a vtkChartXY in a vtkContextActor, so it shares windows with 3D
 /// views). It shows the cycle of the current frame; during a rest or turn (State 0) it shows
 /// the next cycle (or the last one when none follows), without a cursor.
-class GaitChart {
+class GaitChart : public View {
 public:
   /// `frames` must outlive the chart. Shows frame 0.
   GaitChart(std::span<const solver::FrameData> frames, const solver::GaitModel& model);
@@ -37,12 +38,14 @@ public:
   GaitChart& operator=(const GaitChart&) = delete;
 
   vtkRenderer* renderer() const;
+  std::vector<vtkRenderer*> renderers() const override { return {renderer()}; }
+  bool drawsFromSnapshot() const override { return true; }
   /// Takes a new walk (same model) in place of the frames it holds, which must outlive it
   /// (the viewer's walk grew, moved or turned); keeps the current index, clamped.
-  void setFrames(std::span<const solver::FrameData> frames);
-  void setFrame(int index);
-  int frame() const;
-  void setSingularThreshold(double threshold);
+  void setFrames(std::span<const solver::FrameData> frames) override;
+  void setFrame(int index) override;
+  int frame() const override;
+  void setSingularThreshold(double threshold) override;
 
   // Pipeline facts for tests.
   /// The cycle (FrameData::cycle) on display, 0 when the walk has no cycle.
@@ -62,7 +65,7 @@ public:
   std::array<double, 4> legendAreaPixels() const;
 
   /// Every text actor the view draws (titles, notes, axes, legends), for layout tests.
-  std::vector<vtkTextActor*> textActors() const;
+  std::vector<vtkTextActor*> textActors() const override;
 
 private:
   struct Impl;

@@ -16,15 +16,17 @@
 
 #include "gaitscope/analysis/realism.h"
 #include "gaitscope/solver/frame.h"
+#include "gaitscope_views/view.h"
 
 class vtkRenderer;
+class vtkTextActor;
 
 namespace gaitscope::views {
 
 /// One panel of the normative chart.
 enum class NormativePanel { Thigh, Knee };
 
-class NormativeChart {
+class NormativeChart : public View {
 public:
   /// `frames` must outlive the chart; `report` is the realism analysis of these frames (see
   /// gaitscope/realism.h) and is copied. Shows frame 0.
@@ -35,8 +37,13 @@ public:
   NormativeChart& operator=(const NormativeChart&) = delete;
 
   vtkRenderer* renderer() const;
-  void setFrame(int index);
-  int frame() const;
+  std::vector<vtkRenderer*> renderers() const override { return {renderer()}; }
+  bool drawsFromSnapshot() const override { return true; }
+  /// Takes other frames of the same walk (its strides are found again); the realism report
+  /// stays the one it was made with: for another walk, make a new chart with its analysis.
+  void setFrames(std::span<const solver::FrameData> frames) override;
+  void setFrame(int index) override;
+  int frame() const override;
   solver::Side leg() const;
   const analysis::RealismReport& report() const;
 
@@ -54,6 +61,8 @@ public:
   std::pair<double, double> angleRangeDeg(NormativePanel panel) const;
   /// The foot-off marks: the model's (this leg) and the reference's, % (NaN when unknown).
   std::array<double, 2> footOffMarksPercent() const;
+  /// The title and the note (the panels' text is the charts').
+  std::vector<vtkTextActor*> textActors() const override;
 
 private:
   struct Impl;

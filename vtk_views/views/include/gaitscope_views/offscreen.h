@@ -1,8 +1,10 @@
 #pragma once
 /// @file offscreen.h
 /// Offscreen rendering of any view to an image or PNG, with deterministic pixels
-/// (fixed size, no multisampling, back-buffer reads). VTK 9.1 here is X11-only: check
-/// displayAvailable() before creating a scene, VTK aborts the process without a display.
+/// (fixed size, no multisampling, back-buffer reads). The scene makes its view through the
+/// view registry (view_registry.h) and holds it as a View (view.h). VTK 9.1 here is
+/// X11-only: check displayAvailable() before creating a scene, VTK aborts the process
+/// without a display.
 
 #include <filesystem>
 #include <memory>
@@ -17,20 +19,14 @@
 #include "gaitscope/solver/frame.h"
 #include "gaitscope/solver/gait_model.h"
 #include "gaitscope/sweep/atlas_table.h"
+#include "gaitscope_views/view.h"
 #include "gaitscope_views/view_options.h"
+#include "gaitscope_views/view_registry.h"
 
 class vtkImageData;
 class vtkRenderWindow;
 
 namespace gaitscope::views {
-
-class Dashboard;
-class SkeletonView;
-class GaitChart;
-class NormativeChart;
-class DetJFieldView;
-class WorkspaceView;
-class AtlasView;
 
 /// True when an X display can be opened ($DISPLAY set and XOpenDisplay succeeds, probed
 /// through libX11 loaded at run time). Otherwise false, with the reason in `reason`.
@@ -46,8 +42,13 @@ struct SceneOptions {
 /// One view (or the dashboard) in its own offscreen window of a fixed size.
 class OffscreenScene {
 public:
-  /// `frames` must outlive the scene. Throws std::runtime_error when displayAvailable() is
-  /// false (instead of letting VTK abort), std::invalid_argument for ViewKind::Atlas.
+  /// The view of `kind` made from `source` (makeView), filling the window. What `source`
+  /// points to must outlive the scene. Throws as makeView does (std::invalid_argument when
+  /// `source` lacks what the view shows, AtlasUsageError for an unknown atlas metric), then
+  /// std::runtime_error when displayAvailable() is false (instead of letting VTK abort).
+  OffscreenScene(ViewKind kind, const ViewSource& source, int width, int height);
+  /// A view of the walk `frames`, which must outlive the scene; std::invalid_argument for
+  /// ViewKind::Atlas.
   OffscreenScene(ViewKind kind, std::span<const solver::FrameData> frames,
                  const solver::GaitModel& model, int width, int height,
                  const SceneOptions& options = {});
@@ -60,6 +61,13 @@ public:
   OffscreenScene& operator=(const OffscreenScene&) = delete;
 
   ViewKind kind() const;
+  /// The view shown.
+  View& view() const;
+  /// The view shown or the first view inside it (the dashboard's panels) that is a `V`;
+  /// nullptr when there is none (findView).
+  template <class V> V* find() const { return findView<V>(view()); }
+
+  // The View calls, forwarded to the view (which ignores what it does not show).
   void setFrame(int index);
   void setDisplayMode(DisplayMode mode); ///< skeleton only; ignored by the other views
   void setSingularThreshold(double threshold);
@@ -72,14 +80,6 @@ public:
   void writePng(const std::filesystem::path& path);
 
   vtkRenderWindow* window() const;
-  /// The views inside (null when this kind does not contain them).
-  Dashboard* dashboard() const;
-  SkeletonView* skeleton() const;
-  GaitChart* chart() const;
-  NormativeChart* normativeChart() const;
-  DetJFieldView* detJField() const;
-  WorkspaceView* workspace() const;
-  AtlasView* atlasView() const;
 
 private:
   struct Impl;

@@ -12,6 +12,7 @@
 #include "gaitscope/solver/frame.h"
 #include "gaitscope/solver/gait_model.h"
 #include "gaitscope_views/velocity_ellipse.h"
+#include "gaitscope_views/view.h"
 #include "gaitscope_views/view_options.h"
 
 class vtkActor2D;
@@ -24,7 +25,7 @@ namespace gaitscope::views {
 /// rewrites point data in place. The camera looks along −z at the x–y plane (+x to the
 /// right) and follows the pelvis horizontally with a fixed scale, so the figure and its
 /// knees stay large at every frame; the ground's step marks show the progress of the walk.
-class SkeletonView {
+class SkeletonView : public View {
 public:
   /// `frames` must outlive the view (it is not copied). Shows frame 0.
   SkeletonView(std::span<const solver::FrameData> frames, const solver::GaitModel& model);
@@ -34,17 +35,18 @@ public:
 
   /// The renderer holding every actor of this view (put it in any window/viewport).
   vtkRenderer* renderer() const;
+  std::vector<vtkRenderer*> renderers() const override { return {renderer()}; }
   /// Takes a new walk (same model) in place of the frames it holds, which must outlive it
   /// (the viewer's walk grew, moved or turned); keeps the current index, clamped.
-  void setFrames(std::span<const solver::FrameData> frames);
+  void setFrames(std::span<const solver::FrameData> frames) override;
 
   /// Shows frame `index` (0-based position in `frames`); clamped to the valid range.
-  void setFrame(int index);
-  int frame() const;
+  void setFrame(int index) override;
+  int frame() const override;
   /// The knee is drawn singular when |sin ζ| < threshold (default: the model's).
-  void setSingularThreshold(double threshold);
+  void setSingularThreshold(double threshold) override;
   double singularThreshold() const;
-  void setDisplayMode(DisplayMode mode);
+  void setDisplayMode(DisplayMode mode) override;
   DisplayMode displayMode() const;
   /// Show each foot's path up to the current frame.
   void setFootTrailsVisible(bool visible);
@@ -68,7 +70,7 @@ public:
   vtkActor2D* statusActor() const;
 
   /// Every text actor the view draws (titles, notes, axes, legends), for layout tests.
-  std::vector<vtkTextActor*> textActors() const;
+  std::vector<vtkTextActor*> textActors() const override;
 
 private:
   struct Impl;

@@ -16,6 +16,7 @@
 #include "gaitscope/solver/frame.h"
 #include "gaitscope/solver/gait_model.h"
 #include "gaitscope_views/velocity_ellipse.h"
+#include "gaitscope_views/view.h"
 
 class vtkRenderer;
 class vtkTextActor;
@@ -23,7 +24,7 @@ class vtkTextActor;
 namespace gaitscope::views {
 
 /// The workspace map. World coordinates are metres relative to the hip: x forward, y up.
-class WorkspaceView {
+class WorkspaceView : public View {
 public:
   static constexpr double kSampleStep = 0.01; ///< grid spacing of the map, metres
 
@@ -34,12 +35,14 @@ public:
   WorkspaceView& operator=(const WorkspaceView&) = delete;
 
   vtkRenderer* renderer() const;
+  std::vector<vtkRenderer*> renderers() const override { return {renderer()}; }
+  bool drawsFromSnapshot() const override { return true; }
   /// Takes a new walk (same model) in place of the frames it holds, which must outlive it
   /// (the viewer's walk grew, moved or turned); keeps the current index, clamped.
-  void setFrames(std::span<const solver::FrameData> frames);
-  void setFrame(int index);
-  int frame() const;
-  void setSingularThreshold(double threshold);
+  void setFrames(std::span<const solver::FrameData> frames) override;
+  void setFrame(int index) override;
+  int frame() const override;
+  void setSingularThreshold(double threshold) override;
   /// Whether (forward, up) metres from the hip lies on the drawn map (picking in the viewer).
   bool fieldCovers(double forward, double up) const;
 
@@ -59,7 +62,7 @@ public:
   DrawnEllipse velocityEllipse(solver::Side side) const;
 
   /// Every text actor the view draws (titles, notes, axes, legends), for layout tests.
-  std::vector<vtkTextActor*> textActors() const;
+  std::vector<vtkTextActor*> textActors() const override;
 
 private:
   struct Impl;
