@@ -13,6 +13,7 @@
 #include "cli_support.h"
 #include "gaitscope/analysis/check.h"
 #include "gaitscope/analysis/normative.h"
+#include "gaitscope/fit/fit_keys.h"
 #include "gaitscope/io/data_paths.h"
 
 using namespace gaitscope::params;
@@ -112,6 +113,49 @@ TEST_F(CliTest, CheckReferenceNamesTheClassAndAnUnknownOneListsThem) {
         << bad.err;
     EXPECT_EQ(listFiles(), std::vector<std::string>{}) << command;
   }
+}
+
+// --reference's help lists the classes of the normative data, read when the help is printed:
+// another data folder (GAITSCOPE_DATA_DIR) lists its classes; unreadable data, a description
+// without the list (the help still works).
+TEST_F(CliTest, ReferenceHelpListsTheClassesOfTheNormativeData) {
+  std::string shipped;
+  for (const std::string& name : reference().classNames())
+    shipped += (shipped.empty() ? "" : ", ") + name;
+  for (const char* command : {"check", "fit", "atlas", "export", "render"}) {
+    const CommandResult help = run({command, "--help"});
+    EXPECT_EQ(help.exitCode, 0) << command << ": " << help.err;
+    EXPECT_NE(help.out.find("Normative speed class to compare with (" + shipped + "; default:"),
+              std::string::npos)
+        << command << ":\n"
+        << help.out;
+  }
+
+  // Two classes of the shipped data under other names, in another data folder.
+  const std::string csv = readText(sourcePath("data/normative") / kNormativeDataFileName);
+  const std::vector<std::string> lines = splitLines(csv);
+  ASSERT_GT(lines.size(), 2 * kNormativeSamples);
+  std::string renamed = lines[0] + "\n";
+  for (std::size_t row = 1; row <= 2 * kNormativeSamples; ++row) {
+    const std::string& line = lines[row];
+    renamed += (row <= kNormativeSamples ? "alpha" : "beta") + line.substr(line.find(',')) + "\n";
+  }
+  std::filesystem::create_directories(file("data/normative"));
+  writeText(file("data/normative") / kNormativeDataFileName, renamed);
+  const CommandResult other = runScript("GAITSCOPE_DATA_DIR=data \"$GAITSCOPE\" check --help");
+  EXPECT_EQ(other.exitCode, 0) << other.err;
+  EXPECT_NE(other.out.find("Normative speed class to compare with (alpha, beta; default:"),
+            std::string::npos)
+      << other.out;
+  EXPECT_EQ(other.out.find("very_slow"), std::string::npos) << other.out;
+
+  writeText(file("data/normative") / kNormativeDataFileName, "speed_class\nnot data\n");
+  const CommandResult broken = runScript("GAITSCOPE_DATA_DIR=data \"$GAITSCOPE\" check --help");
+  EXPECT_EQ(broken.exitCode, 0) << broken.err;
+  EXPECT_NE(broken.out.find("Normative speed class to compare with (a class of the normative "
+                            "data, data/normative/; default:"),
+            std::string::npos)
+      << broken.out;
 }
 
 // The class is the nearest by speed; at the boundary between two classes (the midpoint of
@@ -232,6 +276,16 @@ TEST_F(CliTest, FitWithANamedClassFitsAgainstIt) {
   ASSERT_EQ(check.exitCode, 0);
   const double after = Json::parse(check.out).at("realism").at("gps_sagittal_deg").get<double>();
   EXPECT_LT(after, checkInProcess(GaitParameters{}, "free").realism->scores.gpsDeg);
+}
+
+// fit's help names the default keys of the fit library's own list.
+TEST_F(CliTest, FitHelpNamesTheDefaultKeys) {
+  std::string keys;
+  for (const std::string& key : fit::defaultFitKeyPaths())
+    keys += (keys.empty() ? "" : ", ") + key;
+  const CommandResult help = run({"fit", "--help"});
+  EXPECT_EQ(help.exitCode, 0) << help.err;
+  EXPECT_NE(help.out.find("(default: " + keys + ")"), std::string::npos) << help.out;
 }
 
 // Bad --keys exit 2 naming the entry, before any search, and write nothing.

@@ -1,6 +1,6 @@
 # VTK views: pipeline facts without pixels, image regression (needs Xvfb), render CLI.
 gaitscope_gtest(views_pipeline_test SOURCES views_pipeline_test.cpp views_frame_choice_test.cpp
-  views_atlas_test.cpp LIBS gaitscope_views)
+  views_atlas_test.cpp views_registry_test.cpp LIBS gaitscope_views)
 gaitscope_gtest(views_image_test SOURCES views_image_test.cpp LIBS gaitscope_views gaitscope_test_images)
 gaitscope_gtest(views_render_cli_test SOURCES views_render_cli_test.cpp LIBS gaitscope_views)
 add_dependencies(views_render_cli_test gaitscope)

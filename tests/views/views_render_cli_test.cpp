@@ -21,6 +21,7 @@
 
 #include "cli_support.h"
 #include "gaitscope_views/offscreen.h"
+#include "gaitscope_views/view_registry.h"
 
 using namespace gaitscope::params;
 using namespace gaitscope::solver;
@@ -99,6 +100,19 @@ TEST_F(RenderCli, FramesWritesANumberedSequence) {
   EXPECT_EQ(names, (std::vector<std::string>{"frame_000.png", "frame_010.png", "frame_020.png"}));
   for (const auto& name : names)
     EXPECT_EQ(pngSize(file("seq") / name), std::make_pair(160, 120));
+}
+
+// render's help lists the views and modes of the code's own tables (the view registry, the
+// display modes), not a copy of them.
+TEST_F(RenderCli, HelpListsTheRegisteredViewsAndModes) {
+  const CommandResult help = run({"render", "--help"});
+  ASSERT_EQ(help.exitCode, 0) << help.err;
+  for (const std::string& text :
+       {views::allowedViewKinds() + " (default " + views::toString(views::ViewKind::Dashboard) +
+            ")",
+        "Skeleton display mode: " + views::allowedDisplayModes() + " (default full)",
+        "Normative mode of --view " + views::normativeViewNames() + ":"})
+    EXPECT_NE(help.out.find(text), std::string::npos) << text << " not in:\n" << help.out;
 }
 
 TEST_F(RenderCli, BadViewModeAndSizeAreUsageErrors) {
