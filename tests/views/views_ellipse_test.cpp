@@ -180,7 +180,8 @@ TEST(VelocityEllipse, ScaleBarIsOneMetrePerSecondAtTheEllipsesScale) {
   renderer->GetActiveCamera()->SetParallelScale(0.5 *
                                                 renderer->GetActiveCamera()->GetParallelScale());
   scene.capture();
-  EXPECT_NEAR(scene.find<views::SkeletonView>()->scaleBarPixels(), 2.0 * kScale / metresPerPixel, 1e-9);
+  EXPECT_NEAR(scene.find<views::SkeletonView>()->scaleBarPixels(), 2.0 * kScale / metresPerPixel,
+              1e-9);
 }
 
 /// The pixel of `image` at world point (x, y) of `renderer`.
