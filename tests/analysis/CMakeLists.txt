@@ -9,3 +9,5 @@ add_dependencies(analysis_realism_csv_test gaitscope)
 gaitscope_gtest(analysis_metrics_stream_test SOURCES analysis_metrics_stream_test.cpp analysis_metrics_reference.cpp ${PROJECT_SOURCE_DIR}/tests/support/walk_support.cpp LIBS gaitscope_io nlohmann_json::nlohmann_json)
 gaitscope_gtest(analysis_metric_table_test SOURCES analysis_metric_table_test.cpp LIBS gaitscope_io)
 gaitscope_gtest(analysis_check_realism_test SOURCES analysis_check_realism_test.cpp LIBS gaitscope_io)
+# A walking model that is not the seed, through check, the metrics and the gait events.
+gaitscope_gtest(analysis_variant_test SOURCES analysis_variant_test.cpp LIBS gaitscope_analysis gaitscope_test_variant)

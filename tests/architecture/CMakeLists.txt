@@ -9,3 +9,15 @@ add_test(NAME architecture_includes_detects_violations
 set_tests_properties(architecture_includes_detects_violations PROPERTIES
   PASS_REGULAR_EXPRESSION
   "core/solver/src/uses_vtk.cpp.*core/io/src/uses_cli.cpp.*core/params/src/uses_solver.cpp.*core/analysis/src/uses_io.cpp.*vtk_views/views/src/uses_export.cpp.*vtk_views/export/src/uses_viewer.cpp.*vtk_views/atlas/src/uses_viewer.cpp")
+# The model variant is a seam: no code outside core/solver/variants/ compares a phase number.
+add_test(NAME architecture_phase_numbers
+         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P
+                 ${CMAKE_CURRENT_SOURCE_DIR}/check_phase_numbers.cmake)
+# The check catches each kind of comparison on the fixture tree, and leaves a variant's own.
+add_test(NAME architecture_phase_numbers_detects_violations
+         COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/fixture -P
+                 ${CMAKE_CURRENT_SOURCE_DIR}/check_phase_numbers.cmake)
+set_tests_properties(architecture_phase_numbers_detects_violations PROPERTIES
+  PASS_REGULAR_EXPRESSION
+  "counts_cycles.cpp: bool endsCycle.*counts_cycles.cpp: bool lands.*walks.cpp: bool walking.*walks.cpp: switch.*walks.cpp: return previousState"
+  FAIL_REGULAR_EXPRESSION "example_states")

@@ -7,3 +7,9 @@ gaitscope_gtest(solver_trig_test SOURCES solver_trig_test.cpp LIBS gaitscope_sol
 target_include_directories(solver_trig_test PRIVATE ${PROJECT_SOURCE_DIR}/core/solver/src)
 gaitscope_gtest(solver_long_walk_test SOURCES solver_long_walk_test.cpp LIBS gaitscope_analysis)
 gaitscope_gtest(solver_velocity_ellipse_test SOURCES solver_velocity_ellipse_test.cpp LIBS gaitscope_solver)
+# A walking model for tests only (test_variant/), not registered for users: the tests of the
+# analysis, the views and the viewer run it to prove they know no phase of the seed.
+add_library(gaitscope_test_variant STATIC test_variant/seven_phase_variant.cpp)
+target_include_directories(gaitscope_test_variant PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/test_variant)
+target_link_libraries(gaitscope_test_variant PUBLIC gaitscope_solver)
+gaitscope_gtest(solver_variant_test SOURCES solver_variant_test.cpp LIBS gaitscope_test_variant gaitscope_analysis)

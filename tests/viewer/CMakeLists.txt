@@ -13,3 +13,5 @@ add_dependencies(viewer_cli_test gaitscope)
 vtk_module_autoinit(TARGETS viewer_cli_test MODULES ${VTK_LIBRARIES})
 gaitscope_gtest(viewer_normative_test SOURCES viewer_normative_test.cpp LIBS gaitscope_viewer)
 vtk_module_autoinit(TARGETS viewer_normative_test MODULES ${VTK_LIBRARIES})
+# A walking model that is not the seed: the timeline's window, growth and reversals.
+gaitscope_gtest(viewer_variant_test SOURCES viewer_variant_test.cpp LIBS gaitscope_viewer gaitscope_test_variant)

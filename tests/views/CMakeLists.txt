@@ -23,3 +23,6 @@ gaitscope_gtest(views_layout_test SOURCES views_layout_test.cpp LIBS gaitscope_v
 vtk_module_autoinit(TARGETS views_layout_test MODULES ${VTK_LIBRARIES})
 gaitscope_gtest(views_ellipse_test SOURCES views_ellipse_test.cpp LIBS gaitscope_views gaitscope_test_images)
 vtk_module_autoinit(TARGETS views_ellipse_test MODULES ${VTK_LIBRARIES})
+# A walking model that is not the seed: the chart's phase bands and the dashboard's header.
+gaitscope_gtest(views_variant_test SOURCES views_variant_test.cpp LIBS gaitscope_views gaitscope_test_variant)
+vtk_module_autoinit(TARGETS views_variant_test MODULES ${VTK_LIBRARIES})

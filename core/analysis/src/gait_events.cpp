@@ -63,8 +63,8 @@ void GaitEventDetector::emit(GaitEventType type, Side side, int frame, double ti
 void GaitEventDetector::startStride(Side side, const FrameData& frame) {
   OpenStride& open = open_[indexOf(side)];
   open = OpenStride{};
-  // A foot strike outside States 1–6 (the foot put down when stopping) starts no gait cycle.
-  open.open = frame.state != 0;
+  // A foot strike outside the cycle (the foot put down when stopping) starts no gait cycle.
+  open.open = frame.walking();
   open.stride.side = side;
   open.stride.strikeFrame = frame.frame;
   open.stride.strikeTimeSeconds = frame.time;
@@ -105,7 +105,7 @@ std::span<const GaitEvent> GaitEventDetector::addContactChange(const FrameData& 
       swingValid_[s] = !planted[s] && !turnFrame;
     }
   } else {
-    if (frame.state == 0) {
+    if (!frame.walking()) {
       open_[0].open = open_[1].open = false; // a stop or turn breaks the strides in progress
     }
     for (const Side side : kSides) {

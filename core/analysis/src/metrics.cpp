@@ -44,7 +44,7 @@ MetricsAccumulator::MetricsAccumulator(const GaitModel& model)
 
 void MetricsAccumulator::add(const FrameData& frame) {
   const bool first = metrics_.frames == 0;
-  const bool walking = frame.state != 0;
+  const bool walking = frame.walking();
   for (int side = 0; side < 2; ++side) {
     const LegFrame& legFrame = frame.legs[side];
     const glm::dvec3& foot = frame.joints[index(kFeet[side])];
@@ -82,9 +82,7 @@ void MetricsAccumulator::add(const FrameData& frame) {
   if (!first && walking) {
     ++walkingFrames_;
     walkedDistance_ += horizontalLength(pelvis.x - pelvisX_, pelvis.z - pelvisZ_);
-    if (frame.state == 6 && frame.cyclePercent >= 100.0 - 1e-9) {
-      ++metrics_.cycles;
-    }
+    metrics_.cycles += frame.cycleEnd;
   }
   pelvisX_ = pelvis.x;
   pelvisZ_ = pelvis.z;
@@ -100,8 +98,8 @@ void MetricsAccumulator::addContactChange(int side, const FrameData& frame) {
     leg.maxStanceSlip = std::max(leg.maxStanceSlip, track.slip);
     ++leg.stances;
     track.slip = 0.0;
-  } else if (frame.state == 2 || frame.state == 5) {
-    // Landing: the last frame of a step (States 2/5), when the foot becomes a stance foot.
+  } else if (frame.legs[side].footStrike && frame.walking()) {
+    // Landing: the foot strike that ends a step of the cycle (not the foot put down to stop).
     ++leg.landings;
     leg.maxLandingFloat = std::max(leg.maxLandingFloat, std::abs(foot.y));
     // The target is s ahead of the stance foot along the heading (feet are apart laterally).

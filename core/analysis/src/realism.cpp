@@ -184,8 +184,8 @@ void RealismAccumulator::addEventFrame(const FrameData& frame, std::span<const G
       leg.recording = true;
     }
   }
-  if (frame.state == 0) {
-    // Outside States 1–6 the detector ends the strides in progress (and starts none).
+  if (!frame.walking()) {
+    // Outside the gait cycle the detector ends the strides in progress (and starts none).
     for (auto& leg : legs_) {
       leg.recording = false;
     }

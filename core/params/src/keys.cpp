@@ -126,6 +126,21 @@ ConfigKey word(std::string_view path, const Words& words) {
   return key;
 }
 
+/// A word key held as text (the `model` key: its words are the solver's variants).
+template <const auto& Choices, auto... Member>
+ConfigKey textWord(std::string_view path, const Words& words) {
+  ConfigKey key = row(path, KeyKind::Word, {}, words);
+  key.choices.assign(Choices.begin(), Choices.end());
+  key.get = [](const GaitParameters& p) -> KeyValue { return field<Member...>(p); };
+  key.set = [](GaitParameters& p, const KeyValue& v) {
+    const std::string& text = holding<std::string>(v, "word");
+    if (std::find(Choices.begin(), Choices.end(), text) == Choices.end())
+      throw std::invalid_argument("\"" + text + "\" is not one of the key's words");
+    field<Member...>(p) = text;
+  };
+  return key;
+}
+
 using P = GaitParameters;
 using Lean = LeanCoefficients;
 using Body = BodyDimensions;
@@ -133,6 +148,9 @@ using Body = BodyDimensions;
 // clang-format off
 const std::vector<ConfigKey>& table() {
   static const std::vector<ConfigKey> keys = {
+    textWord<kModelWords, &P::model>("model",
+        {"", "the walking model: seed is the paper's seven states (docs/model.md); the "
+             "other keys are its parameters"}),
     number<&P::upperLegLength>("upper_leg_length", aboveUpTo(0, 3),
         {"metres", "thigh length u (hip to knee)"}),
     number<&P::lowerLegLength>("lower_leg_length", aboveUpTo(0, 3),
@@ -338,8 +356,13 @@ std::optional<ParameterIssue> checkRange(const ConfigKey& key, const GaitParamet
       return std::nullopt;
     number = *std::get<std::optional<int>>(value);
     break;
-  case KeyKind::Word:
-    return std::nullopt; // an enum: always one of the words
+  case KeyKind::Word: {
+    // An enum is always one of its words; a word held as text may be any text.
+    const std::string& word = std::get<std::string>(value);
+    if (std::find(key.choices.begin(), key.choices.end(), word) != key.choices.end())
+      return std::nullopt;
+    return ParameterIssue{std::string(key.path), word, describeAllowed(key), "unknown word", {}};
+  }
   }
   if (inRange(key, number))
     return std::nullopt;

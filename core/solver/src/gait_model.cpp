@@ -5,16 +5,43 @@
 using namespace gaitscope::params;
 
 namespace gaitscope::solver {
+namespace {
 
-GaitModel::GaitModel(const params::GaitParameters& parameters) : parameters_(parameters) {
-  auto issues = validateParameters(parameters_);
+/// The built-in variant `parameters.model` names; throws the `model` key's issue (with any
+/// other range issue) when there is none.
+const ModelVariant& namedVariant(const GaitParameters& parameters) {
+  if (const ModelVariant* variant = findVariant(parameters.model))
+    return *variant;
+  throw ParameterError(rangeIssues(parameters));
+}
+
+} // namespace
+
+std::vector<ParameterIssue> validateParameters(const GaitParameters& parameters) {
+  if (const ModelVariant* variant = findVariant(parameters.model))
+    return variant->validate(parameters);
+  return rangeIssues(parameters); // the model key's own issue among them
+}
+
+GaitModel::GaitModel(const GaitParameters& parameters)
+    : GaitModel(parameters, namedVariant(parameters)) {}
+
+GaitModel::GaitModel(const GaitParameters& parameters, const ModelVariant& variant)
+    : parameters_(parameters), variant_(&variant) {
+  auto issues = variant.validate(parameters_);
   if (!issues.empty()) {
-    throw params::ParameterError(std::move(issues));
+    throw ParameterError(std::move(issues));
   }
+  cycle_ = std::make_shared<const CyclePhases>(variant.cycle(parameters_));
 }
 
 double GaitModel::thetaMaxRad() const {
-  return params::radians(parameters_.thetaMaxDeg);
+  return radians(parameters_.thetaMaxDeg);
+}
+
+int GaitModel::expectedFrameCount() const {
+  // Validation keeps the whole walk within an int.
+  return static_cast<int>(walkFrameCount(parameters_, framesPerCycle()));
 }
 
 } // namespace gaitscope::solver

@@ -1,5 +1,6 @@
-// The 7-state machine: sequencing from state to state, the published frame, and the public
-// API. What each state does (both solvers) is in walk_states.cpp.
+// The walk every model variant shares: sequencing from phase to phase through the variant's
+// cycle, the stop and the turn, the facts published per frame, and the public API. What the
+// legs do in each phase is the variant's stepper (variants/<name>/).
 #include "gaitscope/solver/walk.h"
 
 #include "walk_impl.h"
@@ -8,191 +9,202 @@ using namespace gaitscope::params;
 
 namespace gaitscope::solver {
 
-using namespace walk_detail;
-
 ReachLostError::ReachLostError(int frame, Side side, const std::string& what)
     : std::runtime_error(what), frame_(frame), side_(side) {}
 
 WalkSimulator::Impl::Impl(const GaitModel& m)
-    : model(m), p(model.parameters()), leg(plan::legGeometry(p)) {
-  placement.setHeading(p.direction == WalkDirection::Left ? std::numbers::pi : 0.0);
-  hip = {0.0, leg.upper + leg.lower};
-  feet = {glm::dvec2(0.0), glm::dvec2(0.0)};
-  angles = {plan::standingPose(), plan::standingPose()};
-  legFrames[R] = describeLeg(leg, angles[R], p.singularThreshold);
-  legFrames[L] = describeLeg(leg, angles[L], p.singularThreshold);
-  legFrames[R].stance = legFrames[L].stance = true;
-  // The lean and the stepping path do not depend on where the body is: tabulate them once.
-  for (int k = 0; k <= p.stepsPerState; ++k) {
-    stepHipOverStance.push_back(plan::leaningHipOverFoot(p, k));
-    stepFootOverStance.push_back(plan::steppingFootOverStanceFoot(p, k));
-    stepStanceAngles.push_back(plan::leaningStanceAngles(p, k));
-    stepStanceTrig.emplace_back(stepStanceAngles.back());
-  }
-  liftedFoot = footRelativeToHip(leg, plan::liftedPose(p));
+    : model(m), body(model.parameters()), stepper(model.variant().stepper(model)) {
+  placement.setHeading(body.p.direction == WalkDirection::Left ? std::numbers::pi : 0.0);
+  assignContact();
   publish();
 }
 
-void WalkSimulator::Impl::beginState(int newState) {
-  state = newState;
-  frameInState = 1;
-  stateStart = angles;
+int WalkSimulator::Impl::slotFrames() const {
+  switch (stage) {
+  case Stage::Walking:
+    return currentPhase().frames;
+  case Stage::Settling:
+    return n();
+  case Stage::Turning:
+    return body.p.turnFrames;
+  case Stage::Rest:
+    break;
+  }
+  return 0;
+}
+
+void WalkSimulator::Impl::beginPhase(int state) {
+  body.state = state;
+  body.frameInPhase = 1;
+  body.phaseStart = body.angles;
 }
 
 void WalkSimulator::Impl::nextFrameSlot() {
-  switch (phase) {
-  case Phase::Rest:
-    phase = Phase::Walking;
+  switch (stage) {
+  case Stage::Rest:
+    stage = Stage::Walking;
     cycle = cyclesDone + 1;
-    beginState(1);
+    beginPhase(1);
     return;
-  case Phase::Walking:
-    if (frameInState < n()) {
-      ++frameInState;
+  case Stage::Walking: {
+    const GaitPhase& phase = currentPhase();
+    if (body.frameInPhase < phase.frames) {
+      ++body.frameInPhase;
       return;
     }
-    if ((state == 3 || state == 6) && reverseRequested) {
-      phase = Phase::Settling;
-      settlingLeg = state == 3 ? L : R;
-      beginState(0);
+    if (phase.stopSettles && reverseRequested) {
+      stage = Stage::Settling;
+      settlingLeg = static_cast<int>(*phase.stopSettles);
+      beginPhase(FrameData::kNotWalking);
       return;
     }
-    if (state == 6) {
+    if (phase.number == model.cycle().count()) {
       cycle = cyclesDone + 1;
-      beginState(1);
+      beginPhase(1);
       return;
     }
-    beginState(state + 1);
+    beginPhase(phase.number + 1);
     return;
-  case Phase::Settling:
-    if (frameInState < n()) {
-      ++frameInState;
+  }
+  case Stage::Settling:
+    if (body.frameInPhase < n()) {
+      ++body.frameInPhase;
       return;
     }
-    phase = Phase::Turning;
+    stage = Stage::Turning;
     turnStartHeading = placement.heading;
     rebaseOnPelvis();
-    beginState(0);
+    beginPhase(FrameData::kNotWalking);
     return;
-  case Phase::Turning:
-    if (frameInState < p.turnFrames) {
-      ++frameInState;
+  case Stage::Turning:
+    if (body.frameInPhase < body.p.turnFrames) {
+      ++body.frameInPhase;
       return;
     }
     // The turn is done: a new walk starts from rest, in the new heading, from here.
     startNewWalkFrame();
-    phase = Phase::Walking;
+    stage = Stage::Walking;
     cycle = cyclesDone + 1;
-    beginState(1);
+    beginPhase(1);
     return;
   }
 }
 
 void WalkSimulator::Impl::rebaseOnPelvis() {
-  placement.pelvisGround += hip.x * forwardOf(placement.heading);
-  for (auto& foot : feet) {
-    foot.x -= hip.x;
+  placement.pelvisGround += body.hip.x * forwardOf(placement.heading);
+  for (auto& foot : body.feet) {
+    foot.x -= body.hip.x;
   }
-  hip.x = 0.0;
+  body.hip.x = 0.0;
 }
 
 void WalkSimulator::Impl::startNewWalkFrame() {
   placement.setHeading(turnStartHeading + std::numbers::pi);
-  feet = {glm::dvec2(0.0), glm::dvec2(0.0)};
+  body.feet = {glm::dvec2(0.0), glm::dvec2(0.0)};
+}
+
+void WalkSimulator::Impl::settle() {
+  const int swing = settlingLeg;
+  const double tau = static_cast<double>(body.frameInPhase) / n();
+  const glm::dvec2 target =
+      footRelativeToHip(body.leg, blend(body.phaseStart[swing], standingPose(), tau));
+  if (body.frameInPhase == n()) {
+    body.trackFootToStanding(swing, target);
+  } else {
+    body.trackFoot(swing, target);
+  }
+  if (body.frameInPhase == n()) {
+    body.feet[swing] = body.hip + footRelativeToHip(body.leg, body.angles[swing]);
+  }
+}
+
+void WalkSimulator::Impl::turn() {
+  placement.setHeading(turnStartHeading +
+                       std::numbers::pi * body.frameInPhase / body.p.turnFrames);
+  body.setAngles(R, standingPose());
+  body.setAngles(L, standingPose());
 }
 
 void WalkSimulator::Impl::computeFrame() {
-  legFrames[R].ikResidual = legFrames[L].ikResidual = 0.0;
-  switch (phase) {
-  case Phase::Rest:
+  body.legFrames[R].ikResidual = body.legFrames[L].ikResidual = 0.0;
+  switch (stage) {
+  case Stage::Rest:
     break;
-  case Phase::Walking:
-    switch (state) {
-    case 1:
-      lift(R);
-      break;
-    case 2:
-      step(R);
-      break;
-    case 3:
-      pivot(R);
-      break;
-    case 4:
-      lift(L);
-      break;
-    case 5:
-      step(L);
-      break;
-    case 6:
-      pivot(L);
-      break;
-    default:
-      break;
-    }
+  case Stage::Walking:
+    stepper->step(body, body.state, body.frameInPhase);
     break;
-  case Phase::Settling:
+  case Stage::Settling:
     settle();
     break;
-  case Phase::Turning:
+  case Stage::Turning:
     turn();
     break;
   }
-  assignStance();
+  assignContact();
 }
 
-void WalkSimulator::Impl::assignStance() {
-  const bool last = frameInState == n();
-  bool right = true, left = true;
-  switch (phase) {
-  case Phase::Rest:
+void WalkSimulator::Impl::assignContact() {
+  const bool last = body.frameInPhase == slotFrames();
+  std::array<bool, 2> planted = {true, true}, strikes = {false, false}, lifts = {false, false};
+  switch (stage) {
+  case Stage::Rest: {
+    // Frame 0; the first phase follows.
+    const GaitPhase& next = model.cycle().phase(1);
+    for (int side : {R, L})
+      lifts[side] = !next.planted(static_cast<Side>(side), 1);
     break;
-  case Phase::Turning:
-    right = left = false;
-    break; // feet pivot about the pelvis axis
-  case Phase::Settling:
-    (settlingLeg == R ? right : left) = last;
-    break;
-  case Phase::Walking:
-    switch (state) {
-    case 1:
-      right = false;
-      break;
-    case 2:
-      right = last;
-      break;
-    case 3:
-    case 4:
-      left = false;
-      break;
-    case 5:
-      left = last;
-      break;
-    case 6:
-      right = false;
-      break;
-    default:
-      break;
-    }
   }
-  legFrames[R].stance = right;
-  legFrames[L].stance = left;
+  case Stage::Turning:
+    planted = {false, false}; // the feet pivot about the pelvis axis
+    break;
+  case Stage::Settling:
+    planted[settlingLeg] = strikes[settlingLeg] = last;
+    break;
+  case Stage::Walking: {
+    const GaitPhase& phase = currentPhase();
+    const CyclePhases& cycle = model.cycle();
+    // The next phase as the walk goes on (a stop after this one lifts no foot either).
+    const GaitPhase& next =
+        last ? cycle.phase(phase.number == cycle.count() ? 1 : phase.number + 1) : phase;
+    for (int side : {R, L}) {
+      const Side s = static_cast<Side>(side);
+      planted[side] = phase.planted(s, body.frameInPhase);
+      strikes[side] = last && phase.contact[side] == Contact::Landing;
+      lifts[side] = last && planted[side] && !next.planted(s, 1);
+    }
+    break;
+  }
+  }
+  for (int side : {R, L}) {
+    LegFrame& leg = body.legFrames[side];
+    leg.stance = planted[side];
+    leg.footStrike = strikes[side];
+    leg.footOff = lifts[side];
+  }
 }
 
 void WalkSimulator::Impl::publish() {
-  frame.frame = frameIndex;
-  frame.time = frameIndex * p.timeStep;
-  frame.state = state;
-  frame.cycle = phase == Phase::Walking ? cycle : cyclesDone;
-  frame.cyclePercent =
-      phase == Phase::Walking ? 100.0 * ((state - 1) * n() + frameInState) / (6.0 * n()) : 0.0;
+  const bool walking = stage == Stage::Walking;
+  frame.frame = body.frameIndex;
+  frame.time = body.frameIndex * body.p.timeStep;
+  frame.state = body.state;
+  frame.cycle = walking ? cycle : cyclesDone;
+  frame.cyclePercent = 0.0;
+  frame.cycleEnd = false;
+  if (walking) {
+    const GaitPhase& phase = currentPhase();
+    frame.cyclePercent = 100.0 * (phase.firstFrame + body.frameInPhase) /
+                         static_cast<double>(model.framesPerCycle());
+    frame.cycleEnd = phase.number == model.cycle().count() && body.frameInPhase == phase.frames;
+  }
   frame.heading = placement.heading;
   // Walking toward +x or −x; during a turn, the direction being turned to. Headings are
   // multiples of π outside turns, so the sign of the cosine is well separated from 0.
   const double facing =
-      phase == Phase::Turning ? turnStartHeading + std::numbers::pi : placement.heading;
-  frame.direction = directionOf(facing);
-  frame.legs = legFrames;
-  body::jointPositions(p, hip, angles, trig, placement, frame.joints);
+      stage == Stage::Turning ? turnStartHeading + std::numbers::pi : placement.heading;
+  frame.direction = walk_detail::directionOf(facing);
+  frame.legs = body.legFrames;
+  body::jointPositions(body.p, body.hip, body.angles, body.trig, placement, frame.joints);
 }
 
 const FrameData& WalkSimulator::Impl::advance() {
@@ -200,11 +212,12 @@ const FrameData& WalkSimulator::Impl::advance() {
     throw std::logic_error("WalkSimulator::advance called after the walk finished");
   }
   nextFrameSlot();
-  ++frameIndex;
+  ++body.frameIndex;
   computeFrame();
   publish();
-  if (phase == Phase::Walking && state == 6 && frameInState == n()) {
+  if (frame.cycleEnd) {
     ++cyclesDone;
+    const params::GaitParameters& p = body.p;
     if (p.reverseAtCycle && !configuredReverseDone && cyclesDone == *p.reverseAtCycle) {
       configuredReverseDone = true;
       reverseRequested = true;
@@ -213,7 +226,7 @@ const FrameData& WalkSimulator::Impl::advance() {
       isFinished = true;
     }
   }
-  if (phase == Phase::Turning && frameInState == p.turnFrames) {
+  if (stage == Stage::Turning && body.frameInPhase == body.p.turnFrames) {
     reverseRequested = false;
   }
   return frame;
@@ -254,12 +267,7 @@ void WalkSimulator::setEndless(bool endless) {
 }
 
 int expectedFrameCount(const GaitModel& model) {
-  const GaitParameters& p = model.parameters();
-  int frames = 1 + p.cycles * model.framesPerCycle();
-  if (p.reverseAtCycle) {
-    frames += p.stepsPerState + p.turnFrames;
-  }
-  return frames;
+  return model.expectedFrameCount();
 }
 
 void simulateWalk(const GaitModel& model, const std::function<void(const FrameData&)>& sink) {

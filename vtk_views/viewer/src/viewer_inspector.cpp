@@ -32,7 +32,7 @@ std::string legReadout(const FrameData& f, Joint joint, Side side, double thresh
   const bool singular = leg.absSinKnee < threshold;
   std::string text = format("%s (%s leg), frame %d, State %d", kJointNames[index(joint)].data(),
                             side == Side::Right ? "right" : "left", f.frame, f.state);
-  if (f.state != 0)
+  if (f.walking())
     text += format(", %.1f %%", f.cyclePercent);
   text += format("\n \xce\xb8 = %.1f\xc2\xb0  \xce\xb6 = %.1f\xc2\xb0  det J = %.4f m\xc2\xb2",
                  leg.hipAngle * kDegPerRad, leg.kneeFlexion * kDegPerRad, leg.detJ);

@@ -282,8 +282,9 @@ bool ViewerState::setParameter(ViewerParameter which, double value) {
   GaitParameters candidate = model().parameters();
   field(candidate, which) = value;
   try {
-    const GaitModel model(candidate);
-    auto timeline = std::make_unique<WalkTimeline>(model, timeline_->length());
+    // The same walking model (variant) with the new value.
+    const GaitModel changed = model().withParameters(candidate);
+    auto timeline = std::make_unique<WalkTimeline>(changed, timeline_->length());
     timeline_ = std::move(timeline);
     ++modelRevision_;
   } catch (const ParameterError& e) {
@@ -387,7 +388,7 @@ std::string ViewerState::statusText() const {
                             toString(mode_), direction() > 0 ? "+x" : "-x");
   if (reversalPending())
     text += ", turning at the next double stance";
-  else if (f.state == 0 && f.frame > 0)
+  else if (!f.walking() && f.frame > 0)
     text += " (stop / turn)";
   return text;
 }

@@ -9,19 +9,6 @@ using namespace gaitscope::params;
 using namespace gaitscope::solver;
 
 namespace gaitscope::views {
-namespace {
-
-bool walking(const FrameData& frame) {
-  return frame.state != 0;
-}
-
-/// The last frame of a cycle: end of State 6 (cycle percent 100).
-bool endsCycle(const FrameData& frame) {
-  return frame.state == 6 && frame.cyclePercent >= 100.0 - 1e-9;
-}
-
-} // namespace
-
 WalkTimeline::WalkTimeline(const GaitModel& model, WalkLength length)
     : model_(model), length_(length), base_(model_), live_(model_) {
   base_.setEndless(true); // it only ever replays frames already made, or walks on from them
@@ -78,8 +65,8 @@ int WalkTimeline::dropOldest() {
 
 std::optional<int> WalkTimeline::reversalStartAfter(int after, int through) const {
   for (int s = std::max(after + 1, 1); s <= std::min(through, lastFrame()); ++s)
-    if (!walking(frames_[static_cast<std::size_t>(s)]) &&
-        walking(frames_[static_cast<std::size_t>(s - 1)]))
+    if (!frames_[static_cast<std::size_t>(s)].walking() &&
+        frames_[static_cast<std::size_t>(s - 1)].walking())
       return s;
   return std::nullopt;
 }
@@ -88,12 +75,12 @@ namespace {
 
 /// A request made during a stop or turn would be cleared by the simulator when the turn ends
 /// (it resets its reverse flag then), and the rest at frame 0 ends in the first step: either
-/// way the request is anchored at the last State 0 frame of the run, where it survives.
+/// way the request is anchored at the last frame of the run outside the cycle, where it survives.
 int anchorFor(std::span<const FrameData> frames, int frame) {
   int anchor = frame;
-  while (frames[static_cast<std::size_t>(anchor)].state == 0 &&
+  while (!frames[static_cast<std::size_t>(anchor)].walking() &&
          anchor + 1 < static_cast<int>(frames.size()) &&
-         frames[static_cast<std::size_t>(anchor) + 1].state == 0)
+         !frames[static_cast<std::size_t>(anchor) + 1].walking())
     ++anchor;
   return anchor;
 }
@@ -103,7 +90,7 @@ int anchorFor(std::span<const FrameData> frames, int frame) {
 int WalkTimeline::committedDirection(int frame) const {
   frame = std::clamp(frame, 0, lastFrame());
   for (int j = frame; j <= lastFrame(); ++j)
-    if (walking(frames_[static_cast<std::size_t>(j)]))
+    if (frames_[static_cast<std::size_t>(j)].walking())
       return frames_[static_cast<std::size_t>(j)].direction;
   return frames_[static_cast<std::size_t>(frame)].direction;
 }
@@ -152,7 +139,7 @@ void WalkTimeline::resimulate(int keepThrough, const std::vector<int>& requests)
   std::size_t nextRequest = 0;
   bool unfulfilled = false; // a request has not started its stop yet
   auto produced = [&](int index) {
-    if (index > 0 && !walking(out.back()) && walking(out[out.size() - 2]))
+    if (index > 0 && !out.back().walking() && out[out.size() - 2].walking())
       unfulfilled = false;
     while (nextRequest < requests.size() && requests[nextRequest] == index) {
       simulator.requestReverse();
@@ -170,7 +157,7 @@ void WalkTimeline::resimulate(int keepThrough, const std::vector<int>& requests)
   // one cycle (it grows as it plays).
   const int walkOn = (endless() ? 1 : model_.parameters().cycles) * model_.framesPerCycle();
   for (int i = keepThrough + 1; static_cast<int>(out.size()) < kMaxFrames; ++i) {
-    if (i - keepThrough > walkOn && !unfulfilled && endsCycle(out.back()))
+    if (i - keepThrough > walkOn && !unfulfilled && out.back().cycleEnd)
       break;
     out.push_back(simulator.advance());
     produced(i);

@@ -14,7 +14,7 @@
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 
-#include "gaitscope/solver/frame.h"
+#include "gaitscope/solver/cycle_phases.h"
 #include "gaitscope_views/text_layout.h"
 #include "view_support.h"
 
@@ -22,7 +22,8 @@ using namespace gaitscope::solver;
 
 namespace gaitscope::views::detail {
 
-void layoutGaitChart(vtkChartXY* chart, vtkTextActor* title, int width, int height) {
+void layoutGaitChart(vtkChartXY* chart, vtkTextActor* title,
+                     std::span<const solver::GaitPhase> phases, int width, int height) {
   const int titleFont = scaledFontSize(kTitleFont, kTitleFloor, height);
   const int labelFont = scaledFontSize(kLabelFont, kLabelFloor, height);
   const int noteFont = scaledFontSize(kNoteFont, kNoteFloor, height);
@@ -39,22 +40,24 @@ void layoutGaitChart(vtkChartXY* chart, vtkTextActor* title, int width, int heig
   chart->GetLegend()->GetLabelProperties()->SetFontSize(labelFont);
   chart->GetLegend()->SetSymbolWidth(2 * labelFont);
   // The plot's width, roughly: the chart less the legend (its widest label and symbol) and
-  // the left axis. Long state names and the long x title only where they fit.
+  // the left axis. The phases' long labels and the long x title only where they fit.
   int legendLabel = 0;
   for (vtkIdType i = 0; i < chart->GetNumberOfPlots(); ++i)
     legendLabel = std::max(legendLabel, measureText(chart->GetLegend()->GetLabelProperties(),
                                                     chart->GetPlot(i)->GetLabel())[0]);
   const double plotWidth = width - legendLabel - 4 * labelFont - 6 * labelFont;
-  const bool longStates = measureText(chart->GetAxis(vtkAxis::TOP)->GetLabelProperties(),
-                                      "State 6")[0] < 0.8 * plotWidth / 6.0;
+  vtkTextProperty* labels = chart->GetAxis(vtkAxis::TOP)->GetLabelProperties();
+  const bool longLabels = std::all_of(phases.begin(), phases.end(), [&](const GaitPhase& phase) {
+    return measureText(labels, phase.label)[0] <
+           0.8 * plotWidth * (phase.endFraction - phase.startFraction);
+  });
   vtkNew<vtkDoubleArray> middles;
-  vtkNew<vtkStringArray> stateLabels;
-  for (int state = 1; state <= 6; ++state) {
-    middles->InsertNextValue(
-        0.5 * (cyclePercentAtStateStart(state) + cyclePercentAtStateStart(state + 1)));
-    stateLabels->InsertNextValue((longStates ? "State " : "S") + std::to_string(state));
+  vtkNew<vtkStringArray> phaseLabels;
+  for (const GaitPhase& phase : phases) {
+    middles->InsertNextValue(0.5 * (phase.startPercent + phase.endPercent));
+    phaseLabels->InsertNextValue(longLabels ? phase.label : phase.abbreviation);
   }
-  chart->GetAxis(vtkAxis::TOP)->SetCustomTickPositions(middles, stateLabels);
+  chart->GetAxis(vtkAxis::TOP)->SetCustomTickPositions(middles, phaseLabels);
   const std::string longTitle = "cycle (%), grid lines at the state boundaries";
   chart->GetAxis(vtkAxis::BOTTOM)
       ->SetTitle(measureText(chart->GetAxis(vtkAxis::BOTTOM)->GetTitleProperties(), longTitle)[0] <

@@ -50,7 +50,7 @@ struct Dashboard::Impl {
   std::span<const FrameData> frames;
   double threshold = 0.0;
   int current = 0;
-  int framesPerCycle = 1;
+  std::vector<std::string> phaseLabels; ///< the model's, by phase number − 1
   /// Shown after the slash in the header (minus one) when render computed only part of the
   /// walk; 0: the last frame held (an endless walk keeps a moving window).
   int walkFrames = 0;
@@ -69,6 +69,10 @@ struct Dashboard::Impl {
   bool compactHeader = false; // the short header where the long one does not fit
   std::string headerText, readoutText;
 
+  /// The label of a walking frame's phase.
+  const std::string& phaseLabel(const FrameData& f) const {
+    return phaseLabels[static_cast<std::size_t>(f.state - 1)];
+  }
   void updateText();
   void layoutHeader(int width, int height);
   void layoutReadout(int width, int height);
@@ -123,14 +127,14 @@ void Dashboard::Impl::updateText() {
   char text[256];
   const int last = walkFrames > 0 ? walkFrames - 1 : frames.back().frame;
   const double headingDeg = f.heading * 180.0 / 3.14159265358979323846;
-  if (compactHeader && f.state == 0)
+  if (compactHeader && !f.walking())
     std::snprintf(text, sizeof text, "frame %d/%d  t %.2f s  State 0 (rest/turn)  %.0f\xc2\xb0",
                   f.frame, last, f.time, headingDeg);
   else if (compactHeader)
-    std::snprintf(text, sizeof text, "frame %d/%d  t %.2f s  State %d  cycle %d %.1f%%  %s",
-                  f.frame, last, f.time, f.state, f.cycle, f.cyclePercent,
+    std::snprintf(text, sizeof text, "frame %d/%d  t %.2f s  %s  cycle %d %.1f%%  %s", f.frame,
+                  last, f.time, phaseLabel(f).c_str(), f.cycle, f.cyclePercent,
                   f.direction > 0 ? "+x" : "-x");
-  else if (f.state == 0)
+  else if (!f.walking())
     std::snprintf(
         text, sizeof text,
         "gaitscope   frame %d / %d   t = %.2f s   State 0 (rest / turn)   heading %.0f\xc2\xb0",
@@ -138,8 +142,9 @@ void Dashboard::Impl::updateText() {
   else
     std::snprintf(
         text, sizeof text,
-        "gaitscope   frame %d / %d   t = %.2f s   State %d   cycle %d at %.1f %%   walking %s",
-        f.frame, last, f.time, f.state, f.cycle, f.cyclePercent, f.direction > 0 ? "+x" : "-x");
+        "gaitscope   frame %d / %d   t = %.2f s   %s   cycle %d at %.1f %%   walking %s", f.frame,
+        last, f.time, phaseLabel(f).c_str(), f.cycle, f.cyclePercent,
+        f.direction > 0 ? "+x" : "-x");
   headerText = text;
   headerLine->setText(text);
 
@@ -171,6 +176,8 @@ Dashboard::Dashboard(std::span<const FrameData> frames, const GaitModel& model,
   Impl& d = *impl_;
   d.frames = frames;
   d.threshold = model.singularThreshold();
+  for (const GaitPhase& phase : model.cycle().phases())
+    d.phaseLabels.push_back(phase.label);
   d.skeleton = std::make_unique<SkeletonView>(frames, model);
   d.chart = std::make_unique<GaitChart>(frames, model);
   if (normative)

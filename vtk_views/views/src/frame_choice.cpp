@@ -23,11 +23,11 @@ std::vector<BandEntry> singularBandEntries(std::span<const FrameData> frames, do
 
 std::optional<int> firstSingularEntryFrame(std::span<const FrameData> frames, double threshold) {
   for (const BandEntry& entry : singularBandEntries(frames, threshold))
-    if (frames[static_cast<std::size_t>(entry.frame)].state != 0)
+    if (frames[static_cast<std::size_t>(entry.frame)].walking())
       return entry.frame;
   // No entry while walking: the first singular walking frame, if any.
   for (std::size_t i = 0; i < frames.size(); ++i)
-    if (frames[i].state != 0)
+    if (frames[i].walking())
       for (const LegFrame& leg : frames[i].legs)
         if (leg.absSinKnee < threshold)
           return static_cast<int>(i);
@@ -40,7 +40,7 @@ std::optional<int> frameAtCyclePercent(std::span<const FrameData> frames, int cy
   double bestDistance = 0.0;
   for (std::size_t i = 0; i < frames.size(); ++i) {
     const FrameData& f = frames[i];
-    if (f.state == 0 || f.cycle != cycle)
+    if (!f.walking() || f.cycle != cycle)
       continue;
     const double distance = std::abs(f.cyclePercent - percent);
     if (!best || distance < bestDistance) {
@@ -53,7 +53,7 @@ std::optional<int> frameAtCyclePercent(std::span<const FrameData> frames, int cy
 
 std::optional<int> frameAtCyclePercent(std::span<const FrameData> frames, double percent) {
   for (const FrameData& f : frames)
-    if (f.state != 0)
+    if (f.walking())
       return frameAtCyclePercent(frames, f.cycle, percent); // the first walking cycle
   return std::nullopt;
 }
@@ -73,11 +73,11 @@ std::optional<int> firstSingularEntryFrame(const GaitModel& model, double thresh
   WalkSimulator walk(model);
   FrameData previous = walk.current();
   std::optional<int> firstSingularWalking;
-  if (previous.state != 0 && anyLegSingular(previous, threshold))
+  if (previous.walking() && anyLegSingular(previous, threshold))
     firstSingularWalking = 0;
   for (int index = 1; !walk.finished(); ++index) {
     const FrameData& frame = walk.advance();
-    if (frame.state != 0) {
+    if (frame.walking()) {
       for (Side side : {Side::Right, Side::Left})
         if (frame.leg(side).absSinKnee < threshold && !(previous.leg(side).absSinKnee < threshold))
           return index;
@@ -95,7 +95,7 @@ std::optional<int> frameAtCyclePercent(const GaitModel& model, double percent) {
   double bestDistance = 0.0;
   for (int index = 0;; ++index) {
     const FrameData& frame = index == 0 ? walk.current() : walk.advance();
-    if (frame.state != 0) {
+    if (frame.walking()) {
       if (!cycle)
         cycle = frame.cycle; // the first walking cycle
       if (frame.cycle > *cycle)
@@ -114,13 +114,13 @@ std::optional<int> frameAtCyclePercent(const GaitModel& model, double percent) {
 
 int chartCycleAt(std::span<const FrameData> frames, int index) {
   const auto at = static_cast<std::size_t>(index);
-  if (frames[at].state != 0)
+  if (frames[at].walking())
     return frames[at].cycle;
   for (std::size_t i = at; i < frames.size(); ++i)
-    if (frames[i].state != 0)
+    if (frames[i].walking())
       return frames[i].cycle;
   for (std::size_t i = at + 1; i-- > 0;)
-    if (frames[i].state != 0)
+    if (frames[i].walking())
       return frames[i].cycle;
   return 0;
 }
@@ -144,23 +144,23 @@ std::vector<FrameData> framesForPicture(const GaitModel& model, int lastShown) {
     throw std::out_of_range("the walk ended before frame " + std::to_string(lastShown));
   // The chart's cycle: the shown frame's own, else the next walking frame's.
   std::optional<int> cycle;
-  if (frames.back().state != 0)
+  if (frames.back().walking())
     cycle = frames.back().cycle;
   while (!cycle && next())
-    if (frames.back().state != 0)
+    if (frames.back().walking())
       cycle = frames.back().cycle;
   // No walking after it: the chart shows an earlier cycle, all of which is already here.
   std::size_t keep = static_cast<std::size_t>(lastShown) + 1;
   if (cycle) {
     // On to the end of that cycle (cycles only grow), keeping nothing after its last frame.
     for (std::size_t i = keep; i < frames.size(); ++i)
-      if (frames[i].state != 0 && frames[i].cycle == *cycle)
+      if (frames[i].walking() && frames[i].cycle == *cycle)
         keep = i + 1;
     while (next()) {
       const FrameData& frame = frames.back();
-      if (frame.state != 0 && frame.cycle > *cycle)
+      if (frame.walking() && frame.cycle > *cycle)
         break;
-      if (frame.state != 0)
+      if (frame.walking())
         keep = frames.size();
     }
   }

@@ -74,6 +74,7 @@ struct GaitChart::Impl {
   int cycle = -1;
   std::optional<double> cursor;
   std::array<std::vector<PercentInterval>, 2> shaded;
+  std::vector<GaitPhase> phases; ///< the model's, for the bands' labels
 
   vtkNew<vtkRenderer> renderer;
   vtkNew<vtkContextActor> contextActor;
@@ -143,8 +144,7 @@ void GaitChart::Impl::build(const GaitModel& model) {
   bottom->SetRange(0.0, 100.0);
   vtkNew<vtkDoubleArray> boundaries;
   vtkNew<vtkStringArray> boundaryLabels;
-  for (int state = 1; state <= 7; ++state) {
-    const double percent = cyclePercentAtStateStart(state);
+  for (const double percent : model.cycle().boundaryPercents()) {
     boundaries->InsertNextValue(percent);
     boundaryLabels->InsertNextValue(std::to_string(static_cast<int>(std::lround(percent))));
   }
@@ -154,7 +154,7 @@ void GaitChart::Impl::build(const GaitModel& model) {
   styleAxis(top, "");
   top->SetRange(0.0, 100.0);
   top->SetGridVisible(false);
-  top->SetVisible(true); // the state names: layoutGaitChart(), which knows the width
+  top->SetVisible(true); // the phases' labels: layoutGaitChart(), which knows the width
 
   vtkAxis* left = chart->GetAxis(vtkAxis::LEFT);
   styleAxis(left, "angle (deg)");
@@ -199,8 +199,9 @@ void GaitChart::Impl::build(const GaitModel& model) {
     line->SetLabel(forDisplay(curve.label));
   }
 
+  phases.assign(model.cycle().phases().begin(), model.cycle().phases().end());
   resize = std::make_unique<ResizeHook>(
-      renderer, [this](int w, int h) { detail::layoutGaitChart(chart, title, w, h); });
+      renderer, [this](int w, int h) { detail::layoutGaitChart(chart, title, phases, w, h); });
   snapshot = std::make_unique<detail::ViewportSnapshot>(renderer);
   snapshot->addStaticProp(contextActor);
   snapshot->addStaticProp(title);
@@ -230,7 +231,7 @@ void GaitChart::Impl::fillCycle(int showCycle) {
   cycle = showCycle;
   std::vector<const FrameData*> rows;
   for (const FrameData& f : frames)
-    if (f.state != 0 && f.cycle == showCycle)
+    if (f.walking() && f.cycle == showCycle)
       rows.push_back(&f);
   angles->SetNumberOfRows(static_cast<vtkIdType>(rows.size()));
   for (std::size_t r = 0; r < rows.size(); ++r) {
@@ -281,7 +282,7 @@ void GaitChart::Impl::fillShading() {
     intervals.clear();
     std::optional<PercentInterval> run;
     for (const FrameData& f : frames) {
-      if (f.state == 0 || f.cycle != cycle)
+      if (!f.walking() || f.cycle != cycle)
         continue;
       if (detail::isSingular(f, side, threshold)) {
         if (!run)
@@ -328,7 +329,7 @@ void GaitChart::Impl::update() {
     fillCycle(show);
   const FrameData& frame = frames[static_cast<std::size_t>(current)];
   cursor.reset();
-  if (frame.state != 0)
+  if (frame.walking())
     cursor = frame.cyclePercent;
   placeCursor();
 }
@@ -387,6 +388,22 @@ void GaitChart::setFrames(std::span<const FrameData> frames) {
   d.cycle = -1; // fill the displayed cycle again (and repaint)
   d.current = detail::clampFrame(d.current, frames.size());
   d.update();
+}
+
+std::vector<PhaseBand> GaitChart::phaseBands() const {
+  // Read back from the axes: the grid lines of the bottom one, the labels of the top one.
+  vtkDoubleArray* boundaries = impl_->chart->GetAxis(vtkAxis::BOTTOM)->GetTickPositions();
+  vtkDoubleArray* middles = impl_->chart->GetAxis(vtkAxis::TOP)->GetTickPositions();
+  vtkStringArray* labels = impl_->chart->GetAxis(vtkAxis::TOP)->GetTickLabels();
+  std::vector<PhaseBand> bands;
+  for (vtkIdType b = 0; b + 1 < boundaries->GetNumberOfTuples(); ++b) {
+    PhaseBand band{boundaries->GetValue(b), boundaries->GetValue(b + 1), {}};
+    for (vtkIdType m = 0; m < middles->GetNumberOfTuples() && m < labels->GetNumberOfValues(); ++m)
+      if (middles->GetValue(m) > band.fromPercent && middles->GetValue(m) < band.toPercent)
+        band.label = labels->GetValue(m);
+    bands.push_back(band);
+  }
+  return bands;
 }
 
 std::array<double, 4> GaitChart::plotAreaPixels() const {

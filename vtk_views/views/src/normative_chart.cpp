@@ -267,7 +267,7 @@ std::optional<double> NormativeChart::Impl::inOpenStride(const FrameData& frame)
   if (!last || !(mean > 0.0))
     return std::nullopt;
   for (int k = last->frame; k <= current; ++k)
-    if (frames[static_cast<std::size_t>(k)].state == 0)
+    if (!frames[static_cast<std::size_t>(k)].walking())
       return std::nullopt;
   const double percent = 100.0 * (frame.time - last->timeSeconds) / mean;
   return percent <= 100.0 ? std::optional(percent) : std::nullopt;

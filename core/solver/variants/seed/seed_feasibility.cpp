@@ -1,6 +1,6 @@
-// Validation of the seed model: ranges first (params::rangeIssues), then the feasibility of every
-// planned target (reach, ground clearance, knee limit), so an infeasible walk is rejected before
-// any frame is solved.
+// Feasibility of the seed model: every planned target of a cycle in reach, above the ground
+// and within the knee's limit (after the ranges and the frame count, ModelVariant::validate),
+// so an infeasible walk is rejected before any frame is solved.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -13,12 +13,12 @@
 #include "fast_trig.h"
 #include "gaitscope/params/keys.h"
 #include "gaitscope/params/parameters.h"
-#include "gaitscope/solver/gait_model.h"
 #include "seed_plan.h"
+#include "seed_variant.h"
 
 using namespace gaitscope::params;
 
-namespace gaitscope::solver {
+namespace gaitscope::solver::seed {
 namespace {
 
 /// A derived quantity for a message (an angle reached, a distance): six significant digits.
@@ -26,43 +26,6 @@ std::string formatDerived(double value) {
   char text[64];
   std::snprintf(text, sizeof text, "%.6g", value);
   return text;
-}
-
-class Checker {
-public:
-  std::vector<ParameterIssue> issues;
-
-  /// An issue about `key` (and `other`, when not empty), values read through the key table.
-  void add(std::string_view key, const GaitParameters& p, std::string allowed, std::string reason,
-           std::string_view other = {}) {
-    ParameterIssue issue{
-        std::string(key), valueOf(key, p), std::move(allowed), std::move(reason), {}};
-    if (!other.empty())
-      issue.alsoInvolved.push_back({std::string(other), valueOf(other, p)});
-    issues.push_back(std::move(issue));
-  }
-
-private:
-  static std::string valueOf(std::string_view key, const GaitParameters& p) {
-    return formatValue(findConfigKey(key)->get(p));
-  }
-};
-
-/// Frame numbers are 32-bit: the whole walk must fit (about 68 years of walking at 0.01 s).
-/// Checked when the keys that count frames are in range themselves.
-void checkFrameCount(const GaitParameters& p, Checker& check) {
-  const long long extra = 1 + (p.reverseAtCycle ? p.stepsPerState + p.turnFrames : 0);
-  const long long perCycle = 6LL * p.stepsPerState;
-  const long long frames = extra + p.cycles * perCycle;
-  if (frames > kMaxWalkFrames) {
-    const long long mostCycles = (kMaxWalkFrames - extra) / perCycle;
-    check.add("cycles", p,
-              "integer 1 … " + std::to_string(mostCycles) +
-                  " with steps_per_state = " + std::to_string(p.stepsPerState),
-              "the walk would have " + std::to_string(frames) + " frames, more than the " +
-                  std::to_string(kMaxWalkFrames) + " a walk can number",
-              "steps_per_state");
-  }
 }
 
 /// First frame (1…N) of the step whose foot target is outside the leg's workspace, 0 if none.
@@ -346,33 +309,17 @@ ParameterIssue blame(FeasibilityCheck check, const GaitParameters& p, const Find
   return issue;
 }
 
-/// Reach, lean, clearance and knee limits of every planned target of one cycle: the first
-/// check that fails.
-void checkFeasibility(const GaitParameters& p, Checker& check) {
-  for (FeasibilityCheck feasible : kFeasibilityChecks) {
-    if (const auto finding = feasible(p, true)) {
-      check.issues.push_back(blame(feasible, p, *finding));
-      return;
-    }
-  }
-}
-
 } // namespace
 
-std::vector<ParameterIssue> validateParameters(const GaitParameters& parameters) {
-  Checker check;
-  check.issues = rangeIssues(parameters);
-  const bool countsInRange =
-      std::none_of(check.issues.begin(), check.issues.end(), [](const ParameterIssue& issue) {
-        return issue.field == "cycles" || issue.field == "steps_per_state" ||
-               issue.field == "turn_frames" || issue.field == "reverse_at_cycle";
-      });
-  if (countsInRange)
-    checkFrameCount(parameters, check);
-  if (check.issues.empty()) {
-    checkFeasibility(parameters, check);
+std::vector<ParameterIssue> feasibilityIssues(const GaitParameters& p) {
+  // Reach, lean, clearance and knee limits of every planned target of one cycle: the first
+  // check that fails.
+  for (FeasibilityCheck feasible : kFeasibilityChecks) {
+    if (const auto finding = feasible(p, true)) {
+      return {blame(feasible, p, *finding)};
+    }
   }
-  return check.issues;
+  return {};
 }
 
-} // namespace gaitscope::solver
+} // namespace gaitscope::solver::seed

@@ -11,20 +11,17 @@
 #include "gaitscope/params/parameters.h"
 #include "gaitscope/params/units.h"
 #include "gaitscope/solver/kinematics.h"
+#include "walk_body.h"
 
 namespace gaitscope::solver::plan {
 
 using params::degrees;
 using params::radians;
+using solver::blend;
+using solver::standingPose;
 
 inline LegGeometry legGeometry(const params::GaitParameters& p) {
   return {p.upperLegLength, p.lowerLegLength};
-}
-
-/// Linear blend of two leg configurations, τ ∈ [0, 1].
-inline LegAngles blend(const LegAngles& from, const LegAngles& to, double tau) {
-  return {from.hipAngle + tau * (to.hipAngle - from.hipAngle),
-          from.kneeFlexion + tau * (to.kneeFlexion - from.kneeFlexion)};
 }
 
 /// The lifted pose at the end of States 1/4: thigh at θmax, shank vertical.
@@ -104,11 +101,6 @@ inline bool landingPose(const params::GaitParameters& p, LegAngles& out) {
   const int n = p.stepsPerState;
   return analyticFootIk(legGeometry(p), steppingFootOverStanceFoot(p, n) - leaningHipOverFoot(p, n),
                         out);
-}
-
-/// The standing pose: thigh vertical, knee straight.
-inline LegAngles standingPose() {
-  return {0.0, 0.0};
 }
 
 /// Swing leg of States 3/6 after `frameInState` frames: pulled forward by fixed increments

@@ -1,169 +1,155 @@
-// What each state does, for the corrected closed-loop solver and the paper's open-loop
-// update: lift (1/4), step (2/5), pivot (3/6), settle and turn (0).
-#include "walk_impl.h"
+// What each phase of the seed does, for the corrected closed-loop solver and the paper's
+// open-loop update: lift (States 1/4), step (2/5), pivot (3/6). The rest, the stop and the
+// turn (State 0) are the walk's own (core/solver/src/walk.cpp).
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "gaitscope/solver/walk.h"
+#include "seed_plan.h"
+#include "seed_variant.h"
 
 using namespace gaitscope::params;
 
-namespace gaitscope::solver {
+namespace gaitscope::solver::seed {
+namespace {
 
-using namespace walk_detail;
+/// The paper's update is open loop; a joint step larger than this per frame is divergence.
+constexpr double kPaperMaxJointStep = std::numbers::pi / 6.0;
 
-void WalkSimulator::Impl::trackFoot(int side, glm::dvec2 footOverHip) {
-  // Predictor: when the leg was solved on the previous frame of this state, carry its
-  // joint velocity forward, so the corrector starts a second-order step closer.
-  LegAngles start = angles[side];
-  detail::LegTrig startTrig = trig[side];
-  if (lastSolvedFrame[side] == frameIndex - 1 && frameInState > 1) {
-    const double thighStep = angles[side].hipAngle - lastSolvedStart[side].hipAngle;
-    const double kneeStep = angles[side].kneeFlexion - lastSolvedStart[side].kneeFlexion;
-    if (start.kneeFlexion + kneeStep >= 0.0) {
-      start.hipAngle += thighStep;
-      start.kneeFlexion += kneeStep;
-      // A predictor needs no exact trigonometry: rotate the known sines and cosines.
-      startTrig.thigh = detail::rotated(startTrig.thigh, thighStep);
-      startTrig.shank = detail::rotated(startTrig.shank, thighStep - kneeStep);
-    }
+} // namespace
+
+SeedStepper::SeedStepper(const GaitParameters& p)
+    : n_(p.stepsPerState), paper_(p.solver == SolverMode::Paper) {
+  for (int k = 0; k <= p.stepsPerState; ++k) {
+    stepHipOverStance_.push_back(plan::leaningHipOverFoot(p, k));
+    stepFootOverStance_.push_back(plan::steppingFootOverStanceFoot(p, k));
+    stepStanceAngles_.push_back(plan::leaningStanceAngles(p, k));
+    stepStanceTrig_.emplace_back(stepStanceAngles_.back());
   }
-  lastSolvedStart[side] = angles[side];
-  lastSolvedFrame[side] = frameIndex;
-  detail::LegTrig solved;
-  const IkSolution solution = detail::solveFootTarget(leg, start, startTrig, footOverHip,
-                                                      p.singularThreshold, 1e-12, solved);
-  if (solution.residual > kReachTolerance) {
-    throw ReachLostError(frameIndex, static_cast<Side>(side),
-                         std::string("the ") + sideName(side) + " leg lost reach at frame " +
-                             std::to_string(frameIndex) + " (state " + std::to_string(state) +
-                             "): target missed by " + std::to_string(solution.residual) + " m");
-  }
-  angles[side] = solution.angles;
-  trig[side] = solved;
-  legFrames[side] = detail::describeLeg(leg, angles[side], solved, p.singularThreshold);
-  legFrames[side].branch = solution.branch;
-  legFrames[side].ikResidual = solution.residual;
+  liftedFoot_ = footRelativeToHip(plan::legGeometry(p), plan::liftedPose(p));
 }
 
-void WalkSimulator::Impl::trackFootToStanding(int side, glm::dvec2 footOverHip) {
-  trackFoot(side, footOverHip);
-  const IkBranch branch = legFrames[side].branch;
-  setAngles(side, plan::standingPose());
-  legFrames[side].branch = branch;
-  legFrames[side].ikResidual =
-      glm::length(footRelativeToHip(leg, plan::standingPose()) - footOverHip);
+void SeedStepper::step(WalkBody& body, int phase, int frameInPhase) {
+  switch (phase) {
+  case 1:
+    lift(body, R, frameInPhase);
+    break;
+  case 2:
+    takeStep(body, R, frameInPhase);
+    break;
+  case 3:
+    pivot(body, R, frameInPhase);
+    break;
+  case 4:
+    lift(body, L, frameInPhase);
+    break;
+  case 5:
+    takeStep(body, L, frameInPhase);
+    break;
+  case 6:
+    pivot(body, L, frameInPhase);
+    break;
+  default:
+    break;
+  }
 }
 
-void WalkSimulator::Impl::paperStep(int side, glm::dvec2 tipDelta,
-                                    glm::dvec2 commandedFootOverHip) {
-  const IkStep step = inverseJacobianStep(leg, angles[side], tipDelta, p.singularThreshold);
+void SeedStepper::paperStep(WalkBody& body, int side, glm::dvec2 tipDelta,
+                            glm::dvec2 commandedFootOverHip) const {
+  const double threshold = body.p.singularThreshold;
+  const IkStep step = inverseJacobianStep(body.leg, body.angles[side], tipDelta, threshold);
   if (!std::isfinite(step.delta.hipAngle) || !std::isfinite(step.delta.kneeFlexion) ||
       std::abs(step.delta.hipAngle) > kPaperMaxJointStep ||
       std::abs(step.delta.kneeFlexion) > kPaperMaxJointStep) {
     throw ReachLostError(
-        frameIndex, static_cast<Side>(side),
+        body.frameIndex, static_cast<Side>(side),
         std::string("the paper solver diverged on the ") + sideName(side) + " leg at frame " +
-            std::to_string(frameIndex) + " (state " + std::to_string(state) +
+            std::to_string(body.frameIndex) + " (state " + std::to_string(body.state) +
             "): a joint step of " +
             std::to_string(plan::degrees(
                 std::max(std::abs(step.delta.hipAngle), std::abs(step.delta.kneeFlexion)))) +
             "° in one frame");
   }
-  angles[side].hipAngle += step.delta.hipAngle;
+  LegAngles q = body.angles[side];
+  q.hipAngle += step.delta.hipAngle;
   // The knee bends backward only.
-  angles[side].kneeFlexion = std::max(0.0, angles[side].kneeFlexion + step.delta.kneeFlexion);
-  trig[side] = detail::LegTrig(angles[side]);
-  legFrames[side] = detail::describeLeg(leg, angles[side], trig[side], p.singularThreshold);
-  legFrames[side].branch = step.branch;
-  legFrames[side].ikResidual =
-      glm::length(footRelativeToHip(leg, angles[side]) - commandedFootOverHip);
+  q.kneeFlexion = std::max(0.0, q.kneeFlexion + step.delta.kneeFlexion);
+  body.setAngles(side, q);
+  body.legFrames[side].branch = step.branch;
+  body.legFrames[side].ikResidual =
+      glm::length(footRelativeToHip(body.leg, body.angles[side]) - commandedFootOverHip);
 }
 
-void WalkSimulator::Impl::setAngles(int side, LegAngles q, const detail::LegTrig& qTrig) {
-  angles[side] = q;
-  trig[side] = qTrig;
-  legFrames[side] = detail::describeLeg(leg, q, qTrig, p.singularThreshold);
-}
-
-void WalkSimulator::Impl::lift(int swing) {
-  const LegAngles lifted = plan::liftedPose(p);
-  if (paper()) {
+void SeedStepper::lift(WalkBody& body, int swing, int k) const {
+  const LegAngles lifted = plan::liftedPose(body.p);
+  if (paper_) {
     // Δx = (x_f − x_0)/N, constant: the paper's straight-line update.
-    const glm::dvec2 start = footRelativeToHip(leg, stateStart[swing]);
-    const glm::dvec2 delta = (liftedFoot - start) / double(n());
-    paperStep(swing, delta, start + double(frameInState) * delta);
+    const glm::dvec2 start = footRelativeToHip(body.leg, body.phaseStart[swing]);
+    const glm::dvec2 delta = (liftedFoot_ - start) / double(n_);
+    paperStep(body, swing, delta, start + double(k) * delta);
   } else {
-    trackFoot(swing, footRelativeToHip(leg, plan::blend(stateStart[swing], lifted, tau())));
+    const double tau = static_cast<double>(k) / n_;
+    body.trackFoot(swing,
+                   footRelativeToHip(body.leg, plan::blend(body.phaseStart[swing], lifted, tau)));
   }
 }
 
-void WalkSimulator::Impl::step(int swing) {
+void SeedStepper::takeStep(WalkBody& body, int swing, int k) const {
   const int stance = 1 - swing;
-  const glm::dvec2 previousHip = hip;
-  hip = feet[stance] + stepHipOverStance[frameInState];
-  setAngles(stance, stepStanceAngles[frameInState], stepStanceTrig[frameInState]);
-  const glm::dvec2 target = feet[stance] + stepFootOverStance[frameInState];
-  if (paper()) {
+  const glm::dvec2 previousHip = body.hip;
+  body.hip = body.feet[stance] + stepHipOverStance_[k];
+  body.setAngles(stance, stepStanceAngles_[k], stepStanceTrig_[k]);
+  const glm::dvec2 target = body.feet[stance] + stepFootOverStance_[k];
+  if (paper_) {
     // Δx = (final − current)/n with the remaining frames as n; the hip's own motion
     // from α is not compensated (it is not in J).
-    const glm::dvec2 finalTarget = feet[stance] + glm::dvec2(p.stepLength, 0.0);
-    const glm::dvec2 current = previousHip + footRelativeToHip(leg, angles[swing]);
-    const double remaining = n() - frameInState + 1;
+    const glm::dvec2 finalTarget = body.feet[stance] + glm::dvec2(body.p.stepLength, 0.0);
+    const glm::dvec2 current = previousHip + footRelativeToHip(body.leg, body.angles[swing]);
+    const double remaining = n_ - k + 1;
     const glm::dvec2 delta = (finalTarget - current) / remaining;
-    paperStep(swing, delta, current + delta - hip);
-    if (frameInState == n()) {
-      feet[swing] = hip + footRelativeToHip(leg, angles[swing]); // where it actually is
+    paperStep(body, swing, delta, current + delta - body.hip);
+    if (k == n_) {
+      // where it actually is
+      body.feet[swing] = body.hip + footRelativeToHip(body.leg, body.angles[swing]);
     }
   } else {
-    trackFoot(swing, target - hip);
-    if (frameInState == n()) {
-      feet[swing] = target;
+    body.trackFoot(swing, target - body.hip);
+    if (k == n_) {
+      body.feet[swing] = target;
     }
   }
 }
 
-void WalkSimulator::Impl::pivot(int stance) {
+void SeedStepper::pivot(WalkBody& body, int stance, int k) const {
   const int swing = 1 - stance;
-  if (paper()) {
+  if (paper_) {
     // The hip is the controlled point: (final − current)/n, integrated open loop,
     // final = straight above the pivot (erratum 5); the legs hang from the integrated hip.
-    const glm::dvec2 finalHip = feet[stance] + glm::dvec2(0.0, leg.upper + leg.lower);
-    const double remaining = n() - frameInState + 1;
-    const glm::dvec2 hipDelta = (finalHip - hip) / remaining;
-    const glm::dvec2 commanded = feet[stance] - (hip + hipDelta);
-    paperStep(stance, -hipDelta, commanded);
-    hip += hipDelta;
+    const glm::dvec2 finalHip =
+        body.feet[stance] + glm::dvec2(0.0, body.leg.upper + body.leg.lower);
+    const double remaining = n_ - k + 1;
+    const glm::dvec2 hipDelta = (finalHip - body.hip) / remaining;
+    const glm::dvec2 commanded = body.feet[stance] - (body.hip + hipDelta);
+    paperStep(body, stance, -hipDelta, commanded);
+    body.hip += hipDelta;
   } else {
-    const LegAngles planned = plan::blend(stateStart[stance], plan::standingPose(), tau());
-    hip = feet[stance] - footRelativeToHip(leg, planned);
-    if (frameInState == n()) {
-      trackFootToStanding(stance, feet[stance] - hip);
+    const double tau = static_cast<double>(k) / n_;
+    const LegAngles planned = plan::blend(body.phaseStart[stance], standingPose(), tau);
+    body.hip = body.feet[stance] - footRelativeToHip(body.leg, planned);
+    if (k == n_) {
+      body.trackFootToStanding(stance, body.feet[stance] - body.hip);
     } else {
-      trackFoot(stance, feet[stance] - hip);
+      body.trackFoot(stance, body.feet[stance] - body.hip);
     }
   }
-  setAngles(swing, {stateStart[swing].hipAngle + frameInState * plan::radians(p.swingDthetaDeg),
-                    stateStart[swing].kneeFlexion + frameInState * plan::radians(p.swingDzetaDeg)});
-  if (frameInState == n()) {
-    feet[stance] = hip + footRelativeToHip(leg, angles[stance]);
+  const LegAngles& start = body.phaseStart[swing];
+  body.setAngles(swing, {start.hipAngle + k * plan::radians(body.p.swingDthetaDeg),
+                         start.kneeFlexion + k * plan::radians(body.p.swingDzetaDeg)});
+  if (k == n_) {
+    body.feet[stance] = body.hip + footRelativeToHip(body.leg, body.angles[stance]);
   }
 }
 
-void WalkSimulator::Impl::settle() {
-  const int swing = settlingLeg;
-  const glm::dvec2 target =
-      footRelativeToHip(leg, plan::blend(stateStart[swing], plan::standingPose(), tau()));
-  if (frameInState == n()) {
-    trackFootToStanding(swing, target);
-  } else {
-    trackFoot(swing, target);
-  }
-  if (frameInState == n()) {
-    feet[swing] = hip + footRelativeToHip(leg, angles[swing]);
-  }
-}
-
-void WalkSimulator::Impl::turn() {
-  placement.setHeading(turnStartHeading + std::numbers::pi * frameInState / p.turnFrames);
-  setAngles(R, plan::standingPose());
-  setAngles(L, plan::standingPose());
-}
-
-} // namespace gaitscope::solver
+} // namespace gaitscope::solver::seed

@@ -25,8 +25,9 @@ enum class WalkLength {
 /// viewer asks for a reversal or for more walking. A reversal is re-simulated: a copy of
 /// the simulator at the first kept frame replays the recorded reverse requests up to the
 /// frame where the new request is made, so every frame up to that one is kept exactly and
-/// only the future changes. The core takes a reverse request at the next double stance (end
-/// of State 3 or 6), then stops (State 0), turns 180° in place and walks the other way.
+/// only the future changes. The core takes a reverse request at the end of the next phase the
+/// model may stop after (the seed: State 3 or 6), then stops, turns 180° in place and walks
+/// the other way. Cycles are the model's (GaitModel::framesPerCycle(), FrameData::cycleEnd).
 ///
 /// An endless timeline grows a cycle at a time as playback nears its end (extendPast) and
 /// drops its oldest frames beyond kWindowCycles cycles, so its memory stays bounded however
@@ -63,7 +64,7 @@ public:
   int extendPast(int frame);
 
   /// The direction (+1 toward +x, −1 toward −x) the figure walks in at `frame`, or, during a
-  /// stop or turn (State 0), the direction it will walk in once it starts again. Requests
+  /// stop or turn (outside the cycle), the direction it will walk in once it starts again. Requests
   /// whose reversal has not begun by `frame` are not counted.
   int committedDirection(int frame) const;
   /// True when a reverse request made at or before `frame` has not begun its stop yet.
@@ -94,7 +95,8 @@ private:
   /// has turned the figure and at least one configured walk's worth of cycles follows (an
   /// endless walk: one cycle; extendPast adds more).
   void resimulate(int keepThrough, const std::vector<int>& requests);
-  /// First frame s in (after, through] where a stop begins (State 0 right after walking).
+  /// First frame s in (after, through] where a stop begins (the first frame outside the
+  /// cycle right after walking).
   std::optional<int> reversalStartAfter(int after, int through) const;
   /// Endless: drops the frames beyond the window from the front; returns how many.
   int dropOldest();

@@ -27,7 +27,7 @@ std::vector<BandEntry> singularBandEntries(std::span<const solver::FrameData> fr
                                            double threshold);
 
 /// First frame (index) in which a knee enters the singular band (|sin ζ| < threshold, and
-/// not on the frame before) while walking (state ≠ 0): the moment a straightening knee goes
+/// not on the frame before) while walking (FrameData::walking()): the moment a straightening knee goes
 /// singular while the other leg is elsewhere. Falls back to the first singular walking
 /// frame when no knee ever enters the band; nullopt when no knee is ever singular.
 std::optional<int> firstSingularEntryFrame(std::span<const solver::FrameData> frames,
@@ -51,7 +51,7 @@ std::optional<int> firstSingularEntryFrame(const solver::GaitModel& model, doubl
 std::optional<int> frameAtCyclePercent(const solver::GaitModel& model, double percent);
 
 /// The cycle the gait chart shows at frame `index`: the frame's own cycle while walking; in
-/// State 0 the next walking frame's cycle, or the previous one's when the walk does not walk
+/// a stop, turn or rest the next walking frame's cycle, or the previous one's when the walk does not walk
 /// again; 0 when it never walks.
 int chartCycleAt(std::span<const solver::FrameData> frames, int index);
 

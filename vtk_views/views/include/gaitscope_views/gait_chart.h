@@ -1,13 +1,15 @@
 #pragma once
 /// @file gait_chart.h
-/// θ and ζ of both legs over one gait cycle (x: 0–100 % of States 1–6, y: degrees), with
-/// the state boundaries, the intervals in which each knee is singular shaded, a cursor, and
+/// θ and ζ of both legs over one gait cycle (x: 0–100 % of the cycle, y: degrees), with
+/// the model's phases as bands (grid lines at their boundaries, their labels on top), the
+/// intervals in which each knee is singular shaded, a cursor, and
 /// the legend outside the plot at its right.
 
 #include <array>
 #include <memory>
 #include <optional>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "gaitscope/params/parameters.h"
@@ -25,8 +27,15 @@ struct PercentInterval {
   double to = 0.0;
 };
 
+/// A phase's band as the chart draws it.
+struct PhaseBand {
+  double fromPercent = 0.0; ///< its grid line at the start
+  double toPercent = 0.0;   ///< and at the end
+  std::string label;        ///< the label over it (the phase's label, or abbreviation)
+};
+
 /// The gait-cycle chart (a vtkChartXY in a vtkContextActor, so it shares windows with 3D
-/// views). It shows the cycle of the current frame; during a rest or turn (State 0) it shows
+/// views). It shows the cycle of the current frame; during a rest, stop or turn it shows
 /// the next cycle (or the last one when none follows), without a cursor.
 class GaitChart {
 public:
@@ -54,6 +63,9 @@ public:
   /// Shaded intervals of `side`: each run of consecutive singular frames, widened by half a
   /// frame on both sides (so one singular frame is a visible strip), clipped to [0, 100].
   std::vector<PercentInterval> shadedIntervals(solver::Side side) const;
+  /// The bands of the model's phases, in order, read back from the chart's axes (the labels
+  /// as last laid out: empty before the first render).
+  std::vector<PhaseBand> phaseBands() const;
   /// The fixed y range of the chart, degrees.
   std::pair<double, double> angleRangeDeg() const;
   /// The plot area and the legend box as last painted: {left, right, bottom, top},

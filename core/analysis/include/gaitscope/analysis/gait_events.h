@@ -10,8 +10,13 @@
 /// - A frame with neither foot planted is the model's turn (the feet pivot by design; the
 ///   model has no flight phase): no event is reported on entering or leaving it, and a foot
 ///   planted after it has not ended a swing.
-/// - A stride containing a frame outside States 1–6 (a stop, the turn, the rest before
-///   walking on) is not a gait cycle of the walk and is not counted.
+/// - A stride containing a frame outside the gait cycle (FrameData::walking() false: a stop,
+///   the turn, the rest before walking on) is not a gait cycle of the walk and is not
+///   counted.
+///
+/// The solver publishes its own foot strikes and foot offs (LegFrame::footStrike, footOff);
+/// from contact alone the detector finds the same ones, except the first landing after a
+/// turn (the feet pivot during the turn, so contact cannot tell the swing that follows it).
 
 #include <array>
 #include <optional>
@@ -106,7 +111,7 @@ private:
   void addSteadyFrame(const solver::FrameData& frame, std::array<bool, 2> planted) {
     // No event then (and a turn frame after a turn frame finds swingValid_ already false):
     // what addContactChange does in that case, in its order.
-    if (frame.state == 0) {
+    if (!frame.walking()) {
       open_[0].open = open_[1].open = false;
     }
     if (planted[0] && planted[1]) {

@@ -81,7 +81,7 @@ private:
   GaitMetrics metrics_; ///< maxima and counts so far; per-cycle and speed fields in result()
   std::array<LegTrack, 2> tracks_{};
   double pelvisX_ = 0.0, pelvisZ_ = 0.0; ///< previous horizontal pelvis position, metres
-  std::int64_t walkingFrames_ = 0;       ///< frames after frame 0 with state ≠ 0
+  std::int64_t walkingFrames_ = 0;       ///< frames after frame 0 inside the gait cycle
   double walkedDistance_ = 0.0;          ///< pelvis path over those frames, metres
 };
 

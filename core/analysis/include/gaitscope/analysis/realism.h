@@ -128,7 +128,7 @@ public:
   /// Feeds the next frame of the walk (frames in order, as WalkSimulator::advance() gives them).
   void add(const solver::FrameData& frame) {
     const auto events = detector_.add(frame);
-    if (events.empty() && frame.state != 0) {
+    if (events.empty() && frame.walking()) {
       recordFrame(frame); // most frames: no stride ends (at a foot strike), starts or breaks
       return;
     }
@@ -175,7 +175,7 @@ private:
       frames_.push_back(sampleOf(frame));
     }
   }
-  /// add() for a frame with gait events or outside States 1–6.
+  /// add() for a frame with gait events or outside the gait cycle.
   void addEventFrame(const solver::FrameData& frame, std::span<const GaitEvent> events);
   void finishStride(solver::Side side);
 

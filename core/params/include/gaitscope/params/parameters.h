@@ -3,9 +3,11 @@
 /// The immutable model parameters of the walk (metres, seconds, degrees at this edge
 /// because they are the user's numbers; everything inside the solver is radians).
 
+#include <array>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace gaitscope::params {
@@ -34,9 +36,15 @@ struct BodyDimensions {
 enum class WalkDirection { Right, Left }; ///< Right walks toward +x, Left toward −x.
 enum class SolverMode { Corrected, Paper };
 
+/// The words of the `model` key: the walking models built into the solver, the default
+/// first. The solver's registry of variants (solver::builtInVariants) holds one variant per
+/// word, in this order, and proves at compile time that both lists name the same models.
+inline constexpr std::array<std::string_view, 1> kModelWords = {"seed"};
+
 /// Every parameter of a walk. Plain data: build one, then validate it with GaitModel. The
 /// configuration key of each member (JSON path, range, meaning) is in gaitscope/keys.h.
 struct GaitParameters {
+  std::string model{kModelWords[0]}; ///< the walking model (solver::ModelVariant) by name
   double upperLegLength = 0.46; ///< u, thigh, metres
   double lowerLegLength = 0.45; ///< L, shank to the foot point, metres
   double thetaMaxDeg = 30.0;    ///< thigh angle reached when the leg is lifted (States 1/4)

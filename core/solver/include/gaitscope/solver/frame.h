@@ -95,30 +95,44 @@ struct LegFrame {
   bool singular = false; ///< |sin ζ| < threshold
   IkBranch branch = IkBranch::Regular;
   bool stance = false;     ///< the foot carries the body this frame
+  /// The foot lands this frame after a swing and carries the body from here (a landing
+  /// at the end of a step, or the foot put down when the walk stops). Not after the turn,
+  /// whose feet pivot instead of swinging.
+  bool footStrike = false;
+  /// This is the foot's last planted frame before it lifts into a swing (as the walk goes
+  /// on from here; not before the turn).
+  bool footOff = false;
   double ikResidual = 0.0; ///< |FK − target| after solving, metres
 };
 
 /// Everything the solver says about one frame. Positions in metres, world coordinates:
 /// y up, x the walking axis (+x to the right of a side view), z to the walker's right
 /// when it faces +x.
+///
+/// What a frame is in the gait cycle is published as facts, the same for every walking
+/// model (solver::ModelVariant): walking(), the phase number `state` (its name and place
+/// from GaitModel::cycle()), cycleEnd, and per leg stance, footStrike and footOff. Code
+/// outside a model variant reads these, never what a phase number means.
 struct FrameData {
   int frame = 0;
   double time = 0.0; ///< seconds since the start
-  int state = 0;     ///< 0 rest/turn, 1–6 as in the paper
-  int cycle = 0;     ///< 0 before the first step, then 1, 2, … (counted over the whole run)
-  double cyclePercent = 0.0;    ///< progress through States 1–6 of the current cycle, 0–100
-  int direction = 1;            ///< +1 walking toward +x, −1 toward −x
-  double heading = 0.0;         ///< yaw about +y, radians; 0 faces +x, π faces −x
+  /// The phase of the gait cycle, 1…K as the model numbers them (the seed: States 1–6 of
+  /// the paper), or kNotWalking outside the cycle (rest, stop, turn).
+  int state = 0;
+  int cycle = 0; ///< 0 before the first step, then 1, 2, … (counted over the whole run)
+  double cyclePercent = 0.0; ///< progress through the current cycle, 0–100 (0 outside it)
+  int direction = 1;         ///< +1 walking toward +x, −1 toward −x
+  bool cycleEnd = false;     ///< this frame ends a gait cycle (cycle percent 100)
+  double heading = 0.0;      ///< yaw about +y, radians; 0 faces +x, π faces −x
   std::array<LegFrame, 2> legs; ///< indexed by Side
   std::array<glm::dvec3, kJointCount> joints{};
 
+  /// `state` of the frames outside the gait cycle: the rest at frame 0, a stop, the turn.
+  static constexpr int kNotWalking = 0;
+  /// True inside the gait cycle (a phase of the model), false at rest, stopping or turning.
+  bool walking() const { return state != kNotWalking; }
   const LegFrame& leg(Side side) const { return legs[static_cast<int>(side)]; }
   const glm::dvec3& joint(Joint j) const { return joints[index(j)]; }
 };
-
-/// Cycle percent at which a state starts (state 1–6; state 7 gives 100).
-constexpr double cyclePercentAtStateStart(int state) {
-  return (state - 1) * 100.0 / 6.0;
-}
 
 } // namespace gaitscope::solver

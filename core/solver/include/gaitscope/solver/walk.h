@@ -1,6 +1,7 @@
 #pragma once
 /// @file walk.h
-/// The 7-state walking machine. Frames are produced one at a time (for viewers and
+/// The walk: a model variant's phases in turn (model_variant.h), with the rest, the stop and
+/// the turn every variant shares. Frames are produced one at a time (for viewers and
 /// streaming export) or all at once.
 
 #include <functional>
@@ -27,7 +28,8 @@ private:
   Side side_;
 };
 
-/// Steps the walk frame by frame. Frame 0 is the rest pose (State 0).
+/// Steps the walk frame by frame through the model's phases (its variant's stepper moves the
+/// legs). Frame 0 is the rest pose, outside the gait cycle.
 class WalkSimulator {
 public:
   explicit WalkSimulator(const solver::GaitModel& model);
@@ -48,8 +50,9 @@ public:
   /// throws std::logic_error when called after finished().
   const FrameData& advance();
   /// Asks the figure to stop, turn 180° in the world and walk the other way. Takes effect
-  /// at the end of the current State 3 or 6 (the next double stance); then State 0, the
-  /// turn, and walking again from State 0. Walks until finished() counts the cycles.
+  /// at the end of the next phase the model may stop after (the seed: State 3 or 6); then
+  /// the swing foot is put down, the figure turns and walks again from the cycle's first
+  /// phase. Walks until finished() counts the cycles.
   void requestReverse();
   /// Keep walking past the configured cycle count (for interactive viewing).
   void setEndless(bool endless);
@@ -59,7 +62,8 @@ private:
   std::unique_ptr<Impl> impl_;
 };
 
-/// Total number of frames simulateWalk produces for a model (including frame 0).
+/// Total number of frames simulateWalk produces for a model (including frame 0):
+/// GaitModel::expectedFrameCount().
 int expectedFrameCount(const solver::GaitModel& model);
 
 /// Runs the whole configured walk and returns every frame.
