@@ -13,7 +13,8 @@ ReachLostError::ReachLostError(int frame, Side side, const std::string& what)
     : std::runtime_error(what), frame_(frame), side_(side) {}
 
 WalkSimulator::Impl::Impl(const GaitModel& m)
-    : model(m), body(model.parameters()), stepper(model.variant().stepper(model)) {
+    : model(m), phases(&model.cycle()), body(model.parameters()),
+      stepper(model.variant().stepper(model)) {
   placement.setHeading(body.p.direction == WalkDirection::Left ? std::numbers::pi : 0.0);
   assignContact();
   publish();
@@ -22,7 +23,7 @@ WalkSimulator::Impl::Impl(const GaitModel& m)
 int WalkSimulator::Impl::slotFrames() const {
   switch (stage) {
   case Stage::Walking:
-    return currentPhase().frames;
+    return phase->frames;
   case Stage::Settling:
     return n();
   case Stage::Turning:
@@ -33,8 +34,16 @@ int WalkSimulator::Impl::slotFrames() const {
   return 0;
 }
 
-void WalkSimulator::Impl::beginPhase(int state) {
-  body.state = state;
+void WalkSimulator::Impl::beginPhase(int number) {
+  phase = &phases->phases()[static_cast<std::size_t>(number - 1)];
+  body.state = number;
+  body.frameInPhase = 1;
+  body.phaseStart = body.angles;
+}
+
+void WalkSimulator::Impl::beginStopOrTurn() {
+  phase = nullptr;
+  body.state = FrameData::kNotWalking;
   body.frameInPhase = 1;
   body.phaseStart = body.angles;
 }
@@ -46,26 +55,24 @@ void WalkSimulator::Impl::nextFrameSlot() {
     cycle = cyclesDone + 1;
     beginPhase(1);
     return;
-  case Stage::Walking: {
-    const GaitPhase& phase = currentPhase();
-    if (body.frameInPhase < phase.frames) {
+  case Stage::Walking:
+    if (body.frameInPhase < phase->frames) {
       ++body.frameInPhase;
       return;
     }
-    if (phase.stopSettles && reverseRequested) {
+    if (phase->stopSettles && reverseRequested) {
       stage = Stage::Settling;
-      settlingLeg = static_cast<int>(*phase.stopSettles);
-      beginPhase(FrameData::kNotWalking);
+      settlingLeg = static_cast<int>(*phase->stopSettles);
+      beginStopOrTurn();
       return;
     }
-    if (phase.number == model.cycle().count()) {
+    if (phase->number == phases->count()) {
       cycle = cyclesDone + 1;
       beginPhase(1);
       return;
     }
-    beginPhase(phase.number + 1);
+    beginPhase(phase->number + 1);
     return;
-  }
   case Stage::Settling:
     if (body.frameInPhase < n()) {
       ++body.frameInPhase;
@@ -74,7 +81,7 @@ void WalkSimulator::Impl::nextFrameSlot() {
     stage = Stage::Turning;
     turnStartHeading = placement.heading;
     rebaseOnPelvis();
-    beginPhase(FrameData::kNotWalking);
+    beginStopOrTurn();
     return;
   case Stage::Turning:
     if (body.frameInPhase < body.p.turnFrames) {
@@ -149,7 +156,7 @@ void WalkSimulator::Impl::assignContact() {
   switch (stage) {
   case Stage::Rest: {
     // Frame 0; the first phase follows.
-    const GaitPhase& next = model.cycle().phase(1);
+    const GaitPhase& next = phases->phases().front();
     for (int side : {R, L})
       lifts[side] = !next.planted(static_cast<Side>(side), 1);
     break;
@@ -161,15 +168,14 @@ void WalkSimulator::Impl::assignContact() {
     planted[settlingLeg] = strikes[settlingLeg] = last;
     break;
   case Stage::Walking: {
-    const GaitPhase& phase = currentPhase();
-    const CyclePhases& cycle = model.cycle();
     // The next phase as the walk goes on (a stop after this one lifts no foot either).
-    const GaitPhase& next =
-        last ? cycle.phase(phase.number == cycle.count() ? 1 : phase.number + 1) : phase;
+    const GaitPhase& next = !last                               ? *phase
+                            : phase->number == phases->count() ? phases->phases().front()
+                                                               : phase[1];
     for (int side : {R, L}) {
       const Side s = static_cast<Side>(side);
-      planted[side] = phase.planted(s, body.frameInPhase);
-      strikes[side] = last && phase.contact[side] == Contact::Landing;
+      planted[side] = phase->planted(s, body.frameInPhase);
+      strikes[side] = last && phase->contact[side] == Contact::Landing;
       lifts[side] = last && planted[side] && !next.planted(s, 1);
     }
     break;
@@ -192,10 +198,9 @@ void WalkSimulator::Impl::publish() {
   frame.cyclePercent = 0.0;
   frame.cycleEnd = false;
   if (walking) {
-    const GaitPhase& phase = currentPhase();
-    frame.cyclePercent = 100.0 * (phase.firstFrame + body.frameInPhase) /
-                         static_cast<double>(model.framesPerCycle());
-    frame.cycleEnd = phase.number == model.cycle().count() && body.frameInPhase == phase.frames;
+    frame.cyclePercent = 100.0 * (phase->firstFrame + body.frameInPhase) /
+                         static_cast<double>(phases->framesPerCycle());
+    frame.cycleEnd = phase->number == phases->count() && body.frameInPhase == phase->frames;
   }
   frame.heading = placement.heading;
   // Walking toward +x or −x; during a turn, the direction being turned to. Headings are

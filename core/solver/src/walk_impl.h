@@ -47,6 +47,10 @@ struct WalkSimulator::Impl {
   explicit Impl(const solver::GaitModel& m);
 
   solver::GaitModel model;
+  /// The model's cycle; shared by the copies of `model`, so a copied Impl may keep pointing
+  /// into it.
+  const CyclePhases* phases;
+  const GaitPhase* phase = nullptr; ///< the current phase while walking
   WalkBody body;
   walk_detail::StepperHolder stepper;
   body::Placement placement;
@@ -63,15 +67,15 @@ struct WalkSimulator::Impl {
   FrameData frame;
 
   int n() const { return body.p.stepsPerState; }
-  const GaitPhase& currentPhase() const { return model.cycle().phase(body.state); }
   /// Frames of the current phase, stop or turn.
   int slotFrames() const;
 
   // ---- sequencing ----------------------------------------------------------------------
 
-  /// Enters `state` (a phase, or 0 for the stop and the turn) at its first frame,
-  /// remembering the angles it starts from.
-  void beginPhase(int state);
+  /// Enters phase `number` (1…K) at its first frame, remembering the angles it starts from.
+  void beginPhase(int number);
+  /// Enters the stop or the turn at its first frame (outside the cycle).
+  void beginStopOrTurn();
   /// Moves to the next frame's (stage, phase, frame in phase).
   void nextFrameSlot();
 
