@@ -57,8 +57,9 @@ void expectFactsFollowFromTheFeet(const GaitModel& model, const std::vector<Fram
     }
     // A cycle ends at 100 %, and the next frame starts another cycle or leaves the cycle.
     EXPECT_EQ(f.cycleEnd, f.walking() && f.cyclePercent == 100.0);
-    if (f.cycleEnd && i + 1 < frames.size())
+    if (f.cycleEnd && i + 1 < frames.size()) {
       EXPECT_TRUE(!frames[i + 1].walking() || frames[i + 1].cycle == f.cycle + 1);
+    }
     cycleEnds += f.cycleEnd;
     for (int side = 0; side < 2; ++side) {
       const bool planted = f.legs[side].stance;
@@ -211,8 +212,9 @@ TEST(SevenPhaseVariant, WalksItsPhasesInOrderWithTheirOwnLengths) {
   }
   // Both feet carry the body through the hold.
   for (const FrameData& f : frames)
-    if (f.state == 3)
+    if (f.state == 3) {
       EXPECT_TRUE(f.legs[0].stance && f.legs[1].stance) << "frame " << f.frame;
+    }
 }
 
 TEST(SevenPhaseVariant, MovesLikeTheSeedExceptForTheHold) {
@@ -233,8 +235,9 @@ TEST(SevenPhaseVariant, MovesLikeTheSeedExceptForTheHold) {
     ASSERT_EQ(f.joints, s.joints) << "frame " << f.frame << " vs the seed's " << seedFrame;
     EXPECT_EQ(f.legs[0].kneeFlexion, s.legs[0].kneeFlexion);
     EXPECT_EQ(f.legs[1].hipAngle, s.legs[1].hipAngle);
-    if (f.state != 3) // the hold is the landing frame again, at State 2
+    if (f.state != 3) { // the hold is the landing frame again, at State 2
       EXPECT_EQ(SevenPhaseVariant::seedPhaseOf(f.state), s.state) << "frame " << f.frame;
+    }
   }
 }
 
