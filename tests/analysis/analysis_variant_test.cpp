@@ -14,8 +14,8 @@ using namespace gaitscope;
 using namespace gaitscope::analysis;
 using namespace gaitscope::params;
 using namespace gaitscope::solver;
-using test_support::SevenPhaseVariant;
 using test_support::sevenPhaseModel;
+using test_support::SevenPhaseVariant;
 
 namespace {
 

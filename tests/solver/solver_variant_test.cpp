@@ -16,8 +16,8 @@
 using namespace gaitscope;
 using namespace gaitscope::params;
 using namespace gaitscope::solver;
-using test_support::SevenPhaseVariant;
 using test_support::sevenPhaseModel;
+using test_support::SevenPhaseVariant;
 using test_support::sevenPhaseVariant;
 
 namespace {
@@ -228,7 +228,8 @@ TEST(SevenPhaseVariant, MovesLikeTheSeedExceptForTheHold) {
     int seedFrame = 0;
     if (f.walking()) {
       const int intoCycle = f.frame - 1 - (f.cycle - 1) * (6 * n + hold);
-      const int intoSeedCycle = intoCycle < 2 * n ? intoCycle : std::max(2 * n - 1, intoCycle - hold);
+      const int intoSeedCycle =
+          intoCycle < 2 * n ? intoCycle : std::max(2 * n - 1, intoCycle - hold);
       seedFrame = 1 + (f.cycle - 1) * 6 * n + intoSeedCycle;
     }
     const FrameData& s = seed[static_cast<std::size_t>(seedFrame)];

@@ -19,8 +19,8 @@ using namespace gaitscope::solver;
 namespace gaitscope::testing {
 namespace {
 
-using test_support::SevenPhaseVariant;
 using test_support::sevenPhaseModel;
+using test_support::SevenPhaseVariant;
 using views::WalkLength;
 using views::WalkTimeline;
 
@@ -61,7 +61,8 @@ TEST(VariantTimeline, AReversalStopsAtTheModelsPlaceToStopAndWalksOnToACycleEnd)
   ASSERT_EQ(timeline.walkToward(at, -1), WalkTimeline::Outcome::Reversing);
   const auto frames = timeline.frames();
   for (int i = 0; i <= at; ++i)
-    ASSERT_TRUE(sameFrame(frames[static_cast<std::size_t>(i)], before[static_cast<std::size_t>(i)]));
+    ASSERT_TRUE(
+        sameFrame(frames[static_cast<std::size_t>(i)], before[static_cast<std::size_t>(i)]));
   // The stop begins after the first phase the model stops after (the pivot on the right,
   // phase 4), not after the seed's State 3.
   int stop = 0;

@@ -32,9 +32,9 @@ struct LegDeclaration {
 const std::array<WalkDeclaration, 8> kWalkMetrics = {{
     {"frames", "", "frames measured, frame 0 (the rest pose) included", Kind::Integer, "frames",
      "%.0f", [](const CheckResult& r) { return static_cast<double>(r.metrics.frames); }},
-    {"cycles", "", "walking cycles completed (States 1-6 each)", Kind::Integer, "cycles", "%.0f",
-     [](const CheckResult& r) { return static_cast<double>(r.metrics.cycles); }},
-    {"cycle_duration_s", "s", "duration of one walking cycle, 6 N dt", Kind::Number,
+    {"cycles", "", "walking cycles completed (all phases of the cycle)", Kind::Integer, "cycles",
+     "%.0f", [](const CheckResult& r) { return static_cast<double>(r.metrics.cycles); }},
+    {"cycle_duration_s", "s", "duration of one walking cycle, frames per cycle x dt", Kind::Number,
      "cycle duration", "%.3f", [](const CheckResult& r) { return r.metrics.cycleDuration; }},
     {"stride_length_m", "m", "distance walked per cycle (two steps), speed x cycle duration",
      Kind::Number, "stride length", "%.4f",

@@ -35,8 +35,7 @@ CyclePhases::CyclePhases(std::vector<PhaseSpec> phases) {
     GaitPhase phase;
     static_cast<PhaseSpec&>(phase) = std::move(spec);
     phase.number = static_cast<int>(phases_.size()) + 1;
-    if (phase.frames < 1 || phase.name.empty() || phase.label.empty() ||
-        phase.abbreviation.empty())
+    if (phase.frames < 1 || phase.name.empty() || phase.label.empty() || phase.abbreviation.empty())
       throw std::logic_error(phaseText(phase) +
                              ": a phase needs a name, a label, an abbreviation and frames");
     phase.firstFrame = first;

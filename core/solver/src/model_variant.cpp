@@ -70,8 +70,8 @@ long long walkFrameCount(const GaitParameters& p, int framesPerCycle) {
 
 std::vector<ParameterIssue> ModelVariant::validate(const GaitParameters& parameters) const {
   std::vector<ParameterIssue> issues = rangeIssues(parameters);
-  const bool countsInRange = std::none_of(
-      issues.begin(), issues.end(), [](const ParameterIssue& issue) {
+  const bool countsInRange =
+      std::none_of(issues.begin(), issues.end(), [](const ParameterIssue& issue) {
         return std::find(kCountingKeys.begin(), kCountingKeys.end(), issue.field) !=
                kCountingKeys.end();
       });

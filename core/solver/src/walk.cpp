@@ -126,8 +126,7 @@ void WalkSimulator::Impl::settle() {
 }
 
 void WalkSimulator::Impl::turn() {
-  placement.setHeading(turnStartHeading +
-                       std::numbers::pi * body.frameInPhase / body.p.turnFrames);
+  placement.setHeading(turnStartHeading + std::numbers::pi * body.frameInPhase / body.p.turnFrames);
   body.setAngles(R, standingPose());
   body.setAngles(L, standingPose());
 }
@@ -169,7 +168,7 @@ void WalkSimulator::Impl::assignContact() {
     break;
   case Stage::Walking: {
     // The next phase as the walk goes on (a stop after this one lifts no foot either).
-    const GaitPhase& next = !last                               ? *phase
+    const GaitPhase& next = !last                              ? *phase
                             : phase->number == phases->count() ? phases->phases().front()
                                                                : phase[1];
     for (int side : {R, L}) {

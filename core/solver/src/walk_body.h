@@ -53,9 +53,9 @@ public:
   std::array<LegFrame, 2> legFrames{};   ///< each leg's readouts (stance set by the walk)
 
   // Where the walk is (kept by walk.cpp).
-  int frameIndex = 0;   ///< the frame being solved
-  int state = 0;        ///< its FrameData::state (0 outside the cycle)
-  int frameInPhase = 0; ///< its frame in the phase (or the stop, the turn), from 1
+  int frameIndex = 0;                    ///< the frame being solved
+  int state = 0;                         ///< its FrameData::state (0 outside the cycle)
+  int frameInPhase = 0;                  ///< its frame in the phase (or the stop, the turn), from 1
   std::array<LegAngles, 2> phaseStart{}; ///< angles when the current phase began
 
   /// Corrected solver: track a foot target (relative to the hip) exactly. Throws

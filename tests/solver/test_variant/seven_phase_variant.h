@@ -26,7 +26,9 @@ public:
   std::unique_ptr<solver::PhaseStepper> stepper(const solver::GaitModel& model) const override;
 
   /// Frames of the hold (phase 3): a third of steps_per_state, at least one.
-  static int holdFrames(const params::GaitParameters& p) { return std::max(1, p.stepsPerState / 3); }
+  static int holdFrames(const params::GaitParameters& p) {
+    return std::max(1, p.stepsPerState / 3);
+  }
   /// The seed's phase (State 1–6) that a phase of this variant walks, 0 for the hold.
   static int seedPhaseOf(int phase) { return phase < 3 ? phase : phase == 3 ? 0 : phase - 1; }
 

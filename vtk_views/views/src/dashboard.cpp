@@ -140,11 +140,10 @@ void Dashboard::Impl::updateText() {
         "gaitscope   frame %d / %d   t = %.2f s   State 0 (rest / turn)   heading %.0f\xc2\xb0",
         f.frame, last, f.time, headingDeg);
   else
-    std::snprintf(
-        text, sizeof text,
-        "gaitscope   frame %d / %d   t = %.2f s   %s   cycle %d at %.1f %%   walking %s", f.frame,
-        last, f.time, phaseLabel(f).c_str(), f.cycle, f.cyclePercent,
-        f.direction > 0 ? "+x" : "-x");
+    std::snprintf(text, sizeof text,
+                  "gaitscope   frame %d / %d   t = %.2f s   %s   cycle %d at %.1f %%   walking %s",
+                  f.frame, last, f.time, phaseLabel(f).c_str(), f.cycle, f.cyclePercent,
+                  f.direction > 0 ? "+x" : "-x");
   headerText = text;
   headerLine->setText(text);
 

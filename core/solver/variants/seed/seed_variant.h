@@ -40,8 +40,8 @@ private:
   void paperStep(WalkBody& body, int side, glm::dvec2 tipDelta,
                  glm::dvec2 commandedFootOverHip) const;
 
-  int n_;       ///< steps_per_state, frames of every phase
-  bool paper_;  ///< solver = paper
+  int n_;      ///< steps_per_state, frames of every phase
+  bool paper_; ///< solver = paper
   // Tables of States 2/5, indexed by the frame in the state (0…N): the lean and the
   // stepping path do not depend on where the body is.
   std::vector<glm::dvec2> stepHipOverStance_;

@@ -27,9 +27,9 @@ std::vector<BandEntry> singularBandEntries(std::span<const solver::FrameData> fr
                                            double threshold);
 
 /// First frame (index) in which a knee enters the singular band (|sin ζ| < threshold, and
-/// not on the frame before) while walking (FrameData::walking()): the moment a straightening knee goes
-/// singular while the other leg is elsewhere. Falls back to the first singular walking
-/// frame when no knee ever enters the band; nullopt when no knee is ever singular.
+/// not on the frame before) while walking (FrameData::walking()): the moment a straightening knee
+/// goes singular while the other leg is elsewhere. Falls back to the first singular walking frame
+/// when no knee ever enters the band; nullopt when no knee is ever singular.
 std::optional<int> firstSingularEntryFrame(std::span<const solver::FrameData> frames,
                                            double threshold);
 
@@ -51,8 +51,8 @@ std::optional<int> firstSingularEntryFrame(const solver::GaitModel& model, doubl
 std::optional<int> frameAtCyclePercent(const solver::GaitModel& model, double percent);
 
 /// The cycle the gait chart shows at frame `index`: the frame's own cycle while walking; in
-/// a stop, turn or rest the next walking frame's cycle, or the previous one's when the walk does not walk
-/// again; 0 when it never walks.
+/// a stop, turn or rest the next walking frame's cycle, or the previous one's when the walk does
+/// not walk again; 0 when it never walks.
 int chartCycleAt(std::span<const solver::FrameData> frames, int index);
 
 /// The frames every view needs to draw frames 0..`lastShown` exactly as it would with the

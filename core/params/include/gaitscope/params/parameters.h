@@ -44,7 +44,8 @@ inline constexpr std::array<std::string_view, 1> kModelWords = {"seed"};
 /// Every parameter of a walk. Plain data: build one, then validate it with GaitModel. The
 /// configuration key of each member (JSON path, range, meaning) is in gaitscope/keys.h.
 struct GaitParameters {
-  std::string model{kModelWords[0]}; ///< the walking model (solver::ModelVariant) by name
+  /// The walking model (solver::ModelVariant) by name, one of kModelWords.
+  std::string model{kModelWords[0]};
   double upperLegLength = 0.46; ///< u, thigh, metres
   double lowerLegLength = 0.45; ///< L, shank to the foot point, metres
   double thetaMaxDeg = 30.0;    ///< thigh angle reached when the leg is lifted (States 1/4)

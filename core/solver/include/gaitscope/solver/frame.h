@@ -94,7 +94,7 @@ struct LegFrame {
   double sigmaMax = 0.0;
   bool singular = false; ///< |sin ζ| < threshold
   IkBranch branch = IkBranch::Regular;
-  bool stance = false;     ///< the foot carries the body this frame
+  bool stance = false; ///< the foot carries the body this frame
   /// The foot lands this frame after a swing and carries the body from here (a landing
   /// at the end of a step, or the foot put down when the walk stops). Not after the turn,
   /// whose feet pivot instead of swinging.
@@ -120,10 +120,10 @@ struct FrameData {
   /// the paper), or kNotWalking outside the cycle (rest, stop, turn).
   int state = 0;
   int cycle = 0; ///< 0 before the first step, then 1, 2, … (counted over the whole run)
-  double cyclePercent = 0.0; ///< progress through the current cycle, 0–100 (0 outside it)
-  int direction = 1;         ///< +1 walking toward +x, −1 toward −x
-  bool cycleEnd = false;     ///< this frame ends a gait cycle (cycle percent 100)
-  double heading = 0.0;      ///< yaw about +y, radians; 0 faces +x, π faces −x
+  double cyclePercent = 0.0;    ///< progress through the current cycle, 0–100 (0 outside it)
+  int direction = 1;            ///< +1 walking toward +x, −1 toward −x
+  bool cycleEnd = false;        ///< this frame ends a gait cycle (cycle percent 100)
+  double heading = 0.0;         ///< yaw about +y, radians; 0 faces +x, π faces −x
   std::array<LegFrame, 2> legs; ///< indexed by Side
   std::array<glm::dvec3, kJointCount> joints{};
 
