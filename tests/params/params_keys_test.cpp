@@ -83,7 +83,7 @@ TEST(Keys, PathsAreUniqueAndFindable) {
     EXPECT_FALSE(k.meaning.empty()) << k.path;
     EXPECT_EQ(k.kind == KeyKind::Word, !k.choices.empty()) << k.path;
   }
-  EXPECT_EQ(paths.size(), 26u);
+  EXPECT_EQ(paths.size(), 27u);
   EXPECT_EQ(findConfigKey("lean"), nullptr);
   EXPECT_EQ(findConfigKey("lean.c3"), nullptr);
 }
@@ -104,7 +104,11 @@ TEST(Keys, SettingOneKeyChangesNoOtherKey) {
   for (const ConfigKey& k : configKeys()) {
     GaitParameters parameters;
     const KeyValue value = otherValue(k);
-    ASSERT_NE(value, defaultValue(k)) << k.path;
+    // A word key with one word (`model` while the seed is the only model) has no other value:
+    // setting it to that word must still leave every other key alone.
+    if (k.kind != KeyKind::Word || k.choices.size() > 1) {
+      ASSERT_NE(value, defaultValue(k)) << k.path;
+    }
     k.set(parameters, value);
     EXPECT_EQ(k.get(parameters), value) << k.path;
     for (const ConfigKey& other : configKeys()) {
