@@ -31,3 +31,16 @@ if(GAITSCOPE_WITH_VTK)
   set_tests_properties(architecture_no_vtk_links_detects_vtk PROPERTIES
     PASS_REGULAR_EXPRESSION "gaitscope links VTK \\([0-9]+ libraries, e\\.g\\. libvtk")
 endif()
+
+# The model variant is a seam: no code outside core/solver/variants/ compares a phase number.
+add_test(NAME architecture_phase_numbers
+         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P
+                 ${CMAKE_CURRENT_SOURCE_DIR}/check_phase_numbers.cmake)
+# The check catches each kind of comparison on the fixture tree, and leaves a variant's own.
+add_test(NAME architecture_phase_numbers_detects_violations
+         COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/fixture -P
+                 ${CMAKE_CURRENT_SOURCE_DIR}/check_phase_numbers.cmake)
+set_tests_properties(architecture_phase_numbers_detects_violations PROPERTIES
+  PASS_REGULAR_EXPRESSION
+  "counts_cycles.cpp: bool endsCycle.*counts_cycles.cpp: bool lands.*walks.cpp: bool walking.*walks.cpp: switch.*walks.cpp: return previousState"
+  FAIL_REGULAR_EXPRESSION "example_states")

@@ -57,7 +57,7 @@ struct Dashboard::Impl {
   std::span<const FrameData> frames;
   double threshold = 0.0;
   int current = 0;
-  int framesPerCycle = 1;
+  std::vector<std::string> phaseLabels; ///< the model's, by phase number − 1
   /// Shown after the slash in the header (minus one) when render computed only part of the
   /// walk; 0: the last frame held (an endless walk keeps a moving window).
   int walkFrames = 0;
@@ -98,6 +98,10 @@ struct Dashboard::Impl {
     Viewport viewport;
   };
   std::vector<Placement> windowOrder() const;
+  /// The label of a walking frame's phase.
+  const std::string& phaseLabel(const FrameData& f) const {
+    return phaseLabels[static_cast<std::size_t>(f.state - 1)];
+  }
   void updateText();
   void layoutHeader(int width, int height);
   void layoutReadout(int width, int height);
@@ -152,23 +156,23 @@ void Dashboard::Impl::updateText() {
   char text[256];
   const int last = walkFrames > 0 ? walkFrames - 1 : frames.back().frame;
   const double headingDeg = f.heading * 180.0 / 3.14159265358979323846;
-  if (compactHeader && f.state == 0)
+  if (compactHeader && !f.walking())
     std::snprintf(text, sizeof text, "frame %d/%d  t %.2f s  State 0 (rest/turn)  %.0f\xc2\xb0",
                   f.frame, last, f.time, headingDeg);
   else if (compactHeader)
-    std::snprintf(text, sizeof text, "frame %d/%d  t %.2f s  State %d  cycle %d %.1f%%  %s",
-                  f.frame, last, f.time, f.state, f.cycle, f.cyclePercent,
+    std::snprintf(text, sizeof text, "frame %d/%d  t %.2f s  %s  cycle %d %.1f%%  %s", f.frame,
+                  last, f.time, phaseLabel(f).c_str(), f.cycle, f.cyclePercent,
                   f.direction > 0 ? "+x" : "-x");
-  else if (f.state == 0)
+  else if (!f.walking())
     std::snprintf(
         text, sizeof text,
         "gaitscope   frame %d / %d   t = %.2f s   State 0 (rest / turn)   heading %.0f\xc2\xb0",
         f.frame, last, f.time, headingDeg);
   else
-    std::snprintf(
-        text, sizeof text,
-        "gaitscope   frame %d / %d   t = %.2f s   State %d   cycle %d at %.1f %%   walking %s",
-        f.frame, last, f.time, f.state, f.cycle, f.cyclePercent, f.direction > 0 ? "+x" : "-x");
+    std::snprintf(text, sizeof text,
+                  "gaitscope   frame %d / %d   t = %.2f s   %s   cycle %d at %.1f %%   walking %s",
+                  f.frame, last, f.time, phaseLabel(f).c_str(), f.cycle, f.cyclePercent,
+                  f.direction > 0 ? "+x" : "-x");
   headerText = text;
   headerLine->setText(text);
 
@@ -200,6 +204,8 @@ Dashboard::Dashboard(std::span<const FrameData> frames, const GaitModel& model,
   Impl& d = *impl_;
   d.frames = frames;
   d.threshold = model.singularThreshold();
+  for (const GaitPhase& phase : model.cycle().phases())
+    d.phaseLabels.push_back(phase.label);
   const ViewSource source{.frames = frames, .model = &model, .normative = normative};
   for (const auto& [kind, viewport] : kPanels)
     d.panels.push_back({makeView(kind, source), viewport});
