@@ -1,5 +1,8 @@
 #include "atlas_input.h"
 
+#include <filesystem>
+#include <system_error>
+
 #include "gaitscope_atlas/atlas.h"
 
 using namespace gaitscope::params;
@@ -10,8 +13,28 @@ using namespace gaitscope::io;
 
 namespace gaitscope::app {
 
+UsageError atlasFlagError(const AtlasUsageError& error) {
+  switch (error.input()) {
+  case AtlasUsageError::Input::Sweep:
+    return UsageError("--sweep" + error.detail());
+  case AtlasUsageError::Input::Metric:
+    return UsageError("--metric" + error.detail());
+  case AtlasUsageError::Input::Slice:
+    return UsageError("--slice" + error.detail());
+  case AtlasUsageError::Input::Folder:
+    return UsageError("--atlas" + error.detail());
+  case AtlasUsageError::Input::Grid:
+    break;
+  }
+  return UsageError(error.detail());
+}
+
 AtlasInput readAtlasInput(const std::string& folder, const std::optional<std::string>& metric,
                           const std::optional<std::string>& slice) {
+  std::error_code error;
+  if (!std::filesystem::is_directory(folder, error))
+    throw UsageError("--atlas '" + folder + "': no such folder (make one with gaitscope atlas " +
+                     "... --out " + folder + ")");
   try {
     AtlasInput input;
     input.table = std::make_shared<const AtlasTable>(views::readAtlas(folder));
@@ -21,12 +44,14 @@ AtlasInput readAtlasInput(const std::string& folder, const std::optional<std::st
       input.slice = parseAtlasSlice(input.table->grid, *slice);
     return input;
   } catch (const AtlasUsageError& e) {
-    throw UsageError(e.what());
+    throw atlasFlagError(e);
   }
 }
 
 GaitParameters markedParameters(const ConfigOptions& config, const AtlasTable& table) {
-  return hasConfiguration(config) ? loadParameters(config) : table.grid.base();
+  return sweep::markedParameters(table, hasConfiguration(config)
+                                            ? std::optional(loadParameters(config))
+                                            : std::nullopt);
 }
 
 } // namespace gaitscope::app

@@ -1,6 +1,7 @@
 #pragma once
 // `--atlas DIR [--metric NAME] [--slice KEY=VALUE]` of render and view: the atlas folder read
-// back, its metric and slice checked, and the configuration its view marks.
+// back, its metric and slice checked, and the configuration its view marks; the atlas
+// library's errors named by the flags (also for atlas's --sweep).
 
 #include <memory>
 #include <optional>
@@ -17,12 +18,16 @@ struct AtlasInput {
   std::optional<int> slice; ///< from --slice, when given
 };
 
+/// The atlas library's error with the flag of its input in front (--sweep, --metric,
+/// --slice, --atlas).
+io::UsageError atlasFlagError(const sweep::AtlasUsageError& error);
+
 /// Reads the atlas and checks the metric and slice; throws UsageError naming the flag.
 AtlasInput readAtlasInput(const std::string& folder, const std::optional<std::string>& metric,
                           const std::optional<std::string>& slice);
 
-/// What an atlas view marks (and the viewer starts from): CONFIG and --set when given, else
-/// the atlas's base configuration.
+/// What an atlas view marks (and the viewer starts from, sweep::markedParameters): CONFIG and
+/// --set when given, else the atlas's base configuration.
 params::GaitParameters markedParameters(const io::ConfigOptions& config,
                                         const sweep::AtlasTable& table);
 

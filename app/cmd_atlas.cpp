@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "atlas_input.h"
 #include "commands.h"
 #include "flag_values.h"
 #include "gaitscope/io/output_target.h"
@@ -73,7 +74,7 @@ void runAtlas(const AtlasCommandOptions& options, const views::ProcessGroup& gro
   try {
     grid.emplace(loadParameters(options.config), parseSweeps(options.sweeps));
   } catch (const AtlasUsageError& e) {
-    throw UsageError(e.what());
+    throw atlasFlagError(e);
   }
   // Each cell is scored against the normative data as check scores its walk.
   const std::optional<NormativeReference> reference =

@@ -74,7 +74,7 @@ void runExport(const ExportCommandOptions& options) {
     try {
       summary = views::exportWalk(model, options.out, exportOptions);
     } catch (const views::ExportTargetError& error) {
-      throw UsageError("--out " + std::string(error.what()));
+      throw UsageError("--out " + outputTargetMessage(error));
     } catch (const views::ExportWriteError& error) {
       throw RuntimeFailure(std::string("export failed: ") + error.what() + "; nothing was written");
     } catch (const ReachLostError& error) {

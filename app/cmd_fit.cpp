@@ -2,8 +2,6 @@
 // [--reference CLASS] [--max-evaluations N]`: searches the keys for the walk closest to the
 // normative data (lowest sagittal GPS) that still passes check, writes it as a complete
 // configuration and prints what changed. Every flag is checked before the search runs.
-#include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -16,6 +14,7 @@
 #include "gaitscope/analysis/realism.h"
 #include "gaitscope/fit/fit_error.h"
 #include "gaitscope/fit/fit_keys.h"
+#include "gaitscope/fit/fit_report.h"
 #include "gaitscope/fit/fit_search.h"
 #include "gaitscope/io/config_output.h"
 #include "gaitscope/io/output_target.h"
@@ -40,22 +39,6 @@ struct FitOptions {
   int maxEvaluations = FitSettings{}.maxEvaluations;
 };
 
-std::string format(const char* pattern, double value) {
-  if (std::isnan(value))
-    return "n/a";
-  char text[64];
-  std::snprintf(text, sizeof text, pattern, value);
-  return text;
-}
-
-void printRow(std::ostream& out, const std::string& label, const std::string& before,
-              const std::string& after) {
-  char line[200];
-  std::snprintf(line, sizeof line, "  %-46s %14s %14s", label.c_str(), before.c_str(),
-                after.c_str());
-  out << line << "\n";
-}
-
 /// The output: a FILE.json that the output rules accept (README, "Output conventions"),
 /// checked before the search.
 void checkOutput(const std::string& text) {
@@ -68,43 +51,6 @@ void checkOutput(const std::string& text) {
   } catch (...) {
     rethrowOutputError("--out");
   }
-}
-
-void printReport(std::ostream& out, const FitResult& fit, const std::vector<FitKey>& keys,
-                 const std::string& referenceName, const fs::path& written) {
-  const RealismReport& before = fit.before.realism;
-  const RealismReport& after = fit.after.realism;
-  out << "gaitscope fit: sagittal GPS over " << keys.size() << " keys, "
-      << (referenceName.empty() ? "reference class chosen by each walk's speed"
-                                : "reference class \"" + referenceName + "\"")
-      << ", " << fit.algorithm << "\n\n";
-  printRow(out, "", "before", "after");
-  for (const FitKey& key : keys) {
-    const std::string label = key.path + (key.unit.empty() ? "" : " (" + key.unit + ")");
-    printRow(out, label, format("%.6g", key.get(fit.start)), format("%.6g", key.get(fit.best)));
-  }
-  printRow(out, "reference_class", before.referenceClass, after.referenceClass);
-  for (const RealismScalar& scalar : realismScalars())
-    printRow(out, std::string(scalar.key), format("%.4g", scalar.value(before)),
-             format("%.4g", scalar.value(after)));
-
-  out << "\nSearch: " << fit.evaluations << " walks evaluated (" << fit.rejected
-      << " rejected: infeasible or failing check) in " << format("%.2f", fit.wallSeconds) << " s, "
-      << fit.stages.size() << (fit.stages.size() == 1 ? " stage" : " stages")
-      << (fit.stages.size() == 1 ? ", from the start:\n" : ", each from the start:\n");
-  for (const FitStage& stage : fit.stages) {
-    out << "  against \"" << stage.referenceClass << "\""
-        << (stage.withinSpeedBand ? " (within its speed band)" : "") << ": " << stage.evaluations
-        << " walks in " << stage.runs << (stage.runs == 1 ? " run" : " runs") << ", best GPS "
-        << (std::isnan(stage.bestGpsDeg) ? std::string("none (never reached the band)")
-                                         : format("%.3f", stage.bestGpsDeg) + " deg")
-        << "; stopped: " << stage.stopReason << "\n";
-  }
-  const double gain = 100.0 * (1.0 - after.scores.gpsDeg / before.scores.gpsDeg);
-  out << "Sagittal GPS " << format("%.3f", before.scores.gpsDeg) << " -> "
-      << format("%.3f", after.scores.gpsDeg) << " deg (" << format("%.1f", gain)
-      << " % lower, against \"" << after.referenceClass << "\"); the fitted walk passes check.\n";
-  std::cerr << "gaitscope: wrote " << written.string() << "\n";
 }
 
 void runFit(const FitOptions& options) {
@@ -126,7 +72,8 @@ void runFit(const FitOptions& options) {
   } catch (...) {
     rethrowOutputError("--out");
   }
-  printReport(std::cout, fit, keys, options.reference, options.out);
+  writeFitReport(std::cout, fit, keys, options.reference);
+  std::cerr << "gaitscope: wrote " << options.out << "\n";
 }
 
 } // namespace

@@ -10,6 +10,7 @@
 #include <CLI/CLI.hpp>
 
 #include "gaitscope/io/config.h" // UsageError, ConfigOptions, loadModel, loadParameters
+#include "gaitscope/io/output_target.h"
 #include "gaitscope/params/parameters.h"
 
 namespace gaitscope::app {
@@ -39,6 +40,10 @@ struct QuietExit {
 /// on device"): OutputTargetError -> UsageError, OutputWriteError -> RuntimeFailure; a
 /// closed reader (OutputReaderClosed) and every other exception propagate unchanged.
 [[noreturn]] void rethrowOutputError(const std::string& flag);
+
+/// The message of an output target error with the command line's remedy ("; pass --force
+/// to replace it" for a folder that --force would replace).
+std::string outputTargetMessage(const io::OutputTargetError& error);
 
 /// Adds `[CONFIG] [--set key=value]…` to a command that runs a walk.
 void addConfigOptions(CLI::App& command, io::ConfigOptions& options);

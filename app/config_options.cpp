@@ -8,6 +8,7 @@ using namespace gaitscope::solver;
 namespace gaitscope::app {
 
 void addConfigOptions(CLI::App& command, ConfigOptions& options) {
+  options.setLabel = "--set"; // the library's messages name an override by its flag
   command
       .add_option("config", options.configPath,
                   "JSON configuration file; keys left out keep their defaults (the built-in "

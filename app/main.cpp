@@ -87,7 +87,7 @@ int runCommand(int argc, char** argv) {
   } catch (const gaitscope::io::OutputReaderClosed&) {
     return kExitOk; // the consumer took what it wanted (README, "Output conventions")
   } catch (const gaitscope::io::OutputTargetError& e) {
-    std::cerr << "gaitscope: " << e.what() << "\n";
+    std::cerr << "gaitscope: " << outputTargetMessage(e) << "\n";
     return kExitUsage;
   } catch (const std::exception& e) {
     std::cerr << "gaitscope: error: " << e.what() << "\n";

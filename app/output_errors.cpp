@@ -1,4 +1,4 @@
-// Output errors (gaitscope_views/output_target.h) as command errors naming the flag.
+// Output errors (gaitscope/io/output_target.h) as command errors naming the flag.
 #include "commands.h"
 #include "gaitscope/io/output_target.h"
 
@@ -8,13 +8,20 @@ using namespace gaitscope::solver;
 
 namespace gaitscope::app {
 
+std::string outputTargetMessage(const io::OutputTargetError& error) {
+  std::string message = error.what();
+  if (error.remedy() == io::OutputTargetError::Remedy::AllowReplacing)
+    message += "; pass --force to replace it";
+  return message;
+}
+
 void rethrowOutputError(const std::string& flag) {
   try {
     throw;
   } catch (const io::OutputReaderClosed&) {
     throw;
   } catch (const io::OutputTargetError& e) {
-    throw UsageError(flag + " " + e.what());
+    throw UsageError(flag + " " + outputTargetMessage(e));
   } catch (const io::OutputWriteError& e) {
     throw RuntimeFailure(flag + " " + e.what());
   }

@@ -1,15 +1,14 @@
-// The realism flags of check and fit, and check's realism section and JSON object, both
-// read from core's metric table (its Realism entries, declared in realismScalars()).
+// The realism flags of check, fit, atlas, export and render: the library's choice of the
+// normative data (io/reference_choice.h), its errors named by the flags.
 #include "realism_options.h"
 
 #include <cmath>
-#include <cstdint>
 #include <cstdio>
 #include <iostream>
 
 #include "commands.h"
-#include "gaitscope/analysis/metric_table.h"
-#include "gaitscope/io/data_paths.h"
+#include "gaitscope/analysis/check.h"
+#include "gaitscope/io/reference_choice.h"
 
 using namespace gaitscope::params;
 using namespace gaitscope::solver;
@@ -27,6 +26,17 @@ std::string format(std::string_view pattern, double value) {
   return text;
 }
 
+/// Calls `load`, the library's normative-data errors turned into the command's.
+template <class Load> auto withFlagErrors(const std::string& referenceClass, Load load) {
+  try {
+    return load();
+  } catch (const NormativeDataError& e) {
+    throw RuntimeFailure(std::string("cannot read the normative data: ") + e.what());
+  } catch (const UnknownReferenceClassError& e) {
+    throw UsageError("--reference '" + referenceClass + "': " + e.what());
+  }
+}
+
 } // namespace
 
 void addReferenceOption(CLI::App& command, std::string& referenceClass) {
@@ -38,93 +48,26 @@ void addReferenceOption(CLI::App& command, std::string& referenceClass) {
 }
 
 NormativeReference loadReference(const std::string& referenceClass) {
-  NormativeReference reference;
-  try {
-    reference = loadDefaultNormativeReference();
-  } catch (const NormativeDataError& e) {
-    throw RuntimeFailure(std::string("cannot read the normative data: ") + e.what());
-  }
-  if (!referenceClass.empty() && !reference.find(referenceClass))
-    throw UsageError("--reference '" + referenceClass + "': " +
-                     UnknownReferenceClassError(referenceClass, reference.classNames()).what());
-  return reference;
+  return withFlagErrors(referenceClass, [&] { return loadShippedReference(referenceClass); });
 }
 
 std::optional<NormativeReference> referenceForCheck(const std::string& referenceClass,
                                                     bool gpsLimit) {
-  if (!referenceClass.empty() || gpsLimit)
-    return loadReference(referenceClass);
-  try {
-    return loadReference("");
-  } catch (const RuntimeFailure& e) {
-    std::cerr << "gaitscope: realism not reported: " << e.what() << "\n";
-    return std::nullopt;
-  }
+  CheckReference choice = withFlagErrors(
+      referenceClass, [&] { return chooseCheckReference(referenceClass, gpsLimit); });
+  if (!choice.reference)
+    std::cerr << "gaitscope: realism not reported: " << choice.whyNone << "\n";
+  return std::move(choice.reference);
 }
 
 RealismReport analyseRealism(const GaitModel& model, const std::string& referenceClass) {
-  const NormativeReference reference = loadReference(referenceClass);
-  CheckOptions options;
-  options.reference = &reference;
-  options.referenceClass = referenceClass;
-  return std::move(*checkWalk(model, options).realism);
+  return analyseWalkRealism(model, loadReference(referenceClass), referenceClass);
 }
 
 void checkMaxGps(double degrees) {
   if (!(std::isfinite(degrees) && degrees >= 0.0))
     throw UsageError("--max-gps " + format("%g", degrees) +
                      ": allowed: a number ≥ 0, the largest sagittal GPS in degrees");
-}
-
-void printRealismSection(std::ostream& out, const CheckResult& result) {
-  if (!result.realism)
-    return;
-  const RealismReport& realism = *result.realism;
-  out << "\nRealism (sagittal scores against the \"" << realism.referenceClass
-      << "\" class of the normative data, "
-      << (realism.referenceClassByName ? "named by --reference" : "nearest to this speed")
-      << (result.maxGpsDeg ? "" : "; reported, not judged") << ")\n";
-  for (const Metric& metric : checkMetrics()) {
-    if (metric.group != MetricGroup::Realism)
-      continue;
-    std::string text = format(metric.textFormat, metric.value(result));
-    if (!metric.unit.empty() && text != "n/a")
-      text.append(metric.unit == "%" ? " %" : " " + std::string(metric.unit));
-    if (metric.name == "gps_sagittal_deg" && result.maxGpsDeg)
-      text.append("   (limit ")
-          .append(format("%g", *result.maxGpsDeg))
-          .append(" deg: ")
-          .append(result.meetsGpsLimit() ? "PASS)" : "FAIL)");
-    char line[160];
-    std::snprintf(line, sizeof line, "  %-36s %s", std::string(metric.label).c_str(), text.c_str());
-    out << line << "\n";
-  }
-  if (!realism.complete())
-    out << "  (no complete stride of each leg: a stride runs from a foot strike to the next "
-           "one of that foot; walk at least 2 cycles)\n";
-}
-
-nlohmann::ordered_json realismJson(const CheckResult& result) {
-  using Json = nlohmann::ordered_json;
-  if (!result.realism)
-    return nullptr;
-  Json out;
-  out["reference_class"] = result.realism->referenceClass;
-  out["reference_class_chosen_by"] = result.realism->referenceClassByName ? "name" : "speed";
-  for (const Metric& metric : checkMetrics()) {
-    if (metric.group != MetricGroup::Realism)
-      continue;
-    const double value = metric.value(result);
-    if (!std::isfinite(value))
-      out[std::string(metric.name)] = nullptr;
-    else if (metric.kind == MetricKind::Integer)
-      out[std::string(metric.name)] = static_cast<std::int64_t>(value);
-    else
-      out[std::string(metric.name)] = value;
-  }
-  if (result.maxGpsDeg) // a limit only when one was given, like the metric table's limits
-    out["max_gps_deg"] = *result.maxGpsDeg;
-  return out;
 }
 
 } // namespace gaitscope::app

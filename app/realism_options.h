@@ -1,51 +1,37 @@
 #pragma once
-// Private to the app: the realism flags shared by `check` and `fit` (--reference CLASS,
-// --max-gps DEG), the shipped normative data they need, and check's realism section.
+// Private to the app: the realism flags shared by `check`, `fit`, `atlas`, `export` and
+// `render` (--reference CLASS, --max-gps DEG) and the shipped normative data they need
+// (io/reference_choice.h), with the library's errors named by their flags.
 
 #include <optional>
-#include <ostream>
-#include <span>
 #include <string>
 
 #include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
 
-#include "gaitscope/analysis/check.h"
 #include "gaitscope/analysis/normative.h"
 #include "gaitscope/analysis/realism.h"
+#include "gaitscope/solver/gait_model.h"
 
 namespace gaitscope::app {
 
 /// Adds `--reference CLASS` (empty: chosen by speed).
 void addReferenceOption(CLI::App& command, std::string& referenceClass);
 
-/// The shipped normative data (data/normative/), with `referenceClass` checked against its
-/// classes. Throws UsageError listing the classes for an unknown class, RuntimeFailure when
-/// the data cannot be read.
+/// io::loadShippedReference: throws UsageError naming --reference (listing the classes) for
+/// an unknown class, RuntimeFailure when the data cannot be read.
 analysis::NormativeReference loadReference(const std::string& referenceClass);
 
-/// The normative data `check` (and every atlas cell) scores against: loadReference when a
-/// class or a GPS limit is asked for; otherwise the shipped data when it can be read, else
-/// nothing, with a warning on stderr (realism is then not reported).
+/// io::chooseCheckReference, its errors as loadReference's; without data that is not
+/// required, a warning on stderr (realism is then not reported).
 std::optional<analysis::NormativeReference> referenceForCheck(const std::string& referenceClass,
                                                               bool gpsLimit);
 
-/// The realism analysis of the whole walk against the shipped data (the class named, or the
-/// nearest by speed), streamed as check runs it (constant memory), for the normative chart.
-/// Throws like loadReference.
+/// analysis::analyseWalkRealism against the shipped data (the class named, or the nearest by
+/// speed), for the normative chart. Throws like loadReference.
 analysis::RealismReport analyseRealism(const solver::GaitModel& model,
                                        const std::string& referenceClass);
 
 /// Checks a --max-gps value: a finite number ≥ 0 (degrees). Throws UsageError.
 void checkMaxGps(double degrees);
-
-/// check's realism section: the class, then every realism number of the metric table, and
-/// the GPS limit when set. Nothing when the result has no realism.
-void printRealismSection(std::ostream& out, const analysis::CheckResult& result);
-
-/// The `realism` object of check --json: reference_class, reference_class_chosen_by
-/// ("speed" or "name"), every realism number of the metric table (null when not a number),
-/// and max_gps_deg when a GPS limit was given. Null when the result has no realism.
-nlohmann::ordered_json realismJson(const analysis::CheckResult& result);
 
 } // namespace gaitscope::app

@@ -263,12 +263,13 @@ TEST_F(AtlasWrite, ReadAtlasRejectsWhatIsNotAnAtlas) {
     }
     return std::string("no error");
   };
-  EXPECT_NE(message(parent_ / "missing").find("--atlas '"), std::string::npos);
+  EXPECT_EQ(message(parent_ / "missing").rfind("atlas folder '", 0), 0u);
+  EXPECT_NE(message(parent_ / "missing").find("': no such folder"), std::string::npos);
   fs::create_directory(parent_ / "empty");
   EXPECT_NE(message(parent_ / "empty").find("has no atlas.vti"), std::string::npos);
   fs::create_directory(parent_ / "garbage");
   std::ofstream(parent_ / "garbage" / "atlas.vti") << "not xml";
-  EXPECT_NE(message(parent_ / "garbage").find("--atlas '"), std::string::npos);
+  EXPECT_EQ(message(parent_ / "garbage").rfind("atlas folder '", 0), 0u);
 }
 
 TEST_F(AtlasWrite, AnAbortLeavesNothingAndAnExistingFolderNeedsForce) {

@@ -1,16 +1,23 @@
-// angles.csv and gait.mot of an export agree with the .vtp field data frame by frame, and
+// angles.csv and gait.mot of an export agree with the .vtp field data frame by frame (both
+// read the frame-column table), and
 // the .mot follows OpenSim's format and the sign conventions of its gait models.
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <variant>
+#include <vector>
 
 #include <gtest/gtest.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkIntArray.h>
 #include <vtkPolyData.h>
 
 #include <glm/geometric.hpp>
 
 #include "export_test_support.h"
 #include "gaitscope/io/csv.h"
+#include "gaitscope/solver/frame_columns.h"
 
 using namespace gaitscope::params;
 using namespace gaitscope::solver;
@@ -67,35 +74,69 @@ double signedAngle(glm::dvec3 from, glm::dvec3 to, glm::dvec3 axis) {
 
 } // namespace
 
-TEST(ExportTables, CsvHasTheSimulateColumnsAndAgreesWithTheFrameFieldData) {
+// Both read the frame-column table: the CSV its `csv` columns, each frame file its
+// `fieldData` columns as field arrays after TimeValue, in table order, as int or double
+// arrays by kind; a column both carry has the same value in both, exactly.
+TEST(ExportTables, CsvAndFrameFieldDataAreTheColumnTablesAndAgreeExactly) {
   const ExportedWalk& walk = exportedWalk();
   const std::string text = readText(walk.folder / "angles.csv");
   EXPECT_EQ(splitLines(text).at(0), csvHeader());
   const Table csv = parseCsv(text);
   ASSERT_EQ(csv.rows.size(), walk.frames.size());
-  const char* shared[] = {"frame",       "state",       "cycle_percent", "theta_r_deg",
-                          "zeta_r_deg",  "theta_l_deg", "zeta_l_deg",    "detj_r",
-                          "detj_l",      "singular_r",  "singular_l",    "sigma_min_r",
-                          "sigma_max_r", "sigma_min_l", "sigma_max_l"};
+  std::vector<std::string> expectedArrays = {"TimeValue"};
+  for (const FrameColumn& column : frameColumns())
+    if (column.fieldData)
+      expectedArrays.push_back(column.name);
   for (std::size_t i = 0; i < csv.rows.size(); ++i) {
     SCOPED_TRACE("row " + std::to_string(i));
     auto frame = readPolyData(walk.folder / skeletonFile(static_cast<int>(i)));
+    vtkFieldData* fields = frame->GetFieldData();
+    std::vector<std::string> arrays;
+    for (int a = 0; a < fields->GetNumberOfArrays(); ++a) {
+      const std::string name = fields->GetAbstractArray(a)->GetName();
+      if (name != "joint_names" && name != "bone_names")
+        arrays.push_back(name);
+    }
+    ASSERT_EQ(arrays, expectedArrays);
     const std::vector<double>& row = csv.rows[i];
     EXPECT_EQ(row[csv.column("time")], fieldValue(frame, "TimeValue"));
-    for (const char* name : shared) {
-      const double fromVtp = fieldValue(frame, name);
-      EXPECT_NEAR(row[csv.column(name)], fromVtp, 1e-12 * std::max(1.0, std::abs(fromVtp))) << name;
-    }
-    // The singular values round-trip exactly (shortest round-trip text, binary doubles).
-    for (const LegValueColumn& column : trailingLegColumns()) {
-      const double solved = walk.frames[i].leg(column.side).*column.value;
-      EXPECT_EQ(row[csv.column(std::string(column.name))], solved) << column.name;
-      EXPECT_EQ(fieldValue(frame, std::string(column.name).c_str()), solved) << column.name;
+    EXPECT_EQ(fieldValue(frame, "TimeValue"), walk.frames[i].time);
+    for (const FrameColumn& column : frameColumns()) {
+      if (!column.fieldData)
+        continue;
+      vtkAbstractArray* array = fields->GetAbstractArray(column.name.c_str());
+      const ColumnValue value = column.value(walk.frames[i]);
+      if (column.kind == ColumnKind::Integer) {
+        ASSERT_NE(vtkIntArray::SafeDownCast(array), nullptr) << column.name;
+        EXPECT_EQ(fieldValue(frame, column.name.c_str()), std::get<int>(value)) << column.name;
+      } else {
+        ASSERT_NE(vtkDoubleArray::SafeDownCast(array), nullptr) << column.name;
+        EXPECT_EQ(fieldValue(frame, column.name.c_str()), std::get<double>(value)) << column.name;
+      }
+      if (column.csv) // shortest round-trip text against the binary double: exact
+        EXPECT_EQ(row[csv.column(column.name)], fieldValue(frame, column.name.c_str()))
+            << column.name;
     }
     double pelvis[3];
     frame->GetPoint(0, pelvis);
-    EXPECT_NEAR(row[csv.column("pelvis_x")], pelvis[0], 1e-12);
-    EXPECT_NEAR(row[csv.column("pelvis_y")], pelvis[1], 1e-12);
+    EXPECT_EQ(row[csv.column("pelvis_x")], pelvis[0]);
+    EXPECT_EQ(row[csv.column("pelvis_y")], pelvis[1]);
+  }
+}
+
+// README.txt describes the frame files' field data in words: it names every field column
+// (a leg pair may be written stem_r/l).
+TEST(ExportTables, TheReadmeNamesEveryFieldColumn) {
+  const std::string readme = readText(exportedWalk().folder / "README.txt");
+  for (const FrameColumn& column : frameColumns()) {
+    if (!column.fieldData)
+      continue;
+    const std::string& name = column.name;
+    const bool pair = name.ends_with("_r") || name.ends_with("_l");
+    const bool named = readme.find(name) != std::string::npos ||
+                       (pair && readme.find(name.substr(0, name.size() - 2) + "_r/l") !=
+                                    std::string::npos);
+    EXPECT_TRUE(named) << "README.txt does not mention " << name;
   }
 }
 

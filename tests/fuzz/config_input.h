@@ -116,7 +116,7 @@ inline ConfigOutcome runConfigInput(std::string_view text) {
   ConfigOutcome outcome;
   try {
     const solver::GaitModel model =
-        io::loadModelFromText(input.document, kDocumentName, input.sets);
+        io::loadModelFromText(input.document, kDocumentName, input.sets, "--set");
     detail::walkFirstFrames(model, outcome);
   } catch (const io::UsageError& error) {
     outcome.kind = ConfigOutcome::Kind::UsageError;

@@ -267,7 +267,7 @@ TEST(AtlasTable, MetricsAreColumnsOrTheLargerOfTwoLegs) {
   const auto names = atlasMetricNames(table);
   EXPECT_EQ(names.back(), kDefaultAtlasMetric);
   const std::string message = usageError([&] { findAtlasMetric(table, "speed"); });
-  EXPECT_EQ(message.rfind("--metric 'speed': ", 0), 0u) << message;
+  EXPECT_EQ(message.rfind("metric 'speed': ", 0), 0u) << message;
   for (const std::string& name : names)
     EXPECT_NE(message.find(name), std::string::npos) << name;
 }
@@ -275,8 +275,8 @@ TEST(AtlasTable, MetricsAreColumnsOrTheLargerOfTwoLegs) {
 TEST(AtlasTable, SlicesPickTheNearestValueOfTheThirdKey) {
   EXPECT_NE(usageError([&] {
               parseAtlasSlice(smallTable().grid, "step_length=0.5");
-            }).find("--slice 'step_length=0.5'"),
-            std::string::npos);
+            }).rfind("slice 'step_length=0.5': this atlas sweeps 2 keys", 0),
+            0u);
   const std::vector<std::string> texts = {"theta_max_deg=10:30:3", "step_length=0.5:0.6:2",
                                           "lean.c1=-40:0:5"};
   const AtlasGrid grid(GaitParameters{}, parseSweeps(texts));
@@ -286,7 +286,7 @@ TEST(AtlasTable, SlicesPickTheNearestValueOfTheThirdKey) {
   for (const char* bad :
        {"lean.c1=5.1", "lean.c1=-45.5", "lean.c1=x", "step_length=0.5", "lean.c1"}) {
     const std::string message = usageError([&] { parseAtlasSlice(grid, bad); });
-    EXPECT_EQ(message.rfind(std::string("--slice '") + bad + "'", 0), 0u) << message;
+    EXPECT_EQ(message.rfind(std::string("slice '") + bad + "'", 0), 0u) << message;
     EXPECT_NE(message.find("lean.c1=VALUE"), std::string::npos) << message;
   }
 }

@@ -60,12 +60,12 @@ TEST(AtlasSweep, IntegerKeysNeedIntegerValues) {
   for (const char* text :
        {"steps_per_state=10.5:20:3", "steps_per_state=10:20:4", "cycles=1:2.5:2"}) {
     const std::string message = usageError([&] { parseSweep(text); });
-    EXPECT_NE(message.find(std::string("--sweep '") + text + "'"), std::string::npos) << message;
+    EXPECT_NE(message.find(std::string("sweep '") + text + "'"), std::string::npos) << message;
     EXPECT_NE(message.find("integers"), std::string::npos) << message;
   }
 }
 
-TEST(AtlasSweep, BadTextsNameTheFlagAndSayWhatIsAllowed) {
+TEST(AtlasSweep, BadTextsNameTheSweepAndSayWhatIsAllowed) {
   const struct {
     const char* text;
     const char* says;
@@ -91,22 +91,23 @@ TEST(AtlasSweep, BadTextsNameTheFlagAndSayWhatIsAllowed) {
   };
   for (const auto& c : cases) {
     const std::string message = usageError([&] { parseSweep(c.text); });
-    EXPECT_EQ(message.rfind(std::string("--sweep '") + c.text + "': ", 0), 0u) << message;
+    EXPECT_EQ(message.rfind(std::string("sweep '") + c.text + "': ", 0), 0u) << message;
+    EXPECT_EQ(message.find("--"), std::string::npos) << "a flag in the library: " << message;
     EXPECT_NE(message.find(c.says), std::string::npos) << c.text << ": " << message;
   }
 }
 
 TEST(AtlasSweep, OneToThreeDistinctKeysWithinTheCellLimit) {
   const std::vector<std::string> none;
-  EXPECT_NE(usageError([&] { parseSweeps(none); }).find("--sweep"), std::string::npos);
+  EXPECT_EQ(usageError([&] { parseSweeps(none); }).rfind("sweep: give 1 to 3 swept keys", 0), 0u);
   const std::vector<std::string> four = {"theta_max_deg=10:40:2", "step_length=0.5:0.6:2",
                                          "lean.c1=-40:0:2", "lean.c2=-600:-500:2"};
   const std::string tooMany = usageError([&] { parseSweeps(four); });
-  EXPECT_NE(tooMany.find("--sweep 'lean.c2=-600:-500:2'"), std::string::npos) << tooMany;
+  EXPECT_NE(tooMany.find("sweep 'lean.c2=-600:-500:2': 4 sweeps given"), std::string::npos) << tooMany;
   EXPECT_NE(tooMany.find("1 to 3"), std::string::npos) << tooMany;
   const std::vector<std::string> twice = {"theta_max_deg=10:40:2", "theta_max_deg=20:30:3"};
   const std::string duplicate = usageError([&] { parseSweeps(twice); });
-  EXPECT_NE(duplicate.find("--sweep 'theta_max_deg=20:30:3'"), std::string::npos) << duplicate;
+  EXPECT_NE(duplicate.find("sweep 'theta_max_deg=20:30:3'"), std::string::npos) << duplicate;
   EXPECT_NE(duplicate.find("already swept"), std::string::npos) << duplicate;
   const std::vector<std::string> huge = {"theta_max_deg=10:40:1000", "step_length=0.5:0.6:1000",
                                          "lean.c1=-40:0:2"};

@@ -126,7 +126,8 @@ TEST(AtlasView, AnUnknownMetricListsTheAvailableOnes) {
     AtlasView view(paperAtlas(), "slip");
     FAIL() << "no error";
   } catch (const AtlasUsageError& e) {
-    EXPECT_NE(std::string(e.what()).find("--metric 'slip'"), std::string::npos);
+    EXPECT_EQ(std::string(e.what()).rfind("metric 'slip': ", 0), 0u) << e.what();
+    EXPECT_EQ(e.input(), AtlasUsageError::Input::Metric);
     EXPECT_NE(std::string(e.what()).find("legs.max.max_stance_slip_m"), std::string::npos);
   }
 }

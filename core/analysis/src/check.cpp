@@ -80,4 +80,12 @@ CheckResult checkWalk(const GaitModel& model, const CheckOptions& options) {
   return result;
 }
 
+RealismReport analyseWalkRealism(const GaitModel& model, const NormativeReference& reference,
+                                 const std::string& referenceClass) {
+  CheckOptions options;
+  options.reference = &reference;
+  options.referenceClass = referenceClass;
+  return std::move(*checkWalk(model, options).realism);
+}
+
 } // namespace gaitscope::analysis

@@ -1,14 +1,11 @@
-// The keys `fit` may search: the real-valued keys of core's key table (gaitscope/keys.h)
-// with a range to search in.
+// The keys `fit` may search: the real-valued numeric keys (params::NumericKey) with a range
+// to search in.
 #include "gaitscope/fit/fit_keys.h"
 
 #include <algorithm>
-#include <cmath>
-#include <tuple>
 
 #include "gaitscope/fit/fit_error.h"
-#include "gaitscope/params/keys.h"
-#include "gaitscope/params/suggestion.h"
+#include "gaitscope/params/numeric_key.h"
 
 using namespace gaitscope::params;
 
@@ -20,17 +17,16 @@ std::string inQuotes(std::string_view text) {
 }
 
 /// A key the search can move: a real number with a range that is not a single value.
-bool searchable(const ConfigKey& key) {
-  return key.kind == KeyKind::Number &&
-         !(key.minimum && key.maximum && *key.minimum == *key.maximum);
+bool searchable(const NumericKey& key) {
+  return !key.integer() && !key.fixed();
 }
 
 /// The searchable keys, for messages.
 std::string searchableKeyList() {
   std::string list;
-  for (const ConfigKey& key : configKeys())
+  for (const NumericKey& key : NumericKey::all())
     if (searchable(key))
-      list.append(list.empty() ? "" : ", ").append(key.path);
+      list.append(list.empty() ? "" : ", ").append(key.path());
   return list;
 }
 
@@ -38,39 +34,34 @@ std::string searchableKeyList() {
   throw FitError(FitError::Input::Keys, ": " + inQuotes(path) + " " + problem);
 }
 
-/// The closed interval the search may try: the allowed range, an open end moved to the
-/// nearest double inside it. Every searchable key has both bounds.
-std::pair<double, double> searchBounds(const ConfigKey& key) {
-  double lower = *key.minimum, upper = *key.maximum;
-  if (key.minimumExclusive)
-    lower = std::nextafter(lower, upper);
-  if (key.maximumExclusive)
-    upper = std::nextafter(upper, lower);
-  return {lower, upper};
+[[noreturn]] void notRealValued(std::string_view path, const ConfigKey& key) {
+  badKey(path, "is not a real-valued key (kind: " + std::string(kindName(key.kind)) +
+                   "; fit searches real numbers; allowed: " + searchableKeyList() + ")");
+}
+
+NumericKey numericKeyAt(std::string_view path) {
+  try {
+    return NumericKey::at(path);
+  } catch (const NumericKeyError& e) {
+    if (e.reason() == NumericKeyError::Reason::NotNumeric)
+      notRealValued(path, *e.key());
+    std::string message = "is not a configuration key (allowed: " + searchableKeyList() + ")";
+    if (!e.suggestion().empty())
+      message += "; did you mean " + inQuotes(e.suggestion()) + "?";
+    badKey(path, message);
+  }
 }
 
 FitKey resolve(std::string_view path) {
-  const ConfigKey* key = findConfigKey(path);
-  if (!key) {
-    std::string message = "is not a configuration key (allowed: " + searchableKeyList() + ")";
-    if (const std::string suggestion = closestConfigKey(path); !suggestion.empty())
-      message += "; did you mean " + inQuotes(suggestion) + "?";
-    badKey(path, message);
-  }
-  if (key->kind != KeyKind::Number)
-    badKey(path, "is not a real-valued key (kind: " + std::string(kindName(key->kind)) +
-                     "; fit searches real numbers; allowed: " + searchableKeyList() + ")");
-  if (!searchable(*key))
-    badKey(path, "is fixed (allowed: " + describeAllowed(*key) + "): there is nothing to search");
-  if (!key->minimum || !key->maximum)
-    badKey(path, "has no bounded range to search (allowed: " + describeAllowed(*key) + ")");
-  FitKey fit;
-  fit.key = key;
-  fit.path = std::string(key->path);
-  fit.unit = std::string(key->unit);
-  fit.allowed = describeAllowed(*key);
-  std::tie(fit.lower, fit.upper) = searchBounds(*key);
-  return fit;
+  const NumericKey key = numericKeyAt(path);
+  if (key.integer())
+    notRealValued(path, key.key());
+  if (key.fixed())
+    badKey(path, "is fixed (allowed: " + key.allowed() + "): there is nothing to search");
+  const auto bounds = key.bounds();
+  if (!bounds)
+    badKey(path, "has no bounded range to search (allowed: " + key.allowed() + ")");
+  return FitKey{key, bounds->lower, bounds->upper};
 }
 
 std::string trimmed(std::string_view text) {
@@ -83,14 +74,6 @@ std::string trimmed(std::string_view text) {
 
 } // namespace
 
-double FitKey::get(const GaitParameters& parameters) const {
-  return numericValue(*key, parameters);
-}
-
-void FitKey::set(GaitParameters& parameters, double value) const {
-  setNumericValue(*key, parameters, value);
-}
-
 const std::vector<std::string>& defaultFitKeyPaths() {
   static const std::vector<std::string> paths = {
       "theta_max_deg", "step_length", "lean.c1", "lean.c2", "swing_dtheta_deg", "swing_dzeta_deg"};
@@ -100,7 +83,7 @@ const std::vector<std::string>& defaultFitKeyPaths() {
 std::vector<FitKey> fitKeys(const std::vector<std::string>& paths) {
   std::vector<FitKey> keys;
   for (const std::string& path : paths) {
-    if (std::any_of(keys.begin(), keys.end(), [&](const FitKey& k) { return k.path == path; }))
+    if (std::any_of(keys.begin(), keys.end(), [&](const FitKey& k) { return k.key.path() == path; }))
       badKey(path, "is listed twice");
     keys.push_back(resolve(path));
   }

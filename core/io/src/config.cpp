@@ -46,7 +46,7 @@ std::string inQuotes(std::string_view text) {
   throw UsageError(message);
 }
 
-/// Reads one source (the file, or one --set) into the parameters; notes every key it sets
+/// Reads one source (the file, or one override) into the parameters; notes every key it sets
 /// in `touched` when given, so a message about several keys can name the user's first.
 class Loader {
 public:
@@ -141,13 +141,15 @@ void applyConfigText(std::string_view text, const std::string& source, GaitParam
 
 // "key=value": the value is read as JSON when it parses (numbers, null, true, quoted
 // strings, objects for groups), otherwise as a bare word (direction=left).
-void applySetting(const std::string& setting, GaitParameters& parameters,
-                  std::vector<std::string>& touched) {
-  const std::string source = "--set " + setting;
+// `label` names an override in messages ("set", the command line's "--set").
+void applySetting(const std::string& label, const std::string& setting,
+                  GaitParameters& parameters, std::vector<std::string>& touched) {
+  const std::string source = label + " " + setting;
   const auto equals = setting.find('=');
   if (equals == std::string::npos || equals == 0)
-    throw UsageError("--set " + inQuotes(setting) +
-                     ": expected key=value with the key as a JSON path, e.g. --set lean.c2=-500");
+    throw UsageError(label + " " + inQuotes(setting) +
+                     ": expected key=value with the key as a JSON path, e.g. " + label +
+                     " lean.c2=-500");
   const std::string path = setting.substr(0, equals);
   const std::string text = setting.substr(equals + 1);
 
@@ -198,20 +200,20 @@ namespace {
 /// --set options gave.
 GaitParameters readParameters(const std::optional<std::string_view>& configText,
                               const std::string& fileName, const std::vector<std::string>& sets,
-                              std::vector<std::string>& fromSets) {
+                              const std::string& setLabel, std::vector<std::string>& fromSets) {
   GaitParameters parameters;
   if (configText)
     applyConfigText(*configText, fileSource(fileName), parameters);
   for (const std::string& setting : sets)
-    applySetting(setting, parameters, fromSets);
+    applySetting(setLabel, setting, parameters, fromSets);
   return parameters;
 }
 
 GaitParameters readParameters(const ConfigOptions& options, std::vector<std::string>& fromSets) {
   if (options.configPath.empty())
-    return readParameters(std::nullopt, "", options.sets, fromSets);
+    return readParameters(std::nullopt, "", options.sets, options.setLabel, fromSets);
   const std::string text = readFile(options.configPath, fileSource(options.configPath));
-  return readParameters(text, options.configPath, options.sets, fromSets);
+  return readParameters(text, options.configPath, options.sets, options.setLabel, fromSets);
 }
 
 GaitModel validated(const GaitParameters& parameters, const std::vector<std::string>& fromSets) {
@@ -229,15 +231,17 @@ GaitParameters loadParameters(const ConfigOptions& options) {
 }
 
 GaitModel loadModel(const ConfigOptions& options) {
-  std::vector<std::string> fromSets; // the keys the --set options gave a value, in order
+  std::vector<std::string> fromSets; // the keys the overrides gave a value, in order
   const GaitParameters parameters = readParameters(options, fromSets);
   return validated(parameters, fromSets);
 }
 
 GaitModel loadModelFromText(const std::optional<std::string_view>& configText,
-                            const std::string& fileName, const std::vector<std::string>& sets) {
+                            const std::string& fileName, const std::vector<std::string>& sets,
+                            const std::string& setLabel) {
   std::vector<std::string> fromSets;
-  const GaitParameters parameters = readParameters(configText, fileName, sets, fromSets);
+  const GaitParameters parameters =
+      readParameters(configText, fileName, sets, setLabel, fromSets);
   return validated(parameters, fromSets);
 }
 

@@ -1,8 +1,10 @@
 #include "gaitscope/io/csv.h"
 
 #include <charconv>
-#include <cmath>
-#include <numbers>
+#include <variant>
+#include <vector>
+
+#include "gaitscope/solver/frame_columns.h"
 
 using namespace gaitscope::solver;
 
@@ -16,45 +18,41 @@ void appendNumber(std::string& out, double value) {
   out.append(text, result.ptr);
 }
 
-void appendInt(std::string& out, long long value) {
-  char text[24];
+void appendInt(std::string& out, int value) {
+  char text[16];
   const auto result = std::to_chars(text, text + sizeof text, value);
   out.append(text, result.ptr);
 }
 
-double toDegrees(double radians) {
-  return radians * 180.0 / std::numbers::pi;
+void appendValue(std::string& out, const ColumnValue& value) {
+  if (const auto* number = std::get_if<double>(&value))
+    appendNumber(out, *number);
+  else if (const auto* integer = std::get_if<int>(&value))
+    appendInt(out, *integer);
+  else
+    out.append(std::get<std::string_view>(value));
 }
 
-// Per-leg values appended after the joint columns (later additions go at the end, so the
-// columns before them keep their positions).
-constexpr LegValueColumn kTrailingLegColumns[] = {
-    {"sigma_min_r", Side::Right, &LegFrame::sigmaMin},
-    {"sigma_max_r", Side::Right, &LegFrame::sigmaMax},
-    {"sigma_min_l", Side::Left, &LegFrame::sigmaMin},
-    {"sigma_max_l", Side::Left, &LegFrame::sigmaMax},
-};
+/// The CSV's columns, in table order.
+const std::vector<const FrameColumn*>& csvColumns() {
+  static const std::vector<const FrameColumn*> columns = [] {
+    std::vector<const FrameColumn*> chosen;
+    for (const FrameColumn& column : frameColumns())
+      if (column.csv)
+        chosen.push_back(&column);
+    return chosen;
+  }();
+  return columns;
+}
 
 } // namespace
 
-std::span<const LegValueColumn> trailingLegColumns() {
-  return kTrailingLegColumns;
-}
-
 std::string csvHeader() {
-  std::string header =
-      "frame,time,state,cycle_percent,direction,theta_r_deg,zeta_r_deg,theta_l_deg,"
-      "zeta_l_deg,detj_r,detj_l,singular_r,singular_l,branch_r,branch_l";
-  for (const auto name : kJointNames) {
-    for (const char* axis : {"_x", "_y", "_z"}) {
+  std::string header;
+  for (const FrameColumn* column : csvColumns()) {
+    if (!header.empty())
       header += ',';
-      header.append(name);
-      header += axis;
-    }
-  }
-  for (const LegValueColumn& column : kTrailingLegColumns) {
-    header += ',';
-    header.append(column.name);
+    header += column->name;
   }
   return header;
 }
@@ -62,38 +60,12 @@ std::string csvHeader() {
 std::string csvRow(const FrameData& frame) {
   std::string row;
   row.reserve(1000);
-  const LegFrame& right = frame.leg(Side::Right);
-  const LegFrame& left = frame.leg(Side::Left);
-  appendInt(row, frame.frame);
-  row += ',';
-  appendNumber(row, frame.time);
-  row += ',';
-  appendInt(row, frame.state);
-  row += ',';
-  appendNumber(row, frame.cyclePercent);
-  row += ',';
-  appendInt(row, frame.direction);
-  for (double value :
-       {toDegrees(right.hipAngle), toDegrees(right.kneeFlexion), toDegrees(left.hipAngle),
-        toDegrees(left.kneeFlexion), right.detJ, left.detJ}) {
-    row += ',';
-    appendNumber(row, value);
-  }
-  row += right.singular ? ",1" : ",0";
-  row += left.singular ? ",1" : ",0";
-  row += ',';
-  row += toString(right.branch);
-  row += ',';
-  row += toString(left.branch);
-  for (const auto& joint : frame.joints) {
-    for (int axis = 0; axis < 3; ++axis) {
+  bool first = true;
+  for (const FrameColumn* column : csvColumns()) {
+    if (!first)
       row += ',';
-      appendNumber(row, joint[axis]);
-    }
-  }
-  for (const LegValueColumn& column : kTrailingLegColumns) {
-    row += ',';
-    appendNumber(row, frame.leg(column.side).*column.value);
+    first = false;
+    appendValue(row, column->value(frame));
   }
   return row;
 }

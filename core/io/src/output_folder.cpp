@@ -77,11 +77,11 @@ fs::path checkedFolder(const fs::path& target, ExistingFolder existing) {
                             ": exists and is not a folder; not replacing it (choose another name)");
   std::error_code error;
   if (existing == ExistingFolder::Refuse)
-    throw OutputTargetError(quoted(target) +
-                            ": the folder already exists; pass --force to replace it");
+    throw OutputTargetError(quoted(target) + ": the folder already exists",
+                            OutputTargetError::Remedy::AllowReplacing);
   if (existing == ExistingFolder::ReplaceIfEmpty && !fs::is_empty(*resolved, error))
-    throw OutputTargetError(quoted(target) +
-                            ": the folder is not empty; pass --force to replace it");
+    throw OutputTargetError(quoted(target) + ": the folder is not empty",
+                            OutputTargetError::Remedy::AllowReplacing);
   return *resolved;
 }
 

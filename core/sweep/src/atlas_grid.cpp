@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "atlas_keys.h"
+#include "gaitscope/params/numeric_key.h"
 #include "gaitscope/sweep/atlas.h"
 
 using namespace gaitscope::params;
@@ -14,16 +15,32 @@ using namespace gaitscope::params;
 namespace gaitscope::sweep {
 namespace {
 
-using atlas_detail::findNumericKey;
-
-const char* const kSweepForm = "KEY=MIN:MAX:COUNT, e.g. --sweep theta_max_deg=10:40:31";
-
-std::string quotedFlag(std::string_view flag, std::string_view text) {
-  return std::string(flag) + " '" + std::string(text) + "'";
-}
+const char* const kSweepForm = "KEY=MIN:MAX:COUNT, e.g. theta_max_deg=10:40:31";
 
 [[noreturn]] void sweepError(std::string_view text, const std::string& problem) {
-  throw AtlasUsageError(quotedFlag("--sweep", text) + ": " + problem);
+  throw AtlasUsageError(AtlasUsageError::Input::Sweep,
+                        " '" + std::string(text) + "': " + problem);
+}
+
+[[noreturn]] void gridError(const std::string& sentence) {
+  throw AtlasUsageError(AtlasUsageError::Input::Grid, sentence);
+}
+
+/// Why a --sweep key cannot be swept, listing the keys that can.
+std::string whyNotSweepable(const NumericKeyError& error) {
+  std::string why; // built with append(): GCC 12 warns falsely (-Wrestrict) on chains of +
+  if (error.reason() == NumericKeyError::Reason::NotNumeric)
+    why.append("takes ")
+        .append(kindName(error.key()->kind))
+        .append(" values (")
+        .append(describeAllowed(*error.key()))
+        .append("), not a range of numbers");
+  else
+    why.append("unknown configuration key");
+  why.append("; allowed: a number or integer key:");
+  for (const NumericKey& candidate : NumericKey::all())
+    why.append(" ").append(candidate.path());
+  return why;
 }
 
 std::optional<double> parseReal(std::string_view text) {
@@ -155,14 +172,16 @@ SweepAxis parseSweep(std::string_view text) {
   if (colon2 == std::string_view::npos || range.find(':', colon2 + 1) != std::string_view::npos)
     sweepError(text, std::string("expected ") + kSweepForm);
 
-  std::string why;
-  const auto numeric = findNumericKey(key, why);
-  if (!numeric)
-    sweepError(text, "key \"" + std::string(key) + "\": " + why);
+  std::optional<NumericKey> numeric;
+  try {
+    numeric = NumericKey::at(key);
+  } catch (const NumericKeyError& e) {
+    sweepError(text, "key \"" + std::string(key) + "\": " + whyNotSweepable(e));
+  }
   SweepAxis axis;
-  axis.key = numeric->path;
-  axis.integer = numeric->integer;
-  axis.unit = numeric->unit;
+  axis.key = std::string(numeric->path());
+  axis.integer = numeric->integer();
+  axis.unit = std::string(numeric->unit());
 
   const std::string_view minText = range.substr(0, colon1);
   const std::string_view maxText = range.substr(colon1 + 1, colon2 - colon1 - 1);
@@ -207,11 +226,11 @@ SweepAxis parseSweep(std::string_view text) {
 
 std::vector<SweepAxis> parseSweeps(std::span<const std::string> texts) {
   if (texts.empty())
-    throw AtlasUsageError(std::string("--sweep: give 1 to 3 swept keys, each as ") + kSweepForm);
+    throw AtlasUsageError(AtlasUsageError::Input::Sweep,
+                          std::string(": give 1 to 3 swept keys, each as ") + kSweepForm);
   if (texts.size() > static_cast<std::size_t>(kMaxSweepAxes))
-    throw AtlasUsageError(quotedFlag("--sweep", texts[kMaxSweepAxes]) + ": " +
-                          std::to_string(texts.size()) +
-                          " --sweep options given; allowed: 1 to 3 swept keys");
+    sweepError(texts[kMaxSweepAxes],
+               std::to_string(texts.size()) + " sweeps given; allowed: 1 to 3 swept keys");
   std::vector<SweepAxis> axes;
   std::int64_t cells = 1;
   for (const std::string& text : texts) {
@@ -219,7 +238,7 @@ std::vector<SweepAxis> parseSweeps(std::span<const std::string> texts) {
     for (const SweepAxis& earlier : axes)
       if (earlier.key == axis.key)
         sweepError(text, "key \"" + axis.key +
-                             "\" is already swept by an earlier --sweep; "
+                             "\" is already swept by an earlier sweep; "
                              "allowed: each key once");
     cells *= axis.count;
     if (cells > kMaxAtlasCells)
@@ -233,18 +252,18 @@ std::vector<SweepAxis> parseSweeps(std::span<const std::string> texts) {
 AtlasGrid::AtlasGrid(GaitParameters base, std::vector<SweepAxis> axes)
     : base_(std::move(base)), axes_(std::move(axes)) {
   if (axes_.empty() || axes_.size() > static_cast<std::size_t>(kMaxSweepAxes))
-    throw AtlasUsageError("an atlas sweeps 1 to 3 keys, not " + std::to_string(axes_.size()));
+    gridError("an atlas sweeps 1 to 3 keys, not " + std::to_string(axes_.size()));
   cellCount_ = 1;
   for (std::size_t a = 0; a < axes_.size(); ++a) {
     for (std::size_t b = 0; b < a; ++b)
       if (axes_[a].key == axes_[b].key)
-        throw AtlasUsageError("key \"" + axes_[a].key + "\" is swept twice");
+        gridError("key \"" + axes_[a].key + "\" is swept twice");
     if (axes_[a].count < 1)
-      throw AtlasUsageError("key \"" + axes_[a].key + "\": COUNT must be at least 1");
+      gridError("key \"" + axes_[a].key + "\": COUNT must be at least 1");
     dimensions_[a] = axes_[a].count;
     cellCount_ *= axes_[a].count;
     if (cellCount_ > kMaxAtlasCells)
-      throw AtlasUsageError("the atlas has more than " + std::to_string(kMaxAtlasCells) + " cells");
+      gridError("the atlas has more than " + std::to_string(kMaxAtlasCells) + " cells");
     auto& values = values_.emplace_back(static_cast<std::size_t>(axes_[a].count));
     for (int i = 0; i < axes_[a].count; ++i)
       values[static_cast<std::size_t>(i)] = axes_[a].value(i);
@@ -269,12 +288,12 @@ GaitParameters AtlasGrid::parametersOf(std::int64_t cell) const {
   GaitParameters parameters = base_;
   const auto indices = indicesOf(cell);
   for (std::size_t a = 0; a < axes_.size(); ++a)
-    atlas_detail::writeNumericKey(parameters, axes_[a].key, value(a, indices[a]));
+    NumericKey::at(axes_[a].key).set(parameters, value(a, indices[a]));
   return parameters;
 }
 
 double sweptValueOf(const GaitParameters& parameters, std::string_view key) {
-  return atlas_detail::readNumericKey(parameters, key);
+  return NumericKey::at(key).get(parameters);
 }
 
 std::vector<std::string> configurationLines(const GaitParameters& parameters) {
@@ -289,12 +308,12 @@ GaitParameters parametersFromLines(std::span<const std::string> lines) {
   for (const std::string& line : lines) {
     const auto equals = line.find('=');
     if (equals == std::string::npos || equals == 0)
-      throw AtlasUsageError("configuration line '" + line + "': expected key=value");
+      gridError("configuration line '" + line + "': expected key=value");
     try {
       atlas_detail::applyConfigurationEntry(parameters, std::string_view(line).substr(0, equals),
                                             std::string_view(line).substr(equals + 1));
     } catch (const std::invalid_argument& e) {
-      throw AtlasUsageError("configuration line '" + line + "': " + e.what());
+      gridError("configuration line '" + line + "': " + e.what());
     }
   }
   return parameters;

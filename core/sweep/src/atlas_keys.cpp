@@ -1,5 +1,4 @@
-// The atlas's use of the key table (gaitscope/keys.h): numeric keys to sweep, and a whole
-// configuration as key=value text.
+// A whole configuration as key=value text (gaitscope/params/keys.h), for atlas files.
 #include "atlas_keys.h"
 
 #include <algorithm>
@@ -13,13 +12,6 @@ using namespace gaitscope::params;
 namespace gaitscope::sweep::atlas_detail {
 namespace {
 
-const ConfigKey& numericKey(std::string_view path) {
-  const ConfigKey* key = findConfigKey(path);
-  if (!key || (key->kind != KeyKind::Number && key->kind != KeyKind::Integer))
-    throw std::invalid_argument("\"" + std::string(path) + "\" is not a numeric configuration key");
-  return *key;
-}
-
 template <typename Number> std::optional<Number> parse(std::string_view text) {
   Number value{};
   const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
@@ -29,36 +21,6 @@ template <typename Number> std::optional<Number> parse(std::string_view text) {
 }
 
 } // namespace
-
-std::optional<NumericKey> findNumericKey(std::string_view path, std::string& why) {
-  const ConfigKey* key = findConfigKey(path);
-  if (key && (key->kind == KeyKind::Number || key->kind == KeyKind::Integer))
-    return NumericKey{std::string(key->path), key->kind == KeyKind::Integer,
-                      std::string(key->unit)};
-  // Built with append(): GCC 12 warns falsely (-Wrestrict) on chains of operator+ here.
-  why.clear();
-  if (key)
-    why.append("takes ")
-        .append(kindName(key->kind))
-        .append(" values (")
-        .append(describeAllowed(*key))
-        .append("), not a range of numbers");
-  else
-    why.append("unknown configuration key");
-  why.append("; allowed: a number or integer key:");
-  for (const ConfigKey& candidate : configKeys())
-    if (candidate.kind == KeyKind::Number || candidate.kind == KeyKind::Integer)
-      why.append(" ").append(candidate.path);
-  return std::nullopt;
-}
-
-double readNumericKey(const GaitParameters& parameters, std::string_view path) {
-  return numericValue(numericKey(path), parameters);
-}
-
-void writeNumericKey(GaitParameters& parameters, std::string_view path, double value) {
-  setNumericValue(numericKey(path), parameters, value);
-}
 
 std::vector<std::pair<std::string, std::string>>
 describeConfiguration(const GaitParameters& parameters) {

@@ -18,8 +18,9 @@ constexpr std::string_view kLegsMax = "legs.max.";
 constexpr std::string_view kLegRight = "legs.right.";
 constexpr std::string_view kLegLeft = "legs.left.";
 
-std::string quoted(std::string_view flag, std::string_view text) {
-  return std::string(flag) + " '" + std::string(text) + "'";
+/// " 'text'": a value as the start of an AtlasUsageError's detail.
+std::string quoted(std::string_view text) {
+  return " '" + std::string(text) + "'";
 }
 
 std::string keyList(const AtlasGrid& grid) {
@@ -74,6 +75,11 @@ std::vector<std::string> atlasMetricNames(const AtlasTable& table) {
   return names;
 }
 
+GaitParameters markedParameters(const AtlasTable& table,
+                                const std::optional<GaitParameters>& given) {
+  return given.value_or(table.grid.base());
+}
+
 AtlasMetric findAtlasMetric(const AtlasTable& table, std::string_view name) {
   if (const auto column = table.column(name))
     return {std::string(name), table.columns[*column].unit, {*column}};
@@ -87,25 +93,26 @@ AtlasMetric findAtlasMetric(const AtlasTable& table, std::string_view name) {
   std::string names;
   for (const std::string& known : atlasMetricNames(table))
     names += (names.empty() ? "" : ", ") + known;
-  throw AtlasUsageError(quoted("--metric", name) +
-                        ": not a metric of this atlas; available: " + names);
+  throw AtlasUsageError(AtlasUsageError::Input::Metric,
+                        quoted(name) + ": not a metric of this atlas; available: " + names);
 }
 
 int parseAtlasSlice(const AtlasGrid& grid, std::string_view text) {
   const auto& axes = grid.axes();
   if (axes.size() < 3)
-    throw AtlasUsageError(quoted("--slice", text) + ": this atlas sweeps " +
-                          std::to_string(axes.size()) + " key" + (axes.size() == 1 ? "" : "s") +
-                          " (" + keyList(grid) +
-                          "); --slice picks a value of the third swept key of a 3-D atlas");
+    throw AtlasUsageError(AtlasUsageError::Input::Slice,
+                          quoted(text) + ": this atlas sweeps " + std::to_string(axes.size()) +
+                              " key" + (axes.size() == 1 ? "" : "s") + " (" + keyList(grid) +
+                              "); a slice picks a value of the third swept key of a 3-D atlas");
   const SweepAxis& third = axes[2];
   const auto equals = text.find('=');
   const std::string allowed =
       "allowed: " + third.key + "=VALUE with VALUE from " + formatAtlasNumber(third.minimum) +
       " to " + formatAtlasNumber(third.maximum) + " (" + std::to_string(third.count) + " values)";
   if (equals == std::string_view::npos || text.substr(0, equals) != third.key)
-    throw AtlasUsageError(quoted("--slice", text) +
-                          ": expected KEY=VALUE for the third swept key; " + allowed);
+    throw AtlasUsageError(AtlasUsageError::Input::Slice,
+                          quoted(text) + ": expected KEY=VALUE for the third swept key; " +
+                              allowed);
   std::string_view valueText = text.substr(equals + 1);
   if (!valueText.empty() && valueText.front() == '+')
     valueText.remove_prefix(1);
@@ -116,7 +123,7 @@ int parseAtlasSlice(const AtlasGrid& grid, std::string_view text) {
   if (valueText.empty() || error != std::errc() || end != valueText.data() + valueText.size() ||
       !std::isfinite(value) || value < third.minimum - 0.5 * step ||
       value > third.maximum + 0.5 * step)
-    throw AtlasUsageError(quoted("--slice", text) + ": " + allowed);
+    throw AtlasUsageError(AtlasUsageError::Input::Slice, quoted(text) + ": " + allowed);
   const long index = std::lround((value - third.minimum) / step);
   return static_cast<int>(std::clamp<long>(index, 0, third.count - 1));
 }

@@ -20,8 +20,8 @@ namespace gaitscope::views::atlas_detail {
 vtkSmartPointer<vtkImageData> makeAtlasImage(const sweep::AtlasGrid& grid, const AtlasPiece& piece,
                                              bool withTexts);
 
-/// The atlas stored in `image` (a complete atlas.vti). Throws AtlasUsageError starting with
-/// `source` when an array is missing or inconsistent.
+/// The atlas stored in `image` (a complete atlas.vti). Throws AtlasUsageError (Input::Folder)
+/// whose detail starts with `source` when an array is missing or inconsistent.
 sweep::AtlasTable atlasFromImage(vtkImageData* image, const std::string& source);
 
 } // namespace gaitscope::views::atlas_detail

@@ -16,27 +16,29 @@ namespace fs = std::filesystem;
 namespace gaitscope::views {
 
 AtlasTable readAtlas(const fs::path& folder) {
-  const std::string source = "--atlas '" + folder.string() + "'";
+  const std::string source = " '" + folder.string() + "'"; // follows the input's name
+  const auto fail = [&](const std::string& problem) {
+    return AtlasUsageError(AtlasUsageError::Input::Folder, source + ": " + problem);
+  };
   std::error_code error;
   if (!fs::is_directory(folder, error))
-    throw AtlasUsageError(source + ": no such folder (make one with gaitscope atlas ... --out " +
-                          folder.string() + ")");
+    throw fail("no such folder");
   const fs::path file = folder / "atlas.vti";
   if (!fs::is_regular_file(file, error))
-    throw AtlasUsageError(source + ": has no atlas.vti; it is not a gaitscope atlas folder");
+    throw fail("has no atlas.vti; it is not a gaitscope atlas folder");
   vtkNew<vtkXMLImageDataReader> reader;
   if (!reader->CanReadFile(file.c_str()))
-    throw AtlasUsageError(source + ": atlas.vti is not a readable VTK image file");
+    throw fail("atlas.vti is not a readable VTK image file");
   reader->SetFileName(file.c_str());
   reader->Update();
   if (reader->GetErrorCode() != 0 || !reader->GetOutput())
-    throw AtlasUsageError(source + ": atlas.vti cannot be read");
+    throw fail("atlas.vti cannot be read");
   try {
     return atlas_detail::atlasFromImage(reader->GetOutput(), source);
   } catch (const AtlasUsageError&) {
     throw;
   } catch (const std::invalid_argument& e) {
-    throw AtlasUsageError(source + ": not a gaitscope atlas: " + e.what());
+    throw fail(std::string("not a gaitscope atlas: ") + e.what());
   }
 }
 

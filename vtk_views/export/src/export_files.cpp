@@ -3,7 +3,6 @@
 
 #include "export_files.h"
 #include "export_text.h"
-#include "gaitscope/io/csv.h"
 #include "gaitscope/io/paraview_script.h"
 
 using namespace gaitscope::params;
@@ -146,16 +145,6 @@ void writeParaViewScript(const std::filesystem::path& path) {
   file.close();
 }
 
-namespace {
-/// "sigma_min_r, sigma_max_r, …": core's per-leg columns, also frame field data.
-std::string trailingLegColumnNames() {
-  std::string names;
-  for (const LegValueColumn& column : trailingLegColumns())
-    names += (names.empty() ? "" : ", ") + std::string(column.name);
-  return names;
-}
-} // namespace
-
 void writeReadme(const std::filesystem::path& path, const GaitModel& model, int frames, int every,
                  bool ascii, const std::string& gaitEvents) {
   const GaitParameters& p = model.parameters();
@@ -204,8 +193,7 @@ frames/frame_N.vtp  Skeleton of frame N: points = the 13 joints in the order of
                     cycle, cycle_percent, direction, heading_deg, theta_r_deg, zeta_r_deg,
                     theta_l_deg, zeta_l_deg, detj_r, detj_l, abs_sin_zeta_r/l,
                     singular_r/l, stance_r/l, joint_names, bone_names and
-                    )TXT" +
-          trailingLegColumnNames() + R"TXT(.
+                    sigma_min_r, sigma_max_r, sigma_min_l, sigma_max_l.
 body/frame_N.vtp    Body surfaces of frame N (limb tubes, torso box, head sphere): point
                     data detJ and singular (thigh and shank tubes carry their leg's
                     values, the rest NaN and 0), cell data part_id (0-11 = bone_id,

@@ -1,8 +1,8 @@
 #include "export_skeleton.h"
 
 #include <limits>
-#include <numbers>
 #include <string>
+#include <variant>
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
@@ -13,16 +13,13 @@
 #include <vtkPoints.h>
 #include <vtkStringArray.h>
 
-#include "gaitscope/io/csv.h"
+#include "gaitscope/solver/frame_columns.h"
 
 using namespace gaitscope::solver;
-using namespace gaitscope::io;
 
 namespace gaitscope::views::exporting {
 
 namespace {
-
-constexpr double kDegreesPerRadian = 180.0 / std::numbers::pi;
 
 template <class ArrayType>
 ArrayType* namedArray(vtkFieldData* fields, const char* name, int tuples) {
@@ -155,29 +152,16 @@ void SkeletonDataset::update(const FrameData& frame) {
 
 void setFrameFieldData(vtkPolyData* target, const FrameData& frame) {
   vtkFieldData* fields = target->GetFieldData();
-  const LegFrame& right = frame.leg(Side::Right);
-  const LegFrame& left = frame.leg(Side::Left);
-  setDouble(fields, arrays::kTimeValue, frame.time);
-  setInt(fields, "frame", frame.frame);
-  setInt(fields, "state", frame.state);
-  setInt(fields, "cycle", frame.cycle);
-  setDouble(fields, "cycle_percent", frame.cyclePercent);
-  setInt(fields, "direction", frame.direction);
-  setDouble(fields, "heading_deg", frame.heading * kDegreesPerRadian);
-  setDouble(fields, "theta_r_deg", right.hipAngle * kDegreesPerRadian);
-  setDouble(fields, "zeta_r_deg", right.kneeFlexion * kDegreesPerRadian);
-  setDouble(fields, "theta_l_deg", left.hipAngle * kDegreesPerRadian);
-  setDouble(fields, "zeta_l_deg", left.kneeFlexion * kDegreesPerRadian);
-  setDouble(fields, "detj_r", right.detJ);
-  setDouble(fields, "detj_l", left.detJ);
-  setDouble(fields, "abs_sin_zeta_r", right.absSinKnee);
-  setDouble(fields, "abs_sin_zeta_l", left.absSinKnee);
-  setInt(fields, "singular_r", right.singular ? 1 : 0);
-  setInt(fields, "singular_l", left.singular ? 1 : 0);
-  setInt(fields, "stance_r", right.stance ? 1 : 0);
-  setInt(fields, "stance_l", left.stance ? 1 : 0);
-  for (const LegValueColumn& column : trailingLegColumns()) // the CSV's names and values
-    setDouble(fields, std::string(column.name).c_str(), frame.leg(column.side).*column.value);
+  setDouble(fields, arrays::kTimeValue, frame.time); // first: the frame's time for ParaView
+  for (const FrameColumn& column : frameColumns()) {
+    if (!column.fieldData)
+      continue;
+    const ColumnValue value = column.value(frame);
+    if (const auto* number = std::get_if<double>(&value))
+      setDouble(fields, column.name.c_str(), *number);
+    else // the table's field columns are numbers (checked by ExportTables tests)
+      setInt(fields, column.name.c_str(), std::get<int>(value));
+  }
   fields->Modified();
 }
 

@@ -99,7 +99,9 @@ AnimationTarget parseAnimationTarget(const std::string& text, bool replace) {
     try {
       checkOutputFolder(folder, replace ? ExistingFolder::Replace : ExistingFolder::ReplaceIfEmpty);
     } catch (const OutputTargetError& e) {
-      throw std::invalid_argument("--animation " + std::string(e.what()));
+      const bool forceWouldDo = e.remedy() == OutputTargetError::Remedy::AllowReplacing;
+      throw std::invalid_argument("--animation " + std::string(e.what()) +
+                                  (forceWouldDo ? "; pass --force to replace it" : ""));
     }
     return {AnimationFormat::PngSequence, folder, replace};
   }

@@ -23,20 +23,6 @@ std::string format(const char* pattern, auto... values) {
   return text;
 }
 
-double& field(GaitParameters& p, ViewerParameter which) {
-  switch (which) {
-  case ViewerParameter::ThetaMax:
-    return p.thetaMaxDeg;
-  case ViewerParameter::StepLength:
-    return p.stepLength;
-  case ViewerParameter::LeanC1:
-    return p.lean.c1DegPerS;
-  case ViewerParameter::LeanC2:
-    break;
-  }
-  return p.lean.c2DegPerS2;
-}
-
 const ViewerParameterInfo& info(ViewerParameter which) {
   return viewerParameters()[static_cast<std::size_t>(which)];
 }
@@ -44,11 +30,17 @@ const ViewerParameterInfo& info(ViewerParameter which) {
 } // namespace
 
 const std::array<ViewerParameterInfo, 4>& viewerParameters() {
+  const auto slider = [](ViewerParameter parameter, std::string_view path, const char* label,
+                          NumericBounds preferred) {
+    const NumericKey key = NumericKey::at(path);
+    const NumericBounds range = key.boundsWithin(preferred);
+    return ViewerParameterInfo{parameter, key, label, range.lower, range.upper};
+  };
   static const std::array<ViewerParameterInfo, 4> table{{
-      {ViewerParameter::ThetaMax, "theta_max_deg", "\xce\xb8max (deg)", 5.0, 60.0},
-      {ViewerParameter::StepLength, "step_length", "step length (m)", 0.2, 1.2},
-      {ViewerParameter::LeanC1, "lean.c1", "\xce\xb1 c1 (deg/s)", -300.0, 300.0},
-      {ViewerParameter::LeanC2, "lean.c2", "\xce\xb1 c2 (deg/s\xc2\xb2)", -2000.0, 500.0},
+      slider(ViewerParameter::ThetaMax, "theta_max_deg", "\xce\xb8max (deg)", {5.0, 60.0}),
+      slider(ViewerParameter::StepLength, "step_length", "step length (m)", {0.2, 1.2}),
+      slider(ViewerParameter::LeanC1, "lean.c1", "\xce\xb1 c1 (deg/s)", {-300.0, 300.0}),
+      slider(ViewerParameter::LeanC2, "lean.c2", "\xce\xb1 c2 (deg/s\xc2\xb2)", {-2000.0, 500.0}),
   }};
   return table;
 }
@@ -274,31 +266,31 @@ void ViewerState::walkToward(int direction) {
 }
 
 double ViewerState::parameter(ViewerParameter which) const {
-  GaitParameters p = model().parameters();
-  return field(p, which);
+  return info(which).key.get(model().parameters());
 }
 
 bool ViewerState::setParameter(ViewerParameter which, double value) {
   GaitParameters candidate = model().parameters();
-  field(candidate, which) = value;
+  const std::string key(info(which).key.path());
+  info(which).key.set(candidate, value);
   try {
     const GaitModel model(candidate);
     auto timeline = std::make_unique<WalkTimeline>(model, timeline_->length());
     timeline_ = std::move(timeline);
     ++modelRevision_;
   } catch (const ParameterError& e) {
-    std::string text = format("%s = %g rejected, the walk is unchanged:", info(which).key, value);
+    std::string text = format("%s = %g rejected, the walk is unchanged:", key.c_str(), value);
     for (const ParameterIssue& issue : e.issues())
       text += "\n  " + issue.message();
     setMessage(text, true);
     return false;
   } catch (const ReachLostError& e) {
-    setMessage(format("%s = %g: the walk loses reach (%s); the walk is unchanged", info(which).key,
+    setMessage(format("%s = %g: the walk loses reach (%s); the walk is unchanged", key.c_str(),
                       value, e.what()),
                true);
     return false;
   }
-  setMessage(format("%s = %g: walk recomputed (%d frames)", info(which).key, value, frameCount()));
+  setMessage(format("%s = %g: walk recomputed (%d frames)", key.c_str(), value, frameCount()));
   replaceWalk();
   return true;
 }

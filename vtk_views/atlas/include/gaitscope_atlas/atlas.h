@@ -67,8 +67,8 @@ private:
 AtlasSummary writeAtlas(const sweep::AtlasGrid& grid, const std::filesystem::path& target,
                         const AtlasOptions& options = {});
 
-/// Loads the atlas folder `folder` (its atlas.vti). Throws AtlasUsageError naming
-/// `--atlas 'folder'` when it is missing or not a gaitscope atlas.
+/// Loads the atlas folder `folder` (its atlas.vti). Throws AtlasUsageError (Input::Folder,
+/// naming the folder) when it is missing or not a gaitscope atlas.
 sweep::AtlasTable readAtlas(const std::filesystem::path& folder);
 
 } // namespace gaitscope::views

@@ -13,6 +13,7 @@
 #include <string>
 #include <string_view>
 
+#include "gaitscope/params/numeric_key.h"
 #include "gaitscope/params/parameters.h"
 #include "gaitscope/solver/frame.h"
 #include "gaitscope/solver/gait_model.h"
@@ -25,12 +26,13 @@ namespace gaitscope::views {
 /// The parameters that can be changed while the viewer runs (sliders).
 enum class ViewerParameter { ThetaMax, StepLength, LeanC1, LeanC2 };
 
-/// How a parameter is offered: its configuration key, label, unit and slider range. The
-/// range is a convenience for the slider, not the validity range (GaitModel decides that).
+/// How a parameter is offered: its configuration key, label and slider range. The range is
+/// a convenience for the slider (cut to the key's allowed range), not the validity range
+/// (GaitModel decides that).
 struct ViewerParameterInfo {
   ViewerParameter parameter;
-  const char* key;   ///< configuration key, as in the JSON file and --set
-  const char* label; ///< slider title
+  params::NumericKey key; ///< configuration key, as in the JSON file and --set
+  const char* label;      ///< slider title
   double sliderMin, sliderMax;
 };
 /// The four editable parameters, in slider order.

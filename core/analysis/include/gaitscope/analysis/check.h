@@ -58,4 +58,11 @@ struct CheckResult {
 /// not prepared from `reference`.
 CheckResult checkWalk(const solver::GaitModel& model, const CheckOptions& options = {});
 
+/// The realism analysis of the whole walk of `model` against `reference` and its class
+/// `referenceClass` (empty: the one nearest to the walk's speed), streamed as checkWalk
+/// runs it (constant memory), e.g. for the normative chart. Throws as checkWalk.
+RealismReport analyseWalkRealism(const solver::GaitModel& model,
+                                 const NormativeReference& reference,
+                                 const std::string& referenceClass);
+
 } // namespace gaitscope::analysis

@@ -1,30 +1,28 @@
 #pragma once
-// Private to the app: the configuration keys `fit` may search over, read from core's key
-// table (path, kind, range: gaitscope/keys.h), and the parsing of `--keys K1,K2,...`.
+/// @file fit_keys.h
+/// The configuration keys `fit` may search over (real-valued numeric keys with a range,
+/// params::NumericKey), and the parsing of a list of them ("theta_max_deg,lean.c2").
 
 #include <string>
 #include <string_view>
 #include <vector>
 
-#include "gaitscope/params/keys.h"
+#include "gaitscope/params/numeric_key.h"
 #include "gaitscope/params/parameters.h"
 
 namespace gaitscope::fit {
 
 /// One real-valued configuration key as the search sees it.
 struct FitKey {
-  const params::ConfigKey* key = nullptr; ///< its row of core's key table
-  std::string path;                       ///< JSON path, e.g. "lean.c2"
-  std::string unit;                       ///< e.g. "degrees per second"
-  std::string allowed;                    ///< the allowed range in words, for messages
-  double lower = 0.0;                     ///< lowest value the search may try (inside the range)
-  double upper = 0.0;                     ///< highest value the search may try
+  params::NumericKey key; ///< path, unit, allowed range, get and set
+  double lower = 0.0;     ///< lowest value the search may try (inside the range)
+  double upper = 0.0;     ///< highest value the search may try
 
-  double get(const params::GaitParameters& parameters) const;
-  void set(params::GaitParameters& parameters, double value) const;
+  double get(const params::GaitParameters& parameters) const { return key.get(parameters); }
+  void set(params::GaitParameters& parameters, double value) const { key.set(parameters, value); }
 };
 
-/// The keys searched when --keys is not given.
+/// The keys searched when the caller names none.
 const std::vector<std::string>& defaultFitKeyPaths();
 
 /// The keys of a comma-separated list, in its order. Throws FitError naming the entry for

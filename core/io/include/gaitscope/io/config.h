@@ -1,9 +1,10 @@
 #pragma once
 /// @file config.h
-/// The app's configuration reading as a library (gaitscope_config): a JSON document and
-/// `--set key=value` overrides into a validated GaitModel, with every message naming the
-/// key, the value and what is allowed. Core + nlohmann-json only (no VTK, no CLI11), so the
-/// `gaitscope` executable and the fuzz target `fuzz_config` run the same code.
+/// The configuration reading: a JSON document and `key=value` overrides into a validated
+/// GaitModel, with every message naming the key, the value and what is allowed. Core +
+/// nlohmann-json only (no VTK, no CLI11), so the `gaitscope` executable and the fuzz
+/// target `fuzz_config` run the same code. Messages name an override by `setLabel` (the
+/// command line passes its flag, "--set").
 
 #include <optional>
 #include <stdexcept>
@@ -22,28 +23,32 @@ public:
   using std::runtime_error::runtime_error;
 };
 
-/// `[CONFIG] [--set key=value]…`, shared by every command that runs a walk.
+/// A configuration file and overrides (the command line's `[CONFIG] [--set key=value]…`).
 struct ConfigOptions {
   std::string configPath;        ///< empty: the built-in defaults (= data/default.json)
   std::vector<std::string> sets; ///< "key=value", applied after the file, in order
+  /// How messages name an override, before its text: "set lean.c2=x: …".
+  std::string setLabel = "set";
 };
 
-/// Reads the configuration file and the --set overrides into parameters and validates
-/// them. Throws UsageError naming the key, the value and what is allowed.
+/// Reads the configuration file and the overrides into parameters and validates them.
+/// Throws UsageError naming the key, the value and what is allowed.
 solver::GaitModel loadModel(const ConfigOptions& options);
 /// The same parameters without the validation (types are checked; ranges and feasibility
 /// are not): the base of an atlas, whose cells are validated one by one.
 params::GaitParameters loadParameters(const ConfigOptions& options);
-/// True when CONFIG or a --set was given.
+/// True when a file or an override was given.
 inline bool hasConfiguration(const ConfigOptions& options) {
   return !options.configPath.empty() || !options.sets.empty();
 }
 
 /// loadModel() on a configuration document already in memory: `configText` is what the
 /// file would contain (nothing: no file, the built-in defaults), `fileName` the name its
-/// messages give it ("config file \"<fileName>\": …"), `sets` the --set overrides.
+/// messages give it ("config file \"<fileName>\": …"), `sets` the overrides, named by
+/// `setLabel` as in ConfigOptions.
 solver::GaitModel loadModelFromText(const std::optional<std::string_view>& configText,
                                     const std::string& fileName,
-                                    const std::vector<std::string>& sets);
+                                    const std::vector<std::string>& sets,
+                                    const std::string& setLabel = "set");
 
 } // namespace gaitscope::io

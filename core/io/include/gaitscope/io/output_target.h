@@ -26,7 +26,17 @@ namespace gaitscope::io {
 /// replaced. Nothing was written. A usage error (exit 2).
 class OutputTargetError : public std::runtime_error {
 public:
-  using std::runtime_error::runtime_error;
+  /// What the caller could allow to make the target usable.
+  enum class Remedy {
+    None,
+    AllowReplacing, ///< a folder exists that ExistingFolder::Replace would replace
+  };
+  explicit OutputTargetError(const std::string& what, Remedy remedy = Remedy::None)
+      : std::runtime_error(what), remedy_(remedy) {}
+  Remedy remedy() const { return remedy_; }
+
+private:
+  Remedy remedy_;
 };
 
 /// The OS refused to create or write the output (no space, file too large, permission,
@@ -108,7 +118,7 @@ void writeOutputFile(const std::filesystem::path& name, std::string_view bytes);
 /// What may happen to a folder that already exists where an output folder is to be created.
 /// A file (or anything else that is not a folder) there is never replaced.
 enum class ExistingFolder {
-  Refuse,         ///< any existing folder is an error ("pass --force to replace it")
+  Refuse,         ///< any existing folder is an error (Remedy::AllowReplacing)
   ReplaceIfEmpty, ///< an empty folder is replaced, a non-empty one is an error
   Replace         ///< replaced (after the new folder is complete)
 };

@@ -18,11 +18,49 @@
 
 namespace gaitscope::sweep {
 
-/// A --sweep, --slice or atlas file the user gave is not usable. The message names the
-/// flag and its value and says what is allowed.
+/// An atlas input that is not usable, named by what it is (a sweep, a metric, a slice, an
+/// atlas folder), never by a command-line flag: the front end puts its own name for the
+/// input in front (the command line's --sweep, --metric, --slice, --atlas). The message
+/// gives the value and says what is allowed.
 class AtlasUsageError : public std::invalid_argument {
 public:
-  using std::invalid_argument::invalid_argument;
+  /// Which input is at fault.
+  enum class Input {
+    Sweep,  ///< a KEY=MIN:MAX:COUNT text, or the list of them
+    Metric, ///< the name of a metric to show
+    Slice,  ///< a KEY=VALUE text picking a value of a 3-D atlas's third key
+    Folder, ///< an atlas folder read back
+    Grid,   ///< the grid itself (axes, a stored configuration line): the detail says all
+  };
+  /// `detail` follows the input's name: " 'theta=1:2:3': unknown configuration key…", or
+  /// ": give 1 to 3 swept keys…" when there is no one value to show; for Grid the whole
+  /// sentence.
+  AtlasUsageError(Input input, std::string detail)
+      : std::invalid_argument(std::string(nameOf(input)) + detail), input_(input),
+        detail_(std::move(detail)) {}
+  Input input() const { return input_; }
+  /// The message without the input's name.
+  const std::string& detail() const { return detail_; }
+
+  /// "sweep", "metric", "slice", "atlas folder", "" (Grid).
+  static const char* nameOf(Input input) {
+    switch (input) {
+    case Input::Sweep:
+      return "sweep";
+    case Input::Metric:
+      return "metric";
+    case Input::Slice:
+      return "slice";
+    case Input::Folder:
+      return "atlas folder";
+    default:
+      return "";
+    }
+  }
+
+private:
+  Input input_;
+  std::string detail_;
 };
 
 /// One swept configuration key.
@@ -43,15 +81,15 @@ struct SweepAxis {
   double step() const;
 };
 
-/// The swept key and range of one `--sweep KEY=MIN:MAX:COUNT` text. Throws
-/// AtlasUsageError naming `--sweep 'text'`: not KEY=MIN:MAX:COUNT, an unknown key, a key
+/// The swept key and range of one `KEY=MIN:MAX:COUNT` text. Throws AtlasUsageError
+/// (Input::Sweep, naming the text): not KEY=MIN:MAX:COUNT, an unknown key, a key
 /// that takes words, a MIN or MAX that is not a finite number, COUNT not an integer
 /// 1…kMaxSweepCount, MIN > MAX, MIN = MAX with COUNT > 1, MIN < MAX with COUNT 1, or an
 /// integer key whose values would not all be integers.
 SweepAxis parseSweep(std::string_view text);
 
-/// The axes of 1 to 3 `--sweep` texts, in order. Throws AtlasUsageError for any of
-/// parseSweep's reasons, no --sweep, more than three, a key given twice or more than
+/// The axes of 1 to 3 sweep texts, in order. Throws AtlasUsageError (Input::Sweep) for any
+/// of parseSweep's reasons, no text, more than three, a key given twice or more than
 /// kMaxAtlasCells cells in total.
 std::vector<SweepAxis> parseSweeps(std::span<const std::string> texts);
 
@@ -62,7 +100,8 @@ inline constexpr std::int64_t kMaxAtlasCells = 1'000'000; ///< e.g. 100 × 100 �
 /// The cells of an atlas: the axes and the base configuration every cell starts from.
 class AtlasGrid {
 public:
-  /// Checks 1…3 axes, no key twice and at most kMaxAtlasCells cells (AtlasUsageError).
+  /// Checks 1…3 axes, no key twice and at most kMaxAtlasCells cells (AtlasUsageError,
+  /// Input::Grid).
   AtlasGrid(params::GaitParameters base, std::vector<SweepAxis> axes);
 
   const params::GaitParameters& base() const { return base_; }
@@ -94,7 +133,8 @@ double sweptValueOf(const params::GaitParameters& parameters, std::string_view k
 /// Every key of a configuration as "key=value" text, in the key table's order (stored in
 /// atlas files so a cell's parameters can be rebuilt exactly), and back.
 std::vector<std::string> configurationLines(const params::GaitParameters& parameters);
-/// Throws AtlasUsageError naming the line when a line is not key=value of a known key.
+/// Throws AtlasUsageError (Input::Grid) naming the line when a line is not key=value of a
+/// known key.
 params::GaitParameters parametersFromLines(std::span<const std::string> lines);
 
 } // namespace gaitscope::sweep

@@ -32,6 +32,11 @@ struct AtlasTable {
   bool passed(std::int64_t cell) const;
 };
 
+/// The configuration an atlas view marks (and the viewer starts from): `given`, the
+/// caller's own configuration, when there is one, else the atlas's base configuration.
+params::GaitParameters markedParameters(const AtlasTable& table,
+                                        const std::optional<params::GaitParameters>& given);
+
 /// The metric shown by default: the larger of the two legs' singular time per cycle.
 inline constexpr std::string_view kDefaultAtlasMetric = "legs.max.singular_time_per_cycle_s";
 
@@ -47,14 +52,14 @@ struct AtlasMetric {
 
 /// Every name findAtlasMetric accepts for `table`: its numeric columns, then the legs.max.*.
 std::vector<std::string> atlasMetricNames(const AtlasTable& table);
-/// The metric called `name`; throws AtlasUsageError naming `--metric 'name'` and listing
-/// the available names otherwise.
+/// The metric called `name`; throws AtlasUsageError (Input::Metric, naming it) listing the
+/// available names otherwise.
 AtlasMetric findAtlasMetric(const AtlasTable& table, std::string_view name);
 
-/// The index along the third swept key selected by `--slice KEY=VALUE`: the grid value
-/// nearest to VALUE, which must lie within half a step of the key's range. Throws
-/// AtlasUsageError naming `--slice 'text'` when the atlas has no third key, KEY is not it,
-/// or VALUE is not a number in range.
+/// The index along the third swept key selected by a slice text `KEY=VALUE`: the grid
+/// value nearest to VALUE, which must lie within half a step of the key's range. Throws
+/// AtlasUsageError (Input::Slice, naming the text) when the atlas has no third key, KEY is
+/// not it, or VALUE is not a number in range.
 int parseAtlasSlice(const AtlasGrid& grid, std::string_view text);
 
 /// A few lines about one cell, for hovering it in the viewer: its swept values with units,

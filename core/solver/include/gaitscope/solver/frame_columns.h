@@ -1,0 +1,57 @@
+#pragma once
+/// @file frame_columns.h
+/// The one table of per-frame columns: every number (or word) a FrameData publishes to the
+/// outside, declared once with its name, unit, meaning, kind and where it goes. The CSV
+/// (`simulate --csv`, an export's angles.csv) writes the columns marked `csv` in table
+/// order; an export's frame files carry the ones marked `fieldData` as field arrays, in
+/// table order; the docs' column lists are generated from it (io/frame_columns_doc.h) and
+/// a language binding reads it as plain data.
+
+#include <span>
+#include <string>
+#include <string_view>
+#include <variant>
+
+#include "gaitscope/solver/frame.h"
+
+namespace gaitscope::solver {
+
+/// The type of a column's value.
+enum class ColumnKind {
+  Real,    ///< a double
+  Integer, ///< an int (counts, ±1, 0/1 flags)
+  Text,    ///< a word from a fixed list (e.g. "regular")
+};
+
+/// "real", "integer" or "text".
+std::string_view columnKindName(ColumnKind kind);
+
+/// A column's value in one frame, in the type of its kind: double (Real), int (Integer),
+/// std::string_view (Text; points to static text).
+using ColumnValue = std::variant<double, int, std::string_view>;
+
+/// One per-frame column.
+struct FrameColumn {
+  std::string name;    ///< as in the CSV header and the field array: "theta_r_deg"
+  std::string unit;    ///< "seconds", "degrees", "metres", …; empty when it has none
+  std::string meaning; ///< one line, for the docs
+  ColumnKind kind = ColumnKind::Real;
+  bool csv = false;       ///< a column of the CSV
+  bool fieldData = false; ///< a field array of an export's frame files
+  /// Reads the value from a frame; `argument` is this column's own (a joint coordinate's
+  /// 3·joint + axis, 0 otherwise), so one reader serves a family of columns.
+  ColumnValue (*read)(const FrameData& frame, int argument) = nullptr;
+  int argument = 0;
+
+  /// The column's value in `frame`: angles in degrees, the rest in SI units as `unit` says.
+  ColumnValue value(const FrameData& frame) const { return read(frame, argument); }
+};
+
+/// Every column, in table order: the CSV's order, with the columns that only the frame
+/// files carry between them.
+std::span<const FrameColumn> frameColumns();
+
+/// The column named `name`, or nullptr.
+const FrameColumn* findFrameColumn(std::string_view name);
+
+} // namespace gaitscope::solver
