@@ -49,9 +49,8 @@ AtlasInput readAtlasInput(const std::string& folder, const std::optional<std::st
 }
 
 GaitParameters markedParameters(const ConfigOptions& config, const AtlasTable& table) {
-  return sweep::markedParameters(table, hasConfiguration(config)
-                                            ? std::optional(loadParameters(config))
-                                            : std::nullopt);
+  return sweep::markedParameters(
+      table, hasConfiguration(config) ? std::optional(loadParameters(config)) : std::nullopt);
 }
 
 } // namespace gaitscope::app

@@ -133,9 +133,9 @@ TEST(ExportTables, TheReadmeNamesEveryFieldColumn) {
       continue;
     const std::string& name = column.name;
     const bool pair = name.ends_with("_r") || name.ends_with("_l");
-    const bool named = readme.find(name) != std::string::npos ||
-                       (pair && readme.find(name.substr(0, name.size() - 2) + "_r/l") !=
-                                    std::string::npos);
+    const bool named =
+        readme.find(name) != std::string::npos ||
+        (pair && readme.find(name.substr(0, name.size() - 2) + "_r/l") != std::string::npos);
     EXPECT_TRUE(named) << "README.txt does not mention " << name;
   }
 }

@@ -75,8 +75,7 @@ TEST(FitKeys, BadListsAreRefusedNamingTheEntryInTheLibrarysTerms) {
   EXPECT_NE(keysError("lean.c0_deg").detail().find("is fixed"), std::string::npos);
   EXPECT_NE(keysError("lean.c2, lean.c2").detail().find("\"lean.c2\" is listed twice"),
             std::string::npos);
-  EXPECT_NE(keysError("lean.c2,,step_length").detail().find("entry 2 is empty"),
-            std::string::npos);
+  EXPECT_NE(keysError("lean.c2,,step_length").detail().find("entry 2 is empty"), std::string::npos);
   for (const char* list : {"theta_maxdeg", "cycles", "lean.c0_deg", ","}) {
     const FitError error = keysError(list);
     EXPECT_EQ(std::string(error.what()), std::string("keys") + error.detail());
@@ -190,8 +189,9 @@ TEST(FitReport, TheRowsAreTheKeysAndTheRealismNumbersBeforeAndAfter) {
 
   std::ostringstream named;
   writeFitReport(named, fit, keys, "free");
-  EXPECT_EQ(splitLines(named.str())[0],
-            "gaitscope fit: sagittal GPS over 3 keys, reference class \"free\", a test's algorithm");
+  EXPECT_EQ(
+      splitLines(named.str())[0],
+      "gaitscope fit: sagittal GPS over 3 keys, reference class \"free\", a test's algorithm");
 }
 
 } // namespace

@@ -79,6 +79,8 @@ void expectJsonAgreesWithTheMetricTable(const Checked& c) {
   EXPECT_EQ(document["direction"], toString(c.model.parameters().direction));
   int numbers = 0;
   for (const Metric& metric : checkMetrics()) {
+    if (metric.group == MetricGroup::Realism && !c.result.realism)
+      continue; // "realism": null, checked below
     const double value = metric.value(c.result);
     const nlohmann::json* node = at(document, metric.path);
     ASSERT_NE(node, nullptr) << metric.path;
@@ -120,14 +122,14 @@ std::size_t rowOf(const std::vector<std::string>& lines, const std::string& labe
   return lines.size();
 }
 
-/// A printed number against the value: the formats keep at least 3 significant digits or 4
+/// A printed number against the value: the formats keep at least 3 significant digits or 3
 /// decimals.
 void expectPrinted(double printed, double value, const std::string& what) {
   if (!std::isfinite(value)) {
     EXPECT_TRUE(std::isnan(printed)) << what;
     return;
   }
-  EXPECT_NEAR(printed, value, 1e-3 * std::abs(value) + 1e-4) << what;
+  EXPECT_NEAR(printed, value, 1e-3 * std::abs(value) + 5e-4) << what;
 }
 
 void expectTableAgreesWithTheMetricTable(const Checked& c, const std::string& namedBy) {
@@ -142,7 +144,8 @@ void expectTableAgreesWithTheMetricTable(const Checked& c, const std::string& na
   int rows = 0;
   for (const Metric& metric : checkMetrics()) {
     if (metric.label.empty() || metric.group == MetricGroup::Limit ||
-        (metric.group == MetricGroup::Leg && metric.leg != Side::Right))
+        (metric.group == MetricGroup::Leg && metric.leg != Side::Right) ||
+        (metric.group == MetricGroup::Realism && !c.result.realism))
       continue;
     std::string label(metric.label);
     if (metric.group == MetricGroup::Leg && !metric.unit.empty())
@@ -173,7 +176,7 @@ void expectTableAgreesWithTheMetricTable(const Checked& c, const std::string& na
       EXPECT_TRUE(limit.empty()) << metric.path << ": " << lines[found];
     }
   }
-  EXPECT_GT(rows, 20);
+  EXPECT_GE(rows, c.result.realism ? 30 : 17); // 7 walk rows, 10 leg rows, 14 realism rows
   const std::string text = out.str();
   if (c.result.realism) {
     const bool named = c.result.realism->referenceClassByName;

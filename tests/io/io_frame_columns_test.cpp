@@ -92,9 +92,9 @@ std::string between(const std::string& text, const std::string& begin, const std
 
 TEST(FrameColumnsDocs, TheExportDocsHoldTheTablesMarkdown) {
   const std::string generated = frameColumnsMarkdown();
-  const std::vector<std::string> documented = splitLines(
-      between(readText(sourcePath("docs/export.md")), "<!-- frame-columns:begin",
-              "<!-- frame-columns:end -->", "docs/export.md"));
+  const std::vector<std::string> documented =
+      splitLines(between(readText(sourcePath("docs/export.md")), "<!-- frame-columns:begin",
+                         "<!-- frame-columns:end -->", "docs/export.md"));
   const std::vector<std::string> expected = splitLines(generated);
   if (documented != expected) {
     // The text to paste, for whoever changed the table.

@@ -34,8 +34,7 @@ TEST(IoMessages, AnOverrideIsNamedByTheCallersLabel) {
   EXPECT_EQ(usageMessage({"lean.c2"}, "--set"),
             "--set \"lean.c2\": expected key=value with the key as a JSON path, e.g. --set "
             "lean.c2=-500");
-  EXPECT_EQ(usageMessage({"nope=1"}, "option").rfind("option nope=1: unknown key \"nope\"", 0),
-            0u);
+  EXPECT_EQ(usageMessage({"nope=1"}, "option").rfind("option nope=1: unknown key \"nope\"", 0), 0u);
   // The default label, as ConfigOptions has it.
   EXPECT_EQ(ConfigOptions{}.setLabel, "set");
   EXPECT_EQ(usageMessage({"=1"}, ConfigOptions{}.setLabel).rfind("set \"=1\": ", 0), 0u);

@@ -84,8 +84,10 @@ TEST(NumericKey, BoundsAreTheClosedRangeWithOpenEndsMovedInside) {
     EXPECT_TRUE(inRange(row, bounds->lower)) << key.path();
     EXPECT_TRUE(inRange(row, bounds->upper)) << key.path();
     // The next value outside is not allowed: the bounds are the extremes.
-    const double below = key.integer() ? bounds->lower - 1 : std::nextafter(bounds->lower, -HUGE_VAL);
-    const double above = key.integer() ? bounds->upper + 1 : std::nextafter(bounds->upper, HUGE_VAL);
+    const double below =
+        key.integer() ? bounds->lower - 1 : std::nextafter(bounds->lower, -HUGE_VAL);
+    const double above =
+        key.integer() ? bounds->upper + 1 : std::nextafter(bounds->upper, HUGE_VAL);
     EXPECT_FALSE(inRange(row, below)) << key.path();
     EXPECT_FALSE(inRange(row, above)) << key.path();
     EXPECT_EQ(key.fixed(), *row.minimum == *row.maximum) << key.path();

@@ -119,10 +119,10 @@ TEST(FrameColumns, ColumnsReadTheFramesOwnMembers) {
 // The CSV's order is a stable interface (README): the first columns, then the joints in
 // kJointNames order, then the singular values.
 TEST(FrameColumns, TheCsvColumnsKeepTheirDocumentedOrder) {
-  std::vector<std::string> expected = {
-      "frame",      "time",       "state",      "cycle_percent", "direction",
-      "theta_r_deg", "zeta_r_deg", "theta_l_deg", "zeta_l_deg",  "detj_r",
-      "detj_l",     "singular_r", "singular_l", "branch_r",      "branch_l"};
+  std::vector<std::string> expected = {"frame",      "time",        "state",      "cycle_percent",
+                                       "direction",  "theta_r_deg", "zeta_r_deg", "theta_l_deg",
+                                       "zeta_l_deg", "detj_r",      "detj_l",     "singular_r",
+                                       "singular_l", "branch_r",    "branch_l"};
   for (std::string_view joint : kJointNames)
     for (const char* axis : {"_x", "_y", "_z"})
       expected.push_back(std::string(joint) + axis);

@@ -9,7 +9,6 @@
 
 #include <gtest/gtest.h>
 
-#include "sweep_atlas_test_support.h"
 #include "gaitscope/analysis/check.h"
 #include "gaitscope/analysis/metric_table.h"
 #include "gaitscope/analysis/normative.h"
@@ -17,6 +16,7 @@
 #include "gaitscope/sweep/atlas.h"
 #include "gaitscope/sweep/atlas_cell.h"
 #include "gaitscope/sweep/atlas_table.h"
+#include "sweep_atlas_test_support.h"
 
 using namespace gaitscope::params;
 using namespace gaitscope::solver;
@@ -273,10 +273,9 @@ TEST(AtlasTable, MetricsAreColumnsOrTheLargerOfTwoLegs) {
 }
 
 TEST(AtlasTable, SlicesPickTheNearestValueOfTheThirdKey) {
-  EXPECT_NE(usageError([&] {
-              parseAtlasSlice(smallTable().grid, "step_length=0.5");
-            }).rfind("slice 'step_length=0.5': this atlas sweeps 2 keys", 0),
-            0u);
+  const std::string twoKeys =
+      usageError([&] { parseAtlasSlice(smallTable().grid, "step_length=0.5"); });
+  EXPECT_EQ(twoKeys.rfind("slice 'step_length=0.5': this atlas sweeps 2 keys", 0), 0u) << twoKeys;
   const std::vector<std::string> texts = {"theta_max_deg=10:30:3", "step_length=0.5:0.6:2",
                                           "lean.c1=-40:0:5"};
   const AtlasGrid grid(GaitParameters{}, parseSweeps(texts));
@@ -289,6 +288,17 @@ TEST(AtlasTable, SlicesPickTheNearestValueOfTheThirdKey) {
     EXPECT_EQ(message.rfind(std::string("slice '") + bad + "'", 0), 0u) << message;
     EXPECT_NE(message.find("lean.c1=VALUE"), std::string::npos) << message;
   }
+}
+
+TEST(AtlasTable, AViewMarksTheCallersConfigurationElseTheAtlasBase) {
+  GaitParameters base;
+  base.stepLength = 0.55;
+  const std::vector<std::string> texts = {"theta_max_deg=10:30:3"};
+  const AtlasTable table{AtlasGrid(base, parseSweeps(texts)), {}, {}, {}};
+  EXPECT_EQ(markedParameters(table, std::nullopt).stepLength, 0.55);
+  GaitParameters given;
+  given.stepLength = 0.7;
+  EXPECT_EQ(markedParameters(table, given).stepLength, 0.7);
 }
 
 TEST(AtlasTable, ParametersLieAtFractionalGridPositions) {

@@ -7,8 +7,8 @@
 
 #include <gtest/gtest.h>
 
-#include "sweep_atlas_test_support.h"
 #include "gaitscope/sweep/atlas.h"
+#include "sweep_atlas_test_support.h"
 
 using namespace gaitscope::params;
 using namespace gaitscope::sweep;
@@ -103,7 +103,8 @@ TEST(AtlasSweep, OneToThreeDistinctKeysWithinTheCellLimit) {
   const std::vector<std::string> four = {"theta_max_deg=10:40:2", "step_length=0.5:0.6:2",
                                          "lean.c1=-40:0:2", "lean.c2=-600:-500:2"};
   const std::string tooMany = usageError([&] { parseSweeps(four); });
-  EXPECT_NE(tooMany.find("sweep 'lean.c2=-600:-500:2': 4 sweeps given"), std::string::npos) << tooMany;
+  EXPECT_NE(tooMany.find("sweep 'lean.c2=-600:-500:2': 4 sweeps given"), std::string::npos)
+      << tooMany;
   EXPECT_NE(tooMany.find("1 to 3"), std::string::npos) << tooMany;
   const std::vector<std::string> twice = {"theta_max_deg=10:40:2", "theta_max_deg=20:30:3"};
   const std::string duplicate = usageError([&] { parseSweeps(twice); });

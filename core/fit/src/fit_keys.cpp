@@ -83,7 +83,8 @@ const std::vector<std::string>& defaultFitKeyPaths() {
 std::vector<FitKey> fitKeys(const std::vector<std::string>& paths) {
   std::vector<FitKey> keys;
   for (const std::string& path : paths) {
-    if (std::any_of(keys.begin(), keys.end(), [&](const FitKey& k) { return k.key.path() == path; }))
+    if (std::any_of(keys.begin(), keys.end(),
+                    [&](const FitKey& k) { return k.key.path() == path; }))
       badKey(path, "is listed twice");
     keys.push_back(resolve(path));
   }

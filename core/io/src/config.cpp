@@ -142,8 +142,8 @@ void applyConfigText(std::string_view text, const std::string& source, GaitParam
 // "key=value": the value is read as JSON when it parses (numbers, null, true, quoted
 // strings, objects for groups), otherwise as a bare word (direction=left).
 // `label` names an override in messages ("set", the command line's "--set").
-void applySetting(const std::string& label, const std::string& setting,
-                  GaitParameters& parameters, std::vector<std::string>& touched) {
+void applySetting(const std::string& label, const std::string& setting, GaitParameters& parameters,
+                  std::vector<std::string>& touched) {
   const std::string source = label + " " + setting;
   const auto equals = setting.find('=');
   if (equals == std::string::npos || equals == 0)
@@ -240,8 +240,7 @@ GaitModel loadModelFromText(const std::optional<std::string_view>& configText,
                             const std::string& fileName, const std::vector<std::string>& sets,
                             const std::string& setLabel) {
   std::vector<std::string> fromSets;
-  const GaitParameters parameters =
-      readParameters(configText, fileName, sets, setLabel, fromSets);
+  const GaitParameters parameters = readParameters(configText, fileName, sets, setLabel, fromSets);
   return validated(parameters, fromSets);
 }
 

@@ -17,8 +17,8 @@ std::string inQuotes(std::string_view text) {
   return "\"" + std::string(text) + "\"";
 }
 
-std::string messageOf(NumericKeyError::Reason reason, const std::string& path,
-                      const ConfigKey* key, const std::string& suggestion) {
+std::string messageOf(NumericKeyError::Reason reason, const std::string& path, const ConfigKey* key,
+                      const std::string& suggestion) {
   std::string message = inQuotes(path);
   if (reason == NumericKeyError::Reason::NotNumeric && key)
     return message.append(" takes ")

@@ -53,9 +53,8 @@ public:
     addLeg(stem, suffix, kRight, unit, meaning, kind, goes, read);
     addLeg(stem, suffix, kLeft, unit, meaning, kind, goes, read);
   }
-  void addLeg(const std::string& stem, const std::string& suffix, int side,
-              const std::string& unit, const std::string& meaning, ColumnKind kind, Goes goes,
-              Reader read) {
+  void addLeg(const std::string& stem, const std::string& suffix, int side, const std::string& unit,
+              const std::string& meaning, ColumnKind kind, Goes goes, Reader read) {
     add(stem + (side == kRight ? "_r" : "_l") + suffix, unit,
         (side == kRight ? "right leg: " : "left leg: ") + meaning, kind, goes, read, side);
   }
@@ -76,9 +75,8 @@ std::vector<FrameColumn> buildTable() {
   t.add("cycle", "", "walking cycle: 0 before the first step, then 1, 2, … over the whole run",
         K::Integer, Goes::FieldsOnly,
         [](const FrameData& f, int) -> ColumnValue { return f.cycle; });
-  t.add("cycle_percent", "%", "progress through the current cycle's States 1–6, 0–100",
-        K::Real, Goes::Both,
-        [](const FrameData& f, int) -> ColumnValue { return f.cyclePercent; });
+  t.add("cycle_percent", "%", "progress through the current cycle's States 1–6, 0–100", K::Real,
+        Goes::Both, [](const FrameData& f, int) -> ColumnValue { return f.cyclePercent; });
   t.add("direction", "", "+1 walking toward +x, −1 toward −x", K::Integer, Goes::Both,
         [](const FrameData& f, int) -> ColumnValue { return f.direction; });
   t.add("heading_deg", "degrees", "yaw about +y: 0 faces +x, 180 faces −x", K::Real,
@@ -93,30 +91,30 @@ std::vector<FrameColumn> buildTable() {
     t.addLeg("zeta", "_deg", side, "degrees", zeta, K::Real, Goes::Both,
              legDegrees<&LegFrame::kneeFlexion>);
   }
-  t.addLegs("detj", "", "square metres", "det J = u·L·sin ζ of the leg's Jacobian", K::Real, Goes::Both,
-            legNumber<&LegFrame::detJ>);
+  t.addLegs("detj", "", "square metres", "det J = u·L·sin ζ of the leg's Jacobian", K::Real,
+            Goes::Both, legNumber<&LegFrame::detJ>);
   t.addLegs("abs_sin_zeta", "", "", "|sin ζ|", K::Real, Goes::FieldsOnly,
             legNumber<&LegFrame::absSinKnee>);
-  t.addLegs("singular", "", "", "1 when |sin ζ| is below singular_threshold, else 0",
-            K::Integer, Goes::Both, legFlag<&LegFrame::singular>);
+  t.addLegs("singular", "", "", "1 when |sin ζ| is below singular_threshold, else 0", K::Integer,
+            Goes::Both, legFlag<&LegFrame::singular>);
   t.addLegs("stance", "", "", "1 when the foot carries the body, else 0", K::Integer,
             Goes::FieldsOnly, legFlag<&LegFrame::stance>);
   t.addLegs("branch", "", "",
-            "the inverse-Jacobian formula the solver used this frame: regular or singular",
-            K::Text, Goes::CsvOnly, legBranch);
+            "the inverse-Jacobian formula the solver used this frame: regular or singular", K::Text,
+            Goes::CsvOnly, legBranch);
   for (std::size_t joint = 0; joint < kJointCount; ++joint) {
     const std::string name(kJointNames[joint]);
     for (int axis = 0; axis < 3; ++axis) {
       const char letter = "xyz"[axis];
       t.add(name + "_" + letter, "metres",
-            std::string("world ") + letter + " of the " + name + " joint", K::Real,
-            Goes::CsvOnly, jointCoordinate, static_cast<int>(3 * joint) + axis);
+            std::string("world ") + letter + " of the " + name + " joint", K::Real, Goes::CsvOnly,
+            jointCoordinate, static_cast<int>(3 * joint) + axis);
     }
   }
   for (const int side : {kRight, kLeft}) { // sigma_min_r, sigma_max_r, sigma_min_l, …
     t.addLeg("sigma_min", "", side, "metres per radian",
-             "smaller singular value of the foot Jacobian (→ 0 as the knee straightens)",
-             K::Real, Goes::Both, legNumber<&LegFrame::sigmaMin>);
+             "smaller singular value of the foot Jacobian (→ 0 as the knee straightens)", K::Real,
+             Goes::Both, legNumber<&LegFrame::sigmaMin>);
     t.addLeg("sigma_max", "", side, "metres per radian",
              "larger singular value of the foot Jacobian", K::Real, Goes::Both,
              legNumber<&LegFrame::sigmaMax>);

@@ -18,8 +18,7 @@ namespace {
 const char* const kSweepForm = "KEY=MIN:MAX:COUNT, e.g. theta_max_deg=10:40:31";
 
 [[noreturn]] void sweepError(std::string_view text, const std::string& problem) {
-  throw AtlasUsageError(AtlasUsageError::Input::Sweep,
-                        " '" + std::string(text) + "': " + problem);
+  throw AtlasUsageError(AtlasUsageError::Input::Sweep, " '" + std::string(text) + "': " + problem);
 }
 
 [[noreturn]] void gridError(const std::string& sentence) {

@@ -57,7 +57,8 @@ void addNumbers(vtkFieldData* field, const char* name, const std::vector<Value>&
 }
 
 [[noreturn]] void invalid(const std::string& source, const std::string& what) {
-  throw AtlasUsageError(AtlasUsageError::Input::Folder, source + ": not a gaitscope atlas: " + what);
+  throw AtlasUsageError(AtlasUsageError::Input::Folder,
+                        source + ": not a gaitscope atlas: " + what);
 }
 
 vtkStringArray* strings(vtkFieldData* field, const char* name, const std::string& source,

@@ -31,7 +31,7 @@ const ViewerParameterInfo& info(ViewerParameter which) {
 
 const std::array<ViewerParameterInfo, 4>& viewerParameters() {
   const auto slider = [](ViewerParameter parameter, std::string_view path, const char* label,
-                          NumericBounds preferred) {
+                         NumericBounds preferred) {
     const NumericKey key = NumericKey::at(path);
     const NumericBounds range = key.boundsWithin(preferred);
     return ViewerParameterInfo{parameter, key, label, range.lower, range.upper};
