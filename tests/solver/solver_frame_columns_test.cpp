@@ -3,6 +3,8 @@
 // CSV's stable column order is kept.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
 #include <numbers>
 #include <set>
 #include <string>
@@ -114,6 +116,32 @@ TEST(FrameColumns, ColumnsReadTheFramesOwnMembers) {
     }
   }
   EXPECT_TRUE(sawBothDirections[0] && sawBothDirections[1]) << "the walk should turn";
+}
+
+// Angle columns: the CSV's degrees (params::degrees) and the frame files' (× 180/π, as
+// they have always been written) come from the same radians and agree to the last bit;
+// every other column reads the same in both.
+TEST(FrameColumns, FrameFilesScaleAnglesByTheirOwnConstant) {
+  int angles = 0;
+  for (const FrameData& f : walkFrames())
+    for (const FrameColumn& c : frameColumns()) {
+      const ColumnValue raw = c.read(f, c.argument);
+      if (!c.angle) {
+        EXPECT_EQ(c.fieldValue(f), c.value(f)) << c.name;
+        continue;
+      }
+      ++angles;
+      const double radians = std::get<double>(raw);
+      const double shown = std::get<double>(c.value(f));
+      const double field = std::get<double>(c.fieldValue(f));
+      EXPECT_EQ(shown, toDegrees(radians)) << c.name;
+      EXPECT_EQ(field, radians * (180.0 / std::numbers::pi)) << c.name;
+      EXPECT_LE(std::abs(field - shown),
+                2 * std::numeric_limits<double>::epsilon() * std::abs(shown))
+          << c.name;
+    }
+  EXPECT_EQ(angles % 5, 0); // heading and the four leg angles, every frame
+  EXPECT_GT(angles, 0);
 }
 
 // The CSV's order is a stable interface (README): the first columns, then the joints in

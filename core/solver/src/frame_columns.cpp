@@ -6,8 +6,6 @@
 #include <algorithm>
 #include <vector>
 
-#include "gaitscope/params/units.h"
-
 namespace gaitscope::solver {
 namespace {
 
@@ -22,9 +20,6 @@ const LegFrame& legOf(const FrameData& frame, int side) {
 // Readers of one leg's member; the column's argument is the side.
 template <double LegFrame::*Member> ColumnValue legNumber(const FrameData& frame, int side) {
   return legOf(frame, side).*Member;
-}
-template <double LegFrame::*Member> ColumnValue legDegrees(const FrameData& frame, int side) {
-  return params::degrees(legOf(frame, side).*Member);
 }
 template <bool LegFrame::*Member> ColumnValue legFlag(const FrameData& frame, int side) {
   return legOf(frame, side).*Member ? 1 : 0;
@@ -44,8 +39,9 @@ class TableBuilder {
 public:
   void add(std::string name, std::string unit, std::string meaning, ColumnKind kind, Goes goes,
            Reader read, int argument = 0) {
+    const bool angle = unit == "degrees"; // the reader gives radians
     columns.push_back({std::move(name), std::move(unit), std::move(meaning), kind,
-                       goes != Goes::FieldsOnly, goes != Goes::CsvOnly, read, argument});
+                       goes != Goes::FieldsOnly, goes != Goes::CsvOnly, read, argument, angle});
   }
   /// `<stem>_r<suffix>` and `<stem>_l<suffix>`, right leg first.
   void addLegs(const std::string& stem, const std::string& suffix, const std::string& unit,
@@ -80,16 +76,15 @@ std::vector<FrameColumn> buildTable() {
   t.add("direction", "", "+1 walking toward +x, −1 toward −x", K::Integer, Goes::Both,
         [](const FrameData& f, int) -> ColumnValue { return f.direction; });
   t.add("heading_deg", "degrees", "yaw about +y: 0 faces +x, 180 faces −x", K::Real,
-        Goes::FieldsOnly,
-        [](const FrameData& f, int) -> ColumnValue { return params::degrees(f.heading); });
+        Goes::FieldsOnly, [](const FrameData& f, int) -> ColumnValue { return f.heading; });
   const std::string theta = "θ, thigh angle from the downward vertical (+ when the knee is in "
                             "front of the hip)";
   const std::string zeta = "ζ ≥ 0, knee flexion (angle between thigh and shank)";
   for (const int side : {kRight, kLeft}) { // theta_r, zeta_r, theta_l, zeta_l
     t.addLeg("theta", "_deg", side, "degrees", theta, K::Real, Goes::Both,
-             legDegrees<&LegFrame::hipAngle>);
+             legNumber<&LegFrame::hipAngle>);
     t.addLeg("zeta", "_deg", side, "degrees", zeta, K::Real, Goes::Both,
-             legDegrees<&LegFrame::kneeFlexion>);
+             legNumber<&LegFrame::kneeFlexion>);
   }
   t.addLegs("detj", "", "square metres", "det J = u·L·sin ζ of the leg's Jacobian", K::Real,
             Goes::Both, legNumber<&LegFrame::detJ>);

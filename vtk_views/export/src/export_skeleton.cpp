@@ -156,7 +156,7 @@ void setFrameFieldData(vtkPolyData* target, const FrameData& frame) {
   for (const FrameColumn& column : frameColumns()) {
     if (!column.fieldData)
       continue;
-    const ColumnValue value = column.value(frame);
+    const ColumnValue value = column.fieldValue(frame);
     if (const auto* number = std::get_if<double>(&value))
       setDouble(fields, column.name.c_str(), *number);
     else // the table's field columns are numbers (checked by ExportTables tests)

@@ -7,11 +7,13 @@
 /// table order; the docs' column lists are generated from it (io/frame_columns_doc.h) and
 /// a language binding reads it as plain data.
 
+#include <numbers>
 #include <span>
 #include <string>
 #include <string_view>
 #include <variant>
 
+#include "gaitscope/params/units.h"
 #include "gaitscope/solver/frame.h"
 
 namespace gaitscope::solver {
@@ -40,11 +42,26 @@ struct FrameColumn {
   bool fieldData = false; ///< a field array of an export's frame files
   /// Reads the value from a frame; `argument` is this column's own (a joint coordinate's
   /// 3·joint + axis, 0 otherwise), so one reader serves a family of columns.
+  /// An angle column's reader gives radians (the frame's own member); value() and
+  /// fieldValue() turn them into degrees.
   ColumnValue (*read)(const FrameData& frame, int argument) = nullptr;
   int argument = 0;
+  bool angle = false; ///< read() gives radians, the column shows degrees
 
-  /// The column's value in `frame`: angles in degrees, the rest in SI units as `unit` says.
-  ColumnValue value(const FrameData& frame) const { return read(frame, argument); }
+  /// The column's value in `frame` as the CSV writes it: angles in degrees
+  /// (params::degrees), the rest in SI units as `unit` says.
+  ColumnValue value(const FrameData& frame) const {
+    const ColumnValue raw = read(frame, argument);
+    return angle ? ColumnValue(params::degrees(std::get<double>(raw))) : raw;
+  }
+  /// The value as an export's frame files carry it. Those files have always scaled angles
+  /// by the constant 180/π, which can differ from value() in the last bit; kept so that the
+  /// files stay bit for bit what they were.
+  ColumnValue fieldValue(const FrameData& frame) const {
+    const ColumnValue raw = read(frame, argument);
+    constexpr double kDegreesPerRadian = 180.0 / std::numbers::pi;
+    return angle ? ColumnValue(std::get<double>(raw) * kDegreesPerRadian) : raw;
+  }
 };
 
 /// Every column, in table order: the CSV's order, with the columns that only the frame
