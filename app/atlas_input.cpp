@@ -16,17 +16,17 @@ namespace gaitscope::app {
 UsageError atlasFlagError(const AtlasUsageError& error) {
   switch (error.input()) {
   case AtlasUsageError::Input::Sweep:
-    return UsageError("--sweep" + error.detail());
+    return UsageError(error.message("--sweep"));
   case AtlasUsageError::Input::Metric:
-    return UsageError("--metric" + error.detail());
+    return UsageError(error.message("--metric"));
   case AtlasUsageError::Input::Slice:
-    return UsageError("--slice" + error.detail());
+    return UsageError(error.message("--slice"));
   case AtlasUsageError::Input::Folder:
-    return UsageError("--atlas" + error.detail());
+    return UsageError(error.message("--atlas"));
   case AtlasUsageError::Input::Grid:
     break;
   }
-  return UsageError(error.detail());
+  return UsageError(error.message(""));
 }
 
 AtlasInput readAtlasInput(const std::string& folder, const std::optional<std::string>& metric,

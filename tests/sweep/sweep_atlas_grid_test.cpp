@@ -103,7 +103,7 @@ TEST(AtlasSweep, OneToThreeDistinctKeysWithinTheCellLimit) {
   const std::vector<std::string> four = {"theta_max_deg=10:40:2", "step_length=0.5:0.6:2",
                                          "lean.c1=-40:0:2", "lean.c2=-600:-500:2"};
   const std::string tooMany = usageError([&] { parseSweeps(four); });
-  EXPECT_NE(tooMany.find("sweep 'lean.c2=-600:-500:2': 4 sweeps given"), std::string::npos)
+  EXPECT_NE(tooMany.find("sweep 'lean.c2=-600:-500:2': 4 sweep options given"), std::string::npos)
       << tooMany;
   EXPECT_NE(tooMany.find("1 to 3"), std::string::npos) << tooMany;
   const std::vector<std::string> twice = {"theta_max_deg=10:40:2", "theta_max_deg=20:30:3"};
@@ -115,6 +115,35 @@ TEST(AtlasSweep, OneToThreeDistinctKeysWithinTheCellLimit) {
   EXPECT_NE(usageError([&] { parseSweeps(huge); }).find("more than"), std::string::npos);
   const std::vector<std::string> three = {four[0], four[1], four[2]};
   EXPECT_EQ(parseSweeps(three).size(), 3u);
+}
+
+// A front end names the input its own way, everywhere the sentence names it: what() is
+// message("sweep"), the command line's text message("--sweep").
+TEST(AtlasSweep, AFrontEndNamesTheInputEverywhereTheMessageDoes) {
+  const auto error = [](auto&& f) -> AtlasUsageError {
+    try {
+      f();
+    } catch (const AtlasUsageError& e) {
+      return e;
+    }
+    ADD_FAILURE() << "no AtlasUsageError";
+    return AtlasUsageError(AtlasUsageError::Input::Grid, "");
+  };
+  const AtlasUsageError form = error([] { parseSweep("step_length=0.4:0.8"); });
+  EXPECT_EQ(form.message("--sweep"), "--sweep 'step_length=0.4:0.8': expected "
+                                     "KEY=MIN:MAX:COUNT, e.g. --sweep theta_max_deg=10:40:31");
+  EXPECT_EQ(std::string(form.what()), form.message("sweep"));
+  const std::vector<std::string> twice = {"cycles=1:3:3", "cycles=1:2:2"};
+  EXPECT_EQ(error([&] { parseSweeps(twice); }).message("--sweep"),
+            "--sweep 'cycles=1:2:2': key \"cycles\" is already swept by an earlier --sweep; "
+            "allowed: each key once");
+  const std::vector<std::string> four = {"a=1:2:2", "b=1:2:2", "c=1:2:2", "d=1:2:2"};
+  EXPECT_EQ(error([&] { parseSweeps(four); }).message("-s"),
+            "-s 'd=1:2:2': 4 -s options given; allowed: 1 to 3 swept keys");
+  // A grid error names no input.
+  const AtlasUsageError grid = error([] { AtlasGrid(GaitParameters{}, {}); });
+  EXPECT_EQ(grid.message("--sweep"), std::string(grid.what()));
+  EXPECT_EQ(grid.message("--sweep").find("--"), std::string::npos);
 }
 
 TEST(AtlasGrid, NumbersCellsWithTheFirstKeyFastest) {

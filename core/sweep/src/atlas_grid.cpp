@@ -15,7 +15,9 @@ using namespace gaitscope::params;
 namespace gaitscope::sweep {
 namespace {
 
-const char* const kSweepForm = "KEY=MIN:MAX:COUNT, e.g. theta_max_deg=10:40:31";
+// The input's own name, in a sentence that names it again (AtlasUsageError::message).
+const std::string kSweep(1, AtlasUsageError::kInputName);
+const std::string kSweepForm = "KEY=MIN:MAX:COUNT, e.g. " + kSweep + " theta_max_deg=10:40:31";
 
 [[noreturn]] void sweepError(std::string_view text, const std::string& problem) {
   throw AtlasUsageError(AtlasUsageError::Input::Sweep, " '" + std::string(text) + "': " + problem);
@@ -226,18 +228,18 @@ SweepAxis parseSweep(std::string_view text) {
 std::vector<SweepAxis> parseSweeps(std::span<const std::string> texts) {
   if (texts.empty())
     throw AtlasUsageError(AtlasUsageError::Input::Sweep,
-                          std::string(": give 1 to 3 swept keys, each as ") + kSweepForm);
+                          ": give 1 to 3 swept keys, each as " + kSweepForm);
   if (texts.size() > static_cast<std::size_t>(kMaxSweepAxes))
-    sweepError(texts[kMaxSweepAxes],
-               std::to_string(texts.size()) + " sweeps given; allowed: 1 to 3 swept keys");
+    sweepError(texts[kMaxSweepAxes], std::to_string(texts.size()) + " " + kSweep +
+                                         " options given; allowed: 1 to 3 swept keys");
   std::vector<SweepAxis> axes;
   std::int64_t cells = 1;
   for (const std::string& text : texts) {
     SweepAxis axis = parseSweep(text);
     for (const SweepAxis& earlier : axes)
       if (earlier.key == axis.key)
-        sweepError(text, "key \"" + axis.key +
-                             "\" is already swept by an earlier sweep; "
+        sweepError(text, "key \"" + axis.key + "\" is already swept by an earlier " + kSweep +
+                             "; "
                              "allowed: each key once");
     cells *= axis.count;
     if (cells > kMaxAtlasCells)

@@ -103,7 +103,8 @@ int parseAtlasSlice(const AtlasGrid& grid, std::string_view text) {
     throw AtlasUsageError(AtlasUsageError::Input::Slice,
                           quoted(text) + ": this atlas sweeps " + std::to_string(axes.size()) +
                               " key" + (axes.size() == 1 ? "" : "s") + " (" + keyList(grid) +
-                              "); a slice picks a value of the third swept key of a 3-D atlas");
+                              "); " + AtlasUsageError::kInputName +
+                              " picks a value of the third swept key of a 3-D atlas");
   const SweepAxis& third = axes[2];
   const auto equals = text.find('=');
   const std::string allowed =

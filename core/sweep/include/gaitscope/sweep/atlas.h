@@ -19,8 +19,8 @@
 namespace gaitscope::sweep {
 
 /// An atlas input that is not usable, named by what it is (a sweep, a metric, a slice, an
-/// atlas folder), never by a command-line flag: the front end puts its own name for the
-/// input in front (the command line's --sweep, --metric, --slice, --atlas). The message
+/// atlas folder), never by a command-line flag: a front end gives its own name for the
+/// input to message() (the command line's --sweep, --metric, --slice, --atlas). The message
 /// gives the value and says what is allowed.
 class AtlasUsageError : public std::invalid_argument {
 public:
@@ -32,15 +32,22 @@ public:
     Folder, ///< an atlas folder read back
     Grid,   ///< the grid itself (axes, a stored configuration line): the detail says all
   };
+  /// Stands in a detail for the input's name where the sentence names it again ("an
+  /// earlier sweep"); message() puts the caller's name there.
+  static constexpr char kInputName = '\x1f';
+
   /// `detail` follows the input's name: " 'theta=1:2:3': unknown configuration key…", or
   /// ": give 1 to 3 swept keys…" when there is no one value to show; for Grid the whole
-  /// sentence.
+  /// sentence. It may hold kInputName.
   AtlasUsageError(Input input, std::string detail)
-      : std::invalid_argument(std::string(nameOf(input)) + detail), input_(input),
+      : std::invalid_argument(compose(nameOf(input), detail)), input_(input),
         detail_(std::move(detail)) {}
   Input input() const { return input_; }
-  /// The message without the input's name.
-  const std::string& detail() const { return detail_; }
+  /// The message with `inputName` for the input ("--sweep 'x': …"); what() is
+  /// message(nameOf(input())). Grid errors name no input: the detail alone.
+  std::string message(std::string_view inputName) const {
+    return compose(input_ == Input::Grid ? std::string_view() : inputName, detail_);
+  }
 
   /// "sweep", "metric", "slice", "atlas folder", "" (Grid).
   static const char* nameOf(Input input) {
@@ -59,6 +66,15 @@ public:
   }
 
 private:
+  static std::string compose(std::string_view name, std::string_view detail) {
+    std::string text(name);
+    for (const char c : detail)
+      if (c == kInputName)
+        text.append(name);
+      else
+        text.push_back(c);
+    return text;
+  }
   Input input_;
   std::string detail_;
 };
