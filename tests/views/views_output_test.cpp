@@ -226,9 +226,25 @@ TEST_F(OutputTest, AFolderAppearsWholeAndReplacesOnlyWhatItMay) {
   const auto refused = [](const fs::path& target, ExistingFolder existing) {
     return messageOf<OutputTargetError>([&] { checkOutputFolder(target, existing); });
   };
-  EXPECT_NE(refused(at("empty"), ExistingFolder::Refuse).find("--force"), std::string::npos);
+  // The library says what is wrong and that replacing would help, never a flag: the
+  // command line adds its own "pass --force" (app/output_errors.cpp).
+  const auto remedy = [](const fs::path& target, ExistingFolder existing) {
+    try {
+      checkOutputFolder(target, existing);
+    } catch (const OutputTargetError& e) {
+      return e.remedy();
+    }
+    return OutputTargetError::Remedy::None;
+  };
+  const std::string exists = refused(at("empty"), ExistingFolder::Refuse);
+  EXPECT_NE(exists.find("the folder already exists"), std::string::npos) << exists;
+  EXPECT_EQ(exists.find("--"), std::string::npos) << exists;
+  EXPECT_EQ(remedy(at("empty"), ExistingFolder::Refuse), OutputTargetError::Remedy::AllowReplacing);
   EXPECT_NE(refused(at("full"), ExistingFolder::ReplaceIfEmpty).find("not empty"),
             std::string::npos);
+  EXPECT_EQ(remedy(at("full"), ExistingFolder::ReplaceIfEmpty),
+            OutputTargetError::Remedy::AllowReplacing);
+  EXPECT_EQ(remedy(at("file"), ExistingFolder::Replace), OutputTargetError::Remedy::None);
   EXPECT_NE(refused(at("file"), ExistingFolder::Replace).find("not a folder"), std::string::npos);
   EXPECT_NE(refused(at("missing/out"), ExistingFolder::Replace).find("does not exist"),
             std::string::npos);
