@@ -13,28 +13,45 @@ using namespace gaitscope::io;
 
 namespace gaitscope::app {
 
-UsageError atlasFlagError(const AtlasUsageError& error) {
+std::string atlasFlagMessage(const AtlasUsageError& error) {
   switch (error.input()) {
   case AtlasUsageError::Input::Sweep:
-    return UsageError(error.message("--sweep"));
+    return error.message("--sweep");
   case AtlasUsageError::Input::Metric:
-    return UsageError(error.message("--metric"));
+    return error.message("--metric");
   case AtlasUsageError::Input::Slice:
-    return UsageError(error.message("--slice"));
+    return error.message("--slice");
   case AtlasUsageError::Input::Folder:
-    return UsageError(error.message("--atlas"));
+    return error.message("--atlas");
   case AtlasUsageError::Input::Grid:
     break;
   }
-  return UsageError(error.message(""));
+  return error.message("");
 }
 
 AtlasInput readAtlasInput(const std::string& folder, const std::optional<std::string>& metric,
                           const std::optional<std::string>& slice) {
+  // The library names what is wrong with the folder; the command line adds how to make one.
+  namespace fs = std::filesystem;
+  const fs::path path(folder);
   std::error_code error;
-  if (!std::filesystem::is_directory(folder, error))
-    throw UsageError("--atlas '" + folder + "': no such folder (make one with gaitscope atlas " +
-                     "... --out " + folder + ")");
+  const fs::file_status status = fs::status(path, error);
+  const std::string source = "--atlas '" + folder + "'";
+  if (fs::is_regular_file(status))
+    throw FlagError(
+        source +
+        ": is a file, not an atlas folder (give the folder that gaitscope atlas ... --out DIR "
+        "made" +
+        (path.filename() == "atlas.vti" || path.filename() == "atlas.pvti"
+             ? ": " + (path.has_parent_path() ? path.parent_path().string() : std::string("."))
+             : std::string()) +
+        ")");
+  if (fs::exists(status) && !fs::is_directory(status))
+    throw FlagError(source + ": is not a folder (an atlas is the folder that gaitscope atlas ... "
+                             "--out DIR made)");
+  if (!fs::is_directory(status))
+    throw FlagError(source + ": no such folder (make one with gaitscope atlas ... --out " + folder +
+                    ")");
   try {
     AtlasInput input;
     input.table = std::make_shared<const AtlasTable>(views::readAtlas(folder));
@@ -44,7 +61,7 @@ AtlasInput readAtlasInput(const std::string& folder, const std::optional<std::st
       input.slice = parseAtlasSlice(input.table->grid, *slice);
     return input;
   } catch (const AtlasUsageError& e) {
-    throw atlasFlagError(e);
+    throw FlagError(atlasFlagMessage(e));
   }
 }
 

@@ -18,11 +18,11 @@ struct AtlasInput {
   std::optional<int> slice; ///< from --slice, when given
 };
 
-/// The atlas library's error with the flag of its input in front (--sweep, --metric,
-/// --slice, --atlas).
-io::UsageError atlasFlagError(const sweep::AtlasUsageError& error);
+/// The atlas library's message with the flag of its input in front (--sweep, --metric,
+/// --slice, --atlas); the caller throws it as a FlagError or, for the grid, a UsageError.
+std::string atlasFlagMessage(const sweep::AtlasUsageError& error);
 
-/// Reads the atlas and checks the metric and slice; throws UsageError naming the flag.
+/// Reads the atlas and checks the metric and slice; throws FlagError naming the flag.
 AtlasInput readAtlasInput(const std::string& folder, const std::optional<std::string>& metric,
                           const std::optional<std::string>& slice);
 

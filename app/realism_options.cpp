@@ -3,12 +3,15 @@
 #include "realism_options.h"
 
 #include <cmath>
-#include <cstdio>
 #include <iostream>
 
 #include "commands.h"
+#include "flag_text.h"
+#include "flag_values.h"
 #include "gaitscope/analysis/check.h"
+#include "gaitscope/io/data_paths.h"
 #include "gaitscope/io/reference_choice.h"
+#include "help_texts.h"
 
 using namespace gaitscope::params;
 using namespace gaitscope::solver;
@@ -18,14 +21,6 @@ using namespace gaitscope::io;
 namespace gaitscope::app {
 namespace {
 
-std::string format(std::string_view pattern, double value) {
-  if (!std::isfinite(value))
-    return "n/a";
-  char text[64];
-  std::snprintf(text, sizeof text, std::string(pattern).c_str(), value);
-  return text;
-}
-
 /// Calls `load`, the library's normative-data errors turned into the command's.
 template <class Load> auto withFlagErrors(const std::string& referenceClass, Load load) {
   try {
@@ -33,18 +28,57 @@ template <class Load> auto withFlagErrors(const std::string& referenceClass, Loa
   } catch (const NormativeDataError& e) {
     throw RuntimeFailure(std::string("cannot read the normative data: ") + e.what());
   } catch (const UnknownReferenceClassError& e) {
-    throw UsageError("--reference '" + referenceClass + "': " + e.what());
+    throw FlagError("--reference '" + referenceClass + "': " + e.what());
   }
 }
 
 } // namespace
 
 void addReferenceOption(CLI::App& command, std::string& referenceClass) {
-  command
-      .add_option("--reference", referenceClass,
-                  "Normative speed class to compare with (very_slow, slow, free, fast, "
-                  "very_fast; default: the one nearest to the walk's dimensionless speed)")
-      ->type_name("CLASS");
+  static const std::string kDefault = "default: the one nearest to the walk's dimensionless speed";
+  CLI::Option* option =
+      command
+          .add_option("--reference", referenceClass,
+                      "Normative speed class to compare with (a class of the normative data, "
+                      "data/normative/; " +
+                          kDefault + ")")
+          ->type_name("CLASS")
+          ->each([](const std::string& value) {
+            // Empty would mean "by speed" below: given on purpose, it is a mistake.
+            if (!value.empty())
+              return;
+            std::string classes;
+            try {
+              classes = joined(loadDefaultNormativeReference().classNames(), ", ");
+            } catch (const NormativeDataError&) {
+              classes = "the classes of the normative data";
+            }
+            throw FlagError("--reference '': the class name is empty; allowed: " + classes +
+                            " (or no --reference: the class nearest the walk's speed)");
+          });
+  // The classes are the data's: read only when help is printed.
+  describeWhenHelpIsShown(option, [] {
+    try {
+      return "Normative speed class to compare with (" +
+             joined(loadDefaultNormativeReference().classNames(), ", ") + "; " + kDefault + ")";
+    } catch (const NormativeDataError&) {
+      return std::string();
+    }
+  });
+}
+
+void addMaxGpsOption(CLI::App& command, std::optional<std::string>& text, const std::string& help) {
+  command.add_option("--max-gps", text, help)->type_name("DEG");
+}
+
+std::optional<double> parseMaxGps(const std::optional<std::string>& text) {
+  if (!text)
+    return std::nullopt;
+  const std::optional<double> degrees = parseNumber<double>(*text);
+  if (!degrees || !(std::isfinite(*degrees) && *degrees >= 0.0))
+    throw FlagError("--max-gps " + quoted(*text) +
+                    ": allowed: a finite number ≥ 0, the largest sagittal GPS in degrees");
+  return degrees;
 }
 
 NormativeReference loadReference(const std::string& referenceClass) {
@@ -62,12 +96,6 @@ std::optional<NormativeReference> referenceForCheck(const std::string& reference
 
 RealismReport analyseRealism(const GaitModel& model, const std::string& referenceClass) {
   return analyseWalkRealism(model, loadReference(referenceClass), referenceClass);
-}
-
-void checkMaxGps(double degrees) {
-  if (!(std::isfinite(degrees) && degrees >= 0.0))
-    throw UsageError("--max-gps " + format("%g", degrees) +
-                     ": allowed: a number ≥ 0, the largest sagittal GPS in degrees");
 }
 
 } // namespace gaitscope::app

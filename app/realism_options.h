@@ -14,10 +14,18 @@
 
 namespace gaitscope::app {
 
-/// Adds `--reference CLASS` (empty: chosen by speed).
+/// Adds `--reference CLASS`; `referenceClass` stays empty when the flag is not given (the
+/// class is then chosen by speed). An empty CLASS (`--reference ''`) is a FlagError.
 void addReferenceOption(CLI::App& command, std::string& referenceClass);
 
-/// io::loadShippedReference: throws UsageError naming --reference (listing the classes) for
+/// Adds `--max-gps DEG` (the text as given; parseMaxGps reads it) with `help`.
+void addMaxGpsOption(CLI::App& command, std::optional<std::string>& text, const std::string& help);
+
+/// The value of --max-gps: a finite number ≥ 0 (degrees), none when not given. Throws
+/// FlagError naming the text given (`--max-gps '1e400'`, `--max-gps ''`).
+std::optional<double> parseMaxGps(const std::optional<std::string>& text);
+
+/// io::loadShippedReference: throws FlagError naming --reference (listing the classes) for
 /// an unknown class, RuntimeFailure when the data cannot be read.
 analysis::NormativeReference loadReference(const std::string& referenceClass);
 
@@ -30,8 +38,5 @@ std::optional<analysis::NormativeReference> referenceForCheck(const std::string&
 /// speed), for the normative chart. Throws like loadReference.
 analysis::RealismReport analyseRealism(const solver::GaitModel& model,
                                        const std::string& referenceClass);
-
-/// Checks a --max-gps value: a finite number ≥ 0 (degrees). Throws UsageError.
-void checkMaxGps(double degrees);
 
 } // namespace gaitscope::app

@@ -63,7 +63,7 @@ int main() {
                                   "9223372036854775807",
                                   "18446744073709551616",
                                   "\xEF\xBB\xBF"};
-  for (const gaitscope::params::ConfigKey& key : gaitscope::configKeys()) {
+  for (const gaitscope::params::ConfigKey& key : gaitscope::params::configKeys()) {
     const std::string path(key.path);
     tokens.insert(path + "=");
     tokens.insert("--set " + path + "=");

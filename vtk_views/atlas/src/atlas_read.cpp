@@ -21,7 +21,13 @@ AtlasTable readAtlas(const fs::path& folder) {
     return AtlasUsageError(AtlasUsageError::Input::Folder, source + ": " + problem);
   };
   std::error_code error;
-  if (!fs::is_directory(folder, error))
+  // Flag-free: a front end names the input and adds its own remedy (app/atlas_input.cpp).
+  const fs::file_status status = fs::status(folder, error);
+  if (fs::is_regular_file(status))
+    throw fail("is a file, not an atlas folder");
+  if (fs::exists(status) && !fs::is_directory(status))
+    throw fail("is not a folder");
+  if (!fs::is_directory(status))
     throw fail("no such folder");
   const fs::path file = folder / "atlas.vti";
   if (!fs::is_regular_file(file, error))

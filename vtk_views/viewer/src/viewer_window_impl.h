@@ -34,12 +34,12 @@ struct ViewerWindow::Impl {
   vtkNew<vtkRenderWindowInteractor> interactor;
   vtkNew<detail::ViewerInteractorStyle> style;
   detail::ViewerControls controls;
+  std::unique_ptr<ResizeHook> inspectorLayout; ///< fits the inspector to the strip's size
   std::vector<vtkSmartPointer<detail::FunctionCommand>> commands;
 
   std::unique_ptr<Dashboard> dashboard;
   std::unique_ptr<AtlasView> atlasPanel; ///< with an atlas: right of the dashboard
   std::uint64_t markedRevision = 0;      ///< the walk whose parameters the panel marks
-  std::vector<vtkRenderer*> dashboardRenderers;
   std::uint64_t builtRevision = 0, builtModelRevision = 0;
   bool built = false;
   bool builtNormative = false;                    ///< the dashboard shows the normative chart
@@ -65,6 +65,10 @@ struct ViewerWindow::Impl {
   void updateTimeSlider();
   void sync();
   void onKey();
+  /// The inspector's text for the selection, wrapped to its part of the strip.
+  void showInspector();
+  /// options.report, or "gaitscope: <message>" on standard error.
+  void report(const std::string& message) const;
   bool pick(int x, int y, bool click);
   void onTimer();
   vtkSmartPointer<vtkImageData> capture();
