@@ -102,9 +102,11 @@ TEST(FitSearch, AShortSearchOnlyImprovesMovesOnlyItsKeysAndStaysInBounds) {
     EXPECT_LE(key.get(fit.best), key.upper);
   }
   // Every other key keeps the start's value.
-  for (const ConfigKey& key : configKeys())
-    if (key.path != "theta_max_deg" && key.path != "lean.c2")
+  for (const ConfigKey& key : configKeys()) {
+    if (key.path != "theta_max_deg" && key.path != "lean.c2") {
       EXPECT_EQ(formatValue(key.get(fit.best)), formatValue(key.get(start))) << key.path;
+    }
+  }
   ASSERT_EQ(fit.stages.size(), 1u);
   EXPECT_EQ(fit.stages[0].referenceClass, "free");
 }
