@@ -263,12 +263,19 @@ TEST_F(AtlasWrite, ReadAtlasRejectsWhatIsNotAnAtlas) {
     }
     return std::string("no error");
   };
-  EXPECT_NE(message(parent_ / "missing").find("--atlas '"), std::string::npos);
+  EXPECT_EQ(message(parent_ / "missing").rfind("atlas folder '", 0), 0u);
+  EXPECT_NE(message(parent_ / "missing").find("': no such folder"), std::string::npos);
+  // A file is not a folder; the library names no flag and no command (the app adds them).
+  std::ofstream(parent_ / "plain.txt") << "x";
+  EXPECT_EQ(message(parent_ / "plain.txt"), "atlas folder '" + (parent_ / "plain.txt").string() +
+                                                "': is a file, not an atlas folder");
+  EXPECT_EQ(message("/dev/null"), "atlas folder '/dev/null': is not a folder");
+  EXPECT_EQ(message(parent_ / "missing").find("--"), std::string::npos);
   fs::create_directory(parent_ / "empty");
   EXPECT_NE(message(parent_ / "empty").find("has no atlas.vti"), std::string::npos);
   fs::create_directory(parent_ / "garbage");
   std::ofstream(parent_ / "garbage" / "atlas.vti") << "not xml";
-  EXPECT_NE(message(parent_ / "garbage").find("--atlas '"), std::string::npos);
+  EXPECT_EQ(message(parent_ / "garbage").rfind("atlas folder '", 0), 0u);
 }
 
 TEST_F(AtlasWrite, AnAbortLeavesNothingAndAnExistingFolderNeedsForce) {
