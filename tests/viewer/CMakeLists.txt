@@ -1,6 +1,7 @@
 # Interactive viewer: state without a window, the real window offscreen under Xvfb (keys and
 # mouse through the interactor), and the view/render --animation command lines.
 gaitscope_gtest(viewer_state_test SOURCES viewer_state_test.cpp LIBS gaitscope_viewer)
+gaitscope_gtest(viewer_keys_test SOURCES viewer_keys_test.cpp LIBS gaitscope_viewer)
 gaitscope_gtest(viewer_endless_test SOURCES viewer_endless_test.cpp LIBS gaitscope_viewer)
 gaitscope_gtest(viewer_window_test SOURCES viewer_window_test.cpp viewer_atlas_test.cpp
                 viewer_layout_test.cpp

@@ -1,42 +1,72 @@
-// The help overlay's text: every key and mouse action of the viewer.
+// The help overlay's text and the docs' key table and mouse list, made from the binding
+// tables (viewer_keys.cpp).
+#include <algorithm>
 #include <string>
 
-#include "gaitscope_viewer/viewer_state.h"
-
-using namespace gaitscope::params;
-using namespace gaitscope::solver;
-using namespace gaitscope::analysis;
-using namespace gaitscope::sweep;
+#include "gaitscope_viewer/viewer_keys.h"
 
 namespace gaitscope::views {
+namespace {
+
+/// "  LABEL    words", the label padded to `width`; a continued line is indented under the
+/// words.
+void appendHelpLine(std::string& text, std::string_view label, std::string_view words,
+                    std::size_t width) {
+  const std::string indent(2 + width, ' ');
+  text += "  ";
+  text += label;
+  text.append(width - std::min(width, label.size()), ' ');
+  for (char c : words) {
+    text += c;
+    if (c == '\n')
+      text += indent;
+  }
+  text += '\n';
+}
+
+constexpr std::size_t kKeyWidth = 12, kMouseWidth = 19, kDocsColumns = 100;
+
+} // namespace
 
 std::string viewerHelpText() {
-  return "gaitscope view: keys\n"
-         "  F1          stick figure (again: full figure)\n"
-         "  F2          legs only (again: full figure)\n"
-         "  Left/Right  walk toward -x/+x; the opposite arrow stops, turns 180\xc2\xb0\n"
-         "              and walks back (the same arrow again, before the stop: cancel)\n"
-         "  space       play / pause (at the end of a --cycles walk: replay)\n"
-         "  . / ,       one frame forward / back (pauses)\n"
-         "  ] / [       next / previous entry of a knee into the singular band\n"
-         "  + / -       singular threshold up / down by \xce\x94 = 0.01 (also = and keypad +/-)\n"
-         "  > / <       playback speed x2 / x0.5\n"
-         "  Home / End  first / last frame\n"
-         "  s           screenshot gaitscope-<frame>.png in the current folder\n"
-         "  r           reset the skeleton camera (zoom)\n"
-         "  n           chart: normative mode (right leg vs normative data) / gait cycle\n"
-         "  h           this help\n"
-         "  q / Esc     quit\n"
-         "mouse\n"
-         "  joint (skeleton)   that leg's \xce\xb8, \xce\xb6, det J, |sin \xce\xb6|, \xcf\x83min, "
-         "\xcf\x83max, cond J,\n"
-         "                     IK branch\n"
-         "  det J field        (\xce\xb8, \xce\xb6) under the cursor and its det J\n"
-         "  workspace map      |det J| where the foot would be\n"
-         "  chart (click/drag) move to that cycle percent (gait cycle chart only)\n"
-         "  wheel on skeleton  zoom\n"
-         "  sliders            time; \xce\xb8max, step length, lean \xce\xb1 c1, c2 (recomputes)\n"
-         "  atlas (--atlas)    hover: a cell's values; click a feasible cell: walk with it";
+  std::string text = "gaitscope view: keys\n";
+  for (const ViewerKeyBinding& binding : viewerKeyBindings())
+    appendHelpLine(text, binding.helpLabel, binding.help, kKeyWidth);
+  text += "mouse\n";
+  for (const ViewerMouseBinding& binding : viewerMouseBindings())
+    appendHelpLine(text, binding.helpLabel, binding.help, kMouseWidth);
+  text.pop_back(); // no newline after the last line: the panel is sized to the text
+  return text;
+}
+
+std::string viewerKeysMarkdown() {
+  std::string text = "| key | action |\n| --- | --- |\n";
+  for (const ViewerKeyBinding& binding : viewerKeyBindings())
+    text += "| " + std::string(binding.docsLabel) + " | " + std::string(binding.docs) + " |\n";
+  return text;
+}
+
+std::string viewerMouseMarkdown() {
+  std::string text;
+  for (const ViewerMouseBinding& binding : viewerMouseBindings()) {
+    // Word-wrapped like the rest of the docs' source; continued lines indented under the
+    // bullet. Columns count bytes, which only makes lines with Greek letters a little shorter.
+    std::string line = "-";
+    std::string_view rest = binding.docs;
+    while (!rest.empty()) {
+      const auto space = rest.find(' ');
+      const std::string_view word = rest.substr(0, space);
+      if (line.size() + 1 + word.size() > kDocsColumns) {
+        text += line + '\n';
+        line = " ";
+      }
+      line += ' ';
+      line += word;
+      rest = space == std::string_view::npos ? std::string_view() : rest.substr(space + 1);
+    }
+    text += line + '\n';
+  }
+  return text;
 }
 
 } // namespace gaitscope::views

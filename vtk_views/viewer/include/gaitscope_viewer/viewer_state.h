@@ -17,6 +17,7 @@
 #include "gaitscope/solver/frame.h"
 #include "gaitscope/solver/gait_model.h"
 #include "gaitscope/sweep/atlas_table.h"
+#include "gaitscope_viewer/viewer_keys.h"
 #include "gaitscope_viewer/viewer_timeline.h"
 #include "gaitscope_views/view_options.h"
 
@@ -177,8 +178,11 @@ public:
   const std::string& message() const { return message_; }
   bool messageIsError() const { return messageIsError_; }
   void setMessage(std::string text, bool error = false);
-  /// Dispatches a VTK/X11 key symbol ("F1", "Left", "space", "plus", "KP_Add", …).
+  /// Dispatches a VTK/X11 key symbol ("F1", "Left", "space", "plus", "KP_Add", …) through
+  /// viewerKeyBindings(); Ignored when the viewer does not bind it.
   KeyResult handleKey(std::string_view keySym);
+  /// Performs one key action; what the window must do besides redrawing.
+  KeyResult apply(ViewerAction action);
   bool quitRequested() const { return quit_; }
 
 private:
@@ -206,8 +210,5 @@ private:
   std::string message_;
   bool messageIsError_ = false;
 };
-
-/// The help overlay: every key and mouse action, one per line.
-std::string viewerHelpText();
 
 } // namespace gaitscope::views
