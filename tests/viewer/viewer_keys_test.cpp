@@ -3,6 +3,8 @@
 // twice, and the help overlay, docs/viewer.md and README.md list every row.
 #include <set>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -133,7 +135,45 @@ TEST(ViewerKeys, EveryKeySymOfEveryRowReachesItsAction) {
         ++syms;
       }
     }
-  EXPECT_GE(syms, 33u); // every symbol the viewer has accepted, with the = and keypad aliases
+  // The symbols the viewer accepted before the table (its if-chain), each with its action:
+  // the table binds exactly these.
+  const std::vector<std::pair<std::string_view, ViewerAction>> accepted{
+      {"F1", ViewerAction::ToggleStick},
+      {"F2", ViewerAction::ToggleLegs},
+      {"Left", ViewerAction::WalkLeft},
+      {"KP_Left", ViewerAction::WalkLeft},
+      {"Right", ViewerAction::WalkRight},
+      {"KP_Right", ViewerAction::WalkRight},
+      {"space", ViewerAction::PlayPause},
+      {"period", ViewerAction::StepForward},
+      {"comma", ViewerAction::StepBack},
+      {"bracketright", ViewerAction::NextBandEntry},
+      {"bracketleft", ViewerAction::PreviousBandEntry},
+      {"plus", ViewerAction::RaiseThreshold},
+      {"equal", ViewerAction::RaiseThreshold},
+      {"KP_Add", ViewerAction::RaiseThreshold},
+      {"minus", ViewerAction::LowerThreshold},
+      {"KP_Subtract", ViewerAction::LowerThreshold},
+      {"greater", ViewerAction::Faster},
+      {"less", ViewerAction::Slower},
+      {"Home", ViewerAction::FirstFrame},
+      {"End", ViewerAction::LastFrame},
+      {"h", ViewerAction::ToggleHelp},
+      {"H", ViewerAction::ToggleHelp},
+      {"question", ViewerAction::ToggleHelp},
+      {"n", ViewerAction::ToggleNormativeChart},
+      {"N", ViewerAction::ToggleNormativeChart},
+      {"s", ViewerAction::Screenshot},
+      {"S", ViewerAction::Screenshot},
+      {"r", ViewerAction::ResetCamera},
+      {"R", ViewerAction::ResetCamera},
+      {"q", ViewerAction::Quit},
+      {"Q", ViewerAction::Quit},
+      {"Escape", ViewerAction::Quit},
+  };
+  for (const auto& [sym, action] : accepted)
+    EXPECT_EQ(views::viewerKeyAction(sym), action) << sym;
+  EXPECT_EQ(syms, accepted.size());
 }
 
 TEST(ViewerKeys, EveryActionIsBoundAndNoSymTwice) {
