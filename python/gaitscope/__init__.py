@@ -151,7 +151,11 @@ def fit(config=None, overrides=None, keys=None, reference=None, max_evaluations=
 
 
 def _render_module():
-    from . import _render  # VTK: loaded on first use only
+    try:
+        from . import _render  # VTK: loaded on first use only
+    except ModuleNotFoundError:
+        raise RuntimeError("gaitscope: render and export need a gaitscope built with VTK "
+                             "(this one was built with -DGAITSCOPE_WITH_VTK=OFF)") from None
     return _render
 
 

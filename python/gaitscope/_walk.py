@@ -60,7 +60,7 @@ class Walk(Mapping):
         column = self._block[:, index]
         if kind == "integer":
             column = column.astype(np.int64)
-        elif kind == "word":
+        elif kind == "text":
             column = _BRANCH_WORDS[column.astype(np.intp)]
         column.flags.writeable = False
         self._cache[name] = column

@@ -6,10 +6,10 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
-#include <cstring>
 #include <optional>
-#include <span>
 #include <string>
+#include <string_view>
+#include <variant>
 #include <vector>
 
 #include <pybind11/numpy.h>
@@ -24,10 +24,10 @@
 #include "gaitscope/fit/fit_search.h"
 #include "gaitscope/io/check_report.h"
 #include "gaitscope/io/config_output.h"
-#include "gaitscope/io/csv.h"
 #include "gaitscope/io/data_paths.h"
-#include "gaitscope/io/key_json.h"
+#include "gaitscope/io/key_tables.h"
 #include "gaitscope/params/version.h"
+#include "gaitscope/solver/frame_columns.h"
 #include "gaitscope/solver/kinematics.h"
 #include "gaitscope/solver/walk.h"
 #include "gaitscope/sweep/atlas.h"
@@ -48,50 +48,46 @@ ConfigInput configInput(std::optional<std::string> path, std::optional<std::stri
   return {std::move(path), std::move(text), std::move(textName), std::move(sets)};
 }
 
-/// The frame columns (the CSV's, then the export's extra ones) as (name, kind) pairs, kind
-/// "integer", "number" or "word".
+/// The walk's columns: the CSV's (the frame-column table's `csv` columns), or with `extra`
+/// the ones only an export's frame files carry (the ParaView plugin's extra arrays), in table
+/// order.
+std::vector<const solver::FrameColumn*> walkColumns(bool extra) {
+  std::vector<const solver::FrameColumn*> chosen;
+  for (const solver::FrameColumn& column : solver::frameColumns())
+    if (extra ? column.fieldData && !column.csv : column.csv)
+      chosen.push_back(&column);
+  return chosen;
+}
+
+/// walkColumns as (name, kind) pairs, kind "integer", "real" or "text".
 py::list frameColumnList(bool extra) {
   py::list out;
-  for (const io::FrameColumn& column : extra ? io::extraFrameColumns() : io::frameColumns()) {
-    const char* kind = column.kind == io::FrameColumnKind::Integer  ? "integer"
-                       : column.kind == io::FrameColumnKind::Number ? "number"
-                                                                    : "word";
-    out.append(py::make_tuple(column.name, kind));
-  }
+  for (const solver::FrameColumn* column : walkColumns(extra))
+    out.append(py::make_tuple(column->name, std::string(solver::columnKindName(column->kind))));
   return out;
 }
 
-/// Consecutive columns that are plain doubles lying side by side in a FrameData (the joints)
-/// are copied as one block; every other column through frameValue.
-struct ColumnRun {
-  const io::FrameColumn* column; ///< the first column of the run
-  std::size_t count;
-};
-
-std::vector<ColumnRun> columnRuns(std::span<const io::FrameColumn> columns) {
-  std::vector<ColumnRun> runs;
-  for (const io::FrameColumn& column : columns) {
-    const bool plain = column.field == io::FrameColumn::Field::Double;
-    if (plain && !runs.empty() && runs.back().column->field == io::FrameColumn::Field::Double &&
-        runs.back().column->offset + runs.back().count * sizeof(double) == column.offset) {
-      ++runs.back().count;
-    } else {
-      runs.push_back({&column, 1});
-    }
-  }
-  return runs;
+/// A column's value as a number: the CSV's for a CSV column, the frame files' for the others
+/// (angles in degrees either way); a text column (the IK branch) as 0 regular, 1 singular.
+double columnNumber(const solver::FrameColumn& column, const solver::FrameData& frame) {
+  const solver::ColumnValue value = column.csv ? column.value(frame) : column.fieldValue(frame);
+  if (const auto* number = std::get_if<double>(&value))
+    return *number;
+  if (const auto* integer = std::get_if<int>(&value))
+    return *integer;
+  return std::get<std::string_view>(value) == solver::toString(solver::IkBranch::Singular) ? 1.0
+                                                                                          : 0.0;
 }
 
-/// The whole walk as an (frames, columns) float64 block, one row per frame in the frame-column
-/// table's order (words as 0/1). Frames are written straight into the array.
+/// The whole walk as an (frames, columns) float64 block, one row per frame in walkColumns'
+/// order. Frames are written straight into the array.
 py::array_t<double> simulate(const ConfigInput& input, bool extra) {
   const solver::GaitModel model = modelOf(input);
-  const auto columns = extra ? io::extraFrameColumns() : io::frameColumns();
+  const std::vector<const solver::FrameColumn*> columns = walkColumns(extra);
   const auto frames = static_cast<py::ssize_t>(solver::expectedFrameCount(model));
   const auto width = static_cast<py::ssize_t>(columns.size());
   py::array_t<double> block({frames, width});
   double* out = block.mutable_data();
-  const std::vector<ColumnRun> runs = columnRuns(columns);
   Interrupt interrupt;
   interrupt.run([&] {
     solver::WalkSimulator simulator(model);
@@ -101,15 +97,8 @@ py::array_t<double> simulate(const ConfigInput& input, bool extra) {
       if (row >= frames)
         throw std::logic_error("gaitscope: the walk has more frames than expectedFrameCount");
       double* at = out + row * width;
-      for (const ColumnRun& run : runs) {
-        if (run.count == 1) {
-          *at++ = io::frameValue(*run.column, frame);
-        } else {
-          std::memcpy(at, reinterpret_cast<const char*>(&frame) + run.column->offset,
-                      run.count * sizeof(double));
-          at += run.count;
-        }
-      }
+      for (const solver::FrameColumn* column : columns)
+        *at++ = columnNumber(*column, frame);
       if (simulator.finished()) {
         if (row + 1 != frames)
           throw std::logic_error("gaitscope: the walk has fewer frames than expectedFrameCount");
@@ -185,7 +174,7 @@ py::tuple checkJson(const ConfigInput& input, const std::string& referenceClass,
   options.cancelled = interrupt.hook();
   const analysis::CheckResult result =
       interrupt.run([&] { return analysis::checkWalk(model, options); });
-  return py::make_tuple(io::checkReportJson(model, result).dump(2), warning);
+  return py::make_tuple(io::checkJson(model, result).dump(2), warning);
 }
 
 /// The walk's cycle-normalised θ and ζ per side with the reference class's mean and SD (the
@@ -284,12 +273,12 @@ py::tuple fitWalk(const ConfigInput& input, std::optional<std::string> keysText,
   nlohmann::ordered_json report;
   nlohmann::ordered_json before, after;
   for (const fit::FitKey& key : keys) {
-    before[key.path] = key.get(result.start);
-    after[key.path] = key.get(result.best);
+    before[std::string(key.key.path())] = key.get(result.start);
+    after[std::string(key.key.path())] = key.get(result.best);
   }
   report["keys"] = nlohmann::ordered_json::array();
   for (const fit::FitKey& key : keys)
-    report["keys"].push_back(key.path);
+    report["keys"].push_back(std::string(key.key.path()));
   report["before"] = before;
   report["after"] = after;
   const auto realism = [](const analysis::RealismReport& r) {

@@ -7,10 +7,25 @@ set(python_test_environment
   "GAITSCOPE_PYTHON_OUT=${PROJECT_BINARY_DIR}/tests/python/out"
   "MPLBACKEND=Agg")
 file(GLOB python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.py)
+# A build without VTK has no _render: its render, export and ParaView tests are not run, and
+# test_no_render checks the message render and export give there instead.
+set(python_tests_needing_vtk test_render test_paraview)
 foreach(test_file IN LISTS python_tests)
   get_filename_component(name ${test_file} NAME_WE)
+  set(pytest_filter)
+  if(GAITSCOPE_WITH_VTK)
+    if(name STREQUAL "test_no_render")
+      continue()
+    endif()
+  else()
+    if(name IN_LIST python_tests_needing_vtk)
+      continue()
+    endif()
+    set(pytest_filter -k "not export")
+  endif()
   add_test(NAME python_${name}
-           COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider -rs ${test_file}
+           COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider -rs ${pytest_filter}
+                   ${test_file}
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(python_${name} PROPERTIES ENVIRONMENT "${python_test_environment}"
                        TIMEOUT 600 LABELS python)

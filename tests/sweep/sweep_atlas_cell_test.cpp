@@ -273,7 +273,7 @@ TEST(AtlasTable, MetricsAreColumnsOrTheLargerOfTwoLegs) {
   const auto names = atlasMetricNames(table);
   EXPECT_EQ(names.back(), kDefaultAtlasMetric);
   const std::string message = usageError([&] { findAtlasMetric(table, "speed"); });
-  EXPECT_EQ(message.rfind("--metric 'speed': ", 0), 0u) << message;
+  EXPECT_EQ(message.rfind("metric 'speed': ", 0), 0u) << message;
   for (const std::string& name : names)
     EXPECT_NE(message.find(name), std::string::npos) << name;
 }
@@ -304,10 +304,9 @@ TEST(AtlasTable, LabelIndicesAreEveryKthValueAndFit) {
 }
 
 TEST(AtlasTable, SlicesPickTheNearestValueOfTheThirdKey) {
-  EXPECT_NE(usageError([&] {
-              parseAtlasSlice(smallTable().grid, "step_length=0.5");
-            }).find("--slice 'step_length=0.5'"),
-            std::string::npos);
+  const std::string twoKeys =
+      usageError([&] { parseAtlasSlice(smallTable().grid, "step_length=0.5"); });
+  EXPECT_EQ(twoKeys.rfind("slice 'step_length=0.5': this atlas sweeps 2 keys", 0), 0u) << twoKeys;
   const std::vector<std::string> texts = {"theta_max_deg=10:30:3", "step_length=0.5:0.6:2",
                                           "lean.c1=-40:0:5"};
   const AtlasGrid grid(GaitParameters{}, parseSweeps(texts));
@@ -317,9 +316,20 @@ TEST(AtlasTable, SlicesPickTheNearestValueOfTheThirdKey) {
   for (const char* bad :
        {"lean.c1=5.1", "lean.c1=-45.5", "lean.c1=x", "step_length=0.5", "lean.c1"}) {
     const std::string message = usageError([&] { parseAtlasSlice(grid, bad); });
-    EXPECT_EQ(message.rfind(std::string("--slice '") + bad + "'", 0), 0u) << message;
+    EXPECT_EQ(message.rfind(std::string("slice '") + bad + "'", 0), 0u) << message;
     EXPECT_NE(message.find("lean.c1=VALUE"), std::string::npos) << message;
   }
+}
+
+TEST(AtlasTable, AViewMarksTheCallersConfigurationElseTheAtlasBase) {
+  GaitParameters base;
+  base.stepLength = 0.55;
+  const std::vector<std::string> texts = {"theta_max_deg=10:30:3"};
+  const AtlasTable table{AtlasGrid(base, parseSweeps(texts)), {}, {}, {}};
+  EXPECT_EQ(markedParameters(table, std::nullopt).stepLength, 0.55);
+  GaitParameters given;
+  given.stepLength = 0.7;
+  EXPECT_EQ(markedParameters(table, given).stepLength, 0.7);
 }
 
 TEST(AtlasTable, ParametersLieAtFractionalGridPositions) {

@@ -17,13 +17,15 @@
 
 #include "gaitscope/params/parameters.h"
 #include "gaitscope/sweep/atlas_table.h"
+#include "gaitscope_views/view.h"
 
 class vtkRenderer;
 class vtkTextActor;
 
 namespace gaitscope::views {
 
-class AtlasView {
+/// Shows an atlas, not a walk: it ignores the walk calls of View.
+class AtlasView : public View {
 public:
   /// `atlas` must outlive the view. `slice` is the index along the third swept key (ignored
   /// for 1-D and 2-D atlases). Throws AtlasUsageError for an unknown metric.
@@ -37,6 +39,7 @@ public:
   static int sliceOf(const sweep::AtlasTable& atlas, const params::GaitParameters& parameters);
 
   vtkRenderer* renderer() const;
+  std::vector<vtkRenderer*> renderers() const override { return {renderer()}; }
   const sweep::AtlasTable& atlas() const;
   const sweep::AtlasMetric& metric() const;
   int slice() const;
@@ -72,7 +75,7 @@ public:
   };
   std::vector<AxisLabel> axisLabels() const;
   /// Every text of the view: title, notes, axis labels and titles, colour bar.
-  std::vector<vtkTextActor*> textActors() const;
+  std::vector<vtkTextActor*> textActors() const override;
 
 private:
   struct Impl;
