@@ -17,18 +17,22 @@ struct ConfigInput {
   std::vector<std::string> sets;   ///< "key=value", applied after the file or document
 };
 
+/// How messages name an entry of `overrides`: "overrides lean.c2=x: …" (the command line
+/// says "--set").
+inline const std::string kOverridesLabel = "overrides";
+
 /// The validated model; throws io::UsageError with the command line's message.
 inline solver::GaitModel modelOf(const ConfigInput& input) {
   if (input.path)
-    return io::loadModel({*input.path, input.sets});
-  return io::loadModelFromText(input.text, input.textName, input.sets);
+    return io::loadModel({*input.path, input.sets, kOverridesLabel});
+  return io::loadModelFromText(input.text, input.textName, input.sets, kOverridesLabel);
 }
 
 /// The parameters without validation (an atlas's base).
 inline params::GaitParameters parametersOf(const ConfigInput& input) {
   if (input.path)
-    return io::loadParameters({*input.path, input.sets});
-  return io::loadParametersFromText(input.text, input.textName, input.sets);
+    return io::loadParameters({*input.path, input.sets, kOverridesLabel});
+  return io::loadParametersFromText(input.text, input.textName, input.sets, kOverridesLabel);
 }
 
 } // namespace gaitscope::python

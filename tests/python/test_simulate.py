@@ -83,7 +83,9 @@ def test_a_typo_raises_config_error_with_the_suggestion():
         gaitscope.simulate(overrides={"lean.c11": 3})
     assert isinstance(info.value, ValueError)
     _, err, _ = run_cli("simulate", "--set", "lean.c11=3", "--csv", "-", check_exit=(2,))
-    assert err.strip() == "gaitscope: " + str(info.value)
+    # The command line's message, naming the override as the caller wrote it.
+    assert str(info.value).startswith("overrides lean.c11=3: ")
+    assert err.strip() == "gaitscope: " + str(info.value).replace("overrides", "--set", 1)
 
 
 def test_an_out_of_range_value_names_the_key_and_the_range():
