@@ -7,7 +7,8 @@ set(python_test_environment
   "GAITSCOPE_PYTHON_OUT=${PROJECT_BINARY_DIR}/tests/python/out"
   "MPLBACKEND=Agg")
 file(GLOB python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.py)
-# A build without VTK has no _render: its render, export and ParaView tests are not run, and
+# A build without VTK has no _render (nor the atlas command): its render, export, ParaView and
+# atlas-command tests are not run, and
 # test_no_render checks the message render and export give there instead.
 set(python_tests_needing_vtk test_render test_paraview)
 foreach(test_file IN LISTS python_tests)
@@ -21,7 +22,8 @@ foreach(test_file IN LISTS python_tests)
     if(name IN_LIST python_tests_needing_vtk)
       continue()
     endif()
-    set(pytest_filter -k "not export")
+    # No export, and no `gaitscope atlas` to compare the Python atlas with.
+    set(pytest_filter -k "not export and not atlas_matches_atlas_csv")
   endif()
   add_test(NAME python_${name}
            COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider -rs ${pytest_filter}

@@ -12,7 +12,7 @@ import gaitscope
 CALLS = {
     "simulate": lambda: gaitscope.simulate(overrides={"cycles": 3000}),
     "check": lambda: gaitscope.check(overrides={"cycles": 3000}),
-    "atlas": lambda: gaitscope.atlas(sweeps=[("step_length", 0.4, 0.8, 200)], threads=1),
+    "atlas": lambda: gaitscope.atlas(sweeps=[("step_length", 0.4, 0.8, 600)], threads=1),
 }
 
 
