@@ -76,7 +76,7 @@ double columnNumber(const solver::FrameColumn& column, const solver::FrameData& 
   if (const auto* integer = std::get_if<int>(&value))
     return *integer;
   return std::get<std::string_view>(value) == solver::toString(solver::IkBranch::Singular) ? 1.0
-                                                                                          : 0.0;
+                                                                                           : 0.0;
 }
 
 /// The whole walk as an (frames, columns) float64 block, one row per frame in walkColumns'
