@@ -3,19 +3,16 @@
 // normative data. Exit 0 when the limits are met, 1 when not.
 // The walk streams through the metrics (constant memory for any number of cycles); every
 // number printed comes from core's metric table (gaitscope/metric_table.h).
-#include <cstdint>
 #include <cstdio>
 #include <iostream>
 #include <memory>
 #include <optional>
 #include <string>
 
-#include <nlohmann/json.hpp>
-
 #include "commands.h"
 #include "gaitscope/analysis/check.h"
 #include "gaitscope/analysis/metric_table.h"
-#include "gaitscope/io/dotted_json.h"
+#include "gaitscope/io/check_report.h"
 #include "realism_options.h"
 
 using namespace gaitscope::params;
@@ -25,8 +22,6 @@ using namespace gaitscope::io;
 
 namespace gaitscope::app {
 namespace {
-
-using Json = nlohmann::ordered_json;
 
 std::string format(std::string_view pattern, double value) {
   char buffer[64];
@@ -106,26 +101,6 @@ void printTable(std::ostream& out, const GaitModel& model, const CheckResult& re
   if (result.maxGpsDeg)
     out << ", sagittal GPS <= " << *result.maxGpsDeg << " deg";
   out << "; the singular band is |sin zeta| < " << result.singularThreshold << ")\n";
-}
-
-Json metricJson(const Metric& metric, double value) {
-  if (metric.kind == MetricKind::Integer)
-    return static_cast<std::int64_t>(value);
-  return value;
-}
-
-Json checkJson(const GaitModel& model, const CheckResult& result) {
-  Json out;
-  out["passed"] = result.passed();
-  out["completed"] = result.completed();
-  out["error"] = result.stopReason ? Json(*result.stopReason) : Json(nullptr);
-  out["solver"] = toString(model.parameters().solver);
-  out["direction"] = toString(model.parameters().direction);
-  for (const Metric& metric : checkMetrics())
-    if (metric.group != MetricGroup::Realism)
-      setAtDottedPath(out, metric.path, metricJson(metric, metric.value(result)));
-  out["realism"] = realismJson(result);
-  return out;
 }
 
 } // namespace

@@ -91,27 +91,28 @@ void checkDisplay() {
                      "gaitscope render ...");
 }
 
-/// --normative (chart and dashboard only) and --reference, checked before the walk runs.
+/// --normative (chart and dashboard only) and --reference (with --normative or --view map),
+/// checked before the walk runs.
 void checkNormativeFlags(const RenderOptions& options, views::ViewKind view) {
   if (options.normative && view != ViewKind::Chart && view != ViewKind::Dashboard)
     throw FlagError("--normative: only --view chart and --view dashboard have a normative mode "
                     "(got --view " +
                     quoted(options.view) + ")");
-  if (!options.reference.empty() && !options.normative)
+  if (!options.reference.empty() && !options.normative && view != ViewKind::Map)
     throw FlagError("--reference " + quoted(options.reference) +
-                    ": only used with --normative (the chart's normative mode)");
-  if (options.normative)
+                    ": only used with --normative (the chart's normative mode) or --view map");
+  if (options.normative || view == ViewKind::Map)
     loadReference(options.reference); // an unknown class or missing data, before the walk
 }
 
-/// The scene options of --normative: the realism analysis of the whole walk (streamed, as
-/// check does, so it covers every stride whatever frames the picture keeps).
+/// The scene options of --normative and --view map: the realism analysis of the whole walk
+/// (streamed, as check does, so it covers every stride whatever frames the picture keeps).
 struct NormativeScene {
   std::optional<RealismReport> report;
   views::SceneOptions options;
   NormativeScene(const NormativeScene&) = delete;
   NormativeScene(const RenderOptions& flags, const GaitModel& model) {
-    if (flags.normative) {
+    if (flags.normative || flags.view == views::toString(ViewKind::Map)) {
       report = analyseRealism(model, flags.reference);
       options.normative = &*report;
     }
@@ -331,7 +332,8 @@ void registerRenderCommand(CLI::App& app) {
                       "Write an animation instead: FILE.ogv (Ogg Theora) or DIR/ (PNG sequence), "
                       "all frames or --frames A:B:STEP, at 1/(dt*STEP) frames/s");
   command->add_option("--view", options->view,
-                      "dashboard|skeleton|chart|detj|workspace|atlas (default dashboard)");
+                      views::allowedViewKinds() +
+                          " (default dashboard; map: the Movement Analysis Profile)");
   command->add_option("--atlas", options->atlas, "--view atlas: the atlas folder to draw")
       ->type_name("DIR");
   command

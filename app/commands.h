@@ -59,5 +59,6 @@ void registerViewCommand(CLI::App& app);
 void registerAtlasCommand(CLI::App& app);
 void registerKeysCommand(CLI::App& app);
 void registerFitCommand(CLI::App& app);
+void registerReportCommand(CLI::App& app);
 
 } // namespace gaitscope::app

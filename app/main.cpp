@@ -50,6 +50,7 @@ int runCommand(int argc, char** argv) {
   registerAtlasCommand(app);
   registerKeysCommand(app);
   registerFitCommand(app);
+  registerReportCommand(app);
 
   // CLI11 would report "A subcommand is required" for a mistyped command: name it instead.
   std::string commands;

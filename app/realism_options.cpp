@@ -1,9 +1,8 @@
-// The realism flags of check and fit, and check's realism section and JSON object, both
-// read from core's metric table (its Realism entries, declared in realismScalars()).
+// The realism flags of check and fit, and check's realism section, read from core's metric
+// table (its Realism entries, declared in realismScalars()); the JSON is core/io check_report.h.
 #include "realism_options.h"
 
 #include <cmath>
-#include <cstdint>
 #include <cstdio>
 #include <iostream>
 
@@ -126,29 +125,6 @@ void printRealismSection(std::ostream& out, const CheckResult& result) {
   if (!realism.complete())
     out << "  (no complete stride of each leg: a stride runs from a foot strike to the next "
            "one of that foot; walk at least 2 cycles)\n";
-}
-
-nlohmann::ordered_json realismJson(const CheckResult& result) {
-  using Json = nlohmann::ordered_json;
-  if (!result.realism)
-    return nullptr;
-  Json out;
-  out["reference_class"] = result.realism->referenceClass;
-  out["reference_class_chosen_by"] = result.realism->referenceClassByName ? "name" : "speed";
-  for (const Metric& metric : checkMetrics()) {
-    if (metric.group != MetricGroup::Realism)
-      continue;
-    const double value = metric.value(result);
-    if (!std::isfinite(value))
-      out[std::string(metric.name)] = nullptr;
-    else if (metric.kind == MetricKind::Integer)
-      out[std::string(metric.name)] = static_cast<std::int64_t>(value);
-    else
-      out[std::string(metric.name)] = value;
-  }
-  if (result.maxGpsDeg) // a limit only when one was given, like the metric table's limits
-    out["max_gps_deg"] = *result.maxGpsDeg;
-  return out;
 }
 
 } // namespace gaitscope::app

@@ -8,7 +8,6 @@
 #include <string>
 
 #include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
 
 #include "gaitscope/analysis/check.h"
 #include "gaitscope/analysis/normative.h"
@@ -47,10 +46,5 @@ analysis::RealismReport analyseRealism(const solver::GaitModel& model,
 /// check's realism section: the class, then every realism number of the metric table, and
 /// the GPS limit when set. Nothing when the result has no realism.
 void printRealismSection(std::ostream& out, const analysis::CheckResult& result);
-
-/// The `realism` object of check --json: reference_class, reference_class_chosen_by
-/// ("speed" or "name"), every realism number of the metric table (null when not a number),
-/// and max_gps_deg when a GPS limit was given. Null when the result has no realism.
-nlohmann::ordered_json realismJson(const analysis::CheckResult& result);
 
 } // namespace gaitscope::app

@@ -6,6 +6,7 @@
 #   fit      - the NLopt search for the most human-looking walk        (analysis, NLopt)
 #   io       - output targets, signal clean-up, CSV, configuration JSON, installed data
 #                                                                       (analysis, nlohmann-json)
+#   report   - the report page (HTML), from check and realism            (io)
 include(${PROJECT_SOURCE_DIR}/cmake/gaitscope_library.cmake)
 add_subdirectory(params)
 add_subdirectory(solver)
@@ -13,3 +14,4 @@ add_subdirectory(analysis)
 add_subdirectory(sweep)
 add_subdirectory(fit)
 add_subdirectory(io)
+add_subdirectory(report)

@@ -6,6 +6,7 @@
 #   core/sweep      -> analysis and below, oneTBB, MPI
 #   core/fit        -> analysis and below, NLopt
 #   core/io         -> analysis and below, nlohmann-json
+#   core/report     -> io and below (never sweep or fit)
 #   core (all)      -> never VTK, CLI11 or a vtk_views module
 #   vtk_views/views -> core, VTK
 #   vtk_views/export-> core, views' public headers
@@ -22,12 +23,13 @@ set(rules
   "core~vtk[A-Za-z0-9_]*\\.h~core is VTK-free"
   "core~CLI/~core parses no command line (the app does)"
   "core~gaitscope_(views|export|viewer|atlas)/~core includes no module above it"
-  "core/params~gaitscope/(solver|analysis|sweep|fit|io)/|glm/|nlohmann/|tbb/|oneapi/|mpi\\.h~params is the bottom layer: standard library only"
-  "core/solver~gaitscope/(analysis|sweep|fit|io)/|nlohmann/|tbb/|oneapi/|mpi\\.h~the solver includes only params and GLM"
-  "core/analysis~gaitscope/(sweep|fit|io)/|nlohmann/|tbb/|oneapi/|mpi\\.h~the analysis includes only the solver and params"
-  "core/sweep~gaitscope/(fit|io)/|nlohmann/~the sweep includes the analysis and below (and oneTBB, MPI)"
-  "core/fit~gaitscope/(sweep|io)/|nlohmann/|tbb/|oneapi/|mpi\\.h~the fit includes the analysis and below (and NLopt)"
-  "core/io~gaitscope/(sweep|fit)/|tbb/|oneapi/|mpi\\.h~io includes the analysis and below (and nlohmann-json)"
+  "core/params~gaitscope/(solver|analysis|sweep|fit|io|report)/|glm/|nlohmann/|tbb/|oneapi/|mpi\\.h~params is the bottom layer: standard library only"
+  "core/solver~gaitscope/(analysis|sweep|fit|io|report)/|nlohmann/|tbb/|oneapi/|mpi\\.h~the solver includes only params and GLM"
+  "core/analysis~gaitscope/(sweep|fit|io|report)/|nlohmann/|tbb/|oneapi/|mpi\\.h~the analysis includes only the solver and params"
+  "core/sweep~gaitscope/(fit|io|report)/|nlohmann/~the sweep includes the analysis and below (and oneTBB, MPI)"
+  "core/fit~gaitscope/(sweep|io|report)/|nlohmann/|tbb/|oneapi/|mpi\\.h~the fit includes the analysis and below (and NLopt)"
+  "core/io~gaitscope/(sweep|fit|report)/|tbb/|oneapi/|mpi\\.h~io includes the analysis and below (and nlohmann-json)"
+  "core/report~gaitscope/(sweep|fit)/|tbb/|oneapi/|mpi\\.h~the report includes io and below"
   "vtk_views/views~gaitscope_(viewer|export|atlas)/~views never include the viewer, export or atlas"
   "vtk_views/export~gaitscope_(viewer|atlas)/~export never includes the viewer or the atlas"
   "vtk_views/viewer~gaitscope_(export|atlas)/~the viewer never includes export or the atlas"

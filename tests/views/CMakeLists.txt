@@ -14,7 +14,8 @@ gaitscope_gtest(views_text_test SOURCES views_text_test.cpp LIBS gaitscope_views
 target_include_directories(views_text_test PRIVATE ${PROJECT_SOURCE_DIR}/vtk_views/views/src)
 vtk_module_autoinit(TARGETS views_text_test MODULES ${VTK_LIBRARIES})
 # The chart's normative mode: pipeline facts and its image (needs Xvfb).
-gaitscope_gtest(views_normative_test SOURCES views_normative_test.cpp LIBS gaitscope_views gaitscope_test_images)
+gaitscope_gtest(views_normative_test SOURCES views_normative_test.cpp views_normative_layout_test.cpp
+  LIBS gaitscope_views gaitscope_test_images)
 vtk_module_autoinit(TARGETS views_normative_test MODULES ${VTK_LIBRARIES})
 gaitscope_gtest(views_normative_cli_test SOURCES views_normative_cli_test.cpp LIBS gaitscope_views gaitscope_test_images)
 add_dependencies(views_normative_cli_test gaitscope)

@@ -100,16 +100,24 @@ TEST(NormativeChart, CursorInAStrideThatClosesAfterTheFrames) {
   EXPECT_EQ(compared, 84);
 }
 
-TEST(NormativeChart, LegendNamesTheGvsAndTheReferenceAndMarksBothFootOffs) {
+TEST(NormativeChart, LegendNamesBothLegsGvsAndTheReferenceAndMarksEveryFootOff) {
   const RealismReport& report = defaultRealism();
   NormativeChart chart(defaultWalk().frames, report);
-  char thigh[64], knee[64];
-  std::snprintf(thigh, sizeof thigh, "right thigh theta, GVS %.2f", report.scores.gvsThighDeg[0]);
-  std::snprintf(knee, sizeof knee, "right knee zeta, GVS %.2f", report.scores.gvsKneeDeg[0]);
   const auto thighLabels = chart.legendLabels(NormativePanel::Thigh);
   const auto kneeLabels = chart.legendLabels(NormativePanel::Knee);
-  EXPECT_TRUE(contains(thighLabels, thigh)) << thigh;
-  EXPECT_TRUE(contains(kneeLabels, knee)) << knee;
+  for (const Side side : {Side::Right, Side::Left}) {
+    const int s = static_cast<int>(side);
+    const char* name = side == Side::Right ? "right" : "left";
+    char thigh[64], knee[64];
+    std::snprintf(thigh, sizeof thigh, "%s \xce\xb8, GVS %.2f", name, report.scores.gvsThighDeg[s]);
+    std::snprintf(knee, sizeof knee, "%s \xce\xb6, GVS %.2f", name, report.scores.gvsKneeDeg[s]);
+    EXPECT_TRUE(contains(thighLabels, thigh)) << thigh;
+    EXPECT_TRUE(contains(kneeLabels, knee)) << knee;
+    char footOff[64];
+    std::snprintf(footOff, sizeof footOff, "%s foot off %.0f %%", name,
+                  report.footOffPercent(side));
+    EXPECT_TRUE(contains(kneeLabels, footOff)) << footOff;
+  }
   EXPECT_TRUE(contains(thighLabels, "\"free\" mean \xc2\xb1"
                                     "1 SD"));
   EXPECT_NE(chart.panelTitle(NormativePanel::Thigh).find("hip flexion - pelvic tilt"),
@@ -120,26 +128,27 @@ TEST(NormativeChart, LegendNamesTheGvsAndTheReferenceAndMarksBothFootOffs) {
   EXPECT_TRUE(contains(kneeLabels, "\"free\" mean \xc2\xb1"
                                    "1 SD"));
   EXPECT_NE(chart.panelTitle(NormativePanel::Knee).find("knee flexion"), std::string::npos);
-  EXPECT_EQ(thighLabels.size(), 2u);
-  EXPECT_EQ(kneeLabels.size(), 4u);
-  EXPECT_TRUE(contains(kneeLabels, "right foot off 50 %"));
+  EXPECT_EQ(thighLabels.size(), 3u) << "two legs and the reference";
+  EXPECT_EQ(kneeLabels.size(), 6u) << "two legs, the reference, three foot offs";
   EXPECT_TRUE(contains(kneeLabels, "\"free\" foot off 59 %"));
   EXPECT_EQ(chart.footOffMarksPercent()[0], report.footOffPercent(Side::Right));
-  EXPECT_EQ(chart.footOffMarksPercent()[1], 59.0);
+  EXPECT_EQ(chart.footOffMarksPercent()[1], report.footOffPercent(Side::Left));
+  EXPECT_EQ(chart.footOffMarksPercent()[2], 59.0);
   // Every curve and band lies inside its panel's range.
   const NormalisedCycle& c = report.cycle;
   const auto [thighLow, thighHigh] = chart.angleRangeDeg(NormativePanel::Thigh);
   const auto [kneeLow, kneeHigh] = chart.angleRangeDeg(NormativePanel::Knee);
-  for (std::size_t k = 0; k < kOutputCycleSamples; ++k) {
-    EXPECT_LE(thighLow,
-              std::min(c.thighDeg[0][k], c.referenceThighMeanDeg[k] - c.referenceThighSdDeg[k]));
-    EXPECT_GE(thighHigh,
-              std::max(c.thighDeg[0][k], c.referenceThighMeanDeg[k] + c.referenceThighSdDeg[k]));
-    EXPECT_LE(kneeLow,
-              std::min(c.kneeDeg[0][k], c.referenceKneeMeanDeg[k] - c.referenceKneeSdDeg[k]));
-    EXPECT_GE(kneeHigh,
-              std::max(c.kneeDeg[0][k], c.referenceKneeMeanDeg[k] + c.referenceKneeSdDeg[k]));
-  }
+  for (std::size_t k = 0; k < kOutputCycleSamples; ++k)
+    for (int s = 0; s < 2; ++s) {
+      EXPECT_LE(thighLow,
+                std::min(c.thighDeg[s][k], c.referenceThighMeanDeg[k] - c.referenceThighSdDeg[k]));
+      EXPECT_GE(thighHigh,
+                std::max(c.thighDeg[s][k], c.referenceThighMeanDeg[k] + c.referenceThighSdDeg[k]));
+      EXPECT_LE(kneeLow,
+                std::min(c.kneeDeg[s][k], c.referenceKneeMeanDeg[k] - c.referenceKneeSdDeg[k]));
+      EXPECT_GE(kneeHigh,
+                std::max(c.kneeDeg[s][k], c.referenceKneeMeanDeg[k] + c.referenceKneeSdDeg[k]));
+    }
 }
 
 TEST(NormativeChart, AWalkWithoutACompleteStrideShowsOnlyTheReference) {
@@ -150,6 +159,9 @@ TEST(NormativeChart, AWalkWithoutACompleteStrideShowsOnlyTheReference) {
   NormativeChart chart(frames, realismOf(model, frames));
   EXPECT_FALSE(contains(chart.legendLabels(NormativePanel::Thigh), "GVS"));
   EXPECT_FALSE(contains(chart.legendLabels(NormativePanel::Knee), "right foot off"));
+  EXPECT_FALSE(contains(chart.legendLabels(NormativePanel::Knee), "left foot off"));
+  EXPECT_TRUE(std::isnan(chart.footOffMarksPercent()[0]));
+  EXPECT_TRUE(std::isnan(chart.footOffMarksPercent()[1]));
   EXPECT_TRUE(contains(chart.legendLabels(NormativePanel::Knee), "\"free\" foot off 59 %"));
   for (int k = 0; k < static_cast<int>(frames.size()); k += 7) {
     chart.setFrame(k);

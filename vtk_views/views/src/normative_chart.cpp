@@ -1,8 +1,9 @@
-// The gait chart's normative mode (normative_chart.h): two vtkChartXY panels in a
-// vtkChartMatrix, painted once and then restored from a snapshot with the cursor drawn over
-// it, like the gait chart. The ±1 SD bands are opaque area plots added first, so the
-// reference mean and the model's curve are drawn over them (no translucency: see
-// docs/performance.md).
+// The gait chart's normative mode (normative_chart.h): two vtkChartXY panels, one above the
+// other, placed by layoutText() below the title with their legends drawn outside the plots
+// at the right (text actors and pixel shapes), painted once and then restored from a
+// snapshot with the cursor drawn over it, like the gait chart. The ±1 SD bands are opaque
+// area plots added first, so the reference mean and the legs' curves are drawn over them (no
+// translucency: see docs/performance.md). Fonts are DejaVu, in proportion to the height.
 #include "gaitscope_views/normative_chart.h"
 
 #include <algorithm>
@@ -12,8 +13,6 @@
 #include <vtkActor2D.h>
 #include <vtkAxis.h>
 #include <vtkCellArray.h>
-#include <vtkChartLegend.h>
-#include <vtkChartMatrix.h>
 #include <vtkChartXY.h>
 #include <vtkContextActor.h>
 #include <vtkContextScene.h>
@@ -23,6 +22,7 @@
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper2D.h>
 #include <vtkProperty2D.h>
+#include <vtkRect.h>
 #include <vtkRenderer.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
@@ -31,6 +31,7 @@
 #include "gaitscope/analysis/gait_events.h"
 #include "gaitscope_views/text_layout.h"
 #include "normative_panel.h"
+#include "pixel_shapes.h"
 #include "view_support.h"
 #include "viewport_snapshot.h"
 
@@ -39,6 +40,8 @@ using namespace gaitscope::analysis;
 
 namespace gaitscope::views {
 namespace {
+
+using detail::Stroke;
 
 constexpr detail::Rgb kReferenceMarkColour{0.30, 0.30, 0.30}; // the reference's foot off
 
@@ -69,21 +72,26 @@ struct NormativeChart::Impl {
   std::vector<Stride> strides;    ///< the leg's complete strides in the frames, in order
   std::vector<GaitEvent> strikes; ///< the leg's foot strikes in the frames, in order
   std::array<std::pair<double, double>, 2> ranges{};
-  std::array<std::vector<std::string>, 2> legends;
+  std::array<std::vector<detail::LegendEntry>, 2> legends;
 
   vtkNew<vtkRenderer> renderer;
   vtkNew<vtkContextActor> contextActor;
-  vtkNew<vtkChartMatrix> matrix;
-  std::array<vtkChartXY*, 2> charts{}; // indexed by NormativePanel
+  std::array<vtkNew<vtkChartXY>, 2> charts; // indexed by NormativePanel
+  // The legends, outside the plots: swatches, line samples (thick and thin), labels.
+  detail::PixelShapes legendFills{false};
+  detail::PixelShapes legendThick{true, 2.5f};
+  detail::PixelShapes legendThin{true, 1.5f};
+  std::array<std::vector<vtkSmartPointer<vtkTextActor>>, 2> legendTexts;
   vtkSmartPointer<vtkTextActor> title;
   vtkSmartPointer<vtkTextActor> note;
-  std::string headingText, noteText;
+  std::string headingText, shortHeadingText, noteText;
   std::unique_ptr<ResizeHook> resize;
   std::unique_ptr<detail::ViewportSnapshot> snapshot;
   vtkNew<vtkPolyData> cursorLines;
   vtkNew<vtkActor2D> cursorActor;
-  // Plot areas in viewport pixels: left, right, bottom, top, per panel.
-  std::array<std::array<double, 4>, 2> plotAreas{};
+  // Plot areas, panel rectangles and legend boxes in viewport pixels: left, right, bottom,
+  // top, per panel.
+  std::array<std::array<double, 4>, 2> plotAreas{}, panelRects{}, legendBoxes{};
 
   void build();
   /// The content of a panel: the leg's curve against the reference, with both foot offs.
@@ -96,35 +104,37 @@ struct NormativeChart::Impl {
 };
 
 detail::PanelContent NormativeChart::Impl::panelContent(NormativePanel panel) const {
-  const auto s = static_cast<std::size_t>(leg);
   const NormalisedCycle& c = report.cycle;
   const bool thigh = panel == NormativePanel::Thigh;
   const std::string className = "\"" + report.referenceClass + "\"";
-  const std::string quantity = thigh ? "thigh theta" : "knee zeta";
   detail::PanelContent content;
-  if (report.strides(leg) > 0)
-    content.model = thigh ? &c.thighDeg[s] : &c.kneeDeg[s];
+  for (const Side side : detail::kSides) {
+    if (report.strides(side) == 0)
+      continue;
+    const auto s = static_cast<std::size_t>(side);
+    content.curves.push_back(
+        {thigh ? &c.thighDeg[s] : &c.kneeDeg[s], detail::legColour(side),
+         std::string(detail::legName(side)) + (thigh ? " \xce\xb8" : " \xce\xb6") + ", GVS " +
+             degrees(thigh ? report.scores.gvsThighDeg[s] : report.scores.gvsKneeDeg[s])});
+  }
   content.mean = thigh ? &c.referenceThighMeanDeg : &c.referenceKneeMeanDeg;
   content.sd = thigh ? &c.referenceThighSdDeg : &c.referenceKneeSdDeg;
-  content.modelColour = detail::legColour(leg);
-  content.modelLabel = std::string(detail::legName(leg)) + " " + quantity + ", GVS " +
-                       degrees(thigh ? report.scores.gvsThighDeg[s] : report.scores.gvsKneeDeg[s]);
   content.meanLabel = className + " mean \xc2\xb1" + std::string("1 SD");
   // The panel's title says what is compared (and that the thigh's SD is a stand-in).
-  content.title = thigh ? quantity + " vs hip flexion - pelvic tilt (band: hip flexion SD, a "
-                                     "stand-in)"
-                        : quantity + " vs knee flexion";
+  content.title = thigh ? "thigh \xce\xb8 vs hip flexion - pelvic tilt (band: hip flexion SD, "
+                          "a stand-in)"
+                        : "knee \xce\xb6 vs knee flexion";
   content.xTitle = thigh ? "" : "gait cycle (%), foot strike to foot strike";
   content.yTitle = thigh ? "thigh (deg)" : "knee (deg)";
-  // Where the curves leave room: the thigh is low mid-cycle, the knee early in stance.
-  content.legendAlignment = thigh ? vtkChartLegend::CENTER : vtkChartLegend::LEFT;
   // Foot off: drawn in both panels, named in the knee panel's legend.
-  const double own = report.footOffPercent(leg);
+  for (const Side side : detail::kSides) {
+    const double own = report.strides(side) > 0 ? report.footOffPercent(side) : kNotAvailable;
+    content.marks.push_back(
+        {own, detail::legColour(side), Stroke::Dotted,
+         thigh ? "" : std::string(detail::legName(side)) + " foot off " + percent(own)});
+  }
   content.marks.push_back(
-      {own, detail::legColour(leg), vtkPen::DOT_LINE,
-       thigh ? "" : std::string(detail::legName(leg)) + " foot off " + percent(own)});
-  content.marks.push_back(
-      {report.referenceFootOffPercent, kReferenceMarkColour, vtkPen::DASH_DOT_LINE,
+      {report.referenceFootOffPercent, kReferenceMarkColour, Stroke::DashDot,
        thigh ? "" : className + " foot off " + percent(report.referenceFootOffPercent)});
   return content;
 }
@@ -139,36 +149,41 @@ void NormativeChart::Impl::build() {
       strikes.push_back(event);
 
   renderer->SetBackground(1.0, 1.0, 1.0);
-  contextActor->GetScene()->AddItem(matrix);
   renderer->AddActor(contextActor);
-  matrix->SetSize(vtkVector2i(1, 2));
-  matrix->SetBorders(56, 40, 14, 44);
-  matrix->SetGutter(vtkVector2f(0.0f, 40.0f));
-  // Row 0 is the bottom of the matrix: the knee below, the thigh above.
-  charts[static_cast<std::size_t>(NormativePanel::Knee)] =
-      vtkChartXY::SafeDownCast(matrix->GetChart(vtkVector2i(0, 0)));
-  charts[static_cast<std::size_t>(NormativePanel::Thigh)] =
-      vtkChartXY::SafeDownCast(matrix->GetChart(vtkVector2i(0, 1)));
-
   for (const NormativePanel panel : {NormativePanel::Thigh, NormativePanel::Knee}) {
     const auto p = static_cast<std::size_t>(panel);
+    contextActor->GetScene()->AddItem(charts[p]);
     const detail::PanelLayout layout = detail::fillNormativePanel(charts[p], panelContent(panel));
     ranges[p] = layout.range;
     legends[p] = layout.legend;
+    for (std::size_t e = 0; e < legends[p].size(); ++e) {
+      legendTexts[p].push_back(detail::makeText(10));
+      legendTexts[p].back()->GetTextProperty()->SetVerticalJustificationToCentered();
+      legendTexts[p].back()->SetInput(forDisplay(legends[p][e].label).c_str());
+      renderer->AddActor2D(legendTexts[p].back());
+    }
   }
+  for (detail::PixelShapes* shapes : {&legendFills, &legendThick, &legendThin})
+    renderer->AddActor2D(shapes->actor());
 
   char heading[200];
-  std::snprintf(heading, sizeof heading, "Normative: %s leg vs \"%s\", sagittal GPS %s",
-                detail::legName(leg), report.referenceClass.c_str(),
-                degrees(report.scores.gpsDeg).c_str());
+  std::snprintf(heading, sizeof heading, "Normative: both legs vs \"%s\", sagittal GPS %s",
+                report.referenceClass.c_str(), degrees(report.scores.gpsDeg).c_str());
   headingText = forDisplay(heading);
+  std::snprintf(heading, sizeof heading, "vs \"%s\", GPS %s", report.referenceClass.c_str(),
+                degrees(report.scores.gpsDeg).c_str());
+  shortHeadingText = forDisplay(heading);
   title = detail::makeTitle();
   renderer->AddActor2D(title);
   note = detail::makeText(11);
   note->GetTextProperty()->SetVerticalJustificationToTop(); // placed by its top edge
-  if (report.strides(leg) == 0)
-    noteText = std::string("no complete stride of the ") + detail::legName(leg) +
-               " leg: walk at least 2 cycles";
+  const bool right = report.strides(Side::Right) > 0, left = report.strides(Side::Left) > 0;
+  if (!right || !left)
+    noteText = std::string("no complete stride of ") +
+               (!right && !left ? "either leg"
+                : !right        ? "the right leg"
+                                : "the left leg") +
+               " (foot strike to the next of the same foot): walk at least 2 cycles";
   renderer->AddActor2D(note);
   resize = std::make_unique<ResizeHook>(renderer, [this](int w, int h) { layoutText(w, h); });
 
@@ -176,6 +191,11 @@ void NormativeChart::Impl::build() {
   snapshot->addStaticProp(contextActor);
   snapshot->addStaticProp(title);
   snapshot->addStaticProp(note);
+  for (const auto& texts : legendTexts)
+    for (const auto& text : texts)
+      snapshot->addStaticProp(text);
+  for (detail::PixelShapes* shapes : {&legendFills, &legendThick, &legendThin})
+    snapshot->addStaticProp(shapes->actor());
   snapshot->onPaintedLive([this] { readPlotAreas(); });
 
   // The cursor: one black segment per panel, drawn over the snapshot.
@@ -195,17 +215,66 @@ void NormativeChart::Impl::build() {
   renderer->AddActor2D(cursorActor);
 }
 
-// Title and note in fonts that follow the viewport height, shortened to fit its width.
+// Title, note, the two panels below them and their legends at the right, in fonts that
+// follow the viewport height (as every view's): nothing overlaps from 640×400 to 3840×2160.
 void NormativeChart::Impl::layoutText(int width, int height) {
   using namespace detail;
   const int textWidth = width - 2 * kPadPixels;
+  const int labelFont = scaledFontSize(kLabelFont, kLabelFloor, height);
   title->GetTextProperty()->SetFontSize(scaledFontSize(kTitleFont, kTitleFloor, height));
-  const std::string shorter = headingText.substr(0, headingText.find(','));
-  const int titleHeight = fitText(title, {headingText, shorter}, textWidth);
+  // Shortened, then wrapped: the class and the GPS are never dropped.
+  const int titleHeight = fitText(title, {headingText, shortHeadingText}, textWidth);
   placeText(title, kPadPixels, height - kPadPixels);
   note->GetTextProperty()->SetFontSize(scaledFontSize(kNoteFont, kNoteFloor, height));
-  fitText(note, {noteText}, textWidth);
+  const int noteHeight = noteText.empty() ? 0 : fitText(note, {noteText}, textWidth) + 2;
+  if (noteText.empty())
+    note->SetInput("");
   placeText(note, kPadPixels, height - kPadPixels - titleHeight - 2);
+
+  // The legend column: the widest label of either panel and its sample.
+  int widest = 0;
+  for (const auto& texts : legendTexts)
+    for (const auto& text : texts) {
+      text->GetTextProperty()->SetFontSize(labelFont);
+      widest = std::max(widest, measureText(text->GetTextProperty(), text->GetInput())[0]);
+    }
+  const double sample = 2.2 * labelFont, gap = 0.5 * labelFont, row = 1.5 * labelFont;
+  const double legendLeft = width - kPadPixels - widest - gap - sample;
+  const float chartWidth = static_cast<float>(std::max(legendLeft - labelFont, 1.0));
+  // The panels share the height below the title and note, the thigh above.
+  const double top = height - kPadPixels - titleHeight - noteHeight - 0.3 * labelFont;
+  const double panelHeight = std::max((top - kPadPixels) / 2.0, 1.0);
+  legendFills.clear();
+  legendThick.clear();
+  legendThin.clear();
+  for (const NormativePanel panel : {NormativePanel::Thigh, NormativePanel::Knee}) {
+    const auto p = static_cast<std::size_t>(panel);
+    const double bottom = panel == NormativePanel::Thigh ? kPadPixels + panelHeight : kPadPixels;
+    setPanelFonts(charts[p], labelFont, scaledFontSize(kNoteFont, kNoteFloor, height));
+    charts[p]->SetSize(
+        vtkRectf(0.0f, static_cast<float>(bottom), chartWidth, static_cast<float>(panelHeight)));
+    panelRects[p] = {0.0, chartWidth, bottom, bottom + panelHeight};
+    // Rows centred on the panel.
+    const double rows = static_cast<double>(legends[p].size());
+    const double first = bottom + panelHeight / 2.0 + (rows - 1.0) * row / 2.0;
+    legendBoxes[p] = {legendLeft, static_cast<double>(width - kPadPixels),
+                      first - (rows - 0.5) * row, first + 0.5 * row};
+    for (std::size_t e = 0; e < legends[p].size(); ++e) {
+      const LegendEntry& entry = legends[p][e];
+      const double y = first - static_cast<double>(e) * row;
+      if (entry.band)
+        legendFills.rect(legendLeft, legendLeft + sample, y - 0.4 * labelFont, y + 0.4 * labelFont,
+                         kBandColour);
+      (entry.width > 2.0f ? legendThick : legendThin)
+          .horizontal(legendLeft, legendLeft + sample, y, entry.stroke, 0.45 * labelFont,
+                      entry.colour);
+      placeText(legendTexts[p][e], static_cast<int>(legendLeft + sample + gap),
+                static_cast<int>(y));
+    }
+  }
+  legendFills.commit();
+  legendThick.commit();
+  legendThin.commit();
 }
 
 void NormativeChart::Impl::readPlotAreas() {
@@ -315,15 +384,42 @@ std::string NormativeChart::panelTitle(NormativePanel panel) const {
 }
 
 std::vector<std::string> NormativeChart::legendLabels(NormativePanel panel) const {
-  return impl_->legends[static_cast<std::size_t>(panel)];
+  std::vector<std::string> labels;
+  for (const detail::LegendEntry& entry : impl_->legends[static_cast<std::size_t>(panel)])
+    labels.push_back(entry.label);
+  return labels;
 }
 
 std::pair<double, double> NormativeChart::angleRangeDeg(NormativePanel panel) const {
   return impl_->ranges[static_cast<std::size_t>(panel)];
 }
 
-std::array<double, 2> NormativeChart::footOffMarksPercent() const {
-  return {impl_->report.footOffPercent(impl_->leg), impl_->report.referenceFootOffPercent};
+std::array<double, 4> NormativeChart::panelRectPixels(NormativePanel panel) const {
+  return impl_->panelRects[static_cast<std::size_t>(panel)];
+}
+
+std::array<double, 4> NormativeChart::plotAreaPixels(NormativePanel panel) const {
+  return impl_->plotAreas[static_cast<std::size_t>(panel)];
+}
+
+std::array<double, 4> NormativeChart::legendAreaPixels(NormativePanel panel) const {
+  return impl_->legendBoxes[static_cast<std::size_t>(panel)];
+}
+
+std::vector<vtkTextActor*> NormativeChart::textActors() const {
+  std::vector<vtkTextActor*> out = {impl_->title, impl_->note};
+  for (const auto& texts : impl_->legendTexts)
+    for (const auto& text : texts)
+      out.push_back(text);
+  return out;
+}
+
+std::array<double, 3> NormativeChart::footOffMarksPercent() const {
+  const RealismReport& r = impl_->report;
+  const auto own = [&](Side side) {
+    return r.strides(side) > 0 ? r.footOffPercent(side) : kNotAvailable;
+  };
+  return {own(Side::Right), own(Side::Left), r.referenceFootOffPercent};
 }
 
 } // namespace gaitscope::views

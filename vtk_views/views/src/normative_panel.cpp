@@ -5,7 +5,6 @@
 #include <cmath>
 
 #include <vtkAxis.h>
-#include <vtkChartLegend.h>
 #include <vtkChartXY.h>
 #include <vtkDoubleArray.h>
 #include <vtkNew.h>
@@ -14,14 +13,13 @@
 #include <vtkTable.h>
 #include <vtkTextProperty.h>
 
+#include "gaitscope_views/text_layout.h"
+
 using namespace gaitscope::solver;
 using namespace gaitscope::analysis;
 
 namespace gaitscope::views::detail {
 namespace {
-
-constexpr Rgb kBandColour{0.84, 0.84, 0.84};      // ±1 SD, opaque light grey
-constexpr Rgb kReferenceColour{0.30, 0.30, 0.30}; // the reference mean
 
 unsigned char byte(double channel) {
   return static_cast<unsigned char>(std::lround(255.0 * std::clamp(channel, 0.0, 1.0)));
@@ -29,6 +27,20 @@ unsigned char byte(double channel) {
 
 void setColour(vtkPlot* plot, const Rgb& rgb) {
   plot->SetColor(byte(rgb[0]), byte(rgb[1]), byte(rgb[2]), 255);
+}
+
+int penType(Stroke stroke) {
+  switch (stroke) {
+  case Stroke::Dashed:
+    return vtkPen::DASH_LINE;
+  case Stroke::Dotted:
+    return vtkPen::DOT_LINE;
+  case Stroke::DashDot:
+    return vtkPen::DASH_DOT_LINE;
+  case Stroke::Solid:
+    break;
+  }
+  return vtkPen::SOLID_LINE;
 }
 
 vtkSmartPointer<vtkTable> makeTable(std::initializer_list<const char*> columns, vtkIdType rows) {
@@ -43,26 +55,21 @@ vtkSmartPointer<vtkTable> makeTable(std::initializer_list<const char*> columns, 
 }
 
 void styleAxis(vtkAxis* axis, const std::string& title) {
-  axis->SetTitle(title);
-  axis->GetTitleProperties()->SetFontFamilyToArial();
-  axis->GetTitleProperties()->SetFontSize(11);
+  axis->SetTitle(forDisplay(title));
+  applyFont(axis->GetTitleProperties(), Font::Sans);
+  applyFont(axis->GetLabelProperties(), Font::Sans);
   axis->GetTitleProperties()->BoldOff();
-  axis->GetLabelProperties()->SetFontFamilyToArial();
-  axis->GetLabelProperties()->SetFontSize(10);
   axis->SetBehavior(vtkAxis::FIXED);
 }
 
 void addLine(vtkChartXY* chart, vtkTable* table, const char* x, const char* y, const Rgb& colour,
-             float width, int lineType, const std::string& label, PanelLayout& layout) {
+             float width, Stroke stroke) {
   vtkPlot* line = chart->AddPlot(vtkChart::LINE);
   line->SetInputData(table, x, y); // the plot keeps the table
   setColour(line, colour);
   line->SetWidth(width);
-  line->GetPen()->SetLineType(lineType);
-  line->SetLabel(label);
-  line->SetLegendVisibility(!label.empty());
-  if (!label.empty())
-    layout.legend.push_back(label);
+  line->GetPen()->SetLineType(penType(stroke));
+  line->SetLegendVisibility(false);
 }
 
 } // namespace
@@ -71,53 +78,48 @@ PanelLayout fillNormativePanel(vtkChartXY* chart, const PanelContent& content) {
   PanelLayout layout;
   const CycleCurve& mean = *content.mean;
   const CycleCurve& sd = *content.sd;
-  // y range: the curve and the band, with headroom above for the legend.
+  // y range: the curves and the band in whole tens (the legend is outside: no headroom).
   double low = 0.0, high = 0.0;
   for (std::size_t k = 0; k < kOutputCycleSamples; ++k) {
     low = std::min(low, mean[k] - sd[k]);
     high = std::max(high, mean[k] + sd[k]);
-    if (content.model) {
-      low = std::min(low, (*content.model)[k]);
-      high = std::max(high, (*content.model)[k]);
+    for (const PanelCurve& curve : content.curves) {
+      low = std::min(low, (*curve.values)[k]);
+      high = std::max(high, (*curve.values)[k]);
     }
   }
   const double yMin = 10.0 * std::floor(low / 10.0);
-  const double yMax = 10.0 * std::ceil((high + 0.7 * (high - yMin)) / 10.0);
+  const double yMax = 10.0 * std::ceil((high + 2.0) / 10.0);
   layout.range = {yMin, yMax};
 
-  auto table = makeTable({"percent", "model", "mean", "low", "high"},
+  auto table = makeTable({"percent", "mean", "low", "high", "right", "left"},
                          static_cast<vtkIdType>(kOutputCycleSamples));
   for (std::size_t k = 0; k < kOutputCycleSamples; ++k) {
     const auto row = static_cast<vtkIdType>(k);
     table->SetValue(row, 0, static_cast<double>(k));
-    table->SetValue(row, 1, content.model ? (*content.model)[k] : 0.0);
-    table->SetValue(row, 2, mean[k]);
-    table->SetValue(row, 3, mean[k] - sd[k]);
-    table->SetValue(row, 4, mean[k] + sd[k]);
+    table->SetValue(row, 1, mean[k]);
+    table->SetValue(row, 2, mean[k] - sd[k]);
+    table->SetValue(row, 3, mean[k] + sd[k]);
+    for (std::size_t c = 0; c < content.curves.size() && c < 2; ++c)
+      table->SetValue(row, static_cast<vtkIdType>(4 + c), (*content.curves[c].values)[k]);
   }
 
   chart->SetAutoAxes(false);
-  chart->SetShowLegend(true);
-  vtkChartLegend* legend = chart->GetLegend();
-  legend->SetHorizontalAlignment(content.legendAlignment);
-  legend->SetVerticalAlignment(vtkChartLegend::TOP);
-  legend->GetLabelProperties()->SetFontFamilyToArial();
-  legend->GetLabelProperties()->SetFontSize(10);
-  legend->SetInline(true);
+  chart->SetAutoSize(false); // placed by the normative chart's layout
+  chart->SetShowLegend(false);
   vtkAxis* bottom = chart->GetAxis(vtkAxis::BOTTOM);
   styleAxis(bottom, content.xTitle);
   bottom->SetRange(0.0, 100.0);
   bottom->SetNumberOfTicks(11);
-  chart->SetTitle(content.title);
-  chart->GetTitleProperties()->SetFontFamilyToArial();
-  chart->GetTitleProperties()->SetFontSize(10);
+  chart->SetTitle(forDisplay(content.title));
+  applyFont(chart->GetTitleProperties(), Font::Sans);
   chart->GetTitleProperties()->BoldOff();
   vtkAxis* left = chart->GetAxis(vtkAxis::LEFT);
   styleAxis(left, content.yTitle);
   left->SetRange(yMin, yMax);
 
-  // The band first, so everything else is drawn over it; it is named with the mean (one
-  // legend row for both, as gait reports do).
+  // The band first, so everything else is drawn over it; one legend row names the mean and
+  // the band together, as gait reports do.
   vtkPlot* band = chart->AddPlot(vtkChart::AREA);
   band->SetInputData(table, "percent", "low");
   band->SetInputArray(2, "high");
@@ -125,11 +127,14 @@ PanelLayout fillNormativePanel(vtkChartXY* chart, const PanelContent& content) {
   band->GetPen()->SetLineType(vtkPen::NO_PEN);
   band->SetLegendVisibility(false);
 
-  addLine(chart, table, "percent", "mean", kReferenceColour, 1.5f, vtkPen::DASH_LINE,
-          content.meanLabel, layout);
-  if (content.model)
-    addLine(chart, table, "percent", "model", content.modelColour, 2.5f, vtkPen::SOLID_LINE,
-            content.modelLabel, layout);
+  addLine(chart, table, "percent", "mean", kReferenceColour, 1.5f, Stroke::Dashed);
+  for (std::size_t c = 0; c < content.curves.size() && c < 2; ++c) {
+    addLine(chart, table, "percent", c == 0 ? "right" : "left", content.curves[c].colour, 2.5f,
+            Stroke::Solid);
+    layout.legend.push_back(
+        {content.curves[c].label, content.curves[c].colour, Stroke::Solid, false, 2.5f});
+  }
+  layout.legend.push_back({content.meanLabel, kReferenceColour, Stroke::Dashed, true, 1.5f});
   for (const PanelMark& mark : content.marks) {
     if (!std::isfinite(mark.percent))
       continue;
@@ -138,9 +143,19 @@ PanelLayout fillNormativePanel(vtkChartXY* chart, const PanelContent& content) {
     line->SetValue(0, 1, yMin);
     line->SetValue(1, 0, mark.percent);
     line->SetValue(1, 1, yMax);
-    addLine(chart, line, "x", "y", mark.colour, 1.5f, mark.lineType, mark.label, layout);
+    addLine(chart, line, "x", "y", mark.colour, 1.5f, mark.stroke);
+    if (!mark.label.empty())
+      layout.legend.push_back({mark.label, mark.colour, mark.stroke, false, 1.5f});
   }
   return layout;
+}
+
+void setPanelFonts(vtkChartXY* chart, int labelFont, int titleFont) {
+  for (int a : {vtkAxis::BOTTOM, vtkAxis::LEFT}) {
+    chart->GetAxis(a)->GetLabelProperties()->SetFontSize(labelFont);
+    chart->GetAxis(a)->GetTitleProperties()->SetFontSize(labelFont);
+  }
+  chart->GetTitleProperties()->SetFontSize(titleFont);
 }
 
 } // namespace gaitscope::views::detail

@@ -1,12 +1,15 @@
 #pragma once
-// One panel of the normative chart (normative_chart.h): a vtkChartXY with a model curve over
-// the gait cycle, the reference mean and its ±1 SD band behind it, and vertical marks.
+// One panel of the normative chart (normative_chart.h): a vtkChartXY with both legs' curves
+// over the gait cycle, the reference mean and its ±1 SD band behind them, and vertical marks
+// (foot off). The chart draws no legend of its own: the panel's entries are returned for the
+// legend the normative chart draws outside the plot.
 
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "gaitscope/analysis/realism.h"
+#include "pixel_shapes.h"
 #include "view_support.h"
 
 class vtkChartXY;
@@ -17,33 +20,53 @@ namespace gaitscope::views::detail {
 struct PanelMark {
   double percent = 0.0; ///< NaN: not drawn
   Rgb colour{};
-  int lineType = 0;  ///< vtkPen line type
+  Stroke stroke = Stroke::Dotted;
   std::string label; ///< legend entry; empty: none
+};
+
+/// A curve of the walk (one leg).
+struct PanelCurve {
+  const analysis::CycleCurve* values = nullptr;
+  Rgb colour{};
+  std::string label; ///< legend entry (its GVS)
 };
 
 /// What one panel shows.
 struct PanelContent {
-  const analysis::CycleCurve* model = nullptr; ///< nullptr: no complete stride, the reference only
+  std::vector<PanelCurve> curves; ///< the legs with a complete stride (none: the reference only)
   const analysis::CycleCurve* mean = nullptr;
   const analysis::CycleCurve* sd = nullptr;
-  Rgb modelColour{};
-  std::string modelLabel; ///< legend entry of the model's curve (its GVS)
-  std::string meanLabel;  ///< legend entry of the mean (and its band)
-  std::string title;      ///< what is compared with what
-  std::string xTitle;     ///< empty: none (the upper panel)
+  std::string meanLabel; ///< legend entry of the mean (and its band)
+  std::string title;     ///< what is compared with what
+  std::string xTitle;    ///< empty: none (the upper panel)
   std::string yTitle;
-  int legendAlignment = 0; ///< vtkChartLegend horizontal alignment (where the curves leave room)
   std::vector<PanelMark> marks;
+};
+
+/// One legend row: a line sample (over a band swatch for the reference) and its label.
+struct LegendEntry {
+  std::string label;
+  Rgb colour{};
+  Stroke stroke = Stroke::Solid;
+  bool band = false; ///< drawn over the ±1 SD band's colour
+  float width = 2.0f;
 };
 
 /// What a filled panel holds: its fixed y range, degrees, and its legend entries in order.
 struct PanelLayout {
   std::pair<double, double> range;
-  std::vector<std::string> legend;
+  std::vector<LegendEntry> legend;
 };
 
-/// Fills `chart` with `content`: the band first (opaque, so the mean, the model and the marks
-/// are drawn over it), then the mean (dashed), the model (solid) and the marks.
+/// The ±1 SD band's colour (opaque light grey) and the reference's line colour.
+inline constexpr Rgb kBandColour{0.84, 0.84, 0.84};
+inline constexpr Rgb kReferenceColour{0.30, 0.30, 0.30};
+
+/// Fills `chart` with `content`: the band first (opaque, so the mean, the curves and the
+/// marks are drawn over it), then the mean (dashed), the curves (solid) and the marks.
 PanelLayout fillNormativePanel(vtkChartXY* chart, const PanelContent& content);
+
+/// The panel's fonts (DejaVu, pixels): tick labels, axis titles and the panel title.
+void setPanelFonts(vtkChartXY* chart, int labelFont, int titleFont);
 
 } // namespace gaitscope::views::detail

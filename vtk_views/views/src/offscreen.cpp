@@ -21,6 +21,7 @@
 #include "gaitscope_views/dashboard.h"
 #include "gaitscope_views/detj_field_view.h"
 #include "gaitscope_views/gait_chart.h"
+#include "gaitscope_views/movement_profile_view.h"
 #include "gaitscope_views/normative_chart.h"
 #include "gaitscope_views/skeleton_view.h"
 #include "gaitscope_views/vtk_messages.h"
@@ -91,6 +92,7 @@ struct OffscreenScene::Impl {
   std::unique_ptr<DetJFieldView> detJ;
   std::unique_ptr<WorkspaceView> workspace;
   std::unique_ptr<AtlasView> atlas;
+  std::unique_ptr<MovementProfileView> profile;
 
   void openWindow(int width, int height);
 };
@@ -113,6 +115,8 @@ OffscreenScene::OffscreenScene(ViewKind kind, std::span<const FrameData> frames,
   s.kind = kind;
   if (kind == ViewKind::Atlas)
     throw std::invalid_argument("the atlas view shows an atlas, not a walk");
+  if (kind == ViewKind::Map && !options.normative)
+    throw std::invalid_argument("the map view needs the walk's realism analysis");
   s.openWindow(width, height);
   vtkRenderer* single = nullptr;
   switch (kind) {
@@ -140,6 +144,10 @@ OffscreenScene::OffscreenScene(ViewKind kind, std::span<const FrameData> frames,
   case ViewKind::Workspace:
     s.workspace = std::make_unique<WorkspaceView>(frames, model);
     single = s.workspace->renderer();
+    break;
+  case ViewKind::Map:
+    s.profile = std::make_unique<MovementProfileView>(*options.normative);
+    single = s.profile->renderer();
     break;
   case ViewKind::Atlas:
     break;
@@ -252,6 +260,10 @@ WorkspaceView* OffscreenScene::workspace() const {
 }
 AtlasView* OffscreenScene::atlasView() const {
   return impl_->atlas.get();
+}
+
+MovementProfileView* OffscreenScene::movementProfile() const {
+  return impl_->profile.get();
 }
 
 std::string encodePng(vtkImageData* image) {

@@ -7,12 +7,13 @@ namespace gaitscope::views {
 namespace {
 constexpr std::array<std::pair<DisplayMode, const char*>, 3> kModes = {
     {{DisplayMode::Full, "full"}, {DisplayMode::Stick, "stick"}, {DisplayMode::Legs, "legs"}}};
-constexpr std::array<std::pair<ViewKind, const char*>, 6> kKinds = {
+constexpr std::array<std::pair<ViewKind, const char*>, 7> kKinds = {
     {{ViewKind::Dashboard, "dashboard"},
      {ViewKind::Skeleton, "skeleton"},
      {ViewKind::Chart, "chart"},
      {ViewKind::DetJ, "detj"},
      {ViewKind::Workspace, "workspace"},
+     {ViewKind::Map, "map"},
      {ViewKind::Atlas, "atlas"}}};
 
 template <typename Table> std::string joinNames(const Table& table) {

@@ -1,10 +1,12 @@
 #pragma once
 /// @file normative_chart.h
-/// The gait chart's normative mode: one leg's θ (thigh) and ζ (knee) over its own gait cycle
-/// (foot strike to foot strike, 0–100 %, the walk's complete strides averaged), each in its
-/// own panel against the reference class: the reference mean as a dashed line, ±1 SD as a
-/// band behind it, vertical marks at the model's and the reference's foot off, and the GVS
-/// of each curve in the legend. A cursor shows where the current frame is in its own stride.
+/// The gait chart's normative mode: both legs' θ (thigh) and ζ (knee) over each leg's own gait
+/// cycle (foot strike to foot strike, 0–100 %, the walk's complete strides averaged), θ and
+/// ζ each in its own panel against the reference class: the reference mean as a dashed line,
+/// ±1 SD as a band behind it, vertical marks at each leg's and the reference's foot off, and
+/// the GVS of each curve in the legend, which sits outside the plots at their right. Fonts
+/// are the views' DejaVu, in proportion to the height. A cursor shows where the current frame
+/// is in one leg's own stride (`leg`).
 
 #include <array>
 #include <memory>
@@ -18,6 +20,7 @@
 #include "gaitscope/solver/frame.h"
 
 class vtkRenderer;
+class vtkTextActor;
 
 namespace gaitscope::views {
 
@@ -27,7 +30,8 @@ enum class NormativePanel { Thigh, Knee };
 class NormativeChart {
 public:
   /// `frames` must outlive the chart; `report` is the realism analysis of these frames (see
-  /// gaitscope/realism.h) and is copied. Shows frame 0.
+  /// gaitscope/realism.h) and is copied. `leg`: the leg whose stride the cursor follows.
+  /// Shows frame 0.
   NormativeChart(std::span<const solver::FrameData> frames, const analysis::RealismReport& report,
                  solver::Side leg = solver::Side::Right);
   ~NormativeChart();
@@ -52,8 +56,16 @@ public:
   std::vector<std::string> legendLabels(NormativePanel panel) const;
   /// The fixed y range of a panel, degrees.
   std::pair<double, double> angleRangeDeg(NormativePanel panel) const;
-  /// The foot-off marks: the model's (this leg) and the reference's, % (NaN when unknown).
-  std::array<double, 2> footOffMarksPercent() const;
+  /// Layout facts in viewport pixels after a render (left, right, bottom, top): a panel's
+  /// rectangle (its title, axes and plot), its plot area, and its legend's rows.
+  std::array<double, 4> panelRectPixels(NormativePanel panel) const;
+  std::array<double, 4> plotAreaPixels(NormativePanel panel) const;
+  std::array<double, 4> legendAreaPixels(NormativePanel panel) const;
+  /// The title, the note and the legend labels (the panels' own text is VTK's chart text).
+  std::vector<vtkTextActor*> textActors() const;
+  /// The foot-off marks: the right leg's, the left leg's and the reference's, % (NaN when
+  /// unknown or the leg has no complete stride).
+  std::array<double, 3> footOffMarksPercent() const;
 
 private:
   struct Impl;

@@ -31,6 +31,7 @@ class NormativeChart;
 class DetJFieldView;
 class WorkspaceView;
 class AtlasView;
+class MovementProfileView;
 
 /// True when an X display can be opened ($DISPLAY set and XOpenDisplay succeeds, probed
 /// through libX11 loaded at run time). Otherwise false, with the reason in `reason`.
@@ -39,7 +40,8 @@ bool displayAvailable(std::string* reason = nullptr);
 /// What a scene shows besides its kind.
 struct SceneOptions {
   /// The chart (ViewKind::Chart, and the dashboard's) in its normative mode: a NormativeChart
-  /// of this realism analysis of the frames (copied). nullptr: the gait chart.
+  /// of this realism analysis of the frames (copied). nullptr: the gait chart. ViewKind::Map
+  /// draws its Movement Analysis Profile and needs it.
   const analysis::RealismReport* normative = nullptr;
 };
 
@@ -47,7 +49,8 @@ struct SceneOptions {
 class OffscreenScene {
 public:
   /// `frames` must outlive the scene. Throws std::runtime_error when displayAvailable() is
-  /// false (instead of letting VTK abort), std::invalid_argument for ViewKind::Atlas.
+  /// false (instead of letting VTK abort), std::invalid_argument for ViewKind::Atlas and for
+  /// ViewKind::Map without options.normative.
   OffscreenScene(ViewKind kind, std::span<const solver::FrameData> frames,
                  const solver::GaitModel& model, int width, int height,
                  const SceneOptions& options = {});
@@ -80,6 +83,7 @@ public:
   DetJFieldView* detJField() const;
   WorkspaceView* workspace() const;
   AtlasView* atlasView() const;
+  MovementProfileView* movementProfile() const;
 
 private:
   struct Impl;

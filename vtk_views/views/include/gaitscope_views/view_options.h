@@ -15,16 +15,17 @@ enum class DisplayMode {
   Legs,  ///< pelvis and the two legs only
 };
 
-/// Which view a render window shows; Atlas shows an atlas folder instead of a walk.
-enum class ViewKind { Dashboard, Skeleton, Chart, DetJ, Workspace, Atlas };
+/// Which view a render window shows; Map is the Movement Analysis Profile (it needs the
+/// realism analysis); Atlas shows an atlas folder instead of a walk.
+enum class ViewKind { Dashboard, Skeleton, Chart, DetJ, Workspace, Map, Atlas };
 
 const char* toString(DisplayMode mode);
 const char* toString(ViewKind kind);
 /// "full", "stick", "legs"; nullopt for anything else.
 std::optional<DisplayMode> parseDisplayMode(std::string_view text);
-/// "dashboard", "skeleton", "chart", "detj", "workspace", "atlas"; nullopt otherwise.
+/// "dashboard", "skeleton", "chart", "detj", "workspace", "map", "atlas"; nullopt otherwise.
 std::optional<ViewKind> parseViewKind(std::string_view text);
-/// "full|stick|legs" and "dashboard|skeleton|chart|detj|workspace|atlas", for messages.
+/// "full|stick|legs" and "dashboard|skeleton|chart|detj|workspace|map|atlas", for messages.
 std::string allowedDisplayModes();
 std::string allowedViewKinds();
 

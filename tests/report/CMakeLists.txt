@@ -1,0 +1,11 @@
+# gaitscope_report: the page from the library (no display), and `gaitscope report` end to end:
+# its numbers against check --json, its errors, the page in headless Chromium and the PDF
+# through poppler (both need Xvfb for the pictures).
+gaitscope_gtest(report_page_test SOURCES report_page_test.cpp LIBS gaitscope_report)
+gaitscope_gtest(report_cli_test SOURCES report_cli_test.cpp report_browser_test.cpp
+  LIBS gaitscope_views gaitscope_test_images)
+target_compile_definitions(report_cli_test PRIVATE
+  GAITSCOPE_PYTHON="/usr/bin/python3"
+  GAITSCOPE_BROWSER_CHECK="${CMAKE_CURRENT_SOURCE_DIR}/browser_check.py")
+add_dependencies(report_cli_test gaitscope)
+vtk_module_autoinit(TARGETS report_cli_test MODULES ${VTK_LIBRARIES})
