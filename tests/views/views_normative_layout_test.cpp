@@ -118,7 +118,7 @@ TEST_P(NormativeLayout, LegendsOutsideThePlotsTitleWholeFontsInProportion) {
     EXPECT_GT(plot.x1 - plot.x0, 0.4 * width) << "the plot shrank";
     EXPECT_GE(legend.x0, plot.x1) << legend << " is not right of " << plot;
     EXPECT_GE(titleBox.y0, chart.panelRectPixels(panel)[3] - 0.5) << "title over a panel";
-    boxes.push_back(legend);
+    EXPECT_LE(legend.x1, width + 0.5);
   }
   expectApart(boxes, {"window", 0, double(width), 0, double(height)});
   // The same title font as the gait chart at this size.

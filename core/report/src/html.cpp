@@ -115,6 +115,10 @@ std::string ownNumber(std::string_view key, double value, std::string_view patte
   return numberSpan(key, Json(value).dump(), printfValue(pattern, value));
 }
 
+std::string ownNumberText(std::string_view key, double value, const std::string& text) {
+  return numberSpan(key, Json(value).dump(), text);
+}
+
 std::string figureHtml(const Figure& figure, std::string_view id) {
   return "<figure id=\"" + std::string(id) + "\"><img src=\"data:image/png;base64," +
          base64(figure.png) + "\" width=\"" + std::to_string(figure.widthPx) + "\" height=\"" +

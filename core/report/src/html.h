@@ -27,6 +27,9 @@ std::string checkNumber(const Json& check, std::string_view path, std::string_vi
 /// A number of the page's own (`config.` or `report.` key), written the same way.
 std::string ownNumber(std::string_view key, double value, std::string_view pattern);
 
+/// The same with the text given (a configuration value in its own shortest form).
+std::string ownNumberText(std::string_view key, double value, const std::string& text);
+
 /// `<figure>` with the PNG inlined as a data URI, its alt text and caption.
 std::string figureHtml(const Figure& figure, std::string_view id);
 

@@ -58,7 +58,7 @@ void writeWalkedSection(std::ostream& out, const PageContext& page) {
     const bool numeric = key.kind == KeyKind::Number || key.kind == KeyKind::Integer;
     std::string cell = escapeHtml(text);
     if (numeric)
-      cell = ownNumber("config." + std::string(key.path), numericValue(key, parameters), "%.17g");
+      cell = ownNumberText("config." + std::string(key.path), numericValue(key, parameters), text);
     const bool isChanged = text != defaultText;
     out << "<tr" << (isChanged ? " class=\"changed\"" : "") << "><th scope=\"row\"><code>"
         << escapeHtml(key.path) << "</code></th><td>" << cell << "</td><td>"
@@ -162,7 +162,7 @@ void writeReportPage(std::ostream& out, const ReportInput& input) {
       << "</strong> · sagittal GPS "
       << (page.check["realism"].is_null()
               ? std::string("n/a")
-              : withUnit(checkNumber(page.check, "realism.gps_sagittal_deg"), "°"))
+              : checkNumber(page.check, "realism.gps_sagittal_deg") + "°")
       << " · made by gaitscope from the configuration below</p></header>\n";
   writeWalkedSection(out, page);
   writeSpatiotemporalSection(out, page);

@@ -32,7 +32,7 @@ void writeKinematicsSection(std::ostream& out, const PageContext& page) {
   if (page.input.kinematics)
     out << figureHtml(*page.input.kinematics, "kinematics-figure");
   out << "<p>Peak knee flexion in swing (right leg): "
-      << withUnit(checkNumber(page.check, "realism.knee_peak_swing_deg"), "°") << " at "
+      << checkNumber(page.check, "realism.knee_peak_swing_deg") << "° at "
       << withUnit(checkNumber(page.check, "realism.knee_peak_swing_percent"), "%")
       << " of the cycle.</p>\n</section>\n";
 }

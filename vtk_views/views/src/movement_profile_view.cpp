@@ -93,6 +93,7 @@ void MovementProfileView::Impl::build() {
   text(note)->GetTextProperty()->SetVerticalJustificationToTop();
   text(yTitle)->GetTextProperty()->SetOrientation(90.0);
   yTitle->GetTextProperty()->SetJustificationToCentered();
+  yTitle->GetTextProperty()->SetVerticalJustificationToCentered();
   yTitle->SetInput("score (deg)");
   for (std::size_t b = 0; b < values.size(); ++b) {
     text(values[b])->GetTextProperty()->SetJustificationToCentered();
@@ -215,7 +216,12 @@ void MovementProfileView::Impl::layout(int width, int height) {
       strokes.horizontal(centre - kTypicalWidth * unit / 2, centre + kTypicalWidth * unit / 2,
                          yOf(bar.typicalDeg + kGpsMcidDeg), Stroke::Dashed, 0.4 * labelFont,
                          kAxisColour);
+    // The value fits its slot: a smaller font where the bars stand close.
     values[b]->GetTextProperty()->SetFontSize(labelFont);
+    const int valueWidth = measureText(values[b]->GetTextProperty(), values[b]->GetInput())[0];
+    if (valueWidth > 0.95 * unit)
+      values[b]->GetTextProperty()->SetFontSize(
+          std::max(kLabelFloor - 2, static_cast<int>(labelFont * 0.95 * unit / valueWidth)));
     placeText(values[b], static_cast<int>(centre), static_cast<int>(height + 0.3 * labelFont));
     sides[b]->GetTextProperty()->SetFontSize(labelFont);
     placeText(sides[b], static_cast<int>(centre), static_cast<int>(plotBottom - 0.3 * labelFont));

@@ -79,12 +79,20 @@ struct NormativeChart::Impl {
   std::array<vtkNew<vtkChartXY>, 2> charts; // indexed by NormativePanel
   // The legends, outside the plots: swatches, line samples (thick and thin), labels.
   detail::PixelShapes legendFills{false};
-  detail::PixelShapes legendThick{true, 2.5f};
+  detail::PixelShapes legendHeavy{true, 4.5f};
+  detail::PixelShapes legendThick{true, 2.0f};
   detail::PixelShapes legendThin{true, 1.5f};
   std::array<std::vector<vtkSmartPointer<vtkTextActor>>, 2> legendTexts;
+  /// Each panel's title above it: what is compared with what, longest first (the last one
+  /// wraps where none fits).
+  std::array<std::vector<std::string>, 2> panelTitles{
+      {{"thigh \xce\xb8 vs hip flexion - pelvic tilt (band: hip flexion SD, a stand-in)",
+        "thigh \xce\xb8 vs hip flexion - pelvic tilt (SD: a stand-in)"},
+       {"knee \xce\xb6 vs knee flexion"}}};
+  std::array<vtkSmartPointer<vtkTextActor>, 2> panelTitleTexts;
   vtkSmartPointer<vtkTextActor> title;
   vtkSmartPointer<vtkTextActor> note;
-  std::string headingText, shortHeadingText, noteText;
+  std::string headingText, shorterHeadingText, shortHeadingText, noteText;
   std::unique_ptr<ResizeHook> resize;
   std::unique_ptr<detail::ViewportSnapshot> snapshot;
   vtkNew<vtkPolyData> cursorLines;
@@ -115,27 +123,30 @@ detail::PanelContent NormativeChart::Impl::panelContent(NormativePanel panel) co
     content.curves.push_back(
         {thigh ? &c.thighDeg[s] : &c.kneeDeg[s], detail::legColour(side),
          std::string(detail::legName(side)) + (thigh ? " \xce\xb8" : " \xce\xb6") + ", GVS " +
-             degrees(thigh ? report.scores.gvsThighDeg[s] : report.scores.gvsKneeDeg[s])});
+             degrees(thigh ? report.scores.gvsThighDeg[s] : report.scores.gvsKneeDeg[s]),
+         (side == Side::Right ? "R " : "L ") +
+             degrees(thigh ? report.scores.gvsThighDeg[s] : report.scores.gvsKneeDeg[s]),
+         side == Side::Right ? Stroke::Solid : Stroke::Dashed, 2.5f});
   }
   content.mean = thigh ? &c.referenceThighMeanDeg : &c.referenceKneeMeanDeg;
   content.sd = thigh ? &c.referenceThighSdDeg : &c.referenceKneeSdDeg;
   content.meanLabel = className + " mean \xc2\xb1" + std::string("1 SD");
+  content.meanShortLabel = "ref. \xc2\xb1" + std::string("1 SD");
   // The panel's title says what is compared (and that the thigh's SD is a stand-in).
-  content.title = thigh ? "thigh \xce\xb8 vs hip flexion - pelvic tilt (band: hip flexion SD, "
-                          "a stand-in)"
-                        : "knee \xce\xb6 vs knee flexion";
   content.xTitle = thigh ? "" : "gait cycle (%), foot strike to foot strike";
   content.yTitle = thigh ? "thigh (deg)" : "knee (deg)";
   // Foot off: drawn in both panels, named in the knee panel's legend.
   for (const Side side : detail::kSides) {
     const double own = report.strides(side) > 0 ? report.footOffPercent(side) : kNotAvailable;
     content.marks.push_back(
-        {own, detail::legColour(side), Stroke::Dotted,
-         thigh ? "" : std::string(detail::legName(side)) + " foot off " + percent(own)});
+        {own, detail::legColour(side), side == Side::Right ? Stroke::Dotted : Stroke::Dashed,
+         thigh ? "" : std::string(detail::legName(side)) + " foot off " + percent(own),
+         thigh ? "" : std::string(side == Side::Right ? "R" : "L") + " off " + percent(own), 1.5f});
   }
   content.marks.push_back(
       {report.referenceFootOffPercent, kReferenceMarkColour, Stroke::DashDot,
-       thigh ? "" : className + " foot off " + percent(report.referenceFootOffPercent)});
+       thigh ? "" : className + " foot off " + percent(report.referenceFootOffPercent),
+       thigh ? "" : "ref. off " + percent(report.referenceFootOffPercent)});
   return content;
 }
 
@@ -156,6 +167,11 @@ void NormativeChart::Impl::build() {
     const detail::PanelLayout layout = detail::fillNormativePanel(charts[p], panelContent(panel));
     ranges[p] = layout.range;
     legends[p] = layout.legend;
+    for (std::string& candidate : panelTitles[p])
+      candidate = forDisplay(candidate);
+    panelTitleTexts[p] = detail::makeText(10);
+    panelTitleTexts[p]->GetTextProperty()->SetVerticalJustificationToTop();
+    renderer->AddActor2D(panelTitleTexts[p]);
     for (std::size_t e = 0; e < legends[p].size(); ++e) {
       legendTexts[p].push_back(detail::makeText(10));
       legendTexts[p].back()->GetTextProperty()->SetVerticalJustificationToCentered();
@@ -163,13 +179,16 @@ void NormativeChart::Impl::build() {
       renderer->AddActor2D(legendTexts[p].back());
     }
   }
-  for (detail::PixelShapes* shapes : {&legendFills, &legendThick, &legendThin})
+  for (detail::PixelShapes* shapes : {&legendFills, &legendHeavy, &legendThick, &legendThin})
     renderer->AddActor2D(shapes->actor());
 
   char heading[200];
   std::snprintf(heading, sizeof heading, "Normative: both legs vs \"%s\", sagittal GPS %s",
                 report.referenceClass.c_str(), degrees(report.scores.gpsDeg).c_str());
   headingText = forDisplay(heading);
+  std::snprintf(heading, sizeof heading, "Both legs vs \"%s\", GPS %s",
+                report.referenceClass.c_str(), degrees(report.scores.gpsDeg).c_str());
+  shorterHeadingText = forDisplay(heading);
   std::snprintf(heading, sizeof heading, "vs \"%s\", GPS %s", report.referenceClass.c_str(),
                 degrees(report.scores.gpsDeg).c_str());
   shortHeadingText = forDisplay(heading);
@@ -194,7 +213,9 @@ void NormativeChart::Impl::build() {
   for (const auto& texts : legendTexts)
     for (const auto& text : texts)
       snapshot->addStaticProp(text);
-  for (detail::PixelShapes* shapes : {&legendFills, &legendThick, &legendThin})
+  for (const auto& text : panelTitleTexts)
+    snapshot->addStaticProp(text);
+  for (detail::PixelShapes* shapes : {&legendFills, &legendHeavy, &legendThick, &legendThin})
     snapshot->addStaticProp(shapes->actor());
   snapshot->onPaintedLive([this] { readPlotAreas(); });
 
@@ -223,7 +244,8 @@ void NormativeChart::Impl::layoutText(int width, int height) {
   const int labelFont = scaledFontSize(kLabelFont, kLabelFloor, height);
   title->GetTextProperty()->SetFontSize(scaledFontSize(kTitleFont, kTitleFloor, height));
   // Shortened, then wrapped: the class and the GPS are never dropped.
-  const int titleHeight = fitText(title, {headingText, shortHeadingText}, textWidth);
+  const int titleHeight =
+      fitText(title, {headingText, shorterHeadingText, shortHeadingText}, textWidth);
   placeText(title, kPadPixels, height - kPadPixels);
   note->GetTextProperty()->SetFontSize(scaledFontSize(kNoteFont, kNoteFloor, height));
   const int noteHeight = noteText.empty() ? 0 : fitText(note, {noteText}, textWidth) + 2;
@@ -231,28 +253,45 @@ void NormativeChart::Impl::layoutText(int width, int height) {
     note->SetInput("");
   placeText(note, kPadPixels, height - kPadPixels - titleHeight - 2);
 
-  // The legend column: the widest label of either panel and its sample.
-  int widest = 0;
-  for (const auto& texts : legendTexts)
-    for (const auto& text : texts) {
-      text->GetTextProperty()->SetFontSize(labelFont);
-      widest = std::max(widest, measureText(text->GetTextProperty(), text->GetInput())[0]);
-    }
+  // The legend column: the widest label of either panel and its sample; the short labels
+  // where the full ones would take more than a third of the width.
   const double sample = 2.2 * labelFont, gap = 0.5 * labelFont, row = 1.5 * labelFont;
+  int widest = 0;
+  for (const bool shortLabels : {false, true}) {
+    widest = 0;
+    for (std::size_t p = 0; p < 2; ++p)
+      for (std::size_t e = 0; e < legends[p].size(); ++e) {
+        vtkTextActor* text = legendTexts[p][e];
+        text->GetTextProperty()->SetFontSize(labelFont);
+        const LegendEntry& entry = legends[p][e];
+        text->SetInput(
+            forDisplay(shortLabels && !entry.shortLabel.empty() ? entry.shortLabel : entry.label)
+                .c_str());
+        widest = std::max(widest, measureText(text->GetTextProperty(), text->GetInput())[0]);
+      }
+    if (widest + gap + sample <= width / 3.0)
+      break;
+  }
   const double legendLeft = width - kPadPixels - widest - gap - sample;
   const float chartWidth = static_cast<float>(std::max(legendLeft - labelFont, 1.0));
   // The panels share the height below the title and note, the thigh above.
   const double top = height - kPadPixels - titleHeight - noteHeight - 0.3 * labelFont;
   const double panelHeight = std::max((top - kPadPixels) / 2.0, 1.0);
-  legendFills.clear();
-  legendThick.clear();
-  legendThin.clear();
+  for (PixelShapes* shapes : {&legendFills, &legendHeavy, &legendThick, &legendThin})
+    shapes->clear();
+  const int panelFont = scaledFontSize(kNoteFont, kNoteFloor, height);
   for (const NormativePanel panel : {NormativePanel::Thigh, NormativePanel::Knee}) {
     const auto p = static_cast<std::size_t>(panel);
     const double bottom = panel == NormativePanel::Thigh ? kPadPixels + panelHeight : kPadPixels;
-    setPanelFonts(charts[p], labelFont, scaledFontSize(kNoteFont, kNoteFloor, height));
+    setPanelFonts(charts[p], labelFont, chartWidth);
+    // The panel's title at its top, left-aligned with the figure's, the chart below it.
+    panelTitleTexts[p]->GetTextProperty()->SetFontSize(panelFont);
+    const int titleLines =
+        fitText(panelTitleTexts[p], panelTitles[p], static_cast<int>(chartWidth) - kPadPixels);
+    placeText(panelTitleTexts[p], kPadPixels, static_cast<int>(bottom + panelHeight));
+    const double chartHeight = std::max(panelHeight - titleLines - 0.2 * labelFont, 1.0);
     charts[p]->SetSize(
-        vtkRectf(0.0f, static_cast<float>(bottom), chartWidth, static_cast<float>(panelHeight)));
+        vtkRectf(0.0f, static_cast<float>(bottom), chartWidth, static_cast<float>(chartHeight)));
     panelRects[p] = {0.0, chartWidth, bottom, bottom + panelHeight};
     // Rows centred on the panel.
     const double rows = static_cast<double>(legends[p].size());
@@ -265,16 +304,17 @@ void NormativeChart::Impl::layoutText(int width, int height) {
       if (entry.band)
         legendFills.rect(legendLeft, legendLeft + sample, y - 0.4 * labelFont, y + 0.4 * labelFont,
                          kBandColour);
-      (entry.width > 2.0f ? legendThick : legendThin)
+      (entry.width > 3.0f   ? legendHeavy
+       : entry.width > 1.8f ? legendThick
+                            : legendThin)
           .horizontal(legendLeft, legendLeft + sample, y, entry.stroke, 0.45 * labelFont,
                       entry.colour);
       placeText(legendTexts[p][e], static_cast<int>(legendLeft + sample + gap),
                 static_cast<int>(y));
     }
   }
-  legendFills.commit();
-  legendThick.commit();
-  legendThin.commit();
+  for (PixelShapes* shapes : {&legendFills, &legendHeavy, &legendThick, &legendThin})
+    shapes->commit();
 }
 
 void NormativeChart::Impl::readPlotAreas() {
@@ -380,7 +420,7 @@ std::optional<double> NormativeChart::cursorPercent() const {
 }
 
 std::string NormativeChart::panelTitle(NormativePanel panel) const {
-  return impl_->charts[static_cast<std::size_t>(panel)]->GetTitle();
+  return impl_->panelTitles[static_cast<std::size_t>(panel)].front();
 }
 
 std::vector<std::string> NormativeChart::legendLabels(NormativePanel panel) const {
@@ -407,7 +447,8 @@ std::array<double, 4> NormativeChart::legendAreaPixels(NormativePanel panel) con
 }
 
 std::vector<vtkTextActor*> NormativeChart::textActors() const {
-  std::vector<vtkTextActor*> out = {impl_->title, impl_->note};
+  std::vector<vtkTextActor*> out = {impl_->title, impl_->note, impl_->panelTitleTexts[0],
+                                    impl_->panelTitleTexts[1]};
   for (const auto& texts : impl_->legendTexts)
     for (const auto& text : texts)
       out.push_back(text);

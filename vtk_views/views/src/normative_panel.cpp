@@ -111,9 +111,6 @@ PanelLayout fillNormativePanel(vtkChartXY* chart, const PanelContent& content) {
   styleAxis(bottom, content.xTitle);
   bottom->SetRange(0.0, 100.0);
   bottom->SetNumberOfTicks(11);
-  chart->SetTitle(forDisplay(content.title));
-  applyFont(chart->GetTitleProperties(), Font::Sans);
-  chart->GetTitleProperties()->BoldOff();
   vtkAxis* left = chart->GetAxis(vtkAxis::LEFT);
   styleAxis(left, content.yTitle);
   left->SetRange(yMin, yMax);
@@ -129,12 +126,14 @@ PanelLayout fillNormativePanel(vtkChartXY* chart, const PanelContent& content) {
 
   addLine(chart, table, "percent", "mean", kReferenceColour, 1.5f, Stroke::Dashed);
   for (std::size_t c = 0; c < content.curves.size() && c < 2; ++c) {
-    addLine(chart, table, "percent", c == 0 ? "right" : "left", content.curves[c].colour, 2.5f,
-            Stroke::Solid);
+    const PanelCurve& curve = content.curves[c];
+    addLine(chart, table, "percent", c == 0 ? "right" : "left", curve.colour, curve.width,
+            curve.stroke);
     layout.legend.push_back(
-        {content.curves[c].label, content.curves[c].colour, Stroke::Solid, false, 2.5f});
+        {curve.label, curve.shortLabel, curve.colour, curve.stroke, false, curve.width});
   }
-  layout.legend.push_back({content.meanLabel, kReferenceColour, Stroke::Dashed, true, 1.5f});
+  layout.legend.push_back(
+      {content.meanLabel, content.meanShortLabel, kReferenceColour, Stroke::Dashed, true, 1.5f});
   for (const PanelMark& mark : content.marks) {
     if (!std::isfinite(mark.percent))
       continue;
@@ -143,19 +142,20 @@ PanelLayout fillNormativePanel(vtkChartXY* chart, const PanelContent& content) {
     line->SetValue(0, 1, yMin);
     line->SetValue(1, 0, mark.percent);
     line->SetValue(1, 1, yMax);
-    addLine(chart, line, "x", "y", mark.colour, 1.5f, mark.stroke);
+    addLine(chart, line, "x", "y", mark.colour, mark.width, mark.stroke);
     if (!mark.label.empty())
-      layout.legend.push_back({mark.label, mark.colour, mark.stroke, false, 1.5f});
+      layout.legend.push_back(
+          {mark.label, mark.shortLabel, mark.colour, mark.stroke, false, mark.width});
   }
   return layout;
 }
 
-void setPanelFonts(vtkChartXY* chart, int labelFont, int titleFont) {
+void setPanelFonts(vtkChartXY* chart, int labelFont, double chartWidth) {
+  chart->GetAxis(vtkAxis::BOTTOM)->SetNumberOfTicks(chartWidth < 36.0 * labelFont ? 6 : 11);
   for (int a : {vtkAxis::BOTTOM, vtkAxis::LEFT}) {
     chart->GetAxis(a)->GetLabelProperties()->SetFontSize(labelFont);
     chart->GetAxis(a)->GetTitleProperties()->SetFontSize(labelFont);
   }
-  chart->GetTitleProperties()->SetFontSize(titleFont);
 }
 
 } // namespace gaitscope::views::detail

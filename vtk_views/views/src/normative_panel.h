@@ -21,7 +21,9 @@ struct PanelMark {
   double percent = 0.0; ///< NaN: not drawn
   Rgb colour{};
   Stroke stroke = Stroke::Dotted;
-  std::string label; ///< legend entry; empty: none
+  std::string label;      ///< legend entry; empty: none
+  std::string shortLabel; ///< the entry where the full one would crowd the plot
+  float width = 1.5f;
 };
 
 /// A curve of the walk (one leg).
@@ -29,6 +31,11 @@ struct PanelCurve {
   const analysis::CycleCurve* values = nullptr;
   Rgb colour{};
   std::string label; ///< legend entry (its GVS)
+  std::string shortLabel;
+  /// The right leg solid, the left dashed over it: where a symmetric walk's two curves
+  /// coincide both colours still show (wide lines are not drawn wider here: no use).
+  Stroke stroke = Stroke::Solid;
+  float width = 2.5f;
 };
 
 /// What one panel shows.
@@ -37,8 +44,8 @@ struct PanelContent {
   const analysis::CycleCurve* mean = nullptr;
   const analysis::CycleCurve* sd = nullptr;
   std::string meanLabel; ///< legend entry of the mean (and its band)
-  std::string title;     ///< what is compared with what
-  std::string xTitle;    ///< empty: none (the upper panel)
+  std::string meanShortLabel;
+  std::string xTitle; ///< empty: none (the upper panel)
   std::string yTitle;
   std::vector<PanelMark> marks;
 };
@@ -46,6 +53,7 @@ struct PanelContent {
 /// One legend row: a line sample (over a band swatch for the reference) and its label.
 struct LegendEntry {
   std::string label;
+  std::string shortLabel; ///< for a narrow viewport
   Rgb colour{};
   Stroke stroke = Stroke::Solid;
   bool band = false; ///< drawn over the ±1 SD band's colour
@@ -66,7 +74,8 @@ inline constexpr Rgb kReferenceColour{0.30, 0.30, 0.30};
 /// marks are drawn over it), then the mean (dashed), the curves (solid) and the marks.
 PanelLayout fillNormativePanel(vtkChartXY* chart, const PanelContent& content);
 
-/// The panel's fonts (DejaVu, pixels): tick labels, axis titles and the panel title.
-void setPanelFonts(vtkChartXY* chart, int labelFont, int titleFont);
+/// The panel's fonts (DejaVu, pixels): tick labels and axis titles; x ticks every 10 %, or
+/// every 20 % when the plot is narrow for its font.
+void setPanelFonts(vtkChartXY* chart, int labelFont, double chartWidth);
 
 } // namespace gaitscope::views::detail
