@@ -46,8 +46,9 @@ void renderReportPictures(report::ReportInput& input, const GaitModel& model,
        "Thigh and knee angles of both legs over the normalised gait cycle against the "
        "reference mean and its one-SD band, with foot-off lines",
        "θ/thigh (upper panel) and ζ/knee (lower panel) of each leg over its own gait cycle: "
-       "the walk (right leg red, left leg blue), the reference mean (dashed) and ±1 SD (grey "
-       "band); dotted: each leg's foot off, dash-dot: the reference's."},
+       "the right leg solid red, the left dashed blue (over it where they coincide), the "
+       "reference mean dashed grey with ±1 SD as the grey band; vertical lines: each leg's foot "
+       "off (red dotted, blue dashed) and the reference's (grey dash-dot)."},
       {ViewKind::Dashboard, 1280, 720, false, &report::ReportInput::dashboard,
        "The dashboard: the walking figure, the joint-angle chart, the det J field and the "
        "workspace map at the first entry into the singular band",
@@ -55,12 +56,12 @@ void renderReportPictures(report::ReportInput& input, const GaitModel& model,
        "cycle, det J over the joint angles with the trajectory, the foot's workspace."},
       {ViewKind::DetJ, 960, 540, false, &report::ReportInput::detJ,
        "The det J field over thigh and knee angle with the walk's trajectory through it",
-       "det J = u·L·sin ζ over (θ, ζ): the dark band is the singular band, the line is the "
-       "walk's trajectory of both legs."},
+       "det J = u·L·sin ζ over (θ, ζ): the orange band is the singular band (|sin ζ| below "
+       "the threshold), the lines are the walk's trajectories of both legs."},
       {ViewKind::Workspace, 960, 540, false, &report::ReportInput::workspace,
-       "The foot's workspace around the hip, coloured by the knee's distance from straight",
-       "Where the foot can reach around the hip, coloured by |sin ζ|; the rim is the straight "
-       "leg."},
+       "The foot's workspace around the hip, coloured by |det J|, with the singular band marked",
+       "Where the foot can reach around the hip, coloured by |det J|: red rings where det J = "
+       "0 (the knee straight or folded), orange dashes at the singular band's edge."},
   };
   int done = 0;
   for (const PictureSpec& spec : specs) {

@@ -3,7 +3,9 @@
 the report tests check: console errors, failed requests, every image's decoding, every
 data-key element, and a screenshot of a fixed window.
 
-Usage: browser_check.py PAGE.html SCREENSHOT.png RESULT.json WIDTH HEIGHT
+Usage: browser_check.py PAGE.html SCREENSHOT.png RESULT.json WIDTH HEIGHT [TOP]
+(TOP: the screenshot starts that many CSS pixels down the page, for looking at a page by
+hand; the tests use 0.)
 Exit 0 when the page was examined (the caller judges the result), 77 when an optional tool is
 missing (Chromium, python3-websocket; the reason on stderr), 1 on any other failure."""
 import base64
@@ -22,6 +24,7 @@ SKIP = 77
 def main():
     page, screenshot, result_path, width, height = sys.argv[1:6]
     width, height = int(width), int(height)
+    top = int(sys.argv[6]) if len(sys.argv) > 6 else 0
     try:
         import websocket  # Debian's python3-websocket
     except ImportError:
@@ -40,14 +43,14 @@ def main():
          "--user-data-dir=" + profile, "about:blank"],
         stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     try:
-        return examine(websocket, profile, page, screenshot, result_path, width, height)
+        return examine(websocket, profile, page, screenshot, result_path, width, height, top)
     finally:
         process.kill()
         process.wait()
         shutil.rmtree(profile, ignore_errors=True)
 
 
-def examine(websocket, profile, page, screenshot, result_path, width, height):
+def examine(websocket, profile, page, screenshot, result_path, width, height, top):
     port_file = os.path.join(profile, "DevToolsActivePort")
     deadline = time.time() + 30
     while not os.path.exists(port_file) or not open(port_file).read().strip():
@@ -93,7 +96,8 @@ def examine(websocket, profile, page, screenshot, result_path, width, height):
         [...document.querySelectorAll('[data-key]')].map(e => ({key: e.dataset.key,
           value: e.dataset.value, text: e.textContent}))""")["result"]["value"]
     shot = call("Page.captureScreenshot", format="png",
-                clip={"x": 0, "y": 0, "width": width, "height": height, "scale": 1})
+                captureBeyondViewport=True,
+                clip={"x": 0, "y": top, "width": width, "height": height, "scale": 1})
     with open(screenshot, "wb") as out:
         out.write(base64.b64decode(shot["data"]))
     problems = []

@@ -27,8 +27,8 @@ void writeKinematicsSection(std::ostream& out, const PageContext& page) {
   }
   out << "<p>θ (the thigh from the vertical) and ζ (the knee) of each leg over its own gait "
          "cycle, from foot strike (0 %) to the next foot strike of the same foot, averaged over "
-         "the complete strides, against the reference mean (dashed) and ±1 SD (band). Solid "
-         "vertical lines: the walk's foot off per leg; dashed: the reference's.</p>\n";
+         "the complete strides, against the reference mean (dashed) and ±1 SD (band). The "
+         "vertical lines mark each leg's foot off and the reference's.</p>\n";
   if (page.input.kinematics)
     out << figureHtml(*page.input.kinematics, "kinematics-figure");
   out << "<p>Peak knee flexion in swing (right leg): "
@@ -73,10 +73,12 @@ void writeSingularitySection(std::ostream& out, const PageContext& page) {
         << checkNumber(check, "legs." + leg + ".singular_entries_per_cycle") << "</td></tr>\n";
   }
   out << "</tbody></table></div>\n";
+  out << "<div class=\"pair\">\n";
   if (page.input.detJ)
     out << figureHtml(*page.input.detJ, "detj-figure");
   if (page.input.workspace)
     out << figureHtml(*page.input.workspace, "workspace-figure");
+  out << "</div>\n";
   out << "</section>\n";
 }
 
@@ -149,15 +151,19 @@ figure { margin: 1rem 0; }
 figure img { display: block; max-width: 100%; height: auto; border: 1px solid #ddd; }
 figcaption { font-size: 0.85rem; color: #444; margin-top: 0.3rem; }
 .note { color: #7a4b00; }
+.pair { display: grid; grid-template-columns: 1fr 1fr; gap: 1rem; }
+@media (max-width: 40rem) { .pair { grid-template-columns: 1fr; } }
 @media print {
   @page { size: A4; margin: 14mm 12mm; }
   main { max-width: none; padding: 0; }
   body { font-size: 10pt; }
   section { break-before: page; }
   section#walked { break-before: auto; }
-  figure, table { break-inside: avoid; }
+  figure, tr { break-inside: avoid; }
+  caption { break-after: avoid; }
   figure img { max-height: 120mm; width: auto; max-width: 100%; }
   .scroll { overflow: visible; }
+  .pair { grid-template-columns: 1fr 1fr; }
   h2 { break-after: avoid; }
 }
 )css";
