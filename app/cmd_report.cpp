@@ -96,9 +96,10 @@ void checkTarget(const std::string& flag, const std::string& text, std::string_v
 
 /// The progress line on a terminal: "gaitscope: report: pictures 2/5".
 bool gProgress = false;
+int gPictures = kReportPictures; ///< the walk's pictures, and the atlas's
 void showProgress(int done) {
   if (gProgress)
-    std::fprintf(stderr, "\rgaitscope: report: pictures %d/%d", done, kReportPictures);
+    std::fprintf(stderr, "\rgaitscope: report: pictures %d/%d", done, gPictures);
 }
 
 void runReport(const ReportOptions& options) {
@@ -123,17 +124,24 @@ void runReport(const ReportOptions& options) {
                      "); run it under Xvfb, e.g.: xvfb-run -a -s \"-screen 0 1280x1024x24\" "
                      "gaitscope report ...");
   gProgress = !options.quiet && ::isatty(STDERR_FILENO);
+  gPictures = kReportPictures + (atlas ? 1 : 0);
 
   // 2. The numbers: check's (with realism) and the band time per state.
   CheckOptions checkOptions;
   checkOptions.reference = &reference;
   checkOptions.referenceClass = options.reference;
   const CheckResult result = checkWalk(model, checkOptions);
-  const std::vector<FrameData> frames =
-      views::framesForPicture(model, expectedFrameCount(model) - 1);
+  // Streamed like check (constant memory for any number of cycles); a walk that loses reach
+  // is counted up to there, as check counts it.
   BandTimeAccumulator bandTime(model.parameters().timeStep);
-  for (const FrameData& frame : frames)
-    bandTime.add(frame);
+  try {
+    simulateWalk(model, [&](const FrameData& frame) { bandTime.add(frame); });
+  } catch (const ReachLostError&) {
+  }
+  // The pictures need only the frames up to the one they show, the first entry into the
+  // band (as render's default frame), and its cycle (views::framesForPicture).
+  const std::optional<int> entry = views::firstSingularEntryFrame(model, model.singularThreshold());
+  const std::vector<FrameData> frames = views::framesForPicture(model, entry.value_or(0));
 
   report::ReportInput input;
   input.model = &model;
@@ -141,21 +149,21 @@ void runReport(const ReportOptions& options) {
   input.referenceClass = result.realism ? reference.find(result.realism->referenceClass) : nullptr;
   input.commandLine = reproduceCommand(options);
   input.bandTime = bandTime.perCycle(result.metrics.cycles);
-  input.singularEntryFrame = views::firstSingularEntryFrame(frames, model.singularThreshold());
+  input.singularEntryFrame = entry;
 
   // 3. The pictures, then the page (and the PDF) in memory, then the files.
   showProgress(0);
-  renderReportPictures(input, model, frames, input.singularEntryFrame.value_or(0),
+  renderReportPictures(input, model, frames, entry.value_or(0),
                        result.realism ? &*result.realism : nullptr, showProgress);
   if (atlas) {
     const GaitParameters marked = markedParameters(options.config, *atlas->table);
     input.atlas = report::AtlasSection{
         *options.atlas,
         counted(static_cast<std::size_t>(atlas->table->grid.cellCount()), "cell") +
-            " coloured by " + atlas->metric + ".",
+            " coloured by " + atlas->metric + " (the default metric of render --view atlas).",
         renderAtlasPicture(*atlas->table, atlas->metric, marked)};
   }
-  showProgress(kReportPictures);
+  showProgress(gPictures);
   if (gProgress)
     std::fputs("\n", stderr);
   std::ostringstream page;

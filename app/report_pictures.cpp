@@ -5,6 +5,7 @@
 
 #include <vtkImageData.h>
 
+#include "gaitscope/solver/walk.h"
 #include "gaitscope_views/atlas_view.h"
 #include "gaitscope_views/offscreen.h"
 
@@ -70,7 +71,7 @@ void renderReportPictures(report::ReportInput& input, const GaitModel& model,
     views::SceneOptions options;
     options.normative = spec.normative ? realism : nullptr;
     views::OffscreenScene scene(spec.kind, frames, model, spec.width, spec.height, options);
-    scene.setWalkFrameCount(static_cast<int>(frames.size()));
+    scene.setWalkFrameCount(expectedFrameCount(model));
     scene.setFrame(entryFrame);
     input.*spec.slot = capture(scene, spec.width, spec.height, spec.alt, spec.caption);
     progress(++done);

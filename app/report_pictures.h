@@ -16,7 +16,8 @@ namespace gaitscope::app {
 inline constexpr int kReportPictures = 5; ///< map, chart, dashboard, det J, workspace
 
 /// Renders the walk's pictures into `input` (profile and kinematics only with `realism`):
-/// the dashboard and the det J field and workspace at `entryFrame` of `frames`. `progress`
+/// the dashboard and the det J field and workspace at `entryFrame` of `frames` (the walk's
+/// first frames, views::framesForPicture). `progress`
 /// is called after each picture with the number done.
 void renderReportPictures(report::ReportInput& input, const solver::GaitModel& model,
                           std::span<const solver::FrameData> frames, int entryFrame,

@@ -107,7 +107,7 @@ TEST_F(CliMessages, CliErrorsAreWordedByGaitscopeWithTheCommandsHelp) {
       {{"view", "--exit-after", "abc"}, {"--exit-after 'abc'", "seconds from 0 to 3600"}},
       {{},
        {"a command is required (allowed: simulate, check, render, export, view, atlas, keys, "
-        "fit)"}},
+        "fit, report)"}},
       {{"--frobnicate"}, {"unknown option '--frobnicate'"}},
       {{"--set", "cycles=1", "check"},
        {"'--set' is an option of 'check' and goes after it: gaitscope check --set"},

@@ -133,3 +133,19 @@ TEST_F(ReportCli, RunTimeFailuresExitThree) {
       << noChromium.err;
   EXPECT_TRUE(names().empty());
 }
+
+TEST_F(ReportCli, AnAtlasAddsItsHeatMapAsSectionSeven) {
+  const CommandResult atlas = run({"atlas", "--sweep", "theta_max_deg=25:35:2", "--sweep",
+                                   "step_length=0.55:0.65:2", "--out", "atlas", "--quiet"});
+  ASSERT_EQ(atlas.exitCode, 0) << atlas.err;
+  const CommandResult report = run({"report", "--atlas", "atlas", "--out", "r.html", "--quiet"});
+  ASSERT_EQ(report.exitCode, 0) << report.err;
+  const std::string html = readText(file("r.html"));
+  EXPECT_NE(html.find("<section id=\"atlas\"><h2>7. Atlas</h2>"), std::string::npos);
+  EXPECT_NE(html.find("4 cells coloured by"), std::string::npos);
+  std::size_t images = 0;
+  for (std::size_t at = html.find("data:image/png;base64,"); at != std::string::npos;
+       at = html.find("data:image/png;base64,", at + 1))
+    ++images;
+  EXPECT_EQ(images, 6u) << "the five pictures of the walk and the heat map";
+}

@@ -122,7 +122,7 @@ void writeAtlasSection(std::ostream& out, const PageContext& page) {
   const AtlasSection& atlas = *page.input.atlas;
   out << "<section id=\"atlas\"><h2>7. Atlas</h2>\n<p>The atlas folder <code>"
       << escapeHtml(atlas.folder) << "</code>: " << escapeHtml(atlas.summary)
-      << " The white ring marks this walk's parameters.</p>\n"
+      << " The ring marks this walk's parameters.</p>\n"
       << figureHtml(atlas.heatMap, "atlas-figure") << "</section>\n";
 }
 
