@@ -149,3 +149,25 @@ TEST_F(ReportCli, AnAtlasAddsItsHeatMapAsSectionSeven) {
     ++images;
   EXPECT_EQ(images, 6u) << "the five pictures of the walk and the heat map";
 }
+
+TEST_F(ReportCli, TheProgressLineIsDrawnOnATerminalOnly) {
+  if (!onPath("script"))
+    GTEST_SKIP() << "'script' (bsdutils, installed by scripts/setup; it runs report on a "
+                    "pseudo-terminal) is missing";
+  const auto onTerminal = [&](const std::string& flags) {
+    const std::string command = "cd " + shellQuote(directory().string()) + " && " +
+                                shellQuote(GAITSCOPE_EXE) + " report " + flags;
+    return runCaptured("script -q -e -c " + shellQuote(command) + " " +
+                           shellQuote(file("tty.log").string()),
+                       directory());
+  };
+  ASSERT_EQ(onTerminal("--out tty.html").exitCode, 0);
+  std::string transcript = readText(file("tty.log"));
+  EXPECT_NE(transcript.find("\rgaitscope: report: pictures 5/5"), std::string::npos) << transcript;
+  ASSERT_EQ(onTerminal("--out quiet.html --quiet").exitCode, 0);
+  transcript = readText(file("tty.log"));
+  EXPECT_EQ(transcript.find("pictures"), std::string::npos) << transcript;
+  const CommandResult piped = run({"report", "--out", "piped.html"});
+  ASSERT_EQ(piped.exitCode, 0) << piped.err;
+  EXPECT_EQ(piped.err, "gaitscope: wrote piped.html (check PASS)\n");
+}

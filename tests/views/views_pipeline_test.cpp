@@ -40,11 +40,12 @@ TEST(ViewOptions, ParseRoundTripsAndRejectsUnknownNames) {
   for (auto mode : {DisplayMode::Full, DisplayMode::Stick, DisplayMode::Legs})
     EXPECT_EQ(views::parseDisplayMode(views::toString(mode)), mode);
   for (auto kind : {views::ViewKind::Dashboard, views::ViewKind::Skeleton, views::ViewKind::Chart,
-                    views::ViewKind::DetJ, views::ViewKind::Workspace, views::ViewKind::Atlas})
+                    views::ViewKind::DetJ, views::ViewKind::Workspace, views::ViewKind::Map,
+                    views::ViewKind::Atlas})
     EXPECT_EQ(views::parseViewKind(views::toString(kind)), kind);
   EXPECT_FALSE(views::parseDisplayMode("Full"));
   EXPECT_FALSE(views::parseViewKind(""));
-  EXPECT_EQ(views::allowedViewKinds(), "dashboard|skeleton|chart|detj|workspace|atlas");
+  EXPECT_EQ(views::allowedViewKinds(), "dashboard|skeleton|chart|detj|workspace|map|atlas");
 }
 
 TEST(SkeletonView, GlyphAndBoneCountsPerDisplayMode) {
