@@ -21,6 +21,7 @@
 
 #include "gaitscope/analysis/metrics.h"
 #include "gaitscope/io/data_paths.h"
+#include "gaitscope_views/dashboard.h"
 #include "gaitscope_views/frame_choice.h"
 #include "gaitscope_views/gait_chart.h"
 #include "gaitscope_views/movement_profile_view.h"
@@ -200,6 +201,33 @@ TEST(ProfileView, NeedsTheRealismAnalysis) {
   const DefaultWalk& walk = defaultWalk();
   EXPECT_THROW(views::OffscreenScene(views::ViewKind::Map, walk.frames, walk.model, 640, 400),
                std::invalid_argument);
+}
+
+} // namespace
+} // namespace gaitscope::testing
+
+namespace gaitscope::testing {
+namespace {
+
+// The dashboard's panel: its knee legend used to cover 0–15 % of the curves.
+TEST(NormativeLayout, InTheDashboardTheLegendsStayRightOfThePlots) {
+  ASSERT_TRUE(displayAvailableForTests());
+  const DefaultWalk& walk = defaultWalk();
+  views::SceneOptions options;
+  options.normative = &defaultRealism();
+  for (const auto& [width, height] : {std::array{640, 400}, std::array{1280, 720}}) {
+    views::OffscreenScene scene(views::ViewKind::Dashboard, walk.frames, walk.model, width, height,
+                                options);
+    scene.capture();
+    const views::NormativeChart& chart = *scene.dashboard()->normativeChart();
+    for (const NormativePanel panel : {NormativePanel::Thigh, NormativePanel::Knee}) {
+      const Box plot = box("plot", chart.plotAreaPixels(panel));
+      const Box legend = box("legend", chart.legendAreaPixels(panel));
+      EXPECT_GT(plot.x1, plot.x0) << width << "x" << height;
+      EXPECT_GE(legend.x0, plot.x1)
+          << legend << " is not right of " << plot << " at " << width << "x" << height;
+    }
+  }
 }
 
 } // namespace
