@@ -133,7 +133,7 @@ void runReport(const ReportOptions& options) {
   const CheckResult result = checkWalk(model, checkOptions);
   // Streamed like check (constant memory for any number of cycles); a walk that loses reach
   // is counted up to there, as check counts it.
-  BandTimeAccumulator bandTime(model.parameters().timeStep);
+  BandTimeAccumulator bandTime(model.cycle(), model.parameters().timeStep);
   try {
     simulateWalk(model, [&](const FrameData& frame) { bandTime.add(frame); });
   } catch (const ReachLostError&) {

@@ -11,6 +11,7 @@
 #include "flag_values.h"
 #include "gaitscope/analysis/metric_table.h"
 #include "gaitscope/io/data_paths.h"
+#include "help_texts.h"
 
 using namespace gaitscope::params;
 using namespace gaitscope::solver;
@@ -31,25 +32,36 @@ std::string format(std::string_view pattern, double value) {
 } // namespace
 
 void addReferenceOption(CLI::App& command, std::string& referenceClass) {
-  command
-      .add_option("--reference", referenceClass,
-                  "Normative speed class to compare with (very_slow, slow, free, fast, "
-                  "very_fast; default: the one nearest to the walk's dimensionless speed)")
-      ->type_name("CLASS")
-      ->each([](const std::string& value) {
-        // Empty would mean "by speed" below: given on purpose, it is a mistake.
-        if (!value.empty())
-          return;
-        std::string classes;
-        try {
-          for (const std::string& name : loadDefaultNormativeReference().classNames())
-            classes += (classes.empty() ? "" : ", ") + name;
-        } catch (const NormativeDataError&) {
-          classes = "the classes of the normative data";
-        }
-        throw FlagError("--reference '': the class name is empty; allowed: " + classes +
-                        " (or no --reference: the class nearest the walk's speed)");
-      });
+  static const std::string kDefault = "default: the one nearest to the walk's dimensionless speed";
+  CLI::Option* option =
+      command
+          .add_option("--reference", referenceClass,
+                      "Normative speed class to compare with (a class of the normative data, "
+                      "data/normative/; " +
+                          kDefault + ")")
+          ->type_name("CLASS")
+          ->each([](const std::string& value) {
+            // Empty would mean "by speed" below: given on purpose, it is a mistake.
+            if (!value.empty())
+              return;
+            std::string classes;
+            try {
+              classes = joined(loadDefaultNormativeReference().classNames(), ", ");
+            } catch (const NormativeDataError&) {
+              classes = "the classes of the normative data";
+            }
+            throw FlagError("--reference '': the class name is empty; allowed: " + classes +
+                            " (or no --reference: the class nearest the walk's speed)");
+          });
+  // The classes are the data's: read only when help is printed.
+  describeWhenHelpIsShown(option, [] {
+    try {
+      return "Normative speed class to compare with (" +
+             joined(loadDefaultNormativeReference().classNames(), ", ") + "; " + kDefault + ")";
+    } catch (const NormativeDataError&) {
+      return std::string();
+    }
+  });
 }
 
 void addMaxGpsOption(CLI::App& command, std::optional<std::string>& text, const std::string& help) {

@@ -83,7 +83,7 @@ report::Figure renderAtlasPicture(const sweep::AtlasTable& atlas, const std::str
   constexpr int kWidth = 1000, kHeight = 700;
   views::OffscreenScene scene(atlas, metric, views::AtlasView::sliceOf(atlas, marked), kWidth,
                               kHeight);
-  scene.atlasView()->setCurrentParameters(marked);
+  scene.find<views::AtlasView>()->setCurrentParameters(marked);
   return capture(scene, kWidth, kHeight,
                  "The atlas heat map of the swept keys with this walk's parameters marked",
                  "Each cell is one walk of the sweep, coloured by the metric; the ring marks this "

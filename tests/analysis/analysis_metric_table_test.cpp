@@ -319,11 +319,13 @@ TEST(MetricTable, EveryMetricHasItsOwnWords) {
     EXPECT_FALSE(words.empty()) << metric.path;
     EXPECT_EQ(words.find('_'), std::string::npos) << metric.path << ": " << words;
     EXPECT_TRUE(seen.insert(words).second) << metric.path << " reads like another: " << words;
-    if (metric.group == MetricGroup::Leg)
+    if (metric.group == MetricGroup::Leg) {
       EXPECT_TRUE(words.ends_with(*metric.leg == Side::Right ? ", right leg" : ", left leg"))
           << words;
-    if (!metric.label.empty() && metric.group != MetricGroup::Limit)
+    }
+    if (!metric.label.empty() && metric.group != MetricGroup::Limit) {
       EXPECT_EQ(words.rfind(std::string(metric.label), 0), 0u) << words;
+    }
   }
   EXPECT_EQ(metricWords("legs.right.singular_time_per_cycle_s"),
             "singular-band time per cycle, right leg");

@@ -29,7 +29,7 @@ struct Walked {
   solver::GaitModel model;
   NormativeReference reference;
   CheckResult result;
-  BandTimeByState bandTime;
+  BandTimeByPhase bandTime;
 };
 
 Walked walk(const params::GaitParameters& parameters) {
@@ -37,7 +37,7 @@ Walked walk(const params::GaitParameters& parameters) {
   CheckOptions options;
   options.reference = &w.reference;
   w.result = checkWalk(w.model, options);
-  BandTimeAccumulator band(parameters.timeStep);
+  BandTimeAccumulator band(w.model.cycle(), parameters.timeStep);
   solver::simulateWalk(w.model, [&](const solver::FrameData& frame) { band.add(frame); });
   w.bandTime = band.perCycle(w.result.metrics.cycles);
   return w;
@@ -106,12 +106,14 @@ TEST(ReportPage, EveryCheckNumberAtItsJsonPathAndEveryJsonNumberOnThePage) {
 }
 
 TEST(ReportPage, BandTimePerStateAddsUpToChecksTimePerCycle) {
-  // The default walk spends time in the band; the six states must add up to check's total.
+  // The default walk spends time in the band; the phases of its cycle (the seed's six
+  // states) must add up to check's total.
   const Walked w = walk({});
+  ASSERT_EQ(w.model.cycle().count(), 6);
   const std::string html = page(w);
   for (const std::string leg : {"right", "left"}) {
     double sum = 0.0;
-    for (int state = 1; state <= kWalkingStates; ++state)
+    for (int state = 1; state <= w.model.cycle().count(); ++state)
       sum += valueOf(html, "report.band_time." + leg + ".state_" + std::to_string(state) + "_s");
     const double total = valueOf(html, "legs." + leg + ".singular_time_per_cycle_s");
     EXPECT_GT(total, 0.0) << leg;

@@ -89,7 +89,7 @@ TEST_P(HeatMapLayout, TextFitsBesideTheMapWithoutOverlaps) {
   const auto [width, height] = size;
   views::OffscreenScene scene(atlasOf(keys), kDefaultAtlasMetric, 1, width, height);
   scene.capture();
-  const views::AtlasView& view = *scene.atlasView();
+  const views::AtlasView& view = *scene.find<views::AtlasView>();
   const Box viewport{"viewport", 0.0, static_cast<double>(width), 0.0, static_cast<double>(height)};
   const Box map = mapBox(view);
   EXPECT_TRUE(map.inside(viewport)) << map;
@@ -136,7 +136,7 @@ TEST(HeatMapAxes, LabelsAreTheValuesOfTheCellsTheySitOn) {
     for (const auto& [width, height] : {std::array{400, 300}, std::array{1280, 720}}) {
       views::OffscreenScene scene(atlas, kDefaultAtlasMetric, 0, width, height);
       scene.capture();
-      const views::AtlasView& view = *scene.atlasView();
+      const views::AtlasView& view = *scene.find<views::AtlasView>();
       std::array<int, 2> labelled{0, 0};
       bool firstLabelled[2] = {false, false};
       for (const auto& label : view.axisLabels()) {

@@ -106,7 +106,7 @@ TEST_P(NormativeLayout, LegendsOutsideThePlotsTitleWholeFontsInProportion) {
                               options);
   scene.setFrame(*views::frameAtCyclePercent(walk.frames, 55.0));
   scene.capture();
-  const views::NormativeChart& chart = *scene.normativeChart();
+  const views::NormativeChart& chart = *scene.find<views::NormativeChart>();
   const std::vector<vtkTextActor*> texts = chart.textActors();
   const std::string title = texts[0]->GetInput();
   EXPECT_NE(title.find("\"free\""), std::string::npos) << title;
@@ -126,7 +126,7 @@ TEST_P(NormativeLayout, LegendsOutsideThePlotsTitleWholeFontsInProportion) {
   views::OffscreenScene gait(views::ViewKind::Chart, walk.frames, walk.model, width, height);
   gait.capture();
   EXPECT_EQ(texts[0]->GetTextProperty()->GetFontSize(),
-            gait.chart()->textActors()[0]->GetTextProperty()->GetFontSize());
+            gait.find<views::GaitChart>()->textActors()[0]->GetTextProperty()->GetFontSize());
 }
 
 INSTANTIATE_TEST_SUITE_P(Views, NormativeLayout, ::testing::ValuesIn(kSizes),
@@ -146,7 +146,7 @@ TEST(NormativeLayout, TheNoteOfAWalkWithoutStridesSitsAboveThePanels) {
   options.normative = &report;
   views::OffscreenScene scene(views::ViewKind::Chart, frames, model, 640, 400, options);
   scene.capture();
-  const views::NormativeChart& chart = *scene.normativeChart();
+  const views::NormativeChart& chart = *scene.find<views::NormativeChart>();
   const Box note = textBox(chart.textActors()[1], chart.renderer());
   EXPECT_NE(note.what.find("no complete stride"), std::string::npos) << note.what;
   EXPECT_GE(note.y0, chart.panelRectPixels(NormativePanel::Thigh)[3] - 0.5) << note;
@@ -163,7 +163,7 @@ TEST_P(ProfileLayout, BarsInProportionLegendOutsideNoOverlaps) {
   views::OffscreenScene scene(views::ViewKind::Map, walk.frames, walk.model, width, height,
                               options);
   scene.capture();
-  const views::MovementProfileView& map = *scene.movementProfile();
+  const views::MovementProfileView& map = *scene.find<views::MovementProfileView>();
   const auto plot = map.plotArea();
   const double pixelsPerDeg = (plot[3] - plot[2]) / map.scaleTopDeg();
   const MovementProfile& profile = map.profile();
@@ -219,7 +219,7 @@ TEST(NormativeLayout, InTheDashboardTheLegendsStayRightOfThePlots) {
     views::OffscreenScene scene(views::ViewKind::Dashboard, walk.frames, walk.model, width, height,
                                 options);
     scene.capture();
-    const views::NormativeChart& chart = *scene.dashboard()->normativeChart();
+    const views::NormativeChart& chart = *scene.find<views::NormativeChart>();
     for (const NormativePanel panel : {NormativePanel::Thigh, NormativePanel::Knee}) {
       const Box plot = box("plot", chart.plotAreaPixels(panel));
       const Box legend = box("legend", chart.legendAreaPixels(panel));

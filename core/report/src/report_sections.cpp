@@ -1,7 +1,12 @@
 // Sections 4–7 of the page (kinematics, singularities, checks, atlas) and its style sheet.
+#include <cstddef>
+#include <span>
 #include <string>
+#include <vector>
 
 #include "gaitscope/analysis/metric_table.h"
+#include "gaitscope/solver/cycle_phases.h"
+#include "gaitscope/solver/gait_model.h"
 #include "sections.h"
 
 using namespace gaitscope::solver;
@@ -54,20 +59,25 @@ void writeSingularitySection(std::ostream& out, const PageContext& page) {
       out << "frame 0 (the walk never enters the band):</p>\n";
     out << figureHtml(*page.input.dashboard, "dashboard-figure");
   }
+  // One column per phase of the model's cycle (the seed's States 1–6 of the paper).
+  const std::span<const solver::GaitPhase> phases = page.input.model->cycle().phases();
   out << "<div class=\"scroll\"><table>\n<caption>Time in the singular band per walking cycle "
-         "and state, seconds (States 1–6 as in the paper; the total is check's "
+         "and phase of the cycle, seconds (the total is check's "
          "singular_time_per_cycle_s)</caption>\n<thead><tr><th scope=\"col\">leg</th>";
-  for (int state = 1; state <= kWalkingStates; ++state)
-    out << "<th scope=\"col\">state " << state << "</th>";
+  for (const solver::GaitPhase& phase : phases)
+    out << "<th scope=\"col\" title=\"" << escapeHtml(phase.name) << "\">"
+        << escapeHtml(phase.label) << "</th>";
   out << "<th scope=\"col\">total</th><th scope=\"col\">entries per cycle</th></tr></thead>"
          "<tbody>\n";
   for (int side = 0; side < 2; ++side) {
     const std::string leg(kSides[side]);
+    const std::vector<double>& seconds = page.input.bandTime[side];
     out << "<tr><th scope=\"row\">" << leg << "</th>";
-    for (int state = 0; state < kWalkingStates; ++state)
+    for (std::size_t k = 0; k < phases.size(); ++k)
       out << "<td>"
-          << ownNumber("report.band_time." + leg + ".state_" + std::to_string(state + 1) + "_s",
-                       page.input.bandTime[side][state], "%.4f")
+          << ownNumber("report.band_time." + leg + ".state_" + std::to_string(phases[k].number) +
+                           "_s",
+                       k < seconds.size() ? seconds[k] : 0.0, "%.4f")
           << "</td>";
     out << "<td>" << checkNumber(check, "legs." + leg + ".singular_time_per_cycle_s") << "</td><td>"
         << checkNumber(check, "legs." + leg + ".singular_entries_per_cycle") << "</td></tr>\n";

@@ -102,6 +102,8 @@ struct NormativeChart::Impl {
   std::array<std::array<double, 4>, 2> plotAreas{}, panelRects{}, legendBoxes{};
 
   void build();
+  /// The leg's strides and foot strikes in `frames`.
+  void findStrides();
   /// The content of a panel: the leg's curve against the reference, with both foot offs.
   detail::PanelContent panelContent(NormativePanel panel) const;
   void readPlotAreas();
@@ -150,7 +152,9 @@ detail::PanelContent NormativeChart::Impl::panelContent(NormativePanel panel) co
   return content;
 }
 
-void NormativeChart::Impl::build() {
+void NormativeChart::Impl::findStrides() {
+  strides.clear();
+  strikes.clear();
   const GaitEventLog log = detectGaitEvents(frames);
   for (const Stride& stride : log.strides)
     if (stride.side == leg)
@@ -158,6 +162,10 @@ void NormativeChart::Impl::build() {
   for (const GaitEvent& event : log.events)
     if (event.side == leg && event.type == GaitEventType::FootStrike)
       strikes.push_back(event);
+}
+
+void NormativeChart::Impl::build() {
+  findStrides();
 
   renderer->SetBackground(1.0, 1.0, 1.0);
   renderer->AddActor(contextActor);
@@ -376,7 +384,7 @@ std::optional<double> NormativeChart::Impl::inOpenStride(const FrameData& frame)
   if (!last || !(mean > 0.0))
     return std::nullopt;
   for (int k = last->frame; k <= current; ++k)
-    if (frames[static_cast<std::size_t>(k)].state == 0)
+    if (!frames[static_cast<std::size_t>(k)].walking())
       return std::nullopt;
   const double percent = 100.0 * (frame.time - last->timeSeconds) / mean;
   return percent <= 100.0 ? std::optional(percent) : std::nullopt;
@@ -396,6 +404,12 @@ NormativeChart::~NormativeChart() = default;
 
 vtkRenderer* NormativeChart::renderer() const {
   return impl_->renderer;
+}
+
+void NormativeChart::setFrames(std::span<const FrameData> frames) {
+  impl_->frames = frames;
+  impl_->findStrides();
+  setFrame(impl_->current);
 }
 
 void NormativeChart::setFrame(int index) {

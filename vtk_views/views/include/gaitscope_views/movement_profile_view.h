@@ -5,7 +5,8 @@
 /// over a grey block up to the typical healthy subject's score (the RMS of the reference SD)
 /// with a dashed line 1.6° (the minimal clinically important difference) above it; the
 /// values on the bars, the legend outside the plot at its right. Drawn in viewport pixels,
-/// laid out again at every size (fonts follow the height like the other views).
+/// laid out again at every size (fonts follow the height like the other views). A `View` that
+/// shows no walk: the frame calls are ignored (the profile is the whole walk's).
 
 #include <array>
 #include <memory>
@@ -13,13 +14,14 @@
 
 #include "gaitscope/analysis/movement_profile.h"
 #include "gaitscope/analysis/realism.h"
+#include "gaitscope_views/view.h"
 
 class vtkRenderer;
 class vtkTextActor;
 
 namespace gaitscope::views {
 
-class MovementProfileView {
+class MovementProfileView : public View {
 public:
   /// `report` (the realism analysis of a walk) is copied.
   explicit MovementProfileView(const analysis::RealismReport& report);
@@ -28,6 +30,7 @@ public:
   MovementProfileView& operator=(const MovementProfileView&) = delete;
 
   vtkRenderer* renderer() const;
+  std::vector<vtkRenderer*> renderers() const override { return {renderer()}; }
   const analysis::MovementProfile& profile() const;
 
   // Layout facts for tests, in viewport pixels after a render (or layoutNow()).
@@ -41,7 +44,7 @@ public:
   /// The y axis's top, degrees (its bottom is 0).
   double scaleTopDeg() const;
   /// Every text of the view (title, note, ticks, axis title, values, labels, legend).
-  std::vector<vtkTextActor*> textActors() const;
+  std::vector<vtkTextActor*> textActors() const override;
   /// Lays the view out now for a viewport of this size (the same as a render does).
   void layoutNow(int width, int height);
 

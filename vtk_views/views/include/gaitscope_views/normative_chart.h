@@ -18,6 +18,7 @@
 
 #include "gaitscope/analysis/realism.h"
 #include "gaitscope/solver/frame.h"
+#include "gaitscope_views/view.h"
 
 class vtkRenderer;
 class vtkTextActor;
@@ -27,7 +28,7 @@ namespace gaitscope::views {
 /// One panel of the normative chart.
 enum class NormativePanel { Thigh, Knee };
 
-class NormativeChart {
+class NormativeChart : public View {
 public:
   /// `frames` must outlive the chart; `report` is the realism analysis of these frames (see
   /// gaitscope/realism.h) and is copied. `leg`: the leg whose stride the cursor follows.
@@ -39,8 +40,13 @@ public:
   NormativeChart& operator=(const NormativeChart&) = delete;
 
   vtkRenderer* renderer() const;
-  void setFrame(int index);
-  int frame() const;
+  std::vector<vtkRenderer*> renderers() const override { return {renderer()}; }
+  bool drawsFromSnapshot() const override { return true; }
+  /// Takes other frames of the same walk (its strides are found again); the realism report
+  /// stays the one it was made with: for another walk, make a new chart with its analysis.
+  void setFrames(std::span<const solver::FrameData> frames) override;
+  void setFrame(int index) override;
+  int frame() const override;
   solver::Side leg() const;
   const analysis::RealismReport& report() const;
 
@@ -61,8 +67,9 @@ public:
   std::array<double, 4> panelRectPixels(NormativePanel panel) const;
   std::array<double, 4> plotAreaPixels(NormativePanel panel) const;
   std::array<double, 4> legendAreaPixels(NormativePanel panel) const;
-  /// The title, the note and the legend labels (the panels' own text is VTK's chart text).
-  std::vector<vtkTextActor*> textActors() const;
+  /// The title, the note, the panel titles and the legend labels (the panels' axis text is
+  /// VTK's chart text).
+  std::vector<vtkTextActor*> textActors() const override;
   /// The foot-off marks: the right leg's, the left leg's and the reference's, % (NaN when
   /// unknown or the leg has no complete stride).
   std::array<double, 3> footOffMarksPercent() const;

@@ -1,48 +1,38 @@
 #pragma once
 /// @file band_time.h
 /// Where a walk spends its time in the singular band (|sin ζ| below the threshold): per leg
-/// and per state of the walking cycle (States 1–6), seconds per walking cycle, counted as
-/// check counts singular_time_per_cycle_s (walking frames only), so the six states add up to
-/// it.
+/// and per phase of the model's gait cycle (GaitModel::cycle(): the seed's States 1–6 of the
+/// paper, another variant's own phases), seconds per walking cycle, counted as check counts
+/// singular_time_per_cycle_s (walking frames only), so the phases add up to it.
 
 #include <array>
 #include <cstdint>
+#include <vector>
 
+#include "gaitscope/solver/cycle_phases.h"
 #include "gaitscope/solver/frame.h"
 
 namespace gaitscope::analysis {
 
-/// The states of a walking cycle (1–6, as in the paper).
-inline constexpr int kWalkingStates = 6;
+/// Seconds in the band per walking cycle, [side][phase index] (index 0 is the cycle's first
+/// phase, CyclePhases::phases() order).
+using BandTimeByPhase = std::array<std::vector<double>, 2>;
 
-/// Seconds in the band per walking cycle, [side][state − 1].
-using BandTimeByState = std::array<std::array<double, kWalkingStates>, 2>;
-
-/// Counts the singular frames of each leg per state, one frame at a time (constant memory).
+/// Counts the singular frames of each leg per phase of the cycle, one frame at a time
+/// (memory: one counter per leg and phase).
 class BandTimeAccumulator {
 public:
-  explicit BandTimeAccumulator(double timeStepSeconds) : timeStep_(timeStepSeconds) {}
-  /// Adds the next frame of the walk (frames outside States 1–6 are not counted).
-  void add(const solver::FrameData& frame) {
-    if (frame.state < 1 || frame.state > kWalkingStates)
-      return;
-    for (int side = 0; side < 2; ++side)
-      frames_[side][frame.state - 1] += frame.legs[side].singular ? 1 : 0;
-  }
+  /// `cycle` (the model's, GaitModel::cycle()) must outlive the accumulator.
+  BandTimeAccumulator(const solver::CyclePhases& cycle, double timeStepSeconds);
+  /// Adds the next frame of the walk (frames outside the cycle, not walking, are not counted).
+  void add(const solver::FrameData& frame);
   /// The time per cycle over `cycles` completed cycles (GaitMetrics::cycles); zeros for none.
-  BandTimeByState perCycle(int cycles) const {
-    BandTimeByState out{};
-    if (cycles <= 0)
-      return out;
-    for (int side = 0; side < 2; ++side)
-      for (int state = 0; state < kWalkingStates; ++state)
-        out[side][state] = static_cast<double>(frames_[side][state]) * timeStep_ / cycles;
-    return out;
-  }
+  BandTimeByPhase perCycle(int cycles) const;
 
 private:
+  const solver::CyclePhases* cycle_;
   double timeStep_;
-  std::array<std::array<std::int64_t, kWalkingStates>, 2> frames_{};
+  std::array<std::vector<std::int64_t>, 2> frames_;
 };
 
 } // namespace gaitscope::analysis

@@ -43,8 +43,9 @@ struct ReportInput {
   const analysis::CheckResult* result = nullptr; ///< required; realism when the data was read
   /// The reference class the realism was scored against (its speed and foot off), or null.
   const analysis::NormativeClass* referenceClass = nullptr;
-  std::string commandLine;               ///< how to reproduce the walk (shell-quoted)
-  analysis::BandTimeByState bandTime{};  ///< seconds per cycle in the band, by leg and state
+  std::string commandLine; ///< how to reproduce the walk (shell-quoted)
+  /// Seconds per cycle in the band, by leg and phase of model->cycle() (BandTimeAccumulator).
+  analysis::BandTimeByPhase bandTime{};
   std::optional<int> singularEntryFrame; ///< the dashboard's frame: the first entry
   std::optional<Figure> profile;         ///< the Movement Analysis Profile (map view)
   std::optional<Figure> kinematics;      ///< the normative chart, both legs
