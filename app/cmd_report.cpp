@@ -43,7 +43,7 @@ struct ReportOptions {
   std::optional<std::string> pdf;
   std::string reference;
   std::optional<std::string> atlas;
-  bool force = false;
+  bool force = false; ///< accepted; files are replaced without it (see registerReportCommand)
   bool quiet = false;
 };
 
@@ -70,10 +70,10 @@ std::string reproduceCommand(const ReportOptions& options) {
   return line + " --json";
 }
 
-/// An output flag's target: a file name we may replace (not a folder, an existing file only
-/// with --force).
-void checkTarget(const std::string& flag, const std::string& text, std::string_view extension,
-                 bool force) {
+/// An output flag's target: a file name (not a folder) in an existing folder. An existing
+/// regular file is replaced, as render --out and simulate --csv replace theirs (README,
+/// "Output conventions").
+void checkTarget(const std::string& flag, const std::string& text, std::string_view extension) {
   if (text.empty())
     throw FlagError(flag + ": the output name is empty");
   const fs::path path(text);
@@ -87,8 +87,6 @@ void checkTarget(const std::string& flag, const std::string& text, std::string_v
     if (path.extension() != extension)
       throw FlagError(flag + " " + quoted(text) + ": expected a file name ending in " +
                       std::string(extension));
-    if (fs::exists(resolved.path) && !force)
-      throw FlagError(flag + " " + quoted(text) + ": the file exists; add --force to replace it");
   } catch (const OutputTargetError&) {
     rethrowOutputError(flag);
   }
@@ -106,9 +104,9 @@ void runReport(const ReportOptions& options) {
   // 1. Flags, outputs and inputs, before the walk and before any window.
   if (options.out.empty())
     throw FlagError("--out REPORT.html is required");
-  checkTarget("--out", options.out, ".html", options.force);
+  checkTarget("--out", options.out, ".html");
   if (options.pdf) {
-    checkTarget("--pdf", *options.pdf, ".pdf", options.force);
+    checkTarget("--pdf", *options.pdf, ".pdf");
     if (fs::weakly_canonical(*options.pdf) == fs::weakly_canonical(options.out))
       throw FlagError("--pdf and --out name the same file");
     requireChromium(); // before the walk
@@ -207,7 +205,11 @@ void registerReportCommand(CLI::App& app) {
                    "Add the heat map of this atlas folder (made by gaitscope atlas) with the "
                    "walk marked")
       ->type_name("DIR");
-  command->add_flag("--force", options->force, "Replace existing output files");
+  // Every command replaces an existing file (only a folder needs --force, and report writes
+  // none): --force is accepted so that a script may pass it, and changes nothing.
+  command->add_flag("--force", options->force,
+                    "Accepted and ignored: existing REPORT.html and REPORT.pdf files are "
+                    "replaced (as by every command; only folders need --force)");
   command->add_flag("--quiet", options->quiet, "No progress line and no summary on stderr");
   command->callback([options] { runReport(*options); });
 }

@@ -101,7 +101,6 @@ TEST_F(ReportCli, UsageErrorsExitTwoAndWriteNothing) {
       {{"report"}, "--out REPORT.html is required"},
       {{"report", "--out", "r.txt"}, "expected a file name ending in .html"},
       {{"report", "--out", "missing/r.html"}, "--out"},
-      {{"report", "--out", "existing.html"}, "add --force to replace it"},
       {{"report", "--out", "r.html", "--pdf", "r.png"}, "expected a file name ending in .pdf"},
       {{"report", "--out", "r.html", "--reference", "brisk"}, "very_slow"},
       {{"report", "--out", "r.html", "--atlas", "not-an-atlas"}, "not-an-atlas"},
@@ -115,9 +114,22 @@ TEST_F(ReportCli, UsageErrorsExitTwoAndWriteNothing) {
     EXPECT_EQ(names(), (std::set<std::string>{"existing.html", "not-an-atlas"})) << result.err;
   }
   EXPECT_EQ(readText(file("existing.html")), "old");
-  const CommandResult forced = run({"report", "--out", "existing.html", "--force", "--quiet"});
-  EXPECT_EQ(forced.exitCode, 0) << forced.err;
-  EXPECT_EQ(readText(file("existing.html")).rfind("<!DOCTYPE html>", 0), 0u);
+}
+
+// As every command's file (README, "Output conventions"): an existing REPORT.html is
+// replaced without --force, which is accepted and changes nothing.
+TEST_F(ReportCli, AnExistingPageIsReplacedWithOrWithoutForce) {
+  for (const bool force : {false, true}) {
+    writeText(file("existing.html"), "old");
+    std::vector<std::string> args = {"report", "--out", "existing.html", "--quiet"};
+    if (force)
+      args.push_back("--force");
+    const CommandResult result = run(args);
+    EXPECT_EQ(result.exitCode, 0) << force << ": " << result.err;
+    EXPECT_EQ(result.err, "") << force;
+    EXPECT_EQ(readText(file("existing.html")).rfind("<!DOCTYPE html>", 0), 0u) << force;
+    EXPECT_EQ(names(), (std::set<std::string>{"existing.html"})) << force; // no temporary left
+  }
 }
 
 TEST_F(ReportCli, RunTimeFailuresExitThree) {
