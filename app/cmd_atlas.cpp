@@ -1,12 +1,13 @@
 // `gaitscope atlas [CONFIG] [--set key=value]... --sweep KEY=MIN:MAX:COUNT [--sweep ...]
-// --out DIR [--force] [--threads N] [--quiet] [--reference CLASS] [--max-gps DEG]`: the parameter
-// atlas (docs/atlas.md). The work is done by gaitscope::views::writeAtlas; this file parses the
-// flags, maps errors to exit codes and draws the progress bar; an interrupt removes the temporary
-// folder (gaitscope_views/signal_cleanup.h). Like every command that writes files it reports on
-// stderr. Under mpirun every rank runs this; only rank 0
-// prints (a rank's own failure is printed by that rank).
+// --out DIR [--force] [--resume] [--threads N] [--quiet] [--reference CLASS] [--max-gps DEG]`:
+// the parameter atlas (docs/atlas.md). The work is done by gaitscope::views::writeAtlas; this
+// file parses the flags, maps errors to exit codes and draws the progress bar; an interrupt
+// leaves the partial folder for --resume. Like every command that writes files it reports on
+// stderr. Under mpirun every rank runs this; only rank 0 prints (a rank's own failure is
+// printed by that rank).
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -19,7 +20,7 @@
 #include "gaitscope/io/output_target.h"
 #include "gaitscope/sweep/atlas.h"
 #include "gaitscope_atlas/atlas.h"
-#include "gaitscope_atlas/process_group.h"
+#include "gaitscope/sweep/process_group.h"
 #include "progress_bar.h"
 #include "realism_options.h"
 
@@ -33,12 +34,14 @@ namespace gaitscope::app {
 namespace {
 
 constexpr int kMaxThreads = 1024;
+using Clock = std::chrono::steady_clock;
 
 struct AtlasCommandOptions {
   ConfigOptions config;
   std::vector<std::string> sweeps;
   std::string out;
   bool force = false;
+  bool resume = false;
   std::optional<std::string> threads;
   bool quiet = false;
   std::string reference;        ///< --reference CLASS, as for check
@@ -55,6 +58,10 @@ int parseThreads(const std::optional<std::string>& text) {
   return *value;
 }
 
+/// What a run-time failure leaves: the partial folder, which --resume continues.
+constexpr const char* kResumeHint =
+    "; what was computed is kept: run the same command with --resume to continue";
+
 std::string shapeOf(const AtlasGrid& grid) {
   std::string shape;
   for (const SweepAxis& axis : grid.axes())
@@ -62,7 +69,7 @@ std::string shapeOf(const AtlasGrid& grid) {
   return shape;
 }
 
-void runAtlas(const AtlasCommandOptions& options, const views::ProcessGroup& group) {
+void runAtlas(const AtlasCommandOptions& options, const ProcessGroup& group) {
   // 1. Everything that needs no computation, identical on every rank.
   const int threads = parseThreads(options.threads);
   if (options.out.empty())
@@ -80,10 +87,12 @@ void runAtlas(const AtlasCommandOptions& options, const views::ProcessGroup& gro
       referenceForCheck(options.reference, options.maxGps.has_value());
 
   // 2. The cells, then the files.
+  const auto started = Clock::now();
   const bool root = group.rank() == 0;
   views::AtlasOptions atlasOptions;
   atlasOptions.threads = threads;
   atlasOptions.force = options.force;
+  atlasOptions.resume = options.resume;
   atlasOptions.group = &group;
   atlasOptions.check.reference = reference ? &*reference : nullptr;
   atlasOptions.check.referenceClass = options.reference;
@@ -97,36 +106,61 @@ void runAtlas(const AtlasCommandOptions& options, const views::ProcessGroup& gro
     };
     try {
       summary = views::writeAtlas(*grid, options.out, atlasOptions);
+    } catch (const views::AtlasResumeMismatch& e) {
+      throw UsageError(e.what());
     } catch (const io::OutputTargetError&) {
       rethrowOutputError("--out");
     } catch (const io::OutputWriteError& e) {
-      throw RuntimeFailure("--out " + std::string(e.what()) + "; nothing was written");
+      throw RuntimeFailure("--out " + std::string(e.what()) + kResumeHint);
     } catch (const views::AtlasPeerFailure& e) {
       // The failing rank said why; rank 0 says that the run stopped, the others nothing.
       const int code = e.targetUnusable() ? kExitUsage : kExitRuntime;
       if (!root)
         throw QuietExit{code};
       if (code == kExitUsage)
-        throw UsageError(std::string("atlas failed: ") + e.what());
-      throw RuntimeFailure(std::string("atlas failed: ") + e.what());
+        throw UsageError(std::string("atlas failed: ") + e.what() + "; nothing was written");
+      throw RuntimeFailure(std::string("atlas failed: ") + e.what() + kResumeHint);
     }
   }
+  const double wall = std::chrono::duration<double>(Clock::now() - started).count();
   if (!summary.warning.empty())
     std::cerr << "gaitscope: warning: " << summary.warning << "\n";
-  if (!root || options.quiet)
+  if (!root)
     return;
-  char timing[128];
-  std::snprintf(timing, sizeof timing, " in %.2f s on %d thread%s%s", summary.seconds,
-                summary.threads, summary.threads == 1 ? "" : "s",
+  if (summary.alreadyFinished) {
+    std::cerr << "gaitscope: " << options.out << " is already a finished atlas of this command ("
+              << summary.cells << " cells); nothing to resume\n";
+    return;
+  }
+  if (options.quiet)
+    return;
+  const std::string folder = summary.folder.string();
+  char timing[160];
+  std::snprintf(timing, sizeof timing, " on %d thread%s%s", summary.threads,
+                summary.threads == 1 ? "" : "s",
                 group.size() > 1 ? (" x " + std::to_string(group.size()) + " processes").c_str()
                                  : "");
-  const std::string folder = summary.folder.string();
   std::cerr << "gaitscope: wrote an atlas of " << summary.cells
             << (summary.cells == 1 ? " cell (" : " cells (") << shapeOf(*grid) << ") to " << folder
-            << "/" << timing << ": " << summary.feasible << " feasible, " << summary.completed
-            << " completed, " << summary.passed << " passed\n"
+            << "/" << timing;
+  if (summary.resumed > 0)
+    std::cerr << " (" << summary.resumed << " cells from the interrupted run, "
+              << summary.computed << " now)";
+  std::cerr << ": " << summary.feasible << " feasible, " << summary.completed << " completed, "
+            << summary.passed << " passed\n"
             << "Open it with:  gaitscope view --atlas " << folder
             << "   or   paraview --script=" << folder << "/open_in_paraview.py\n";
+  const auto percent = [&](std::int64_t part) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.1f %%",
+                  summary.cells > 0 ? 100.0 * static_cast<double>(part) / summary.cells : 0.0);
+    return std::string(text);
+  };
+  char rate[64];
+  std::snprintf(rate, sizeof rate, "%.3g s wall, %.0f cells/s", wall,
+                wall > 0 ? static_cast<double>(summary.computed) / wall : 0.0);
+  std::cerr << "gaitscope: atlas done: " << summary.cells << " cells, " << percent(summary.feasible)
+            << " feasible, " << percent(summary.passed) << " passed, " << rate << "\n";
 }
 
 } // namespace
@@ -134,20 +168,24 @@ void runAtlas(const AtlasCommandOptions& options, const views::ProcessGroup& gro
 void registerAtlasCommand(CLI::App& app) {
   auto options = std::make_shared<AtlasCommandOptions>();
   auto* command = app.add_subcommand(
-      "atlas", "Sweep 1 to 3 numeric keys and run check on every cell, on every core (and\n"
-               "every MPI rank under mpirun); writes atlas.csv, atlas.vti, atlas.pvti; see\n"
-               "docs/atlas.md.");
+      "atlas", "Sweep 1 to 6 numeric keys and run check on every cell, on every core (and\n"
+               "every MPI rank under mpirun); writes atlas.csv, atlas.vti, atlas.pvti (4 to 6\n"
+               "keys: atlas.pvd); --resume continues an interrupted run; see docs/atlas.md.");
   addConfigOptions(*command, options->config);
   command
       ->add_option("--sweep", options->sweeps,
                    "KEY=MIN:MAX:COUNT: COUNT evenly spaced values of a numeric key from MIN to "
-                   "MAX inclusive (1 to 3 times; the first varies fastest)")
+                   "MAX inclusive (1 to 6 times; the first varies fastest)")
       ->type_name("KEY=MIN:MAX:COUNT")
       ->allow_extra_args(false);
   command->add_option("--out", options->out, "Folder to create (must not exist, see --force)")
       ->required()
       ->type_name("DIR");
-  command->add_flag("--force", options->force, "Replace DIR if it already exists");
+  command->add_flag("--force", options->force,
+                    "Replace DIR if it already exists (or the partial folder of an interrupted run)");
+  command->add_flag("--resume", options->resume,
+                    "Continue the interrupted run of this same command into DIR: compute only the "
+                    "cells it had not written");
   command
       ->add_option("--threads", options->threads,
                    "Threads per process (default: every core, shared by the MPI ranks of "
@@ -162,9 +200,9 @@ void registerAtlasCommand(CLI::App& app) {
   command->callback([options] {
     // MPI starts here and only here (and only under an MPI launcher); it ends when `group`
     // goes, also when an exception leaves.
-    std::unique_ptr<views::ProcessGroup> group;
+    std::unique_ptr<ProcessGroup> group;
     try {
-      group = views::ProcessGroup::start();
+      group = ProcessGroup::start();
     } catch (const std::runtime_error& e) {
       throw UsageError(e.what());
     }

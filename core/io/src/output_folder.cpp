@@ -91,21 +91,40 @@ void checkOutputFolder(const fs::path& target, ExistingFolder existing) {
   checkedFolder(normalisedTarget(target), existing);
 }
 
+fs::path resolvedOutputFolder(const fs::path& target) {
+  return checkedFolder(normalisedTarget(target), ExistingFolder::Replace);
+}
+
+fs::path keptStagingFolder(const fs::path& target) {
+  const fs::path resolved = resolvedOutputFolder(target);
+  return output::folderOf(resolved) / ("." + resolved.filename().string() + ".partial");
+}
+
 struct OutputFolder::Impl {
   fs::path target;   // as named
   fs::path resolved; // the folder replaced (links followed)
   fs::path staging;
   ExistingFolder existing = ExistingFolder::Refuse;
   bool committed = false;
+  bool kept = false; // a resumable job's staging folder: never removed here
   std::optional<SignalCleanup> cleanup;
 };
 
-OutputFolder::OutputFolder(const fs::path& target, ExistingFolder existing)
+OutputFolder::OutputFolder(const fs::path& target, ExistingFolder existing, Staging staging)
     : impl_(std::make_unique<Impl>()) {
   Impl& d = *impl_;
   d.target = normalisedTarget(target);
   d.existing = existing;
   d.resolved = checkedFolder(d.target, existing);
+  if (staging == Staging::Kept) {
+    d.kept = true;
+    d.staging = keptStagingFolder(d.target);
+    if (::mkdir(d.staging.c_str(), 0777) != 0 && errno != EEXIST) {
+      const int code = errno;
+      throw OutputWriteError(withReason("cannot create " + quoted(d.staging), code));
+    }
+    return;
+  }
   {
     DeferredSignals deferred; // no moment where the staging folder exists unregistered
     d.staging =
@@ -119,7 +138,7 @@ OutputFolder::OutputFolder(const fs::path& target, ExistingFolder existing)
 }
 
 OutputFolder::~OutputFolder() {
-  if (!impl_->committed && !impl_->staging.empty()) {
+  if (!impl_->committed && !impl_->kept && !impl_->staging.empty()) {
     std::error_code ignored;
     fs::remove_all(impl_->staging, ignored);
   }

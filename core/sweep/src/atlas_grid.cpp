@@ -207,11 +207,13 @@ SweepAxis parseSweep(std::string_view text) {
 
 std::vector<SweepAxis> parseSweeps(std::span<const std::string> texts) {
   if (texts.empty())
-    throw AtlasUsageError(std::string("--sweep: give 1 to 3 swept keys, each as ") + kSweepForm);
+    throw AtlasUsageError("--sweep: give 1 to " + std::to_string(kMaxSweepAxes) +
+                          " swept keys, each as " + kSweepForm);
   if (texts.size() > static_cast<std::size_t>(kMaxSweepAxes))
     throw AtlasUsageError(quotedFlag("--sweep", texts[kMaxSweepAxes]) + ": " +
                           std::to_string(texts.size()) +
-                          " --sweep options given; allowed: 1 to 3 swept keys");
+                          " --sweep options given; allowed: 1 to " + std::to_string(kMaxSweepAxes) +
+                          " swept keys");
   std::vector<SweepAxis> axes;
   std::int64_t cells = 1;
   for (const std::string& text : texts) {
@@ -221,10 +223,11 @@ std::vector<SweepAxis> parseSweeps(std::span<const std::string> texts) {
         sweepError(text, "key \"" + axis.key +
                              "\" is already swept by an earlier --sweep; "
                              "allowed: each key once");
-    cells *= axis.count;
-    if (cells > kMaxAtlasCells)
+    if (cells > kMaxAtlasCells / axis.count)
       sweepError(text, "the atlas would have more than " + std::to_string(kMaxAtlasCells) +
-                           " cells; allowed: at most that many (lower a COUNT)");
+                           " cells (a 64-bit cell index); allowed: at most that many (lower a "
+                           "COUNT)");
+    cells *= axis.count;
     axes.push_back(std::move(axis));
   }
   return axes;
@@ -233,7 +236,8 @@ std::vector<SweepAxis> parseSweeps(std::span<const std::string> texts) {
 AtlasGrid::AtlasGrid(GaitParameters base, std::vector<SweepAxis> axes)
     : base_(std::move(base)), axes_(std::move(axes)) {
   if (axes_.empty() || axes_.size() > static_cast<std::size_t>(kMaxSweepAxes))
-    throw AtlasUsageError("an atlas sweeps 1 to 3 keys, not " + std::to_string(axes_.size()));
+    throw AtlasUsageError("an atlas sweeps 1 to " + std::to_string(kMaxSweepAxes) + " keys, not " +
+                          std::to_string(axes_.size()));
   cellCount_ = 1;
   for (std::size_t a = 0; a < axes_.size(); ++a) {
     for (std::size_t b = 0; b < a; ++b)
@@ -242,27 +246,29 @@ AtlasGrid::AtlasGrid(GaitParameters base, std::vector<SweepAxis> axes)
     if (axes_[a].count < 1)
       throw AtlasUsageError("key \"" + axes_[a].key + "\": COUNT must be at least 1");
     dimensions_[a] = axes_[a].count;
-    cellCount_ *= axes_[a].count;
-    if (cellCount_ > kMaxAtlasCells)
+    if (cellCount_ > kMaxAtlasCells / axes_[a].count)
       throw AtlasUsageError("the atlas has more than " + std::to_string(kMaxAtlasCells) + " cells");
+    cellCount_ *= axes_[a].count;
     auto& values = values_.emplace_back(static_cast<std::size_t>(axes_[a].count));
     for (int i = 0; i < axes_[a].count; ++i)
       values[static_cast<std::size_t>(i)] = axes_[a].value(i);
   }
 }
 
-std::array<int, 3> AtlasGrid::indicesOf(std::int64_t cell) const {
-  std::array<int, 3> indices{0, 0, 0};
-  for (int a = 0; a < 3; ++a) {
+AtlasIndices AtlasGrid::indicesOf(std::int64_t cell) const {
+  AtlasIndices indices{};
+  for (int a = 0; a < kMaxSweepAxes; ++a) {
     indices[a] = static_cast<int>(cell % dimensions_[a]);
     cell /= dimensions_[a];
   }
   return indices;
 }
 
-std::int64_t AtlasGrid::cellAt(const std::array<int, 3>& indices) const {
-  return indices[0] + static_cast<std::int64_t>(dimensions_[0]) *
-                          (indices[1] + static_cast<std::int64_t>(dimensions_[1]) * indices[2]);
+std::int64_t AtlasGrid::cellAt(const AtlasIndices& indices) const {
+  std::int64_t cell = 0;
+  for (int a = kMaxSweepAxes - 1; a >= 0; --a)
+    cell = cell * dimensions_[a] + indices[a];
+  return cell;
 }
 
 GaitParameters AtlasGrid::parametersOf(std::int64_t cell) const {

@@ -148,8 +148,9 @@ std::string describeAtlasCell(const AtlasTable& table, std::int64_t cell,
   return text;
 }
 
-std::array<double, 3> gridPositionOf(const AtlasGrid& grid, const GaitParameters& parameters) {
-  std::array<double, 3> position{0.0, 0.0, 0.0};
+std::array<double, kMaxSweepAxes> gridPositionOf(const AtlasGrid& grid,
+                                                 const GaitParameters& parameters) {
+  std::array<double, kMaxSweepAxes> position{};
   for (std::size_t a = 0; a < grid.axes().size(); ++a) {
     const SweepAxis& axis = grid.axes()[a];
     const double value = sweptValueOf(parameters, axis.key);

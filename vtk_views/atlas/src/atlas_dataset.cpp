@@ -2,14 +2,11 @@
 
 #include <cmath>
 
-#include <vtkDoubleArray.h>
+#include <vtkDataArray.h>
 #include <vtkFieldData.h>
 #include <vtkImageData.h>
-#include <vtkIntArray.h>
-#include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkStringArray.h>
-#include <vtkUnsignedCharArray.h>
 
 #include "gaitscope/params/version.h"
 
@@ -31,30 +28,12 @@ constexpr const char* kMinimum = "atlas_minimum";
 constexpr const char* kMaximum = "atlas_maximum";
 constexpr const char* kCount = "atlas_count";
 constexpr const char* kInteger = "atlas_integer";
+constexpr const char* kBlock = "atlas_block";
 constexpr const char* kBase = "base_configuration";
 constexpr const char* kColumns = "value_columns";
 constexpr const char* kColumnUnits = "value_units";
 constexpr const char* kProblemKey = "problem_key";
 constexpr const char* kProblem = "problem";
-
-void addStrings(vtkFieldData* field, const char* name, const std::vector<std::string>& values) {
-  vtkNew<vtkStringArray> array;
-  array->SetName(name);
-  array->SetNumberOfValues(static_cast<vtkIdType>(values.size()));
-  for (std::size_t i = 0; i < values.size(); ++i)
-    array->SetValue(static_cast<vtkIdType>(i), values[i]);
-  field->AddArray(array);
-}
-
-template <typename Array, typename Value>
-void addNumbers(vtkFieldData* field, const char* name, const std::vector<Value>& values) {
-  vtkNew<Array> array;
-  array->SetName(name);
-  array->SetNumberOfValues(static_cast<vtkIdType>(values.size()));
-  for (std::size_t i = 0; i < values.size(); ++i)
-    array->SetValue(static_cast<vtkIdType>(i), values[i]);
-  field->AddArray(array);
-}
 
 [[noreturn]] void invalid(const std::string& source, const std::string& what) {
   throw AtlasUsageError(source + ": not a gaitscope atlas: " + what);
@@ -76,43 +55,68 @@ vtkDataArray* numbers(vtkFieldData* field, const char* name, const std::string& 
   return array;
 }
 
+/// Calls `row(first, count)` for each x-row of `extent` in block `block`, in point order.
+template <typename Row>
+void forEachRow(const AtlasGrid& grid, const Extent& e, std::int64_t block, Row&& row) {
+  const auto outer = blockIndices(grid, block);
+  for (int z = e[4]; z <= e[5]; ++z)
+    for (int y = e[2]; y <= e[3]; ++y)
+      row(grid.cellAt({e[0], y, z, outer[0], outer[1], outer[2]}),
+          static_cast<std::int64_t>(e[1] - e[0] + 1));
+}
+
 } // namespace
 
-vtkSmartPointer<vtkImageData> makeAtlasImage(const AtlasGrid& grid, const AtlasPiece& piece,
-                                             bool withTexts) {
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  Extent extent = piece.extent;
-  image->SetExtent(extent.data());
-  double origin[3] = {0.0, 0.0, 0.0}, spacing[3] = {1.0, 1.0, 1.0};
+Extent wholeExtent(const AtlasGrid& grid) {
+  const auto d = grid.dimensions();
+  return {0, d[0] - 1, 0, d[1] - 1, 0, d[2] - 1};
+}
+
+std::int64_t blockCount(const AtlasGrid& grid) {
+  const auto d = grid.dimensions();
+  return std::int64_t(d[3]) * d[4] * d[5];
+}
+
+std::array<int, 3> blockIndices(const AtlasGrid& grid, std::int64_t block) {
+  const auto d = grid.dimensions();
+  return {static_cast<int>(block % d[3]), static_cast<int>(block / d[3] % d[4]),
+          static_cast<int>(block / (std::int64_t(d[3]) * d[4]))};
+}
+
+VtiImage atlasImage(const AtlasGrid& grid, const AtlasCellStore& store, const Extent& extent,
+                    std::int64_t block, bool withTexts) {
+  VtiImage image;
+  image.extent = extent;
+  image.origin = {0.0, 0.0, 0.0};
+  image.spacing = {1.0, 1.0, 1.0};
   const auto& axes = grid.axes();
-  for (std::size_t a = 0; a < axes.size(); ++a) {
-    origin[a] = axes[a].minimum;
-    spacing[a] = axes[a].step();
+  for (std::size_t a = 0; a < axes.size() && a < 3; ++a) {
+    image.origin[a] = axes[a].minimum;
+    image.spacing[a] = axes[a].step();
   }
-  image->SetOrigin(origin);
-  image->SetSpacing(spacing);
-
   const auto columns = atlasValueColumns();
-  const vtkIdType points = static_cast<vtkIdType>(pointCount(piece.extent));
+  const std::int64_t points = pointCount(extent);
   for (std::size_t c = 0; c < columns.size(); ++c) {
-    vtkSmartPointer<vtkDataArray> array;
-    if (c < static_cast<std::size_t>(kFirstMetricColumn))
-      array = vtkSmartPointer<vtkUnsignedCharArray>::New();
-    else
-      array = vtkSmartPointer<vtkDoubleArray>::New();
-    array->SetName(columns[c].name.c_str());
-    array->SetNumberOfTuples(points);
-    for (vtkIdType p = 0; p < points; ++p)
-      array->SetTuple1(p, piece.values[static_cast<std::size_t>(p) * columns.size() + c]);
-    image->GetPointData()->AddArray(array);
+    VtiArray array;
+    array.type = c < static_cast<std::size_t>(kFirstMetricColumn) ? VtiType::UInt8 : VtiType::Float64;
+    array.name = columns[c].name;
+    array.tuples = points;
+    array.produce = [&grid, &store, extent, block, c](VtiSink& sink) {
+      AtlasCellReader reader(store);
+      std::vector<double> row(static_cast<std::size_t>(extent[1] - extent[0] + 1));
+      forEachRow(grid, extent, block, [&](std::int64_t first, std::int64_t count) {
+        reader.column(c, first, count, row.data());
+        sink.numbers(row);
+      });
+    };
+    image.pointData.push_back(std::move(array));
   }
 
-  vtkFieldData* field = image->GetFieldData();
-  addNumbers<vtkIntArray>(field, kFormat, std::vector<int>{kFormatVersion});
-  addStrings(field, kVersionField, {std::string(gaitscope::params::kVersion)});
+  auto& field = image.fieldData;
+  field.push_back(fieldNumbers(VtiType::Int32, kFormat, {double(kFormatVersion)}));
+  field.push_back(fieldStrings(kVersionField, {std::string(gaitscope::params::kVersion)}));
   std::vector<std::string> keys, units;
-  std::vector<double> minimum, maximum;
-  std::vector<int> count, integer;
+  std::vector<double> minimum, maximum, count, integer;
   for (const SweepAxis& axis : axes) {
     keys.push_back(axis.key);
     units.push_back(axis.unit);
@@ -121,37 +125,50 @@ vtkSmartPointer<vtkImageData> makeAtlasImage(const AtlasGrid& grid, const AtlasP
     count.push_back(axis.count);
     integer.push_back(axis.integer ? 1 : 0);
   }
-  addStrings(field, kKeys, keys);
-  addStrings(field, kUnits, units);
-  addNumbers<vtkDoubleArray>(field, kMinimum, minimum);
-  addNumbers<vtkDoubleArray>(field, kMaximum, maximum);
-  addNumbers<vtkIntArray>(field, kCount, count);
-  addNumbers<vtkIntArray>(field, kInteger, integer);
-  addStrings(field, kBase, configurationLines(grid.base()));
+  field.push_back(fieldStrings(kKeys, keys));
+  field.push_back(fieldStrings(kUnits, units));
+  field.push_back(fieldNumbers(VtiType::Float64, kMinimum, minimum));
+  field.push_back(fieldNumbers(VtiType::Float64, kMaximum, maximum));
+  field.push_back(fieldNumbers(VtiType::Int32, kCount, count));
+  field.push_back(fieldNumbers(VtiType::Int32, kInteger, integer));
+  if (axes.size() > static_cast<std::size_t>(kMaxImageAxes)) {
+    const auto outer = blockIndices(grid, block);
+    field.push_back(
+        fieldNumbers(VtiType::Int32, kBlock, {double(outer[0]), double(outer[1]), double(outer[2])}));
+  }
+  field.push_back(fieldStrings(kBase, configurationLines(grid.base())));
   std::vector<std::string> names, columnUnits;
   for (const AtlasColumn& column : columns) {
     names.push_back(column.name);
     columnUnits.push_back(column.unit);
   }
-  addStrings(field, kColumns, names);
-  addStrings(field, kColumnUnits, columnUnits);
-  if (withTexts) {
-    std::vector<std::string> problemKeys, problems;
-    for (const AtlasCellText& text : piece.texts) {
-      problemKeys.push_back(text.problemKey);
-      problems.push_back(text.problem);
+  field.push_back(fieldStrings(kColumns, names));
+  field.push_back(fieldStrings(kColumnUnits, columnUnits));
+  if (withTexts)
+    for (const bool key : {true, false}) {
+      VtiArray array;
+      array.type = VtiType::String;
+      array.name = key ? kProblemKey : kProblem;
+      array.tuples = points;
+      array.produce = [&grid, &store, extent, block, key](VtiSink& sink) {
+        AtlasCellReader reader(store);
+        forEachRow(grid, extent, block, [&](std::int64_t first, std::int64_t count) {
+          reader.texts(first, count, [&](const AtlasCellText& text) {
+            sink.string(key ? text.problemKey : text.problem);
+          });
+        });
+      };
+      field.push_back(std::move(array));
     }
-    addStrings(field, kProblemKey, problemKeys);
-    addStrings(field, kProblem, problems);
-  }
   return image;
 }
 
-AtlasTable atlasFromImage(vtkImageData* image, const std::string& source) {
+void atlasFromImage(vtkImageData* image, const std::string& source,
+                    std::optional<AtlasTable>& table) {
   vtkFieldData* field = image->GetFieldData();
   vtkDataArray* format = field->GetArray(kFormat);
   if (!format || format->GetNumberOfTuples() != 1)
-    invalid(source, std::string("atlas.vti has no '") + kFormat + "' field array");
+    invalid(source, std::string("it has no '") + kFormat + "' field array");
   if (format->GetTuple1(0) != kFormatVersion)
     invalid(source, "atlas format " + std::to_string(format->GetTuple1(0)) +
                         " (this gaitscope reads format " + std::to_string(kFormatVersion) + ")");
@@ -159,60 +176,76 @@ AtlasTable atlasFromImage(vtkImageData* image, const std::string& source) {
   const vtkIdType axesCount = keys->GetNumberOfValues();
   if (axesCount < 1 || axesCount > kMaxSweepAxes)
     invalid(source, "it sweeps " + std::to_string(axesCount) + " keys");
-  vtkStringArray* units = strings(field, kUnits, source, axesCount);
-  vtkDataArray* minimum = numbers(field, kMinimum, source, axesCount);
-  vtkDataArray* maximum = numbers(field, kMaximum, source, axesCount);
-  vtkDataArray* count = numbers(field, kCount, source, axesCount);
-  vtkDataArray* integer = numbers(field, kInteger, source, axesCount);
-  std::vector<SweepAxis> axes;
-  for (vtkIdType a = 0; a < axesCount; ++a) {
-    SweepAxis axis;
-    axis.key = keys->GetValue(a);
-    axis.unit = units->GetValue(a);
-    axis.minimum = minimum->GetTuple1(a);
-    axis.maximum = maximum->GetTuple1(a);
-    axis.count = static_cast<int>(count->GetTuple1(a));
-    axis.integer = integer->GetTuple1(a) != 0.0;
-    axes.push_back(axis);
+  std::array<int, 3> outer{0, 0, 0};
+  if (axesCount > kMaxImageAxes) {
+    vtkDataArray* block = numbers(field, kBlock, source, 3);
+    for (int i = 0; i < 3; ++i)
+      outer[i] = static_cast<int>(block->GetTuple1(i));
   }
-  vtkStringArray* base = strings(field, kBase, source, -1);
-  std::vector<std::string> lines;
-  for (vtkIdType i = 0; i < base->GetNumberOfValues(); ++i)
-    lines.push_back(base->GetValue(i));
-  AtlasTable table{AtlasGrid(parametersFromLines(lines), axes), {}, {}, {}};
-  const auto dims = table.grid.dimensions();
+  if (!table) {
+    vtkStringArray* units = strings(field, kUnits, source, axesCount);
+    vtkDataArray* minimum = numbers(field, kMinimum, source, axesCount);
+    vtkDataArray* maximum = numbers(field, kMaximum, source, axesCount);
+    vtkDataArray* count = numbers(field, kCount, source, axesCount);
+    vtkDataArray* integer = numbers(field, kInteger, source, axesCount);
+    std::vector<SweepAxis> axes;
+    for (vtkIdType a = 0; a < axesCount; ++a) {
+      SweepAxis axis;
+      axis.key = keys->GetValue(a);
+      axis.unit = units->GetValue(a);
+      axis.minimum = minimum->GetTuple1(a);
+      axis.maximum = maximum->GetTuple1(a);
+      axis.count = static_cast<int>(count->GetTuple1(a));
+      axis.integer = integer->GetTuple1(a) != 0.0;
+      axes.push_back(axis);
+    }
+    vtkStringArray* base = strings(field, kBase, source, -1);
+    std::vector<std::string> lines;
+    for (vtkIdType i = 0; i < base->GetNumberOfValues(); ++i)
+      lines.push_back(base->GetValue(i));
+    table.emplace(AtlasTable{AtlasGrid(parametersFromLines(lines), axes), {}, {}, {}});
+    vtkStringArray* columnNames = strings(field, kColumns, source, -1);
+    vtkStringArray* columnUnits =
+        strings(field, kColumnUnits, source, columnNames->GetNumberOfValues());
+    for (vtkIdType c = 0; c < columnNames->GetNumberOfValues(); ++c)
+      table->columns.push_back({columnNames->GetValue(c), columnUnits->GetValue(c)});
+    if (table->columns.size() < static_cast<std::size_t>(kFirstMetricColumn) ||
+        table->columns[kFeasibleColumn].name != "feasible" ||
+        table->columns[kCompletedColumn].name != "completed" ||
+        table->columns[kPassedColumn].name != "passed")
+      invalid(source, "its first columns are not feasible, completed, passed");
+    table->values.assign(static_cast<std::size_t>(table->grid.cellCount()) * table->columns.size(),
+                         std::nan(""));
+    table->texts.resize(static_cast<std::size_t>(table->grid.cellCount()));
+  }
+  const AtlasGrid& grid = table->grid;
+  if (static_cast<std::size_t>(axesCount) != grid.axes().size())
+    invalid(source, "its blocks sweep different keys");
+  const auto dims = grid.dimensions();
   int imageDims[3];
   image->GetDimensions(imageDims);
   if (imageDims[0] != dims[0] || imageDims[1] != dims[1] || imageDims[2] != dims[2])
     invalid(source, "the image's dimensions do not match the swept counts");
+  for (int i = 0; i < 3; ++i)
+    if (outer[i] < 0 || outer[i] >= dims[3 + i])
+      invalid(source, "a block lies outside the swept counts");
 
-  vtkStringArray* columnNames = strings(field, kColumns, source, -1);
-  vtkStringArray* columnUnits =
-      strings(field, kColumnUnits, source, columnNames->GetNumberOfValues());
-  const vtkIdType cells = static_cast<vtkIdType>(table.grid.cellCount());
-  std::vector<vtkDataArray*> arrays;
-  for (vtkIdType c = 0; c < columnNames->GetNumberOfValues(); ++c) {
-    table.columns.push_back({columnNames->GetValue(c), columnUnits->GetValue(c)});
-    vtkDataArray* array = image->GetPointData()->GetArray(columnNames->GetValue(c).c_str());
-    if (!array || array->GetNumberOfTuples() != cells || array->GetNumberOfComponents() != 1)
-      invalid(source, "the point array '" + columnNames->GetValue(c) + "' is missing");
-    arrays.push_back(array);
+  const vtkIdType points = static_cast<vtkIdType>(imageDims[0]) * imageDims[1] * imageDims[2];
+  const std::size_t columnCount = table->columns.size();
+  const std::int64_t first = grid.cellAt({0, 0, 0, outer[0], outer[1], outer[2]});
+  for (std::size_t c = 0; c < columnCount; ++c) {
+    const std::string& name = table->columns[c].name;
+    vtkDataArray* array = image->GetPointData()->GetArray(name.c_str());
+    if (!array || array->GetNumberOfTuples() != points || array->GetNumberOfComponents() != 1)
+      invalid(source, "the point array '" + name + "' is missing");
+    for (vtkIdType p = 0; p < points; ++p)
+      table->values[static_cast<std::size_t>(first + p) * columnCount + c] = array->GetTuple1(p);
   }
-  if (table.columns.size() < static_cast<std::size_t>(kFirstMetricColumn) ||
-      table.columns[kFeasibleColumn].name != "feasible" ||
-      table.columns[kCompletedColumn].name != "completed" ||
-      table.columns[kPassedColumn].name != "passed")
-    invalid(source, "its first columns are not feasible, completed, passed");
-  table.values.resize(static_cast<std::size_t>(cells) * arrays.size());
-  for (vtkIdType p = 0; p < cells; ++p)
-    for (std::size_t c = 0; c < arrays.size(); ++c)
-      table.values[static_cast<std::size_t>(p) * arrays.size() + c] = arrays[c]->GetTuple1(p);
-  vtkStringArray* problemKeys = strings(field, kProblemKey, source, cells);
-  vtkStringArray* problems = strings(field, kProblem, source, cells);
-  table.texts.resize(static_cast<std::size_t>(cells));
-  for (vtkIdType p = 0; p < cells; ++p)
-    table.texts[static_cast<std::size_t>(p)] = {problemKeys->GetValue(p), problems->GetValue(p)};
-  return table;
+  vtkStringArray* problemKeys = strings(field, kProblemKey, source, points);
+  vtkStringArray* problems = strings(field, kProblem, source, points);
+  for (vtkIdType p = 0; p < points; ++p)
+    table->texts[static_cast<std::size_t>(first + p)] = {problemKeys->GetValue(p),
+                                                        problems->GetValue(p)};
 }
 
 } // namespace gaitscope::views::atlas_detail

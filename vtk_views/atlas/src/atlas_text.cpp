@@ -192,13 +192,10 @@ void writeAtlasParaViewScript(const fs::path& path, const AtlasGrid& grid) {
   writeText(path, text);
 }
 
-void writeAtlasReadme(const fs::path& path, const AtlasGrid& grid, const AtlasPiece& whole,
+void writeAtlasReadme(const fs::path& path, const AtlasGrid& grid, const AtlasCounts& cells,
                       const CheckOptions& check) {
   const auto columns = atlasValueColumns();
-  std::int64_t counts[3] = {0, 0, 0};
-  for (std::int64_t cell = 0; cell < grid.cellCount(); ++cell)
-    for (int flag = 0; flag < 3; ++flag)
-      counts[flag] += whole.values[static_cast<std::size_t>(cell) * columns.size() + flag] != 0.0;
+  const std::int64_t counts[3] = {cells.feasible, cells.completed, cells.passed};
 
   std::string text = "gaitscope atlas\n===============\n\n";
   std::string shape, sweeps;

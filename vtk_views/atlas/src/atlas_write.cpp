@@ -1,32 +1,26 @@
-// gaitscope::views::writeAtlas: the folder appears atomically (views' OutputFolder);
-// under MPI each rank computes and writes its piece, rank 0 gathers the cells and writes
-// the merged files. Every step that can fail on one rank ends with an agreement, so that
-// no rank waits forever for a rank that gave up.
+// gaitscope::views::writeAtlas: the folder is staged as `.NAME.partial` (kept across
+// interrupts for --resume), the cells are computed by gaitscope::sweep into its record
+// files, then every rank writes its share of the files from the records (rank 0 the CSV,
+// atlas.vti, the texts; each rank its .pvti piece or its blocks) and rank 0 moves the folder
+// into place. Every step that can fail on one rank ends with an agreement, so that no rank
+// waits forever for a rank that gave up.
 #include <algorithm>
-#include <chrono>
-#include <cmath>
-#include <cstring>
-#include <exception>
 #include <fstream>
-#include <limits>
+#include <sstream>
 
-#include <tbb/info.h>
 #include <tbb/task_arena.h>
 #include <tbb/task_group.h>
 #include <vtkExtentTranslator.h>
-#include <vtkImageData.h>
-#include <vtkMultiProcessController.h>
 #include <vtkNew.h>
 
-#include "atlas_compute.h"
 #include "atlas_dataset.h"
 #include "atlas_files.h"
 #include "gaitscope/io/output_target.h"
+#include "gaitscope/sweep/atlas_run.h"
+#include "gaitscope/sweep/process_group.h"
 #include "gaitscope_atlas/atlas.h"
-#include "gaitscope_atlas/process_group.h"
 
 using namespace gaitscope::params;
-using namespace gaitscope::solver;
 using namespace gaitscope::analysis;
 using namespace gaitscope::sweep;
 using namespace gaitscope::io;
@@ -37,7 +31,9 @@ namespace gaitscope::views {
 namespace {
 
 using namespace atlas_detail;
-using Clock = std::chrono::steady_clock;
+
+constexpr const char* kRunFile = "atlas.run";
+constexpr const char* kCellsFolder = "cells";
 
 /// The rank's piece of the whole extent: VTK's block split (in cells, so neighbouring
 /// pieces share their boundary points, as ParaView's readers expect).
@@ -53,104 +49,105 @@ Extent pieceExtent(const Extent& whole, int piece, int pieces) {
   return {extent[0], extent[1], extent[2], extent[3], extent[4], extent[5]};
 }
 
-int defaultThreads(const ProcessGroup* group) {
-  const int cores = std::max(1, tbb::info::default_concurrency());
-  return std::max(1, cores / (group ? group->localSize() : 1));
+bool isUsage(std::exception_ptr failure) {
+  try {
+    std::rethrow_exception(failure);
+  } catch (const OutputTargetError&) {
+    return true;
+  } catch (const AtlasUsageError&) {
+    return true;
+  } catch (...) {
+    return false;
+  }
 }
 
-/// Runs `step`; on every rank, fails when it failed on any rank (this rank's own exception
-/// first, else AtlasPeerFailure, which says whether the failure was the output target's).
-template <typename Step> void together(const ProcessGroup* group, const char* what, Step&& step) {
-  std::exception_ptr failure;
-  int status = 0; // 1: a run-time failure, 2: the output target cannot be used
+/// `step`, with the sweep's I/O errors as views' (OutputWriteError).
+template <typename Step> void asOutputErrors(Step&& step) {
   try {
     step();
-  } catch (const OutputTargetError&) {
-    failure = std::current_exception();
-    status = 2;
-  } catch (...) {
-    failure = std::current_exception();
-    status = 1;
+  } catch (const AtlasWriteError& e) {
+    throw OutputWriteError(e.what());
   }
-  const int worst = group ? group->agree(status) : status;
-  if (failure)
-    std::rethrow_exception(failure);
-  if (worst != 0)
-    throw AtlasPeerFailure(std::string("another MPI process failed ") + what +
-                               " (it printed why); nothing was written",
-                           worst == 2);
 }
 
-/// Rank 0 receives every rank's piece and assembles the whole atlas in cell order (MPI only).
-AtlasPiece gatherPieces(const AtlasGrid& grid, const AtlasPiece& own, const ProcessGroup* group) {
-  vtkMultiProcessController* controller = group->controller();
-  const int ranks = controller->GetNumberOfProcesses();
-  const bool root = controller->GetLocalProcessId() == 0;
-  const std::size_t columns = atlasValueColumns().size();
-
-  std::vector<int> extents(root ? 6 * ranks : 0);
-  controller->Gather(own.extent.data(), extents.data(), 6, 0);
-
-  std::string texts; // key '\0' problem '\0' per cell
-  for (const AtlasCellText& text : own.texts) {
-    texts += text.problemKey;
-    texts += '\0';
-    texts += text.problem;
-    texts += '\0';
-  }
-  const auto gatherLengths = [&](vtkIdType length) {
-    std::vector<vtkIdType> lengths(root ? ranks : 0);
-    controller->Gather(&length, lengths.data(), 1, 0);
-    std::vector<vtkIdType> offsets(lengths.size(), 0);
-    for (std::size_t r = 1; r < lengths.size(); ++r)
-      offsets[r] = offsets[r - 1] + lengths[r - 1];
-    return std::make_pair(lengths, offsets);
-  };
-  auto [valueLengths, valueOffsets] = gatherLengths(static_cast<vtkIdType>(own.values.size()));
-  auto [textLengths, textOffsets] = gatherLengths(static_cast<vtkIdType>(texts.size()));
-  std::vector<double> values(root ? valueOffsets.back() + valueLengths.back() : 0);
-  std::vector<char> text(root ? textOffsets.back() + textLengths.back() : 0);
-  controller->GatherV(own.values.data(), values.data(), static_cast<vtkIdType>(own.values.size()),
-                      valueLengths.data(), valueOffsets.data(), 0);
-  controller->GatherV(texts.data(), text.data(), static_cast<vtkIdType>(texts.size()),
-                      textLengths.data(), textOffsets.data(), 0);
-  if (!root)
-    return {};
-
-  AtlasPiece whole;
-  whole.extent = wholeExtent(grid);
-  whole.values.assign(static_cast<std::size_t>(grid.cellCount()) * columns,
-                      std::numeric_limits<double>::quiet_NaN());
-  whole.texts.resize(static_cast<std::size_t>(grid.cellCount()));
-  for (int r = 0; r < ranks; ++r) {
-    const Extent extent{extents[6 * r],     extents[6 * r + 1], extents[6 * r + 2],
-                        extents[6 * r + 3], extents[6 * r + 4], extents[6 * r + 5]};
-    const char* cursor = text.data() + textOffsets[r];
-    // Points shared by neighbouring pieces were computed by both, with the same result.
-    for (std::int64_t local = 0; local < pointCount(extent); ++local) {
-      const auto cell = static_cast<std::size_t>(cellOf(grid, extent, local));
-      std::copy_n(values.data() + valueOffsets[r] + local * static_cast<std::int64_t>(columns),
-                  columns, whole.values.data() + cell * columns);
-      whole.texts[cell].problemKey = cursor;
-      cursor += whole.texts[cell].problemKey.size() + 1;
-      whole.texts[cell].problem = cursor;
-      cursor += whole.texts[cell].problem.size() + 1;
-    }
-  }
-  return whole;
+std::string quoted(const fs::path& path) {
+  return "'" + path.string() + "'";
 }
 
-/// Fails (on every rank, before any cell is computed) when a rank cannot write into the
-/// staging folder: the ranks must share a file system.
-void probeWritable(const fs::path& folder, int rank) {
-  const fs::path probe = folder / (".probe-" + std::to_string(rank));
-  std::ofstream(probe) << rank;
+std::optional<std::string> readText(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+    return std::nullopt;
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+void writeTextFile(const fs::path& path, const std::string& text) {
+  const fs::path temporary = path.string() + ".new";
+  {
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    out << text;
+    out.flush();
+    if (!out)
+      throw OutputWriteError("cannot write " + temporary.string());
+  }
   std::error_code error;
-  if (!fs::exists(probe, error))
-    throw OutputWriteError("MPI process " + std::to_string(rank) + " cannot write into " +
-                           folder.string() +
-                           ": every process must see the output folder (a shared file system)");
-  fs::remove(probe, error);
+  fs::rename(temporary, path, error);
+  if (error)
+    throw OutputWriteError("cannot write " + path.string() + ": " + error.message());
+}
+
+std::string joined(const std::vector<std::string>& parts) {
+  std::string text;
+  for (const std::string& part : parts)
+    text += (text.empty() ? "" : "; ") + part;
+  return text;
+}
+
+/// Rank 0, before anything is touched: checks what --resume (or its absence) finds and
+/// returns true when the atlas is already finished.
+bool checkExisting(const fs::path& target, const std::string& runText, const AtlasOptions& o) {
+  const fs::path partial = keptStagingFolder(target);
+  const fs::path resolved = resolvedOutputFolder(target);
+  std::error_code error;
+  const bool partialThere = fs::exists(fs::symlink_status(partial, error));
+  const bool targetThere = fs::is_directory(resolved, error);
+  if (o.resume && !o.force && targetThere && !partialThere) {
+    const auto there = readText(resolved / kRunFile);
+    if (!there)
+      throw AtlasResumeMismatch("--out " + quoted(target) + ": --resume: the folder has no " +
+                                kRunFile + ", so no gaitscope atlas run made it; nothing was changed");
+    const auto differences = atlasRunDifferences(*there, runText);
+    if (!differences.empty())
+      throw AtlasResumeMismatch("--out " + quoted(target) +
+                                ": --resume: the atlas there was made by another command (" +
+                                joined(differences) + "); nothing was changed");
+    return true;
+  }
+  if (!partialThere)
+    return false;
+  if (!fs::is_directory(fs::symlink_status(partial, error)))
+    throw OutputTargetError(quoted(partial) + ": exists and is not the folder of a partial atlas; "
+                                              "not touching it (remove it)");
+  if (o.resume) {
+    if (const auto there = readText(partial / kRunFile)) {
+      const auto differences = atlasRunDifferences(*there, runText);
+      if (!differences.empty())
+        throw AtlasResumeMismatch("--out " + quoted(target) + ": --resume: the partial atlas " +
+                                  quoted(partial) + " was made by another command (" +
+                                  joined(differences) + "); nothing was changed");
+    }
+    return false;
+  }
+  if (!o.force)
+    throw OutputTargetError(quoted(partial) +
+                            ": a partial atlas of an interrupted run is there; continue it with "
+                            "--resume, or pass --force to start again");
+  fs::remove_all(partial, error);
+  if (error)
+    throw OutputWriteError("cannot remove " + partial.string() + ": " + error.message());
+  return false;
 }
 
 } // namespace
@@ -161,82 +158,127 @@ AtlasSummary writeAtlas(const AtlasGrid& grid, const fs::path& target,
   const int rank = group ? group->rank() : 0;
   const int ranks = group ? group->size() : 1;
   const bool root = rank == 0;
+  const std::string runText = atlasRunText(grid, options.check);
 
+  // 1. The folder: what is there, then the staging folder with atlas.run.
   std::unique_ptr<OutputFolder> folder;
-  std::string staging;
-  together(group, "to create the output folder", [&] {
-    if (root) {
-      folder = std::make_unique<OutputFolder>(target, options.force ? ExistingFolder::Replace
-                                                                    : ExistingFolder::Refuse);
-      staging = folder->path().string();
-      fs::create_directory(folder->path() / "atlas");
-    }
-  });
-  if (group)
+  std::string staging, finished = "0";
+  atlasTogether(
+      group, "to create the output folder",
+      [&] {
+        if (!root)
+          return;
+        if (checkExisting(target, runText, options)) {
+          finished = "1";
+          return;
+        }
+        folder = std::make_unique<OutputFolder>(
+            target, options.force ? ExistingFolder::Replace : ExistingFolder::Refuse,
+            OutputFolder::Staging::Kept);
+        staging = folder->path().string();
+        if (readText(folder->path() / kRunFile) != runText)
+          writeTextFile(folder->path() / kRunFile, runText);
+      },
+      isUsage);
+  if (group) {
     group->broadcast(staging);
-
-  together(group, "to write into the output folder",
-           [&] { probeWritable(fs::path(staging) / "atlas", rank); });
-
+    group->broadcast(finished);
+  }
   AtlasSummary summary;
-  summary.threads = options.threads > 0 ? options.threads : defaultThreads(group);
   summary.processes = ranks;
-  const Extent whole = wholeExtent(grid);
-  AtlasPiece piece;
-  const auto started = Clock::now();
-  together(group, "while computing its cells", [&] {
-    piece = computePiece(grid, pieceExtent(whole, rank, ranks), summary.threads, options.progress,
-                         options.check);
-  });
-  summary.seconds = std::chrono::duration<double>(Clock::now() - started).count();
+  summary.cells = grid.cellCount();
+  if (finished == "1") {
+    summary.alreadyFinished = true;
+    summary.folder = target;
+    return summary;
+  }
 
-  // The files are the serial part of a run: the independent ones are written side by side
-  // (on the --threads threads). VTK's parallel writer talks to the other ranks, so under MPI
-  // it runs alone on this thread.
-  const fs::path pvti = fs::path(staging) / "atlas.pvti";
-  const auto writePiece = [&] {
-    if (!writeAtlasPieces(pvti, makeAtlasImage(grid, piece, false), whole,
-                          group ? group->controller() : nullptr, rank, ranks))
-      throw OutputWriteError("cannot write this process's piece of " + pvti.string());
-  };
-  const auto writeMerged = [&](const AtlasPiece& all, bool withPiece) {
-    tbb::task_arena arena(summary.threads);
-    arena.execute([&] {
-      tbb::task_group files;
-      if (withPiece)
-        files.run(writePiece);
-      files.run([&] { writeAtlasCsv(folder->path() / "atlas.csv", grid, all); });
-      files.run([&] {
-        writeAtlasImage(folder->path() / "atlas.vti", makeAtlasImage(grid, all, true));
-        writeAtlasReadme(folder->path() / "README.txt", grid, all, options.check);
-        writeAtlasParaViewScript(folder->path() / "open_in_paraview.py", grid);
+  // 2. The cells.
+  AtlasComputeOptions compute;
+  compute.threads = options.threads;
+  compute.progress = options.progress;
+  compute.group = group;
+  compute.check = options.check;
+  std::optional<AtlasComputeResult> result;
+  asOutputErrors([&] { result.emplace(computeAtlasCells(grid, fs::path(staging) / kCellsFolder, compute)); });
+  const AtlasCellStore& store = result->store;
+  summary.threads = result->threads;
+  summary.seconds = result->seconds;
+  summary.computed = result->computedCells;
+  summary.resumed = result->resumedCells;
+
+  // 3. The files, from the records: rank 0 the CSV, atlas.vti (or atlas.pvd), the texts;
+  // each rank its piece of atlas.pvti (or its share of the blocks), on its threads.
+  const fs::path folderPath(staging);
+  const bool blocks = grid.axes().size() > static_cast<std::size_t>(kMaxImageAxes);
+  atlasTogether(group, "to prepare the atlas's files", [&] {
+    if (!root)
+      return;
+    std::error_code error;
+    for (const char* sub : {"atlas", "blocks"}) {
+      fs::remove_all(folderPath / sub, error);
+      if (error)
+        throw OutputWriteError("cannot remove " + (folderPath / sub).string() + ": " + error.message());
+    }
+    fs::create_directory(folderPath / (blocks ? "blocks" : "atlas"), error);
+    if (error)
+      throw OutputWriteError("cannot create a folder in " + staging + ": " + error.message());
+  });
+  AtlasCounts counts;
+  atlasTogether(group, "to write the atlas", [&] {
+    asOutputErrors([&] {
+      tbb::task_arena arena(std::max(1, summary.threads));
+      arena.execute([&] {
+        tbb::task_group files;
+        if (root) {
+          files.run([&] { writeAtlasCsv(folderPath / "atlas.csv", grid, store); });
+          files.run([&] {
+            counts = countAtlasCells(store);
+            writeAtlasReadme(folderPath / "README.txt", grid, counts, options.check);
+            writeAtlasParaViewScript(folderPath / "open_in_paraview.py", grid);
+            if (blocks)
+              writeAtlasCollection(folderPath / "atlas.pvd", grid);
+          });
+        }
+        const Extent whole = wholeExtent(grid);
+        if (!blocks) {
+          if (root)
+            files.run([&] {
+              writeVti(folderPath / "atlas.vti", atlasImage(grid, store, whole, 0, true));
+              std::vector<PvtiPiece> pieces;
+              for (int r = 0; r < ranks; ++r)
+                pieces.push_back({pieceExtent(whole, r, ranks), "atlas/atlas_" + std::to_string(r) + ".vti"});
+              writePvti(folderPath / "atlas.pvti", whole, atlasImage(grid, store, whole, 0, false),
+                        pieces);
+            });
+          files.run([&] {
+            writeVti(folderPath / "atlas" / ("atlas_" + std::to_string(rank) + ".vti"),
+                     atlasImage(grid, store, pieceExtent(whole, rank, ranks), 0, false));
+          });
+        } else {
+          for (std::int64_t block = rank; block < blockCount(grid); block += ranks)
+            files.run([&, block] {
+              writeVti(folderPath / atlasBlockFile(grid, block),
+                       atlasImage(grid, store, whole, block, true));
+            });
+        }
+        files.wait();
       });
-      files.wait();
     });
+  });
+
+  // 4. Rank 0 drops the records and moves the folder into place.
+  atlasTogether(group, "to finish the atlas", [&] {
+    if (!root)
+      return;
+    std::error_code error;
+    fs::remove_all(folderPath / kCellsFolder, error);
     summary.warning = folder->commit();
     summary.folder = folder->target();
-  };
-
-  AtlasPiece gathered;
-  if (ranks == 1) {
-    together(group, "to write the atlas", [&] { writeMerged(piece, true); });
-  } else {
-    together(group, "to write its piece", writePiece);
-    gathered = gatherPieces(grid, piece, group);
-    together(group, "to write the atlas", [&] {
-      if (root)
-        writeMerged(gathered, false);
-    });
-  }
-
-  const AtlasPiece& counted = root && ranks > 1 ? gathered : piece;
-  const std::size_t columns = atlasValueColumns().size();
-  summary.cells = static_cast<std::int64_t>(counted.texts.size());
-  for (std::size_t cell = 0; cell < counted.texts.size(); ++cell) {
-    summary.feasible += counted.values[cell * columns + kFeasibleColumn] != 0.0;
-    summary.completed += counted.values[cell * columns + kCompletedColumn] != 0.0;
-    summary.passed += counted.values[cell * columns + kPassedColumn] != 0.0;
-  }
+  });
+  summary.feasible = counts.feasible;
+  summary.completed = counts.completed;
+  summary.passed = counts.passed;
   return summary;
 }
 

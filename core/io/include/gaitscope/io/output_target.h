@@ -115,6 +115,11 @@ enum class ExistingFolder {
 
 /// Checks `target` for OutputFolder without creating anything; throws OutputTargetError.
 void checkOutputFolder(const std::filesystem::path& target, ExistingFolder existing);
+/// Where OutputFolder keeps a resumable job's staging folder: `.NAME.partial` beside the
+/// folder `target` names (links followed). Throws OutputTargetError as checkOutputFolder.
+std::filesystem::path keptStagingFolder(const std::filesystem::path& target);
+/// The folder `target` names once links are followed (it may not exist).
+std::filesystem::path resolvedOutputFolder(const std::filesystem::path& target);
 
 /// An output folder that appears whole or not at all: its contents are written into a
 /// hidden staging folder beside the target (`.NAME.tmp-XXXXXX`, registered for signal
@@ -122,9 +127,14 @@ void checkOutputFolder(const std::filesystem::path& target, ExistingFolder exist
 /// the folder it names is replaced and the link kept.
 class OutputFolder {
 public:
+  /// Temporary: a new staging folder, removed on errors and signals. Kept: the staging
+  /// folder of a job that can be resumed (keptStagingFolder(target)), created when missing
+  /// and adopted as it is otherwise, never removed by signals or by the destructor.
+  enum class Staging { Temporary, Kept };
   /// Checks the target (OutputTargetError) and creates the staging folder (OutputWriteError).
-  OutputFolder(const std::filesystem::path& target, ExistingFolder existing);
-  /// Removes the staging folder unless commit() succeeded.
+  OutputFolder(const std::filesystem::path& target, ExistingFolder existing,
+               Staging staging = Staging::Temporary);
+  /// Removes a temporary staging folder unless commit() succeeded.
   ~OutputFolder();
   OutputFolder(const OutputFolder&) = delete;
   OutputFolder& operator=(const OutputFolder&) = delete;

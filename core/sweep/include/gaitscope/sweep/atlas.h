@@ -1,6 +1,6 @@
 #pragma once
 /// @file atlas.h
-/// The parameter atlas's grid: one to three swept configuration keys, each over COUNT
+/// The parameter atlas's grid: one to six swept configuration keys, each over COUNT
 /// evenly spaced values from MIN to MAX inclusive, every other key from a base
 /// configuration. Cells are numbered with the first swept key varying fastest (the order of
 /// atlas.csv's rows and of a VTK image's points). Plain data; see atlas_cell.h for what is
@@ -8,6 +8,7 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -50,30 +51,38 @@ struct SweepAxis {
 /// integer key whose values would not all be integers.
 SweepAxis parseSweep(std::string_view text);
 
-/// The axes of 1 to 3 `--sweep` texts, in order. Throws AtlasUsageError for any of
-/// parseSweep's reasons, no --sweep, more than three, a key given twice or more than
-/// kMaxAtlasCells cells in total.
+/// The axes of 1 to kMaxSweepAxes `--sweep` texts, in order. Throws AtlasUsageError for any
+/// of parseSweep's reasons, no --sweep, more than kMaxSweepAxes, a key given twice or more
+/// than kMaxAtlasCells cells in total.
 std::vector<SweepAxis> parseSweeps(std::span<const std::string> texts);
 
-inline constexpr int kMaxSweepAxes = 3;
+inline constexpr int kMaxSweepAxes = 6;
+/// Keys an atlas.vti holds; atlases of more keys are a collection of 3-D blocks.
+inline constexpr int kMaxImageAxes = 3;
 inline constexpr int kMaxSweepCount = 1'000'000;
-inline constexpr std::int64_t kMaxAtlasCells = 1'000'000; ///< e.g. 100 × 100 × 100
+/// Any count a signed 64-bit cell index holds.
+inline constexpr std::int64_t kMaxAtlasCells = std::numeric_limits<std::int64_t>::max();
+
+/// Per-axis value indices of a cell (0 for axes not swept).
+using AtlasIndices = std::array<int, kMaxSweepAxes>;
 
 /// The cells of an atlas: the axes and the base configuration every cell starts from.
 class AtlasGrid {
 public:
-  /// Checks 1…3 axes, no key twice and at most kMaxAtlasCells cells (AtlasUsageError).
+  /// Checks 1…kMaxSweepAxes axes, no key twice and at most kMaxAtlasCells cells
+  /// (AtlasUsageError).
   AtlasGrid(params::GaitParameters base, std::vector<SweepAxis> axes);
 
   const params::GaitParameters& base() const { return base_; }
   const std::vector<SweepAxis>& axes() const { return axes_; }
   std::int64_t cellCount() const { return cellCount_; }
-  /// Points per dimension (x, y, z): the sweep counts, 1 for axes not swept.
-  std::array<int, 3> dimensions() const { return dimensions_; }
+  /// Points per dimension (x, y, z, then the 4th to 6th keys): the sweep counts, 1 for axes
+  /// not swept.
+  AtlasIndices dimensions() const { return dimensions_; }
   /// Per-axis value indices of a cell (0 for axes not swept).
-  std::array<int, 3> indicesOf(std::int64_t cell) const;
+  AtlasIndices indicesOf(std::int64_t cell) const;
   /// The cell at per-axis indices (each within its dimension).
-  std::int64_t cellAt(const std::array<int, 3>& indices) const;
+  std::int64_t cellAt(const AtlasIndices& indices) const;
   /// The base configuration with every swept key set to the cell's value (not validated).
   params::GaitParameters parametersOf(std::int64_t cell) const;
   /// axes()[axis].value(index), computed once per grid.
@@ -83,7 +92,7 @@ private:
   params::GaitParameters base_;
   std::vector<SweepAxis> axes_;
   std::vector<std::vector<double>> values_; ///< per axis, every value
-  std::array<int, 3> dimensions_{1, 1, 1};
+  AtlasIndices dimensions_{1, 1, 1, 1, 1, 1};
   std::int64_t cellCount_ = 1;
 };
 

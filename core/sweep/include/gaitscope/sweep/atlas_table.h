@@ -64,7 +64,7 @@ std::string describeAtlasCell(const AtlasTable& table, std::int64_t cell,
 
 /// Where `parameters` lie on the grid, as fractional per-axis indices (0 … count − 1 inside
 /// the atlas; may lie outside). Axes not swept are 0.
-std::array<double, 3> gridPositionOf(const AtlasGrid& grid,
+std::array<double, kMaxSweepAxes> gridPositionOf(const AtlasGrid& grid,
                                      const params::GaitParameters& parameters);
 
 } // namespace gaitscope::sweep
