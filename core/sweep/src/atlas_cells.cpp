@@ -279,10 +279,14 @@ void AtlasCellReader::column(std::size_t column, std::int64_t first, std::int64_
     const std::int64_t chunk = chunking.chunkOf(first);
     const std::int64_t cells = chunking.count(chunk);
     if (columnChunk_ != chunk || columnIndex_ != column) {
-      const Header& h = header(chunk);
+      // The values' place follows from the chunking: no need to read the header.
+      const ChunkLocation location = store_.locations().at(static_cast<std::size_t>(chunk));
+      if (!location.present())
+        throw AtlasWriteError("the atlas's cells of chunk " + std::to_string(chunk) +
+                              " are missing from " + store_.folder().string());
       columnValues_.resize(static_cast<std::size_t>(cells));
-      store_.read(h.location.file,
-                  h.location.offset + kHeaderBytes + column * cells * sizeof(double),
+      store_.read(location.file,
+                  location.offset + kHeaderBytes + column * cells * sizeof(double),
                   columnValues_.data(), columnValues_.size() * sizeof(double));
       columnChunk_ = chunk;
       columnIndex_ = column;

@@ -58,6 +58,12 @@ std::string rangeText(double value) { // ostream precision 11, as vtkXMLWriter w
   return text;
 }
 
+std::string shortestText(double value) { // vtkNumberToString, as the .pvti's ranges
+  std::ostringstream text;
+  text << vtkNumberToString()(value);
+  return text.str();
+}
+
 std::string vectorText(const std::array<double, 3>& values) {
   std::ostringstream text;
   vtkNumberToString convert;
@@ -399,8 +405,8 @@ void writePvti(const fs::path& path, const Extent& whole, const VtiImage& layout
                   typeName(array.type) + "\" Name=\"" + array.name + "\" NumberOfTuples=\"" +
                   std::to_string(array.tuples) + "\" format=\"binary\"");
       if (numeric)
-        file.append(" RangeMin=\"" + rangeText(compressor.minimum()) + "\" RangeMax=\"" +
-                    rangeText(compressor.maximum()) + "\"");
+        file.append(" RangeMin=\"" + shortestText(compressor.minimum()) + "\" RangeMax=\"" +
+                    shortestText(compressor.maximum()) + "\"");
       file.append(">\n        " + base64(headerBytes) + base64(compressed) + "\n      </" +
                   (numeric ? "DataArray" : "Array") + ">\n");
     }
