@@ -11,18 +11,22 @@ using namespace gaitscope::io;
 namespace gaitscope::app {
 
 AtlasInput readAtlasInput(const std::string& folder, const std::optional<std::string>& metric,
-                          const std::optional<std::string>& slice) {
+                          const std::vector<std::string>& slices) {
   try {
     AtlasInput input;
     input.table = std::make_shared<const AtlasTable>(views::readAtlas(folder));
     input.metric = metric.value_or(std::string(kDefaultAtlasMetric));
     findAtlasMetric(*input.table, input.metric);
-    if (slice)
-      input.slice = parseAtlasSlice(input.table->grid, *slice);
+    applyAtlasSlices(input.table->grid, slices, {});
+    input.slices = slices;
     return input;
   } catch (const AtlasUsageError& e) {
     throw UsageError(e.what());
   }
+}
+
+AtlasSlice AtlasInput::sliceFor(const GaitParameters& marked) const {
+  return applyAtlasSlices(table->grid, slices, atlasSliceOf(table->grid, marked));
 }
 
 GaitParameters markedParameters(const ConfigOptions& config, const AtlasTable& table) {

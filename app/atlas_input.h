@@ -5,6 +5,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "commands.h"
 #include "gaitscope/sweep/atlas_table.h"
@@ -14,12 +15,14 @@ namespace gaitscope::app {
 struct AtlasInput {
   std::shared_ptr<const sweep::AtlasTable> table;
   std::string metric;       ///< checked against the atlas (default: the larger leg's singular time)
-  std::optional<int> slice; ///< from --slice, when given
+  std::vector<std::string> slices; ///< the --slice texts (checked against the atlas)
+  /// The slice shown: the one holding `marked`, with the --slice choices applied.
+  sweep::AtlasSlice sliceFor(const params::GaitParameters& marked) const;
 };
 
 /// Reads the atlas and checks the metric and slice; throws UsageError naming the flag.
 AtlasInput readAtlasInput(const std::string& folder, const std::optional<std::string>& metric,
-                          const std::optional<std::string>& slice);
+                          const std::vector<std::string>& slices);
 
 /// What an atlas view marks (and the viewer starts from): CONFIG and --set when given, else
 /// the atlas's base configuration.

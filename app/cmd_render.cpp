@@ -63,7 +63,7 @@ struct RenderOptions {
   bool force = false;                   ///< replace a non-empty --frames / --animation folder
   std::optional<std::string> atlas;     ///< --view atlas: the atlas folder
   std::optional<std::string> metric;    ///< --view atlas: the metric shown
-  std::optional<std::string> slice;     ///< --view atlas: KEY=VALUE of a 3-D atlas
+  std::vector<std::string> slices;      ///< --view atlas: KEY=VALUE of keys beyond the 2nd
 };
 
 /// The frames a render of frames up to `lastShown` needs (see framesForPicture), after
@@ -186,9 +186,9 @@ void runAtlasRender(const RenderOptions& options) {
     throw UsageError("--out FILE.png is required");
   checkPngTarget(options.out);
   const Size size = parseImageSize(options.size);
-  const AtlasInput atlas = readAtlasInput(*options.atlas, options.metric, options.slice);
+  const AtlasInput atlas = readAtlasInput(*options.atlas, options.metric, options.slices);
   const GaitParameters marked = markedParameters(options.config, *atlas.table);
-  const int slice = atlas.slice.value_or(views::AtlasView::sliceOf(*atlas.table, marked));
+  const AtlasSlice slice = atlas.sliceFor(marked);
   checkDisplay();
   views::OffscreenScene scene(*atlas.table, atlas.metric, slice, size.width, size.height);
   scene.atlasView()->setCurrentParameters(marked);
@@ -204,7 +204,7 @@ void runAtlasRender(const RenderOptions& options) {
 void runRender(const RenderOptions& options) {
   if (options.view == views::toString(ViewKind::Atlas))
     return runAtlasRender(options);
-  if (options.atlas || options.metric || options.slice)
+  if (options.atlas || options.metric || !options.slices.empty())
     throw UsageError("--atlas, --metric and --slice go with --view atlas");
   if (options.animation)
     return runAnimation(options);
@@ -339,9 +339,11 @@ void registerRenderCommand(CLI::App& app) {
                    "legs' singular time per cycle)")
       ->type_name("NAME");
   command
-      ->add_option("--slice", options->slice,
-                   "--view atlas: KEY=VALUE of the third swept key of a 3-D atlas")
-      ->type_name("KEY=VALUE");
+      ->add_option("--slice", options->slices,
+                   "--view atlas: KEY=VALUE of a swept key beyond the first two (once per key; "
+                   "default: the value nearest the configuration)")
+      ->type_name("KEY=VALUE")
+      ->allow_extra_args(false);
   auto* frame = command->add_option(
       "--frame", options->frame,
       "Frame index to show (default: the first frame with a singular knee while walking)");

@@ -33,7 +33,7 @@ struct ViewOptions {
   std::optional<std::string> size; ///< default 1280x900, 1600x900 with an atlas
   std::optional<std::string> atlas;
   std::optional<std::string> metric;
-  std::optional<std::string> slice;
+  std::vector<std::string> slices;
   std::optional<int> cycles;            // play this many cycles and stop (default: endless)
   std::optional<std::string> exitAfter; // testing: close after this many seconds of wall time
 };
@@ -59,11 +59,11 @@ std::optional<double> parseExitAfter(const std::optional<std::string>& text) {
 
 std::optional<AtlasInput> loadAtlas(const ViewOptions& options) {
   if (!options.atlas) {
-    if (options.metric || options.slice)
+    if (options.metric || !options.slices.empty())
       throw UsageError("--metric and --slice go with --atlas DIR");
     return std::nullopt;
   }
-  return readAtlasInput(*options.atlas, options.metric, options.slice);
+  return readAtlasInput(*options.atlas, options.metric, options.slices);
 }
 
 /// CONFIG and --set; with an atlas and neither, the atlas's base configuration.
@@ -111,7 +111,8 @@ void runView(const ViewOptions& options) {
   windowOptions.height = height;
   if (atlas) {
     state->attachAtlas(atlas->table, atlas->metric);
-    windowOptions.atlasSlice = atlas->slice;
+    if (!atlas->slices.empty())
+      windowOptions.atlasSlice = atlas->sliceFor(model.parameters());
   }
   views::ViewerWindow window(*state, windowOptions);
   if (bounded)
@@ -149,9 +150,11 @@ void registerViewCommand(CLI::App& app) {
                    "legs' singular time per cycle)")
       ->type_name("NAME");
   command
-      ->add_option("--slice", options->slice,
-                   "With --atlas: KEY=VALUE of the third swept key of a 3-D atlas")
-      ->type_name("KEY=VALUE");
+      ->add_option("--slice", options->slices,
+                   "With --atlas: KEY=VALUE of a swept key beyond the first two (once per key; "
+                   "default: the value nearest the walk's)")
+      ->type_name("KEY=VALUE")
+      ->allow_extra_args(false);
   // For end-to-end tests and demos: quit on its own after N seconds of wall time.
   command->add_option("--exit-after", options->exitAfter, "Close after SECONDS")
       ->type_name("SECONDS")

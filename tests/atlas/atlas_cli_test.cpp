@@ -192,7 +192,7 @@ TEST_F(AtlasCli, AnExistingFolderIsKeptWithoutForceAndReplacedWithIt) {
 
 class AtlasSignal : public AtlasCli, public ::testing::WithParamInterface<int> {};
 
-TEST_P(AtlasSignal, AnInterruptRemovesTheTemporaryFolderAndEndsWithTheSignal) {
+TEST_P(AtlasSignal, AnInterruptKeepsThePartialFolderForResumeAndEndsWithTheSignal) {
   // A large atlas, signalled once the temporary folder exists (while its cells run on the
   // worker threads). A background job of a non-interactive shell ignores SIGINT: env
   // restores its default action first.
@@ -208,8 +208,9 @@ TEST_P(AtlasSignal, AnInterruptRemovesTheTemporaryFolderAndEndsWithTheSignal) {
                "n=$((n+1)); done; sleep 0.3; kill -" +
                std::to_string(signal) + " $pid; wait $pid");
   EXPECT_EQ(result.exitCode, 128 + signal) << result.err;
-  EXPECT_NE(result.err.find("the unfinished output was removed"), std::string::npos) << result.err;
-  EXPECT_TRUE(listFolder(parent_).empty());
+  EXPECT_NE(result.err.find("run the same command with --resume to continue"), std::string::npos)
+      << result.err;
+  EXPECT_EQ(listFolder(parent_), std::vector<std::string>{".big.partial"});
 }
 
 INSTANTIATE_TEST_SUITE_P(Signals, AtlasSignal, ::testing::Values(SIGINT, SIGTERM),

@@ -271,7 +271,7 @@ TEST_F(AtlasWrite, ReadAtlasRejectsWhatIsNotAnAtlas) {
   EXPECT_NE(message(parent_ / "garbage").find("--atlas '"), std::string::npos);
 }
 
-TEST_F(AtlasWrite, AnAbortLeavesNothingAndAnExistingFolderNeedsForce) {
+TEST_F(AtlasWrite, AnAbortKeepsThePartialFolderForResumeAndAnExistingFolderNeedsForce) {
   views::AtlasOptions options;
   options.progress = [](std::int64_t done, std::int64_t) {
     if (done > 0)
@@ -281,7 +281,16 @@ TEST_F(AtlasWrite, AnAbortLeavesNothingAndAnExistingFolderNeedsForce) {
   EXPECT_THROW(views::writeAtlas(AtlasGrid(GaitParameters{}, parseSweeps(sweeps)),
                                  parent_ / "aborted", options),
                std::runtime_error);
-  EXPECT_TRUE(listFolder(parent_).empty());
+  // Not an atlas where the atlas goes; the cells computed so far wait in the partial folder.
+  EXPECT_EQ(listFolder(parent_), std::vector<std::string>{".aborted.partial"});
+  views::AtlasOptions resume;
+  resume.resume = true;
+  const views::AtlasSummary resumed =
+      views::writeAtlas(AtlasGrid(GaitParameters{}, parseSweeps(sweeps)), parent_ / "aborted", resume);
+  EXPECT_GT(resumed.resumed, 0);
+  EXPECT_EQ(resumed.resumed + resumed.computed, 40);
+  EXPECT_EQ(listFolder(parent_), std::vector<std::string>{"aborted"});
+  fs::remove_all(parent_ / "aborted");
 
   const fs::path folder = write("atlas", smallGrid());
   std::ofstream(folder / "mine.txt") << "keep";

@@ -272,7 +272,7 @@ TEST(AtlasTable, MetricsAreColumnsOrTheLargerOfTwoLegs) {
     EXPECT_NE(message.find(name), std::string::npos) << name;
 }
 
-TEST(AtlasTable, SlicesPickTheNearestValueOfTheThirdKey) {
+TEST(AtlasTable, SlicesPickTheNearestValueOfAKeyBeyondTheFirstTwo) {
   EXPECT_NE(usageError([&] {
               parseAtlasSlice(smallTable().grid, "step_length=0.5");
             }).find("--slice 'step_length=0.5'"),
@@ -280,9 +280,10 @@ TEST(AtlasTable, SlicesPickTheNearestValueOfTheThirdKey) {
   const std::vector<std::string> texts = {"theta_max_deg=10:30:3", "step_length=0.5:0.6:2",
                                           "lean.c1=-40:0:5"};
   const AtlasGrid grid(GaitParameters{}, parseSweeps(texts));
-  EXPECT_EQ(parseAtlasSlice(grid, "lean.c1=-40"), 0);
-  EXPECT_EQ(parseAtlasSlice(grid, "lean.c1=-19"), 2);
-  EXPECT_EQ(parseAtlasSlice(grid, "lean.c1=4.9"), 4);
+  EXPECT_EQ(parseAtlasSlice(grid, "lean.c1=-40").index, 0);
+  EXPECT_EQ(parseAtlasSlice(grid, "lean.c1=-19").index, 2);
+  EXPECT_EQ(parseAtlasSlice(grid, "lean.c1=4.9").index, 4);
+  EXPECT_EQ(parseAtlasSlice(grid, "lean.c1=4.9").axis, 2);
   for (const char* bad :
        {"lean.c1=5.1", "lean.c1=-45.5", "lean.c1=x", "step_length=0.5", "lean.c1"}) {
     const std::string message = usageError([&] { parseAtlasSlice(grid, bad); });
@@ -291,12 +292,33 @@ TEST(AtlasTable, SlicesPickTheNearestValueOfTheThirdKey) {
   }
 }
 
+TEST(AtlasTable, EveryKeyBeyondTheFirstTwoTakesItsOwnSlice) {
+  const std::vector<std::string> texts = {"theta_max_deg=10:30:3", "step_length=0.5:0.6:2",
+                                          "lean.c1=-40:0:5", "lean.c2=-600:-500:3",
+                                          "singular_threshold=0.1:0.3:3"};
+  const AtlasGrid grid(GaitParameters{}, parseSweeps(texts));
+  const std::vector<std::string> slices = {"singular_threshold=0.3", "lean.c2=-550"};
+  EXPECT_EQ(applyAtlasSlices(grid, slices, {4, 0, 0, 0}), (AtlasSlice{4, 1, 2, 0}));
+  // Keys not named keep the start's index; the default start holds the configuration.
+  GaitParameters p;
+  p.lean.c1DegPerS = -10.0;
+  p.lean.c2DegPerS2 = -500.0;
+  p.singularThreshold = 0.1;
+  EXPECT_EQ(atlasSliceOf(grid, p), (AtlasSlice{3, 2, 0, 0}));
+  const std::vector<std::string> twice = {"lean.c2=-550", "lean.c2=-600"};
+  EXPECT_NE(usageError([&] { applyAtlasSlices(grid, twice, {}); }).find("already given"),
+            std::string::npos);
+  const std::string first = usageError([&] { parseAtlasSlice(grid, "theta_max_deg=10"); });
+  EXPECT_NE(first.find("lean.c1=VALUE"), std::string::npos) << first;
+  EXPECT_NE(first.find("singular_threshold=VALUE"), std::string::npos) << first;
+}
+
 TEST(AtlasTable, ParametersLieAtFractionalGridPositions) {
   const AtlasGrid grid = smallTable().grid;
   GaitParameters p;
   p.thetaMaxDeg = 25.0;
   p.stepLength = 0.6;
-  EXPECT_EQ(gridPositionOf(grid, p), (std::array<double, 3>{1.5, 1.0, 0.0}));
+  EXPECT_EQ(gridPositionOf(grid, p), (std::array<double, kMaxSweepAxes>{1.5, 1.0, 0.0}));
   p.thetaMaxDeg = 5.0;
   EXPECT_LT(gridPositionOf(grid, p)[0], 0.0);
 }

@@ -96,21 +96,32 @@ TEST(AtlasSweep, BadTextsNameTheFlagAndSayWhatIsAllowed) {
   }
 }
 
-TEST(AtlasSweep, OneToThreeDistinctKeysWithinTheCellLimit) {
+TEST(AtlasSweep, OneToSixDistinctKeysWithinTheCellLimit) {
   const std::vector<std::string> none;
   EXPECT_NE(usageError([&] { parseSweeps(none); }).find("--sweep"), std::string::npos);
   const std::vector<std::string> four = {"theta_max_deg=10:40:2", "step_length=0.5:0.6:2",
                                          "lean.c1=-40:0:2", "lean.c2=-600:-500:2"};
-  const std::string tooMany = usageError([&] { parseSweeps(four); });
-  EXPECT_NE(tooMany.find("--sweep 'lean.c2=-600:-500:2'"), std::string::npos) << tooMany;
-  EXPECT_NE(tooMany.find("1 to 3"), std::string::npos) << tooMany;
+  std::vector<std::string> seven = four;
+  seven.insert(seven.end(), {"lean.c3=0:1:2", "upper_leg_length=0.4:0.5:2",
+                             "lower_leg_length=0.4:0.5:2"});
+  const std::string tooMany = usageError([&] { parseSweeps(seven); });
+  EXPECT_NE(tooMany.find("--sweep 'lower_leg_length=0.4:0.5:2'"), std::string::npos) << tooMany;
+  EXPECT_NE(tooMany.find("1 to 6"), std::string::npos) << tooMany;
+  seven.pop_back();
+  EXPECT_EQ(parseSweeps(seven).size(), 6u);
   const std::vector<std::string> twice = {"theta_max_deg=10:40:2", "theta_max_deg=20:30:3"};
   const std::string duplicate = usageError([&] { parseSweeps(twice); });
   EXPECT_NE(duplicate.find("--sweep 'theta_max_deg=20:30:3'"), std::string::npos) << duplicate;
   EXPECT_NE(duplicate.find("already swept"), std::string::npos) << duplicate;
-  const std::vector<std::string> huge = {"theta_max_deg=10:40:1000", "step_length=0.5:0.6:1000",
-                                         "lean.c1=-40:0:2"};
-  EXPECT_NE(usageError([&] { parseSweeps(huge); }).find("more than"), std::string::npos);
+  // 10^6 · 10^6 · 10^6 · 10 > 2^63 − 1: past a 64-bit cell index; 9 instead of 10 fits.
+  std::vector<std::string> huge = {"theta_max_deg=10:40:1000000", "step_length=0.5:0.6:1000000",
+                                   "lean.c1=-40:0:1000000", "lean.c2=-600:-500:10"};
+  const std::string past = usageError([&] { parseSweeps(huge); });
+  EXPECT_NE(past.find("--sweep 'lean.c2=-600:-500:10'"), std::string::npos) << past;
+  EXPECT_NE(past.find("64-bit"), std::string::npos) << past;
+  huge.back() = "lean.c2=-600:-500:9";
+  EXPECT_EQ(AtlasGrid(GaitParameters{}, parseSweeps(huge)).cellCount(),
+            std::int64_t(9'000'000'000'000'000'000));
   const std::vector<std::string> three = {four[0], four[1], four[2]};
   EXPECT_EQ(parseSweeps(three).size(), 3u);
 }
@@ -122,14 +133,14 @@ TEST(AtlasGrid, NumbersCellsWithTheFirstKeyFastest) {
   base.lean.c2DegPerS2 = -600.0;
   const AtlasGrid grid(base, parseSweeps(texts));
   EXPECT_EQ(grid.cellCount(), 24);
-  EXPECT_EQ(grid.dimensions(), (std::array<int, 3>{4, 3, 2}));
+  EXPECT_EQ(grid.dimensions(), (AtlasIndices{4, 3, 2, 1, 1, 1}));
   std::set<std::int64_t> seen;
   for (int k = 0; k < 2; ++k)
     for (int j = 0; j < 3; ++j)
       for (int i = 0; i < 4; ++i) {
         const std::int64_t cell = grid.cellAt({i, j, k});
         EXPECT_EQ(cell, i + 4 * (j + 3 * k));
-        EXPECT_EQ(grid.indicesOf(cell), (std::array<int, 3>{i, j, k}));
+        EXPECT_EQ(grid.indicesOf(cell), (AtlasIndices{i, j, k, 0, 0, 0}));
         seen.insert(cell);
       }
   EXPECT_EQ(seen.size(), 24u);

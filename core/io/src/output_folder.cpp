@@ -97,7 +97,9 @@ fs::path resolvedOutputFolder(const fs::path& target) {
 
 fs::path keptStagingFolder(const fs::path& target) {
   const fs::path resolved = resolvedOutputFolder(target);
-  return output::folderOf(resolved) / ("." + resolved.filename().string() + ".partial");
+  std::string name = "."; // append(): GCC 12 warns falsely (-Wrestrict) on operator+ chains
+  name.append(resolved.filename().string()).append(".partial");
+  return output::folderOf(resolved) / name;
 }
 
 struct OutputFolder::Impl {

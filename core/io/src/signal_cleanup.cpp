@@ -27,6 +27,9 @@ struct Slot {
   char path[PATH_MAX] = {};
 };
 std::array<Slot, kSlots> slots;
+// SignalNote's line (state kReady while set).
+std::atomic<int> noteState{kFree};
+char note[PATH_MAX + 256] = {};
 static_assert(std::atomic<int>::is_always_lock_free, "the handler needs lock-free atomics");
 
 constexpr std::array<int, 4> kCleanupSignals = {SIGINT, SIGTERM, SIGHUP, SIGQUIT};
@@ -109,6 +112,15 @@ extern "C" void onCleanupSignal(int signal) {
     const char* message = signalMessage(signal);
     [[maybe_unused]] const ssize_t ignored = ::write(STDERR_FILENO, message, std::strlen(message));
   }
+  if (noteState.load() == kReady) {
+    const char* name = signal == SIGINT    ? "gaitscope: interrupted (SIGINT); "
+                       : signal == SIGTERM ? "gaitscope: terminated (SIGTERM); "
+                       : signal == SIGHUP  ? "gaitscope: hung up (SIGHUP); "
+                       : signal == SIGQUIT ? "gaitscope: quit (SIGQUIT); "
+                                           : "gaitscope: stopped by a signal; ";
+    [[maybe_unused]] ssize_t ignored = ::write(STDERR_FILENO, name, std::strlen(name));
+    ignored = ::write(STDERR_FILENO, note, std::strlen(note));
+  }
   // The default action, so the parent sees "killed by <signal>". The signal is blocked while
   // its handler runs: it is delivered as soon as the handler returns.
   struct sigaction fallback {};
@@ -128,6 +140,22 @@ sigset_t cleanupSignalSet() {
 }
 
 } // namespace
+
+SignalNote::SignalNote(std::string_view line) {
+  if (line.size() + 2 > sizeof note)
+    throw std::length_error("signal note longer than the handler's room");
+  int expected = kFree;
+  if (!noteState.compare_exchange_strong(expected, kBusy))
+    throw std::length_error("a signal note is already set");
+  std::memcpy(note, line.data(), line.size());
+  note[line.size()] = '\n';
+  note[line.size() + 1] = '\0';
+  noteState.store(kReady);
+}
+
+SignalNote::~SignalNote() {
+  noteState.store(kFree);
+}
 
 void installSignalCleanup() {
   static std::atomic<bool> installed{false};

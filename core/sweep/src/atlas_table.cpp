@@ -91,34 +91,68 @@ AtlasMetric findAtlasMetric(const AtlasTable& table, std::string_view name) {
                         ": not a metric of this atlas; available: " + names);
 }
 
-int parseAtlasSlice(const AtlasGrid& grid, std::string_view text) {
+AtlasSliceChoice parseAtlasSlice(const AtlasGrid& grid, std::string_view text) {
   const auto& axes = grid.axes();
   if (axes.size() < 3)
     throw AtlasUsageError(quoted("--slice", text) + ": this atlas sweeps " +
                           std::to_string(axes.size()) + " key" + (axes.size() == 1 ? "" : "s") +
                           " (" + keyList(grid) +
-                          "); --slice picks a value of the third swept key of a 3-D atlas");
-  const SweepAxis& third = axes[2];
+                          "); --slice picks a value of a swept key beyond the first two");
   const auto equals = text.find('=');
-  const std::string allowed =
-      "allowed: " + third.key + "=VALUE with VALUE from " + formatAtlasNumber(third.minimum) +
-      " to " + formatAtlasNumber(third.maximum) + " (" + std::to_string(third.count) + " values)";
-  if (equals == std::string_view::npos || text.substr(0, equals) != third.key)
+  const std::string_view key = text.substr(0, equals == std::string_view::npos ? 0 : equals);
+  std::size_t axis = 2;
+  while (axis < axes.size() && axes[axis].key != key)
+    ++axis;
+  const auto allowedFor = [&](const SweepAxis& a) {
+    return a.key + "=VALUE with VALUE from " + formatAtlasNumber(a.minimum) + " to " +
+           formatAtlasNumber(a.maximum) + " (" + std::to_string(a.count) + " values)";
+  };
+  if (equals == std::string_view::npos || axis == axes.size()) {
+    std::string allowed;
+    for (std::size_t a = 2; a < axes.size(); ++a)
+      allowed += (allowed.empty() ? "" : ", or ") + allowedFor(axes[a]);
     throw AtlasUsageError(quoted("--slice", text) +
-                          ": expected KEY=VALUE for the third swept key; " + allowed);
+                          ": expected KEY=VALUE for a swept key beyond the first two; allowed: " +
+                          allowed);
+  }
+  const SweepAxis& swept = axes[axis];
   std::string_view valueText = text.substr(equals + 1);
   if (!valueText.empty() && valueText.front() == '+')
     valueText.remove_prefix(1);
   double value = 0.0;
   const auto [end, error] =
       std::from_chars(valueText.data(), valueText.data() + valueText.size(), value);
-  const double step = third.step();
+  const double step = swept.step();
   if (valueText.empty() || error != std::errc() || end != valueText.data() + valueText.size() ||
-      !std::isfinite(value) || value < third.minimum - 0.5 * step ||
-      value > third.maximum + 0.5 * step)
-    throw AtlasUsageError(quoted("--slice", text) + ": " + allowed);
-  const long index = std::lround((value - third.minimum) / step);
-  return static_cast<int>(std::clamp<long>(index, 0, third.count - 1));
+      !std::isfinite(value) || value < swept.minimum - 0.5 * step ||
+      value > swept.maximum + 0.5 * step)
+    throw AtlasUsageError(quoted("--slice", text) + ": allowed: " + allowedFor(swept));
+  const long index = std::lround((value - swept.minimum) / step);
+  return {static_cast<int>(axis), static_cast<int>(std::clamp<long>(index, 0, swept.count - 1))};
+}
+
+AtlasSlice applyAtlasSlices(const AtlasGrid& grid, std::span<const std::string> texts,
+                            AtlasSlice start) {
+  std::array<bool, kMaxSweepAxes> named{};
+  for (const std::string& text : texts) {
+    const AtlasSliceChoice choice = parseAtlasSlice(grid, text);
+    if (named[static_cast<std::size_t>(choice.axis)])
+      throw AtlasUsageError(quoted("--slice", text) + ": key \"" +
+                            grid.axes()[static_cast<std::size_t>(choice.axis)].key +
+                            "\" is already given by an earlier --slice; allowed: each key once");
+    named[static_cast<std::size_t>(choice.axis)] = true;
+    start[static_cast<std::size_t>(choice.axis - 2)] = choice.index;
+  }
+  return start;
+}
+
+AtlasSlice atlasSliceOf(const AtlasGrid& grid, const GaitParameters& parameters) {
+  AtlasSlice slice{};
+  const auto position = gridPositionOf(grid, parameters);
+  for (std::size_t a = 2; a < grid.axes().size(); ++a)
+    slice[a - 2] = static_cast<int>(
+        std::clamp<long>(std::lround(position[a]), 0, grid.axes()[a].count - 1));
+  return slice;
 }
 
 std::string describeAtlasCell(const AtlasTable& table, std::int64_t cell,

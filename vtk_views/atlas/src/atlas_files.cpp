@@ -19,8 +19,8 @@ std::string atlasBlockFile(const AtlasGrid& grid, std::int64_t block) {
   const auto outer = blockIndices(grid, block);
   std::string name = "blocks/atlas";
   for (std::size_t a = kMaxImageAxes; a < grid.axes().size(); ++a)
-    name += "_" + std::to_string(outer[a - kMaxImageAxes]);
-  return name + ".vti";
+    name.append("_").append(std::to_string(outer[a - kMaxImageAxes]));
+  return name.append(".vti");
 }
 
 void writeAtlasCollection(const fs::path& path, const AtlasGrid& grid) {

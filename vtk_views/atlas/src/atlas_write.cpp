@@ -16,6 +16,7 @@
 #include "atlas_dataset.h"
 #include "atlas_files.h"
 #include "gaitscope/io/output_target.h"
+#include "gaitscope/io/signal_cleanup.h"
 #include "gaitscope/sweep/atlas_run.h"
 #include "gaitscope/sweep/process_group.h"
 #include "gaitscope_atlas/atlas.h"
@@ -162,6 +163,7 @@ AtlasSummary writeAtlas(const AtlasGrid& grid, const fs::path& target,
 
   // 1. The folder: what is there, then the staging folder with atlas.run.
   std::unique_ptr<OutputFolder> folder;
+  std::optional<SignalNote> note; // a signal keeps the partial folder: say how to go on
   std::string staging, finished = "0";
   atlasTogether(
       group, "to create the output folder",
@@ -176,6 +178,8 @@ AtlasSummary writeAtlas(const AtlasGrid& grid, const fs::path& target,
             target, options.force ? ExistingFolder::Replace : ExistingFolder::Refuse,
             OutputFolder::Staging::Kept);
         staging = folder->path().string();
+        note.emplace("the atlas computed so far is kept in " + staging +
+                     ": run the same command with --resume to continue");
         if (readText(folder->path() / kRunFile) != runText)
           writeTextFile(folder->path() / kRunFile, runText);
       },

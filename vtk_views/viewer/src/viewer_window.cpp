@@ -203,7 +203,7 @@ ViewerWindow::ViewerWindow(ViewerState& state, const ViewerOptions& options)
   d.interactor->SetInteractorStyle(d.style);
   d.controls = detail::makeViewerControls(d.window, d.interactor);
   if (const AtlasTable* atlas = state.atlas()) {
-    const int slice =
+    const AtlasSlice slice =
         options.atlasSlice.value_or(AtlasView::sliceOf(*atlas, state.model().parameters()));
     d.atlasPanel = std::make_unique<AtlasView>(*atlas, state.atlasMetric()->name, slice);
     d.atlasPanel->renderer()->SetViewport(kDashboardShare, detail::kControlStripHeight, 1.0, 1.0);

@@ -87,7 +87,7 @@ void addSegment(vtkPoints* points, vtkCellArray* cells, double x0, double y0, do
 struct AtlasView::Impl {
   const AtlasTable& atlas;
   AtlasMetric metric;
-  int slice = 0;
+  AtlasSlice slice{};
   int nx = 1, ny = 1;
   double height = kSquareHeight;
   double low = 0.0, high = 1.0;
@@ -109,7 +109,9 @@ struct AtlasView::Impl {
       : atlas(table), metric(findAtlasMetric(table, name)) {}
   double cellWidth() const { return kWidth / nx; }
   double cellHeight() const { return height / ny; }
-  std::int64_t cellOf(int i, int j) const { return atlas.grid.cellAt({i, j, slice}); }
+  std::int64_t cellOf(int i, int j) const {
+    return atlas.grid.cellAt({i, j, slice[0], slice[1], slice[2], slice[3]});
+  }
   void build();
   void paintCells();
   void drawMarks();
@@ -122,7 +124,8 @@ void AtlasView::Impl::build() {
   const auto dimensions = atlas.grid.dimensions();
   nx = dimensions[0];
   ny = dimensions[1];
-  slice = std::clamp(slice, 0, dimensions[2] - 1);
+  for (std::size_t a = 0; a < slice.size(); ++a)
+    slice[a] = std::clamp(slice[a], 0, dimensions[a + 2] - 1);
   height = atlas.grid.axes().size() > 1 ? kSquareHeight : kStripHeight;
   // One range over the whole atlas, so that the slices of a 3-D atlas compare.
   low = std::numeric_limits<double>::infinity();
@@ -282,10 +285,12 @@ void AtlasView::Impl::addAxes() {
   title = detail::makeTitle();
   renderer->AddActor2D(title);
   std::string note;
-  if (axes.size() > 2)
-    note = "slice " + axes[2].key + " = " + formatAtlasNumber(axes[2].value(slice)) +
-           (axes[2].unit.empty() ? "" : " " + axes[2].unit) + " (" + std::to_string(slice + 1) +
-           " of " + std::to_string(axes[2].count) + ")\n";
+  for (std::size_t a = 2; a < axes.size(); ++a)
+    note += std::string(a == 2 ? "slice " : ", ") + axes[a].key + " = " +
+            formatAtlasNumber(axes[a].value(slice[a - 2])) +
+            (axes[a].unit.empty() ? "" : " " + axes[a].unit) + " (" +
+            std::to_string(slice[a - 2] + 1) + " of " + std::to_string(axes[a].count) + ")" +
+            (a + 1 == axes.size() ? "\n" : "");
   note += "grey: infeasible, X: walk stopped, line: feasibility boundary";
   noteText = forDisplay(note);
   this->note = detail::makeText(11);
@@ -313,7 +318,7 @@ void AtlasView::Impl::addMarker() {
   markerInner = ring(radius, 1.5, {1.0, 1.0, 1.0});
 }
 
-AtlasView::AtlasView(const AtlasTable& atlas, std::string_view metric, int slice)
+AtlasView::AtlasView(const AtlasTable& atlas, std::string_view metric, AtlasSlice slice)
     : impl_(std::make_unique<Impl>(atlas, metric)) {
   impl_->slice = slice;
   impl_->build();
@@ -321,12 +326,8 @@ AtlasView::AtlasView(const AtlasTable& atlas, std::string_view metric, int slice
 
 AtlasView::~AtlasView() = default;
 
-int AtlasView::sliceOf(const AtlasTable& atlas, const GaitParameters& parameters) {
-  if (atlas.grid.axes().size() < 3)
-    return 0;
-  const double position = gridPositionOf(atlas.grid, parameters)[2];
-  return static_cast<int>(
-      std::clamp<long>(std::lround(position), 0, atlas.grid.axes()[2].count - 1));
+AtlasSlice AtlasView::sliceOf(const AtlasTable& atlas, const GaitParameters& parameters) {
+  return atlasSliceOf(atlas.grid, parameters);
 }
 
 vtkRenderer* AtlasView::renderer() const {
@@ -338,7 +339,7 @@ const AtlasTable& AtlasView::atlas() const {
 const AtlasMetric& AtlasView::metric() const {
   return impl_->metric;
 }
-int AtlasView::slice() const {
+AtlasSlice AtlasView::slice() const {
   return impl_->slice;
 }
 
@@ -347,8 +348,9 @@ void AtlasView::setCurrentParameters(const GaitParameters& parameters) {
   const auto position = gridPositionOf(d.atlas.grid, parameters);
   const auto inside = [](double p, int count) { return p >= -0.5 && p <= count - 0.5; };
   const auto dimensions = d.atlas.grid.dimensions();
-  d.markerShown = inside(position[0], dimensions[0]) && inside(position[1], dimensions[1]) &&
-                  std::abs(position[2] - d.slice) <= 0.5;
+  d.markerShown = inside(position[0], dimensions[0]) && inside(position[1], dimensions[1]);
+  for (std::size_t a = 2; a < d.atlas.grid.axes().size(); ++a)
+    d.markerShown = d.markerShown && std::abs(position[a] - d.slice[a - 2]) <= 0.5;
   d.marker = {(position[0] + 0.5) * d.cellWidth(), (position[1] + 0.5) * d.cellHeight()};
   for (vtkActor* ring : {d.markerOuter.Get(), d.markerInner.Get()}) {
     ring->SetPosition(d.marker.x, d.marker.y, kMarkerZ);

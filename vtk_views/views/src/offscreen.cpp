@@ -150,7 +150,7 @@ OffscreenScene::OffscreenScene(ViewKind kind, std::span<const FrameData> frames,
   }
 }
 
-OffscreenScene::OffscreenScene(const AtlasTable& atlas, std::string_view metric, int slice,
+OffscreenScene::OffscreenScene(const AtlasTable& atlas, std::string_view metric, AtlasSlice slice,
                                int width, int height)
     : impl_(std::make_unique<Impl>()) {
   Impl& s = *impl_;

@@ -31,7 +31,7 @@ struct ViewerOptions {
   std::filesystem::path screenshotFolder = "."; ///< where 's' writes gaitscope-<frame>.png
   /// With an atlas attached to the state: the slice of a 3-D atlas to show (default: the
   /// one holding the walk's parameters).
-  std::optional<int> atlasSlice;
+  std::optional<sweep::AtlasSlice> atlasSlice;
 };
 
 /// The viewer window. `state` must outlive it.

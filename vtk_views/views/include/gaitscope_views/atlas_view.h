@@ -22,21 +22,22 @@ namespace gaitscope::views {
 
 class AtlasView {
 public:
-  /// `atlas` must outlive the view. `slice` is the index along the third swept key (ignored
-  /// for 1-D and 2-D atlases). Throws AtlasUsageError for an unknown metric.
-  AtlasView(const sweep::AtlasTable& atlas, std::string_view metric, int slice = 0);
+  /// `atlas` must outlive the view. `slice` is the index along each swept key beyond the
+  /// first two (ignored for the others). Throws AtlasUsageError for an unknown metric.
+  AtlasView(const sweep::AtlasTable& atlas, std::string_view metric, sweep::AtlasSlice slice = {});
   ~AtlasView();
   AtlasView(const AtlasView&) = delete;
   AtlasView& operator=(const AtlasView&) = delete;
 
-  /// The slice that holds `parameters`' value of the third key (nearest, clamped); 0 for
-  /// atlases of fewer keys.
-  static int sliceOf(const sweep::AtlasTable& atlas, const params::GaitParameters& parameters);
+  /// The slice that holds `parameters`' values of the keys beyond the first two (nearest,
+  /// clamped; 0 for keys not swept).
+  static sweep::AtlasSlice sliceOf(const sweep::AtlasTable& atlas,
+                                  const params::GaitParameters& parameters);
 
   vtkRenderer* renderer() const;
   const sweep::AtlasTable& atlas() const;
   const sweep::AtlasMetric& metric() const;
-  int slice() const;
+  sweep::AtlasSlice slice() const;
   /// Moves the ring to where `parameters` lie; hidden when they lie outside the atlas (or off
   /// the shown slice).
   void setCurrentParameters(const params::GaitParameters& parameters);

@@ -53,7 +53,8 @@ public:
                  const SceneOptions& options = {});
   /// The atlas view (ViewKind::Atlas) of `atlas`, which must outlive the scene; `metric` and
   /// `slice` as for AtlasView (AtlasUsageError for an unknown metric).
-  OffscreenScene(const sweep::AtlasTable& atlas, std::string_view metric, int slice, int width,
+  OffscreenScene(const sweep::AtlasTable& atlas, std::string_view metric, sweep::AtlasSlice slice,
+                 int width,
                  int height);
   ~OffscreenScene();
   OffscreenScene(const OffscreenScene&) = delete;

@@ -13,6 +13,7 @@
 
 #include <csignal>
 #include <filesystem>
+#include <string_view>
 
 namespace gaitscope::io {
 
@@ -41,6 +42,17 @@ public:
 
 private:
   int slot_ = -1;
+};
+
+/// A line the handlers print (after the signal's name) for as long as this object lives,
+/// for output that a signal keeps on purpose: a resumable atlas's partial folder. At most
+/// one at a time (std::length_error otherwise, or when longer than PATH_MAX + 200).
+class SignalNote {
+public:
+  explicit SignalNote(std::string_view line);
+  ~SignalNote();
+  SignalNote(const SignalNote&) = delete;
+  SignalNote& operator=(const SignalNote&) = delete;
 };
 
 /// Holds back SIGINT, SIGTERM, SIGHUP and SIGQUIT in this thread for its lifetime; one that

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -51,11 +52,25 @@ std::vector<std::string> atlasMetricNames(const AtlasTable& table);
 /// the available names otherwise.
 AtlasMetric findAtlasMetric(const AtlasTable& table, std::string_view name);
 
-/// The index along the third swept key selected by `--slice KEY=VALUE`: the grid value
-/// nearest to VALUE, which must lie within half a step of the key's range. Throws
-/// AtlasUsageError naming `--slice 'text'` when the atlas has no third key, KEY is not it,
-/// or VALUE is not a number in range.
-int parseAtlasSlice(const AtlasGrid& grid, std::string_view text);
+/// Indices along the keys beyond the two an atlas view shows (the 3rd to the 6th swept key;
+/// 0 for keys not swept): which 2-D slice of the atlas is shown.
+using AtlasSlice = std::array<int, kMaxSweepAxes - 2>;
+
+/// One `--slice KEY=VALUE`: the axis of KEY (a swept key beyond the first two) and the index
+/// of the grid value nearest to VALUE, which must lie within half a step of the key's range.
+struct AtlasSliceChoice {
+  int axis = 2;
+  int index = 0;
+};
+/// Throws AtlasUsageError naming `--slice 'text'` when the atlas has no key beyond the first
+/// two, KEY is not one of them, or VALUE is not a number in range.
+AtlasSliceChoice parseAtlasSlice(const AtlasGrid& grid, std::string_view text);
+/// `start` with the choices of every `--slice` text applied; throws as parseAtlasSlice and
+/// when two texts name the same key.
+AtlasSlice applyAtlasSlices(const AtlasGrid& grid, std::span<const std::string> texts,
+                            AtlasSlice start);
+/// The slice holding `parameters` (per key, the nearest index, clamped).
+AtlasSlice atlasSliceOf(const AtlasGrid& grid, const params::GaitParameters& parameters);
 
 /// A few lines about one cell, for hovering it in the viewer: its swept values with units,
 /// the verdicts (feasible, completed, passed) with the problem, and `metric`'s value.
