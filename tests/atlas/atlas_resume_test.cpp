@@ -186,7 +186,7 @@ TEST_F(AtlasCli, AFullDiskExitsThreeAndLeavesAFolderResumeContinues) {
 TEST_F(AtlasCli, MoreThanSixSweepsOrCellsPastTheIndexExitTwo) {
   const CommandResult seven = atlas(
       "--sweep theta_max_deg=10:40:2 --sweep step_length=0.5:0.6:2 --sweep lean.c1=-9:0:2 "
-      "--sweep lean.c2=-9:0:2 --sweep lean.c3=0:1:2 --sweep upper_leg_length=0.4:0.5:2 "
+      "--sweep lean.c2=-9:0:2 --sweep dt=0.01:0.02:2 --sweep upper_leg_length=0.4:0.5:2 "
       "--sweep lower_leg_length=0.4:0.5:2 --out bad");
   EXPECT_EQ(seven.exitCode, 2) << seven.err;
   EXPECT_NE(seven.err.find("--sweep 'lower_leg_length=0.4:0.5:2'"), std::string::npos) << seven.err;

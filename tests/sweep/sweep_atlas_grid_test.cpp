@@ -102,7 +102,7 @@ TEST(AtlasSweep, OneToSixDistinctKeysWithinTheCellLimit) {
   const std::vector<std::string> four = {"theta_max_deg=10:40:2", "step_length=0.5:0.6:2",
                                          "lean.c1=-40:0:2", "lean.c2=-600:-500:2"};
   std::vector<std::string> seven = four;
-  seven.insert(seven.end(), {"lean.c3=0:1:2", "upper_leg_length=0.4:0.5:2",
+  seven.insert(seven.end(), {"dt=0.01:0.02:2", "upper_leg_length=0.4:0.5:2",
                              "lower_leg_length=0.4:0.5:2"});
   const std::string tooMany = usageError([&] { parseSweeps(seven); });
   EXPECT_NE(tooMany.find("--sweep 'lower_leg_length=0.4:0.5:2'"), std::string::npos) << tooMany;

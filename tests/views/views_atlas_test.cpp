@@ -109,14 +109,14 @@ TEST(AtlasView, AThreeKeyAtlasShowsOneSliceOfTheThirdKey) {
   p.thetaMaxDeg = 25.0;
   p.stepLength = 0.6;
   p.lean.c1DegPerS = -38.0; // nearest -40: the middle slice
-  EXPECT_EQ(AtlasView::sliceOf(atlas, p), 1);
-  AtlasView middle(atlas, "frames", 1);
-  EXPECT_EQ(middle.slice(), 1);
+  EXPECT_EQ(AtlasView::sliceOf(atlas, p), (AtlasSlice{1, 0, 0, 0}));
+  AtlasView middle(atlas, "frames", {1, 0, 0, 0});
+  EXPECT_EQ(middle.slice(), (AtlasSlice{1, 0, 0, 0}));
   EXPECT_EQ(middle.cellAt(middle.cellCentre(0).x, middle.cellCentre(0).y),
             std::optional<std::int64_t>(atlas.grid.cellAt({0, 0, 1})));
   middle.setCurrentParameters(p);
   EXPECT_TRUE(middle.markerVisible());
-  AtlasView first(atlas, "frames", 0);
+  AtlasView first(atlas, "frames", {0, 0, 0, 0});
   first.setCurrentParameters(p);
   EXPECT_FALSE(first.markerVisible()) << "the parameters lie on another slice";
 }
