@@ -175,7 +175,7 @@ TEST(AtlasImage, HeatMapMatchesBaseline) {
   std::string why;
   ASSERT_TRUE(views::displayAvailable(&why)) << "needs an X display (" << why << ")";
   const AtlasTable& atlas = paperAtlas();
-  views::OffscreenScene scene(atlas, "legs.max.max_stance_slip_m", 0, 600, 450);
+  views::OffscreenScene scene(atlas, "legs.max.max_stance_slip_m", {}, 600, 450);
   scene.atlasView()->setCurrentParameters(atlas.grid.base());
   ASSERT_TRUE(scene.atlasView()->markerVisible());
   EXPECT_TRUE(matchesBaseline(scene.capture(), "AtlasHeatMap"));

@@ -189,6 +189,13 @@ void writeAtlasParaViewScript(const fs::path& path, const AtlasGrid& grid) {
   text += "\n";
   text += paraviewScriptPrelude();
   text += kScriptBody;
+  if (grid.axes().size() > static_cast<std::size_t>(kMaxImageAxes)) {
+    // 4 to 6 keys: the collection of 3-D blocks instead of atlas.vti / atlas.pvti.
+    const std::string files = "\"atlas.vti\" if \"--serial\" in (getattr(sys, \"argv\", None) or []) "
+                              "else \"atlas.pvti\"";
+    if (const auto at = text.find(files); at != std::string::npos)
+      text.replace(at, files.size(), "\"atlas.pvd\"");
+  }
   writeText(path, text);
 }
 
@@ -269,6 +276,14 @@ Columns after the flags (unit)
   for (std::size_t c = kFirstMetricColumn; c < columns.size(); ++c)
     text += "  " + columns[c].name + (columns[c].unit.empty() ? "" : " (" + columns[c].unit + ")") +
             "\n";
+  if (grid.axes().size() > static_cast<std::size_t>(kMaxImageAxes))
+    text += "\nThis atlas sweeps " + std::to_string(grid.axes().size()) +
+            " keys: instead of atlas.vti and atlas.pvti it has\n"
+            "atlas.pvd           A ParaView collection of 3-D blocks (blocks/atlas_I4[_I5[_I6]].vti,\n"
+            "                    each laid out as atlas.vti above, over the first three keys): the 4th\n"
+            "                    key's value is the block's time step, the 5th and 6th keys' indices\n"
+            "                    its part. Each block also has atlas_block (its indices of keys 4-6)\n"
+            "                    and the problem texts of its cells.\n";
   writeText(path, text);
 }
 
