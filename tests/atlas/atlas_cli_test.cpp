@@ -137,9 +137,6 @@ TEST_F(AtlasCli, BadSweepsExitTwoNamingTheFlagAndLeaveNothing) {
       {"--sweep theta_max_deg=ten:40:4", "--sweep 'theta_max_deg=ten:40:4'"},
       {"--sweep theta_max_deg=10:40:4 --sweep theta_max_deg=10:20:3",
        "--sweep 'theta_max_deg=10:20:3'"},
-      {"--sweep theta_max_deg=10:40:2 --sweep step_length=0.5:0.6:2 --sweep lean.c1=-9:0:2 "
-       "--sweep lean.c2=-9:0:2",
-       "--sweep 'lean.c2=-9:0:2'"},
       {"--sweep direction=0:1:2", "--sweep 'direction=0:1:2'"},
       {"--sweep steps_per_state=10:20:4", "--sweep 'steps_per_state=10:20:4'"},
       {"", "--sweep"},

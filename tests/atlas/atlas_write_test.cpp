@@ -86,8 +86,8 @@ TEST_F(AtlasWrite, WritesTheDocumentedFiles) {
   EXPECT_EQ(folder, parent_ / "atlas");
   EXPECT_EQ(listFolder(parent_), std::vector<std::string>{"atlas"}); // no temporary left
   EXPECT_EQ(listFolder(folder),
-            (std::vector<std::string>{"README.txt", "atlas", "atlas.csv", "atlas.pvti", "atlas.vti",
-                                      "open_in_paraview.py"}));
+            (std::vector<std::string>{"README.txt", "atlas", "atlas.csv", "atlas.pvti", "atlas.run",
+                                      "atlas.vti", "open_in_paraview.py"}));
   EXPECT_EQ(listFolder(folder / "atlas"), std::vector<std::string>{"atlas_0.vti"});
 }
 
@@ -285,8 +285,8 @@ TEST_F(AtlasWrite, AnAbortKeepsThePartialFolderForResumeAndAnExistingFolderNeeds
   EXPECT_EQ(listFolder(parent_), std::vector<std::string>{".aborted.partial"});
   views::AtlasOptions resume;
   resume.resume = true;
-  const views::AtlasSummary resumed =
-      views::writeAtlas(AtlasGrid(GaitParameters{}, parseSweeps(sweeps)), parent_ / "aborted", resume);
+  const views::AtlasSummary resumed = views::writeAtlas(
+      AtlasGrid(GaitParameters{}, parseSweeps(sweeps)), parent_ / "aborted", resume);
   EXPECT_GT(resumed.resumed, 0);
   EXPECT_EQ(resumed.resumed + resumed.computed, 40);
   EXPECT_EQ(listFolder(parent_), std::vector<std::string>{"aborted"});

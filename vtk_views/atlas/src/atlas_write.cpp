@@ -118,7 +118,8 @@ bool checkExisting(const fs::path& target, const std::string& runText, const Atl
     const auto there = readText(resolved / kRunFile);
     if (!there)
       throw AtlasResumeMismatch("--out " + quoted(target) + ": --resume: the folder has no " +
-                                kRunFile + ", so no gaitscope atlas run made it; nothing was changed");
+                                kRunFile +
+                                ", so no gaitscope atlas run made it; nothing was changed");
     const auto differences = atlasRunDifferences(*there, runText);
     if (!differences.empty())
       throw AtlasResumeMismatch("--out " + quoted(target) +
@@ -171,15 +172,16 @@ AtlasSummary writeAtlas(const AtlasGrid& grid, const fs::path& target,
         if (!root)
           return;
         if (checkExisting(target, runText, options)) {
-          finished = "1";
+          finished[0] = '1'; // (not = "1": GCC 12 warns falsely, -Wrestrict)
           return;
         }
+        // The note before the staging folder exists: a signal never leaves one unannounced.
+        note.emplace("the atlas computed so far is kept in " + keptStagingFolder(target).string() +
+                     ": run the same command with --resume to continue");
         folder = std::make_unique<OutputFolder>(
             target, options.force ? ExistingFolder::Replace : ExistingFolder::Refuse,
             OutputFolder::Staging::Kept);
         staging = folder->path().string();
-        note.emplace("the atlas computed so far is kept in " + staging +
-                     ": run the same command with --resume to continue");
         if (readText(folder->path() / kRunFile) != runText)
           writeTextFile(folder->path() / kRunFile, runText);
       },
@@ -204,7 +206,8 @@ AtlasSummary writeAtlas(const AtlasGrid& grid, const fs::path& target,
   compute.group = group;
   compute.check = options.check;
   std::optional<AtlasComputeResult> result;
-  asOutputErrors([&] { result.emplace(computeAtlasCells(grid, fs::path(staging) / kCellsFolder, compute)); });
+  asOutputErrors(
+      [&] { result.emplace(computeAtlasCells(grid, fs::path(staging) / kCellsFolder, compute)); });
   const AtlasCellStore& store = result->store;
   summary.threads = result->threads;
   summary.seconds = result->seconds;
@@ -222,7 +225,8 @@ AtlasSummary writeAtlas(const AtlasGrid& grid, const fs::path& target,
     for (const char* sub : {"atlas", "blocks"}) {
       fs::remove_all(folderPath / sub, error);
       if (error)
-        throw OutputWriteError("cannot remove " + (folderPath / sub).string() + ": " + error.message());
+        throw OutputWriteError("cannot remove " + (folderPath / sub).string() + ": " +
+                               error.message());
     }
     fs::create_directory(folderPath / (blocks ? "blocks" : "atlas"), error);
     if (error)
@@ -251,7 +255,8 @@ AtlasSummary writeAtlas(const AtlasGrid& grid, const fs::path& target,
               writeVti(folderPath / "atlas.vti", atlasImage(grid, store, whole, 0, true));
               std::vector<PvtiPiece> pieces;
               for (int r = 0; r < ranks; ++r)
-                pieces.push_back({pieceExtent(whole, r, ranks), "atlas/atlas_" + std::to_string(r) + ".vti"});
+                pieces.push_back(
+                    {pieceExtent(whole, r, ranks), "atlas/atlas_" + std::to_string(r) + ".vti"});
               writePvti(folderPath / "atlas.pvti", whole, atlasImage(grid, store, whole, 0, false),
                         pieces);
             });
