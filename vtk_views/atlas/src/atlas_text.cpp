@@ -62,6 +62,7 @@ std::string pythonString(std::string_view text) {
 
 // ParaView 5.11 Python (paraview.simple), after the shared prelude (io::paraviewScriptPrelude);
 // the atlas's keys, units and metrics are filled in above both by writeAtlasParaViewScript.
+// The body, the opening of the files, then the pipeline on them.
 constexpr const char* kScriptBody = R"PY(def title(name, unit):
     return "%s (%s)" % (name, unit) if unit else name
 
@@ -80,12 +81,28 @@ if metric not in known:
              % (metric, ", ".join(sorted(known))))
 unit = UNITS.get(metric) or UNITS.get("legs.right." + metric[len("legs.max."):], "")
 
-# atlas.pvti: one piece per process that computed it (read in parallel by pvserver);
+)PY";
+
+// How the script opens the files: 1 to 3 keys.
+constexpr const char* kScriptOpenImage =
+    R"PY(# atlas.pvti: one piece per process that computed it (read in parallel by pvserver);
 # --serial reads the single-file atlas.vti instead (the same arrays).
 name = "atlas.vti" if "--serial" in (getattr(sys, "argv", None) or []) else "atlas.pvti"
 atlas = OpenDataFile(os.path.join(HERE, name))
 atlas.UpdatePipeline()
-coloured = atlas
+)PY";
+
+// 4 to 6 keys: the collection, its time steps on the time slider.
+constexpr const char* kScriptOpenBlocks =
+    R"PY(# atlas.pvd: one 3-D block (the first three keys) per value of the 4th key, ParaView's
+# time (the time slider scrubs the 4th key), and per combination of the 5th and 6th keys,
+# the parts of a time step (Filters > Extract Block picks one).
+atlas = OpenDataFile(os.path.join(HERE, "atlas.pvd"))
+GetAnimationScene().UpdateAnimationUsingDataTimeSteps()
+atlas.UpdatePipeline(atlas.TimestepValues[0] if atlas.TimestepValues else 0.0)
+)PY";
+
+constexpr const char* kScriptPipeline = R"PY(coloured = atlas
 if leg_max:
     # The larger of the two legs' values (what `gaitscope render --view atlas` shows).
     rest = metric[len("legs.max."):]
@@ -189,13 +206,9 @@ void writeAtlasParaViewScript(const fs::path& path, const AtlasGrid& grid) {
   text += "\n";
   text += paraviewScriptPrelude();
   text += kScriptBody;
-  if (grid.axes().size() > static_cast<std::size_t>(kMaxImageAxes)) {
-    // 4 to 6 keys: the collection of 3-D blocks instead of atlas.vti / atlas.pvti.
-    const std::string files = "\"atlas.vti\" if \"--serial\" in (getattr(sys, \"argv\", None) or []) "
-                              "else \"atlas.pvti\"";
-    if (const auto at = text.find(files); at != std::string::npos)
-      text.replace(at, files.size(), "\"atlas.pvd\"");
-  }
+  text += grid.axes().size() > static_cast<std::size_t>(kMaxImageAxes) ? kScriptOpenBlocks
+                                                                       : kScriptOpenImage;
+  text += kScriptPipeline;
   writeText(path, text);
 }
 
@@ -277,13 +290,15 @@ Columns after the flags (unit)
     text += "  " + columns[c].name + (columns[c].unit.empty() ? "" : " (" + columns[c].unit + ")") +
             "\n";
   if (grid.axes().size() > static_cast<std::size_t>(kMaxImageAxes))
-    text += "\nThis atlas sweeps " + std::to_string(grid.axes().size()) +
-            " keys: instead of atlas.vti and atlas.pvti it has\n"
-            "atlas.pvd           A ParaView collection of 3-D blocks (blocks/atlas_I4[_I5[_I6]].vti,\n"
-            "                    each laid out as atlas.vti above, over the first three keys): the 4th\n"
-            "                    key's value is the block's time step, the 5th and 6th keys' indices\n"
-            "                    its part. Each block also has atlas_block (its indices of keys 4-6)\n"
-            "                    and the problem texts of its cells.\n";
+    text +=
+        "\nThis atlas sweeps " + std::to_string(grid.axes().size()) +
+        " keys: instead of atlas.vti and atlas.pvti it has\n"
+        "atlas.pvd           A ParaView collection of 3-D blocks (blocks/atlas_I4[_I5[_I6]].vti,\n"
+        "                    each laid out as atlas.vti above, over the first three keys): the "
+        "4th\n"
+        "                    key's value is the block's time step, the 5th and 6th keys' indices\n"
+        "                    its part. Each block also has atlas_block (its indices of keys 4-6)\n"
+        "                    and the problem texts of its cells.\n";
   writeText(path, text);
 }
 
