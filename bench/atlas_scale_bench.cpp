@@ -6,6 +6,7 @@
 //     ~100 x dearer, lie in one corner), K = 1, 2, 4 (4 oversubscribed on 2 cores),
 //     interleaved, net of mpirun's start-up (a 1-cell atlas under the same mpirun): 2 ranks
 //     at least 1.8 x one rank.
+//   BM_WeakScaling: K = 1, 2, 4 ranks on 5000 x K cells of the same ranges (written down).
 //   BM_AtlasMemory: the largest resident set of `gaitscope atlas` (every thread, every file)
 //     at 10^6 and 4 x 10^6 one-cycle cells: at most 256 MB each, the larger at most 1.2 x the
 //     smaller.
@@ -76,8 +77,8 @@ std::vector<std::string> mpirun(int ranks) {
 
 std::vector<std::string> atlasArgs(const std::vector<std::string>& sweeps, const fs::path& out,
                                    int threads) {
-  std::vector<std::string> args = {exe(),   "atlas",     "--out", out.string(), "--force",
-                                   "--quiet", "--threads", std::to_string(threads)};
+  std::vector<std::string> args = {exe(),     "atlas",   "--out",     out.string(),
+                                   "--force", "--quiet", "--threads", std::to_string(threads)};
   for (const std::string& sweep : sweeps) {
     args.push_back("--sweep");
     args.push_back(sweep);
@@ -115,11 +116,30 @@ void BM_RankScaling(benchmark::State& state) {
 }
 BENCHMARK(BM_RankScaling)->Unit(benchmark::kMillisecond)->Iterations(3);
 
+/// Weak scaling: K ranks of 1 thread on 5000 x K cells of the same half-infeasible ranges
+/// (step_length in 50 x K values), so each rank has the same work; net of mpirun's start-up.
+void BM_WeakScaling(benchmark::State& state) {
+  std::map<int, double> seconds, startup;
+  const std::vector<int> ranks = {1, 2, 4};
+  for (auto _ : state)
+    for (int k : ranks) {
+      startup[k] += underMpirun(k, {"step_length=0.5:0.5:1"});
+      seconds[k] += underMpirun(
+          k, {"step_length=0.3:1.3:" + std::to_string(50 * k), "theta_max_deg=20:40:100"});
+    }
+  const double n = double(state.iterations());
+  for (int k : ranks) {
+    state.counters["cells_" + std::to_string(k)] = 5000.0 * k;
+    state.counters["net_" + std::to_string(k) + "_s"] = (seconds[k] - startup[k]) / n;
+  }
+}
+BENCHMARK(BM_WeakScaling)->Unit(benchmark::kMillisecond)->Iterations(3);
+
 /// One-cycle walks over 1000 x N cells of the default walk's neighbourhood.
 Run memoryRun(int thousands) {
-  std::vector<std::string> args = atlasArgs(
-      {"theta_max_deg=20:40:1000", "step_length=0.45:0.65:" + std::to_string(thousands)},
-      scratch("memory"), 2);
+  std::vector<std::string> args =
+      atlasArgs({"theta_max_deg=20:40:1000", "step_length=0.45:0.65:" + std::to_string(thousands)},
+                scratch("memory"), 2);
   args.insert(args.end(), {"--set", "cycles=1"}); // one-cycle walks, as the issue measured
   return spawnAndWait(args);
 }
