@@ -21,7 +21,7 @@ AtlasInput readAtlasInput(const std::string& folder, const std::optional<std::st
     input.slices = slices;
     return input;
   } catch (const AtlasUsageError& e) {
-    throw UsageError(e.what());
+    throw FlagError(e.what());
   }
 }
 

@@ -18,9 +18,11 @@
 #include "commands.h"
 #include "flag_values.h"
 #include "gaitscope/io/output_target.h"
+#include "gaitscope/params/keys.h"
+#include "gaitscope/params/suggestion.h"
 #include "gaitscope/sweep/atlas.h"
-#include "gaitscope_atlas/atlas.h"
 #include "gaitscope/sweep/process_group.h"
+#include "gaitscope_atlas/atlas.h"
 #include "progress_bar.h"
 #include "realism_options.h"
 
@@ -44,8 +46,8 @@ struct AtlasCommandOptions {
   bool resume = false;
   std::optional<std::string> threads;
   bool quiet = false;
-  std::string reference;        ///< --reference CLASS, as for check
-  std::optional<double> maxGps; ///< --max-gps DEG, as for check
+  std::string reference;             ///< --reference CLASS, as for check
+  std::optional<std::string> maxGps; ///< --max-gps DEG, as for check (parseMaxGps)
 };
 
 int parseThreads(const std::optional<std::string>& text) {
@@ -53,14 +55,32 @@ int parseThreads(const std::optional<std::string>& text) {
     return 0;
   const auto value = parseNumber<int>(*text);
   if (!value || *value < 1 || *value > kMaxThreads)
-    throw UsageError("--threads '" + *text + "': expected an integer from 1 to " +
-                     std::to_string(kMaxThreads) + " (threads per process; default: every core)");
+    throw FlagError("--threads '" + *text + "': expected an integer from 1 to " +
+                    std::to_string(kMaxThreads) + " (threads per process; default: every core)");
   return *value;
 }
 
 /// What a run-time failure leaves: the partial folder, which --resume continues.
 constexpr const char* kResumeHint =
     "; what was computed is kept: run the same command with --resume to continue";
+
+/// The swept axes; a mistyped key gets "did you mean", as in --set and fit --keys.
+std::vector<SweepAxis> parseSweepFlags(const std::vector<std::string>& texts) {
+  try {
+    return parseSweeps(texts);
+  } catch (const AtlasUsageError& e) {
+    std::string message = e.what();
+    for (const std::string& text : texts) {
+      const std::string key = text.substr(0, text.find('='));
+      if (findConfigKey(key) || message.find("'" + text + "'") == std::string::npos)
+        continue;
+      if (const std::string suggestion = closestConfigKey(key); !suggestion.empty())
+        message += "; did you mean \"" + suggestion + "\"?";
+      break;
+    }
+    throw FlagError(message);
+  }
+}
 
 std::string shapeOf(const AtlasGrid& grid) {
   std::string shape;
@@ -73,18 +93,18 @@ void runAtlas(const AtlasCommandOptions& options, const ProcessGroup& group) {
   // 1. Everything that needs no computation, identical on every rank.
   const int threads = parseThreads(options.threads);
   if (options.out.empty())
-    throw UsageError("--out: the folder name is empty; use --out DIR");
-  if (options.maxGps)
-    checkMaxGps(*options.maxGps);
+    throw FlagError("--out: the folder name is empty; use --out DIR");
+  const std::optional<double> maxGps = parseMaxGps(options.maxGps);
+  std::vector<SweepAxis> axes = parseSweepFlags(options.sweeps);
   std::optional<AtlasGrid> grid;
   try {
-    grid.emplace(loadParameters(options.config), parseSweeps(options.sweeps));
+    grid.emplace(loadParameters(options.config), std::move(axes));
   } catch (const AtlasUsageError& e) {
     throw UsageError(e.what());
   }
   // Each cell is scored against the normative data as check scores its walk.
   const std::optional<NormativeReference> reference =
-      referenceForCheck(options.reference, options.maxGps.has_value());
+      referenceForCheck(options.reference, maxGps.has_value());
 
   // 2. The cells, then the files.
   const auto started = Clock::now();
@@ -96,7 +116,7 @@ void runAtlas(const AtlasCommandOptions& options, const ProcessGroup& group) {
   atlasOptions.group = &group;
   atlasOptions.check.reference = reference ? &*reference : nullptr;
   atlasOptions.check.referenceClass = options.reference;
-  atlasOptions.check.maxGpsDeg = options.maxGps;
+  atlasOptions.check.maxGpsDeg = maxGps;
   views::AtlasSummary summary;
   {
     ProgressBar progress(group.size() > 1 ? "atlas (rank 0)" : "atlas", "cells",
@@ -135,17 +155,22 @@ void runAtlas(const AtlasCommandOptions& options, const ProcessGroup& group) {
   if (options.quiet)
     return;
   const std::string folder = summary.folder.string();
+  // The threads that evaluated cells (rank 0's under MPI), and why fewer than asked.
   char timing[160];
-  std::snprintf(timing, sizeof timing, " on %d thread%s%s", summary.threads,
-                summary.threads == 1 ? "" : "s",
-                group.size() > 1 ? (" x " + std::to_string(group.size()) + " processes").c_str()
-                                 : "");
+  std::snprintf(
+      timing, sizeof timing, " on %d thread%s%s", summary.threads, summary.threads == 1 ? "" : "s",
+      group.size() > 1 ? (" x " + std::to_string(group.size()) + " processes").c_str() : "");
+  std::string capped;
+  if (threads > summary.threadsAllowed)
+    capped = " (--threads " + std::to_string(threads) + ": this process may use " +
+             std::to_string(summary.threadsAllowed) + " core" +
+             (summary.threadsAllowed == 1 ? "" : "s") + ")";
   std::cerr << "gaitscope: wrote an atlas of " << summary.cells
             << (summary.cells == 1 ? " cell (" : " cells (") << shapeOf(*grid) << ") to " << folder
-            << "/" << timing;
+            << "/" << timing << capped;
   if (summary.resumed > 0)
-    std::cerr << " (" << summary.resumed << " cells from the interrupted run, "
-              << summary.computed << " now)";
+    std::cerr << " (" << summary.resumed << " cells from the interrupted run, " << summary.computed
+              << " now)";
   std::cerr << ": " << summary.feasible << " feasible, " << summary.completed << " completed, "
             << summary.passed << " passed\n"
             << "Open it with:  gaitscope view --atlas " << folder
@@ -181,8 +206,9 @@ void registerAtlasCommand(CLI::App& app) {
   command->add_option("--out", options->out, "Folder to create (must not exist, see --force)")
       ->required()
       ->type_name("DIR");
-  command->add_flag("--force", options->force,
-                    "Replace DIR if it already exists (or the partial folder of an interrupted run)");
+  command->add_flag(
+      "--force", options->force,
+      "Replace DIR if it already exists (or the partial folder of an interrupted run)");
   command->add_flag("--resume", options->resume,
                     "Continue the interrupted run of this same command into DIR: compute only the "
                     "cells it had not written");
@@ -193,10 +219,8 @@ void registerAtlasCommand(CLI::App& app) {
       ->type_name("N");
   command->add_flag("--quiet,-q", options->quiet, "No progress bar and no summary");
   addReferenceOption(*command, options->reference);
-  command
-      ->add_option("--max-gps", options->maxGps,
-                   "As for check: a cell passes only with a sagittal GPS of at most DEG degrees")
-      ->type_name("DEG");
+  addMaxGpsOption(*command, options->maxGps,
+                  "As for check: a cell passes only with a sagittal GPS of at most DEG degrees");
   command->callback([options] {
     // MPI starts here and only here (and only under an MPI launcher); it ends when `group`
     // goes, also when an exception leaves.

@@ -28,6 +28,7 @@
 #include "gaitscope_views/frame_choice.h"
 #include "gaitscope_views/offscreen.h"
 #include "gaitscope_views/view_options.h"
+#include "gaitscope_views/view_registry.h"
 #include "realism_options.h"
 #include "render_flags.h"
 
@@ -51,12 +52,12 @@ constexpr int kMaxKeptFrames = 1'000'000;
 struct RenderOptions {
   ConfigOptions config;
   std::string out;
-  std::string view = "dashboard";
+  std::string view = views::toString(ViewKind::Dashboard);
   std::optional<std::string> frame;
   std::optional<std::string> cyclePercent;
   std::optional<std::string> frames;
   std::string size = "1280x720";
-  std::string mode = "full";
+  std::string mode = views::toString(DisplayMode::Full);
   std::optional<std::string> animation; ///< --animation FILE.ogv | DIR/ (replaces --out)
   bool normative = false;               ///< the chart's normative mode
   std::string reference;                ///< its reference class (empty: by speed)
@@ -70,11 +71,11 @@ struct RenderOptions {
 /// checking that keeping them fits in memory.
 std::vector<FrameData> walkFor(const GaitModel& model, int lastShown, const std::string& flag) {
   if (lastShown >= kMaxKeptFrames)
-    throw UsageError(flag +
-                     ": render keeps every frame up to the last one it shows; allowed: "
-                     "frames up to " +
-                     std::to_string(kMaxKeptFrames - 1) + " (asked for frame " +
-                     std::to_string(lastShown) + ")");
+    throw FlagError(flag +
+                    ": render keeps every frame up to the last one it shows; allowed: "
+                    "frames up to " +
+                    std::to_string(kMaxKeptFrames - 1) + " (asked for frame " +
+                    std::to_string(lastShown) + ")");
   return views::framesForPicture(model, lastShown);
 }
 
@@ -91,15 +92,15 @@ void checkDisplay() {
                      "gaitscope render ...");
 }
 
-/// --normative (chart and dashboard only) and --reference, checked before the walk runs.
+/// --normative (the views with a normative mode only) and --reference, checked before the
+/// walk runs.
 void checkNormativeFlags(const RenderOptions& options, views::ViewKind view) {
-  if (options.normative && view != ViewKind::Chart && view != ViewKind::Dashboard)
-    throw UsageError("--normative: only --view chart and --view dashboard have a normative mode "
-                     "(got --view " +
-                     quoted(options.view) + ")");
+  if (options.normative && !views::viewRegistration(view).normativeMode)
+    throw FlagError("--normative: only --view " + views::normativeViewNames(" and --view ") +
+                    " have a normative mode (got --view " + quoted(options.view) + ")");
   if (!options.reference.empty() && !options.normative)
-    throw UsageError("--reference " + quoted(options.reference) +
-                     ": only used with --normative (the chart's normative mode)");
+    throw FlagError("--reference " + quoted(options.reference) +
+                    ": only used with --normative (the chart's normative mode)");
   if (options.normative)
     loadReference(options.reference); // an unknown class or missing data, before the walk
 }
@@ -122,19 +123,20 @@ struct NormativeScene {
 /// sequence at the walk's frame rate; the writer is views::writeAnimation.
 void runAnimation(const RenderOptions& options) {
   if (!options.out.empty())
-    throw UsageError("--animation cannot be combined with --out: --animation names the output");
+    throw FlagError("--animation cannot be combined with --out: --animation names the output");
   if (options.frame || options.cyclePercent)
-    throw UsageError("--animation renders a range of frames: use --frames A:B:STEP instead of "
-                     "--frame or --cycle-percent");
+    throw FlagError("--animation renders a range of frames: use --frames A:B:STEP instead of "
+                    "--frame or --cycle-percent");
   views::AnimationTarget target;
   try {
     target = views::parseAnimationTarget(*options.animation, options.force);
   } catch (const std::invalid_argument& e) {
-    throw UsageError(e.what());
+    throw FlagError(e.what());
   }
   const views::ViewKind view = parseView(options.view);
-  if (view == ViewKind::Atlas)
-    throw UsageError("--animation: the atlas view is a still image; use --out FILE.png");
+  if (views::viewRegistration(view).subject != views::ViewSubject::Walk)
+    throw FlagError("--animation: the " + options.view +
+                    " view is a still image; use --out FILE.png");
   const views::DisplayMode mode = parseMode(options.mode);
   const Size size = parseImageSize(options.size);
   checkNormativeFlags(options, view);
@@ -145,9 +147,9 @@ void runAnimation(const RenderOptions& options) {
   const int walkFrames = expectedFrameCount(model);
   const FrameRange shown = range.value_or(FrameRange{0, walkFrames - 1, 1});
   if (shown.last > walkFrames - 1 || shown.last >= kMaxKeptFrames)
-    throw UsageError((range ? "--frames " + quoted(*options.frames) : std::string("--animation")) +
-                     ": frames must lie in " + frameRangeOf(walkFrames) + " (this walk has " +
-                     std::to_string(walkFrames) + " frames)");
+    throw FlagError((range ? "--frames " + quoted(*options.frames) : std::string("--animation")) +
+                    ": frames must lie in " + frameRangeOf(walkFrames) + " (this walk has " +
+                    std::to_string(walkFrames) + " frames)");
   std::vector<int> indices;
   for (int k = shown.first; k <= shown.last; k += shown.step)
     indices.push_back(k);
@@ -177,13 +179,13 @@ void runAnimation(const RenderOptions& options) {
 void runAtlasRender(const RenderOptions& options) {
   checkNormativeFlags(options, ViewKind::Atlas);
   if (!options.atlas)
-    throw UsageError("--view atlas: give the atlas folder with --atlas DIR (made by gaitscope "
-                     "atlas ... --out DIR)");
+    throw FlagError("--view atlas: give the atlas folder with --atlas DIR (made by gaitscope "
+                    "atlas ... --out DIR)");
   if (options.frame || options.cyclePercent || options.frames || options.animation)
-    throw UsageError("--view atlas draws the atlas, not frames of a walk: --frame, "
-                     "--cycle-percent, --frames and --animation do not apply; use --out FILE.png");
+    throw FlagError("--view atlas draws the atlas, not frames of a walk: --frame, "
+                    "--cycle-percent, --frames and --animation do not apply; use --out FILE.png");
   if (options.out.empty())
-    throw UsageError("--out FILE.png is required");
+    throw FlagError("--out FILE.png is required");
   checkPngTarget(options.out);
   const Size size = parseImageSize(options.size);
   const AtlasInput atlas = readAtlasInput(*options.atlas, options.metric, options.slices);
@@ -191,26 +193,27 @@ void runAtlasRender(const RenderOptions& options) {
   const AtlasSlice slice = atlas.sliceFor(marked);
   checkDisplay();
   views::OffscreenScene scene(*atlas.table, atlas.metric, slice, size.width, size.height);
-  scene.atlasView()->setCurrentParameters(marked);
+  scene.find<views::AtlasView>()->setCurrentParameters(marked);
   try {
     scene.writePng(options.out);
   } catch (const io::OutputWriteError&) {
     rethrowOutputError("--out");
   }
-  std::cerr << "gaitscope: wrote " << options.out << " (atlas of " << atlas.table->grid.cellCount()
-            << " cells, " << atlas.metric << ", " << size.width << "x" << size.height << ")\n";
+  std::cerr << "gaitscope: wrote " << options.out << " (atlas of "
+            << counted(static_cast<std::size_t>(atlas.table->grid.cellCount()), "cell") << ", "
+            << atlas.metric << ", " << size.width << "x" << size.height << ")\n";
 }
 
 void runRender(const RenderOptions& options) {
   if (options.view == views::toString(ViewKind::Atlas))
     return runAtlasRender(options);
   if (options.atlas || options.metric || !options.slices.empty())
-    throw UsageError("--atlas, --metric and --slice go with --view atlas");
+    throw FlagError("--atlas, --metric and --slice go with --view atlas");
   if (options.animation)
     return runAnimation(options);
   if (options.out.empty())
-    throw UsageError("--out FILE.png (or DIR/ with --frames) or --animation FILE.ogv|DIR/ is "
-                     "required");
+    throw FlagError("--out FILE.png (or DIR/ with --frames) or --animation FILE.ogv|DIR/ is "
+                    "required");
   // 1. Flags that do not need the walk.
   const views::ViewKind view = parseView(options.view);
   const views::DisplayMode mode = parseMode(options.mode);
@@ -219,18 +222,18 @@ void runRender(const RenderOptions& options) {
   std::optional<FrameRange> range;
   if (options.frames) {
     if (options.frame || options.cyclePercent)
-      throw UsageError("--frames cannot be combined with --frame or --cycle-percent");
+      throw FlagError("--frames cannot be combined with --frame or --cycle-percent");
     range = parseFrameRange(*options.frames);
   }
   std::optional<double> percent;
   if (options.cyclePercent) {
     percent = parseNumber<double>(*options.cyclePercent);
     if (!percent || !(*percent >= 0.0 && *percent <= 100.0))
-      throw UsageError("--cycle-percent " + quoted(*options.cyclePercent) +
-                       ": expected a number from 0 to 100 (percent of the gait cycle)");
+      throw FlagError("--cycle-percent " + quoted(*options.cyclePercent) +
+                      ": expected a number from 0 to 100 (percent of the gait cycle)");
   }
   if (options.out.empty())
-    throw UsageError("--out: the output name is empty");
+    throw FlagError("--out: the output name is empty");
   const fs::path out(options.out);
   const io::ExistingFolder existing =
       options.force ? io::ExistingFolder::Replace : io::ExistingFolder::ReplaceIfEmpty;
@@ -238,10 +241,10 @@ void runRender(const RenderOptions& options) {
     if (range) {
       // A folder named like a picture is almost always a forgotten --frames: say so.
       if (hasPngExtension(out) && options.out.back() != '/' && !fs::is_directory(out))
-        throw UsageError("--out " + quoted(options.out) +
-                         ": with --frames, --out names a folder of PNG files, not a .png file "
-                         "(write '" +
-                         options.out + "/' for a folder of that name)");
+        throw FlagError("--out " + quoted(options.out) +
+                        ": with --frames, --out names a folder of PNG files, not a .png file "
+                        "(write '" +
+                        options.out + "/' for a folder of that name)");
       io::checkOutputFolder(out, existing);
     }
   } catch (const io::OutputTargetError&) {
@@ -258,20 +261,20 @@ void runRender(const RenderOptions& options) {
   std::vector<int> toRender;
   if (range) {
     if (range->last > lastFrame || range->last >= kMaxKeptFrames)
-      throw UsageError("--frames " + quoted(*options.frames) + ": frames must lie in " +
-                       frameRange + " (this walk has " + std::to_string(walkFrames) + " frames)");
+      throw FlagError("--frames " + quoted(*options.frames) + ": frames must lie in " + frameRange +
+                      " (this walk has " + std::to_string(walkFrames) + " frames)");
     for (int k = range->first; k <= range->last; k += range->step)
       toRender.push_back(k);
   } else if (options.frame) {
     const auto k = parseNumber<int>(*options.frame);
     if (!k || *k < 0 || *k > lastFrame || *k >= kMaxKeptFrames)
-      throw UsageError("--frame " + quoted(*options.frame) + ": expected a frame index in " +
-                       frameRange + " (this walk has " + std::to_string(walkFrames) + " frames)");
+      throw FlagError("--frame " + quoted(*options.frame) + ": expected a frame index in " +
+                      frameRange + " (this walk has " + std::to_string(walkFrames) + " frames)");
     toRender.push_back(*k);
   } else if (percent) {
     const auto k = views::frameAtCyclePercent(model, *percent);
     if (!k)
-      throw UsageError("--cycle-percent: this walk has no walking cycle");
+      throw FlagError("--cycle-percent: this walk has no walking cycle");
     toRender.push_back(*k);
   } else {
     // Default: where the story is, the first frame with a singular knee while walking.
@@ -330,7 +333,7 @@ void registerRenderCommand(CLI::App& app) {
                       "Write an animation instead: FILE.ogv (Ogg Theora) or DIR/ (PNG sequence), "
                       "all frames or --frames A:B:STEP, at 1/(dt*STEP) frames/s");
   command->add_option("--view", options->view,
-                      "dashboard|skeleton|chart|detj|workspace|atlas (default dashboard)");
+                      views::allowedViewKinds() + " (default " + options->view + ")");
   command->add_option("--atlas", options->atlas, "--view atlas: the atlas folder to draw")
       ->type_name("DIR");
   command
@@ -354,10 +357,12 @@ void registerRenderCommand(CLI::App& app) {
                       "A:B:STEP: render frames A..B every STEP into --out DIR/");
   command->add_option("--size", options->size, "WIDTHxHEIGHT in pixels (default 1280x720)");
   command->add_option("--mode", options->mode,
-                      "Skeleton display mode: full|stick|legs (default full)");
+                      "Skeleton display mode: " + views::allowedDisplayModes() + " (default " +
+                          options->mode + ")");
   command->add_flag("--normative", options->normative,
-                    "Chart (and dashboard) in normative mode: a leg's theta and zeta over its "
-                    "gait cycle against normative data (mean, +-1 SD, foot off, GVS)");
+                    "Normative mode of --view " + views::normativeViewNames() +
+                        ": the chart shows a leg's theta and zeta over its gait cycle against "
+                        "normative data (mean, +-1 SD, foot off, GVS)");
   addReferenceOption(*command, options->reference);
   command->add_flag(
       "--force", options->force,

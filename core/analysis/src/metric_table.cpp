@@ -32,9 +32,9 @@ struct LegDeclaration {
 const std::array<WalkDeclaration, 8> kWalkMetrics = {{
     {"frames", "", "frames measured, frame 0 (the rest pose) included", Kind::Integer, "frames",
      "%.0f", [](const CheckResult& r) { return static_cast<double>(r.metrics.frames); }},
-    {"cycles", "", "walking cycles completed (States 1-6 each)", Kind::Integer, "cycles", "%.0f",
-     [](const CheckResult& r) { return static_cast<double>(r.metrics.cycles); }},
-    {"cycle_duration_s", "s", "duration of one walking cycle, 6 N dt", Kind::Number,
+    {"cycles", "", "walking cycles completed (all phases of the cycle)", Kind::Integer, "cycles",
+     "%.0f", [](const CheckResult& r) { return static_cast<double>(r.metrics.cycles); }},
+    {"cycle_duration_s", "s", "duration of one walking cycle, frames per cycle x dt", Kind::Number,
      "cycle duration", "%.3f", [](const CheckResult& r) { return r.metrics.cycleDuration; }},
     {"stride_length_m", "m", "distance walked per cycle (two steps), speed x cycle duration",
      Kind::Number, "stride length", "%.4f",
@@ -202,6 +202,25 @@ const Metric* findMetric(std::string_view path) {
     }
   }
   return nullptr;
+}
+
+std::string metricWords(std::string_view path) {
+  const Metric* metric = findMetric(path);
+  if (!metric)
+    return {};
+  // A limit reads as the leg metric it limits (it has no row of its own).
+  const Metric* labelled = metric->group == MetricGroup::Limit
+                               ? findMetric("legs.right." + std::string(metric->name))
+                               : metric;
+  std::string words(labelled->label);
+  if (words.empty()) // no row of its own (singular_threshold): the name, spaced
+    for (char c : metric->name)
+      words += c == '_' ? ' ' : c;
+  if (metric->group == MetricGroup::Limit)
+    return "limit of " + words;
+  if (metric->group == MetricGroup::Leg)
+    return words + (metric->leg == Side::Right ? ", right leg" : ", left leg");
+  return words;
 }
 
 std::vector<NamedValue> flattenMetrics(const CheckResult& result) {

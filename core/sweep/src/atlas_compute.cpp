@@ -8,6 +8,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <utility>
 
 #include <tbb/info.h>
 #include <tbb/parallel_for.h>
@@ -64,8 +65,10 @@ std::string recordFileName(int run, int rank) {
 
 } // namespace
 
-int defaultAtlasThreads(const ProcessGroup* group) {
+int allowedAtlasThreads(int requested, const ProcessGroup* group) {
   const int cores = std::max(1, tbb::info::default_concurrency());
+  if (requested > 0)
+    return std::min(requested, cores);
   return std::max(1, cores / (group ? group->localSize() : 1));
 }
 
@@ -83,8 +86,7 @@ void atlasTogether(const ProcessGroup* group, const char* what, const std::funct
   if (failure)
     std::rethrow_exception(failure);
   if (worst != 0)
-    throw AtlasPeerFailure(std::string("another MPI process failed ") + what +
-                               " (it printed why)",
+    throw AtlasPeerFailure(std::string("another MPI process failed ") + what + " (it printed why)",
                            worst == 2);
 }
 
@@ -95,7 +97,7 @@ AtlasComputeResult computeAtlasCells(const AtlasGrid& grid, const fs::path& fold
   const int ranks = group ? group->size() : 1;
   const bool root = rank == 0;
   const AtlasChunking chunking = chunkingFor(grid.cellCount());
-  const int threads = options.threads > 0 ? options.threads : defaultAtlasThreads(group);
+  const int threads = allowedAtlasThreads(options.threads, group);
 
   // 1. Rank 0 finds what earlier runs computed; every rank opens its record file.
   CellScan scan;
@@ -118,12 +120,12 @@ AtlasComputeResult computeAtlasCells(const AtlasGrid& grid, const fs::path& fold
     group->broadcast(run);
   const std::string ownFile = recordFileName(std::stoi(run), rank);
   std::unique_ptr<CellRecordWriter> writer;
-  atlasTogether(group, "to write into the output folder", [&] {
-    writer = std::make_unique<CellRecordWriter>(folder / ownFile);
-  });
+  atlasTogether(group, "to write into the output folder",
+                [&] { writer = std::make_unique<CellRecordWriter>(folder / ownFile); });
 
   // 2. The cells, chunk by chunk, as threads and ranks become free.
-  AtlasComputeResult result{AtlasCellStore(folder, chunking, {}, {}), threads, 0, 0, 0.0};
+  AtlasComputeResult result{AtlasCellStore(folder, chunking, {}, {}), 0, threads, 0, 0, 0.0};
+  std::atomic<int> lanesThatRan{0}; // lanes that evaluated cells: the threads that really ran
   std::int64_t resumed = 0;
   for (std::int64_t chunk = 0; root && chunk < chunking.chunks(); ++chunk)
     if (scan.locations[static_cast<std::size_t>(chunk)].present())
@@ -152,7 +154,10 @@ AtlasComputeResult computeAtlasCells(const AtlasGrid& grid, const fs::path& fold
         std::vector<double> cell(columns);
         std::vector<double> record(static_cast<std::size_t>(chunking.chunkCells) * columns);
         std::vector<AtlasCellText> texts(static_cast<std::size_t>(chunking.chunkCells));
+        bool ran = false;
         while (const auto chunk = source->next()) {
+          if (!std::exchange(ran, true))
+            lanesThatRan.fetch_add(1, std::memory_order_relaxed);
           const std::int64_t first = chunking.first(*chunk), count = chunking.count(*chunk);
           for (std::int64_t i = 0; i < count; ++i) {
             texts[static_cast<std::size_t>(i)] =
@@ -162,7 +167,8 @@ AtlasComputeResult computeAtlasCells(const AtlasGrid& grid, const fs::path& fold
             source->serve();
           }
           const std::uint64_t offset = writer->append(
-              *chunk, std::span<const double>(record.data(), static_cast<std::size_t>(count) * columns),
+              *chunk,
+              std::span<const double>(record.data(), static_cast<std::size_t>(count) * columns),
               std::span<const AtlasCellText>(texts.data(), static_cast<std::size_t>(count)));
           {
             std::lock_guard lock(writtenMutex);
@@ -181,14 +187,15 @@ AtlasComputeResult computeAtlasCells(const AtlasGrid& grid, const fs::path& fold
     };
     tbb::task_arena arena(std::max(1, threads));
     arena.execute([&] {
-      tbb::parallel_for(0, std::max(1, threads), [&](int) { lane(); },
-                        tbb::simple_partitioner());
+      tbb::parallel_for(
+          0, std::max(1, threads), [&](int) { lane(); }, tbb::simple_partitioner());
     });
     source->close(failure != nullptr);
     if (failure)
       std::rethrow_exception(failure);
     throttle.finish(resumed + source->cellsDone());
     result.computedCells = source->cellsDone();
+    result.threads = std::max(1, lanesThatRan.load());
   });
   result.seconds = std::chrono::duration<double>(Clock::now() - started).count();
   result.resumedCells = resumed;

@@ -12,12 +12,21 @@
 
 namespace gaitscope::views::atlas_detail {
 
+/// Writes `text` to `path` (a file inside the staging folder), checked.
+void writeAtlasText(const std::filesystem::path& path, const std::string& text);
+
 /// README.txt: the files, the grid, the base configuration, what check was given (the
 /// normative reference), units and conventions.
 void writeAtlasReadme(const std::filesystem::path& path, const sweep::AtlasGrid& grid,
                       const sweep::AtlasCounts& counts, const analysis::CheckOptions& check);
-/// open_in_paraview.py for this atlas's keys, units and metrics.
-void writeAtlasParaViewScript(const std::filesystem::path& path, const sweep::AtlasGrid& grid);
+/// open_in_paraview.py for this atlas's keys, values, units and metrics with their colour
+/// scales over every cell of `store` (read a chunk at a time) (atlas_script.cpp); for 4 to
+/// 6 keys writeAtlasBlocksScript's.
+void writeAtlasParaViewScript(const std::filesystem::path& path, const sweep::AtlasGrid& grid,
+                              const sweep::AtlasCellStore& store);
+/// open_in_paraview.py of a 4- to 6-key atlas: atlas.pvd, the 4th key as time
+/// (atlas_block_script.cpp).
+void writeAtlasBlocksScript(const std::filesystem::path& path, const sweep::AtlasGrid& grid);
 
 /// The file of block `block` of a 4- to 6-key atlas, relative to the folder.
 std::string atlasBlockFile(const sweep::AtlasGrid& grid, std::int64_t block);

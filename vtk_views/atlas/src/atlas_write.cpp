@@ -210,6 +210,7 @@ AtlasSummary writeAtlas(const AtlasGrid& grid, const fs::path& target,
       [&] { result.emplace(computeAtlasCells(grid, fs::path(staging) / kCellsFolder, compute)); });
   const AtlasCellStore& store = result->store;
   summary.threads = result->threads;
+  summary.threadsAllowed = result->threadsAllowed;
   summary.seconds = result->seconds;
   summary.computed = result->computedCells;
   summary.resumed = result->resumedCells;
@@ -235,7 +236,7 @@ AtlasSummary writeAtlas(const AtlasGrid& grid, const fs::path& target,
   AtlasCounts counts;
   atlasTogether(group, "to write the atlas", [&] {
     asOutputErrors([&] {
-      tbb::task_arena arena(std::max(1, summary.threads));
+      tbb::task_arena arena(std::max(1, summary.threadsAllowed));
       arena.execute([&] {
         tbb::task_group files;
         if (root) {
@@ -243,7 +244,7 @@ AtlasSummary writeAtlas(const AtlasGrid& grid, const fs::path& target,
           files.run([&] {
             counts = countAtlasCells(store);
             writeAtlasReadme(folderPath / "README.txt", grid, counts, options.check);
-            writeAtlasParaViewScript(folderPath / "open_in_paraview.py", grid);
+            writeAtlasParaViewScript(folderPath / "open_in_paraview.py", grid, store);
             if (blocks)
               writeAtlasCollection(folderPath / "atlas.pvd", grid);
           });

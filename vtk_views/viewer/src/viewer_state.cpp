@@ -172,12 +172,12 @@ bool ViewerState::jumpToNextBandEntry() {
       playing_ = false;
       setFrame(entry.frame);
       selectJoint(entry.side == Side::Right ? Joint::KneeR : Joint::KneeL);
-      setMessage(format("frame %d: the %s knee enters the singular band", entry.frame,
+      setMessage(format("frame %d: the %s knee enters the singular band", currentFrame().frame,
                         entry.side == Side::Right ? "right" : "left"));
       return true;
     }
   setMessage(format("no entry into the singular band (|sin \xce\xb6| < %.2f) after frame %d",
-                    threshold_, frame_));
+                    threshold_, currentFrame().frame));
   return false;
 }
 
@@ -188,12 +188,12 @@ bool ViewerState::jumpToPreviousBandEntry() {
       playing_ = false;
       setFrame(it->frame);
       selectJoint(it->side == Side::Right ? Joint::KneeR : Joint::KneeL);
-      setMessage(format("frame %d: the %s knee enters the singular band", it->frame,
+      setMessage(format("frame %d: the %s knee enters the singular band", currentFrame().frame,
                         it->side == Side::Right ? "right" : "left"));
       return true;
     }
   setMessage(format("no entry into the singular band (|sin \xce\xb6| < %.2f) before frame %d",
-                    threshold_, frame_));
+                    threshold_, currentFrame().frame));
   return false;
 }
 
@@ -282,8 +282,9 @@ bool ViewerState::setParameter(ViewerParameter which, double value) {
   GaitParameters candidate = model().parameters();
   field(candidate, which) = value;
   try {
-    const GaitModel model(candidate);
-    auto timeline = std::make_unique<WalkTimeline>(model, timeline_->length());
+    // The same walking model (variant) with the new value.
+    const GaitModel changed = model().withParameters(candidate);
+    auto timeline = std::make_unique<WalkTimeline>(changed, timeline_->length());
     timeline_ = std::move(timeline);
     ++modelRevision_;
   } catch (const ParameterError& e) {
@@ -298,53 +299,15 @@ bool ViewerState::setParameter(ViewerParameter which, double value) {
                true);
     return false;
   }
-  setMessage(format("%s = %g: walk recomputed (%d frames)", info(which).key, value, frameCount()));
   replaceWalk();
+  setMessage(format("%s = %g: walk recomputed (%s)", info(which).key, value, lengthText().c_str()));
   return true;
 }
 
-void ViewerState::attachAtlas(std::shared_ptr<const AtlasTable> atlas, std::string_view metric) {
-  atlasMetric_ = findAtlasMetric(*atlas, metric);
-  atlas_ = std::move(atlas);
-}
-
-bool ViewerState::loadAtlasCell(std::int64_t cell) {
-  if (!atlas_ || cell < 0 || cell >= atlas_->grid.cellCount())
-    return false;
-  std::string where;
-  const auto indices = atlas_->grid.indicesOf(cell);
-  for (std::size_t a = 0; a < atlas_->grid.axes().size(); ++a)
-    where += (a ? ", " : "") + atlas_->grid.axes()[a].key + " = " +
-             formatAtlasNumber(atlas_->grid.axes()[a].value(indices[a]));
-  const std::string& problem = atlas_->texts[static_cast<std::size_t>(cell)].problem;
-  if (!atlas_->feasible(cell)) {
-    setMessage("atlas cell " + where + " is infeasible, the walk is unchanged: " + problem, true);
-    return false;
-  }
-  try {
-    const GaitModel model(atlas_->grid.parametersOf(cell));
-    timeline_ = std::make_unique<WalkTimeline>(model);
-  } catch (const ParameterError& e) {
-    setMessage("atlas cell " + where + " is rejected, the walk is unchanged: " + e.what(), true);
-    return false;
-  } catch (const ReachLostError& e) {
-    setMessage("atlas cell " + where + ": the walk stops (" + e.what() + "); the walk is unchanged",
-               true);
-    return false;
-  }
-  frame_ = 0;
-  playing_ = true;
-  pendingSeconds_ = 0.0;
-  setMessage("atlas cell " + where + ": walk restarted with these parameters (" +
-             std::to_string(frameCount()) + " frames)");
-  replaceWalk();
-  return true;
-}
-
-void ViewerState::selectAtlasCell(std::int64_t cell) {
-  selection_ = {};
-  selection_.kind = ViewerSelection::Kind::AtlasCell;
-  selection_.atlasCell = cell;
+std::string ViewerState::lengthText() const {
+  if (endless())
+    return format("walking on from frame %d", currentFrame().frame);
+  return format("%d frames", frameCount());
 }
 
 void ViewerState::replaceWalk() {
@@ -387,7 +350,7 @@ std::string ViewerState::statusText() const {
                             toString(mode_), direction() > 0 ? "+x" : "-x");
   if (reversalPending())
     text += ", turning at the next double stance";
-  else if (f.state == 0 && f.frame > 0)
+  else if (!f.walking() && f.frame > 0)
     text += " (stop / turn)";
   return text;
 }

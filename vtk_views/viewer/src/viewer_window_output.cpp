@@ -1,9 +1,12 @@
 
 #include <cmath>
+#include <iostream>
 #include <stdexcept>
 
 #include <vtkCamera.h>
+#include <vtkCoordinate.h>
 #include <vtkImageData.h>
+#include <vtkRenderer.h>
 #include <vtkTextActor.h>
 
 #include "gaitscope_views/detj_field_view.h"
@@ -24,6 +27,21 @@ namespace fs = std::filesystem;
 
 vtkCamera* ViewerWindow::Impl::skeletonCamera() const {
   return dashboard->skeleton().renderer()->GetActiveCamera();
+}
+
+void ViewerWindow::Impl::showInspector() {
+  // Fitted into the strip's right part (long problem texts of an atlas cell stay inside).
+  const int* size = controls.strip->GetSize();
+  controls.inspector->SetInput(
+      detail::fitInspector(controls.inspector, forDisplay(state.inspectorText()), size[0], size[1])
+          .c_str());
+}
+
+void ViewerWindow::Impl::report(const std::string& message) const {
+  if (options.report)
+    options.report(message);
+  else
+    std::cerr << "gaitscope: " << message << "\n" << std::flush;
 }
 
 vtkSmartPointer<vtkImageData> ViewerWindow::Impl::capture() {
@@ -69,7 +87,39 @@ namespace {
 std::array<int, 2> rounded(const std::array<double, 3>& d) {
   return {static_cast<int>(std::lround(d[0])), static_cast<int>(std::lround(d[1]))};
 }
+
+ViewerWindow::ScreenBox rendererBox(vtkRenderer* renderer) {
+  const int* origin = renderer->GetOrigin();
+  const int* size = renderer->GetSize();
+  return {static_cast<double>(origin[0]), static_cast<double>(origin[0] + size[0]),
+          static_cast<double>(origin[1]), static_cast<double>(origin[1] + size[1])};
+}
+
+/// A text actor's box on the screen (vtkTextActor::GetBoundingBox is relative to its anchor).
+ViewerWindow::ScreenBox textBox(vtkTextActor* text, vtkRenderer* renderer) {
+  double box[4];
+  text->GetBoundingBox(renderer, box);
+  const double* anchor = text->GetPositionCoordinate()->GetComputedDoubleViewportValue(renderer);
+  const int* origin = renderer->GetOrigin();
+  return {origin[0] + anchor[0] + box[0], origin[0] + anchor[0] + box[1] + 1,
+          origin[1] + anchor[1] + box[2], origin[1] + anchor[1] + box[3] + 1};
+}
 } // namespace
+
+ViewerWindow::ScreenBox ViewerWindow::helpPanelBox() const {
+  return rendererBox(impl_->controls.helpPanel);
+}
+ViewerWindow::ScreenBox ViewerWindow::helpTextBox() const {
+  return textBox(impl_->controls.help, impl_->controls.helpPanel);
+}
+ViewerWindow::ScreenBox ViewerWindow::inspectorTextBox() const {
+  return textBox(impl_->controls.inspector, impl_->controls.strip);
+}
+ViewerWindow::ScreenBox ViewerWindow::inspectorArea() const {
+  ScreenBox strip = rendererBox(impl_->controls.strip);
+  strip.x0 += detail::kInspectorLeft * (strip.x1 - strip.x0);
+  return strip;
+}
 
 std::array<int, 2> ViewerWindow::displayPositionOf(Joint joint) const {
   const glm::dvec3& p = impl_->state.currentFrame().joint(joint);
@@ -84,9 +134,10 @@ std::array<int, 2> ViewerWindow::displayPositionOfWorkspace(double forward, doub
       detail::worldToDisplay(impl_->dashboard->workspace().renderer(), forward, up, 0.0));
 }
 std::array<int, 2> ViewerWindow::displayPositionOfChartPercent(double percent) const {
-  if (impl_->dashboard->normativeChart())
+  const GaitChart* chart = impl_->dashboard->chart();
+  if (!chart)
     throw std::logic_error("the chart is in its normative mode: it is not a timeline");
-  const auto area = detail::chartPlotArea(impl_->dashboard->chart().renderer());
+  const auto area = detail::chartPlotArea(chart->renderer());
   if (!area)
     throw std::logic_error("the chart is not laid out yet: render() first");
   return {static_cast<int>(std::lround(area->displayXAt(percent))),

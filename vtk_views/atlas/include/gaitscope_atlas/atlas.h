@@ -29,7 +29,9 @@ using sweep::AtlasPeerFailure;
 
 /// How to compute and write an atlas.
 struct AtlasOptions {
-  int threads = 0;     ///< threads per process; 0: the machine's cores shared by its ranks
+  /// Threads per process, at most the cores the process may use (tbb::info); 0: those cores
+  /// shared by the machine's ranks.
+  int threads = 0;
   bool force = false;  ///< replace an existing target folder, or a partial one
   bool resume = false; ///< continue the partial folder of an interrupted run of this command
   /// Rank 0: called from time to time (and at the end) with the atlas's cells done (every
@@ -47,13 +49,14 @@ struct AtlasOptions {
 struct AtlasSummary {
   std::filesystem::path folder;
   std::int64_t cells = 0, feasible = 0, completed = 0, passed = 0;
-  std::int64_t computed = 0; ///< rank 0: cells computed by this run (every rank)
-  std::int64_t resumed = 0;  ///< cells an interrupted run had computed
+  std::int64_t computed = 0;    ///< rank 0: cells computed by this run (every rank)
+  std::int64_t resumed = 0;     ///< cells an interrupted run had computed
   bool alreadyFinished = false; ///< --resume on a finished atlas of this command: nothing done
-  int threads = 1;     ///< threads this process used
-  int processes = 1;   ///< ranks
-  double seconds = 0;  ///< wall time of the computation (cells) on this process
-  std::string warning; ///< non-fatal (a replaced folder that could not be deleted)
+  int threads = 1;              ///< threads of this process that evaluated cells
+  int threadsAllowed = 1; ///< the most it could use: AtlasOptions::threads, capped at the cores
+  int processes = 1;      ///< ranks
+  double seconds = 0;     ///< wall time of the computation (cells) on this process
+  std::string warning;    ///< non-fatal (a replaced folder that could not be deleted)
 };
 
 /// Thrown by writeAtlas (rank 0, before anything is touched) when `--resume` meets a folder

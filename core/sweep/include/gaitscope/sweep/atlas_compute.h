@@ -18,7 +18,10 @@ namespace gaitscope::sweep {
 class ProcessGroup;
 
 struct AtlasComputeOptions {
-  int threads = 0; ///< threads per process; 0: the machine's cores shared by its ranks
+  /// Threads per process, at most the cores the process may use (tbb::info; more would only
+  /// make oneTBB print its own warning and run fewer); 0: those cores shared by the
+  /// machine's ranks.
+  int threads = 0;
   /// Rank 0 only: called from time to time (and at the end) with the cells done in the
   /// whole atlas (every rank, cells of earlier runs included) and the total; from any
   /// thread but never concurrently. May throw to abort; the exception propagates.
@@ -30,15 +33,17 @@ struct AtlasComputeOptions {
 };
 
 struct AtlasComputeResult {
-  AtlasCellStore store;             ///< every chunk, on every rank
-  int threads = 1;                  ///< threads this process used
-  std::int64_t computedCells = 0;   ///< rank 0: cells computed by this run on every rank
-  std::int64_t resumedCells = 0;    ///< cells found in the folder from earlier runs
-  double seconds = 0;               ///< wall time of the computation
+  AtlasCellStore store;           ///< every chunk, on every rank
+  int threads = 1;                ///< threads of this process that evaluated cells
+  int threadsAllowed = 1;         ///< the most it could use (allowedAtlasThreads)
+  std::int64_t computedCells = 0; ///< rank 0: cells computed by this run on every rank
+  std::int64_t resumedCells = 0;  ///< cells found in the folder from earlier runs
+  double seconds = 0;             ///< wall time of the computation
 };
 
-/// The threads a process uses by default: its cores shared by the ranks on its machine.
-int defaultAtlasThreads(const ProcessGroup* group);
+/// The threads a process runs on: `requested`, at most the cores oneTBB may use; 0: those
+/// cores shared by the ranks on its machine.
+int allowedAtlasThreads(int requested, const ProcessGroup* group);
 
 /// Computes every chunk of `grid` that `folder` (the record folder, created when missing)
 /// does not hold yet, and returns the store of all of them. Collective under MPI: every rank
