@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "atlas_input.h"
 #include "commands.h"
 #include "flag_values.h"
 #include "gaitscope/io/output_target.h"
@@ -69,7 +70,7 @@ std::vector<SweepAxis> parseSweepFlags(const std::vector<std::string>& texts) {
   try {
     return parseSweeps(texts);
   } catch (const AtlasUsageError& e) {
-    std::string message = e.what();
+    std::string message = atlasFlagMessage(e);
     for (const std::string& text : texts) {
       const std::string key = text.substr(0, text.find('='));
       if (findConfigKey(key) || message.find("'" + text + "'") == std::string::npos)
@@ -100,7 +101,7 @@ void runAtlas(const AtlasCommandOptions& options, const ProcessGroup& group) {
   try {
     grid.emplace(loadParameters(options.config), std::move(axes));
   } catch (const AtlasUsageError& e) {
-    throw UsageError(e.what());
+    throw UsageError(atlasFlagMessage(e));
   }
   // Each cell is scored against the normative data as check scores its walk.
   const std::optional<NormativeReference> reference =

@@ -273,7 +273,7 @@ TEST(AtlasTable, MetricsAreColumnsOrTheLargerOfTwoLegs) {
   const auto names = atlasMetricNames(table);
   EXPECT_EQ(names.back(), kDefaultAtlasMetric);
   const std::string message = usageError([&] { findAtlasMetric(table, "speed"); });
-  EXPECT_EQ(message.rfind("--metric 'speed': ", 0), 0u) << message;
+  EXPECT_EQ(message.rfind("metric 'speed': ", 0), 0u) << message;
   for (const std::string& name : names)
     EXPECT_NE(message.find(name), std::string::npos) << name;
 }
@@ -304,10 +304,9 @@ TEST(AtlasTable, LabelIndicesAreEveryKthValueAndFit) {
 }
 
 TEST(AtlasTable, SlicesPickTheNearestValueOfAKeyBeyondTheFirstTwo) {
-  EXPECT_NE(usageError([&] {
-              parseAtlasSlice(smallTable().grid, "step_length=0.5");
-            }).find("--slice 'step_length=0.5'"),
-            std::string::npos);
+  const std::string twoKeys =
+      usageError([&] { parseAtlasSlice(smallTable().grid, "step_length=0.5"); });
+  EXPECT_EQ(twoKeys.rfind("slice 'step_length=0.5': this atlas sweeps 2 keys", 0), 0u) << twoKeys;
   const std::vector<std::string> texts = {"theta_max_deg=10:30:3", "step_length=0.5:0.6:2",
                                           "lean.c1=-40:0:5"};
   const AtlasGrid grid(GaitParameters{}, parseSweeps(texts));
@@ -318,7 +317,7 @@ TEST(AtlasTable, SlicesPickTheNearestValueOfAKeyBeyondTheFirstTwo) {
   for (const char* bad :
        {"lean.c1=5.1", "lean.c1=-45.5", "lean.c1=x", "step_length=0.5", "lean.c1"}) {
     const std::string message = usageError([&] { parseAtlasSlice(grid, bad); });
-    EXPECT_EQ(message.rfind(std::string("--slice '") + bad + "'", 0), 0u) << message;
+    EXPECT_EQ(message.rfind(std::string("slice '") + bad + "'", 0), 0u) << message;
     EXPECT_NE(message.find("lean.c1=VALUE"), std::string::npos) << message;
   }
 }
@@ -337,11 +336,34 @@ TEST(AtlasTable, EveryKeyBeyondTheFirstTwoTakesItsOwnSlice) {
   p.singularThreshold = 0.1;
   EXPECT_EQ(atlasSliceOf(grid, p), (AtlasSlice{3, 2, 0, 0}));
   const std::vector<std::string> twice = {"lean.c2=-550", "lean.c2=-600"};
-  EXPECT_NE(usageError([&] { applyAtlasSlices(grid, twice, {}); }).find("already given"),
-            std::string::npos);
+  const std::string again = usageError([&] { applyAtlasSlices(grid, twice, {}); });
+  EXPECT_EQ(again.rfind("slice 'lean.c2=-600': key \"lean.c2\" is already given by an earlier "
+                        "slice",
+                        0),
+            0u)
+      << again;
   const std::string first = usageError([&] { parseAtlasSlice(grid, "theta_max_deg=10"); });
+  EXPECT_NE(first.find("a swept key beyond the first two"), std::string::npos) << first;
   EXPECT_NE(first.find("lean.c1=VALUE"), std::string::npos) << first;
   EXPECT_NE(first.find("singular_threshold=VALUE"), std::string::npos) << first;
+  // A 3-key atlas keeps the wording of a 3-D atlas: its one key beyond the first two.
+  const std::vector<std::string> threeTexts = {texts[0], texts[1], texts[2]};
+  const AtlasGrid three(GaitParameters{}, parseSweeps(threeTexts));
+  const std::string third = usageError([&] { parseAtlasSlice(three, "theta_max_deg=10"); });
+  EXPECT_NE(third.find(": expected KEY=VALUE for the third swept key; allowed: lean.c1=VALUE"),
+            std::string::npos)
+      << third;
+}
+
+TEST(AtlasTable, AViewMarksTheCallersConfigurationElseTheAtlasBase) {
+  GaitParameters base;
+  base.stepLength = 0.55;
+  const std::vector<std::string> texts = {"theta_max_deg=10:30:3"};
+  const AtlasTable table{AtlasGrid(base, parseSweeps(texts)), {}, {}, {}};
+  EXPECT_EQ(markedParameters(table, std::nullopt).stepLength, 0.55);
+  GaitParameters given;
+  given.stepLength = 0.7;
+  EXPECT_EQ(markedParameters(table, given).stepLength, 0.7);
 }
 
 TEST(AtlasTable, ParametersLieAtFractionalGridPositions) {

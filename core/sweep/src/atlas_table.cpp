@@ -19,8 +19,9 @@ constexpr std::string_view kLegsMax = "legs.max.";
 constexpr std::string_view kLegRight = "legs.right.";
 constexpr std::string_view kLegLeft = "legs.left.";
 
-std::string quoted(std::string_view flag, std::string_view text) {
-  return std::string(flag) + " '" + std::string(text) + "'";
+/// " 'text'": a value as the start of an AtlasUsageError's detail.
+std::string quotedValue(std::string_view text) {
+  return " '" + std::string(text) + "'";
 }
 
 std::string keyList(const AtlasGrid& grid) {
@@ -75,6 +76,11 @@ std::vector<std::string> atlasMetricNames(const AtlasTable& table) {
   return names;
 }
 
+GaitParameters markedParameters(const AtlasTable& table,
+                                const std::optional<GaitParameters>& given) {
+  return given.value_or(table.grid.base());
+}
+
 AtlasMetric findAtlasMetric(const AtlasTable& table, std::string_view name) {
   if (const auto column = table.column(name)) {
     std::string words = metricWords(name);
@@ -95,8 +101,8 @@ AtlasMetric findAtlasMetric(const AtlasTable& table, std::string_view name) {
   std::string names;
   for (const std::string& known : atlasMetricNames(table))
     names += (names.empty() ? "" : ", ") + known;
-  throw AtlasUsageError(quoted("--metric", name) +
-                        ": not a metric of this atlas; available: " + names);
+  throw AtlasUsageError(AtlasUsageError::Input::Metric,
+                        quotedValue(name) + ": not a metric of this atlas; available: " + names);
 }
 
 std::string atlasMetricTitle(const AtlasMetric& metric) {
@@ -139,10 +145,11 @@ std::vector<int> atlasLabelIndices(int count, int maxLabels) {
 AtlasSliceChoice parseAtlasSlice(const AtlasGrid& grid, std::string_view text) {
   const auto& axes = grid.axes();
   if (axes.size() < 3)
-    throw AtlasUsageError(quoted("--slice", text) + ": this atlas sweeps " +
-                          std::to_string(axes.size()) + " key" + (axes.size() == 1 ? "" : "s") +
-                          " (" + keyList(grid) +
-                          "); --slice picks a value of a swept key beyond the first two");
+    throw AtlasUsageError(AtlasUsageError::Input::Slice,
+                          quotedValue(text) + ": this atlas sweeps " + std::to_string(axes.size()) +
+                              " key" + (axes.size() == 1 ? "" : "s") + " (" + keyList(grid) +
+                              "); " + AtlasUsageError::kInputName +
+                              " picks a value of the third swept key of a 3-D atlas");
   const auto equals = text.find('=');
   const std::string_view key = text.substr(0, equals == std::string_view::npos ? 0 : equals);
   std::size_t axis = 2;
@@ -156,9 +163,12 @@ AtlasSliceChoice parseAtlasSlice(const AtlasGrid& grid, std::string_view text) {
     std::string allowed;
     for (std::size_t a = 2; a < axes.size(); ++a)
       allowed += (allowed.empty() ? "" : ", or ") + allowedFor(axes[a]);
+    // A 3-D atlas words it as before 4-6 keys: its one key beyond the first two is the third.
     throw AtlasUsageError(
-        quoted("--slice", text) +
-        ": expected KEY=VALUE for a swept key beyond the first two; allowed: " + allowed);
+        AtlasUsageError::Input::Slice,
+        quotedValue(text) + ": expected KEY=VALUE for " +
+            (axes.size() == 3 ? "the third swept key" : "a swept key beyond the first two") +
+            "; allowed: " + allowed);
   }
   const SweepAxis& swept = axes[axis];
   std::string_view valueText = text.substr(equals + 1);
@@ -171,7 +181,8 @@ AtlasSliceChoice parseAtlasSlice(const AtlasGrid& grid, std::string_view text) {
   if (valueText.empty() || error != std::errc() || end != valueText.data() + valueText.size() ||
       !std::isfinite(value) || value < swept.minimum - 0.5 * step ||
       value > swept.maximum + 0.5 * step)
-    throw AtlasUsageError(quoted("--slice", text) + ": allowed: " + allowedFor(swept));
+    throw AtlasUsageError(AtlasUsageError::Input::Slice,
+                          quotedValue(text) + ": allowed: " + allowedFor(swept));
   const long index = std::lround((value - swept.minimum) / step);
   return {static_cast<int>(axis), static_cast<int>(std::clamp<long>(index, 0, swept.count - 1))};
 }
@@ -182,9 +193,11 @@ AtlasSlice applyAtlasSlices(const AtlasGrid& grid, std::span<const std::string> 
   for (const std::string& text : texts) {
     const AtlasSliceChoice choice = parseAtlasSlice(grid, text);
     if (named[static_cast<std::size_t>(choice.axis)])
-      throw AtlasUsageError(quoted("--slice", text) + ": key \"" +
-                            grid.axes()[static_cast<std::size_t>(choice.axis)].key +
-                            "\" is already given by an earlier --slice; allowed: each key once");
+      throw AtlasUsageError(AtlasUsageError::Input::Slice,
+                            quotedValue(text) + ": key \"" +
+                                grid.axes()[static_cast<std::size_t>(choice.axis)].key +
+                                "\" is already given by an earlier " + AtlasUsageError::kInputName +
+                                "; allowed: each key once");
     named[static_cast<std::size_t>(choice.axis)] = true;
     start[static_cast<std::size_t>(choice.axis - 2)] = choice.index;
   }

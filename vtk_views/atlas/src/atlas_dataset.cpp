@@ -36,7 +36,8 @@ constexpr const char* kProblemKey = "problem_key";
 constexpr const char* kProblem = "problem";
 
 [[noreturn]] void invalid(const std::string& source, const std::string& what) {
-  throw AtlasUsageError(source + ": not a gaitscope atlas: " + what);
+  throw AtlasUsageError(AtlasUsageError::Input::Folder,
+                        source + ": not a gaitscope atlas: " + what);
 }
 
 vtkStringArray* strings(vtkFieldData* field, const char* name, const std::string& source,

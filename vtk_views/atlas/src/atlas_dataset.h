@@ -32,8 +32,8 @@ VtiImage atlasImage(const sweep::AtlasGrid& grid, const sweep::AtlasCellStore& s
                     const Extent& extent, std::int64_t block, bool withTexts);
 
 /// The atlas stored in `image` (a complete atlas.vti, or a block: its cells are copied into
-/// `table`, which the first block creates). Throws AtlasUsageError starting with `source`
-/// when an array is missing or inconsistent.
+/// `table`, which the first block creates). Throws AtlasUsageError (Input::Folder) whose
+/// detail starts with `source` when an array is missing or inconsistent.
 void atlasFromImage(vtkImageData* image, const std::string& source,
                     std::optional<sweep::AtlasTable>& table);
 

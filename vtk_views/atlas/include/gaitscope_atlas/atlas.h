@@ -60,10 +60,13 @@ struct AtlasSummary {
 };
 
 /// Thrown by writeAtlas (rank 0, before anything is touched) when `--resume` meets a folder
-/// another command made; the message names what differs. A usage error (exit 2).
+/// another command made; the message names what differs. A usage error (exit 2). Its
+/// message is the whole sentence (Input::Grid) and still names the command line's --out and
+/// --resume: the resume messages are not yet flag-free as 17d's are.
 class AtlasResumeMismatch : public sweep::AtlasUsageError {
 public:
-  using sweep::AtlasUsageError::AtlasUsageError;
+  explicit AtlasResumeMismatch(std::string sentence)
+      : sweep::AtlasUsageError(Input::Grid, std::move(sentence)) {}
 };
 
 /// Computes the atlas of `grid` and writes the folder `target`. Throws OutputTargetError
@@ -76,7 +79,8 @@ AtlasSummary writeAtlas(const sweep::AtlasGrid& grid, const std::filesystem::pat
                         const AtlasOptions& options = {});
 
 /// Loads the atlas folder `folder` (its atlas.vti, or the blocks of its atlas.pvd). Throws
-/// AtlasUsageError naming `--atlas 'folder'` when it is missing or not a gaitscope atlas.
+/// AtlasUsageError (Input::Folder, naming the folder) when it is missing or not a gaitscope
+/// atlas.
 sweep::AtlasTable readAtlas(const std::filesystem::path& folder);
 
 } // namespace gaitscope::views

@@ -13,10 +13,12 @@
 #include <string>
 #include <string_view>
 
+#include "gaitscope/params/numeric_key.h"
 #include "gaitscope/params/parameters.h"
 #include "gaitscope/solver/frame.h"
 #include "gaitscope/solver/gait_model.h"
 #include "gaitscope/sweep/atlas_table.h"
+#include "gaitscope_viewer/viewer_keys.h"
 #include "gaitscope_viewer/viewer_timeline.h"
 #include "gaitscope_views/view_options.h"
 
@@ -25,12 +27,13 @@ namespace gaitscope::views {
 /// The parameters that can be changed while the viewer runs (sliders).
 enum class ViewerParameter { ThetaMax, StepLength, LeanC1, LeanC2 };
 
-/// How a parameter is offered: its configuration key, label, unit and slider range. The
-/// range is a convenience for the slider, not the validity range (GaitModel decides that).
+/// How a parameter is offered: its configuration key, label and slider range. The range is
+/// a convenience for the slider (cut to the key's allowed range), not the validity range
+/// (GaitModel decides that).
 struct ViewerParameterInfo {
   ViewerParameter parameter;
-  const char* key;   ///< configuration key, as in the JSON file and --set
-  const char* label; ///< slider title
+  params::NumericKey key; ///< configuration key, as in the JSON file and --set
+  const char* label;      ///< slider title
   double sliderMin, sliderMax;
 };
 /// The four editable parameters, in slider order.
@@ -177,8 +180,11 @@ public:
   const std::string& message() const { return message_; }
   bool messageIsError() const { return messageIsError_; }
   void setMessage(std::string text, bool error = false);
-  /// Dispatches a VTK/X11 key symbol ("F1", "Left", "space", "plus", "KP_Add", …).
+  /// Dispatches a VTK/X11 key symbol ("F1", "Left", "space", "plus", "KP_Add", …) through
+  /// viewerKeyBindings(); Ignored when the viewer does not bind it.
   KeyResult handleKey(std::string_view keySym);
+  /// Performs one key action; what the window must do besides redrawing.
+  KeyResult apply(ViewerAction action);
   bool quitRequested() const { return quit_; }
 
 private:
@@ -206,8 +212,5 @@ private:
   std::string message_;
   bool messageIsError_ = false;
 };
-
-/// The help overlay: every key and mouse action, one per line.
-std::string viewerHelpText();
 
 } // namespace gaitscope::views

@@ -33,6 +33,11 @@ struct AtlasTable {
   bool passed(std::int64_t cell) const;
 };
 
+/// The configuration an atlas view marks (and the viewer starts from): `given`, the
+/// caller's own configuration, when there is one, else the atlas's base configuration.
+params::GaitParameters markedParameters(const AtlasTable& table,
+                                        const std::optional<params::GaitParameters>& given);
+
 /// The metric shown by default: the larger of the two legs' singular time per cycle.
 inline constexpr std::string_view kDefaultAtlasMetric = "legs.max.singular_time_per_cycle_s";
 
@@ -51,24 +56,25 @@ struct AtlasMetric {
 
 /// Every name findAtlasMetric accepts for `table`: its numeric columns, then the legs.max.*.
 std::vector<std::string> atlasMetricNames(const AtlasTable& table);
-/// The metric called `name`; throws AtlasUsageError naming `--metric 'name'` and listing
-/// the available names otherwise.
+/// The metric called `name`; throws AtlasUsageError (Input::Metric, naming it) listing the
+/// available names otherwise.
 AtlasMetric findAtlasMetric(const AtlasTable& table, std::string_view name);
 
 /// Indices along the keys beyond the two an atlas view shows (the 3rd to the 6th swept key;
 /// 0 for keys not swept): which 2-D slice of the atlas is shown.
 using AtlasSlice = std::array<int, kMaxSweepAxes - 2>;
 
-/// One `--slice KEY=VALUE`: the axis of KEY (a swept key beyond the first two) and the index
-/// of the grid value nearest to VALUE, which must lie within half a step of the key's range.
+/// One slice text `KEY=VALUE`: the axis of KEY (a swept key beyond the first two) and the
+/// index of the grid value nearest to VALUE, which must lie within half a step of the key's
+/// range.
 struct AtlasSliceChoice {
   int axis = 2;
   int index = 0;
 };
-/// Throws AtlasUsageError naming `--slice 'text'` when the atlas has no key beyond the first
-/// two, KEY is not one of them, or VALUE is not a number in range.
+/// Throws AtlasUsageError (Input::Slice, naming the text) when the atlas has no key beyond
+/// the first two, KEY is not one of them, or VALUE is not a number in range.
 AtlasSliceChoice parseAtlasSlice(const AtlasGrid& grid, std::string_view text);
-/// `start` with the choices of every `--slice` text applied; throws as parseAtlasSlice and
+/// `start` with the choices of every slice text applied; throws as parseAtlasSlice and
 /// when two texts name the same key.
 AtlasSlice applyAtlasSlices(const AtlasGrid& grid, std::span<const std::string> texts,
                             AtlasSlice start);
