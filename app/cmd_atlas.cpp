@@ -17,6 +17,7 @@
 
 #include "atlas_input.h"
 #include "commands.h"
+#include "flag_text.h"
 #include "flag_values.h"
 #include "gaitscope/io/output_target.h"
 #include "gaitscope/params/keys.h"
@@ -114,6 +115,7 @@ void runAtlas(const AtlasCommandOptions& options, const ProcessGroup& group) {
   atlasOptions.threads = threads;
   atlasOptions.force = options.force;
   atlasOptions.resume = options.resume;
+  atlasOptions.howToResume = "run the same command with --resume to continue";
   atlasOptions.group = &group;
   atlasOptions.check.reference = reference ? &*reference : nullptr;
   atlasOptions.check.referenceClass = options.reference;
@@ -128,7 +130,7 @@ void runAtlas(const AtlasCommandOptions& options, const ProcessGroup& group) {
     try {
       summary = views::writeAtlas(*grid, options.out, atlasOptions);
     } catch (const views::AtlasResumeMismatch& e) {
-      throw UsageError(e.what());
+      throw UsageError("--out " + quoted(options.out) + ": --resume: " + e.what());
     } catch (const io::OutputTargetError&) {
       rethrowOutputError("--out");
     } catch (const io::OutputWriteError& e) {

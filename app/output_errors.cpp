@@ -12,6 +12,8 @@ std::string outputTargetMessage(const io::OutputTargetError& error) {
   std::string message = error.what();
   if (error.remedy() == io::OutputTargetError::Remedy::AllowReplacing)
     message += "; pass --force to replace it";
+  else if (error.remedy() == io::OutputTargetError::Remedy::ResumeOrReplace)
+    message += "; continue it with --resume, or pass --force to start again";
   return message;
 }
 

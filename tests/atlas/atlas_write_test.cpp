@@ -309,3 +309,37 @@ TEST_F(AtlasWrite, AnAbortKeepsThePartialFolderForResumeAndAnExistingFolderNeeds
   EXPECT_FALSE(fs::exists(folder / "mine.txt"));
   EXPECT_EQ(listFolder(parent_), std::vector<std::string>{"atlas"});
 }
+
+TEST_F(AtlasWrite, ResumeRefusalsNameNoFlagAndSayWhatDiffers) {
+  // An interrupted run leaves a partial folder; a plain rerun is refused with the remedy as
+  // data (the command line turns it into "--resume, or --force"), not as flag names.
+  views::AtlasOptions stopping;
+  stopping.progress = [](std::int64_t done, std::int64_t) {
+    if (done > 0)
+      throw std::runtime_error("stop");
+  };
+  const std::vector<std::string> sweeps = {"theta_max_deg=10:40:40"};
+  const auto grid = [&] { return AtlasGrid(GaitParameters{}, parseSweeps(sweeps)); };
+  EXPECT_THROW(views::writeAtlas(grid(), parent_ / "run", stopping), std::runtime_error);
+  try {
+    views::writeAtlas(grid(), parent_ / "run");
+    ADD_FAILURE() << "a partial folder was overwritten without resume or force";
+  } catch (const io::OutputTargetError& e) {
+    EXPECT_EQ(e.remedy(), io::OutputTargetError::Remedy::ResumeOrReplace);
+    EXPECT_EQ(std::string(e.what()).find("--"), std::string::npos) << e.what();
+  }
+  // Resuming with another sweep: what differs is named, the target and the flags are not.
+  views::AtlasOptions resume;
+  resume.resume = true;
+  const std::vector<std::string> other = {"theta_max_deg=10:40:20"};
+  try {
+    views::writeAtlas(AtlasGrid(GaitParameters{}, parseSweeps(other)), parent_ / "run", resume);
+    ADD_FAILURE() << "a partial folder of another command was resumed";
+  } catch (const views::AtlasResumeMismatch& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("was made by another command ("), std::string::npos) << message;
+    EXPECT_NE(message.find("theta_max_deg"), std::string::npos) << message;
+    EXPECT_EQ(message.find("--"), std::string::npos) << message;
+  }
+  EXPECT_EQ(listFolder(parent_), std::vector<std::string>{".run.partial"});
+}

@@ -1,5 +1,5 @@
 // gaitscope::views::writeAtlas: the folder is staged as `.NAME.partial` (kept across
-// interrupts for --resume), the cells are computed by gaitscope::sweep into its record
+// interrupts, to be resumed), the cells are computed by gaitscope::sweep into its record
 // files, then every rank writes its share of the files from the records (rank 0 the CSV,
 // atlas.vti, the texts; each rank its .pvti piece or its blocks) and rank 0 moves the folder
 // into place. Every step that can fail on one rank ends with an agreement, so that no rank
@@ -106,7 +106,7 @@ std::string joined(const std::vector<std::string>& parts) {
   return text;
 }
 
-/// Rank 0, before anything is touched: checks what --resume (or its absence) finds and
+/// Rank 0, before anything is touched: checks what resuming (or not) finds there and
 /// returns true when the atlas is already finished.
 bool checkExisting(const fs::path& target, const std::string& runText, const AtlasOptions& o) {
   const fs::path partial = keptStagingFolder(target);
@@ -117,13 +117,11 @@ bool checkExisting(const fs::path& target, const std::string& runText, const Atl
   if (o.resume && !o.force && targetThere && !partialThere) {
     const auto there = readText(resolved / kRunFile);
     if (!there)
-      throw AtlasResumeMismatch("--out " + quoted(target) + ": --resume: the folder has no " +
-                                kRunFile +
+      throw AtlasResumeMismatch("the folder has no " + std::string(kRunFile) +
                                 ", so no gaitscope atlas run made it; nothing was changed");
     const auto differences = atlasRunDifferences(*there, runText);
     if (!differences.empty())
-      throw AtlasResumeMismatch("--out " + quoted(target) +
-                                ": --resume: the atlas there was made by another command (" +
+      throw AtlasResumeMismatch("the atlas there was made by another command (" +
                                 joined(differences) + "); nothing was changed");
     return true;
   }
@@ -136,16 +134,15 @@ bool checkExisting(const fs::path& target, const std::string& runText, const Atl
     if (const auto there = readText(partial / kRunFile)) {
       const auto differences = atlasRunDifferences(*there, runText);
       if (!differences.empty())
-        throw AtlasResumeMismatch("--out " + quoted(target) + ": --resume: the partial atlas " +
-                                  quoted(partial) + " was made by another command (" +
-                                  joined(differences) + "); nothing was changed");
+        throw AtlasResumeMismatch("the partial atlas " + quoted(partial) +
+                                  " was made by another command (" + joined(differences) +
+                                  "); nothing was changed");
     }
     return false;
   }
   if (!o.force)
-    throw OutputTargetError(quoted(partial) +
-                            ": a partial atlas of an interrupted run is there; continue it with "
-                            "--resume, or pass --force to start again");
+    throw OutputTargetError(quoted(partial) + ": a partial atlas of an interrupted run is there",
+                            OutputTargetError::Remedy::ResumeOrReplace);
   fs::remove_all(partial, error);
   if (error)
     throw OutputWriteError("cannot remove " + partial.string() + ": " + error.message());
@@ -177,7 +174,7 @@ AtlasSummary writeAtlas(const AtlasGrid& grid, const fs::path& target,
         }
         // The note before the staging folder exists: a signal never leaves one unannounced.
         note.emplace("the atlas computed so far is kept in " + keptStagingFolder(target).string() +
-                     ": run the same command with --resume to continue");
+                     ": " + options.howToResume);
         folder = std::make_unique<OutputFolder>(
             target, options.force ? ExistingFolder::Replace : ExistingFolder::Refuse,
             OutputFolder::Staging::Kept);

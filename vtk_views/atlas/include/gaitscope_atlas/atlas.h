@@ -34,6 +34,9 @@ struct AtlasOptions {
   int threads = 0;
   bool force = false;  ///< replace an existing target folder, or a partial one
   bool resume = false; ///< continue the partial folder of an interrupted run of this command
+  /// Ends the note printed when a signal stops the run (the partial folder stays): how the
+  /// caller's user continues it. The command line says "run the same command with --resume".
+  std::string howToResume = "call writeAtlas again with AtlasOptions::resume to continue";
   /// Rank 0: called from time to time (and at the end) with the atlas's cells done (every
   /// rank, earlier runs included) and its total, from any thread but never concurrently.
   /// May throw to abort (Ctrl-C): the exception propagates; the partial folder stays.
@@ -59,10 +62,9 @@ struct AtlasSummary {
   std::string warning;    ///< non-fatal (a replaced folder that could not be deleted)
 };
 
-/// Thrown by writeAtlas (rank 0, before anything is touched) when `--resume` meets a folder
-/// another command made; the message names what differs. A usage error (exit 2). Its
-/// message is the whole sentence (Input::Grid) and still names the command line's --out and
-/// --resume: the resume messages are not yet flag-free as 17d's are.
+/// Thrown by writeAtlas (rank 0, before anything is touched) when AtlasOptions::resume meets
+/// a folder another command made; the message names what differs, not the target (the
+/// caller names it, as the command line's `--out DIR: --resume:`). A usage error (exit 2).
 class AtlasResumeMismatch : public sweep::AtlasUsageError {
 public:
   explicit AtlasResumeMismatch(std::string sentence)

@@ -29,7 +29,8 @@ public:
   /// What the caller could allow to make the target usable.
   enum class Remedy {
     None,
-    AllowReplacing, ///< a folder exists that ExistingFolder::Replace would replace
+    AllowReplacing,  ///< a folder exists that ExistingFolder::Replace would replace
+    ResumeOrReplace, ///< an interrupted run's partial output: continue it or replace it
   };
   explicit OutputTargetError(const std::string& what, Remedy remedy = Remedy::None)
       : std::runtime_error(what), remedy_(remedy) {}
