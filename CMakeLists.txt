@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.20)
-# C is enabled because Debian's VTK MPI target needs it.
+# C is enabled because MPI's C API (find_package(MPI COMPONENTS C), core/sweep) needs it.
 project(gaitscope VERSION 0.1.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 20)

@@ -1,10 +1,12 @@
 #pragma once
 // `--atlas DIR [--metric NAME] [--slice KEY=VALUE]` of render and view: the atlas folder read
-// back, its metric and slice checked, and the configuration its view marks.
+// back, its metric and slice checked, and the configuration its view marks; the atlas
+// library's errors named by the flags (also for atlas's --sweep).
 
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "commands.h"
 #include "gaitscope/sweep/atlas_table.h"
@@ -14,15 +16,21 @@ namespace gaitscope::app {
 struct AtlasInput {
   std::shared_ptr<const sweep::AtlasTable> table;
   std::string metric;       ///< checked against the atlas (default: the larger leg's singular time)
-  std::optional<int> slice; ///< from --slice, when given
+  std::vector<std::string> slices; ///< the --slice texts (checked against the atlas)
+  /// The slice shown: the one holding `marked`, with the --slice choices applied.
+  sweep::AtlasSlice sliceFor(const params::GaitParameters& marked) const;
 };
 
-/// Reads the atlas and checks the metric and slice; throws UsageError naming the flag.
-AtlasInput readAtlasInput(const std::string& folder, const std::optional<std::string>& metric,
-                          const std::optional<std::string>& slice);
+/// The atlas library's message with the flag of its input in front (--sweep, --metric,
+/// --slice, --atlas); the caller throws it as a FlagError or, for the grid, a UsageError.
+std::string atlasFlagMessage(const sweep::AtlasUsageError& error);
 
-/// What an atlas view marks (and the viewer starts from): CONFIG and --set when given, else
-/// the atlas's base configuration.
+/// Reads the atlas and checks the metric and slice; throws FlagError naming the flag.
+AtlasInput readAtlasInput(const std::string& folder, const std::optional<std::string>& metric,
+                          const std::vector<std::string>& slices);
+
+/// What an atlas view marks (and the viewer starts from, sweep::markedParameters): CONFIG and
+/// --set when given, else the atlas's base configuration.
 params::GaitParameters markedParameters(const io::ConfigOptions& config,
                                         const sweep::AtlasTable& table);
 

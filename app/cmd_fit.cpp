@@ -8,8 +8,6 @@
 #include <unistd.h>
 
 #include <climits>
-#include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -23,6 +21,7 @@
 #include "gaitscope/analysis/realism.h"
 #include "gaitscope/fit/fit_error.h"
 #include "gaitscope/fit/fit_keys.h"
+#include "gaitscope/fit/fit_report.h"
 #include "gaitscope/fit/fit_search.h"
 #include "gaitscope/io/config_output.h"
 #include "gaitscope/io/output_target.h"
@@ -46,22 +45,6 @@ struct FitOptions {
   std::string reference;
   std::optional<std::string> maxEvaluations; ///< as given (parseMaxEvaluations)
 };
-
-std::string format(const char* pattern, double value) {
-  if (std::isnan(value))
-    return "n/a";
-  char text[64];
-  std::snprintf(text, sizeof text, pattern, value);
-  return text;
-}
-
-void printRow(std::ostream& out, const std::string& label, const std::string& before,
-              const std::string& after) {
-  char line[200];
-  std::snprintf(line, sizeof line, "  %-46s %14s %14s", label.c_str(), before.c_str(),
-                after.c_str());
-  out << line << "\n";
-}
 
 /// Where the fitted configuration goes, checked before the search.
 struct FitOutput {
@@ -101,52 +84,11 @@ int parseMaxEvaluations(const std::optional<std::string>& text) {
   return *value;
 }
 
-void printReport(std::ostream& out, const FitResult& fit, const std::vector<FitKey>& keys,
-                 const std::string& referenceName, const std::string& written) {
-  const RealismReport& before = fit.before.realism;
-  const RealismReport& after = fit.after.realism;
-  out << "gaitscope fit: sagittal GPS over " << keys.size() << " keys, "
-      << (referenceName.empty() ? "reference class chosen by each walk's speed"
-                                : "reference class \"" + referenceName + "\"")
-      << ", " << fit.algorithm << "\n\n";
-  printRow(out, "", "before", "after");
-  for (const FitKey& key : keys) {
-    const std::string label = key.path + (key.unit.empty() ? "" : " (" + key.unit + ")");
-    printRow(out, label, format("%.6g", key.get(fit.start)), format("%.6g", key.get(fit.best)));
-  }
-  printRow(out, "reference_class", before.referenceClass, after.referenceClass);
-  for (const RealismScalar& scalar : realismScalars())
-    printRow(out, std::string(scalar.key), format("%.4g", scalar.value(before)),
-             format("%.4g", scalar.value(after)));
-
-  out << "\nSearch: " << fit.evaluations << " walks evaluated (" << fit.rejected
-      << " rejected: infeasible or failing check) in " << format("%.2f", fit.wallSeconds) << " s, "
-      << fit.stages.size() << (fit.stages.size() == 1 ? " stage" : " stages")
-      << (fit.stages.size() == 1 ? ", from the start:\n" : ", each from the start:\n");
-  for (const FitStage& stage : fit.stages) {
-    out << "  against \"" << stage.referenceClass << "\""
-        << (stage.withinSpeedBand ? " (within its speed band)" : "") << ": " << stage.evaluations
-        << " walks in " << stage.runs << (stage.runs == 1 ? " run" : " runs") << ", best GPS "
-        << (std::isnan(stage.bestGpsDeg) ? std::string("none (never reached the band)")
-                                         : format("%.3f", stage.bestGpsDeg) + " deg")
-        << "; stopped: " << stage.stopReason << "\n";
-  }
-  const double gain = 100.0 * (1.0 - after.scores.gpsDeg / before.scores.gpsDeg);
-  out << "Sagittal GPS " << format("%.3f", before.scores.gpsDeg) << " -> "
-      << format("%.3f", after.scores.gpsDeg) << " deg (" << format("%.1f", gain)
-      << " % lower, against \"" << after.referenceClass << "\"); the fitted walk passes check.\n";
-  std::cerr << "gaitscope: wrote " << written << "\n";
-}
-
 void runFit(const FitOptions& options) {
   const FitOutput output = checkOutput(options.out);
   const int maxEvaluations = parseMaxEvaluations(options.maxEvaluations);
-  std::vector<FitKey> keys;
-  try {
-    keys = options.keys ? parseFitKeys(*options.keys) : fitKeys(defaultFitKeyPaths());
-  } catch (const UsageError& e) {
-    throw FlagError(e.what());
-  }
+  const std::vector<FitKey> keys =
+      options.keys ? parseFitKeys(*options.keys) : fitKeys(defaultFitKeyPaths());
   const GaitModel start = loadModel(options.config);
   const NormativeReference reference = loadReference(options.reference);
 
@@ -166,9 +108,11 @@ void runFit(const FitOptions& options) {
     rethrowOutputError("--out");
   }
   // Standard output carries one result: the configuration when it went there.
-  printReport(output.standardOutput ? std::cerr : std::cout, fit, keys, options.reference,
-              output.name == "-" ? std::string("the fitted configuration to standard output")
-                                 : output.name);
+  writeFitReport(output.standardOutput ? std::cerr : std::cout, fit, keys, options.reference);
+  std::cerr << "gaitscope: wrote "
+            << (output.name == "-" ? std::string("the fitted configuration to standard output")
+                                   : output.name)
+            << "\n";
 }
 
 } // namespace

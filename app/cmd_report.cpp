@@ -114,7 +114,7 @@ void runReport(const ReportOptions& options) {
   const NormativeReference reference = loadReference(options.reference);
   std::optional<AtlasInput> atlas;
   if (options.atlas)
-    atlas = readAtlasInput(*options.atlas, std::nullopt, std::nullopt);
+    atlas = readAtlasInput(*options.atlas, std::nullopt, {});
   const GaitModel model = loadModel(options.config);
   std::string reason;
   if (!views::displayAvailable(&reason))
@@ -159,7 +159,7 @@ void runReport(const ReportOptions& options) {
         *options.atlas,
         counted(static_cast<std::size_t>(atlas->table->grid.cellCount()), "cell") +
             " coloured by " + atlas->metric + " (the default metric of render --view atlas).",
-        renderAtlasPicture(*atlas->table, atlas->metric, marked)};
+        renderAtlasPicture(*atlas->table, atlas->metric, atlas->sliceFor(marked), marked)};
   }
   showProgress(gPictures);
   if (gProgress)

@@ -79,10 +79,10 @@ void renderReportPictures(report::ReportInput& input, const GaitModel& model,
 }
 
 report::Figure renderAtlasPicture(const sweep::AtlasTable& atlas, const std::string& metric,
+                                  const sweep::AtlasSlice& slice,
                                   const params::GaitParameters& marked) {
   constexpr int kWidth = 1000, kHeight = 700;
-  views::OffscreenScene scene(atlas, metric, views::AtlasView::sliceOf(atlas, marked), kWidth,
-                              kHeight);
+  views::OffscreenScene scene(atlas, metric, slice, kWidth, kHeight);
   scene.find<views::AtlasView>()->setCurrentParameters(marked);
   return capture(scene, kWidth, kHeight,
                  "The atlas heat map of the swept keys with this walk's parameters marked",

@@ -23,8 +23,10 @@ void renderReportPictures(report::ReportInput& input, const solver::GaitModel& m
                           std::span<const solver::FrameData> frames, int entryFrame,
                           const analysis::RealismReport* realism, void (*progress)(int done));
 
-/// The atlas heat map of `metric` with `marked` ringed, as a figure.
+/// The atlas heat map of `metric` on `slice` (as render --view atlas shows it) with `marked`
+/// ringed, as a figure.
 report::Figure renderAtlasPicture(const sweep::AtlasTable& atlas, const std::string& metric,
+                                  const sweep::AtlasSlice& slice,
                                   const params::GaitParameters& marked);
 
 } // namespace gaitscope::app

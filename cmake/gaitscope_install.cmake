@@ -22,9 +22,6 @@ endif()
 # What the package's config file needs to find the dependencies the same way.
 get_property(GAITSCOPE_NLOPT_TARGET GLOBAL PROPERTY GAITSCOPE_NLOPT_TARGET)
 set(GAITSCOPE_PACKAGE_VTK_COMPONENTS ${GAITSCOPE_VTK_COMPONENTS})
-if(GAITSCOPE_WITH_VTK AND GAITSCOPE_WITH_MPI)
-  list(APPEND GAITSCOPE_PACKAGE_VTK_COMPONENTS ParallelMPI)
-endif()
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/gaitscopeConfig.cmake.in
   ${PROJECT_BINARY_DIR}/gaitscopeConfig.cmake
   INSTALL_DESTINATION ${GAITSCOPE_INSTALL_CMAKEDIR}

@@ -86,8 +86,8 @@ TEST_F(AtlasWrite, WritesTheDocumentedFiles) {
   EXPECT_EQ(folder, parent_ / "atlas");
   EXPECT_EQ(listFolder(parent_), std::vector<std::string>{"atlas"}); // no temporary left
   EXPECT_EQ(listFolder(folder),
-            (std::vector<std::string>{"README.txt", "atlas", "atlas.csv", "atlas.pvti", "atlas.vti",
-                                      "open_in_paraview.py"}));
+            (std::vector<std::string>{"README.txt", "atlas", "atlas.csv", "atlas.pvti", "atlas.run",
+                                      "atlas.vti", "open_in_paraview.py"}));
   EXPECT_EQ(listFolder(folder / "atlas"), std::vector<std::string>{"atlas_0.vti"});
 }
 
@@ -263,15 +263,22 @@ TEST_F(AtlasWrite, ReadAtlasRejectsWhatIsNotAnAtlas) {
     }
     return std::string("no error");
   };
-  EXPECT_NE(message(parent_ / "missing").find("--atlas '"), std::string::npos);
+  EXPECT_EQ(message(parent_ / "missing").rfind("atlas folder '", 0), 0u);
+  EXPECT_NE(message(parent_ / "missing").find("': no such folder"), std::string::npos);
+  // A file is not a folder; the library names no flag and no command (the app adds them).
+  std::ofstream(parent_ / "plain.txt") << "x";
+  EXPECT_EQ(message(parent_ / "plain.txt"), "atlas folder '" + (parent_ / "plain.txt").string() +
+                                                "': is a file, not an atlas folder");
+  EXPECT_EQ(message("/dev/null"), "atlas folder '/dev/null': is not a folder");
+  EXPECT_EQ(message(parent_ / "missing").find("--"), std::string::npos);
   fs::create_directory(parent_ / "empty");
   EXPECT_NE(message(parent_ / "empty").find("has no atlas.vti"), std::string::npos);
   fs::create_directory(parent_ / "garbage");
   std::ofstream(parent_ / "garbage" / "atlas.vti") << "not xml";
-  EXPECT_NE(message(parent_ / "garbage").find("--atlas '"), std::string::npos);
+  EXPECT_EQ(message(parent_ / "garbage").rfind("atlas folder '", 0), 0u);
 }
 
-TEST_F(AtlasWrite, AnAbortLeavesNothingAndAnExistingFolderNeedsForce) {
+TEST_F(AtlasWrite, AnAbortKeepsThePartialFolderForResumeAndAnExistingFolderNeedsForce) {
   views::AtlasOptions options;
   options.progress = [](std::int64_t done, std::int64_t) {
     if (done > 0)
@@ -281,7 +288,16 @@ TEST_F(AtlasWrite, AnAbortLeavesNothingAndAnExistingFolderNeedsForce) {
   EXPECT_THROW(views::writeAtlas(AtlasGrid(GaitParameters{}, parseSweeps(sweeps)),
                                  parent_ / "aborted", options),
                std::runtime_error);
-  EXPECT_TRUE(listFolder(parent_).empty());
+  // Not an atlas where the atlas goes; the cells computed so far wait in the partial folder.
+  EXPECT_EQ(listFolder(parent_), std::vector<std::string>{".aborted.partial"});
+  views::AtlasOptions resume;
+  resume.resume = true;
+  const views::AtlasSummary resumed = views::writeAtlas(
+      AtlasGrid(GaitParameters{}, parseSweeps(sweeps)), parent_ / "aborted", resume);
+  EXPECT_GT(resumed.resumed, 0);
+  EXPECT_EQ(resumed.resumed + resumed.computed, 40);
+  EXPECT_EQ(listFolder(parent_), std::vector<std::string>{"aborted"});
+  fs::remove_all(parent_ / "aborted");
 
   const fs::path folder = write("atlas", smallGrid());
   std::ofstream(folder / "mine.txt") << "keep";
@@ -292,4 +308,38 @@ TEST_F(AtlasWrite, AnAbortLeavesNothingAndAnExistingFolderNeedsForce) {
   views::writeAtlas(smallGrid(), folder, force);
   EXPECT_FALSE(fs::exists(folder / "mine.txt"));
   EXPECT_EQ(listFolder(parent_), std::vector<std::string>{"atlas"});
+}
+
+TEST_F(AtlasWrite, ResumeRefusalsNameNoFlagAndSayWhatDiffers) {
+  // An interrupted run leaves a partial folder; a plain rerun is refused with the remedy as
+  // data (the command line turns it into "--resume, or --force"), not as flag names.
+  views::AtlasOptions stopping;
+  stopping.progress = [](std::int64_t done, std::int64_t) {
+    if (done > 0)
+      throw std::runtime_error("stop");
+  };
+  const std::vector<std::string> sweeps = {"theta_max_deg=10:40:40"};
+  const auto grid = [&] { return AtlasGrid(GaitParameters{}, parseSweeps(sweeps)); };
+  EXPECT_THROW(views::writeAtlas(grid(), parent_ / "run", stopping), std::runtime_error);
+  try {
+    views::writeAtlas(grid(), parent_ / "run");
+    ADD_FAILURE() << "a partial folder was overwritten without resume or force";
+  } catch (const io::OutputTargetError& e) {
+    EXPECT_EQ(e.remedy(), io::OutputTargetError::Remedy::ResumeOrReplace);
+    EXPECT_EQ(std::string(e.what()).find("--"), std::string::npos) << e.what();
+  }
+  // Resuming with another sweep: what differs is named, the target and the flags are not.
+  views::AtlasOptions resume;
+  resume.resume = true;
+  const std::vector<std::string> other = {"theta_max_deg=10:40:20"};
+  try {
+    views::writeAtlas(AtlasGrid(GaitParameters{}, parseSweeps(other)), parent_ / "run", resume);
+    ADD_FAILURE() << "a partial folder of another command was resumed";
+  } catch (const views::AtlasResumeMismatch& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("was made by another command ("), std::string::npos) << message;
+    EXPECT_NE(message.find("theta_max_deg"), std::string::npos) << message;
+    EXPECT_EQ(message.find("--"), std::string::npos) << message;
+  }
+  EXPECT_EQ(listFolder(parent_), std::vector<std::string>{".run.partial"});
 }

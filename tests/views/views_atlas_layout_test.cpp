@@ -61,7 +61,9 @@ std::array<double, 2> toViewport(vtkRenderer* renderer, glm::dvec2 world) {
 Box mapBox(const views::AtlasView& view) {
   const AtlasTable& atlas = view.atlas();
   const auto d = atlas.grid.dimensions();
-  const glm::dvec2 cell = 2.0 * view.cellCentre(atlas.grid.cellAt({0, 0, view.slice()}));
+  const glm::dvec2 cell =
+      2.0 * view.cellCentre(atlas.grid.cellAt(
+                {0, 0, view.slice()[0], view.slice()[1], view.slice()[2], view.slice()[3]}));
   const auto a = toViewport(view.renderer(), {0.0, 0.0});
   const auto b = toViewport(view.renderer(), {cell.x * d[0], cell.y * d[1]});
   return {"map", a[0], b[0], a[1], b[1]};
@@ -87,7 +89,7 @@ TEST_P(HeatMapLayout, TextFitsBesideTheMapWithoutOverlaps) {
   ASSERT_TRUE(views::displayAvailable(&why)) << "needs an X display (" << why << ")";
   const auto [keys, size] = GetParam();
   const auto [width, height] = size;
-  views::OffscreenScene scene(atlasOf(keys), kDefaultAtlasMetric, 1, width, height);
+  views::OffscreenScene scene(atlasOf(keys), kDefaultAtlasMetric, AtlasSlice{1}, width, height);
   scene.capture();
   const views::AtlasView& view = *scene.find<views::AtlasView>();
   const Box viewport{"viewport", 0.0, static_cast<double>(width), 0.0, static_cast<double>(height)};
@@ -134,7 +136,7 @@ TEST(HeatMapAxes, LabelsAreTheValuesOfTheCellsTheySitOn) {
   for (int keys : {1, 2, 3}) {
     const AtlasTable& atlas = atlasOf(keys);
     for (const auto& [width, height] : {std::array{400, 300}, std::array{1280, 720}}) {
-      views::OffscreenScene scene(atlas, kDefaultAtlasMetric, 0, width, height);
+      views::OffscreenScene scene(atlas, kDefaultAtlasMetric, AtlasSlice{}, width, height);
       scene.capture();
       const views::AtlasView& view = *scene.find<views::AtlasView>();
       std::array<int, 2> labelled{0, 0};
@@ -145,7 +147,7 @@ TEST(HeatMapAxes, LabelsAreTheValuesOfTheCellsTheySitOn) {
         const SweepAxis& key = atlas.grid.axes()[static_cast<std::size_t>(axis)];
         bool found = false;
         for (int i = 0; i < key.count && !found; ++i) {
-          std::array<int, 3> at{0, 0, 0};
+          AtlasIndices at{};
           at[static_cast<std::size_t>(axis)] = i;
           const glm::dvec2 centre = view.cellCentre(atlas.grid.cellAt(at));
           const double along = label.horizontal ? label.world.x : label.world.y;

@@ -2,7 +2,7 @@
 # would (tests/install/install_test.cmake configures it against a temporary prefix).
 #   -DCMAKE_PREFIX_PATH=<prefix>  -DGAITSCOPE_EXPECTED_VERSION=<x.y.z>  -DWITH_VTK=ON|OFF
 cmake_minimum_required(VERSION 3.20)
-# C as well: Debian's VTK MPI target needs it (find_package(gaitscope COMPONENTS vtk)).
+# C as well: a gaitscope built with MPI needs MPI's C API (gaitscope::sweep).
 project(gaitscope_consumer LANGUAGES C CXX)
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

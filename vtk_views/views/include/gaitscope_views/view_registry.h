@@ -32,7 +32,7 @@ struct ViewSource {
   const analysis::RealismReport* normative = nullptr;
   const sweep::AtlasTable* atlas = nullptr;
   std::string_view atlasMetric{}; ///< as for AtlasView (an unknown one: AtlasUsageError)
-  int atlasSlice = 0;
+  sweep::AtlasSlice atlasSlice{}; ///< the indices of the keys beyond the first two
 };
 
 /// What a view draws: a walk frame by frame, a whole walk's realism analysis against the

@@ -26,7 +26,18 @@ namespace gaitscope::io {
 /// replaced. Nothing was written. A usage error (exit 2).
 class OutputTargetError : public std::runtime_error {
 public:
-  using std::runtime_error::runtime_error;
+  /// What the caller could allow to make the target usable.
+  enum class Remedy {
+    None,
+    AllowReplacing,  ///< a folder exists that ExistingFolder::Replace would replace
+    ResumeOrReplace, ///< an interrupted run's partial output: continue it or replace it
+  };
+  explicit OutputTargetError(const std::string& what, Remedy remedy = Remedy::None)
+      : std::runtime_error(what), remedy_(remedy) {}
+  Remedy remedy() const { return remedy_; }
+
+private:
+  Remedy remedy_;
 };
 
 /// The OS refused to create or write the output (no space, file too large, permission,
@@ -108,13 +119,18 @@ void writeOutputFile(const std::filesystem::path& name, std::string_view bytes);
 /// What may happen to a folder that already exists where an output folder is to be created.
 /// A file (or anything else that is not a folder) there is never replaced.
 enum class ExistingFolder {
-  Refuse,         ///< any existing folder is an error ("pass --force to replace it")
+  Refuse,         ///< any existing folder is an error (Remedy::AllowReplacing)
   ReplaceIfEmpty, ///< an empty folder is replaced, a non-empty one is an error
   Replace         ///< replaced (after the new folder is complete)
 };
 
 /// Checks `target` for OutputFolder without creating anything; throws OutputTargetError.
 void checkOutputFolder(const std::filesystem::path& target, ExistingFolder existing);
+/// Where OutputFolder keeps a resumable job's staging folder: `.NAME.partial` beside the
+/// folder `target` names (links followed). Throws OutputTargetError as checkOutputFolder.
+std::filesystem::path keptStagingFolder(const std::filesystem::path& target);
+/// The folder `target` names once links are followed (it may not exist).
+std::filesystem::path resolvedOutputFolder(const std::filesystem::path& target);
 
 /// An output folder that appears whole or not at all: its contents are written into a
 /// hidden staging folder beside the target (`.NAME.tmp-XXXXXX`, registered for signal
@@ -122,9 +138,14 @@ void checkOutputFolder(const std::filesystem::path& target, ExistingFolder exist
 /// the folder it names is replaced and the link kept.
 class OutputFolder {
 public:
+  /// Temporary: a new staging folder, removed on errors and signals. Kept: the staging
+  /// folder of a job that can be resumed (keptStagingFolder(target)), created when missing
+  /// and adopted as it is otherwise, never removed by signals or by the destructor.
+  enum class Staging { Temporary, Kept };
   /// Checks the target (OutputTargetError) and creates the staging folder (OutputWriteError).
-  OutputFolder(const std::filesystem::path& target, ExistingFolder existing);
-  /// Removes the staging folder unless commit() succeeded.
+  OutputFolder(const std::filesystem::path& target, ExistingFolder existing,
+               Staging staging = Staging::Temporary);
+  /// Removes a temporary staging folder unless commit() succeeded.
   ~OutputFolder();
   OutputFolder(const OutputFolder&) = delete;
   OutputFolder& operator=(const OutputFolder&) = delete;

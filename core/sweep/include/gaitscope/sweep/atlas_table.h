@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -32,6 +33,11 @@ struct AtlasTable {
   bool passed(std::int64_t cell) const;
 };
 
+/// The configuration an atlas view marks (and the viewer starts from): `given`, the
+/// caller's own configuration, when there is one, else the atlas's base configuration.
+params::GaitParameters markedParameters(const AtlasTable& table,
+                                        const std::optional<params::GaitParameters>& given);
+
 /// The metric shown by default: the larger of the two legs' singular time per cycle.
 inline constexpr std::string_view kDefaultAtlasMetric = "legs.max.singular_time_per_cycle_s";
 
@@ -50,15 +56,30 @@ struct AtlasMetric {
 
 /// Every name findAtlasMetric accepts for `table`: its numeric columns, then the legs.max.*.
 std::vector<std::string> atlasMetricNames(const AtlasTable& table);
-/// The metric called `name`; throws AtlasUsageError naming `--metric 'name'` and listing
-/// the available names otherwise.
+/// The metric called `name`; throws AtlasUsageError (Input::Metric, naming it) listing the
+/// available names otherwise.
 AtlasMetric findAtlasMetric(const AtlasTable& table, std::string_view name);
 
-/// The index along the third swept key selected by `--slice KEY=VALUE`: the grid value
-/// nearest to VALUE, which must lie within half a step of the key's range. Throws
-/// AtlasUsageError naming `--slice 'text'` when the atlas has no third key, KEY is not it,
-/// or VALUE is not a number in range.
-int parseAtlasSlice(const AtlasGrid& grid, std::string_view text);
+/// Indices along the keys beyond the two an atlas view shows (the 3rd to the 6th swept key;
+/// 0 for keys not swept): which 2-D slice of the atlas is shown.
+using AtlasSlice = std::array<int, kMaxSweepAxes - 2>;
+
+/// One slice text `KEY=VALUE`: the axis of KEY (a swept key beyond the first two) and the
+/// index of the grid value nearest to VALUE, which must lie within half a step of the key's
+/// range.
+struct AtlasSliceChoice {
+  int axis = 2;
+  int index = 0;
+};
+/// Throws AtlasUsageError (Input::Slice, naming the text) when the atlas has no key beyond
+/// the first two, KEY is not one of them, or VALUE is not a number in range.
+AtlasSliceChoice parseAtlasSlice(const AtlasGrid& grid, std::string_view text);
+/// `start` with the choices of every slice text applied; throws as parseAtlasSlice and
+/// when two texts name the same key.
+AtlasSlice applyAtlasSlices(const AtlasGrid& grid, std::span<const std::string> texts,
+                            AtlasSlice start);
+/// The slice holding `parameters` (per key, the nearest index, clamped).
+AtlasSlice atlasSliceOf(const AtlasGrid& grid, const params::GaitParameters& parameters);
 
 /// "words (unit)", or the words alone for a metric without a unit.
 std::string atlasMetricTitle(const AtlasMetric& metric);
@@ -83,7 +104,7 @@ std::string describeAtlasCell(const AtlasTable& table, std::int64_t cell,
 
 /// Where `parameters` lie on the grid, as fractional per-axis indices (0 … count − 1 inside
 /// the atlas; may lie outside). Axes not swept are 0.
-std::array<double, 3> gridPositionOf(const AtlasGrid& grid,
-                                     const params::GaitParameters& parameters);
+std::array<double, kMaxSweepAxes> gridPositionOf(const AtlasGrid& grid,
+                                                 const params::GaitParameters& parameters);
 
 } // namespace gaitscope::sweep
