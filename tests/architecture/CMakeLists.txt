@@ -8,7 +8,7 @@ add_test(NAME architecture_includes_detects_violations
                  ${CMAKE_CURRENT_SOURCE_DIR}/check_includes.cmake)
 set_tests_properties(architecture_includes_detects_violations PROPERTIES
   PASS_REGULAR_EXPRESSION
-  "core/solver/src/uses_vtk.cpp.*core/io/src/uses_cli.cpp.*core/params/src/uses_solver.cpp.*core/analysis/src/uses_io.cpp.*vtk_views/views/src/uses_export.cpp.*vtk_views/export/src/uses_viewer.cpp.*vtk_views/atlas/src/uses_viewer.cpp")
+  "core/solver/src/uses_vtk.cpp.*core/io/src/uses_cli.cpp.*core/params/src/uses_solver.cpp.*core/analysis/src/uses_io.cpp.*core/io/src/uses_report.cpp.*core/report/src/uses_fit.cpp.*vtk_views/views/src/uses_export.cpp.*vtk_views/export/src/uses_viewer.cpp.*vtk_views/atlas/src/uses_viewer.cpp")
 
 # The test programs of the layers without VTK (tests/CMakeLists.txt lists them) link no VTK
 # library, nor does the executable of a build without VTK. The check must catch one that does:
