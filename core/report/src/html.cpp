@@ -119,6 +119,10 @@ std::string ownNumberText(std::string_view key, double value, const std::string&
   return numberSpan(key, Json(value).dump(), text);
 }
 
+std::string withUnit(const std::string& number, std::string_view unit) {
+  return unit.empty() ? number : number + "&nbsp;" + escapeHtml(unit);
+}
+
 std::string figureHtml(const Figure& figure, std::string_view id) {
   return "<figure id=\"" + std::string(id) + "\"><img src=\"data:image/png;base64," +
          base64(figure.png) + "\" width=\"" + std::to_string(figure.widthPx) + "\" height=\"" +

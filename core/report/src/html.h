@@ -30,6 +30,10 @@ std::string ownNumber(std::string_view key, double value, std::string_view patte
 /// The same with the text given (a configuration value in its own shortest form).
 std::string ownNumberText(std::string_view key, double value, const std::string& text);
 
+/// A number's HTML followed by its unit (a non-breaking space between); as it is when the
+/// unit is empty.
+std::string withUnit(const std::string& number, std::string_view unit);
+
 /// `<figure>` with the PNG inlined as a data URI, its alt text and caption.
 std::string figureHtml(const Figure& figure, std::string_view id);
 

@@ -25,10 +25,6 @@ void row(std::ostream& out, std::string_view label, std::initializer_list<std::s
   out << "</tr>\n";
 }
 
-std::string withUnit(const std::string& number, std::string_view unit) {
-  return unit.empty() ? number : number + "&nbsp;" + escapeHtml(unit);
-}
-
 } // namespace
 
 void writeWalkedSection(std::ostream& out, const PageContext& page) {

@@ -17,10 +17,6 @@ namespace {
 
 constexpr std::array<std::string_view, 2> kSides = {"right", "left"};
 
-std::string withUnit(const std::string& number, std::string_view unit) {
-  return unit.empty() ? number : number + "&nbsp;" + escapeHtml(unit);
-}
-
 } // namespace
 
 void writeKinematicsSection(std::ostream& out, const PageContext& page) {
