@@ -14,3 +14,5 @@ gaitscope_gtest(io_data_paths_test SOURCES io_data_paths_test.cpp LIBS gaitscope
 target_compile_definitions(io_data_paths_test PRIVATE
   GAITSCOPE_TEST_INSTALL_BINDIR="${CMAKE_INSTALL_BINDIR}"
   GAITSCOPE_TEST_INSTALL_DATA_SUBDIR="${CMAKE_INSTALL_DATADIR}/gaitscope")
+# The Python literals of the generated ParaView scripts, read back by Python.
+gaitscope_gtest(io_paraview_script_test SOURCES io_paraview_script_test.cpp LIBS gaitscope_io)

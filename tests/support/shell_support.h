@@ -48,6 +48,25 @@ inline std::string gaitscopeCommand() {
   return shellQuote(GAITSCOPE_EXE);
 }
 
+/// The sanitized suite's reports (scripts/test-sanitized: ASAN_OPTIONS log_path=P, exit code
+/// 86), so that a test that sees a child end with 86 can say why: the text of every report
+/// file P.* there is, or "" outside that suite.
+inline std::string sanitizerReports() {
+  const char* options = std::getenv("ASAN_OPTIONS");
+  const std::string text = options ? options : "";
+  const std::size_t at = text.find("log_path=");
+  if (at == std::string::npos)
+    return "";
+  std::string path = text.substr(at + 9);
+  const std::filesystem::path prefix = path.substr(0, path.find(':'));
+  std::string reports;
+  std::error_code error;
+  for (const auto& entry : std::filesystem::directory_iterator(prefix.parent_path(), error))
+    if (entry.path().filename().string().rfind(prefix.filename().string() + ".", 0) == 0)
+      reports += "== " + entry.path().string() + "\n" + readText(entry.path());
+  return reports;
+}
+
 /// Runs `command` through /bin/sh in a subshell, stdin from /dev/null, its standard output
 /// and error captured in two files of `scratch` (an existing folder), removed afterwards.
 inline CommandResult runCaptured(const std::string& command, const std::filesystem::path& scratch) {
@@ -66,6 +85,8 @@ inline CommandResult runCaptured(const std::string& command, const std::filesyst
   result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   result.out = readText(outPath);
   result.err = readText(errPath);
+  if (result.exitCode == 86) // a sanitizer stopped the command: its report is in a file
+    result.err += sanitizerReports();
   std::error_code ignored;
   std::filesystem::remove(outPath, ignored);
   std::filesystem::remove(errPath, ignored);

@@ -222,17 +222,21 @@ TEST_F(ViewerCli, AnimationFolderIsReplacedWholeOnlyWithForce) {
 
 TEST_F(ViewerCli, AVideoWriteFailureIsReportedThoughTheVideoWriterDoesNotCheckIt) {
   requireDisplay();
-  // vtkOggTheoraWriter ignores its own fwrite errors: its bytes go through a checked pipe.
-  writeText(file("walk.ogv"), "old");
-  const CommandResult result =
-      runScript("ulimit -f 8 && \"$GAITSCOPE\" render --animation walk.ogv --view chart "
-                "--size 160x120 --frames 0:60:1");
+  // vtkOggTheoraWriter ignores its own fwrite errors: its bytes go through a checked pipe. A
+  // full disk is a link to /dev/full (a device: written in place, every write fails with
+  // ENOSPC). Not `ulimit -f`, which would fail the writes of every library in the process
+  // (Mesa's shader cache...), not only the video's; a limited CSV and PNG keep the old file
+  // (cli_output_test, views_render_cli_test) through the same OutputFile.
+  std::filesystem::create_symlink("/dev/full", file("walk.ogv"));
+  const CommandResult result = run({"render", "--animation", "walk.ogv", "--view", "chart",
+                                    "--size", "160x120", "--frames", "0:60:1"});
   EXPECT_EQ(result.exitCode, 3) << result.err;
-  EXPECT_NE(result.err.find("--animation 'walk.ogv': cannot write: File too large"),
+  EXPECT_NE(result.err.find("--animation 'walk.ogv': cannot write: No space left on device"),
             std::string::npos)
       << result.err;
-  EXPECT_EQ(readText(file("walk.ogv")), "old");
-  EXPECT_EQ(listFiles(), std::vector<std::string>{"walk.ogv"});
+  EXPECT_TRUE(std::filesystem::is_symlink(file("walk.ogv"))); // the link is kept
+  EXPECT_EQ(std::filesystem::read_symlink(file("walk.ogv")), "/dev/full");
+  EXPECT_EQ(listFiles(), std::vector<std::string>{"walk.ogv"}); // no temporary left
 }
 
 class AnimationSignal : public ViewerCli, public ::testing::WithParamInterface<int> {};

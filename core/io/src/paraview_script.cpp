@@ -25,4 +25,14 @@ def option(name):
 )PY";
 }
 
+std::string pythonString(std::string_view text) {
+  std::string quoted = "\"";
+  for (char c : text) {
+    if (c == '\\' || c == '"')
+      quoted += '\\';
+    quoted += c;
+  }
+  return quoted + "\"";
+}
+
 } // namespace gaitscope::io

@@ -57,7 +57,8 @@ constexpr auto kIdleSleep = std::chrono::microseconds(50);
 class RootSource : public ChunkSource {
 public:
   RootSource(const ProcessGroup& group, std::vector<std::int64_t> missing)
-      : group_(group), list_(std::move(missing)), lastServe_(Clock::now().time_since_epoch().count()) {}
+      : group_(group), list_(std::move(missing)),
+        lastServe_(Clock::now().time_since_epoch().count()) {}
 
   std::optional<std::int64_t> next() override {
     serve();
@@ -96,30 +97,27 @@ public:
 private:
   void answer() { // with mutex_ held
     auto mpi = group_.lock();
-    for (;;) {
-      int flag = 0;
-      MPI_Status status;
-      MPI_Iprobe(MPI_ANY_SOURCE, kRequestTag, MPI_COMM_WORLD, &flag, &status);
-      if (!flag)
-        break;
-      std::int64_t message[2];
-      MPI_Recv(message, 2, MPI_INT64_T, status.MPI_SOURCE, kRequestTag, MPI_COMM_WORLD,
-               MPI_STATUS_IGNORE);
-      done_.fetch_add(message[0], std::memory_order_relaxed);
+    receiveAll(kRequestTag, [this](int source) {
       const std::int64_t reply = list_.claim().value_or(-1);
-      MPI_Send(&reply, 1, MPI_INT64_T, status.MPI_SOURCE, kReplyTag, MPI_COMM_WORLD);
-    }
+      MPI_Send(&reply, 1, MPI_INT64_T, source, kReplyTag, MPI_COMM_WORLD);
+    });
+    receiveAll(kByeTag, [this](int) { ++byes_; });
+  }
+
+  /// Receives every pending message of `tag` ({cells done since the last, failed}; failures
+  /// are agreed on later, by the group), counts its cells and hands its sender to `handle`.
+  /// With mutex_ and the MPI lock held.
+  template <typename Handle> void receiveAll(int tag, Handle handle) {
     for (;;) {
       int flag = 0;
       MPI_Status status;
-      MPI_Iprobe(MPI_ANY_SOURCE, kByeTag, MPI_COMM_WORLD, &flag, &status);
+      MPI_Iprobe(MPI_ANY_SOURCE, tag, MPI_COMM_WORLD, &flag, &status);
       if (!flag)
-        break;
+        return;
       std::int64_t message[2];
-      MPI_Recv(message, 2, MPI_INT64_T, status.MPI_SOURCE, kByeTag, MPI_COMM_WORLD,
-               MPI_STATUS_IGNORE);
+      MPI_Recv(message, 2, MPI_INT64_T, status.MPI_SOURCE, tag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
       done_.fetch_add(message[0], std::memory_order_relaxed);
-      ++byes_;
+      handle(status.MPI_SOURCE);
     }
   }
 
@@ -206,8 +204,7 @@ private:
     }
     while (!exhausted_ && inFlight_.size() + ready_.size() < depth_) {
       auto pending = std::make_unique<Pending>();
-      MPI_Irecv(&pending->chunk, 1, MPI_INT64_T, 0, kReplyTag, MPI_COMM_WORLD,
-                &pending->request);
+      MPI_Irecv(&pending->chunk, 1, MPI_INT64_T, 0, kReplyTag, MPI_COMM_WORLD, &pending->request);
       std::int64_t message[2] = {unreported_, 0};
       unreported_ = 0;
       MPI_Send(message, 2, MPI_INT64_T, 0, kRequestTag, MPI_COMM_WORLD);

@@ -18,16 +18,6 @@ namespace fs = std::filesystem;
 namespace gaitscope::views::atlas_detail {
 namespace {
 
-std::string pythonString(std::string_view text) {
-  std::string quoted = "\"";
-  for (char c : text) {
-    if (c == '\\' || c == '"')
-      quoted += '\\';
-    quoted += c;
-  }
-  return quoted + "\"";
-}
-
 // ParaView 5.11 Python (paraview.simple), after the shared prelude (io::paraviewScriptPrelude);
 // the atlas's keys, units and metrics are filled in above both by writeAtlasBlocksScript.
 // The body, the opening of the collection, then the pipeline on its 3-D blocks.

@@ -30,24 +30,6 @@ namespace {
 /// The most value labels on the screenshot's x and y axes (1000 x 700 pixels).
 constexpr int kXLabels = 8, kYLabels = 10;
 
-std::string pythonString(std::string_view text) {
-  std::string quoted = "\"";
-  for (char c : text) {
-    if (c == '\\' || c == '"')
-      quoted += '\\';
-    quoted += c;
-  }
-  return quoted + "\"";
-}
-
-template <typename Item, typename Format>
-std::string pythonList(const std::vector<Item>& items, Format format) {
-  std::string list;
-  for (const Item& item : items)
-    list += (list.empty() ? "" : ", ") + format(item);
-  return "[" + list + "]";
-}
-
 /// Each metric's lowest and highest finite value over every cell (AtlasMetric::value: the
 /// larger of its columns, NaN when one is NaN), the store read a chunk at a time.
 std::vector<std::array<double, 2>> metricRanges(const AtlasCellStore& store,
