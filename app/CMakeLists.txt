@@ -3,7 +3,8 @@
 # without it the executable has simulate, check, keys and fit (main.cpp says which need VTK).
 file(GLOB GAITSCOPE_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 set(GAITSCOPE_APP_VTK_SOURCES cmd_render.cpp cmd_export.cpp cmd_view.cpp cmd_atlas.cpp
-                              atlas_input.cpp render_flags.cpp)
+                              cmd_report.cpp report_pictures.cpp pdf_printer.cpp atlas_input.cpp
+                              render_flags.cpp)
 list(TRANSFORM GAITSCOPE_APP_VTK_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 if(NOT GAITSCOPE_WITH_VTK)
   list(REMOVE_ITEM GAITSCOPE_APP_SOURCES ${GAITSCOPE_APP_VTK_SOURCES})
@@ -14,7 +15,7 @@ set(GAITSCOPE_APP_LIBRARIES gaitscope_fit gaitscope_sweep gaitscope_io CLI11::CL
                             nlohmann_json::nlohmann_json)
 if(GAITSCOPE_WITH_VTK)
   list(PREPEND GAITSCOPE_APP_LIBRARIES gaitscope_atlas gaitscope_viewer gaitscope_export
-                                       gaitscope_views)
+                                       gaitscope_views gaitscope_report)
 endif()
 target_link_libraries(gaitscope PRIVATE ${GAITSCOPE_APP_LIBRARIES})
 if(GAITSCOPE_WITH_VTK)

@@ -30,7 +30,7 @@ std::string atlasFlagMessage(const AtlasUsageError& error) {
 }
 
 AtlasInput readAtlasInput(const std::string& folder, const std::optional<std::string>& metric,
-                          const std::optional<std::string>& slice) {
+                          const std::vector<std::string>& slices) {
   // The library names what is wrong with the folder; the command line adds how to make one.
   namespace fs = std::filesystem;
   const fs::path path(folder);
@@ -42,7 +42,8 @@ AtlasInput readAtlasInput(const std::string& folder, const std::optional<std::st
         source +
         ": is a file, not an atlas folder (give the folder that gaitscope atlas ... --out DIR "
         "made" +
-        (path.filename() == "atlas.vti" || path.filename() == "atlas.pvti"
+        (path.filename() == "atlas.vti" || path.filename() == "atlas.pvti" ||
+                 path.filename() == "atlas.pvd"
              ? ": " + (path.has_parent_path() ? path.parent_path().string() : std::string("."))
              : std::string()) +
         ")");
@@ -57,12 +58,16 @@ AtlasInput readAtlasInput(const std::string& folder, const std::optional<std::st
     input.table = std::make_shared<const AtlasTable>(views::readAtlas(folder));
     input.metric = metric.value_or(std::string(kDefaultAtlasMetric));
     findAtlasMetric(*input.table, input.metric);
-    if (slice)
-      input.slice = parseAtlasSlice(input.table->grid, *slice);
+    applyAtlasSlices(input.table->grid, slices, {});
+    input.slices = slices;
     return input;
   } catch (const AtlasUsageError& e) {
     throw FlagError(atlasFlagMessage(e));
   }
+}
+
+AtlasSlice AtlasInput::sliceFor(const GaitParameters& marked) const {
+  return applyAtlasSlices(table->grid, slices, atlasSliceOf(table->grid, marked));
 }
 
 GaitParameters markedParameters(const ConfigOptions& config, const AtlasTable& table) {

@@ -6,6 +6,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "commands.h"
 #include "gaitscope/sweep/atlas_table.h"
@@ -15,7 +16,9 @@ namespace gaitscope::app {
 struct AtlasInput {
   std::shared_ptr<const sweep::AtlasTable> table;
   std::string metric;       ///< checked against the atlas (default: the larger leg's singular time)
-  std::optional<int> slice; ///< from --slice, when given
+  std::vector<std::string> slices; ///< the --slice texts (checked against the atlas)
+  /// The slice shown: the one holding `marked`, with the --slice choices applied.
+  sweep::AtlasSlice sliceFor(const params::GaitParameters& marked) const;
 };
 
 /// The atlas library's message with the flag of its input in front (--sweep, --metric,
@@ -24,7 +27,7 @@ std::string atlasFlagMessage(const sweep::AtlasUsageError& error);
 
 /// Reads the atlas and checks the metric and slice; throws FlagError naming the flag.
 AtlasInput readAtlasInput(const std::string& folder, const std::optional<std::string>& metric,
-                          const std::optional<std::string>& slice);
+                          const std::vector<std::string>& slices);
 
 /// What an atlas view marks (and the viewer starts from, sweep::markedParameters): CONFIG and
 /// --set when given, else the atlas's base configuration.

@@ -64,7 +64,7 @@ struct RenderOptions {
   bool force = false;                   ///< replace a non-empty --frames / --animation folder
   std::optional<std::string> atlas;     ///< --view atlas: the atlas folder
   std::optional<std::string> metric;    ///< --view atlas: the metric shown
-  std::optional<std::string> slice;     ///< --view atlas: KEY=VALUE of a 3-D atlas
+  std::vector<std::string> slices;      ///< --view atlas: KEY=VALUE of keys beyond the 2nd
 };
 
 /// The frames a render of frames up to `lastShown` needs (see framesForPicture), after
@@ -92,27 +92,33 @@ void checkDisplay() {
                      "gaitscope render ...");
 }
 
-/// --normative (the views with a normative mode only) and --reference, checked before the
-/// walk runs.
+/// True for a view of the walk's realism analysis (--view map): it needs the reference.
+bool showsRealism(views::ViewKind view) {
+  return views::viewRegistration(view).subject == views::ViewSubject::Realism;
+}
+
+/// --normative (the views with a normative mode only) and --reference (with --normative or
+/// a view of the realism analysis, --view map), checked before the walk runs.
 void checkNormativeFlags(const RenderOptions& options, views::ViewKind view) {
+  const bool realismView = showsRealism(view);
   if (options.normative && !views::viewRegistration(view).normativeMode)
     throw FlagError("--normative: only --view " + views::normativeViewNames(" and --view ") +
                     " have a normative mode (got --view " + quoted(options.view) + ")");
-  if (!options.reference.empty() && !options.normative)
+  if (!options.reference.empty() && !options.normative && !realismView)
     throw FlagError("--reference " + quoted(options.reference) +
-                    ": only used with --normative (the chart's normative mode)");
-  if (options.normative)
+                    ": only used with --normative (the chart's normative mode) or --view map");
+  if (options.normative || realismView)
     loadReference(options.reference); // an unknown class or missing data, before the walk
 }
 
-/// The scene options of --normative: the realism analysis of the whole walk (streamed, as
-/// check does, so it covers every stride whatever frames the picture keeps).
+/// The scene options of --normative and --view map: the realism analysis of the whole walk
+/// (streamed, as check does, so it covers every stride whatever frames the picture keeps).
 struct NormativeScene {
   std::optional<RealismReport> report;
   views::SceneOptions options;
   NormativeScene(const NormativeScene&) = delete;
   NormativeScene(const RenderOptions& flags, const GaitModel& model) {
-    if (flags.normative) {
+    if (flags.normative || showsRealism(parseView(flags.view))) {
       report = analyseRealism(model, flags.reference);
       options.normative = &*report;
     }
@@ -188,9 +194,9 @@ void runAtlasRender(const RenderOptions& options) {
     throw FlagError("--out FILE.png is required");
   checkPngTarget(options.out);
   const Size size = parseImageSize(options.size);
-  const AtlasInput atlas = readAtlasInput(*options.atlas, options.metric, options.slice);
+  const AtlasInput atlas = readAtlasInput(*options.atlas, options.metric, options.slices);
   const GaitParameters marked = markedParameters(options.config, *atlas.table);
-  const int slice = atlas.slice.value_or(views::AtlasView::sliceOf(*atlas.table, marked));
+  const AtlasSlice slice = atlas.sliceFor(marked);
   checkDisplay();
   views::OffscreenScene scene(*atlas.table, atlas.metric, slice, size.width, size.height);
   scene.find<views::AtlasView>()->setCurrentParameters(marked);
@@ -207,7 +213,7 @@ void runAtlasRender(const RenderOptions& options) {
 void runRender(const RenderOptions& options) {
   if (options.view == views::toString(ViewKind::Atlas))
     return runAtlasRender(options);
-  if (options.atlas || options.metric || options.slice)
+  if (options.atlas || options.metric || !options.slices.empty())
     throw FlagError("--atlas, --metric and --slice go with --view atlas");
   if (options.animation)
     return runAnimation(options);
@@ -342,9 +348,11 @@ void registerRenderCommand(CLI::App& app) {
                    "legs' singular time per cycle)")
       ->type_name("NAME");
   command
-      ->add_option("--slice", options->slice,
-                   "--view atlas: KEY=VALUE of the third swept key of a 3-D atlas")
-      ->type_name("KEY=VALUE");
+      ->add_option("--slice", options->slices,
+                   "--view atlas: KEY=VALUE of a swept key beyond the first two (once per key; "
+                   "default: the value nearest the configuration)")
+      ->type_name("KEY=VALUE")
+      ->allow_extra_args(false);
   auto* frame = command->add_option(
       "--frame", options->frame,
       "Frame index to show (default: the first frame with a singular knee while walking)");

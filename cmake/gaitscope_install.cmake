@@ -2,7 +2,8 @@
 # data in <P>/share/gaitscope (where an installed executable looks first), the libraries and
 # their headers (each library installs its own: cmake/gaitscope_library.cmake) and the CMake
 # package gaitscope in <P>/lib/cmake/gaitscope:
-#   find_package(gaitscope)                  gaitscope::params, solver, analysis, sweep, fit, io
+#   find_package(gaitscope)                  gaitscope::params, solver, analysis, sweep, fit, io,
+#                                            report
 #   find_package(gaitscope COMPONENTS vtk)   also gaitscope::views, export, viewer, atlas
 include(CMakePackageConfigHelpers)
 
@@ -21,9 +22,6 @@ endif()
 # What the package's config file needs to find the dependencies the same way.
 get_property(GAITSCOPE_NLOPT_TARGET GLOBAL PROPERTY GAITSCOPE_NLOPT_TARGET)
 set(GAITSCOPE_PACKAGE_VTK_COMPONENTS ${GAITSCOPE_VTK_COMPONENTS})
-if(GAITSCOPE_WITH_VTK AND GAITSCOPE_WITH_MPI)
-  list(APPEND GAITSCOPE_PACKAGE_VTK_COMPONENTS ParallelMPI)
-endif()
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/gaitscopeConfig.cmake.in
   ${PROJECT_BINARY_DIR}/gaitscopeConfig.cmake
   INSTALL_DESTINATION ${GAITSCOPE_INSTALL_CMAKEDIR}

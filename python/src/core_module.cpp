@@ -3,10 +3,15 @@
 // columns), check's JSON, the atlas's cells and fit. The Python package (gaitscope/) checks
 // the arguments and shapes the results; every call that runs long releases the GIL and
 // stops on Ctrl-C (interrupt.h).
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <variant>
@@ -32,6 +37,7 @@
 #include "gaitscope/solver/walk.h"
 #include "gaitscope/sweep/atlas.h"
 #include "gaitscope/sweep/atlas_cell.h"
+#include "gaitscope/sweep/atlas_cells.h"
 #include "gaitscope/sweep/atlas_compute.h"
 #include "interrupt.h"
 
@@ -215,8 +221,33 @@ py::dict normalisedCycle(const ConfigInput& input, const std::string& referenceC
   return out;
 }
 
+/// A private, empty folder for an atlas's records, removed with everything in it when the
+/// call ends (returned, failed or interrupted): the Python atlas leaves no files behind.
+class RecordFolder {
+public:
+  RecordFolder() {
+    std::string pattern = (std::filesystem::temp_directory_path() / "gaitscope-atlas-XXXXXX");
+    if (!mkdtemp(pattern.data()))
+      throw sweep::AtlasWriteError("cannot create a temporary folder for the atlas's records (" +
+                                   pattern + "): " + std::strerror(errno));
+    path_ = pattern;
+  }
+  ~RecordFolder() {
+    std::error_code ignored;
+    std::filesystem::remove_all(path_, ignored);
+  }
+  RecordFolder(const RecordFolder&) = delete;
+  RecordFolder& operator=(const RecordFolder&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+
+private:
+  std::filesystem::path path_;
+};
+
 /// An atlas: (column names, swept values (cells × axes), values (cells × value columns),
-/// problem keys, problems, threads used, warning).
+/// problem keys, problems, threads used, warning). The cells are computed as `gaitscope
+/// atlas` computes them (sweep::computeAtlasCells: oneTBB threads, chunks in record files,
+/// here a temporary folder), then read back in cell order, atlas.csv's row order.
 py::tuple atlas(const ConfigInput& input, const std::vector<std::string>& sweeps, int threads,
                 const std::string& referenceClass, std::optional<double> maxGpsDeg) {
   std::vector<sweep::SweepAxis> axes = sweep::parseSweeps(sweeps);
@@ -224,15 +255,31 @@ py::tuple atlas(const ConfigInput& input, const std::vector<std::string>& sweeps
   std::string warning;
   const auto reference = referenceFor(referenceClass, maxGpsDeg.has_value(), &warning);
   Interrupt interrupt;
-  analysis::CheckOptions check;
-  check.reference = reference ? &*reference : nullptr;
-  check.referenceClass = referenceClass;
-  check.maxGpsDeg = maxGpsDeg;
-  check.cancelled = interrupt.hook();
-  const sweep::AtlasPiece piece = interrupt.run(
-      [&] { return sweep::computePiece(grid, sweep::wholeExtent(grid), threads, {}, check); });
-  // The piece is the whole grid in cell order (x fastest), as atlas.csv's rows.
+  sweep::AtlasComputeOptions compute;
+  compute.threads = threads;
+  compute.check.reference = reference ? &*reference : nullptr;
+  compute.check.referenceClass = referenceClass;
+  compute.check.maxGpsDeg = maxGpsDeg;
+  compute.check.cancelled = interrupt.hook();
   const auto cells = static_cast<py::ssize_t>(grid.cellCount());
+  const std::size_t width = sweep::atlasValueColumns().size();
+  std::vector<double> cellValues(static_cast<std::size_t>(cells) * width); // cell-major
+  std::vector<sweep::AtlasCellText> texts(static_cast<std::size_t>(cells));
+  const int threadsUsed = interrupt.run([&] {
+    const RecordFolder folder;
+    const sweep::AtlasComputeResult result =
+        sweep::computeAtlasCells(grid, folder.path() / "cells", compute);
+    sweep::AtlasCellReader reader(result.store);
+    reader.rows(
+        0, grid.cellCount(),
+        [&](std::int64_t cell, std::span<const double> values, const sweep::AtlasCellText& text) {
+          std::copy(values.begin(), values.end(),
+                    cellValues.begin() +
+                        static_cast<std::ptrdiff_t>(cell) * static_cast<std::ptrdiff_t>(width));
+          texts[static_cast<std::size_t>(cell)] = text;
+        });
+    return result.threads;
+  });
   const auto naxes = static_cast<py::ssize_t>(grid.axes().size());
   py::array_t<double> swept({cells, naxes});
   double* at = swept.mutable_data();
@@ -241,19 +288,18 @@ py::tuple atlas(const ConfigInput& input, const std::vector<std::string>& sweeps
     for (std::size_t axis = 0; axis < grid.axes().size(); ++axis)
       *at++ = grid.value(axis, indices[axis]);
   }
-  const auto width = static_cast<py::ssize_t>(sweep::atlasValueColumns().size());
-  py::array_t<double> values({cells, width});
-  std::copy(piece.values.begin(), piece.values.end(), values.mutable_data());
+  py::array_t<double> values({cells, static_cast<py::ssize_t>(width)});
+  std::copy(cellValues.begin(), cellValues.end(), values.mutable_data());
   py::list names, problemKeys, problems;
   for (const sweep::SweepAxis& axis : grid.axes())
     names.append(axis.key);
   for (const sweep::AtlasColumn& column : sweep::atlasValueColumns())
     names.append(column.name);
-  for (const sweep::AtlasCellText& text : piece.texts) {
+  for (const sweep::AtlasCellText& text : texts) {
     problemKeys.append(text.problemKey);
     problems.append(text.problem);
   }
-  return py::make_tuple(names, swept, values, problemKeys, problems, piece.threads, warning);
+  return py::make_tuple(names, swept, values, problemKeys, problems, threadsUsed, warning);
 }
 
 /// fit: (the fitted configuration as JSON text, the report as JSON text).

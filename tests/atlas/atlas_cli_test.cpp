@@ -144,9 +144,6 @@ TEST_F(AtlasCli, BadSweepsExitTwoNamingTheFlagAndLeaveNothing) {
       {"--sweep theta_max_deg=ten:40:4", {"--sweep 'theta_max_deg=ten:40:4'"}},
       {"--sweep theta_max_deg=10:40:4 --sweep theta_max_deg=10:20:3",
        {"--sweep 'theta_max_deg=10:20:3'"}},
-      {"--sweep theta_max_deg=10:40:2 --sweep step_length=0.5:0.6:2 --sweep lean.c1=-9:0:2 "
-       "--sweep lean.c2=-9:0:2",
-       {"--sweep 'lean.c2=-9:0:2'"}},
       {"--sweep direction=0:1:2", {"--sweep 'direction=0:1:2'"}},
       {"--sweep steps_per_state=10:20:4",
        {"--sweep 'steps_per_state=10:20:4'", "a multiple of COUNT - 1"}},
@@ -214,15 +211,15 @@ TEST_F(AtlasCli, MoreThreadsThanCoresRunOnTheCoresAndTheSummarySaysHowMany) {
   const std::string capped = "(--threads 1024: this process may use " + std::to_string(cores) +
                              (cores == 1 ? " core)" : " cores)");
   EXPECT_NE(many.err.find(capped), std::string::npos) << many.err;
-  const auto on = many.err.find(" s on ");
+  const auto on = many.err.find("/ on ");
   ASSERT_NE(on, std::string::npos) << many.err;
-  const int ran = std::atoi(many.err.c_str() + on + 6);
+  const int ran = std::atoi(many.err.c_str() + on + 5);
   EXPECT_GE(ran, 1);
   EXPECT_LE(ran, cores) << many.err;
 
   const CommandResult one = atlas(std::string(kSweeps) + " --threads 1 --out one");
   ASSERT_EQ(one.exitCode, 0) << one.err;
-  EXPECT_NE(one.err.find(" s on 1 thread: "), std::string::npos) << one.err;
+  EXPECT_NE(one.err.find("/ on 1 thread: "), std::string::npos) << one.err;
   EXPECT_EQ(readText(parent_ / "one" / "atlas.csv"), readText(parent_ / "many" / "atlas.csv"));
 }
 
@@ -241,7 +238,7 @@ TEST_F(AtlasCli, AnExistingFolderIsKeptWithoutForceAndReplacedWithIt) {
 
 class AtlasSignal : public AtlasCli, public ::testing::WithParamInterface<int> {};
 
-TEST_P(AtlasSignal, AnInterruptRemovesTheTemporaryFolderAndEndsWithTheSignal) {
+TEST_P(AtlasSignal, AnInterruptKeepsThePartialFolderForResumeAndEndsWithTheSignal) {
   // A large atlas, signalled once the temporary folder exists (while its cells run on the
   // worker threads). A background job of a non-interactive shell ignores SIGINT: env
   // restores its default action first.
@@ -257,8 +254,9 @@ TEST_P(AtlasSignal, AnInterruptRemovesTheTemporaryFolderAndEndsWithTheSignal) {
                "n=$((n+1)); done; sleep 0.3; kill -" +
                std::to_string(signal) + " $pid; wait $pid");
   EXPECT_EQ(result.exitCode, 128 + signal) << result.err;
-  EXPECT_NE(result.err.find("the unfinished output was removed"), std::string::npos) << result.err;
-  EXPECT_TRUE(listFolder(parent_).empty());
+  EXPECT_NE(result.err.find("run the same command with --resume to continue"), std::string::npos)
+      << result.err;
+  EXPECT_EQ(listFolder(parent_), std::vector<std::string>{".big.partial"});
 }
 
 INSTANTIATE_TEST_SUITE_P(Signals, AtlasSignal, ::testing::Values(SIGINT, SIGTERM),

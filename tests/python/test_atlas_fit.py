@@ -43,6 +43,15 @@ def test_atlas_matches_atlas_csv(tmp_path, preset):
     assert result["feasible"].any() and not result["feasible"].all()
 
 
+def test_atlas_leaves_no_records_behind(tmp_path, monkeypatch):
+    # The cells go through record files as the command's do, in a temporary folder that the
+    # call removes.
+    monkeypatch.setenv("TMPDIR", str(tmp_path))
+    result = gaitscope.atlas(sweeps=[("step_length", 0.4, 0.8, 5)], threads=2)
+    assert len(result["feasible"]) == 5
+    assert list(tmp_path.iterdir()) == []
+
+
 def test_atlas_usage_errors_are_value_errors():
     with pytest.raises(ValueError, match="step_lenght"):
         gaitscope.atlas(sweeps=[("step_lenght", 0.4, 0.8, 5)])

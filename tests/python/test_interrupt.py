@@ -1,5 +1,6 @@
 """Ctrl-C (SIGINT) stops every long call within a second with KeyboardInterrupt, and leaves no
-file behind. Each call runs in a child Python that is interrupted half a second into it."""
+file behind, neither in the working folder nor in the temporary folder (the atlas's records).
+Each call runs in a child Python that is interrupted half a second into it."""
 
 import os
 import signal
@@ -20,15 +21,16 @@ CALLS = {
 }
 
 
-def interrupt(code, cwd):
+def interrupt(code, cwd, tmpdir=None):
     script = ("import sys, time, gaitscope\n"
               "print('started', flush=True)\n"
               "try:\n" + "".join("    " + line + "\n" for line in code.splitlines()) +
               "    print('finished', flush=True)\n"
               "except KeyboardInterrupt:\n"
               "    print('interrupted', flush=True)\n")
+    env = dict(os.environ, **({"TMPDIR": str(tmpdir)} if tmpdir else {}))
     child = subprocess.Popen([sys.executable, "-c", script], stdout=subprocess.PIPE, text=True,
-                             cwd=cwd, env=os.environ)
+                             cwd=cwd, env=env)
     assert child.stdout.readline().strip() == "started"
     time.sleep(0.5)
     sent = time.monotonic()
@@ -38,11 +40,13 @@ def interrupt(code, cwd):
 
 
 @pytest.mark.parametrize("name", CALLS)
-def test_ctrl_c_stops_the_call_within_a_second(name, tmp_path):
-    out, seconds = interrupt(CALLS[name], tmp_path)
+def test_ctrl_c_stops_the_call_within_a_second(name, tmp_path_factory):
+    cwd, tmpdir = tmp_path_factory.mktemp("cwd"), tmp_path_factory.mktemp("tmp")
+    out, seconds = interrupt(CALLS[name], cwd, tmpdir)
     assert out == "interrupted"
     assert seconds < 1.0, f"{name}: {seconds:.2f} s from SIGINT to exit"
-    assert list(tmp_path.iterdir()) == []
+    assert list(cwd.iterdir()) == []
+    assert list(tmpdir.iterdir()) == []
 
 
 def test_ctrl_c_during_export_leaves_no_folder(tmp_path):

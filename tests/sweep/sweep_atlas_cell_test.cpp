@@ -303,22 +303,56 @@ TEST(AtlasTable, LabelIndicesAreEveryKthValueAndFit) {
     }
 }
 
-TEST(AtlasTable, SlicesPickTheNearestValueOfTheThirdKey) {
+TEST(AtlasTable, SlicesPickTheNearestValueOfAKeyBeyondTheFirstTwo) {
   const std::string twoKeys =
       usageError([&] { parseAtlasSlice(smallTable().grid, "step_length=0.5"); });
   EXPECT_EQ(twoKeys.rfind("slice 'step_length=0.5': this atlas sweeps 2 keys", 0), 0u) << twoKeys;
   const std::vector<std::string> texts = {"theta_max_deg=10:30:3", "step_length=0.5:0.6:2",
                                           "lean.c1=-40:0:5"};
   const AtlasGrid grid(GaitParameters{}, parseSweeps(texts));
-  EXPECT_EQ(parseAtlasSlice(grid, "lean.c1=-40"), 0);
-  EXPECT_EQ(parseAtlasSlice(grid, "lean.c1=-19"), 2);
-  EXPECT_EQ(parseAtlasSlice(grid, "lean.c1=4.9"), 4);
+  EXPECT_EQ(parseAtlasSlice(grid, "lean.c1=-40").index, 0);
+  EXPECT_EQ(parseAtlasSlice(grid, "lean.c1=-19").index, 2);
+  EXPECT_EQ(parseAtlasSlice(grid, "lean.c1=4.9").index, 4);
+  EXPECT_EQ(parseAtlasSlice(grid, "lean.c1=4.9").axis, 2);
   for (const char* bad :
        {"lean.c1=5.1", "lean.c1=-45.5", "lean.c1=x", "step_length=0.5", "lean.c1"}) {
     const std::string message = usageError([&] { parseAtlasSlice(grid, bad); });
     EXPECT_EQ(message.rfind(std::string("slice '") + bad + "'", 0), 0u) << message;
     EXPECT_NE(message.find("lean.c1=VALUE"), std::string::npos) << message;
   }
+}
+
+TEST(AtlasTable, EveryKeyBeyondTheFirstTwoTakesItsOwnSlice) {
+  const std::vector<std::string> texts = {"theta_max_deg=10:30:3", "step_length=0.5:0.6:2",
+                                          "lean.c1=-40:0:5", "lean.c2=-600:-500:3",
+                                          "singular_threshold=0.1:0.3:3"};
+  const AtlasGrid grid(GaitParameters{}, parseSweeps(texts));
+  const std::vector<std::string> slices = {"singular_threshold=0.3", "lean.c2=-550"};
+  EXPECT_EQ(applyAtlasSlices(grid, slices, {4, 0, 0, 0}), (AtlasSlice{4, 1, 2, 0}));
+  // Keys not named keep the start's index; the default start holds the configuration.
+  GaitParameters p;
+  p.lean.c1DegPerS = -10.0;
+  p.lean.c2DegPerS2 = -500.0;
+  p.singularThreshold = 0.1;
+  EXPECT_EQ(atlasSliceOf(grid, p), (AtlasSlice{3, 2, 0, 0}));
+  const std::vector<std::string> twice = {"lean.c2=-550", "lean.c2=-600"};
+  const std::string again = usageError([&] { applyAtlasSlices(grid, twice, {}); });
+  EXPECT_EQ(again.rfind("slice 'lean.c2=-600': key \"lean.c2\" is already given by an earlier "
+                        "slice",
+                        0),
+            0u)
+      << again;
+  const std::string first = usageError([&] { parseAtlasSlice(grid, "theta_max_deg=10"); });
+  EXPECT_NE(first.find("a swept key beyond the first two"), std::string::npos) << first;
+  EXPECT_NE(first.find("lean.c1=VALUE"), std::string::npos) << first;
+  EXPECT_NE(first.find("singular_threshold=VALUE"), std::string::npos) << first;
+  // A 3-key atlas keeps the wording of a 3-D atlas: its one key beyond the first two.
+  const std::vector<std::string> threeTexts = {texts[0], texts[1], texts[2]};
+  const AtlasGrid three(GaitParameters{}, parseSweeps(threeTexts));
+  const std::string third = usageError([&] { parseAtlasSlice(three, "theta_max_deg=10"); });
+  EXPECT_NE(third.find(": expected KEY=VALUE for the third swept key; allowed: lean.c1=VALUE"),
+            std::string::npos)
+      << third;
 }
 
 TEST(AtlasTable, AViewMarksTheCallersConfigurationElseTheAtlasBase) {
@@ -337,7 +371,7 @@ TEST(AtlasTable, ParametersLieAtFractionalGridPositions) {
   GaitParameters p;
   p.thetaMaxDeg = 25.0;
   p.stepLength = 0.6;
-  EXPECT_EQ(gridPositionOf(grid, p), (std::array<double, 3>{1.5, 1.0, 0.0}));
+  EXPECT_EQ(gridPositionOf(grid, p), (std::array<double, kMaxSweepAxes>{1.5, 1.0, 0.0}));
   p.thetaMaxDeg = 5.0;
   EXPECT_LT(gridPositionOf(grid, p)[0], 0.0);
 }

@@ -123,7 +123,7 @@ TEST_P(ViewerLayout, TheAtlasPanelAndTheInspectorKeepTheirTextInside) {
   const AtlasTable& atlas = *cubeAtlas();
   std::int64_t infeasible = 0;
   while (atlas.feasible(infeasible) ||
-         atlas.grid.indicesOf(infeasible)[2] != panel.slice()) // a cell of the shown slice
+         atlas.grid.indicesOf(infeasible)[2] != panel.slice()[0]) // a cell of the shown slice
     ++infeasible;
   sendMouse(window_->interactor(), vtkCommand::MouseMoveEvent,
             window_->displayPositionOfAtlasCell(infeasible));

@@ -20,7 +20,7 @@ constexpr std::string_view kLegRight = "legs.right.";
 constexpr std::string_view kLegLeft = "legs.left.";
 
 /// " 'text'": a value as the start of an AtlasUsageError's detail.
-std::string quoted(std::string_view text) {
+std::string quotedValue(std::string_view text) {
   return " '" + std::string(text) + "'";
 }
 
@@ -102,7 +102,7 @@ AtlasMetric findAtlasMetric(const AtlasTable& table, std::string_view name) {
   for (const std::string& known : atlasMetricNames(table))
     names += (names.empty() ? "" : ", ") + known;
   throw AtlasUsageError(AtlasUsageError::Input::Metric,
-                        quoted(name) + ": not a metric of this atlas; available: " + names);
+                        quotedValue(name) + ": not a metric of this atlas; available: " + names);
 }
 
 std::string atlasMetricTitle(const AtlasMetric& metric) {
@@ -142,36 +142,75 @@ std::vector<int> atlasLabelIndices(int count, int maxLabels) {
   return indices;
 }
 
-int parseAtlasSlice(const AtlasGrid& grid, std::string_view text) {
+AtlasSliceChoice parseAtlasSlice(const AtlasGrid& grid, std::string_view text) {
   const auto& axes = grid.axes();
   if (axes.size() < 3)
     throw AtlasUsageError(AtlasUsageError::Input::Slice,
-                          quoted(text) + ": this atlas sweeps " + std::to_string(axes.size()) +
+                          quotedValue(text) + ": this atlas sweeps " + std::to_string(axes.size()) +
                               " key" + (axes.size() == 1 ? "" : "s") + " (" + keyList(grid) +
                               "); " + AtlasUsageError::kInputName +
                               " picks a value of the third swept key of a 3-D atlas");
-  const SweepAxis& third = axes[2];
   const auto equals = text.find('=');
-  const std::string allowed =
-      "allowed: " + third.key + "=VALUE with VALUE from " + formatAtlasNumber(third.minimum) +
-      " to " + formatAtlasNumber(third.maximum) + " (" + std::to_string(third.count) + " values)";
-  if (equals == std::string_view::npos || text.substr(0, equals) != third.key)
-    throw AtlasUsageError(AtlasUsageError::Input::Slice,
-                          quoted(text) + ": expected KEY=VALUE for the third swept key; " +
-                              allowed);
+  const std::string_view key = text.substr(0, equals == std::string_view::npos ? 0 : equals);
+  std::size_t axis = 2;
+  while (axis < axes.size() && axes[axis].key != key)
+    ++axis;
+  const auto allowedFor = [&](const SweepAxis& a) {
+    return a.key + "=VALUE with VALUE from " + formatAtlasNumber(a.minimum) + " to " +
+           formatAtlasNumber(a.maximum) + " (" + std::to_string(a.count) + " values)";
+  };
+  if (equals == std::string_view::npos || axis == axes.size()) {
+    std::string allowed;
+    for (std::size_t a = 2; a < axes.size(); ++a)
+      allowed += (allowed.empty() ? "" : ", or ") + allowedFor(axes[a]);
+    // A 3-D atlas words it as before 4-6 keys: its one key beyond the first two is the third.
+    throw AtlasUsageError(
+        AtlasUsageError::Input::Slice,
+        quotedValue(text) + ": expected KEY=VALUE for " +
+            (axes.size() == 3 ? "the third swept key" : "a swept key beyond the first two") +
+            "; allowed: " + allowed);
+  }
+  const SweepAxis& swept = axes[axis];
   std::string_view valueText = text.substr(equals + 1);
   if (!valueText.empty() && valueText.front() == '+')
     valueText.remove_prefix(1);
   double value = 0.0;
   const auto [end, error] =
       std::from_chars(valueText.data(), valueText.data() + valueText.size(), value);
-  const double step = third.step();
+  const double step = swept.step();
   if (valueText.empty() || error != std::errc() || end != valueText.data() + valueText.size() ||
-      !std::isfinite(value) || value < third.minimum - 0.5 * step ||
-      value > third.maximum + 0.5 * step)
-    throw AtlasUsageError(AtlasUsageError::Input::Slice, quoted(text) + ": " + allowed);
-  const long index = std::lround((value - third.minimum) / step);
-  return static_cast<int>(std::clamp<long>(index, 0, third.count - 1));
+      !std::isfinite(value) || value < swept.minimum - 0.5 * step ||
+      value > swept.maximum + 0.5 * step)
+    throw AtlasUsageError(AtlasUsageError::Input::Slice,
+                          quotedValue(text) + ": allowed: " + allowedFor(swept));
+  const long index = std::lround((value - swept.minimum) / step);
+  return {static_cast<int>(axis), static_cast<int>(std::clamp<long>(index, 0, swept.count - 1))};
+}
+
+AtlasSlice applyAtlasSlices(const AtlasGrid& grid, std::span<const std::string> texts,
+                            AtlasSlice start) {
+  std::array<bool, kMaxSweepAxes> named{};
+  for (const std::string& text : texts) {
+    const AtlasSliceChoice choice = parseAtlasSlice(grid, text);
+    if (named[static_cast<std::size_t>(choice.axis)])
+      throw AtlasUsageError(AtlasUsageError::Input::Slice,
+                            quotedValue(text) + ": key \"" +
+                                grid.axes()[static_cast<std::size_t>(choice.axis)].key +
+                                "\" is already given by an earlier " + AtlasUsageError::kInputName +
+                                "; allowed: each key once");
+    named[static_cast<std::size_t>(choice.axis)] = true;
+    start[static_cast<std::size_t>(choice.axis - 2)] = choice.index;
+  }
+  return start;
+}
+
+AtlasSlice atlasSliceOf(const AtlasGrid& grid, const GaitParameters& parameters) {
+  AtlasSlice slice{};
+  const auto position = gridPositionOf(grid, parameters);
+  for (std::size_t a = 2; a < grid.axes().size(); ++a)
+    slice[a - 2] =
+        static_cast<int>(std::clamp<long>(std::lround(position[a]), 0, grid.axes()[a].count - 1));
+  return slice;
 }
 
 std::string describeAtlasCell(const AtlasTable& table, std::int64_t cell,
@@ -202,8 +241,9 @@ std::string describeAtlasCell(const AtlasTable& table, std::int64_t cell,
   return text;
 }
 
-std::array<double, 3> gridPositionOf(const AtlasGrid& grid, const GaitParameters& parameters) {
-  std::array<double, 3> position{0.0, 0.0, 0.0};
+std::array<double, kMaxSweepAxes> gridPositionOf(const AtlasGrid& grid,
+                                                 const GaitParameters& parameters) {
+  std::array<double, kMaxSweepAxes> position{};
   for (std::size_t a = 0; a < grid.axes().size(); ++a) {
     const SweepAxis& axis = grid.axes()[a];
     const double value = sweptValueOf(parameters, axis.key);

@@ -53,13 +53,10 @@ std::string roundedStep(const SweepAxis& axis) {
 
 } // namespace
 
-void writeAtlasReadme(const fs::path& path, const AtlasGrid& grid, const AtlasPiece& whole,
+void writeAtlasReadme(const fs::path& path, const AtlasGrid& grid, const AtlasCounts& cells,
                       const CheckOptions& check) {
   const auto columns = atlasValueColumns();
-  std::int64_t counts[3] = {0, 0, 0};
-  for (std::int64_t cell = 0; cell < grid.cellCount(); ++cell)
-    for (int flag = 0; flag < 3; ++flag)
-      counts[flag] += whole.values[static_cast<std::size_t>(cell) * columns.size() + flag] != 0.0;
+  const std::int64_t counts[3] = {cells.feasible, cells.completed, cells.passed};
 
   std::string text = "gaitscope atlas\n===============\n\n";
   std::string shape, sweeps;
@@ -134,6 +131,19 @@ Columns after the flags (unit)
   for (std::size_t c = kFirstMetricColumn; c < columns.size(); ++c)
     text += "  " + columns[c].name + (columns[c].unit.empty() ? "" : " (" + columns[c].unit + ")") +
             "\n";
+  if (grid.axes().size() > static_cast<std::size_t>(kMaxImageAxes))
+    text +=
+        "\nThis atlas sweeps " + std::to_string(grid.axes().size()) +
+        " keys: instead of atlas.vti and atlas.pvti it has\n"
+        "atlas.pvd           A ParaView collection of 3-D blocks (blocks/atlas_I4[_I5[_I6]].vti,\n"
+        "                    each laid out as atlas.vti above, over the first three keys): the "
+        "4th\n"
+        "                    key's value is the block's time step, the 5th and 6th keys' indices\n"
+        "                    its part. Each block also has atlas_block (its indices of keys 4-6)\n"
+        "                    and the problem texts of its cells.\n"
+        "open_in_paraview.py Here it opens atlas.pvd instead of the heat map above: the first\n"
+        "                    three keys in 3-D coloured by a metric (--metric NAME; no --slice),\n"
+        "                    the 4th key on ParaView's time slider.\n";
   writeAtlasText(path, text);
 }
 

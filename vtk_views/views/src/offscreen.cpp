@@ -103,7 +103,7 @@ OffscreenScene::OffscreenScene(ViewKind kind, std::span<const FrameData> frames,
                      ViewSource{.frames = frames, .model = &model, .normative = options.normative},
                      width, height) {}
 
-OffscreenScene::OffscreenScene(const AtlasTable& atlas, std::string_view metric, int slice,
+OffscreenScene::OffscreenScene(const AtlasTable& atlas, std::string_view metric, AtlasSlice slice,
                                int width, int height)
     : OffscreenScene(ViewKind::Atlas,
                      ViewSource{.atlas = &atlas, .atlasMetric = metric, .atlasSlice = slice}, width,

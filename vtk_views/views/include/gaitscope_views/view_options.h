@@ -16,9 +16,10 @@ enum class DisplayMode {
   Legs,  ///< pelvis and the two legs only
 };
 
-/// Which view a render window shows; Atlas shows an atlas folder instead of a walk. Each kind
-/// has one row in the view registry (view_registry.h: its name, factory and summary).
-enum class ViewKind { Dashboard, Skeleton, Chart, DetJ, Workspace, Atlas };
+/// Which view a render window shows; Map is the Movement Analysis Profile (it needs the
+/// realism analysis); Atlas shows an atlas folder instead of a walk. Each kind has one row in
+/// the view registry (view_registry.h: its name, factory and summary).
+enum class ViewKind { Dashboard, Skeleton, Chart, DetJ, Workspace, Map, Atlas };
 
 const char* toString(DisplayMode mode);
 /// The kind's `--view` name from the view registry ("?" for a kind without a row).
@@ -28,7 +29,7 @@ std::optional<DisplayMode> parseDisplayMode(std::string_view text);
 /// A registered view's name ("dashboard", "skeleton", …); nullopt otherwise.
 std::optional<ViewKind> parseViewKind(std::string_view text);
 /// "full|stick|legs", and every registered view's name joined by '|'
-/// ("dashboard|skeleton|chart|detj|workspace|atlas"), for help texts and messages.
+/// ("dashboard|skeleton|chart|detj|workspace|map|atlas"), for help texts and messages.
 std::string allowedDisplayModes();
 std::string allowedViewKinds();
 

@@ -2,7 +2,8 @@
 /// @file check_report.h
 /// What `gaitscope check` prints, callable in process: the text table and the JSON object,
 /// both read from the metric table (analysis/metric_table.h): every number, its label, unit,
-/// format and limit comes from there.
+/// format and limit comes from there. `gaitscope report` prints every number of its page from
+/// checkJson, with the number's dotted path as its data-key (core/report).
 
 #include <ostream>
 #include <string>
