@@ -163,7 +163,8 @@ def render(config=None, overrides=None, view="dashboard", frame=None, cycle_perc
            size=(1280, 720), mode="full", normative=False, reference=None):
     """The picture ``gaitscope render`` writes, as an (height, width, 3) uint8 array.
 
-    ``view``: dashboard, skeleton, chart, detj or workspace; ``frame`` (an index) or
+    ``view``: dashboard, skeleton, chart, detj, workspace or map (the Movement Analysis
+    Profile of the walk's realism analysis, as ``render --view map``); ``frame`` (an index) or
     ``cycle_percent`` (0-100 of the first cycle), by default the first frame with a singular
     knee; ``size`` (width, height); ``mode`` the skeleton's display mode; ``normative`` the
     chart's normative mode. Needs an X display (Xvfb). Loads VTK (first call only)."""

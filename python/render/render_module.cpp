@@ -24,6 +24,7 @@
 #include "gaitscope_views/frame_choice.h"
 #include "gaitscope_views/offscreen.h"
 #include "gaitscope_views/view_options.h"
+#include "gaitscope_views/view_registry.h"
 #include "interrupt.h"
 
 namespace py = pybind11;
@@ -32,11 +33,15 @@ using namespace gaitscope::python;
 
 namespace {
 
+/// A view of a walk or of its realism analysis (the view table's subjects; the atlas heat
+/// map draws an atlas folder, not a configuration).
 views::ViewKind viewOf(const std::string& name) {
   const auto view = views::parseViewKind(name);
-  if (!view || *view == views::ViewKind::Atlas)
-    throw py::value_error("view '" + name + "': unknown view (allowed: " +
-                          views::allowedViewKinds() + "; the atlas heat map is not a walk view)");
+  if (!view || views::viewRegistration(*view).subject == views::ViewSubject::Atlas)
+    throw py::value_error(
+        "view '" + name +
+        "': unknown view (allowed: " + views::viewNames(views::ViewSubject::Walk) + "|" +
+        views::viewNames(views::ViewSubject::Realism) + "; the atlas heat map is not a walk view)");
   return *view;
 }
 
@@ -50,10 +55,13 @@ py::array_t<std::uint8_t> render(const ConfigInput& input, const std::string& vi
   if (!mode)
     throw py::value_error("mode '" + modeName + "': unknown display mode (allowed: " +
                           views::allowedDisplayModes() + ")");
-  if (normative && view != views::ViewKind::Chart && view != views::ViewKind::Dashboard)
-    throw py::value_error("normative=True: only view='chart' and view='dashboard' have a "
-                          "normative mode (got view='" +
-                          viewName + "')");
+  const views::ViewRegistration& registration = views::viewRegistration(view);
+  if (normative && !registration.normativeMode)
+    throw py::value_error("normative=True: only view='" +
+                          views::normativeViewNames("' and view='") +
+                          "' have a normative mode (got view='" + viewName + "')");
+  // As `render`: the map view (the walk's realism analysis) needs the analysis too.
+  const bool analyse = normative || registration.subject == views::ViewSubject::Realism;
   const solver::GaitModel model = modelOf(input);
   const int walkFrames = solver::expectedFrameCount(model);
   int shown = 0;
@@ -79,16 +87,13 @@ py::array_t<std::uint8_t> render(const ConfigInput& input, const std::string& vi
   const std::vector<solver::FrameData> frames = views::framesForPicture(model, shown);
   std::optional<analysis::RealismReport> report;
   views::SceneOptions sceneOptions;
-  if (normative) {
+  if (analyse) {
     const analysis::NormativeReference reference = io::loadDefaultNormativeReference();
     if (!referenceClass.empty() && !reference.find(referenceClass))
       throw py::value_error(
           "reference '" + referenceClass + "': " +
           analysis::UnknownReferenceClassError(referenceClass, reference.classNames()).what());
-    analysis::CheckOptions options;
-    options.reference = &reference;
-    options.referenceClass = referenceClass;
-    report = std::move(*analysis::checkWalk(model, options).realism);
+    report = analysis::analyseWalkRealism(model, reference, referenceClass); // as `render`
     sceneOptions.normative = &*report;
   }
   views::OffscreenScene scene(view, frames, model, width, height, sceneOptions);

@@ -17,6 +17,8 @@ pytestmark = pytest.mark.skipif(not os.environ.get("DISPLAY"),
     ("skeleton", ["--frame", "40"], {"frame": 40}),
     ("dashboard", ["--cycle-percent", "30"], {"cycle_percent": 30}),
     ("chart", [], {}),
+    ("map", [], {}),
+    ("chart", ["--normative"], {"normative": True}),
 ])
 def test_render_equals_the_png_of_the_command(tmp_path, view, args, kwargs):
     image = gaitscope.render(view=view, size=(320, 240), **kwargs)
@@ -27,8 +29,12 @@ def test_render_equals_the_png_of_the_command(tmp_path, view, args, kwargs):
 
 
 def test_render_arguments_are_checked():
-    with pytest.raises(ValueError, match="view 'map'"):
-        gaitscope.render(view="map")
+    with pytest.raises(ValueError, match="view 'atlas'"):
+        gaitscope.render(view="atlas")
+    with pytest.raises(ValueError, match="view 'mapp'"):
+        gaitscope.render(view="mapp")
+    with pytest.raises(ValueError, match="normative=True"):
+        gaitscope.render(view="map", normative=True)
     with pytest.raises(ValueError, match="frame and cycle_percent"):
         gaitscope.render(frame=1, cycle_percent=2)
     with pytest.raises(TypeError, match="size"):
