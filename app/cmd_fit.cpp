@@ -87,9 +87,12 @@ int parseMaxEvaluations(const std::optional<std::string>& text) {
 void runFit(const FitOptions& options) {
   const FitOutput output = checkOutput(options.out);
   const int maxEvaluations = parseMaxEvaluations(options.maxEvaluations);
-  const std::vector<FitKey> keys =
-      options.keys ? parseFitKeys(*options.keys) : fitKeys(defaultFitKeyPaths());
+  std::vector<FitKey> keys;
+  if (options.keys)
+    keys = parseFitKeys(*options.keys);
   const GaitModel start = loadModel(options.config);
+  if (!options.keys)
+    keys = fitKeys(defaultFitKeyPaths(start.parameters().model));
   const NormativeReference reference = loadReference(options.reference);
 
   FitSettings settings;
@@ -129,8 +132,9 @@ void registerFitCommand(CLI::App& app) {
       ->type_name("FITTED.json");
   command
       ->add_option("--keys", options->keys,
-                   "Comma-separated real-valued keys to search (default: " +
-                       joined(defaultFitKeyPaths(), ", ") + ")")
+                   "Comma-separated real-valued keys to search (default for the seed: " +
+                       joined(defaultFitKeyPaths(), ", ") + "; for the extended model: " +
+                       joined(defaultFitKeyPaths("extended"), ", ") + ")")
       ->type_name("K1,K2,...");
   addReferenceOption(*command, options->reference);
   command

@@ -1,4 +1,6 @@
 // `[CONFIG] [--set key=value]...` on a command; reading them is gaitscope_config's job.
+#include <iostream>
+
 #include "commands.h"
 
 using namespace gaitscope::params;
@@ -9,6 +11,7 @@ namespace gaitscope::app {
 
 void addConfigOptions(CLI::App& command, ConfigOptions& options) {
   options.setLabel = "--set"; // the library's messages name an override by its flag
+  options.notice = [](const std::string& line) { std::cerr << "gaitscope: " << line << "\n"; };
   command
       .add_option("config", options.configPath,
                   "JSON configuration file; keys left out keep their defaults (the built-in "

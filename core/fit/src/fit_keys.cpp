@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "gaitscope/fit/fit_error.h"
+#include "gaitscope/params/keys.h"
 #include "gaitscope/params/numeric_key.h"
 
 using namespace gaitscope::params;
@@ -74,9 +75,11 @@ std::string trimmed(std::string_view text) {
 
 } // namespace
 
-const std::vector<std::string>& defaultFitKeyPaths() {
-  static const std::vector<std::string> paths = {
-      "theta_max_deg", "step_length", "lean.c1", "lean.c2", "swing_dtheta_deg", "swing_dzeta_deg"};
+std::vector<std::string> defaultFitKeyPaths(std::string_view model) {
+  std::vector<std::string> paths;
+  for (const ConfigKey& key : configKeys())
+    if (key.fitByDefault && appliesTo(key, model))
+      paths.emplace_back(key.path);
   return paths;
 }
 

@@ -210,10 +210,17 @@ GaitParameters readParameters(const std::optional<std::string_view>& configText,
 }
 
 GaitParameters readParameters(const ConfigOptions& options, std::vector<std::string>& fromSets) {
-  if (options.configPath.empty())
-    return readParameters(std::nullopt, "", options.sets, options.setLabel, fromSets);
-  const std::string text = readFile(options.configPath, fileSource(options.configPath));
-  return readParameters(text, options.configPath, options.sets, options.setLabel, fromSets);
+  GaitParameters parameters;
+  if (options.configPath.empty()) {
+    parameters = readParameters(std::nullopt, "", options.sets, options.setLabel, fromSets);
+  } else {
+    const std::string text = readFile(options.configPath, fileSource(options.configPath));
+    parameters = readParameters(text, options.configPath, options.sets, options.setLabel, fromSets);
+  }
+  if (options.notice)
+    for (const std::string& line : ineffectiveKeyNotices(parameters, fromSets, options.setLabel))
+      options.notice(line);
+  return parameters;
 }
 
 GaitModel validated(const GaitParameters& parameters, const std::vector<std::string>& fromSets) {
@@ -224,6 +231,23 @@ GaitModel validated(const GaitParameters& parameters, const std::vector<std::str
   }
 }
 } // namespace
+
+std::vector<std::string> ineffectiveKeyNotices(const GaitParameters& parameters,
+                                               const std::vector<std::string>& fromSets,
+                                               const std::string& setLabel) {
+  std::vector<std::string> notices, named;
+  for (const std::string& path : fromSets) {
+    const ConfigKey* key = findConfigKey(path);
+    if (!key || appliesTo(*key, parameters.model) ||
+        std::find(named.begin(), named.end(), path) != named.end())
+      continue;
+    named.push_back(path);
+    notices.push_back(setLabel + " " + path + " has no effect: the key belongs to the " +
+                      std::string(modelOf(*key)) + " model and this walk's model is \"" +
+                      parameters.model + "\" (gaitscope keys lists each key's model)");
+  }
+  return notices;
+}
 
 GaitParameters loadParameters(const ConfigOptions& options) {
   std::vector<std::string> fromSets;

@@ -33,18 +33,6 @@ void appendValue(std::string& out, const ColumnValue& value) {
     out.append(std::get<std::string_view>(value));
 }
 
-/// The CSV's columns, in table order.
-const std::vector<const FrameColumn*>& csvColumns() {
-  static const std::vector<const FrameColumn*> columns = [] {
-    std::vector<const FrameColumn*> chosen;
-    for (const FrameColumn& column : frameColumns())
-      if (column.csv)
-        chosen.push_back(&column);
-    return chosen;
-  }();
-  return columns;
-}
-
 } // namespace
 
 std::string csvHeader() {

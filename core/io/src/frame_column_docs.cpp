@@ -18,7 +18,7 @@ std::string frameColumnsMarkdown() {
         .append(" | ")
         .append(column.unit.empty() ? "—" : detail::markdownCell(column.unit))
         .append(" | ")
-        .append(column.csv ? "yes" : "—")
+        .append(!column.csv ? "—" : column.csvLast ? "yes, at the end" : "yes")
         .append(" | ")
         .append(column.fieldData ? "yes" : "—")
         .append(" | ")

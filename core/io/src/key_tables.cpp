@@ -63,6 +63,7 @@ nlohmann::ordered_json keysJson() {
         choices.push_back(choice);
     }
     keys.push_back({{"key", key.path},
+                    {"model", modelOf(key)},
                     {"kind", jsonKind(key.kind)},
                     {"unit", key.unit},
                     {"default", config::toJson(defaultValue(key))},
@@ -79,11 +80,13 @@ nlohmann::ordered_json keysJson() {
 
 std::string keysMarkdown() {
   std::string text =
-      "| Key | Meaning | Kind | Unit | Default | Allowed |\n|---|---|---|---|---|---|\n";
+      "| Key | Model | Meaning | Kind | Unit | Default | Allowed |\n|---|---|---|---|---|---|---|\n";
   for (const ConfigKey& key : configKeys()) {
     text.append("| `")
         .append(key.path)
         .append("` | ")
+        .append(modelOf(key))
+        .append(" | ")
         .append(detail::markdownCell(key.meaning))
         .append(" | ")
         .append(kindName(key.kind))
@@ -99,10 +102,12 @@ std::string keysMarkdown() {
 }
 
 std::string keysText() {
-  std::vector<std::vector<std::string>> rows = {{"KEY", "KIND", "DEFAULT", "ALLOWED", "MEANING"}};
+  std::vector<std::vector<std::string>> rows = {
+      {"KEY", "MODEL", "KIND", "DEFAULT", "ALLOWED", "MEANING"}};
   for (const ConfigKey& key : configKeys())
-    rows.push_back({std::string(key.path), std::string(kindName(key.kind)), defaultText(key),
-                    allowedAndChecked(key), std::string(key.meaning)});
+    rows.push_back({std::string(key.path), std::string(modelOf(key)),
+                    std::string(kindName(key.kind)), defaultText(key), allowedAndChecked(key),
+                    std::string(key.meaning)});
   std::vector<std::size_t> widths(rows.front().size(), 0);
   for (const auto& row : rows)
     for (std::size_t i = 0; i < row.size(); ++i)

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <stdexcept>
 #include <type_traits>
+#include <utility>
 
 namespace gaitscope::params {
 namespace {
@@ -144,46 +145,64 @@ ConfigKey textWord(std::string_view path, const Words& words) {
 using P = GaitParameters;
 using Lean = LeanCoefficients;
 using Body = BodyDimensions;
+using Ext = ExtendedParameters;
+
+/// A row only the model `model` reads.
+ConfigKey of(std::string_view model, ConfigKey key) {
+  key.model = model;
+  return key;
+}
+ConfigKey seedOnly(ConfigKey key) {
+  return of(kModelWords[0], std::move(key));
+}
+ConfigKey extendedOnly(ConfigKey key) {
+  return of(kModelWords[1], std::move(key));
+}
+/// A row `fit` searches when told no keys.
+ConfigKey fitted(ConfigKey key) {
+  key.fitByDefault = true;
+  return key;
+}
 
 // clang-format off
 const std::vector<ConfigKey>& table() {
   static const std::vector<ConfigKey> keys = {
     textWord<kModelWords, &P::model>("model",
-        {"", "the walking model: seed is the paper's seven states (docs/model.md); the "
-             "other keys are its parameters"}),
+        {"", "the walking model (docs/model.md): seed is the paper's seven states; extended "
+             "adds double support, a loaded stance knee and a pelvis that never stops"}),
     number<&P::upperLegLength>("upper_leg_length", aboveUpTo(0, 3),
         {"metres", "thigh length u (hip to knee)"}),
     number<&P::lowerLegLength>("lower_leg_length", aboveUpTo(0, 3),
         {"metres", "shank length L (knee to the foot point)"}),
-    number<&P::thetaMaxDeg>("theta_max_deg", aboveUpTo(0, 80),
+    fitted(seedOnly(number<&P::thetaMaxDeg>("theta_max_deg", aboveUpTo(0, 80),
         {"degrees", "thigh angle θ from the downward vertical reached when the leg is lifted "
-                    "(States 1/4)"}),
-    number<&P::stepLength>("step_length", aboveUpTo(0, 6),
+                    "(States 1/4)"}))),
+    fitted(number<&P::stepLength>("step_length", aboveUpTo(0, 6),
         {"metres", "s, distance from the stance foot to where the stepping foot lands "
-                   "(stride = 2 s)", {}, "reachable with the lean (see Feasibility)"}),
-    number<&P::lean, &Lean::c0Deg>("lean.c0_deg", between(90, 90),
+                   "(stride = 2 s)", {}, "reachable with the lean (see Feasibility)"})),
+    seedOnly(number<&P::lean, &Lean::c0Deg>("lean.c0_deg", between(90, 90),
         {"degrees", "c0 of the lean α(t) = c2·t² + c1·t + c0 of the stance leg in States 2/5, "
                     "from the ground (90 = upright); t restarts at 0 in each stepping state",
-         "the stance leg is vertical when a step starts; any other α(0) makes the hip jump"}),
-    number<&P::lean, &Lean::c1DegPerS>("lean.c1", between(-1e5, 1e5),
-        {"degrees per second", "c1 of the lean"}),
-    number<&P::lean, &Lean::c2DegPerS2>("lean.c2", between(-1e6, 1e6),
+         "the stance leg is vertical when a step starts; any other α(0) makes the hip jump"})),
+    fitted(seedOnly(number<&P::lean, &Lean::c1DegPerS>("lean.c1", between(-1e5, 1e5),
+        {"degrees per second", "c1 of the lean"}))),
+    fitted(seedOnly(number<&P::lean, &Lean::c2DegPerS2>("lean.c2", between(-1e6, 1e6),
         {"degrees per second²", "c2 of the lean", {},
-         "α stays in (10°, 90°] during the step (see Feasibility)"}),
+         "α stays in (10°, 90°] during the step (see Feasibility)"}))),
     number<&P::timeStep>("dt", aboveUpTo(0, 1),
         {"seconds", "Δt, time per frame"}),
     integer<&P::stepsPerState>("steps_per_state", between(2, 10000),
         {"frames", "N, frames per state (a cycle is 6 N frames; a stepping state lasts N·dt)"}),
     number<&P::singularThreshold>("singular_threshold", aboveUpTo(0, 0.5),
         {"", "the knee is in the singular band when |sin ζ| is below this"}),
-    number<&P::swingDthetaDeg>("swing_dtheta_deg", between(-10, 10),
+    fitted(seedOnly(number<&P::swingDthetaDeg>("swing_dtheta_deg", between(-10, 10),
         {"degrees per frame", "States 3/6: thigh angle added to the swing leg per frame (ΔθL)",
-         {}, "the swing foot stays above the ground (see Feasibility)"}),
-    number<&P::swingDzetaDeg>("swing_dzeta_deg", between(0, 10),
+         {}, "the swing foot stays above the ground (see Feasibility)"}))),
+    fitted(seedOnly(number<&P::swingDzetaDeg>("swing_dzeta_deg", between(0, 10),
         {"degrees per frame", "States 3/6: knee flexion added to the swing leg per frame (ΔζL)",
-         "the knee bends backward only", "the swing foot stays above the ground (see Feasibility)"}),
+         "the knee bends backward only", "the swing foot stays above the ground (see Feasibility)"}))),
     integer<&P::cycles>("cycles", between(1, 1000000),
-        {"cycles", "walking cycles (States 1–6 each), both directions together; the viewer walks on until quit unless given --cycles N or an explicit --set cycles=N", {},
+        {"cycles", "walking cycles (States 1–6 each, or the extended model's four phases), both directions together; the viewer walks on until quit unless given --cycles N or an explicit --set cycles=N", {},
          "at least 2 with reverse_at_cycle; the whole walk at most 2147483647 frames"}),
     word<kDirectionWords, &P::direction>("direction",
         {"", "initial walking direction: right walks toward +x, left toward −x"}),
@@ -195,7 +214,49 @@ const std::vector<ConfigKey>& table() {
     word<kSolverWords, &P::solver>("solver",
         {"", "corrected: the paper's inverse-Jacobian steps with the errata fixed and a "
              "closed-loop correction (no foot slip); paper: the paper's open-loop update, "
-             "faithfully (shows the landing shift)"}),
+             "faithfully (shows the landing shift)", {}, "the extended model needs corrected"}),
+    fitted(extendedOnly(number<&P::extended, &Ext::doubleSupportPercent>(
+        "extended.double_support_percent", aboveUpTo(0, 40),
+        {"percent", "each double-support phase (both feet planted after a foot strike), % of "
+                    "the cycle; rounded to whole frames", {},
+         "at least one frame, and single support at least 2 frames (see Feasibility)"}))),
+    fitted(extendedOnly(number<&P::extended, &Ext::doubleSupportSpeedPercent>(
+        "extended.double_support_speed_percent", between(30, 200),
+        {"percent", "the pelvis's forward speed in double support (constant), % of its mean "
+                    "speed", "the pelvis never slows below 30 % of its mean",
+         "single support never slower than 30 % (see Feasibility)"}))),
+    fitted(extendedOnly(number<&P::extended, &Ext::strikeKneeDeg>("extended.strike_knee_deg",
+        between(0, 45), {"degrees", "knee flexion of the leading leg at foot strike"}))),
+    fitted(extendedOnly(number<&P::extended, &Ext::loadingKneeDeg>("extended.loading_knee_deg",
+        between(0, 60),
+        {"degrees", "the stance knee's peak flexion in loading response, reached at the end "
+                    "of double support (the pelvis dips)", {},
+         "a trailing leg that can reach (see Feasibility)"}))),
+    fitted(extendedOnly(number<&P::extended, &Ext::midstanceKneeDeg>("extended.midstance_knee_deg",
+        between(0, 45), {"degrees", "the stance knee's least flexion in single support"}))),
+    fitted(extendedOnly(number<&P::extended, &Ext::midstancePercent>("extended.midstance_percent",
+        aboveUpTo(0, 50),
+        {"percent", "when the stance knee is least flexed, % of the cycle from its foot strike",
+         {}, "after the double support (see Feasibility)"}))),
+    fitted(extendedOnly(number<&P::extended, &Ext::trailingKneeDeg>("extended.trailing_knee_deg",
+        between(0, 60),
+        {"degrees", "the stance knee at the other foot's strike, where it becomes the "
+                    "trailing leg of double support"}))),
+    fitted(extendedOnly(number<&P::extended, &Ext::swingKneeDeg>("extended.swing_knee_deg",
+        between(0, 130), {"degrees", "the swing knee's peak flexion", {},
+                          "the swing foot stays above the ground (see Feasibility)"}))),
+    fitted(extendedOnly(number<&P::extended, &Ext::swingKneePeakPercent>(
+        "extended.swing_knee_peak_percent", aboveUpTo(50, 100),
+        {"percent", "when the swing knee peaks, % of the cycle", {},
+         "after foot off and before 100 (see Feasibility)"}))),
+    fitted(extendedOnly(number<&P::extended, &Ext::swingThighPercent>("extended.swing_thigh_percent",
+        aboveUpTo(50, 100),
+        {"percent", "when the swing thigh reaches its landing angle (and holds it), % of the "
+                    "cycle", {}, "after foot off (see Feasibility)"}))),
+    fitted(extendedOnly(number<&P::extended, &Ext::swingThighLaunch>("extended.swing_thigh_launch",
+        between(0, 3),
+        {"", "the swing thigh's forward rate at foot off, as a multiple of its mean rate to "
+             "the landing angle", {}, "the swing foot stays above the ground (see Feasibility)"}))),
     number<&P::body, &Body::hipWidth>("body.hip_width", between(0, 2),
         {"metres", "distance between the two hip joints"}),
     number<&P::body, &Body::torsoLength>("body.torso_length", aboveUpTo(0, 3),
@@ -268,6 +329,14 @@ const ConfigKey* findConfigKey(std::string_view path) {
 
 KeyValue defaultValue(const ConfigKey& key) {
   return key.get(GaitParameters{});
+}
+
+bool appliesTo(const ConfigKey& key, std::string_view model) {
+  return key.model.empty() || key.model == model;
+}
+
+std::string_view modelOf(const ConfigKey& key) {
+  return key.model.empty() ? std::string_view("every model") : key.model;
 }
 
 std::string_view kindName(KeyKind kind) {

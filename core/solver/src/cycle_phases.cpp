@@ -14,11 +14,12 @@ std::string phaseText(const GaitPhase& phase) {
 
 /// A stop after `phase` must agree with walking on into `next`: the settling leg swings at
 /// the phase's end (the stop puts it down), the other one is planted then and stays planted
-/// into `next`, so the feet that lift after the phase are the same (none) either way.
-void checkStop(const GaitPhase& phase, const GaitPhase& next) {
+/// into `next`, so the feet that lift after the phase are the same (none) either way. A
+/// variant's own stop may also lift a settling leg planted at the phase's end.
+void checkStop(const GaitPhase& phase, const GaitPhase& next, bool ownStop) {
   const Side settling = *phase.stopSettles;
   const Side other = settling == Side::Right ? Side::Left : Side::Right;
-  if (phase.planted(settling, phase.frames) || !phase.planted(other, phase.frames) ||
+  if ((!ownStop && phase.planted(settling, phase.frames)) || !phase.planted(other, phase.frames) ||
       !next.planted(other, 1))
     throw std::logic_error(phaseText(phase) +
                            ": a stop must put down the leg that swings at the phase's end, "
@@ -27,7 +28,12 @@ void checkStop(const GaitPhase& phase, const GaitPhase& next) {
 
 } // namespace
 
-CyclePhases::CyclePhases(std::vector<PhaseSpec> phases) {
+CyclePhases::CyclePhases(std::vector<PhaseSpec> phases, CycleEnds ends)
+    : start_(std::move(ends.start)), stopFrames_(ends.stopFrames) {
+  if (stopFrames_ < 0)
+    throw std::logic_error("a stop cannot have a negative number of frames");
+  if (start_ && (start_->frames < 1 || start_->name.empty()))
+    throw std::logic_error("a start needs a name and frames");
   if (phases.empty())
     throw std::logic_error("a gait cycle needs at least one phase");
   int first = 0;
@@ -57,7 +63,7 @@ CyclePhases::CyclePhases(std::vector<PhaseSpec> phases) {
                            ": the cycle's last phase must be a place to stop");
   for (std::size_t i = 0; i < phases_.size(); ++i)
     if (phases_[i].stopSettles)
-      checkStop(phases_[i], phases_[(i + 1) % phases_.size()]);
+      checkStop(phases_[i], phases_[(i + 1) % phases_.size()], ownStop());
   for (const GaitPhase& phase : phases_)
     for (Side side : kSides)
       if (phase.contact[static_cast<int>(side)] == Contact::Landing && phase.frames < 2)

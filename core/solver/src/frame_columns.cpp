@@ -33,15 +33,20 @@ ColumnValue jointCoordinate(const FrameData& frame, int coordinate) {
 }
 
 /// Where a column goes.
-enum class Goes { Both, CsvOnly, FieldsOnly };
+enum class Goes { Both, CsvOnly, FieldsOnly, FieldsHereCsvLast };
 
 class TableBuilder {
 public:
   void add(std::string name, std::string unit, std::string meaning, ColumnKind kind, Goes goes,
            Reader read, int argument = 0) {
     const bool angle = unit == "degrees"; // the reader gives radians
-    columns.push_back({std::move(name), std::move(unit), std::move(meaning), kind,
-                       goes != Goes::FieldsOnly, goes != Goes::CsvOnly, read, argument, angle});
+    FrameColumn column{std::move(name), std::move(unit), std::move(meaning), kind,
+                       goes != Goes::FieldsOnly, goes != Goes::CsvOnly};
+    column.csvLast = goes == Goes::FieldsHereCsvLast;
+    column.read = read;
+    column.argument = argument;
+    column.angle = angle;
+    columns.push_back(std::move(column));
   }
   /// `<stem>_r<suffix>` and `<stem>_l<suffix>`, right leg first.
   void addLegs(const std::string& stem, const std::string& suffix, const std::string& unit,
@@ -92,8 +97,9 @@ std::vector<FrameColumn> buildTable() {
             legNumber<&LegFrame::absSinKnee>);
   t.addLegs("singular", "", "", "1 when |sin ζ| is below singular_threshold, else 0", K::Integer,
             Goes::Both, legFlag<&LegFrame::singular>);
-  t.addLegs("stance", "", "", "1 when the foot carries the body, else 0", K::Integer,
-            Goes::FieldsOnly, legFlag<&LegFrame::stance>);
+  // stance_r/stance_l joined the CSV late: at its end there, in their old place here.
+  t.addLegs("stance", "", "", "1 when the foot carries the body (planted), else 0", K::Integer,
+            Goes::FieldsHereCsvLast, legFlag<&LegFrame::stance>);
   t.addLegs("branch", "", "",
             "the inverse-Jacobian formula the solver used this frame: regular or singular", K::Text,
             Goes::CsvOnly, legBranch);
@@ -134,6 +140,18 @@ std::string_view columnKindName(ColumnKind kind) {
 std::span<const FrameColumn> frameColumns() {
   static const std::vector<FrameColumn> table = buildTable();
   return table;
+}
+
+std::span<const FrameColumn* const> csvColumns() {
+  static const std::vector<const FrameColumn*> columns = [] {
+    std::vector<const FrameColumn*> chosen;
+    for (const bool last : {false, true})
+      for (const FrameColumn& column : frameColumns())
+        if (column.csv && column.csvLast == last)
+          chosen.push_back(&column);
+    return chosen;
+  }();
+  return columns;
 }
 
 const FrameColumn* findFrameColumn(std::string_view name) {

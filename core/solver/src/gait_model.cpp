@@ -41,7 +41,7 @@ double GaitModel::thetaMaxRad() const {
 
 int GaitModel::expectedFrameCount() const {
   // Validation keeps the whole walk within an int.
-  return static_cast<int>(walkFrameCount(parameters_, framesPerCycle()));
+  return static_cast<int>(walkFrameCount(parameters_, *cycle_));
 }
 
 } // namespace gaitscope::solver

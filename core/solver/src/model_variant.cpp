@@ -8,6 +8,7 @@
 #include <string>
 
 #include "gaitscope/params/keys.h"
+#include "extended_variant.h"
 #include "seed_variant.h"
 
 using namespace gaitscope::params;
@@ -24,9 +25,10 @@ std::string valueOf(std::string_view key, const GaitParameters& p) {
 }
 
 /// Frame numbers are 32-bit: the whole walk must fit (about 68 years of walking at 0.01 s).
-void checkFrameCount(const GaitParameters& p, int framesPerCycle,
+void checkFrameCount(const GaitParameters& p, const CyclePhases& phases,
                      std::vector<ParameterIssue>& issues) {
-  const long long frames = walkFrameCount(p, framesPerCycle);
+  const int framesPerCycle = phases.framesPerCycle();
+  const long long frames = walkFrameCount(p, phases);
   if (frames <= kMaxWalkFrames)
     return;
   const long long extra = frames - static_cast<long long>(p.cycles) * framesPerCycle;
@@ -46,7 +48,8 @@ struct Registered {
   const ModelVariant& (*variant)();
 };
 
-constexpr std::array<Registered, 1> kRegistry = {{{"seed", &seed::seedVariant}}};
+constexpr std::array<Registered, 2> kRegistry = {
+    {{"seed", &seed::seedVariant}, {"extended", &extended::extendedVariant}}};
 
 // One variant per word of the `model` key, in its order: the two lists cannot drift apart.
 static_assert(kRegistry.size() == kModelWords.size(), "one variant per word of the model key");
@@ -61,11 +64,22 @@ static_assert(
 
 } // namespace
 
-long long walkFrameCount(const GaitParameters& p, int framesPerCycle) {
-  // The rest at frame 0, the cycles, and for a reverse the stop (the settling leg is put down
-  // over steps_per_state frames) and the turn.
-  const long long extra = 1 + (p.reverseAtCycle ? p.stepsPerState + p.turnFrames : 0);
-  return extra + static_cast<long long>(p.cycles) * framesPerCycle;
+long long walkFrameCount(const GaitParameters& p, const CyclePhases& phases) {
+  // The rest at frame 0, the start, the cycles, and for a reverse the stop (the walk's settle
+  // puts the settling leg down over steps_per_state frames), the turn and the start again.
+  const long long start = phases.startFrames();
+  const long long extra =
+      1 + start +
+      (p.reverseAtCycle ? phases.stopFrames(p.stepsPerState) + p.turnFrames + start : 0);
+  return extra + static_cast<long long>(p.cycles) * phases.framesPerCycle();
+}
+
+void PhaseStepper::start(WalkBody&, int) {
+  throw std::logic_error("this model variant declares a start but its stepper has none");
+}
+
+void PhaseStepper::stop(WalkBody&, int, int) {
+  throw std::logic_error("this model variant declares its own stop but its stepper has none");
 }
 
 std::vector<ParameterIssue> ModelVariant::validate(const GaitParameters& parameters) const {
@@ -76,7 +90,7 @@ std::vector<ParameterIssue> ModelVariant::validate(const GaitParameters& paramet
                kCountingKeys.end();
       });
   if (countsInRange)
-    checkFrameCount(parameters, cycle(parameters).framesPerCycle(), issues);
+    checkFrameCount(parameters, cycle(parameters), issues);
   if (issues.empty())
     issues = feasibilityIssues(parameters);
   return issues;

@@ -22,10 +22,12 @@ WalkSimulator::Impl::Impl(const GaitModel& m)
 
 int WalkSimulator::Impl::slotFrames() const {
   switch (stage) {
+  case Stage::Starting:
+    return phases->startFrames();
   case Stage::Walking:
     return phase->frames;
   case Stage::Settling:
-    return n();
+    return phases->stopFrames(n());
   case Stage::Turning:
     return body.p.turnFrames;
   case Stage::Rest:
@@ -48,9 +50,38 @@ void WalkSimulator::Impl::beginStopOrTurn() {
   body.phaseStart = body.angles;
 }
 
+void WalkSimulator::Impl::beginWalking() {
+  if (phases->start()) {
+    stage = Stage::Starting;
+    beginStopOrTurn();
+    return;
+  }
+  stage = Stage::Walking;
+  cycle = cyclesDone + 1;
+  beginPhase(1);
+}
+
+bool WalkSimulator::Impl::stopFollows() const {
+  if (stage != Stage::Walking || body.frameInPhase != phase->frames || !phase->stopSettles)
+    return false;
+  if (reverseRequested)
+    return true;
+  // The configured reverse is requested when this frame ends the cycle (advance()).
+  const params::GaitParameters& p = body.p;
+  return phase->number == phases->count() && p.reverseAtCycle && !configuredReverseDone &&
+         cyclesDone + 1 == *p.reverseAtCycle;
+}
+
 void WalkSimulator::Impl::nextFrameSlot() {
   switch (stage) {
   case Stage::Rest:
+    beginWalking();
+    return;
+  case Stage::Starting:
+    if (body.frameInPhase < phases->startFrames()) {
+      ++body.frameInPhase;
+      return;
+    }
     stage = Stage::Walking;
     cycle = cyclesDone + 1;
     beginPhase(1);
@@ -60,7 +91,7 @@ void WalkSimulator::Impl::nextFrameSlot() {
       ++body.frameInPhase;
       return;
     }
-    if (phase->stopSettles && reverseRequested) {
+    if (phases->ownStop() ? stopAfterPhase : phase->stopSettles && reverseRequested) {
       stage = Stage::Settling;
       settlingLeg = static_cast<int>(*phase->stopSettles);
       beginStopOrTurn();
@@ -74,7 +105,7 @@ void WalkSimulator::Impl::nextFrameSlot() {
     beginPhase(phase->number + 1);
     return;
   case Stage::Settling:
-    if (body.frameInPhase < n()) {
+    if (body.frameInPhase < phases->stopFrames(n())) {
       ++body.frameInPhase;
       return;
     }
@@ -90,9 +121,7 @@ void WalkSimulator::Impl::nextFrameSlot() {
     }
     // The turn is done: a new walk starts from rest, in the new heading, from here.
     startNewWalkFrame();
-    stage = Stage::Walking;
-    cycle = cyclesDone + 1;
-    beginPhase(1);
+    beginWalking();
     return;
   }
 }
@@ -112,6 +141,10 @@ void WalkSimulator::Impl::startNewWalkFrame() {
 
 void WalkSimulator::Impl::settle() {
   const int swing = settlingLeg;
+  if (phases->ownStop()) {
+    stepper->stop(body, swing, body.frameInPhase);
+    return;
+  }
   const double tau = static_cast<double>(body.frameInPhase) / n();
   const glm::dvec2 target =
       footRelativeToHip(body.leg, blend(body.phaseStart[swing], standingPose(), tau));
@@ -136,6 +169,9 @@ void WalkSimulator::Impl::computeFrame() {
   switch (stage) {
   case Stage::Rest:
     break;
+  case Stage::Starting:
+    stepper->start(body, body.frameInPhase);
+    break;
   case Stage::Walking:
     stepper->step(body, body.state, body.frameInPhase);
     break;
@@ -154,10 +190,23 @@ void WalkSimulator::Impl::assignContact() {
   std::array<bool, 2> planted = {true, true}, strikes = {false, false}, lifts = {false, false};
   switch (stage) {
   case Stage::Rest: {
-    // Frame 0; the first phase follows.
+    // Frame 0; the start or the first phase follows.
+    const PhaseSpec& first = phases->start() ? *phases->start() : phases->phases().front();
+    for (int side : {R, L}) {
+      const Contact c = first.contact[side];
+      lifts[side] = c != Contact::Planted && !(c == Contact::Landing && first.frames == 1);
+    }
+    break;
+  }
+  case Stage::Starting: {
+    const PhaseSpec& start = *phases->start();
     const GaitPhase& next = phases->phases().front();
-    for (int side : {R, L})
-      lifts[side] = !next.planted(static_cast<Side>(side), 1);
+    for (int side : {R, L}) {
+      const Contact c = start.contact[side];
+      planted[side] = c == Contact::Planted || (c == Contact::Landing && last);
+      strikes[side] = last && c == Contact::Landing;
+      lifts[side] = last && planted[side] && !next.planted(static_cast<Side>(side), 1);
+    }
     break;
   }
   case Stage::Turning:
@@ -176,6 +225,15 @@ void WalkSimulator::Impl::assignContact() {
       planted[side] = phase->planted(s, body.frameInPhase);
       strikes[side] = last && phase->contact[side] == Contact::Landing;
       lifts[side] = last && planted[side] && !next.planted(s, 1);
+    }
+    if (phases->ownStop()) {
+      // A variant's own stop lifts the settling foot when it is still planted.
+      stopAfterPhase = stopFollows();
+      if (stopAfterPhase) {
+        const int settling = static_cast<int>(*phase->stopSettles);
+        lifts = {false, false};
+        lifts[settling] = planted[settling];
+      }
     }
     break;
   }

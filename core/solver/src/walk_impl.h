@@ -40,7 +40,7 @@ private:
 
 struct WalkSimulator::Impl {
   /// Where the walk is, outside or inside the gait cycle.
-  enum class Stage { Rest, Walking, Settling, Turning };
+  enum class Stage { Rest, Starting, Walking, Settling, Turning };
   static constexpr int R = WalkBody::R;
   static constexpr int L = WalkBody::L;
 
@@ -61,6 +61,9 @@ struct WalkSimulator::Impl {
   int settlingLeg = R;
   double turnStartHeading = 0.0;
   bool reverseRequested = false;
+  /// A variant's own stop follows the current phase (decided on its last frame, which then
+  /// says that the settling foot lifts).
+  bool stopAfterPhase = false;
   bool configuredReverseDone = false;
   bool endless = false;
   bool isFinished = false;
@@ -74,8 +77,12 @@ struct WalkSimulator::Impl {
 
   /// Enters phase `number` (1…K) at its first frame, remembering the angles it starts from.
   void beginPhase(int number);
-  /// Enters the stop or the turn at its first frame (outside the cycle).
+  /// Enters the start, the stop or the turn at its first frame (outside the cycle).
   void beginStopOrTurn();
+  /// From rest or after a turn: the variant's start, or phase 1 of a new cycle.
+  void beginWalking();
+  /// Whether a stop follows this frame, the last of a phase where the walk may stop.
+  bool stopFollows() const;
   /// Moves to the next frame's (stage, phase, frame in phase).
   void nextFrameSlot();
 

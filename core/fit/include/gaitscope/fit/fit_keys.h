@@ -22,8 +22,10 @@ struct FitKey {
   void set(params::GaitParameters& parameters, double value) const { key.set(parameters, value); }
 };
 
-/// The keys searched when the caller names none.
-const std::vector<std::string>& defaultFitKeyPaths();
+/// The keys searched when the caller names none, for walks of `model` (a word of the
+/// `model` key): the key table's rows marked fitByDefault that the model reads, in table
+/// order.
+std::vector<std::string> defaultFitKeyPaths(std::string_view model = params::kModelWords[0]);
 
 /// The keys of a comma-separated list, in its order. Throws FitError naming the entry for
 /// an empty entry, an unknown key (with the closest known key), a key that is not a real

@@ -6,6 +6,7 @@
 /// target `fuzz_config` run the same code. Messages name an override by `setLabel` (the
 /// command line passes its flag, "--set").
 
+#include <functional>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -29,7 +30,17 @@ struct ConfigOptions {
   std::vector<std::string> sets; ///< "key=value", applied after the file, in order
   /// How messages name an override, before its text: "set lean.c2=x: …".
   std::string setLabel = "set";
+  /// Told one line (without the "gaitscope: " prefix) for each override of a key that the
+  /// walk's model does not read (an `extended.*` key on a seed walk, a seed-only key on an
+  /// extended one): it is accepted and has no effect. Nothing when empty.
+  std::function<void(const std::string&)> notice;
 };
+
+/// The notices of ConfigOptions::notice for overrides of the keys `fromSets` on a walk of
+/// `parameters`: one line per key its model does not read, in order, each key once.
+std::vector<std::string> ineffectiveKeyNotices(const params::GaitParameters& parameters,
+                                               const std::vector<std::string>& fromSets,
+                                               const std::string& setLabel);
 
 /// Reads the configuration file and the overrides into parameters and validates them.
 /// Throws UsageError naming the key, the value and what is allowed.

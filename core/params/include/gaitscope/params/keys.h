@@ -45,6 +45,12 @@ struct ConfigKey {
   /// What validation checks beyond the key's own range, together with other keys (e.g.
   /// "reachable with the lean"), for the docs and `gaitscope keys`. Empty if none.
   std::string_view alsoChecked;
+  /// The walking model (a word of kModelWords) that alone reads the key; empty when every
+  /// model reads it. A key of another model is accepted and range-checked but changes
+  /// nothing (the app says so on --set).
+  std::string_view model;
+  /// Searched by `fit` when the caller names no keys (for walks of its model).
+  bool fitByDefault = false;
 
   /// Reads the key's value from `parameters`.
   KeyValue (*get)(const GaitParameters& parameters) = nullptr;
@@ -61,6 +67,12 @@ const ConfigKey* findConfigKey(std::string_view path);
 
 /// The key's default: its value in a default-constructed GaitParameters.
 KeyValue defaultValue(const ConfigKey& key);
+
+/// True when walks of `model` (a word of kModelWords) read the key.
+bool appliesTo(const ConfigKey& key, std::string_view model);
+
+/// "every model" or the model that alone reads the key, as `gaitscope keys` prints it.
+std::string_view modelOf(const ConfigKey& key);
 
 /// "integer", "number", "word" or "integer or null".
 std::string_view kindName(KeyKind kind);

@@ -39,7 +39,23 @@ enum class SolverMode { Corrected, Paper };
 /// The words of the `model` key: the walking models built into the solver, the default
 /// first. The solver's registry of variants (solver::builtInVariants) holds one variant per
 /// word, in this order, and proves at compile time that both lists name the same models.
-inline constexpr std::array<std::string_view, 1> kModelWords = {"seed"};
+inline constexpr std::array<std::string_view, 2> kModelWords = {"seed", "extended"};
+
+/// The keys of the extended model (`extended.*`, docs/model.md "The extended model"); the
+/// seed ignores them. Percentages are of the gait cycle (stride) unless said otherwise.
+struct ExtendedParameters {
+  double doubleSupportPercent = 8.33;      ///< each double-support phase, % of the cycle
+  double doubleSupportSpeedPercent = 32.0; ///< pelvis speed in double support, % of its mean
+  double strikeKneeDeg = 7.5;              ///< leading knee at foot strike
+  double loadingKneeDeg = 24.0;   ///< leading knee at the end of double support (its peak)
+  double midstanceKneeDeg = 5.0;  ///< the stance knee's least flexion in single support
+  double midstancePercent = 41.0; ///< when it is least flexed, % of the cycle from strike
+  double trailingKneeDeg = 16.5;  ///< the stance knee at the opposite foot strike
+  double swingKneeDeg = 61.5;     ///< the swing knee's peak flexion
+  double swingKneePeakPercent = 70.0; ///< when it peaks, % of the cycle
+  double swingThighPercent = 92.5;    ///< when the swing thigh reaches its landing angle, %
+  double swingThighLaunch = 2.15;     ///< the swing thigh's rate at foot off / its mean rate
+};
 
 /// Every parameter of a walk. Plain data: build one, then validate it with GaitModel. The
 /// configuration key of each member (JSON path, range, meaning) is in gaitscope/keys.h.
@@ -61,6 +77,7 @@ struct GaitParameters {
   std::optional<int> reverseAtCycle; ///< stop, turn 180° and walk back after this many cycles
   int turnFrames = 30;               ///< frames of the 180° turn
   SolverMode solver = SolverMode::Corrected;
+  ExtendedParameters extended; ///< read by the extended model only
   BodyDimensions body;
 };
 

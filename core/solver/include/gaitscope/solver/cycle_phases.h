@@ -35,6 +35,20 @@ struct PhaseSpec {
   std::optional<Side> stopSettles;
 };
 
+/// What a variant does outside its cycle besides the walk's rest and turn. By default the
+/// walk starts from the standing pose straight into phase 1, and stops with its own settle
+/// (the swing foot put down beside the other over steps_per_state frames, the hip still).
+struct CycleEnds {
+  /// A phase walked outside the cycle (FrameData::state 0) from rest and after each turn,
+  /// before phase 1; its contacts as a phase's (a foot that lands in it lands on its last
+  /// frame). PhaseStepper::start() moves the legs.
+  std::optional<PhaseSpec> start;
+  /// Frames of the variant's own stop (PhaseStepper::stop()); 0 for the walk's settle. With
+  /// its own stop, the settling leg may still be planted at the end of the phase before it
+  /// (it lifts into the stop, a foot off there); the stop puts it down on its last frame.
+  int stopFrames = 0;
+};
+
 /// A phase in its place in the cycle.
 struct GaitPhase : PhaseSpec {
   int number = 1;             ///< FrameData::state of its frames, 1…K
@@ -60,7 +74,7 @@ public:
   /// phase without frames or name, the last phase not a place to stop, or a stop whose
   /// settling leg is not the swing leg at the phase's end while the other one carries the
   /// body into the next phase.
-  explicit CyclePhases(std::vector<PhaseSpec> phases);
+  explicit CyclePhases(std::vector<PhaseSpec> phases, CycleEnds ends = {});
 
   std::span<const GaitPhase> phases() const { return phases_; }
   /// K, the number of phases.
@@ -72,10 +86,20 @@ public:
   const GaitPhase* phaseOf(const FrameData& frame) const;
   /// The phase boundaries as cycle percents, K + 1 of them from 0 to 100.
   std::vector<double> boundaryPercents() const;
+  /// The variant's start before phase 1 (CycleEnds::start), or nullptr.
+  const PhaseSpec* start() const { return start_ ? &*start_ : nullptr; }
+  /// Frames of the start (0 without one).
+  int startFrames() const { return start_ ? start_->frames : 0; }
+  /// Whether the variant stops by itself (PhaseStepper::stop()) rather than by the settle.
+  bool ownStop() const { return stopFrames_ > 0; }
+  /// Frames of the stop: the variant's own, or `stepsPerState` for the walk's settle.
+  int stopFrames(int stepsPerState) const { return ownStop() ? stopFrames_ : stepsPerState; }
 
 private:
   std::vector<GaitPhase> phases_;
   int framesPerCycle_ = 0;
+  std::optional<PhaseSpec> start_;
+  int stopFrames_ = 0;
 };
 
 } // namespace gaitscope::solver

@@ -40,6 +40,10 @@ struct FrameColumn {
   ColumnKind kind = ColumnKind::Real;
   bool csv = false;       ///< a column of the CSV
   bool fieldData = false; ///< a field array of an export's frame files
+  /// The CSV writes it after the columns without this flag (a later addition that has long
+  /// been a field array: the CSV's existing columns keep their places, and so do the frame
+  /// files' arrays).
+  bool csvLast = false;
   /// Reads the value from a frame; `argument` is this column's own (a joint coordinate's
   /// 3·joint + axis, 0 otherwise), so one reader serves a family of columns.
   /// An angle column's reader gives radians (the frame's own member); value() and
@@ -64,9 +68,12 @@ struct FrameColumn {
   }
 };
 
-/// Every column, in table order: the CSV's order, with the columns that only the frame
-/// files carry between them.
+/// Every column, in table order: the CSV's order (the csvLast columns moved to its end),
+/// with the columns that only the frame files carry between them.
 std::span<const FrameColumn> frameColumns();
+
+/// The CSV's columns in its order: the csv columns in table order, the csvLast ones last.
+std::span<const FrameColumn* const> csvColumns();
 
 /// The column named `name`, or nullptr.
 const FrameColumn* findFrameColumn(std::string_view name);

@@ -34,6 +34,13 @@ public:
   /// records where a foot is planted. A leg it leaves alone keeps its pose. Throws
   /// ReachLostError when a leg cannot follow.
   virtual void step(WalkBody& body, int phase, int frameInPhase) = 0;
+  /// Frame `frameInStart` of the variant's start (CycleEnds::start), from the standing pose
+  /// at rest or after a turn. Called only for a cycle with a start.
+  virtual void start(WalkBody& body, int frameInStart);
+  /// Frame `frameInStop` of the variant's own stop (CycleEnds::stopFrames) after a phase
+  /// whose stopSettles is `settling`: ends standing, both feet planted. Called only for a
+  /// cycle with its own stop.
+  virtual void stop(WalkBody& body, int settling, int frameInStop);
 };
 
 /// A walking model.
@@ -72,9 +79,9 @@ std::span<const ModelVariant* const> builtInVariants();
 /// The built-in variant named `name`, or nullptr.
 const ModelVariant* findVariant(std::string_view name);
 
-/// Frames a whole walk of `parameters` has (frame 0 included) when a cycle has
-/// `framesPerCycle` frames: the rest, the cycles, and the stop and turn of a reverse. 64-bit,
-/// so that validation can say by how much a walk is too long.
-long long walkFrameCount(const params::GaitParameters& parameters, int framesPerCycle);
+/// Frames a whole walk of `parameters` has (frame 0 included) with the cycle `phases`: the
+/// rest, the start, the cycles, and the stop, turn and start again of a reverse. 64-bit, so
+/// that validation can say by how much a walk is too long.
+long long walkFrameCount(const params::GaitParameters& parameters, const CyclePhases& phases);
 
 } // namespace gaitscope::solver
