@@ -14,3 +14,9 @@ target_include_directories(gaitscope_test_variant PUBLIC ${CMAKE_CURRENT_SOURCE_
 target_link_libraries(gaitscope_test_variant PUBLIC gaitscope_solver)
 gaitscope_gtest(solver_variant_test SOURCES solver_variant_test.cpp LIBS gaitscope_test_variant gaitscope_analysis)
 gaitscope_gtest(solver_frame_columns_test SOURCES solver_frame_columns_test.cpp LIBS gaitscope_solver)
+# The extended model (core/solver/variants/extended/): its walk's guarantees against the
+# frames, its plan's constants, and its validation.
+gaitscope_gtest(solver_extended_walk_test SOURCES solver_extended_walk_test.cpp LIBS gaitscope_analysis)
+target_include_directories(solver_extended_walk_test PRIVATE ${PROJECT_SOURCE_DIR}/core/solver/src
+                           ${PROJECT_SOURCE_DIR}/core/solver/variants/extended)
+gaitscope_gtest(solver_extended_validation_test SOURCES solver_extended_validation_test.cpp LIBS gaitscope_solver)

@@ -196,25 +196,35 @@ std::optional<Finding> checkComplete(const GaitParameters&, const ExtendedPlan& 
 std::optional<Finding> checkStanceKnee(const GaitParameters&, const ExtendedPlan& plan,
                                        bool describe) {
   const auto bent = [](const std::vector<PlannedPose>& poses, std::string_view phase,
-                       bool describe) -> std::optional<Finding> {
+                       bool describe, std::vector<std::string_view> keys,
+                       std::string allowed) -> std::optional<Finding> {
     for (std::size_t j = 0; j < poses.size(); ++j) {
       if (poses[j].angles.kneeFlexion >= 0.0)
         continue;
       if (!describe)
         return Finding{};
       return Finding{
-          involving({"extended.midstance_knee_deg"}, {kStanceKeys}),
-          "a stance knee that bends backward only: more mid-stance flexion "
-          "(extended.midstance_knee_deg) or a later mid-stance (extended.midstance_percent)",
+          std::move(keys), std::move(allowed),
           "the stance knee would overextend to " +
               formatDerived(plan::degrees(poses[j].angles.kneeFlexion)) + "° at " +
               frameOf(static_cast<int>(j), static_cast<int>(poses.size()) - 1, phase)};
     }
     return std::nullopt;
   };
-  if (auto finding = bent(plan.stance, "single support", describe))
+  if (auto finding = bent(plan.stance, "single support", describe,
+                          involving({"extended.midstance_knee_deg"}, {kStanceKeys}),
+                          "a stance knee that bends backward only: more mid-stance flexion "
+                          "(extended.midstance_knee_deg) or a later mid-stance "
+                          "(extended.midstance_percent)"))
     return finding;
-  return bent(plan.startStance, "the start from rest", describe);
+  // The start rises from the straight standing leg into the trailing pose of a strike at
+  // the rate the strike gives it: the strike's keys shape it.
+  return bent(plan.startStance, "the start from rest", describe,
+              involving({"extended.strike_knee_deg", "extended.trailing_knee_deg"},
+                        {kDoubleSupportKeys}),
+              "a stance knee that bends backward only in the start from rest: a more flexed "
+              "knee at foot strike (extended.strike_knee_deg) or at the other foot's strike "
+              "(extended.trailing_knee_deg)");
 }
 
 std::optional<Finding> checkPelvisSpeed(const GaitParameters&, const ExtendedPlan& plan,
