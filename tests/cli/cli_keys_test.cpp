@@ -127,11 +127,11 @@ TEST_F(CliTest, KeysPrintsOneAlignedRowPerKey) {
   const std::vector<std::string> lines = splitLines(result.out);
   ASSERT_EQ(lines.size(), configKeys().size() + 1);
   EXPECT_EQ(lines.front().rfind("KEY ", 0), 0u) << lines.front();
-  const std::size_t kindColumn = lines.front().find("KIND");
+  const std::size_t modelColumn = lines.front().find("MODEL");
   for (std::size_t i = 0; i < configKeys().size(); ++i) {
     const std::string path(configKeys()[i].path);
     EXPECT_EQ(lines[i + 1].rfind(path + " ", 0), 0u) << lines[i + 1];
-    EXPECT_EQ(lines[i + 1].find_first_not_of(' ', path.size()), kindColumn) << lines[i + 1];
+    EXPECT_EQ(lines[i + 1].find_first_not_of(' ', path.size()), modelColumn) << lines[i + 1];
   }
 }
 

@@ -2,6 +2,7 @@
 // --max-gps, the class choice at a class boundary, and `gaitscope fit` (improves the GPS,
 // writes a complete configuration that passes check, deterministic, bad --keys rejected).
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <set>
@@ -313,12 +314,24 @@ TEST_F(CliTest, FitWithANamedClassFitsAgainstIt) {
 
 // fit's help names the default keys of the fit library's own list.
 TEST_F(CliTest, FitHelpNamesTheDefaultKeys) {
-  std::string keys;
-  for (const std::string& key : fit::defaultFitKeyPaths())
-    keys += (keys.empty() ? "" : ", ") + key;
+  const auto listed = [](const std::vector<std::string>& paths) {
+    std::string keys;
+    for (const std::string& key : paths)
+      keys += (keys.empty() ? "" : ", ") + key;
+    return keys;
+  };
   const CommandResult help = run({"fit", "--help"});
   EXPECT_EQ(help.exitCode, 0) << help.err;
-  EXPECT_NE(help.out.find("(default: " + keys + ")"), std::string::npos) << help.out;
+  // CLI11 wraps long help lines: compare with the whitespace folded.
+  std::string folded;
+  for (const char c : help.out)
+    if (!(std::isspace(static_cast<unsigned char>(c)) && !folded.empty() && folded.back() == ' '))
+      folded += std::isspace(static_cast<unsigned char>(c)) ? ' ' : c;
+  EXPECT_NE(folded.find("(default for the seed: " + listed(fit::defaultFitKeyPaths()) +
+                        "; for the extended model: " + listed(fit::defaultFitKeyPaths("extended")) +
+                        ")"),
+            std::string::npos)
+      << help.out;
 }
 
 // Bad --keys exit 2 naming the entry, before any search, and write nothing.

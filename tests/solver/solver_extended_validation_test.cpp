@@ -24,7 +24,7 @@ GaitParameters extendedWalk() {
 
 struct Refusal {
   const char* name;
-  const char* key; ///< the key the issue must name first
+  const char* key;  ///< the key the issue must name first
   const char* says; ///< a phrase of its reason
   void (*apply)(GaitParameters&);
 };
@@ -68,8 +68,7 @@ TEST(ExtendedValidation, KeysBelongToTheirModel) {
   EXPECT_EQ(findConfigKey("theta_max_deg")->model, "seed");
   EXPECT_EQ(modelOf(*findConfigKey("step_length")), "every model");
   EXPECT_EQ(modelOf(*findConfigKey("extended.loading_knee_deg")), "extended");
-  EXPECT_EQ(findConfigKey("model")->choices,
-            (std::vector<std::string_view>{"seed", "extended"}));
+  EXPECT_EQ(findConfigKey("model")->choices, (std::vector<std::string_view>{"seed", "extended"}));
 }
 
 class ExtendedRefusal : public ::testing::TestWithParam<Refusal> {};
@@ -101,15 +100,18 @@ INSTANTIATE_TEST_SUITE_P(
         Refusal{"StepTooLongForTheKnees", "step_length", "cannot both reach",
                 [](GaitParameters& p) { p.stepLength = 1.9; }},
         Refusal{"PelvisTooFastForTheLoading", "extended.double_support_speed_percent",
-                "out of reach", [](GaitParameters& p) { p.extended.doubleSupportSpeedPercent = 90; }},
+                "out of reach",
+                [](GaitParameters& p) { p.extended.doubleSupportSpeedPercent = 90; }},
         Refusal{"TooLittleLoadingFlexion", "extended.loading_knee_deg", "out of reach",
                 [](GaitParameters& p) { p.extended.loadingKneeDeg = 10.0; }},
-        Refusal{"TooFewFramesForTheStart", "steps_per_state", "overextend",
+        Refusal{"TooFewFramesForTheStart", "steps_per_state", "the start from rest",
                 [](GaitParameters& p) { p.stepsPerState = 3; }},
+        Refusal{"TooMuchLoadingForTheStop", "extended.loading_knee_deg", "in one frame",
+                [](GaitParameters& p) { p.extended.loadingKneeDeg = 26.0; }},
         Refusal{"SwingFootScrapesTheGround", "extended.swing_knee_deg", "below the ground",
                 [](GaitParameters& p) { p.extended.swingKneeDeg = 5.0; }},
-        Refusal{"AStraightStrikeKneeOverextendsTheStart", "extended.strike_knee_deg", "overextend",
-                [](GaitParameters& p) { p.extended.strikeKneeDeg = 0.0; }}),
+        Refusal{"AStraightStrikeKneeSpoilsTheStart", "extended.strike_knee_deg",
+                "the start from rest", [](GaitParameters& p) { p.extended.strikeKneeDeg = 0.0; }}),
     [](const ::testing::TestParamInfo<Refusal>& info) { return std::string(info.param.name); });
 
 TEST(ExtendedValidation, TheWholeWalkMustNumberIntoAnInt) {

@@ -79,8 +79,8 @@ nlohmann::ordered_json keysJson() {
 }
 
 std::string keysMarkdown() {
-  std::string text =
-      "| Key | Model | Meaning | Kind | Unit | Default | Allowed |\n|---|---|---|---|---|---|---|\n";
+  std::string text = "| Key | Model | Meaning | Kind | Unit | Default | Allowed "
+                     "|\n|---|---|---|---|---|---|---|\n";
   for (const ConfigKey& key : configKeys()) {
     text.append("| `")
         .append(key.path)

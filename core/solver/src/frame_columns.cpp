@@ -40,7 +40,7 @@ public:
   void add(std::string name, std::string unit, std::string meaning, ColumnKind kind, Goes goes,
            Reader read, int argument = 0) {
     const bool angle = unit == "degrees"; // the reader gives radians
-    FrameColumn column{std::move(name), std::move(unit), std::move(meaning), kind,
+    FrameColumn column{std::move(name),          std::move(unit),      std::move(meaning), kind,
                        goes != Goes::FieldsOnly, goes != Goes::CsvOnly};
     column.csvLast = goes == Goes::FieldsHereCsvLast;
     column.read = read;

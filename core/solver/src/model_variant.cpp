@@ -7,8 +7,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "gaitscope/params/keys.h"
 #include "extended_variant.h"
+#include "gaitscope/params/keys.h"
 #include "seed_variant.h"
 
 using namespace gaitscope::params;

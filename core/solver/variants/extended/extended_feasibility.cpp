@@ -195,19 +195,18 @@ std::optional<Finding> checkComplete(const GaitParameters&, const ExtendedPlan& 
 
 std::optional<Finding> checkStanceKnee(const GaitParameters&, const ExtendedPlan& plan,
                                        bool describe) {
-  const auto bent = [](const std::vector<PlannedPose>& poses, std::string_view phase,
-                       bool describe, std::vector<std::string_view> keys,
+  const auto bent = [](const std::vector<PlannedPose>& poses, std::string_view phase, bool describe,
+                       std::vector<std::string_view> keys,
                        std::string allowed) -> std::optional<Finding> {
     for (std::size_t j = 0; j < poses.size(); ++j) {
       if (poses[j].angles.kneeFlexion >= 0.0)
         continue;
       if (!describe)
         return Finding{};
-      return Finding{
-          std::move(keys), std::move(allowed),
-          "the stance knee would overextend to " +
-              formatDerived(plan::degrees(poses[j].angles.kneeFlexion)) + "° at " +
-              frameOf(static_cast<int>(j), static_cast<int>(poses.size()) - 1, phase)};
+      return Finding{std::move(keys), std::move(allowed),
+                     "the stance knee would overextend to " +
+                         formatDerived(plan::degrees(poses[j].angles.kneeFlexion)) + "° at " +
+                         frameOf(static_cast<int>(j), static_cast<int>(poses.size()) - 1, phase)};
     }
     return std::nullopt;
   };
@@ -219,12 +218,12 @@ std::optional<Finding> checkStanceKnee(const GaitParameters&, const ExtendedPlan
     return finding;
   // The start rises from the straight standing leg into the trailing pose of a strike at
   // the rate the strike gives it: the strike's keys shape it.
-  return bent(plan.startStance, "the start from rest", describe,
-              involving({"extended.strike_knee_deg", "extended.trailing_knee_deg"},
-                        {kDoubleSupportKeys}),
-              "a stance knee that bends backward only in the start from rest: a more flexed "
-              "knee at foot strike (extended.strike_knee_deg) or at the other foot's strike "
-              "(extended.trailing_knee_deg)");
+  return bent(
+      plan.startStance, "the start from rest", describe,
+      involving({"extended.strike_knee_deg", "extended.trailing_knee_deg"}, {kDoubleSupportKeys}),
+      "a stance knee that bends backward only in the start from rest: a more flexed "
+      "knee at foot strike (extended.strike_knee_deg) or at the other foot's strike "
+      "(extended.trailing_knee_deg)");
 }
 
 std::optional<Finding> checkPelvisSpeed(const GaitParameters&, const ExtendedPlan& plan,
@@ -269,7 +268,7 @@ std::optional<Finding> checkClearance(const GaitParameters&, const ExtendedPlan&
       if (!describe)
         return Finding{};
       return Finding{
-          involving({"extended.swing_knee_deg"}, {kSwingKeys}),
+          involving({"extended.swing_knee_deg"}, {kSwingKeys, kDoubleSupportKeys}),
           "a swing foot above the ground: more swing knee flexion "
           "(extended.swing_knee_deg), an earlier peak "
           "(extended.swing_knee_peak_percent) or a later thigh "

@@ -175,10 +175,24 @@ ExtendedPlan makePlan(const GaitParameters& p) {
   // The stop: from the strike pose with its rates to standing, at rest; the trailing foot
   // swings to beside the leading foot.
   const LegAngles standing = plan::standingPose();
+  // The start's knee leaves the straight leg at rest unless the strike's knee rate is so
+  // steep that the curve would dip below straight first (m·rate > 3·flexion): then it leaves
+  // at the least rate that keeps it flexed, k·m1 / 4 for the first k that does.
+  double startKneeRate = 0.0;
+  for (int k = 0; k <= 8; ++k) {
+    startKneeRate = 0.25 * k * std::max(0.0, trailingRates.kneeFlexion);
+    bool flexed = true;
+    for (int j = 1; j < m && flexed; ++j)
+      flexed = hermite(j, 0.0, m, 0.0, trailingPose.kneeFlexion, startKneeRate,
+                       trailingRates.kneeFlexion) >= 0.0;
+    if (flexed)
+      break;
+  }
   for (int j = 0; j <= m; ++j) {
     const LegAngles start{
         hermite(j, 0.0, m, 0.0, trailingPose.hipAngle, 0.0, trailingRates.hipAngle),
-        hermite(j, 0.0, m, 0.0, trailingPose.kneeFlexion, 0.0, trailingRates.kneeFlexion)};
+        hermite(j, 0.0, m, 0.0, trailingPose.kneeFlexion, startKneeRate,
+                trailingRates.kneeFlexion)};
     plan.startStance.push_back(pose(start));
     plan.startHip.push_back(-footRelativeToHip(plan.leg, start));
     const LegAngles startSwing = swingAt(j, standing, strikePose, swingKnee, t.swingKneePeak,

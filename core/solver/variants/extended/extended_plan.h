@@ -1,8 +1,8 @@
 #pragma once
 // The extended model's designed targets, in closed form (docs/model.md, "The extended
 // model"): computed once per model from the keys, checked by validation before any frame is
-// solved, and tracked by the stepper. Private to the solver library. Sagittal coordinates of the current walk
-// (forward, up), metres; angles radians; times in frames.
+// solved, and tracked by the stepper. Private to the solver library. Sagittal coordinates of the
+// current walk (forward, up), metres; angles radians; times in frames.
 //
 // One half cycle, from a foot strike of the leading foot (at the origin) to the strike of
 // the other foot, is D frames of double support and S frames of single support:

@@ -12,10 +12,10 @@ namespace {
 
 /// The keys only the extended model reads (rows of the key table).
 constexpr std::array<std::string_view, 11> kOwnedKeys = {
-    "extended.double_support_percent", "extended.double_support_speed_percent",
-    "extended.strike_knee_deg",        "extended.loading_knee_deg",
-    "extended.midstance_knee_deg",     "extended.midstance_percent",
-    "extended.trailing_knee_deg",      "extended.swing_knee_deg",
+    "extended.double_support_percent",  "extended.double_support_speed_percent",
+    "extended.strike_knee_deg",         "extended.loading_knee_deg",
+    "extended.midstance_knee_deg",      "extended.midstance_percent",
+    "extended.trailing_knee_deg",       "extended.swing_knee_deg",
     "extended.swing_knee_peak_percent", "extended.swing_thigh_percent",
     "extended.swing_thigh_launch"};
 

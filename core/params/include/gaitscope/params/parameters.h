@@ -47,14 +47,14 @@ struct ExtendedParameters {
   double doubleSupportPercent = 8.33;      ///< each double-support phase, % of the cycle
   double doubleSupportSpeedPercent = 32.0; ///< pelvis speed in double support, % of its mean
   double strikeKneeDeg = 7.5;              ///< leading knee at foot strike
-  double loadingKneeDeg = 24.0;   ///< leading knee at the end of double support (its peak)
-  double midstanceKneeDeg = 5.0;  ///< the stance knee's least flexion in single support
-  double midstancePercent = 41.0; ///< when it is least flexed, % of the cycle from strike
-  double trailingKneeDeg = 16.5;  ///< the stance knee at the opposite foot strike
-  double swingKneeDeg = 61.5;     ///< the swing knee's peak flexion
-  double swingKneePeakPercent = 70.0; ///< when it peaks, % of the cycle
-  double swingThighPercent = 92.5;    ///< when the swing thigh reaches its landing angle, %
-  double swingThighLaunch = 2.15;     ///< the swing thigh's rate at foot off / its mean rate
+  double loadingKneeDeg = 24.0;            ///< leading knee at the end of double support (its peak)
+  double midstanceKneeDeg = 5.0;           ///< the stance knee's least flexion in single support
+  double midstancePercent = 41.0;          ///< when it is least flexed, % of the cycle from strike
+  double trailingKneeDeg = 16.5;           ///< the stance knee at the opposite foot strike
+  double swingKneeDeg = 61.5;              ///< the swing knee's peak flexion
+  double swingKneePeakPercent = 70.0;      ///< when it peaks, % of the cycle
+  double swingThighPercent = 92.5;         ///< when the swing thigh reaches its landing angle, %
+  double swingThighLaunch = 2.15;          ///< the swing thigh's rate at foot off / its mean rate
 };
 
 /// Every parameter of a walk. Plain data: build one, then validate it with GaitModel. The
