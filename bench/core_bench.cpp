@@ -1,7 +1,8 @@
 // Core solver speed against its peer, KDL: one inverse-Jacobian step, one whole walk frame
 // and one whole gait cycle, with one KDL ChainIkSolverVel_pinv step on the same 2-link
 // chain as the baseline. Target (docs/performance.md): one frame < 0.1 × one KDL step,
-// checked by BM_FrameVsKdlRatio, which times both in the same run.
+// checked by BM_FrameVsKdlRatio, which times both in the same run. The extended model's
+// frame against the seed's (issue 18: at most 1.5×): BM_ExtendedVsSeedFrameRatio.
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -54,6 +55,16 @@ struct KdlLeg {
     twist = KDL::Twist(KDL::Vector(kTipDelta.x, kTipDelta.y, 0.0), KDL::Vector::Zero());
   }
 };
+
+/// The default parameters of the extended model.
+gaitscope::params::GaitParameters extendedDefaults() {
+  gaitscope::params::GaitParameters parameters;
+  parameters.model = "extended";
+  return parameters;
+}
+
+/// The extended model's frame may cost at most this many seed frames (issue 18).
+constexpr double kExtendedRatioTarget = 1.5;
 
 /// A default walk past its first cycle, endless so it never finishes.
 gaitscope::solver::WalkSimulator steadyWalk(const gaitscope::solver::GaitModel& model) {
@@ -141,6 +152,18 @@ void BM_WalkFrame(benchmark::State& state) {
 }
 BENCHMARK(BM_WalkFrame);
 
+/// One WalkSimulator::advance() of the extended model (past its start), averaged over its
+/// four phases.
+void BM_ExtendedWalkFrame(benchmark::State& state) {
+  const gaitscope::solver::GaitModel model{extendedDefaults()};
+  gaitscope::solver::WalkSimulator walk = steadyWalk(model);
+  for (auto _ : state) {
+    advanceFrame(walk);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_ExtendedWalkFrame);
+
 /// One full gait cycle: States 1–6, 6 × stepsPerState frames.
 void BM_GaitCycle(benchmark::State& state) {
   const gaitscope::solver::GaitModel model{gaitscope::params::GaitParameters{}};
@@ -216,6 +239,55 @@ void BM_FrameVsKdlRatio(benchmark::State& state) {
   state.counters["target_met"] = ratio < kRatioTarget ? 1.0 : 0.0;
 }
 BENCHMARK(BM_FrameVsKdlRatio)->Unit(benchmark::kMillisecond);
+
+/// The extended model's target, measured in one run like BM_FrameVsKdlRatio: alternating
+/// batches of seed frames and extended frames (whole cycles of each, so every phase is
+/// averaged), CPU time. Counters: nanoseconds per seed and per extended frame, their ratio
+/// (CPU and wall), and target_met (1 when the CPU-time ratio is at most 1.5).
+void BM_ExtendedVsSeedFrameRatio(benchmark::State& state) {
+  using Clock = std::chrono::steady_clock;
+  const gaitscope::solver::GaitModel seedModel{gaitscope::params::GaitParameters{}};
+  const gaitscope::solver::GaitModel extendedModel{extendedDefaults()};
+  gaitscope::solver::WalkSimulator seed = steadyWalk(seedModel);
+  gaitscope::solver::WalkSimulator extended = steadyWalk(extendedModel);
+  const int batch = 20 * seedModel.framesPerCycle(); // the same for both models
+  struct Totals {
+    double cpuNs = 0.0;
+    std::chrono::duration<double, std::nano> wall{0};
+  };
+  Totals seedTotals, extendedTotals;
+  auto timeBatch = [batch](Totals& totals, gaitscope::solver::WalkSimulator& walk) {
+    const double cpu0 = threadCpuNs();
+    const auto wall0 = Clock::now();
+    for (int i = 0; i < batch; ++i) {
+      advanceFrame(walk);
+    }
+    totals.wall += Clock::now() - wall0;
+    totals.cpuNs += threadCpuNs() - cpu0;
+  };
+  long long batches = 0;
+  for (auto _ : state) {
+    if (batches % 2 == 0) {
+      timeBatch(seedTotals, seed);
+      timeBatch(extendedTotals, extended);
+    } else {
+      timeBatch(extendedTotals, extended);
+      timeBatch(seedTotals, seed);
+    }
+    ++batches;
+  }
+  const double samples = static_cast<double>(batches) * batch;
+  const double seedNs = seedTotals.cpuNs / samples;
+  const double extendedNs = extendedTotals.cpuNs / samples;
+  const double ratio = extendedNs / seedNs;
+  state.counters["seed_frame_ns"] = seedNs;
+  state.counters["extended_frame_ns"] = extendedNs;
+  state.counters["ratio_vs_seed"] = ratio;
+  state.counters["ratio_vs_seed_wall"] = extendedTotals.wall.count() / seedTotals.wall.count();
+  state.counters["target_ratio"] = kExtendedRatioTarget;
+  state.counters["target_met"] = ratio <= kExtendedRatioTarget ? 1.0 : 0.0;
+}
+BENCHMARK(BM_ExtendedVsSeedFrameRatio)->Unit(benchmark::kMillisecond);
 
 } // namespace
 

@@ -226,3 +226,15 @@ TEST_F(ExtendedTargets, DefaultsWalkCloserToNormalThanATypicalHealthySubject) {
   expectTargets({"--set", "model=extended"},
                 {{55, 64}, {12, 26}, {10, 25}, {5, 20}, {50, 68}, {64, 80}, 6.0});
 }
+
+// The preset is the fit's walk (fit --set model=extended --reference free, the default keys),
+// its dt scaled afterwards so its dimensionless speed is the free class's mean (the scores
+// do not depend on dt: the curves are normalised to the cycle).
+TEST_F(ExtendedTargets, TheFittedPresetMeetsTheTighterTargets) {
+  expectTargets({sourcePath("data/presets/normal-walk.json").string()},
+                {{57, 62}, {15, 24}, {12, 25}, {6, 18}, {52, 66}, {66, 78}, 4.5});
+  const auto checked = run({"check", "--json", sourcePath("data/presets/normal-walk.json").string()});
+  ASSERT_EQ(checked.exitCode, 0) << checked.err;
+  const auto at = checked.out.find("\"reference_class\": \"free\"");
+  EXPECT_NE(at, std::string::npos) << "free is the class nearest its speed: " << checked.out;
+}
