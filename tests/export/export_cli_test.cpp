@@ -10,6 +10,7 @@
 
 #include "export_test_support.h"
 #include "gaitscope/analysis/normative.h"
+#include "gaitscope/io/csv.h"
 #include "gaitscope/io/data_paths.h"
 #include "gaitscope/solver/walk.h"
 
@@ -278,3 +279,18 @@ TEST_F(ExportCli, ProgressBarIsDrawnOnATerminalOnly) {
   transcript = readText(log);
   EXPECT_EQ(transcript.find("export ["), std::string::npos) << transcript;
 }
+
+TEST_F(ExportCli, AnExtendedWalkExportsEveryFrameWithItsStanceColumns) {
+  const CommandResult result = exportTo("extended", "--set model=extended --set cycles=2 --quiet");
+  ASSERT_EQ(result.exitCode, 0) << result.err;
+  GaitParameters parameters;
+  parameters.model = "extended";
+  parameters.cycles = 2;
+  const auto frames = static_cast<std::size_t>(expectedFrameCount(GaitModel(parameters)));
+  EXPECT_EQ(listFolder(parent_ / "extended" / "frames").size(), frames);
+  const std::string angles = readText(parent_ / "extended" / "angles.csv");
+  EXPECT_EQ(angles.substr(0, angles.find('\n')), csvHeader());
+  EXPECT_NE(readText(parent_ / "extended" / "normalised_cycle.csv").find("100,"),
+            std::string::npos);
+}
+

@@ -1,4 +1,4 @@
-// A walk of about 10^6 frames, streamed frame by frame as `check` runs it (nothing kept):
+// A walk of about 10^6 frames of each model, streamed frame by frame as `check` runs it (nothing kept):
 // the bones keep their lengths on every frame, stance feet do not creep, the gait stays
 // periodic to the rounding of the world coordinates, the metrics equal a short walk's, and
 // memory stays flat.
@@ -40,10 +40,8 @@ struct CycleStart {
   std::array<LegFrame, 2> legs{};
 };
 
-} // namespace
-
-TEST(LongWalk, AMillionFramesKeepEveryInvariantInFlatMemory) {
-  GaitParameters parameters;
+/// A walk of about 10^6 frames of `parameters`' model: every invariant below.
+void expectAMillionFramesKeepEveryInvariantInFlatMemory(GaitParameters parameters) {
   const int framesPerCycle = 6 * parameters.stepsPerState;
   parameters.cycles = (kTargetFrames + framesPerCycle - 1) / framesPerCycle; // 9260
   const GaitModel model(parameters);
@@ -158,3 +156,16 @@ TEST(LongWalk, AMillionFramesKeepEveryInvariantInFlatMemory) {
   // Flat memory: the frames alone would take sizeof(FrameData) x 10^6, about 490 MB.
   EXPECT_LT(peakResidentBytes(), 100e6);
 }
+
+} // namespace
+
+TEST(LongWalk, AMillionFramesKeepEveryInvariantInFlatMemory) {
+  expectAMillionFramesKeepEveryInvariantInFlatMemory(GaitParameters{});
+}
+
+TEST(LongWalk, AMillionFramesOfTheExtendedModelKeepEveryInvariantInFlatMemory) {
+  GaitParameters parameters;
+  parameters.model = "extended";
+  expectAMillionFramesKeepEveryInvariantInFlatMemory(parameters);
+}
+

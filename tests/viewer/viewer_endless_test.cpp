@@ -203,3 +203,28 @@ TEST(ConfiguredViewer, StopsAtTheConfiguredLastFrame) {
 
 } // namespace
 } // namespace gaitscope::testing
+
+TEST(EndlessViewer, AnExtendedWalkPlaysOnInItsWindowAndTurnsOnAReversal) {
+  GaitParameters parameters;
+  parameters.model = "extended";
+  parameters.cycles = 2;
+  const GaitModel model(parameters);
+  ViewerState state(model, WalkLength::Endless);
+  for (int i = 0; i < 300; ++i) // 30 s: the window moves on by the model's cycle ends
+    state.tick(0.1);
+  EXPECT_EQ(state.currentFrame().frame, 3000);
+  EXPECT_LE(state.frameCount(), windowCapacity(model));
+  EXPECT_GT(state.firstFrameNumber(), 0);
+  parameters.cycles = 40;
+  const auto reference = simulateWalk(GaitModel(parameters));
+  ASSERT_GT(static_cast<int>(reference.size()), state.frames().back().frame);
+  for (const FrameData& frame : state.frames())
+    ASSERT_TRUE(sameFrame(frame, reference[static_cast<std::size_t>(frame.frame)]))
+        << "frame " << frame.frame;
+  state.handleKey("Left");
+  for (int i = 0; i < 100; ++i)
+    state.tick(0.1);
+  EXPECT_EQ(state.currentFrame().direction, -1);
+  EXPECT_NEAR(state.currentFrame().heading, std::numbers::pi, 1e-9);
+}
+

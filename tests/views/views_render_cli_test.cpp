@@ -395,3 +395,25 @@ TEST_F(RenderAtlasCli, BadAtlasFlagsAreUsageErrorsThatWriteNothing) {
 
 } // namespace
 } // namespace gaitscope::testing
+
+TEST_F(RenderCli, EveryViewRendersAnExtendedWalkInDoubleSupportAndInSwing) {
+  requireDisplay();
+  // Frame 50 is in the first double support (after the start's 45 frames), 90 in a swing;
+  // the normative chart scores its strides.
+  for (const std::string frame : {"50", "90"}) {
+    for (const std::string view : {"skeleton", "chart", "detj", "workspace", "dashboard"}) {
+      const std::string name = view + "-" + frame + ".png";
+      const CommandResult result = run({"render", "--set", "model=extended", "--view", view,
+                                        "--size", "320x240", "--frame", frame, "--out", name});
+      ASSERT_EQ(result.exitCode, 0) << result.err;
+      EXPECT_EQ(pngSize(file(name)), std::make_pair(320, 240)) << view;
+    }
+  }
+  EXPECT_NE(readText(file("skeleton-50.png")), readText(file("skeleton-90.png")))
+      << "the figure moves between double support and swing";
+  const CommandResult normative =
+      run({"render", "--set", "model=extended", "--view", "chart", "--normative", "--size",
+           "320x240", "--out", "normative.png"});
+  ASSERT_EQ(normative.exitCode, 0) << normative.err;
+  EXPECT_EQ(pngSize(file("normative.png")), std::make_pair(320, 240));
+}
