@@ -233,7 +233,8 @@ TEST_F(ExtendedTargets, DefaultsWalkCloserToNormalThanATypicalHealthySubject) {
 TEST_F(ExtendedTargets, TheFittedPresetMeetsTheTighterTargets) {
   expectTargets({sourcePath("data/presets/normal-walk.json").string()},
                 {{57, 62}, {15, 24}, {12, 25}, {6, 18}, {52, 66}, {66, 78}, 4.5});
-  const auto checked = run({"check", "--json", sourcePath("data/presets/normal-walk.json").string()});
+  const auto checked =
+      run({"check", "--json", sourcePath("data/presets/normal-walk.json").string()});
   ASSERT_EQ(checked.exitCode, 0) << checked.err;
   const auto at = checked.out.find("\"reference_class\": \"free\"");
   EXPECT_NE(at, std::string::npos) << "free is the class nearest its speed: " << checked.out;

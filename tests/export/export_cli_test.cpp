@@ -293,4 +293,3 @@ TEST_F(ExportCli, AnExtendedWalkExportsEveryFrameWithItsStanceColumns) {
   EXPECT_NE(readText(parent_ / "extended" / "normalised_cycle.csv").find("100,"),
             std::string::npos);
 }
-

@@ -1,5 +1,5 @@
-// A walk of about 10^6 frames of each model, streamed frame by frame as `check` runs it (nothing kept):
-// the bones keep their lengths on every frame, stance feet do not creep, the gait stays
+// A walk of about 10^6 frames of each model, streamed frame by frame as `check` runs it (nothing
+// kept): the bones keep their lengths on every frame, stance feet do not creep, the gait stays
 // periodic to the rounding of the world coordinates, the metrics equal a short walk's, and
 // memory stays flat.
 #include <sys/resource.h>
@@ -168,4 +168,3 @@ TEST(LongWalk, AMillionFramesOfTheExtendedModelKeepEveryInvariantInFlatMemory) {
   parameters.model = "extended";
   expectAMillionFramesKeepEveryInvariantInFlatMemory(parameters);
 }
-

@@ -227,4 +227,3 @@ TEST(EndlessViewer, AnExtendedWalkPlaysOnInItsWindowAndTurnsOnAReversal) {
   EXPECT_EQ(state.currentFrame().direction, -1);
   EXPECT_NEAR(state.currentFrame().heading, std::numbers::pi, 1e-9);
 }
-
