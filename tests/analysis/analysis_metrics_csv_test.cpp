@@ -73,12 +73,13 @@ TEST(Csv, HeaderHasTheDocumentedColumnsInOrder) {
                    "zeta_l_deg,detj_r,detj_l,singular_r,singular_l,branch_r,branch_l,pelvis_x,",
                    0),
       0u);
-  // The singular values come last, after the joints, so earlier columns keep their places.
+  // The singular values come after the joints, then the stance flags, so earlier columns keep
+  // their places.
   EXPECT_NE(header.find(",hand_l_x,hand_l_y,hand_l_z,sigma_min_r,sigma_max_r,sigma_min_l,"
-                        "sigma_max_l"),
+                        "sigma_max_l,stance_r,stance_l"),
             std::string::npos);
-  EXPECT_EQ(header.substr(header.size() - 11), "sigma_max_l");
-  EXPECT_EQ(std::count(header.begin(), header.end(), ','), 15 + 39 + 4 - 1);
+  EXPECT_EQ(header.substr(header.size() - 17), "stance_r,stance_l");
+  EXPECT_EQ(std::count(header.begin(), header.end(), ','), 15 + 39 + 4 + 2 - 1);
 }
 
 TEST(Csv, RowsRoundTripTheFrameValues) {
@@ -91,7 +92,9 @@ TEST(Csv, RowsRoundTripTheFrameValues) {
   for (std::string cell; std::getline(row, cell, ',');) {
     cells.push_back(cell);
   }
-  ASSERT_EQ(cells.size(), 58u);
+  ASSERT_EQ(cells.size(), 60u);
+  EXPECT_EQ(std::stoi(cells[58]), frame.leg(Side::Right).stance ? 1 : 0);
+  EXPECT_EQ(std::stoi(cells[59]), frame.leg(Side::Left).stance ? 1 : 0);
   EXPECT_EQ(std::stoi(cells[0]), frame.frame);
   EXPECT_EQ(std::stod(cells[1]), frame.time);
   EXPECT_EQ(std::stoi(cells[2]), frame.state);

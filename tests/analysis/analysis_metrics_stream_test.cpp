@@ -121,8 +121,13 @@ struct NamedWalk {
 std::vector<NamedWalk> walksToCompare() {
   std::vector<NamedWalk> walks{{"default", GaitParameters{}}};
   for (const auto& entry : std::filesystem::directory_iterator(
-           std::filesystem::path(GAITSCOPE_SOURCE_DIR) / "data/presets"))
-    walks.push_back({entry.path().stem().string(), presetParameters(entry.path())});
+           std::filesystem::path(GAITSCOPE_SOURCE_DIR) / "data/presets")) {
+    // The batch reference knows the seed's states; the extended model's metrics are checked
+    // against the frames in solver_extended_walk_test.
+    GaitParameters parameters = presetParameters(entry.path());
+    if (parameters.model == "seed")
+      walks.push_back({entry.path().stem().string(), parameters});
+  }
   GaitParameters reversing;
   reversing.cycles = 4;
   reversing.reverseAtCycle = 2;

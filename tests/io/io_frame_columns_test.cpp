@@ -44,11 +44,13 @@ template <class Number> Number parse(const std::string& text) {
   return value;
 }
 
-std::vector<const FrameColumn*> csvColumns() {
+/// The CSV's columns: table order, the csvLast ones moved to the end.
+std::vector<const FrameColumn*> csvColumnsInOrder() {
   std::vector<const FrameColumn*> columns;
-  for (const FrameColumn& column : frameColumns())
-    if (column.csv)
-      columns.push_back(&column);
+  for (const bool last : {false, true})
+    for (const FrameColumn& column : frameColumns())
+      if (column.csv && column.csvLast == last)
+        columns.push_back(&column);
   return columns;
 }
 
@@ -57,7 +59,7 @@ TEST(FrameColumnsCsv, TheHeaderNamesTheCsvColumnsAndEachFieldReadsBackExactly) {
   parameters.cycles = 3;
   parameters.reverseAtCycle = 1;
   const std::vector<FrameData> frames = simulateWalk(GaitModel(parameters));
-  const std::vector<const FrameColumn*> columns = csvColumns();
+  const std::vector<const FrameColumn*> columns = csvColumnsInOrder();
   const std::vector<std::string> header = splitFields(csvHeader());
   ASSERT_EQ(header.size(), columns.size());
   for (std::size_t i = 0; i < columns.size(); ++i)

@@ -83,7 +83,7 @@ TEST(Keys, PathsAreUniqueAndFindable) {
     EXPECT_FALSE(k.meaning.empty()) << k.path;
     EXPECT_EQ(k.kind == KeyKind::Word, !k.choices.empty()) << k.path;
   }
-  EXPECT_EQ(paths.size(), 27u);
+  EXPECT_EQ(paths.size(), 38u); // 27 shared and seed keys, 11 of the extended model
   EXPECT_EQ(findConfigKey("lean"), nullptr);
   EXPECT_EQ(findConfigKey("lean.c3"), nullptr);
 }

@@ -1,6 +1,7 @@
 // The per-frame column table: every column reads what its name says from a FrameData (read
 // here from the struct's own members), names are unique, kinds match the values, and the
 // CSV's stable column order is kept.
+#include <algorithm>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -145,7 +146,7 @@ TEST(FrameColumns, FrameFilesScaleAnglesByTheirOwnConstant) {
 }
 
 // The CSV's order is a stable interface (README): the first columns, then the joints in
-// kJointNames order, then the singular values.
+// kJointNames order, then the singular values, then the stance flags (csvColumns()).
 TEST(FrameColumns, TheCsvColumnsKeepTheirDocumentedOrder) {
   std::vector<std::string> expected = {"frame",      "time",        "state",      "cycle_percent",
                                        "direction",  "theta_r_deg", "zeta_r_deg", "theta_l_deg",
@@ -154,13 +155,22 @@ TEST(FrameColumns, TheCsvColumnsKeepTheirDocumentedOrder) {
   for (std::string_view joint : kJointNames)
     for (const char* axis : {"_x", "_y", "_z"})
       expected.push_back(std::string(joint) + axis);
-  for (const char* name : {"sigma_min_r", "sigma_max_r", "sigma_min_l", "sigma_max_l"})
+  for (const char* name :
+       {"sigma_min_r", "sigma_max_r", "sigma_min_l", "sigma_max_l", "stance_r", "stance_l"})
     expected.push_back(name);
   std::vector<std::string> csv;
-  for (const FrameColumn& c : frameColumns())
-    if (c.csv)
-      csv.push_back(c.name);
+  for (const FrameColumn* c : csvColumns())
+    csv.push_back(c->name);
   EXPECT_EQ(csv, expected);
+  // The frame files keep the stance flags where they always were, after singular_*.
+  std::vector<std::string> fields;
+  for (const FrameColumn& c : frameColumns())
+    if (c.fieldData)
+      fields.push_back(c.name);
+  const auto singular = std::find(fields.begin(), fields.end(), "singular_l");
+  ASSERT_NE(singular, fields.end());
+  EXPECT_EQ(singular[1], "stance_r");
+  EXPECT_EQ(singular[2], "stance_l");
 }
 
 } // namespace

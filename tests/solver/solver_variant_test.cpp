@@ -137,7 +137,7 @@ TEST(ModelRegistry, AnUnknownModelIsAnIssueOfTheModelKey) {
   ASSERT_EQ(issues.size(), 1u);
   EXPECT_EQ(issues[0].field, "model");
   EXPECT_EQ(issues[0].value, "nope");
-  EXPECT_EQ(issues[0].allowed, "\"seed\"");
+  EXPECT_EQ(issues[0].allowed, "\"seed\" or \"extended\"");
   EXPECT_THROW(GaitModel{p}, ParameterError);
   GaitParameters q;
   EXPECT_THROW(findConfigKey("model")->set(q, std::string("nope")), std::invalid_argument);

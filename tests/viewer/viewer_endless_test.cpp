@@ -201,9 +201,6 @@ TEST(ConfiguredViewer, StopsAtTheConfiguredLastFrame) {
   EXPECT_EQ(state.timeRangeText(), "time (frame)");
 }
 
-} // namespace
-} // namespace gaitscope::testing
-
 TEST(EndlessViewer, AnExtendedWalkPlaysOnInItsWindowAndTurnsOnAReversal) {
   GaitParameters parameters;
   parameters.model = "extended";
@@ -227,3 +224,6 @@ TEST(EndlessViewer, AnExtendedWalkPlaysOnInItsWindowAndTurnsOnAReversal) {
   EXPECT_EQ(state.currentFrame().direction, -1);
   EXPECT_NEAR(state.currentFrame().heading, std::numbers::pi, 1e-9);
 }
+
+} // namespace
+} // namespace gaitscope::testing

@@ -393,9 +393,6 @@ TEST_F(RenderAtlasCli, BadAtlasFlagsAreUsageErrorsThatWriteNothing) {
                    "--out FILE.png");
 }
 
-} // namespace
-} // namespace gaitscope::testing
-
 TEST_F(RenderCli, EveryViewRendersAnExtendedWalkInDoubleSupportAndInSwing) {
   requireDisplay();
   // Frame 50 is in the first double support (after the start's 45 frames), 90 in a swing;
@@ -417,3 +414,6 @@ TEST_F(RenderCli, EveryViewRendersAnExtendedWalkInDoubleSupportAndInSwing) {
   ASSERT_EQ(normative.exitCode, 0) << normative.err;
   EXPECT_EQ(pngSize(file("normative.png")), std::make_pair(320, 240));
 }
+
+} // namespace
+} // namespace gaitscope::testing
