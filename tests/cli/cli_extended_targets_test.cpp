@@ -197,7 +197,8 @@ protected:
         EXPECT_TRUE(within(m.loadingKneePercent, targets.loadingAt)) << m.loadingKneePercent;
         EXPECT_TRUE(within(m.swingKneeDeg, targets.swingKnee)) << m.swingKneeDeg;
         EXPECT_TRUE(within(m.swingKneePercent, targets.swingAt)) << m.swingKneePercent;
-        EXPECT_GE(m.slowestPelvisFraction, kSlowestPelvisFraction);
+        // The fit may put the pelvis exactly at the bound: allow the rounding of the difference.
+        EXPECT_GE(m.slowestPelvisFraction, kSlowestPelvisFraction - 1e-9);
       }
     }
     const double gps = gpsAgainstFree(right, left);
