@@ -122,6 +122,7 @@ TEST_F(CliTest, FitSearchesTheExtendedKeysOfAnExtendedWalk) {
   EXPECT_FALSE(std::filesystem::exists(file("other.json")));
 }
 
+#if GAITSCOPE_WITH_VTK // atlas writes VTK files
 TEST_F(CliTest, AnAtlasSweepsAnExtendedKey) {
   const CommandResult result =
       run({"atlas", "--set", "model=extended", "--sweep", "extended.loading_knee_deg=23:24:3",
@@ -134,5 +135,6 @@ TEST_F(CliTest, AnAtlasSweepsAnExtendedKey) {
   for (std::size_t i = 1; i < rows.size(); ++i)
     EXPECT_NE(rows[i].find(",1,1,"), std::string::npos) << "feasible and completed: " << rows[i];
 }
+#endif
 
 } // namespace gaitscope::testing
