@@ -92,27 +92,33 @@ void checkDisplay() {
                      "gaitscope render ...");
 }
 
-/// --normative (the views with a normative mode only) and --reference, checked before the
-/// walk runs.
+/// True for a view of the walk's realism analysis (--view map): it needs the reference.
+bool showsRealism(views::ViewKind view) {
+  return views::viewRegistration(view).subject == views::ViewSubject::Realism;
+}
+
+/// --normative (the views with a normative mode only) and --reference (with --normative or
+/// a view of the realism analysis, --view map), checked before the walk runs.
 void checkNormativeFlags(const RenderOptions& options, views::ViewKind view) {
+  const bool realismView = showsRealism(view);
   if (options.normative && !views::viewRegistration(view).normativeMode)
     throw FlagError("--normative: only --view " + views::normativeViewNames(" and --view ") +
                     " have a normative mode (got --view " + quoted(options.view) + ")");
-  if (!options.reference.empty() && !options.normative)
+  if (!options.reference.empty() && !options.normative && !realismView)
     throw FlagError("--reference " + quoted(options.reference) +
-                    ": only used with --normative (the chart's normative mode)");
-  if (options.normative)
+                    ": only used with --normative (the chart's normative mode) or --view map");
+  if (options.normative || realismView)
     loadReference(options.reference); // an unknown class or missing data, before the walk
 }
 
-/// The scene options of --normative: the realism analysis of the whole walk (streamed, as
-/// check does, so it covers every stride whatever frames the picture keeps).
+/// The scene options of --normative and --view map: the realism analysis of the whole walk
+/// (streamed, as check does, so it covers every stride whatever frames the picture keeps).
 struct NormativeScene {
   std::optional<RealismReport> report;
   views::SceneOptions options;
   NormativeScene(const NormativeScene&) = delete;
   NormativeScene(const RenderOptions& flags, const GaitModel& model) {
-    if (flags.normative) {
+    if (flags.normative || showsRealism(parseView(flags.view))) {
       report = analyseRealism(model, flags.reference);
       options.normative = &*report;
     }

@@ -53,6 +53,7 @@ constexpr CommandEntry kCommands[] = {
     {"atlas", GAITSCOPE_VTK_COMMAND(registerAtlasCommand)},
     {"keys", registerKeysCommand},
     {"fit", registerFitCommand},
+    {"report", GAITSCOPE_VTK_COMMAND(registerReportCommand)},
 };
 
 /// The commands of kCommands this build lacks, comma-separated (empty: none).

@@ -2,7 +2,8 @@
 # data in <P>/share/gaitscope (where an installed executable looks first), the libraries and
 # their headers (each library installs its own: cmake/gaitscope_library.cmake) and the CMake
 # package gaitscope in <P>/lib/cmake/gaitscope:
-#   find_package(gaitscope)                  gaitscope::params, solver, analysis, sweep, fit, io
+#   find_package(gaitscope)                  gaitscope::params, solver, analysis, sweep, fit, io,
+#                                            report
 #   find_package(gaitscope COMPONENTS vtk)   also gaitscope::views, export, viewer, atlas
 include(CMakePackageConfigHelpers)
 

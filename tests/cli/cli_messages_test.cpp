@@ -110,14 +110,14 @@ TEST_F(CliMessages, CliErrorsAreWordedByGaitscopeWithTheCommandsHelp) {
        "check"},
       {{"--bogus", "check"}, {"'--bogus' before the command: unknown option"}, "check"},
   };
-  // The commands of this build: one without VTK has no render, export, view or atlas.
+  // The commands of this build: one without VTK has no render, export, view, atlas or report.
 #if GAITSCOPE_WITH_VTK
   misuses.push_back(
       {{"view", "--exit-after", "abc"}, {"--exit-after 'abc'", "seconds from 0 to 3600"}});
   misuses.push_back(
       {{},
        {"a command is required (allowed: simulate, check, render, export, view, atlas, keys, "
-        "fit)"}});
+        "fit, report)"}});
 #else
   misuses.push_back({{}, {"a command is required (allowed: simulate, check, keys, fit)"}});
 #endif
@@ -161,7 +161,9 @@ TEST_F(CliMessages, FlagErrorsOfEveryCommandEndWithItsUsageHint) {
            {"view", "--cycles", "0"},
            {"atlas", "--sweep", "theta_max_deg=1:2", "--out", "a"},
            {"atlas", "--sweep", "theta_max_deg=10:20:3", "--threads", "many", "--out", "a"},
-           {"atlas", "--out", "a"}})
+           {"atlas", "--out", "a"},
+           {"report", "--out", "page.txt"},
+           {"report", "--out", "page.html", "--reference", "brisk"}})
     flagErrors.push_back(std::move(args));
 #endif
   for (const auto& args : flagErrors) {
@@ -201,7 +203,7 @@ TEST_F(CliMessages, ReportsGoToStderrAndResultsToStdout) {
 #if !GAITSCOPE_WITH_VTK
 // A build without VTK: the commands that need it are named, not unknown, and write nothing.
 TEST_F(CliMessages, CommandsThatNeedVtkSaySoInABuildWithout) {
-  for (const std::string command : {"render", "export", "view", "atlas"}) {
+  for (const std::string command : {"render", "export", "view", "atlas", "report"}) {
     for (const std::vector<std::string>& args :
          {std::vector<std::string>{command}, {command, "--out", "x.png"}, {command, "--help"}}) {
       const std::string message = expectUsageError(
@@ -214,7 +216,7 @@ TEST_F(CliMessages, CommandsThatNeedVtkSaySoInABuildWithout) {
   const CommandResult help = run({"--help"});
   ASSERT_EQ(help.exitCode, 0) << help.err;
   EXPECT_NE(help.out.find("Not in this build (it was built without VTK): render, export, view, "
-                          "atlas."),
+                          "atlas, report."),
             std::string::npos)
       << help.out;
 }
@@ -223,7 +225,7 @@ TEST_F(CliMessages, TheHelpOfABuildWithVtkListsEveryCommand) {
   const CommandResult help = run({"--help"});
   ASSERT_EQ(help.exitCode, 0) << help.err;
   for (const std::string command :
-       {"simulate", "check", "render", "export", "view", "atlas", "keys", "fit"})
+       {"simulate", "check", "render", "export", "view", "atlas", "keys", "fit", "report"})
     EXPECT_NE(help.out.find("  " + command + " "), std::string::npos) << command << "\n"
                                                                       << help.out;
   EXPECT_EQ(help.out.find("Not in this build"), std::string::npos) << help.out;

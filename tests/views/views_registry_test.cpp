@@ -23,6 +23,7 @@
 #include "gaitscope_views/dashboard.h"
 #include "gaitscope_views/detj_field_view.h"
 #include "gaitscope_views/gait_chart.h"
+#include "gaitscope_views/movement_profile_view.h"
 #include "gaitscope_views/normative_chart.h"
 #include "gaitscope_views/skeleton_view.h"
 #include "gaitscope_views/view_registry.h"
@@ -146,6 +147,18 @@ TEST(ViewRegistry, EachKindMakesItsClassAndTheChartItsNormativeModeWhenAsked) {
   EXPECT_NE(dynamic_cast<views::DetJFieldView*>(
                 made(ViewKind::DetJ, walkSource(&defaultRealism())).get()),
             nullptr);
+
+  // The map is the realism analysis's: made from it alone, a still picture of the whole walk.
+  EXPECT_THROW(made(ViewKind::Map, walkSource()), std::invalid_argument);
+  const auto map = made(ViewKind::Map, {.normative = &defaultRealism()});
+  const auto* profile = dynamic_cast<views::MovementProfileView*>(map.get());
+  ASSERT_NE(profile, nullptr);
+  EXPECT_DOUBLE_EQ(profile->profile().bars.back().scoreDeg, defaultRealism().scores.gpsDeg);
+  EXPECT_EQ(map->renderers().size(), 1u);
+  map->setFrame(10);
+  EXPECT_EQ(map->frame(), 0);
+  EXPECT_FALSE(map->textActors().empty());
+  EXPECT_EQ(views::viewRegistration(ViewKind::Map).subject, ViewSubject::Realism);
 
   const sweep::AtlasTable& atlas = paperAtlas();
   const auto heatMap =

@@ -22,7 +22,7 @@ cmake_path(IS_PREFIX CMAKE_PREFIX_PATH "${gaitscope_DIR}" NORMALIZE _in_prefix)
 if(NOT _in_prefix)
   message(FATAL_ERROR "gaitscope was found in ${gaitscope_DIR}, not in ${CMAKE_PREFIX_PATH}")
 endif()
-foreach(library params solver analysis sweep fit io gaitscope)
+foreach(library params solver analysis sweep fit io report gaitscope)
   if(NOT TARGET gaitscope::${library})
     message(FATAL_ERROR "the package has no target gaitscope::${library}")
   endif()
@@ -50,7 +50,7 @@ endfunction()
 include_every_header(${CMAKE_BINARY_DIR}/every_header.cpp gaitscope)
 add_executable(walk_consumer walk_consumer.cpp ${CMAKE_BINARY_DIR}/every_header.cpp)
 target_link_libraries(walk_consumer PRIVATE gaitscope::solver gaitscope::analysis gaitscope::io
-                                            gaitscope::fit gaitscope::sweep)
+                                            gaitscope::fit gaitscope::sweep gaitscope::report)
 target_compile_definitions(walk_consumer PRIVATE
   GAITSCOPE_PACKAGE_DATA_DIR="${gaitscope_DATA_DIR}")
 

@@ -10,6 +10,7 @@
 #include "gaitscope_views/dashboard.h"
 #include "gaitscope_views/detj_field_view.h"
 #include "gaitscope_views/gait_chart.h"
+#include "gaitscope_views/movement_profile_view.h"
 #include "gaitscope_views/normative_chart.h"
 #include "gaitscope_views/skeleton_view.h"
 #include "gaitscope_views/workspace_view.h"
@@ -35,6 +36,10 @@ std::unique_ptr<View> chart(const ViewSource& source) {
   return walkView<GaitChart>(source);
 }
 
+std::unique_ptr<View> movementProfile(const ViewSource& source) {
+  return std::make_unique<MovementProfileView>(*source.normative);
+}
+
 std::unique_ptr<View> atlas(const ViewSource& source) {
   return std::make_unique<AtlasView>(*source.atlas, source.atlasMetric, source.atlasSlice);
 }
@@ -53,7 +58,7 @@ constexpr std::array kViews = {
                      Walk, false, &walkView<SkeletonView>},
     ViewRegistration{ViewKind::Chart, "chart",
                      "θ and ζ of both legs over the gait cycle, singular intervals shaded; "
-                     "normative: one leg against normative data",
+                     "normative: both legs against normative data",
                      Walk, true, &chart},
     ViewRegistration{ViewKind::DetJ, "detj",
                      "the (θ, ζ) plane coloured by det J, the singular band and both legs' "
@@ -63,6 +68,10 @@ constexpr std::array kViews = {
                      "where the foot reaches around the hip, coloured by |det J|, with the "
                      "singular rings and both feet's paths",
                      Walk, false, &walkView<WorkspaceView>},
+    ViewRegistration{ViewKind::Map, "map",
+                     "the Movement Analysis Profile: the GVS of thigh θ and knee ζ per leg and "
+                     "the GPS as bars against a typical healthy subject's score",
+                     Realism, false, &movementProfile},
     ViewRegistration{ViewKind::Atlas, "atlas",
                      "an atlas folder (`--atlas DIR`) as a heat map of one metric over the "
                      "swept keys",
@@ -100,6 +109,9 @@ std::unique_ptr<View> makeView(ViewKind kind, const ViewSource& source) {
   if (view.subject == Walk && !source.model)
     throw std::invalid_argument("the " + std::string(view.name) +
                                 " view shows a walk: it needs the frames and the model");
+  if (view.subject == Realism && !source.normative)
+    throw std::invalid_argument("the " + std::string(view.name) +
+                                " view needs the walk's realism analysis");
   if (view.subject == Atlas && !source.atlas)
     throw std::invalid_argument("the atlas view shows an atlas, not a walk");
   return view.make(source);

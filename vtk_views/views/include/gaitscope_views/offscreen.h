@@ -35,7 +35,8 @@ bool displayAvailable(std::string* reason = nullptr);
 /// What a scene shows besides its kind.
 struct SceneOptions {
   /// The chart (ViewKind::Chart, and the dashboard's) in its normative mode: a NormativeChart
-  /// of this realism analysis of the frames (copied). nullptr: the gait chart.
+  /// of this realism analysis of the frames (copied). nullptr: the gait chart. ViewKind::Map
+  /// draws its Movement Analysis Profile and needs it.
   const analysis::RealismReport* normative = nullptr;
 };
 
@@ -48,7 +49,7 @@ public:
   /// std::runtime_error when displayAvailable() is false (instead of letting VTK abort).
   OffscreenScene(ViewKind kind, const ViewSource& source, int width, int height);
   /// A view of the walk `frames`, which must outlive the scene; std::invalid_argument for
-  /// ViewKind::Atlas.
+  /// ViewKind::Atlas and for ViewKind::Map without options.normative.
   OffscreenScene(ViewKind kind, std::span<const solver::FrameData> frames,
                  const solver::GaitModel& model, int width, int height,
                  const SceneOptions& options = {});

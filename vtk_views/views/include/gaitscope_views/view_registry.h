@@ -21,20 +21,23 @@
 namespace gaitscope::views {
 
 /// What a view is made of: a walk (frames and model; with `normative`, the chart's normative
-/// mode) or an atlas. Everything pointed to must outlive the view (the report is copied).
+/// mode), a walk's realism analysis (`normative`: the Movement Analysis Profile) or an atlas.
+/// Everything pointed to must outlive the view (the report is copied).
 struct ViewSource {
   std::span<const solver::FrameData> frames{};
   const solver::GaitModel* model = nullptr;
   /// The realism analysis of `frames`: the chart (alone or in the dashboard) shows its
-  /// NormativeChart instead of the gait chart. nullptr: the gait chart.
+  /// NormativeChart instead of the gait chart (nullptr: the gait chart); the map view draws
+  /// its Movement Analysis Profile and needs it.
   const analysis::RealismReport* normative = nullptr;
   const sweep::AtlasTable* atlas = nullptr;
   std::string_view atlasMetric{}; ///< as for AtlasView (an unknown one: AtlasUsageError)
   sweep::AtlasSlice atlasSlice{}; ///< the indices of the keys beyond the first two
 };
 
-/// What a view draws.
-enum class ViewSubject { Walk, Atlas };
+/// What a view draws: a walk frame by frame, a whole walk's realism analysis against the
+/// reference class (a still picture), or an atlas.
+enum class ViewSubject { Walk, Realism, Atlas };
 
 /// One row of the table.
 struct ViewRegistration {
@@ -52,7 +55,8 @@ std::span<const ViewRegistration> viewRegistry();
 const ViewRegistration& viewRegistration(ViewKind kind);
 
 /// Makes the view of `kind`. Throws std::invalid_argument when `source` lacks what it shows
-/// (a walk view without a model, the atlas view without an atlas).
+/// (a walk view without a model, the map without the realism analysis, the atlas view
+/// without an atlas).
 std::unique_ptr<View> makeView(ViewKind kind, const ViewSource& source);
 
 /// The names of the views of `subject` joined by `separator` ("dashboard|skeleton|…").
