@@ -2,6 +2,8 @@
 // by Python's own parser (ast.literal_eval in /usr/bin/python3, Debian's base Python).
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -15,7 +17,10 @@ using gaitscope::io::pythonString;
 
 /// What Python makes of `literal`: its repr() after ast.literal_eval, or "error".
 std::string pythonReadBack(const std::string& literal) {
-  const std::string path = ::testing::TempDir() + "gaitscope_literal.txt";
+  // One file per process: ctest runs this file's tests in parallel processes.
+  static int calls = 0;
+  const std::string path = ::testing::TempDir() + "gaitscope_literal_" +
+                           std::to_string(::getpid()) + "_" + std::to_string(++calls) + ".txt";
   if (FILE* out = std::fopen(path.c_str(), "wb")) {
     std::fwrite(literal.data(), 1, literal.size(), out);
     std::fclose(out);
@@ -30,7 +35,9 @@ std::string pythonReadBack(const std::string& literal) {
   char block[256];
   for (std::size_t n; (n = std::fread(block, 1, sizeof block, pipe)) > 0;)
     text.append(block, n);
-  return ::pclose(pipe) == 0 ? text : "error";
+  const bool read = ::pclose(pipe) == 0;
+  std::remove(path.c_str());
+  return read ? text : "error";
 }
 
 TEST(ParaViewScript, StringsAreEscapedSoPythonReadsBackTheSameText) {
