@@ -25,6 +25,7 @@
 #include "gaitscope/fit/fit_search.h"
 #include "gaitscope/io/config_output.h"
 #include "gaitscope/io/output_target.h"
+#include "gaitscope/params/keys.h"
 #include "realism_options.h"
 
 using namespace gaitscope::params;
@@ -87,9 +88,21 @@ int parseMaxEvaluations(const std::optional<std::string>& text) {
 void runFit(const FitOptions& options) {
   const FitOutput output = checkOutput(options.out);
   const int maxEvaluations = parseMaxEvaluations(options.maxEvaluations);
-  const std::vector<FitKey> keys =
-      options.keys ? parseFitKeys(*options.keys) : fitKeys(defaultFitKeyPaths());
+  std::vector<FitKey> keys;
+  if (options.keys)
+    keys = parseFitKeys(*options.keys);
   const GaitModel start = loadModel(options.config);
+  if (!options.keys)
+    keys = fitKeys(defaultFitKeyPaths(start.parameters().model));
+  for (const FitKey& key : keys)
+    if (!params::appliesTo(key.key.key(), start.parameters().model))
+      throw FitError(
+          FitError::Input::Keys,
+          ": \"" + std::string(key.key.path()) + "\" has no effect on a walk of model \"" +
+              start.parameters().model + "\" (it belongs to the " +
+              std::string(params::modelOf(key.key.key())) +
+              " model; allowed: " + joined(defaultFitKeyPaths(start.parameters().model), ", ") +
+              " or another key of this model)");
   const NormativeReference reference = loadReference(options.reference);
 
   FitSettings settings;
@@ -129,8 +142,9 @@ void registerFitCommand(CLI::App& app) {
       ->type_name("FITTED.json");
   command
       ->add_option("--keys", options->keys,
-                   "Comma-separated real-valued keys to search (default: " +
-                       joined(defaultFitKeyPaths(), ", ") + ")")
+                   "Comma-separated real-valued keys to search (default for the seed: " +
+                       joined(defaultFitKeyPaths(), ", ") + "; for the extended model: " +
+                       joined(defaultFitKeyPaths("extended"), ", ") + ")")
       ->type_name("K1,K2,...");
   addReferenceOption(*command, options->reference);
   command
