@@ -25,7 +25,6 @@
 #include "gaitscope/fit/fit_search.h"
 #include "gaitscope/io/config_output.h"
 #include "gaitscope/io/output_target.h"
-#include "gaitscope/params/keys.h"
 #include "realism_options.h"
 
 using namespace gaitscope::params;
@@ -94,15 +93,7 @@ void runFit(const FitOptions& options) {
   const GaitModel start = loadModel(options.config);
   if (!options.keys)
     keys = fitKeys(defaultFitKeyPaths(start.parameters().model));
-  for (const FitKey& key : keys)
-    if (!params::appliesTo(key.key.key(), start.parameters().model))
-      throw FitError(
-          FitError::Input::Keys,
-          ": \"" + std::string(key.key.path()) + "\" has no effect on a walk of model \"" +
-              start.parameters().model + "\" (it belongs to the " +
-              std::string(params::modelOf(key.key.key())) +
-              " model; allowed: " + joined(defaultFitKeyPaths(start.parameters().model), ", ") +
-              " or another key of this model)");
+  requireKeysOfModel(keys, start.parameters().model);
   const NormativeReference reference = loadReference(options.reference);
 
   FitSettings settings;

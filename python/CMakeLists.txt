@@ -28,7 +28,8 @@ foreach(source IN LISTS package_sources ITEMS ${CMAKE_CURRENT_SOURCE_DIR}/paravi
 endforeach()
 add_custom_target(gaitscope_python_package ALL DEPENDS ${package_copies})
 
-pybind11_add_module(gaitscope_python_core MODULE src/core_module.cpp src/errors.cpp)
+pybind11_add_module(gaitscope_python_core MODULE src/core_module.cpp src/errors.cpp
+                     src/config_input.cpp)
 set_target_properties(gaitscope_python_core PROPERTIES OUTPUT_NAME _core
                       LIBRARY_OUTPUT_DIRECTORY ${package_dir})
 target_link_libraries(gaitscope_python_core PRIVATE gaitscope_io gaitscope_sweep gaitscope_fit)
@@ -39,7 +40,8 @@ if(GAITSCOPE_WITH_VTK)
   set(GAITSCOPE_PYTHON_RENDER ON)
   # The views and export are static: linked into a shared module, they need PIC.
   set_target_properties(gaitscope_views gaitscope_export PROPERTIES POSITION_INDEPENDENT_CODE ON)
-  pybind11_add_module(gaitscope_python_render MODULE render/render_module.cpp src/errors.cpp)
+  pybind11_add_module(gaitscope_python_render MODULE render/render_module.cpp src/errors.cpp
+                       src/config_input.cpp)
   target_include_directories(gaitscope_python_render PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
   set_target_properties(gaitscope_python_render PROPERTIES OUTPUT_NAME _render
                         LIBRARY_OUTPUT_DIRECTORY ${package_dir})

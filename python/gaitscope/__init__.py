@@ -34,9 +34,11 @@ __all__ = ["keys", "simulate", "check", "normalised_cycle", "atlas", "fit", "ren
 
 
 def keys():
-    """The configuration keys: the list of dicts ``gaitscope keys --json`` prints (key, kind,
-    unit, default, minimum, maximum, minimum_exclusive, maximum_exclusive, choices,
-    meaning, allowed), in the key table's order."""
+    """The configuration keys: the list of dicts ``gaitscope keys --json`` prints (key,
+    model, kind, unit, default, minimum, maximum, minimum_exclusive, maximum_exclusive,
+    choices, meaning, allowed), in the key table's order. ``model`` is "every model" or the
+    walking model that alone reads the key (the ``model`` key chooses it: seed or
+    extended)."""
     return json.loads(_core.keys_json())
 
 

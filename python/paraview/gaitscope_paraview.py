@@ -1,13 +1,13 @@
 """ParaView plugin: the source "Gaitscope Walk" (GaitscopeWalk() in paraview.simple).
 
 Its properties are gaitscope's configuration keys, grouped as in the key table (top-level
-keys, lean, body) with the table's ranges and defaults (a dotted key such as lean.c1 is the
-property lean_c1). Output 0 is the skeleton as a time series, one time step per frame, with
-the point, cell and field arrays of `gaitscope export`'s frames (joint_id, detJ,
-abs_sin_zeta, singular; bone_id; the CSV's numbers per frame); output 1 is the det J field of
-the (theta, zeta) plane (the export's detj_field.vti). Changing a property walks again; an
-infeasible value prints the command line's message to ParaView's output window and produces
-no data.
+keys, lean, body, extended) with the table's ranges and defaults (a dotted key such as
+lean.c1 is the property lean_c1; `model` chooses the walking model). Output 0 is the
+skeleton as a time series, one time step per frame, with the point, cell and field arrays of
+`gaitscope export`'s frames (joint_id, detJ, abs_sin_zeta, singular; bone_id; the CSV's
+numbers per frame); output 1 is the det J field of the (theta, zeta) plane (the export's
+detj_field.vti). Changing a property walks again; an infeasible value prints the command
+line's message to ParaView's output window and produces no data.
 
 The data are built with ParaView's own VTK (vtkmodules) from gaitscope's numpy arrays:
 gaitscope's walking part never loads a VTK of its own. ParaView 5.11 with Python 3.11 needs
@@ -46,7 +46,8 @@ def property_name(key):
 
 def _documentation(key):
     unit = f" ({key['unit']})" if key["unit"] else ""
-    text = f"{key['key']}{unit}: {key['meaning']}. Allowed: {key['allowed']}."
+    model = "" if key["model"] == "every model" else f" Read by the {key['model']} model only."
+    text = f"{key['key']}{unit}: {key['meaning']}. Allowed: {key['allowed']}.{model}"
     return escape(text, {'"': "&quot;"})  # an XML attribute
 
 

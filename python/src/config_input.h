@@ -21,18 +21,28 @@ struct ConfigInput {
 /// says "--set").
 inline const std::string kOverridesLabel = "overrides";
 
+/// Tells Python (a RuntimeWarning) each override that the walk's model does not read, as
+/// the command line tells it on standard error (io::ineffectiveKeyNotices). Needs the GIL;
+/// throws pybind11::error_already_set when warnings are errors.
+void warnIneffectiveOverrides(const ConfigInput& input, const params::GaitParameters& parameters);
+
 /// The validated model; throws io::UsageError with the command line's message.
 inline solver::GaitModel modelOf(const ConfigInput& input) {
-  if (input.path)
-    return io::loadModel({*input.path, input.sets, kOverridesLabel});
-  return io::loadModelFromText(input.text, input.textName, input.sets, kOverridesLabel);
+  solver::GaitModel model =
+      input.path ? io::loadModel({*input.path, input.sets, kOverridesLabel})
+                 : io::loadModelFromText(input.text, input.textName, input.sets, kOverridesLabel);
+  warnIneffectiveOverrides(input, model.parameters());
+  return model;
 }
 
 /// The parameters without validation (an atlas's base).
 inline params::GaitParameters parametersOf(const ConfigInput& input) {
-  if (input.path)
-    return io::loadParameters({*input.path, input.sets, kOverridesLabel});
-  return io::loadParametersFromText(input.text, input.textName, input.sets, kOverridesLabel);
+  params::GaitParameters parameters =
+      input.path
+          ? io::loadParameters({*input.path, input.sets, kOverridesLabel})
+          : io::loadParametersFromText(input.text, input.textName, input.sets, kOverridesLabel);
+  warnIneffectiveOverrides(input, parameters);
+  return parameters;
 }
 
 } // namespace gaitscope::python

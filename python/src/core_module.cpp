@@ -54,13 +54,16 @@ ConfigInput configInput(std::optional<std::string> path, std::optional<std::stri
   return {std::move(path), std::move(text), std::move(textName), std::move(sets)};
 }
 
-/// The walk's columns: the CSV's (the frame-column table's `csv` columns), or with `extra`
-/// the ones only an export's frame files carry (the ParaView plugin's extra arrays), in table
-/// order.
+/// The walk's columns: the CSV's in its order (solver::csvColumns), or with `extra` the ones
+/// only an export's frame files carry (the ParaView plugin's extra arrays), in table order.
 std::vector<const solver::FrameColumn*> walkColumns(bool extra) {
+  if (!extra) {
+    const auto csv = solver::csvColumns();
+    return {csv.begin(), csv.end()};
+  }
   std::vector<const solver::FrameColumn*> chosen;
   for (const solver::FrameColumn& column : solver::frameColumns())
-    if (extra ? column.fieldData && !column.csv : column.csv)
+    if (column.fieldData && !column.csv)
       chosen.push_back(&column);
   return chosen;
 }
@@ -305,9 +308,14 @@ py::tuple atlas(const ConfigInput& input, const std::vector<std::string>& sweeps
 /// fit: (the fitted configuration as JSON text, the report as JSON text).
 py::tuple fitWalk(const ConfigInput& input, std::optional<std::string> keysText,
                   const std::string& referenceClass, int maxEvaluations) {
-  const std::vector<fit::FitKey> keys =
-      keysText ? fit::parseFitKeys(*keysText) : fit::fitKeys(fit::defaultFitKeyPaths());
+  // As `gaitscope fit`: the keys are checked before the configuration, then against its model.
+  std::vector<fit::FitKey> keys;
+  if (keysText)
+    keys = fit::parseFitKeys(*keysText);
   const solver::GaitModel start = modelOf(input);
+  if (!keysText)
+    keys = fit::fitKeys(fit::defaultFitKeyPaths(start.parameters().model));
+  fit::requireKeysOfModel(keys, start.parameters().model);
   const auto reference = referenceFor(referenceClass, true, nullptr);
   Interrupt interrupt;
   fit::FitSettings settings;

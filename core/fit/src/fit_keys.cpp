@@ -94,6 +94,21 @@ std::vector<FitKey> fitKeys(const std::vector<std::string>& paths) {
   return keys;
 }
 
+void requireKeysOfModel(const std::vector<FitKey>& keys, std::string_view model) {
+  for (const FitKey& key : keys) {
+    if (appliesTo(key.key.key(), model))
+      continue;
+    std::string allowed;
+    for (const std::string& path : defaultFitKeyPaths(model))
+      allowed.append(allowed.empty() ? "" : ", ").append(path);
+    throw FitError(FitError::Input::Keys,
+                   ": " + inQuotes(key.key.path()) + " has no effect on a walk of model " +
+                       inQuotes(model) + " (it belongs to the " +
+                       std::string(modelOf(key.key.key())) + " model; allowed: " + allowed +
+                       " or another key of this model)");
+  }
+}
+
 std::vector<FitKey> parseFitKeys(std::string_view list) {
   std::vector<std::string> paths;
   std::size_t start = 0;

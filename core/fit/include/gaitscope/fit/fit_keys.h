@@ -35,4 +35,8 @@ std::vector<FitKey> parseFitKeys(std::string_view list);
 /// The keys of `paths` (see parseFitKeys).
 std::vector<FitKey> fitKeys(const std::vector<std::string>& paths);
 
+/// Throws FitError naming the first of `keys` that walks of `model` do not read (a key of
+/// another model changes nothing there), with the model's default keys as the allowed ones.
+void requireKeysOfModel(const std::vector<FitKey>& keys, std::string_view model);
+
 } // namespace gaitscope::fit
