@@ -12,6 +12,7 @@
 #include "gaitscope/analysis/check.h"
 #include "gaitscope/io/check_report.h"
 #include "gaitscope/io/data_paths.h"
+#include "gaitscope/params/keys.h"
 #include "gaitscope/params/parameters.h"
 #include "gaitscope/report/report_page.h"
 #include "gaitscope/solver/walk.h"
@@ -179,6 +180,22 @@ TEST(ReportPage, ChangedKeysAreMarkedAndConfigurationValuesAreTheParameters) {
   const std::size_t row = html.find("<tr class=\"changed\"><th scope=\"row\"><code>cycles</code>");
   EXPECT_NE(row, std::string::npos);
   EXPECT_EQ(html.find("<tr class=\"changed\"", row + 1), std::string::npos) << "one changed row";
+}
+
+TEST(ReportPage, TheConfigurationListsTheKeysOfTheWalksModelOnly) {
+  // Another model's keys have no effect on the walk: the table has exactly the keys that
+  // the key table says the walk's model reads.
+  for (const std::string model : {"seed", "extended"}) {
+    params::GaitParameters parameters;
+    parameters.model = model;
+    const std::string html = page(walk(parameters));
+    EXPECT_NE(html.find("every key the " + model + " model reads"), std::string::npos) << model;
+    for (const params::ConfigKey& key : params::configKeys()) {
+      const bool listed =
+          html.find("<code>" + std::string(key.path) + "</code></th>") != std::string::npos;
+      EXPECT_EQ(listed, params::appliesTo(key, model)) << model << ": " << key.path;
+    }
+  }
 }
 
 TEST(ReportPage, SelfContainedAndDeterministic) {

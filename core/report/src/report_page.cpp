@@ -3,6 +3,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "gaitscope/analysis/metric_table.h"
 #include "gaitscope/analysis/movement_profile.h"
@@ -37,17 +38,23 @@ void writeWalkedSection(std::ostream& out, const PageContext& page) {
       << checkNumber(page.check, "frames") << " frames).</p>\n"
       << "<p>To walk it again:</p>\n<pre class=\"command\">" << escapeHtml(page.input.commandLine)
       << "</pre>\n";
-  int changed = 0;
+  // The keys this walk's model reads: another model's keys have no effect on it.
+  std::vector<const ConfigKey*> keys;
   for (const ConfigKey& key : configKeys())
-    changed += params::formatValue(key.get(parameters)) != params::formatValue(defaultValue(key));
+    if (appliesTo(key, parameters.model))
+      keys.push_back(&key);
+  int changed = 0;
+  for (const ConfigKey* key : keys)
+    changed += params::formatValue(key->get(parameters)) != params::formatValue(defaultValue(*key));
   out << "<div class=\"scroll\"><table class=\"config\">\n<caption>The configuration: every key "
-         "("
-      << changed
+         "the "
+      << escapeHtml(parameters.model) << " model reads (" << changed
       << " changed from the defaults, marked <span class=\"changed\">"
          "changed</span>)</caption>\n<thead><tr><th scope=\"col\">key</th><th scope=\"col\">"
          "value</th><th scope=\"col\">default</th><th scope=\"col\">unit</th></tr></thead>"
          "<tbody>\n";
-  for (const ConfigKey& key : configKeys()) {
+  for (const ConfigKey* keyPointer : keys) {
+    const ConfigKey& key = *keyPointer;
     const KeyValue value = key.get(parameters);
     const std::string text = params::formatValue(value);
     const std::string defaultText = params::formatValue(defaultValue(key));
