@@ -33,6 +33,7 @@
 #include "gaitscope/io/key_tables.h"
 #include "gaitscope/params/version.h"
 #include "gaitscope/solver/frame_columns.h"
+#include "gaitscope/solver/frame_row_writer.h"
 #include "gaitscope/solver/kinematics.h"
 #include "gaitscope/solver/walk.h"
 #include "gaitscope/sweep/atlas.h"
@@ -76,25 +77,23 @@ py::list frameColumnList(bool extra) {
   return out;
 }
 
-/// A column's value as a number: the CSV's for a CSV column, the frame files' for the others
-/// (angles in degrees either way); a text column (the IK branch) as 0 regular, 1 singular.
-double columnNumber(const solver::FrameColumn& column, const solver::FrameData& frame) {
-  const solver::ColumnValue value = column.csv ? column.value(frame) : column.fieldValue(frame);
-  if (const auto* number = std::get_if<double>(&value))
-    return *number;
-  if (const auto* integer = std::get_if<int>(&value))
-    return *integer;
-  return std::get<std::string_view>(value) == solver::toString(solver::IkBranch::Singular) ? 1.0
-                                                                                           : 0.0;
+/// The row writer of walkColumns(extra): the CSV's numbers, or the frame files' for the
+/// extra columns (angles in degrees either way; the IK branch as 0 regular, 1 singular).
+const solver::FrameRowWriter& rowWriter(bool extra) {
+  static const solver::FrameRowWriter csv(walkColumns(false), solver::FrameRowWriter::Values::Csv);
+  static const solver::FrameRowWriter field(walkColumns(true),
+                                            solver::FrameRowWriter::Values::Field);
+  return extra ? field : csv;
 }
 
 /// The whole walk as an (frames, columns) float64 block, one row per frame in walkColumns'
-/// order. Frames are written straight into the array.
+/// order. Frames are written straight into the array, each row by the row writer (one block
+/// copy for the joints, no reader calls).
 py::array_t<double> simulate(const ConfigInput& input, bool extra) {
   const solver::GaitModel model = modelOf(input);
-  const std::vector<const solver::FrameColumn*> columns = walkColumns(extra);
+  const solver::FrameRowWriter& writer = rowWriter(extra);
   const auto frames = static_cast<py::ssize_t>(solver::expectedFrameCount(model));
-  const auto width = static_cast<py::ssize_t>(columns.size());
+  const auto width = static_cast<py::ssize_t>(writer.width());
   py::array_t<double> block({frames, width});
   double* out = block.mutable_data();
   Interrupt interrupt;
@@ -105,9 +104,7 @@ py::array_t<double> simulate(const ConfigInput& input, bool extra) {
       const solver::FrameData& frame = row == 0 ? simulator.current() : simulator.advance();
       if (row >= frames)
         throw std::logic_error("gaitscope: the walk has more frames than expectedFrameCount");
-      double* at = out + row * width;
-      for (const solver::FrameColumn* column : columns)
-        *at++ = columnNumber(*column, frame);
+      writer.write(frame, out + row * width);
       if (simulator.finished()) {
         if (row + 1 != frames)
           throw std::logic_error("gaitscope: the walk has fewer frames than expectedFrameCount");

@@ -1,18 +1,21 @@
 // The per-frame column table: every column reads what its name says from a FrameData (read
 // here from the struct's own members), names are unique, kinds match the values, and the
-// CSV's stable column order is kept.
+// CSV's stable column order is kept; the row writer copies each column from where it lives.
 #include <algorithm>
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <numbers>
 #include <set>
+#include <stdexcept>
 #include <string>
 #include <variant>
 #include <vector>
 
 #include "gaitscope/solver/frame_columns.h"
+#include "gaitscope/solver/frame_row_writer.h"
 #include "gaitscope/solver/gait_model.h"
 #include "gaitscope/solver/walk.h"
 
@@ -174,3 +177,56 @@ TEST(FrameColumns, TheCsvColumnsKeepTheirDocumentedOrder) {
 }
 
 } // namespace
+
+namespace {
+
+/// A column's value as a double, as FrameRowWriter writes it (a branch: 0 regular, 1 singular).
+double number(const ColumnValue& value) {
+  if (const auto* real = std::get_if<double>(&value))
+    return *real;
+  if (const auto* whole = std::get_if<int>(&value))
+    return *whole;
+  return std::get<std::string_view>(value) == "singular" ? 1.0 : 0.0;
+}
+
+bool sameBits(double a, double b) {
+  return std::memcmp(&a, &b, sizeof a) == 0;
+}
+
+} // namespace
+
+TEST(FrameColumns, TheRowWriterCopiesEveryColumnFromWhereItLivesToTheBit) {
+  std::vector<const FrameColumn*> all;
+  for (const FrameColumn& c : frameColumns()) {
+    EXPECT_NE(c.storage.type, ColumnStorage::Type::None) << c.name;
+    EXPECT_LT(c.storage.offset, sizeof(FrameData)) << c.name;
+    all.push_back(&c);
+  }
+  for (const auto values : {FrameRowWriter::Values::Csv, FrameRowWriter::Values::Field}) {
+    const FrameRowWriter writer(all, values);
+    ASSERT_EQ(writer.width(), all.size());
+    // The joints' 39 coordinates are adjacent in FrameData and in the table: one copy.
+    EXPECT_LE(writer.copies(), all.size() - (3 * kJointCount - 1));
+    std::vector<double> row(all.size() + 1, -7.0); // one past the row: left alone
+    for (const FrameData& frame : walkFrames()) {
+      writer.write(frame, row.data());
+      for (std::size_t i = 0; i < all.size(); ++i) {
+        const ColumnValue value = values == FrameRowWriter::Values::Csv ? all[i]->value(frame)
+                                                                        : all[i]->fieldValue(frame);
+        ASSERT_TRUE(sameBits(row[i], number(value)))
+            << all[i]->name << " frame " << frame.frame << ": " << row[i];
+      }
+      ASSERT_EQ(row.back(), -7.0);
+    }
+  }
+  // The CSV's order (stance at the end) is no problem: each column is found where it lives.
+  const FrameRowWriter csv(csvColumns(), FrameRowWriter::Values::Csv);
+  EXPECT_EQ(csv.width(), csvColumns().size());
+}
+
+TEST(FrameColumns, TheRowWriterRefusesAColumnThatSaysNotWhereItLives) {
+  FrameColumn computed = *findFrameColumn("theta_r_deg");
+  computed.storage = {};
+  const FrameColumn* columns[] = {&computed};
+  EXPECT_THROW(FrameRowWriter(columns, FrameRowWriter::Values::Csv), std::invalid_argument);
+}

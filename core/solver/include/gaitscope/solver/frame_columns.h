@@ -7,6 +7,7 @@
 /// table order; the docs' column lists are generated from it (io/frame_columns_doc.h) and
 /// a language binding reads it as plain data.
 
+#include <cstddef>
 #include <numbers>
 #include <span>
 #include <string>
@@ -32,6 +33,21 @@ std::string_view columnKindName(ColumnKind kind);
 /// std::string_view (Text; points to static text).
 using ColumnValue = std::variant<double, int, std::string_view>;
 
+/// Where a column's value lives in a FrameData: the member that read() reads, as it is
+/// (an angle in radians), so that a writer of many frames can copy it without calling read()
+/// (FrameRowWriter). The table derives it from the same member as the reader.
+struct ColumnStorage {
+  enum class Type {
+    None,   ///< not one member (read() only)
+    Double, ///< a double
+    Int,    ///< an int
+    Bool,   ///< a bool (the column shows 0 or 1)
+    Branch, ///< an IkBranch (the column shows its word)
+  };
+  Type type = Type::None;
+  std::size_t offset = 0; ///< bytes from the start of the FrameData
+};
+
 /// One per-frame column.
 struct FrameColumn {
   std::string name;    ///< as in the CSV header and the field array: "theta_r_deg"
@@ -50,7 +66,8 @@ struct FrameColumn {
   /// fieldValue() turn them into degrees.
   ColumnValue (*read)(const FrameData& frame, int argument) = nullptr;
   int argument = 0;
-  bool angle = false; ///< read() gives radians, the column shows degrees
+  bool angle = false;      ///< read() gives radians, the column shows degrees
+  ColumnStorage storage{}; ///< where read() reads from
 
   /// The column's value in `frame` as the CSV writes it: angles in degrees
   /// (params::degrees), the rest in SI units as `unit` says.
