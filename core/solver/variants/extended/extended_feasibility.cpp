@@ -13,6 +13,7 @@
 #include <string>
 
 #include "extended_plan.h"
+#include "feasibility_finding.h"
 #include "gaitscope/params/keys.h"
 #include "seed_plan.h"
 
@@ -32,10 +33,7 @@ std::string frameOf(int k, int frames, std::string_view phase) {
          std::string(phase);
 }
 
-struct Finding {
-  std::vector<std::string_view> keys;
-  std::string allowed, reason;
-};
+using Finding = FeasibilityFinding;
 
 /// A check on the plan of `p`; `describe` is false when only pass or fail is wanted.
 using Check = std::optional<Finding> (*)(const GaitParameters& p, const ExtendedPlan& plan,
@@ -349,41 +347,13 @@ bool passes(Check check, const GaitParameters& p) {
   return !check(p, plan, false);
 }
 
-/// The issue of a failed check, its likeliest culprit first (as seed_feasibility.cpp's blame).
-ParameterIssue blame(Check check, const GaitParameters& p, const Finding& finding) {
-  std::vector<const ConfigKey*> fixers, changed, unchanged;
-  for (std::string_view path : finding.keys) {
-    const ConfigKey& key = *findConfigKey(path);
-    const KeyValue original = defaultValue(key);
-    if (key.get(p) == original) {
-      if (path == finding.keys.front())
-        unchanged.push_back(&key);
-      continue;
-    }
-    GaitParameters reset = p;
-    key.set(reset, original);
-    (passes(check, reset) ? fixers : changed).push_back(&key);
-  }
-  std::vector<const ConfigKey*> order = fixers;
-  order.insert(order.end(), changed.begin(), changed.end());
-  order.insert(order.end(), unchanged.begin(), unchanged.end());
-  ParameterIssue issue{std::string(order.front()->path),
-                       formatValue(order.front()->get(p)),
-                       finding.allowed,
-                       finding.reason,
-                       {}};
-  for (std::size_t i = 1; i < order.size(); ++i)
-    issue.alsoInvolved.push_back({std::string(order[i]->path), formatValue(order[i]->get(p))});
-  return issue;
-}
-
 } // namespace
 
 std::vector<ParameterIssue> feasibilityIssues(const GaitParameters& p) {
   const ExtendedPlan plan = makePlan(p);
   for (Check check : kChecks) {
     if (auto finding = check(p, plan, true))
-      return {blame(check, p, *finding)};
+      return {blameFinding(p, *finding, [&](const GaitParameters& q) { return passes(check, q); })};
   }
   return {};
 }

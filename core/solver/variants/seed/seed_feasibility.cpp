@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "fast_trig.h"
+#include "feasibility_finding.h"
 #include "gaitscope/params/keys.h"
 #include "gaitscope/params/parameters.h"
 #include "seed_plan.h"
@@ -65,10 +66,7 @@ double longestReachableStep(GaitParameters p) {
 /// A failed feasibility check: the keys involved (the check's own key first), what would be
 /// allowed and why it fails. `allowed` and `reason` name keys explicitly, so they read the
 /// same whichever involved key the message puts first.
-struct Finding {
-  std::vector<std::string_view> keys;
-  std::string allowed, reason;
-};
+using Finding = FeasibilityFinding;
 
 /// A feasibility check; `describe` is false when only pass or fail is wanted (the texts
 /// may then stay empty, skipping their cost).
@@ -278,37 +276,6 @@ std::optional<Finding> checkLiftClearance(const GaitParameters& p, bool describe
 constexpr FeasibilityCheck kFeasibilityChecks[] = {checkLean, checkLiftAhead, checkStepReach,
                                                    checkPivotClearance, checkLiftClearance};
 
-/// The issue of a failed check. The key named first is the likeliest culprit: a key whose
-/// default value alone would make the check pass (steps_per_state = 2 is what makes the
-/// step unreachable, not step_length); then the other keys changed from their defaults;
-/// the check's own key always stays in the list.
-ParameterIssue blame(FeasibilityCheck check, const GaitParameters& p, const Finding& finding) {
-  std::vector<const ConfigKey*> fixers, changed, unchanged;
-  for (std::string_view path : finding.keys) {
-    const ConfigKey& key = *findConfigKey(path);
-    const KeyValue original = defaultValue(key);
-    if (key.get(p) == original) {
-      if (path == finding.keys.front())
-        unchanged.push_back(&key);
-      continue;
-    }
-    GaitParameters reset = p;
-    key.set(reset, original);
-    (check(reset, false) ? changed : fixers).push_back(&key);
-  }
-  std::vector<const ConfigKey*> order = fixers;
-  order.insert(order.end(), changed.begin(), changed.end());
-  order.insert(order.end(), unchanged.begin(), unchanged.end());
-  ParameterIssue issue{std::string(order.front()->path),
-                       formatValue(order.front()->get(p)),
-                       finding.allowed,
-                       finding.reason,
-                       {}};
-  for (std::size_t i = 1; i < order.size(); ++i)
-    issue.alsoInvolved.push_back({std::string(order[i]->path), formatValue(order[i]->get(p))});
-  return issue;
-}
-
 } // namespace
 
 std::vector<ParameterIssue> feasibilityIssues(const GaitParameters& p) {
@@ -316,7 +283,8 @@ std::vector<ParameterIssue> feasibilityIssues(const GaitParameters& p) {
   // check that fails.
   for (FeasibilityCheck feasible : kFeasibilityChecks) {
     if (const auto finding = feasible(p, true)) {
-      return {blame(feasible, p, *finding)};
+      return {
+          blameFinding(p, *finding, [&](const GaitParameters& q) { return !feasible(q, false); })};
     }
   }
   return {};
