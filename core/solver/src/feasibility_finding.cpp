@@ -1,10 +1,18 @@
 #include "feasibility_finding.h"
 
+#include <cstdio>
+
 #include "gaitscope/params/keys.h"
 
 namespace gaitscope::solver {
 
 using params::ConfigKey;
+
+std::string formatDerived(double value) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.6g", value);
+  return text;
+}
 
 params::ParameterIssue
 blameFinding(const params::GaitParameters& p, const FeasibilityFinding& finding,

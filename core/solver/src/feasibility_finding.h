@@ -17,6 +17,9 @@ struct FeasibilityFinding {
   std::string allowed, reason;
 };
 
+/// A derived quantity for a message (an angle reached, a distance): six significant digits.
+std::string formatDerived(double value);
+
 /// The issue of a failed check. The key named first is the likeliest culprit: a key whose
 /// default value alone would make the check pass (steps_per_state = 2 is what makes the
 /// step unreachable, not step_length); then the other keys changed from their defaults; the

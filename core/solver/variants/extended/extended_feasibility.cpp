@@ -22,12 +22,6 @@ using namespace gaitscope::params;
 namespace gaitscope::solver::extended {
 namespace {
 
-std::string formatDerived(double value) {
-  char text[64];
-  std::snprintf(text, sizeof text, "%.6g", value);
-  return text;
-}
-
 std::string frameOf(int k, int frames, std::string_view phase) {
   return "frame " + std::to_string(k) + " of " + std::to_string(frames) + " of " +
          std::string(phase);

@@ -22,13 +22,6 @@ using namespace gaitscope::params;
 namespace gaitscope::solver::seed {
 namespace {
 
-/// A derived quantity for a message (an angle reached, a distance): six significant digits.
-std::string formatDerived(double value) {
-  char text[64];
-  std::snprintf(text, sizeof text, "%.6g", value);
-  return text;
-}
-
 /// First frame (1…N) of the step whose foot target is outside the leg's workspace, 0 if none.
 /// Strictly inside the outer ring: a fully straight landing leaves the pivot nothing to do
 /// and puts the solve exactly on the singularity.
