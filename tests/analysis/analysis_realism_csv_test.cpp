@@ -22,31 +22,9 @@ using namespace gaitscope::io;
 
 using namespace gaitscope;
 using gaitscope::testing::CliTest;
+using gaitscope::testing::readCsvColumns;
 
 namespace {
-
-/// A CSV as columns of numbers by header name (text cells that are not numbers become NaN).
-std::map<std::string, std::vector<double>> readColumns(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> names;
-  std::istringstream header(line);
-  for (std::string name; std::getline(header, name, ',');) {
-    names.push_back(name);
-  }
-  std::map<std::string, std::vector<double>> columns;
-  while (std::getline(in, line)) {
-    std::istringstream row(line);
-    std::size_t i = 0;
-    for (std::string cell; std::getline(row, cell, ','); ++i) {
-      char* end = nullptr;
-      const double value = std::strtod(cell.c_str(), &end);
-      columns[names.at(i)].push_back(*end == '\0' && !cell.empty() ? value : std::nan(""));
-    }
-  }
-  return columns;
-}
 
 struct IndependentLeg {
   std::vector<std::array<double, 51>> thigh, knee; ///< per stride, at 0, 2, …, 100 %
@@ -134,9 +112,9 @@ protected:
     }
     const auto result = run(args);
     ASSERT_EQ(result.exitCode, 0) << result.err;
-    auto csv = readColumns(file("walk.csv"));
-    auto reference = readColumns(gaitscope::testing::sourcePath("data/normative") /
-                                 std::string(kNormativeDataFileName));
+    auto csv = readCsvColumns(file("walk.csv"));
+    auto reference = readCsvColumns(gaitscope::testing::sourcePath("data/normative") /
+                                    std::string(kNormativeDataFileName));
 
     // Leg length from the first frame's joints; speed from the right foot's first and last
     // strikes.

@@ -18,33 +18,12 @@
 #include "gaitscope/io/data_paths.h"
 
 using gaitscope::testing::CliTest;
+using gaitscope::testing::readCsvColumns;
 using gaitscope::testing::sourcePath;
 
 namespace {
 
 using Columns = std::map<std::string, std::vector<double>>;
-
-/// A CSV as columns of numbers by header name (cells that are not numbers become NaN).
-Columns readColumns(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> names;
-  std::istringstream header(line);
-  for (std::string name; std::getline(header, name, ',');)
-    names.push_back(name);
-  Columns columns;
-  while (std::getline(in, line)) {
-    std::istringstream row(line);
-    std::size_t i = 0;
-    for (std::string cell; std::getline(row, cell, ','); ++i) {
-      char* end = nullptr;
-      const double value = std::strtod(cell.c_str(), &end);
-      columns[names.at(i)].push_back(*end == '\0' && !cell.empty() ? value : std::nan(""));
-    }
-  }
-  return columns;
-}
 
 /// Linear interpolation of (t, v) at N evenly spaced points of [t.front(), t.back()].
 template <std::size_t N>
@@ -123,8 +102,8 @@ std::vector<StrideMeasures> measureStrides(Columns& csv, const std::string& side
 
 /// The `free` class's thigh (hip flexion − pelvic tilt) and knee means at 0, 2, …, 100 %.
 std::array<std::array<double, 51>, 2> freeClassMeans() {
-  Columns data = readColumns(sourcePath("data/normative") /
-                             std::string(gaitscope::io::kNormativeDataFileName));
+  Columns data = readCsvColumns(sourcePath("data/normative") /
+                                std::string(gaitscope::io::kNormativeDataFileName));
   std::ifstream in(sourcePath("data/normative") /
                    std::string(gaitscope::io::kNormativeDataFileName));
   std::string line;
@@ -180,7 +159,7 @@ protected:
     args.insert(args.end(), config.begin(), config.end());
     const auto result = run(args);
     ASSERT_EQ(result.exitCode, 0) << result.err;
-    Columns csv = readColumns(file("walk.csv"));
+    Columns csv = readCsvColumns(file("walk.csv"));
     const auto right = measureStrides(csv, "r");
     const auto left = measureStrides(csv, "l");
     ASSERT_GE(right.size(), 3u);

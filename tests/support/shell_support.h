@@ -4,10 +4,12 @@
 #include <sys/wait.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <map>
 #include <sstream>
 #include <string>
 #include <system_error>
@@ -33,6 +35,29 @@ inline std::vector<std::string> splitLines(const std::string& text) {
   for (std::string line; std::getline(in, line);)
     lines.push_back(line);
   return lines;
+}
+
+/// A CSV's columns of numbers by header name (a cell that is not a number becomes NaN).
+inline std::map<std::string, std::vector<double>>
+readCsvColumns(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> names;
+  std::istringstream header(line);
+  for (std::string name; std::getline(header, name, ',');)
+    names.push_back(name);
+  std::map<std::string, std::vector<double>> columns;
+  while (std::getline(in, line)) {
+    std::istringstream row(line);
+    std::size_t i = 0;
+    for (std::string cell; std::getline(row, cell, ','); ++i) {
+      char* end = nullptr;
+      const double value = std::strtod(cell.c_str(), &end);
+      columns[names.at(i)].push_back(*end == '\0' && !cell.empty() ? value : std::nan(""));
+    }
+  }
+  return columns;
 }
 
 /// Single-quotes a word for /bin/sh.

@@ -1,5 +1,6 @@
 #include "feasibility_finding.h"
 
+#include <algorithm>
 #include <cstdio>
 
 #include "gaitscope/params/keys.h"
@@ -7,6 +8,17 @@
 namespace gaitscope::solver {
 
 using params::ConfigKey;
+
+std::vector<std::string_view>
+involving(std::initializer_list<std::string_view> own,
+          std::initializer_list<std::span<const std::string_view>> groups) {
+  std::vector<std::string_view> keys(own);
+  for (const auto& group : groups)
+    for (std::string_view key : group)
+      if (std::find(keys.begin(), keys.end(), key) == keys.end())
+        keys.push_back(key);
+  return keys;
+}
 
 std::string formatDerived(double value) {
   char text[64];

@@ -2,6 +2,8 @@
 // What a model variant's feasibility check found, and which key it blames: every variant
 // (variants/*/…_feasibility.cpp) words its refusals this way.
 #include <functional>
+#include <initializer_list>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -16,6 +18,11 @@ struct FeasibilityFinding {
   std::vector<std::string_view> keys;
   std::string allowed, reason;
 };
+
+/// The keys of a check: its own first, then the shared groups (each key once, in order).
+std::vector<std::string_view>
+involving(std::initializer_list<std::string_view> own,
+          std::initializer_list<std::span<const std::string_view>> groups = {});
 
 /// A derived quantity for a message (an angle reached, a distance): six significant digits.
 std::string formatDerived(double value);

@@ -56,17 +56,6 @@ constexpr std::string_view kSwingKeys[] = {
     "extended.swing_thigh_percent",    "extended.swing_thigh_launch",
     "extended.double_support_percent", "step_length"};
 
-std::vector<std::string_view>
-involving(std::initializer_list<std::string_view> own,
-          std::initializer_list<std::span<const std::string_view>> groups = {}) {
-  std::vector<std::string_view> keys(own);
-  for (const auto& group : groups)
-    for (std::string_view key : group)
-      if (std::find(keys.begin(), keys.end(), key) == keys.end())
-        keys.push_back(key);
-  return keys;
-}
-
 std::optional<Finding> checkSolver(const GaitParameters& p, const ExtendedPlan&, bool describe) {
   if (p.solver != SolverMode::Paper)
     return std::nullopt;

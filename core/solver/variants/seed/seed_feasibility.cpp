@@ -70,18 +70,6 @@ constexpr std::string_view kLeanKeys[] = {"lean.c1", "lean.c2", "steps_per_state
 /// Keys that shape the leg and its lift.
 constexpr std::string_view kLegKeys[] = {"upper_leg_length", "lower_leg_length", "theta_max_deg"};
 
-/// The keys of a check: its own first, then the shared groups (each key once, in order).
-std::vector<std::string_view>
-involving(std::initializer_list<std::string_view> own,
-          std::initializer_list<std::span<const std::string_view>> groups = {}) {
-  std::vector<std::string_view> keys(own);
-  for (const auto& group : groups)
-    for (std::string_view key : group)
-      if (std::find(keys.begin(), keys.end(), key) == keys.end())
-        keys.push_back(key);
-  return keys;
-}
-
 /// Lean: the stance leg must lean forward monotonically and stay above the ground.
 std::optional<Finding> checkLean(const GaitParameters& p, bool describe) {
   const int n = p.stepsPerState;
