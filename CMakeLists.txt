@@ -47,7 +47,7 @@ set(GAITSCOPE_VTK_COMPONENTS
     ImagingCore IOImage IOXML IOParallelXML IOMovie IOOggTheora ParallelCore
     RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation RenderingContext2D
     RenderingContextOpenGL2 ChartsCore ViewsContext2D InteractionStyle InteractionWidgets
-    TestingRendering)
+    TestingRendering zlib)
 if(GAITSCOPE_WITH_VTK)
   find_package(Threads REQUIRED)
   find_package(VTK 9.1 REQUIRED COMPONENTS ${GAITSCOPE_VTK_COMPONENTS})

@@ -86,7 +86,7 @@ std::vector<std::string> atlasArgs(const std::vector<std::string>& sweeps, const
   return args;
 }
 
-const std::vector<std::string> kHalfInfeasible = {"step_length=0.3:1.3:100",
+const std::vector<std::string> kHalfInfeasible = {"step_length=0.3:1.3:300",
                                                   "theta_max_deg=20:40:100"};
 
 double underMpirun(int ranks, const std::vector<std::string>& sweeps) {

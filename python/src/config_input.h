@@ -29,7 +29,7 @@ void warnIneffectiveOverrides(const ConfigInput& input, const params::GaitParame
 /// The validated model; throws io::UsageError with the command line's message.
 inline solver::GaitModel modelOf(const ConfigInput& input) {
   solver::GaitModel model =
-      input.path ? io::loadModel({*input.path, input.sets, kOverridesLabel})
+      input.path ? io::loadModel({*input.path, input.sets, kOverridesLabel, {}})
                  : io::loadModelFromText(input.text, input.textName, input.sets, kOverridesLabel);
   warnIneffectiveOverrides(input, model.parameters());
   return model;
@@ -39,7 +39,7 @@ inline solver::GaitModel modelOf(const ConfigInput& input) {
 inline params::GaitParameters parametersOf(const ConfigInput& input) {
   params::GaitParameters parameters =
       input.path
-          ? io::loadParameters({*input.path, input.sets, kOverridesLabel})
+          ? io::loadParameters({*input.path, input.sets, kOverridesLabel, {}})
           : io::loadParametersFromText(input.text, input.textName, input.sets, kOverridesLabel);
   warnIneffectiveOverrides(input, parameters);
   return parameters;

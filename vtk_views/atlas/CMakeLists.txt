@@ -12,4 +12,4 @@ gaitscope_install_library(gaitscope_atlas NAME atlas FOLDER ${CMAKE_CURRENT_SOUR
 target_link_libraries(gaitscope_atlas PUBLIC gaitscope_sweep gaitscope_io gaitscope_views
                                              VTK::CommonCore VTK::CommonDataModel VTK::IOXML
                                              VTK::IOCore VTK::CommonExecutionModel
-                                      PRIVATE TBB::tbb)
+                                      PRIVATE TBB::tbb VTK::zlib)

@@ -49,7 +49,8 @@ std::vector<std::pair<std::string, std::string>> parseRun(std::string_view text)
 } // namespace
 
 std::string atlasRunText(const AtlasGrid& grid, const CheckOptions& check) {
-  std::string text = "# gaitscope atlas: what made this atlas (gaitscope atlas --resume reads it)\n";
+  std::string text =
+      "# gaitscope atlas: what made this atlas (gaitscope atlas --resume reads it)\n";
   const auto line = [&](const std::string& name, const std::string& value) {
     text.append(name).append(kSeparator).append(value).push_back('\n');
   };

@@ -1,6 +1,7 @@
 #include "atlas_dataset.h"
 
 #include <cmath>
+#include <memory>
 
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
@@ -97,16 +98,19 @@ VtiImage atlasImage(const AtlasGrid& grid, const AtlasCellStore& store, const Ex
   }
   const auto columns = atlasValueColumns();
   const std::int64_t points = pointCount(extent);
+  // One reader for every array (the file writes them one after another): each pass over the
+  // cells finds the chunks the first pass kept.
+  const auto reader = std::make_shared<AtlasCellReader>(store);
   for (std::size_t c = 0; c < columns.size(); ++c) {
     VtiArray array;
-    array.type = c < static_cast<std::size_t>(kFirstMetricColumn) ? VtiType::UInt8 : VtiType::Float64;
+    array.type =
+        c < static_cast<std::size_t>(kFirstMetricColumn) ? VtiType::UInt8 : VtiType::Float64;
     array.name = columns[c].name;
     array.tuples = points;
-    array.produce = [&grid, &store, extent, block, c](VtiSink& sink) {
-      AtlasCellReader reader(store);
+    array.produce = [&grid, reader, extent, block, c](VtiSink& sink) {
       std::vector<double> row(static_cast<std::size_t>(extent[1] - extent[0] + 1));
       forEachRow(grid, extent, block, [&](std::int64_t first, std::int64_t count) {
-        reader.column(c, first, count, row.data());
+        reader->column(c, first, count, row.data());
         sink.numbers(row);
       });
     };
@@ -134,8 +138,8 @@ VtiImage atlasImage(const AtlasGrid& grid, const AtlasCellStore& store, const Ex
   field.push_back(fieldNumbers(VtiType::Int32, kInteger, integer));
   if (axes.size() > static_cast<std::size_t>(kMaxImageAxes)) {
     const auto outer = blockIndices(grid, block);
-    field.push_back(
-        fieldNumbers(VtiType::Int32, kBlock, {double(outer[0]), double(outer[1]), double(outer[2])}));
+    field.push_back(fieldNumbers(VtiType::Int32, kBlock,
+                                 {double(outer[0]), double(outer[1]), double(outer[2])}));
   }
   field.push_back(fieldStrings(kBase, configurationLines(grid.base())));
   std::vector<std::string> names, columnUnits;
@@ -151,10 +155,9 @@ VtiImage atlasImage(const AtlasGrid& grid, const AtlasCellStore& store, const Ex
       array.type = VtiType::String;
       array.name = key ? kProblemKey : kProblem;
       array.tuples = points;
-      array.produce = [&grid, &store, extent, block, key](VtiSink& sink) {
-        AtlasCellReader reader(store);
+      array.produce = [&grid, reader, extent, block, key](VtiSink& sink) {
         forEachRow(grid, extent, block, [&](std::int64_t first, std::int64_t count) {
-          reader.texts(first, count, [&](const AtlasCellText& text) {
+          reader->texts(first, count, [&](const AtlasCellText& text) {
             sink.string(key ? text.problemKey : text.problem);
           });
         });
@@ -246,7 +249,7 @@ void atlasFromImage(vtkImageData* image, const std::string& source,
   vtkStringArray* problems = strings(field, kProblem, source, points);
   for (vtkIdType p = 0; p < points; ++p)
     table->texts[static_cast<std::size_t>(first + p)] = {problemKeys->GetValue(p),
-                                                        problems->GetValue(p)};
+                                                         problems->GetValue(p)};
 }
 
 } // namespace gaitscope::views::atlas_detail

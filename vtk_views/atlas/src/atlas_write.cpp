@@ -212,9 +212,12 @@ AtlasSummary writeAtlas(const AtlasGrid& grid, const fs::path& target,
   summary.computed = result->computedCells;
   summary.resumed = result->resumedCells;
 
-  // 3. The files, from the records: rank 0 the CSV, atlas.vti (or atlas.pvd), the texts;
-  // each rank its piece of atlas.pvti (or its share of the blocks), on its threads.
+  // 3. The files, from the records, on every rank's threads: rank 0 atlas.csv, README.txt,
+  // open_in_paraview.py and atlas.pvd; the last rank atlas.vti and atlas.pvti (so that two
+  // ranks share the files only one writes); each rank its piece of atlas.pvti or its share
+  // of the blocks.
   const fs::path folderPath(staging);
+  const int wholeImageRank = ranks - 1;
   const bool blocks = grid.axes().size() > static_cast<std::size_t>(kMaxImageAxes);
   atlasTogether(group, "to prepare the atlas's files", [&] {
     if (!root)
@@ -248,7 +251,7 @@ AtlasSummary writeAtlas(const AtlasGrid& grid, const fs::path& target,
         }
         const Extent whole = wholeExtent(grid);
         if (!blocks) {
-          if (root)
+          if (rank == wholeImageRank)
             files.run([&] {
               writeVti(folderPath / "atlas.vti", atlasImage(grid, store, whole, 0, true));
               std::vector<PvtiPiece> pieces;

@@ -15,22 +15,18 @@
 #include <sstream>
 
 #include <vtkBase64Utilities.h>
-#include <vtkNew.h>
 #include <vtkNumberToString.h>
-#include <vtkZLibDataCompressor.h>
 
 #include "gaitscope/io/output_target.h"
+#include "vti_blocks.h"
 
 namespace fs = std::filesystem;
 
 namespace gaitscope::views::atlas_detail {
 namespace {
 
-constexpr std::size_t kBlockBytes = 32768;  // vtkXMLWriter's block size
-constexpr int kCompressionLevel = 1;        // zlib level 1: see docs/performance.md
-constexpr int kReservedNumber = 20;         // vtkXMLWriter reserves 20 characters ...
-constexpr int kReservedExtent = 66;         // ... and 66 for a piece's extent
-constexpr double kEmptyRangeMin = 1e299;    // VTK's range of an array without numbers
+constexpr int kReservedNumber = 20; // vtkXMLWriter reserves 20 characters ...
+constexpr int kReservedExtent = 66; // ... and 66 for a piece's extent
 constexpr std::size_t kWriteBuffer = 1 << 20;
 
 [[noreturn]] void writeFailed(const fs::path& path, int error) {
@@ -139,77 +135,6 @@ private:
   std::uint64_t flushed_ = 0;
 };
 
-/// Cuts an array's bytes into blocks, compresses each and hands it on; tracks the range.
-class BlockCompressor : public VtiSink {
-public:
-  BlockCompressor(VtiType type, std::function<void(const unsigned char*, std::size_t)> out)
-      : type_(type), out_(std::move(out)) {
-    compressor_->SetCompressionLevel(kCompressionLevel);
-    block_.reserve(kBlockBytes);
-  }
-  void numbers(std::span<const double> values) override {
-    for (double value : values) {
-      if (!std::isnan(value)) {
-        minimum_ = std::min(minimum_, value);
-        maximum_ = std::max(maximum_, value);
-      }
-      if (type_ == VtiType::UInt8) {
-        const auto byte = static_cast<unsigned char>(value);
-        add(&byte, 1);
-      } else if (type_ == VtiType::Int32) {
-        const auto word = static_cast<std::int32_t>(value);
-        add(&word, 4);
-      } else {
-        add(&value, 8);
-      }
-    }
-  }
-  void string(std::string_view text) override {
-    add(text.data(), text.size());
-    const char end = '\0';
-    add(&end, 1);
-  }
-  void finish() {
-    if (!block_.empty())
-      compress();
-  }
-  const std::vector<std::uint32_t>& compressedSizes() const { return sizes_; }
-  std::uint64_t bytes() const { return total_; }
-  double minimum() const { return minimum_; }
-  double maximum() const { return maximum_; }
-
-private:
-  void add(const void* bytes, std::size_t size) {
-    const auto* at = static_cast<const unsigned char*>(bytes);
-    total_ += size;
-    while (size > 0) {
-      const std::size_t take = std::min(size, kBlockBytes - block_.size());
-      block_.insert(block_.end(), at, at + take);
-      at += take;
-      size -= take;
-      if (block_.size() == kBlockBytes)
-        compress();
-    }
-  }
-  void compress() {
-    compressed_.resize(compressor_->GetMaximumCompressionSpace(block_.size()));
-    const std::size_t size = compressor_->Compress(block_.data(), block_.size(),
-                                                   compressed_.data(), compressed_.size());
-    if (size == 0)
-      throw io::OutputWriteError("zlib failed to compress an atlas array");
-    sizes_.push_back(static_cast<std::uint32_t>(size));
-    out_(compressed_.data(), size);
-    block_.clear();
-  }
-  VtiType type_;
-  std::function<void(const unsigned char*, std::size_t)> out_;
-  vtkNew<vtkZLibDataCompressor> compressor_;
-  std::vector<unsigned char> block_, compressed_;
-  std::vector<std::uint32_t> sizes_;
-  std::uint64_t total_ = 0;
-  double minimum_ = kEmptyRangeMin, maximum_ = -kEmptyRangeMin;
-};
-
 /// Bytes a produced array has (String arrays: counted by producing it once).
 std::uint64_t arrayBytes(const VtiArray& array) {
   switch (array.type) {
@@ -229,17 +154,6 @@ std::uint64_t arrayBytes(const VtiArray& array) {
   } counter;
   array.produce(counter);
   return counter.bytes;
-}
-
-std::vector<std::uint32_t> blockHeader(std::uint64_t bytes,
-                                       const std::vector<std::uint32_t>& sizes) {
-  const std::uint64_t blocks = (bytes + kBlockBytes - 1) / kBlockBytes;
-  std::vector<std::uint32_t> header{static_cast<std::uint32_t>(blocks),
-                                    static_cast<std::uint32_t>(kBlockBytes),
-                                    static_cast<std::uint32_t>(bytes % kBlockBytes)};
-  header.resize(3 + blocks, 0);
-  std::copy(sizes.begin(), sizes.end(), header.begin() + 3);
-  return header;
 }
 
 /// ` NAME=""` and `width` spaces, remembered for the patch.
@@ -328,14 +242,15 @@ void writeVti(const fs::path& path, const VtiImage& image) {
     double minimum, maximum;
   };
   std::vector<Written> written;
+  Deflater deflater;
   const auto writeArray = [&](const VtiArray& array) {
     const std::uint64_t bytes = arrayBytes(array);
     const std::uint64_t start = file.position();
     const std::vector<std::uint32_t> placeholder = blockHeader(bytes, {});
     file.append(placeholder.data(), placeholder.size() * 4);
-    BlockCompressor compressor(array.type, [&](const unsigned char* data, std::size_t size) {
-      file.append(data, size);
-    });
+    BlockCompressor compressor(
+        array.type, deflater,
+        [&](const unsigned char* data, std::size_t size) { file.append(data, size); });
     array.produce(compressor);
     compressor.finish();
     if (compressor.bytes() != bytes)
@@ -378,23 +293,24 @@ void writePvti(const fs::path& path, const Extent& whole, const VtiImage& layout
   OutFile file(path);
   file.append("<VTKFile type=\"PImageData\" version=\"0.1\" byte_order=\"LittleEndian\" "
               "header_type=\"UInt32\" compressor=\"vtkZLibDataCompressor\">\n");
-  file.append("  <PImageData WholeExtent=\"" + extentText(whole) +
-              "\" GhostLevel=\"0\" Origin=\"" + vectorText(layout.origin) + "\" Spacing=\"" +
-              vectorText(layout.spacing) + "\">\n");
+  file.append("  <PImageData WholeExtent=\"" + extentText(whole) + "\" GhostLevel=\"0\" Origin=\"" +
+              vectorText(layout.origin) + "\" Spacing=\"" + vectorText(layout.spacing) + "\">\n");
   const auto base64 = [](const std::vector<unsigned char>& bytes) {
     std::string text(bytes.size() * 4 / 3 + 8, '\0');
-    const auto size = vtkBase64Utilities::Encode(
-        bytes.data(), bytes.size(), reinterpret_cast<unsigned char*>(text.data()), 0);
+    const auto size = vtkBase64Utilities::Encode(bytes.data(), bytes.size(),
+                                                 reinterpret_cast<unsigned char*>(text.data()), 0);
     text.resize(size);
     return text;
   };
   if (!layout.fieldData.empty()) {
     file.append("    <FieldData>\n");
+    Deflater deflater;
     for (const VtiArray& array : layout.fieldData) {
       std::vector<unsigned char> compressed;
-      BlockCompressor compressor(array.type, [&](const unsigned char* data, std::size_t size) {
-        compressed.insert(compressed.end(), data, data + size);
-      });
+      BlockCompressor compressor(array.type, deflater,
+                                 [&](const unsigned char* data, std::size_t size) {
+                                   compressed.insert(compressed.end(), data, data + size);
+                                 });
       array.produce(compressor);
       compressor.finish();
       const auto header = blockHeader(compressor.bytes(), compressor.compressedSizes());
@@ -418,8 +334,8 @@ void writePvti(const fs::path& path, const Extent& whole, const VtiImage& layout
                 array.name + "\"/>\n");
   file.append("    </PPointData>\n");
   for (const PvtiPiece& piece : pieces)
-    file.append("    <Piece Extent=\"" + extentText(piece.extent) + "\" Source=\"" +
-                piece.source + "\"/>\n");
+    file.append("    <Piece Extent=\"" + extentText(piece.extent) + "\" Source=\"" + piece.source +
+                "\"/>\n");
   file.append("  </PImageData>\n</VTKFile>\n");
   file.close();
 }

@@ -87,11 +87,26 @@ struct CellScan {
 CellScan scanCellRecords(const std::filesystem::path& folder, const AtlasChunking& chunking);
 
 /// The record files of a complete (or partly computed) atlas and where each chunk is.
+/// Keeps the chunks it has read whole in memory up to a byte limit, so that the many passes
+/// of the files' writers over the same cells (a VTK file passes over them once per array)
+/// read each record once.
 class AtlasCellStore {
 public:
-  /// Opens the files read-only. Throws AtlasWriteError.
+  /// The most bytes of chunks kept in memory by default: every chunk of an atlas of up to
+  /// about 10^5 cells (a 10^6-cell atlas has 440 MB of values).
+  static constexpr std::int64_t kKeptBytes = std::int64_t(64) << 20;
+  /// A chunk read whole: its values column-major (column c of cell i at c·cells + i) and its
+  /// texts as the record has them (per cell: problem key, NUL, problem, NUL).
+  struct KeptChunk {
+    std::vector<double> values;
+    std::vector<char> texts;
+  };
+
+  /// Opens the files read-only; keeps at most `keptBytes` of chunks in memory. Throws
+  /// AtlasWriteError.
   AtlasCellStore(std::filesystem::path folder, AtlasChunking chunking,
-                 std::vector<std::string> files, std::vector<ChunkLocation> locations);
+                 std::vector<std::string> files, std::vector<ChunkLocation> locations,
+                 std::int64_t keptBytes = kKeptBytes);
   ~AtlasCellStore();
   AtlasCellStore(AtlasCellStore&&) noexcept;
   AtlasCellStore& operator=(AtlasCellStore&&) noexcept;
@@ -105,13 +120,19 @@ public:
   bool complete() const { return cellsPresent() == chunking_.cells; }
   /// pread of `size` bytes at `offset` of file `file`; throws AtlasWriteError.
   void read(std::uint32_t file, std::uint64_t offset, void* into, std::size_t size) const;
+  /// `chunk` whole, read now or earlier; nullptr when keeping it would pass the limit
+  /// (the caller then reads the part it needs). Valid while the store lives. Thread-safe;
+  /// throws AtlasWriteError when the chunk is missing or cannot be read.
+  const KeptChunk* kept(std::int64_t chunk) const;
 
 private:
+  struct Kept;
   std::filesystem::path folder_;
   AtlasChunking chunking_;
   std::vector<std::string> files_;
   std::vector<ChunkLocation> locations_;
   std::vector<int> descriptors_;
+  std::unique_ptr<Kept> kept_;
 };
 
 /// Reads a complete store in cell order, a chunk at a time (one reader per thread).
