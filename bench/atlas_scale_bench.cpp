@@ -87,7 +87,7 @@ std::vector<std::string> atlasArgs(const std::vector<std::string>& sweeps, const
 }
 
 const std::vector<std::string> kHalfInfeasible = {"step_length=0.3:1.3:300",
-                                                  "theta_max_deg=20:40:100"};
+                                                  "theta_max_deg=20:40:200"};
 
 double underMpirun(int ranks, const std::vector<std::string>& sweeps) {
   std::vector<std::string> args = mpirun(ranks);
@@ -114,7 +114,7 @@ void BM_RankScaling(benchmark::State& state) {
   state.counters["speedup_4_oversubscribed"] = net(1) / net(4);
   state.counters["target_met"] = net(1) / net(2) >= 1.8 ? 1.0 : 0.0;
 }
-BENCHMARK(BM_RankScaling)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_RankScaling)->Unit(benchmark::kMillisecond)->Iterations(5);
 
 /// Weak scaling: K ranks of 1 thread on 5000 x K cells of the same half-infeasible ranges
 /// (step_length in 50 x K values), so each rank has the same work; net of mpirun's start-up.

@@ -212,12 +212,12 @@ AtlasSummary writeAtlas(const AtlasGrid& grid, const fs::path& target,
   summary.computed = result->computedCells;
   summary.resumed = result->resumedCells;
 
-  // 3. The files, from the records, on every rank's threads: rank 0 atlas.csv, README.txt,
-  // open_in_paraview.py and atlas.pvd; the last rank atlas.vti and atlas.pvti (so that two
-  // ranks share the files only one writes); each rank its piece of atlas.pvti or its share
-  // of the blocks.
+  // 3. The files, from the records, on every rank's threads: rank 0 atlas.csv; the last rank
+  // atlas.vti, atlas.pvti (or atlas.pvd), README.txt and open_in_paraview.py, so that two
+  // ranks share about equally the files only one writes; each rank its piece of atlas.pvti
+  // or its share of the blocks.
   const fs::path folderPath(staging);
-  const int wholeImageRank = ranks - 1;
+  const int lastRank = ranks - 1;
   const bool blocks = grid.axes().size() > static_cast<std::size_t>(kMaxImageAxes);
   atlasTogether(group, "to prepare the atlas's files", [&] {
     if (!root)
@@ -239,19 +239,22 @@ AtlasSummary writeAtlas(const AtlasGrid& grid, const fs::path& target,
       tbb::task_arena arena(std::max(1, summary.threadsAllowed));
       arena.execute([&] {
         tbb::task_group files;
-        if (root) {
-          files.run([&] { writeAtlasCsv(folderPath / "atlas.csv", grid, store); });
+        if (root)
           files.run([&] {
-            counts = countAtlasCells(store);
-            writeAtlasReadme(folderPath / "README.txt", grid, counts, options.check);
+            writeAtlasCsv(folderPath / "atlas.csv", grid, store);
+            counts = countAtlasCells(store); // for the summary: the chunks are in memory now
+          });
+        if (rank == lastRank)
+          files.run([&] {
+            writeAtlasReadme(folderPath / "README.txt", grid, countAtlasCells(store),
+                             options.check);
             writeAtlasParaViewScript(folderPath / "open_in_paraview.py", grid, store);
             if (blocks)
               writeAtlasCollection(folderPath / "atlas.pvd", grid);
           });
-        }
         const Extent whole = wholeExtent(grid);
         if (!blocks) {
-          if (rank == wholeImageRank)
+          if (rank == lastRank)
             files.run([&] {
               writeVti(folderPath / "atlas.vti", atlasImage(grid, store, whole, 0, true));
               std::vector<PvtiPiece> pieces;
