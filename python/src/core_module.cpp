@@ -293,8 +293,8 @@ py::tuple atlas(const ConfigInput& input, const std::vector<std::string>& sweeps
   py::list names, problemKeys, problems;
   for (const sweep::SweepAxis& axis : grid.axes())
     names.append(axis.key);
-  for (const sweep::AtlasColumn& column : sweep::atlasValueColumns())
-    names.append(column.name);
+  for (const std::string& name : sweep::atlasValueColumnNames(grid))
+    names.append(name);
   for (const sweep::AtlasCellText& text : texts) {
     problemKeys.append(text.problemKey);
     problems.append(text.problem);

@@ -229,6 +229,34 @@ TEST(AtlasCsv, RowsHoldShortestNumbersEmptyFieldsAndQuotedTexts) {
     EXPECT_EQ(fields[f], "") << names[f]; // NaN: no number
 }
 
+TEST(AtlasCsv, ASweptKeyThatIsAlsoACheckNumberLeavesEveryColumnNameUnique) {
+  // cycles and singular_threshold are configuration keys that check also reports.
+  const std::vector<std::string> texts = {"cycles=1:3:3", "singular_threshold=0.05:0.1:2"};
+  const AtlasGrid grid(GaitParameters{}, parseSweeps(texts));
+  const auto names = csvFields(atlasCsvHeader(grid));
+  EXPECT_EQ(std::set<std::string>(names.begin(), names.end()).size(), names.size());
+  EXPECT_EQ(names[0], "cycles");
+  EXPECT_EQ(names[1], "singular_threshold");
+  const std::vector<std::string> valueNames = atlasValueColumnNames(grid);
+  ASSERT_EQ(valueNames.size(), atlasValueColumns().size());
+  std::size_t renamed = 0;
+  for (std::size_t c = 0; c < valueNames.size(); ++c) {
+    const std::string& own = atlasValueColumns()[c].name;
+    if (own == "cycles" || own == "singular_threshold") {
+      EXPECT_EQ(valueNames[c], "check." + own);
+      ++renamed;
+    } else {
+      EXPECT_EQ(valueNames[c], own);
+    }
+  }
+  EXPECT_EQ(renamed, 2u);
+  // Without such a sweep the names are the columns' own (the metric table's paths).
+  const std::vector<std::string> stepOnly = {"step_length=0.5:0.6:2"};
+  const AtlasGrid other(GaitParameters{}, parseSweeps(stepOnly));
+  for (std::size_t c = 0; c < valueNames.size(); ++c)
+    EXPECT_EQ(atlasValueColumnNames(other)[c], atlasValueColumns()[c].name);
+}
+
 namespace {
 
 /// A 3 × 2 atlas table with hand-set values: column 3 = right leg, 4 = left leg.

@@ -1,4 +1,5 @@
 // One atlas cell: what `check` runs, reduced to the atlas's columns, and its CSV row.
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <limits>
@@ -107,18 +108,28 @@ AtlasCellText evaluateAtlasCell(const GaitParameters& parameters, std::span<doub
   return text;
 }
 
+std::vector<std::string> atlasValueColumnNames(const AtlasGrid& grid) {
+  std::vector<std::string> names;
+  for (const AtlasColumn& column : atlasValueColumns()) {
+    const bool swept = std::any_of(grid.axes().begin(), grid.axes().end(),
+                                   [&](const SweepAxis& axis) { return axis.key == column.name; });
+    names.push_back(swept ? "check." + column.name : column.name);
+  }
+  return names;
+}
+
 std::string atlasCsvHeader(const AtlasGrid& grid) {
   std::string header;
   for (const SweepAxis& axis : grid.axes()) {
     appendField(header, axis.key);
     header += ',';
   }
-  const auto columns = atlasValueColumns();
+  const std::vector<std::string> names = atlasValueColumnNames(grid);
   for (int c = 0; c < kFirstMetricColumn; ++c)
-    header += columns[c].name + ",";
+    header += names[static_cast<std::size_t>(c)] + ",";
   header += "problem_key,problem";
-  for (std::size_t c = kFirstMetricColumn; c < columns.size(); ++c)
-    header += "," + columns[c].name;
+  for (std::size_t c = kFirstMetricColumn; c < names.size(); ++c)
+    header += "," + names[c];
   return header;
 }
 

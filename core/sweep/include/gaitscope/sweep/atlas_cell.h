@@ -45,7 +45,14 @@ struct AtlasCellText {
 AtlasCellText evaluateAtlasCell(const params::GaitParameters& parameters, std::span<double> values,
                                 const analysis::CheckOptions& options = {});
 
-/// The header of atlas.csv, without the line end.
+/// The names of atlasValueColumns() in atlas.csv and in Python's atlas of `grid`: each
+/// column's own name, or `check.<name>` when a swept key has that name (`cycles`,
+/// `singular_threshold`: check's echo of the walk's configuration), so that no two columns
+/// of the table share a name.
+std::vector<std::string> atlasValueColumnNames(const AtlasGrid& grid);
+
+/// The header of atlas.csv, without the line end: the swept keys, then
+/// atlasValueColumnNames() with problem_key and problem after the verdicts.
 std::string atlasCsvHeader(const AtlasGrid& grid);
 /// Appends the row of `cell` with its values and text, and a line end, to `out`. Numbers are
 /// the shortest text that reads back to the same double ('.' as decimal point in every
