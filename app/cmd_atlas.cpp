@@ -100,7 +100,9 @@ void runAtlas(const AtlasCommandOptions& options, const ProcessGroup& group) {
   std::vector<SweepAxis> axes = parseSweepFlags(options.sweeps);
   std::optional<AtlasGrid> grid;
   try {
-    grid.emplace(loadParameters(options.config), std::move(axes));
+    GaitParameters base = loadParameters(options.config);
+    requireSweepsOfModel(base, axes);
+    grid.emplace(std::move(base), std::move(axes));
   } catch (const AtlasUsageError& e) {
     throw UsageError(atlasFlagMessage(e));
   }

@@ -251,7 +251,9 @@ private:
 py::tuple atlas(const ConfigInput& input, const std::vector<std::string>& sweeps, int threads,
                 const std::string& referenceClass, std::optional<double> maxGpsDeg) {
   std::vector<sweep::SweepAxis> axes = sweep::parseSweeps(sweeps);
-  const sweep::AtlasGrid grid(parametersOf(input), std::move(axes));
+  params::GaitParameters base = parametersOf(input);
+  sweep::requireSweepsOfModel(base, axes);
+  const sweep::AtlasGrid grid(std::move(base), std::move(axes));
   std::string warning;
   const auto reference = referenceFor(referenceClass, maxGpsDeg.has_value(), &warning);
   Interrupt interrupt;

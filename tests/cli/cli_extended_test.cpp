@@ -105,10 +105,12 @@ TEST_F(CliTest, FitSearchesTheExtendedKeysOfAnExtendedWalk) {
   ASSERT_EQ(result.exitCode, 0) << result.err;
   for (const ConfigKey& key : configKeys()) {
     const bool searched = result.out.find("  " + std::string(key.path) + " ") != std::string::npos;
-    if (key.path == "extended.loading_knee_deg" || key.path == "step_length")
+    if (key.path == "extended.loading_knee_deg" || key.path == "step_length") {
       EXPECT_TRUE(searched) << key.path << "\n" << result.out;
-    if (key.model == "seed")
+    }
+    if (key.model == "seed") {
       EXPECT_FALSE(searched) << key.path << " has no effect on an extended walk";
+    }
   }
   const Json fitted = Json::parse(readText(file("fitted.json")));
   EXPECT_EQ(fitted.at("model"), "extended");
@@ -134,6 +136,26 @@ TEST_F(CliTest, AnAtlasSweepsAnExtendedKey) {
   // Each cell is the walk check gives for that value.
   for (std::size_t i = 1; i < rows.size(); ++i)
     EXPECT_NE(rows[i].find(",1,1,"), std::string::npos) << "feasible and completed: " << rows[i];
+}
+
+TEST_F(CliTest, AnAtlasRefusesToSweepAKeyTheWalksModelDoesNotRead) {
+  // Every cell along such an axis would be the same walk: exit 2 naming the key and both
+  // models, before any cell.
+  const CommandResult extendedOnSeed = run({"atlas", "--sweep", "step_length=0.5:0.6:2", "--sweep",
+                                            "extended.loading_knee_deg=23:24:3", "--out", "a"});
+  EXPECT_EQ(extendedOnSeed.exitCode, 2);
+  EXPECT_NE(extendedOnSeed.err.find("--sweep 'extended.loading_knee_deg'"), std::string::npos)
+      << extendedOnSeed.err;
+  EXPECT_NE(extendedOnSeed.err.find("belongs to the extended model"), std::string::npos)
+      << extendedOnSeed.err;
+  EXPECT_NE(extendedOnSeed.err.find("model \"seed\""), std::string::npos) << extendedOnSeed.err;
+  const CommandResult seedOnExtended =
+      run({"atlas", "--set", "model=extended", "--sweep", "theta_max_deg=20:40:3", "--out", "a"});
+  EXPECT_EQ(seedOnExtended.exitCode, 2);
+  EXPECT_NE(seedOnExtended.err.find("belongs to the seed model"), std::string::npos)
+      << seedOnExtended.err;
+  EXPECT_FALSE(std::filesystem::exists(file("a")));
+  EXPECT_FALSE(std::filesystem::exists(file(".a.partial")));
 }
 #endif
 

@@ -56,6 +56,14 @@ def test_a_swept_key_that_check_also_reports_keeps_both_columns(tmp_path):
     assert list(result["check.cycles"]) == [1, 2, 1, 2]  # every cell completes
 
 
+def test_atlas_refuses_a_sweep_of_a_key_the_model_does_not_read():
+    with pytest.raises(ValueError, match="belongs to the extended model"):
+        gaitscope.atlas(sweeps=[("extended.loading_knee_deg", 23, 24, 3)])
+    result = gaitscope.atlas(overrides={"model": "extended"},
+                             sweeps=[("extended.loading_knee_deg", 23, 24, 2)], threads=1)
+    assert list(result["extended.loading_knee_deg"]) == [23, 24]
+
+
 def test_atlas_leaves_no_records_behind(tmp_path, monkeypatch):
     # The cells go through record files as the command's do, in a temporary folder that the
     # call removes.

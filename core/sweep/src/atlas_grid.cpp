@@ -8,6 +8,7 @@
 #include <tuple>
 
 #include "atlas_keys.h"
+#include "gaitscope/params/keys.h"
 #include "gaitscope/params/numeric_key.h"
 #include "gaitscope/sweep/atlas.h"
 
@@ -281,6 +282,21 @@ AtlasGrid::AtlasGrid(GaitParameters base, std::vector<SweepAxis> axes)
     auto& values = values_.emplace_back(static_cast<std::size_t>(axes_[a].count));
     for (int i = 0; i < axes_[a].count; ++i)
       values[static_cast<std::size_t>(i)] = axes_[a].value(i);
+  }
+}
+
+void requireSweepsOfModel(const GaitParameters& base, std::span<const SweepAxis> axes) {
+  for (const SweepAxis& axis : axes) {
+    const ConfigKey& key = NumericKey::at(axis.key).key();
+    if (appliesTo(key, base.model))
+      continue;
+    throw AtlasUsageError(
+        AtlasUsageError::Input::Sweep,
+        " '" + axis.key + "': the key belongs to the " + std::string(modelOf(key)) +
+            " model and has no effect on a walk of model \"" + base.model +
+            "\": every cell along it would be the same walk (sweep a key of this model; "
+            "gaitscope keys lists each key's model; or set model = \"" +
+            std::string(modelOf(key)) + "\")");
   }
 }
 

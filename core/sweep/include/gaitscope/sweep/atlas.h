@@ -117,6 +117,12 @@ inline constexpr int kMaxSweepCount = 1'000'000;
 /// Any count a signed 64-bit cell index holds.
 inline constexpr std::int64_t kMaxAtlasCells = std::numeric_limits<std::int64_t>::max();
 
+/// Throws AtlasUsageError (Input::Sweep) when a swept key has no effect on walks of `base`'s
+/// model (an `extended.*` key on a seed walk, a key only the seed model reads on an extended
+/// one): every cell along that axis would be the same walk. For a new atlas (the command,
+/// Python), not for one read back.
+void requireSweepsOfModel(const params::GaitParameters& base, std::span<const SweepAxis> axes);
+
 /// Per-axis value indices of a cell (0 for axes not swept).
 using AtlasIndices = std::array<int, kMaxSweepAxes>;
 
