@@ -43,15 +43,13 @@ def test_atlas_matches_atlas_csv(tmp_path, preset):
     assert result["feasible"].any() and not result["feasible"].all()
 
 
-def test_a_swept_key_that_check_also_reports_keeps_both_columns(tmp_path):
+def test_a_swept_key_that_check_also_reports_keeps_both_columns():
     # cycles is a key and one of check's numbers: the dict, like atlas.csv, has both.
     result = gaitscope.atlas(sweeps=[("cycles", 1, 2, 2), ("step_length", 0.5, 0.6, 2)],
                              threads=1)
-    run_cli("atlas", "--sweep", "cycles=1:2:2", "--sweep", "step_length=0.5:0.6:2",
-            "--out", tmp_path / "a", "--quiet", "--threads", "1")
-    header, rows = read_atlas_csv(tmp_path / "a")
-    assert list(result) == header
-    assert len(set(header)) == len(header)
+    one_axis = gaitscope.atlas(sweeps=[("step_length", 0.5, 0.6, 2)], threads=1)
+    assert len(result) == len(one_axis) + 1
+    assert list(result)[:2] == ["cycles", "step_length"]
     assert list(result["cycles"]) == [1, 2, 1, 2]
     assert list(result["check.cycles"]) == [1, 2, 1, 2]  # every cell completes
 
