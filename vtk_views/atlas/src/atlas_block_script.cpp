@@ -58,13 +58,7 @@ if leg_max:
     coloured = PythonCalculator(Input=atlas, ArrayName=metric, Expression=(
         'numpy.maximum(inputs[0].PointData["legs.right.%s"], '
         'inputs[0].PointData["legs.left.%s"])' % (rest, rest)))
-feasible = Threshold(registrationName="feasible cells", Input=coloured)
-feasible.Scalars = ["POINTS", "feasible"]
-try:
-    feasible.LowerThreshold = 0.5
-    feasible.UpperThreshold = 1.0
-except AttributeError:  # ParaView before 5.10
-    feasible.ThresholdRange = [0.5, 1.0]
+feasible = feasible_cells(coloured, "POINTS")
 boundary = Contour(registrationName="feasibility boundary", Input=atlas)
 boundary.ContourBy = ["POINTS", "feasible"]
 boundary.Isosurfaces = [0.5]
@@ -154,6 +148,7 @@ void writeAtlasBlocksScript(const fs::path& path, const AtlasGrid& grid) {
   text += "}\n";
   text += "\n";
   text += paraviewScriptPrelude();
+  text += atlasScriptHelpers();
   text += kScriptBody;
   text += kScriptOpenBlocks;
   text += kScriptPipeline;

@@ -24,6 +24,9 @@ void writeAtlasReadme(const std::filesystem::path& path, const sweep::AtlasGrid&
 /// 6 keys writeAtlasBlocksScript's.
 void writeAtlasParaViewScript(const std::filesystem::path& path, const sweep::AtlasGrid& grid,
                               const sweep::AtlasCellStore& store);
+/// Python functions both atlas scripts define after the shared prelude
+/// (atlas_script_body.cpp): feasible_cells(source, association).
+const char* atlasScriptHelpers();
 /// The Python after the constants of writeAtlasParaViewScript (atlas_script_body.cpp).
 const char* atlasScriptBody();
 /// open_in_paraview.py of a 4- to 6-key atlas: atlas.pvd, the 4th key as time

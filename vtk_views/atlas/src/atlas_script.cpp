@@ -135,6 +135,7 @@ void writeAtlasParaViewScript(const fs::path& path, const AtlasGrid& grid,
   }
   text += "}\n\n";
   text += paraviewScriptPrelude();
+  text += atlasScriptHelpers();
   text += atlasScriptBody();
   writeAtlasText(path, text);
 }

@@ -5,7 +5,24 @@
 
 namespace gaitscope::views::atlas_detail {
 
-// ParaView 5.11 Python (paraview.simple), after the constants and the shared prelude.
+// Python both atlas scripts define after the shared prelude.
+const char* atlasScriptHelpers() {
+  return R"PY(def feasible_cells(source, association):
+    """The part of `source` whose `feasible` array (on its POINTS or CELLS) is 1."""
+    feasible = Threshold(registrationName="feasible cells", Input=source)
+    feasible.Scalars = [association, "feasible"]
+    try:
+        feasible.LowerThreshold = 0.5
+        feasible.UpperThreshold = 1.0
+    except AttributeError:  # ParaView before 5.10
+        feasible.ThresholdRange = [0.5, 1.0]
+    return feasible
+
+)PY";
+}
+
+// ParaView 5.11 Python (paraview.simple), after the constants, the shared prelude and
+// atlasScriptHelpers().
 const char* atlasScriptBody() {
   return R"PY(def title(name, unit):
     return "%s (%s)" % (name, unit) if unit else name
@@ -148,13 +165,7 @@ parameters = "METRIC = %r\nLAYER = %d\nKEY_COUNT = %d\nCELL = %r\n" % (
 cells = ProgrammableFilter(registrationName="atlas cells", Input=atlas)
 cells.OutputDataSetType = "vtkPolyData"
 cells.Script = parameters + CELLS_SCRIPT
-feasible = Threshold(registrationName="feasible cells", Input=cells)
-feasible.Scalars = ["CELLS", "feasible"]
-try:
-    feasible.LowerThreshold = 0.5
-    feasible.UpperThreshold = 1.0
-except AttributeError:  # ParaView before 5.10
-    feasible.ThresholdRange = [0.5, 1.0]
+feasible = feasible_cells(cells, "CELLS")
 boundary = ProgrammableFilter(registrationName="feasibility boundary", Input=atlas)
 boundary.OutputDataSetType = "vtkPolyData"
 boundary.Script = parameters + BOUNDARY_SCRIPT
