@@ -16,6 +16,7 @@
 
 #include "gaitscope_views/atlas_view.h"
 #include "gaitscope_views/offscreen.h"
+#include "views_layout_support.h"
 #include "views_test_support.h"
 
 using namespace gaitscope::params;
@@ -25,28 +26,6 @@ using namespace gaitscope::sweep;
 
 namespace gaitscope::testing {
 namespace {
-
-struct Box {
-  std::string what;
-  double x0, x1, y0, y1;
-  bool overlaps(const Box& o) const { return x0 < o.x1 && o.x0 < x1 && y0 < o.y1 && o.y0 < y1; }
-  bool inside(const Box& o) const {
-    return x0 >= o.x0 - 0.5 && x1 <= o.x1 + 0.5 && y0 >= o.y0 - 0.5 && y1 <= o.y1 + 0.5;
-  }
-};
-
-std::ostream& operator<<(std::ostream& out, const Box& b) {
-  return out << "'" << b.what << "' [" << b.x0 << ", " << b.x1 << "] x [" << b.y0 << ", " << b.y1
-             << "]";
-}
-
-Box textBox(vtkTextActor* text, vtkRenderer* renderer) {
-  double box[4];
-  text->GetBoundingBox(renderer, box);
-  const double* anchor = text->GetPositionCoordinate()->GetComputedDoubleViewportValue(renderer);
-  return {text->GetInput(), anchor[0] + box[0], anchor[0] + box[1] + 1, anchor[1] + box[2],
-          anchor[1] + box[3] + 1};
-}
 
 std::array<double, 2> toViewport(vtkRenderer* renderer, glm::dvec2 world) {
   vtkNew<vtkCoordinate> point;

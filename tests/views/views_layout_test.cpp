@@ -30,6 +30,7 @@
 #include "gaitscope_views/offscreen.h"
 #include "gaitscope_views/skeleton_view.h"
 #include "gaitscope_views/workspace_view.h"
+#include "views_layout_support.h"
 #include "views_test_support.h"
 
 using namespace gaitscope::params;
@@ -39,21 +40,6 @@ using namespace gaitscope::sweep;
 
 namespace gaitscope::testing {
 namespace {
-
-/// A text's box in window (display) pixels: [x0, x1) × [y0, y1).
-struct Box {
-  std::string what;
-  double x0, x1, y0, y1;
-  bool overlaps(const Box& o) const { return x0 < o.x1 && o.x0 < x1 && y0 < o.y1 && o.y0 < y1; }
-  bool inside(const Box& o) const {
-    return x0 >= o.x0 - 0.5 && x1 <= o.x1 + 0.5 && y0 >= o.y0 - 0.5 && y1 <= o.y1 + 0.5;
-  }
-};
-
-std::ostream& operator<<(std::ostream& out, const Box& b) {
-  return out << "'" << b.what << "' [" << b.x0 << ", " << b.x1 << "] x [" << b.y0 << ", " << b.y1
-             << "]";
-}
 
 Box viewportBox(vtkRenderer* renderer) {
   const int* origin = renderer->GetOrigin();
@@ -70,16 +56,6 @@ vtkRenderer* rendererOf(vtkRenderWindow* window, vtkProp* prop) {
     if (renderer->HasViewProp(prop))
       return renderer;
   return nullptr;
-}
-
-/// A text actor's box in its viewport's pixels: vtkTextActor::GetBoundingBox is relative
-/// to the actor's anchor.
-Box textBox(vtkTextActor* text, vtkRenderer* renderer) {
-  double box[4];
-  text->GetBoundingBox(renderer, box);
-  const double* anchor = text->GetPositionCoordinate()->GetComputedDoubleViewportValue(renderer);
-  return {text->GetInput(), anchor[0] + box[0], anchor[0] + box[1] + 1, anchor[1] + box[2],
-          anchor[1] + box[3] + 1};
 }
 
 struct Layout {

@@ -28,6 +28,7 @@
 #include "gaitscope_views/normative_chart.h"
 #include "gaitscope_views/offscreen.h"
 #include "image_compare.h"
+#include "views_layout_support.h"
 #include "views_test_support.h"
 
 using namespace gaitscope::params;
@@ -39,30 +40,8 @@ namespace {
 
 using views::NormativePanel;
 
-struct Box {
-  std::string what;
-  double x0, x1, y0, y1;
-  bool overlaps(const Box& o) const { return x0 < o.x1 && o.x0 < x1 && y0 < o.y1 && o.y0 < y1; }
-  bool inside(const Box& o) const {
-    return x0 >= o.x0 - 0.5 && x1 <= o.x1 + 0.5 && y0 >= o.y0 - 0.5 && y1 <= o.y1 + 0.5;
-  }
-};
-
-std::ostream& operator<<(std::ostream& out, const Box& b) {
-  return out << "'" << b.what << "' [" << b.x0 << ", " << b.x1 << "] x [" << b.y0 << ", " << b.y1
-             << "]";
-}
-
 Box box(const std::string& what, const std::array<double, 4>& r) {
   return {what, r[0], r[1], r[2], r[3]};
-}
-
-Box textBox(vtkTextActor* text, vtkRenderer* renderer) {
-  double b[4];
-  text->GetBoundingBox(renderer, b);
-  const double* anchor = text->GetPositionCoordinate()->GetComputedDoubleViewportValue(renderer);
-  return {text->GetInput(), anchor[0] + b[0], anchor[0] + b[1] + 1, anchor[1] + b[2],
-          anchor[1] + b[3] + 1};
 }
 
 std::vector<Box> textBoxes(const std::vector<vtkTextActor*>& texts, vtkRenderer* renderer) {
