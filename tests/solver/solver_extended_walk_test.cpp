@@ -1,8 +1,9 @@
-// The extended model's walk: every guarantee of the seed (bones, knees, no ground
-// penetration, no slip, solved targets and both IK branches, no pop), its own structure
-// (phases, contact facts, periodicity from the first cycle, mirrored legs, a pelvis that
-// never stops, a stance knee out of the singular band), the stop, the turn and the walk back,
-// interactive reverses, copies, and any number of cycles.
+// The extended model's walk: the seed's guarantees beyond those every model keeps
+// (solver_every_model_test.cpp: bones, knees, the ground, copies): no slip, solved targets
+// and both IK branches, no pop; its own structure (phases, contact facts, periodicity from
+// the first cycle, mirrored legs, a pelvis that never stops, a stance knee out of the
+// singular band), the stop, the turn and the walk back, interactive reverses, and any
+// number of cycles.
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -85,27 +86,6 @@ TEST_F(ExtendedWalkTest, ProducesTheStartThenFourPhasesPerCycle) {
   for (const FrameData& f : frames())
     cycleEnds += f.cycleEnd;
   EXPECT_EQ(cycleEnds, 4);
-}
-
-TEST_F(ExtendedWalkTest, BoneLengthsAreConstantEveryFrame) {
-  for (const auto& f : frames()) {
-    EXPECT_NEAR(distance(f.joint(Joint::HipR), f.joint(Joint::KneeR)), p().upperLegLength, 1e-12);
-    EXPECT_NEAR(distance(f.joint(Joint::KneeR), f.joint(Joint::FootR)), p().lowerLegLength, 1e-12);
-    EXPECT_NEAR(distance(f.joint(Joint::HipL), f.joint(Joint::KneeL)), p().upperLegLength, 1e-12);
-    EXPECT_NEAR(distance(f.joint(Joint::KneeL), f.joint(Joint::FootL)), p().lowerLegLength, 1e-12);
-    EXPECT_NEAR(distance(f.joint(Joint::HipR), f.joint(Joint::HipL)), p().body.hipWidth, 1e-12);
-  }
-}
-
-TEST_F(ExtendedWalkTest, KneesBendBackwardOnlyAndDetJFollows) {
-  for (const auto& f : frames()) {
-    for (const auto& leg : f.legs) {
-      EXPECT_GE(leg.kneeFlexion, 0.0);
-      EXPECT_NEAR(leg.detJ, p().upperLegLength * p().lowerLegLength * std::sin(leg.kneeFlexion),
-                  1e-15);
-      EXPECT_EQ(leg.singular, std::abs(std::sin(leg.kneeFlexion)) < p().singularThreshold);
-    }
-  }
 }
 
 TEST_F(ExtendedWalkTest, NoFootGoesBelowTheGroundAndPlantedFeetDoNotSlip) {
@@ -318,25 +298,6 @@ TEST(ExtendedWalkReversal, InteractiveReverseTakesEffectAtTheNextFootStrike) {
   EXPECT_EQ(simulator.current().state, 1);
   EXPECT_EQ(simulator.current().direction, -1);
   EXPECT_GE(strikes, 1);
-}
-
-TEST(ExtendedWalkSimulator, ACopyContinuesExactlyAsTheOriginal) {
-  const GaitModel model(extendedParameters(2));
-  WalkSimulator original(model);
-  original.setEndless(true);
-  for (int i = 0; i < 150; ++i)
-    original.advance();
-  original.requestReverse();
-  WalkSimulator copy(original);
-  for (int i = 0; i < 500; ++i) {
-    const FrameData a = original.advance();
-    const FrameData& b = copy.advance();
-    ASSERT_EQ(a.frame, b.frame);
-    ASSERT_EQ(a.state, b.state);
-    for (std::size_t j = 0; j < kJointCount; ++j)
-      ASSERT_EQ(a.joints[j], b.joints[j]) << "frame " << a.frame << " joint " << j;
-  }
-  EXPECT_EQ(copy.current().direction, -1);
 }
 
 TEST(ExtendedWalkSimulator, WalksLeftAndFinishesAfterItsCycles) {

@@ -1,13 +1,14 @@
-// The walk: invariants over every frame, the end conditions of each state, mirror symmetry,
-// periodicity, continuity, the paper solver's landing shift, and reversal.
+// The seed's walk: the end conditions of each state, stance feet, mirror symmetry,
+// periodicity, continuity, solved targets, the paper solver's landing shift, and reversal
+// (the invariants every model keeps on every frame: solver_every_model_test.cpp).
 #include <cmath>
 #include <numbers>
 
 #include <gtest/gtest.h>
 
-#include "walk_support.h"
 #include "gaitscope/analysis/metrics.h"
 #include "gaitscope/solver/walk.h"
+#include "walk_support.h"
 
 using namespace gaitscope::params;
 using namespace gaitscope::solver;
@@ -61,40 +62,6 @@ TEST_F(DefaultWalk, ProducesTheExpectedFrames) {
     for (int state = 1; state <= 6; ++state) {
       EXPECT_EQ(static_cast<int>(framesOf(frames(), cycle, state).size()), p().stepsPerState);
     }
-  }
-}
-
-TEST_F(DefaultWalk, BoneLengthsAreConstantEveryFrame) {
-  const auto& b = p().body;
-  for (const auto& f : frames()) {
-    EXPECT_NEAR(distance(f.joint(Joint::HipR), f.joint(Joint::KneeR)), p().upperLegLength, 1e-12);
-    EXPECT_NEAR(distance(f.joint(Joint::KneeR), f.joint(Joint::FootR)), p().lowerLegLength, 1e-12);
-    EXPECT_NEAR(distance(f.joint(Joint::HipL), f.joint(Joint::KneeL)), p().upperLegLength, 1e-12);
-    EXPECT_NEAR(distance(f.joint(Joint::KneeL), f.joint(Joint::FootL)), p().lowerLegLength, 1e-12);
-    EXPECT_NEAR(distance(f.joint(Joint::HipR), f.joint(Joint::HipL)), b.hipWidth, 1e-12);
-    EXPECT_NEAR(distance(f.joint(Joint::Pelvis), f.joint(Joint::Neck)), b.torsoLength, 1e-12);
-    EXPECT_NEAR(distance(f.joint(Joint::ShoulderR), f.joint(Joint::HandR)), b.armLength, 1e-12);
-    EXPECT_NEAR(distance(f.joint(Joint::ShoulderL), f.joint(Joint::HandL)), b.armLength, 1e-12);
-    EXPECT_NEAR(distance(f.joint(Joint::Neck), f.joint(Joint::Head)), b.neckLength + b.headRadius,
-                1e-12);
-  }
-}
-
-TEST_F(DefaultWalk, KneesBendBackwardOnlyAndDetJFollows) {
-  for (const auto& f : frames()) {
-    for (const auto& leg : f.legs) {
-      EXPECT_GE(leg.kneeFlexion, 0.0);
-      EXPECT_NEAR(leg.detJ, p().upperLegLength * p().lowerLegLength * std::sin(leg.kneeFlexion),
-                  1e-15);
-      EXPECT_EQ(leg.singular, std::abs(std::sin(leg.kneeFlexion)) < p().singularThreshold);
-    }
-  }
-}
-
-TEST_F(DefaultWalk, NoFootGoesBelowTheGround) {
-  for (const auto& f : frames()) {
-    EXPECT_GE(f.joint(Joint::FootR).y, -1e-9) << "frame " << f.frame;
-    EXPECT_GE(f.joint(Joint::FootL).y, -1e-9) << "frame " << f.frame;
   }
 }
 
@@ -333,33 +300,4 @@ TEST(WalkSimulatorTest, AdvancingAFinishedWalkIsALogicError) {
     simulator.advance();
   }
   EXPECT_THROW(simulator.advance(), std::logic_error);
-}
-
-TEST(WalkSimulatorTest, ACopyContinuesExactlyAsTheOriginal) {
-  GaitParameters parameters;
-  parameters.cycles = 2;
-  const GaitModel model(parameters);
-  WalkSimulator original(model);
-  original.setEndless(true);
-  for (int i = 0; i < 150; ++i)
-    original.advance();
-  original.requestReverse(); // pending: the copy must carry it too
-  WalkSimulator copy(original);
-  WalkSimulator assigned(model);
-  assigned = original;
-  // Through the stop, the turn and more walking: every frame the same, bit for bit.
-  for (int i = 0; i < 400; ++i) {
-    const FrameData a = original.advance();
-    for (WalkSimulator* other : {&copy, &assigned}) {
-      const FrameData& b = other->advance();
-      ASSERT_EQ(a.frame, b.frame);
-      ASSERT_EQ(a.state, b.state);
-      ASSERT_EQ(a.heading, b.heading);
-      for (std::size_t j = 0; j < kJointCount; ++j)
-        ASSERT_EQ(a.joints[j], b.joints[j]) << "frame " << a.frame << " joint " << j;
-      for (int s = 0; s < 2; ++s)
-        ASSERT_EQ(a.legs[s].sigmaMin, b.legs[s].sigmaMin);
-    }
-  }
-  EXPECT_EQ(copy.current().direction, -1); // it turned: the request was copied
 }
