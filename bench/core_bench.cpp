@@ -140,27 +140,27 @@ void BM_SolveFootTarget(benchmark::State& state) {
 }
 BENCHMARK(BM_SolveFootTarget);
 
-/// One WalkSimulator::advance(): both legs solved, the whole body's 13 joints placed.
-/// Averaged over the states of the cycle (the loop runs through many cycles).
-void BM_WalkFrame(benchmark::State& state) {
-  const gaitscope::solver::GaitModel model{gaitscope::params::GaitParameters{}};
+/// Advances `walk` one frame per iteration.
+void walkFrames(benchmark::State& state, const gaitscope::params::GaitParameters& parameters) {
+  const gaitscope::solver::GaitModel model{parameters};
   gaitscope::solver::WalkSimulator walk = steadyWalk(model);
   for (auto _ : state) {
     advanceFrame(walk);
   }
   state.SetItemsProcessed(state.iterations());
 }
+
+/// One WalkSimulator::advance(): both legs solved, the whole body's 13 joints placed.
+/// Averaged over the states of the cycle (the loop runs through many cycles).
+void BM_WalkFrame(benchmark::State& state) {
+  walkFrames(state, gaitscope::params::GaitParameters{});
+}
 BENCHMARK(BM_WalkFrame);
 
 /// One WalkSimulator::advance() of the extended model (past its start), averaged over its
 /// four phases.
 void BM_ExtendedWalkFrame(benchmark::State& state) {
-  const gaitscope::solver::GaitModel model{extendedDefaults()};
-  gaitscope::solver::WalkSimulator walk = steadyWalk(model);
-  for (auto _ : state) {
-    advanceFrame(walk);
-  }
-  state.SetItemsProcessed(state.iterations());
+  walkFrames(state, extendedDefaults());
 }
 BENCHMARK(BM_ExtendedWalkFrame);
 
@@ -187,54 +187,64 @@ double threadCpuNs() {
   return static_cast<double>(now.tv_sec) * 1e9 + static_cast<double>(now.tv_nsec);
 }
 
-/// The speed target, measured in one run: alternating batches of KDL steps and walk frames
-/// (so both see the same machine state; the order flips every batch so neither always runs
-/// on a warm cache). Counters: CPU nanoseconds per KDL step and per frame, their ratio, the
-/// same ratio from wall time, and target_met (1 when the CPU-time ratio is below 0.1).
-void BM_FrameVsKdlRatio(benchmark::State& state) {
-  using Clock = std::chrono::steady_clock;
-  constexpr int kBatch = 2000; // large enough that the clock reads cost nothing
-  KdlLeg kdl;
-  KDL::ChainIkSolverVel_pinv solver(kdl.chain);
-  const gaitscope::solver::GaitModel model{gaitscope::params::GaitParameters{}};
-  gaitscope::solver::WalkSimulator walk = steadyWalk(model);
+/// Per item, two kinds of work measured in the same run: CPU nanoseconds of each and the
+/// ratio of their wall times (second over first).
+struct PairedTimes {
+  double firstNs = 0.0, secondNs = 0.0, wallRatio = 0.0;
+};
 
+/// Runs one batch of `batch` calls of `first` and one of `second` per iteration, the order
+/// flipped every iteration so that neither always runs on a warm cache and both see the same
+/// machine state; CPU time of this thread.
+template <typename First, typename Second>
+PairedTimes timeAlternately(benchmark::State& state, int batch, First&& first, Second&& second) {
+  using Clock = std::chrono::steady_clock;
   struct Totals {
     double cpuNs = 0.0;
     std::chrono::duration<double, std::nano> wall{0};
   };
-  Totals kdlTotals, frameTotals;
-  auto timeBatch = [](Totals& totals, auto&& work) {
+  Totals firstTotals, secondTotals;
+  const auto timeBatch = [batch](Totals& totals, auto& work) {
     const double cpu0 = threadCpuNs();
     const auto wall0 = Clock::now();
-    for (int i = 0; i < kBatch; ++i) {
+    for (int i = 0; i < batch; ++i) {
       work();
     }
     totals.wall += Clock::now() - wall0;
     totals.cpuNs += threadCpuNs() - cpu0;
   };
-  auto kdlBatch = [&] { timeBatch(kdlTotals, [&] { kdlStep(solver, kdl); }); };
-  auto frameBatch = [&] { timeBatch(frameTotals, [&] { advanceFrame(walk); }); };
-
   long long batches = 0;
   for (auto _ : state) {
     if (batches % 2 == 0) {
-      kdlBatch();
-      frameBatch();
+      timeBatch(firstTotals, first);
+      timeBatch(secondTotals, second);
     } else {
-      frameBatch();
-      kdlBatch();
+      timeBatch(secondTotals, second);
+      timeBatch(firstTotals, first);
     }
     ++batches;
   }
-  const double samples = static_cast<double>(batches) * kBatch;
-  const double kdlNs = kdlTotals.cpuNs / samples;
-  const double frameNs = frameTotals.cpuNs / samples;
-  const double ratio = frameNs / kdlNs;
-  state.counters["kdl_step_ns"] = kdlNs;
-  state.counters["frame_ns"] = frameNs;
+  const double samples = static_cast<double>(batches) * batch;
+  return {firstTotals.cpuNs / samples, secondTotals.cpuNs / samples,
+          secondTotals.wall.count() / firstTotals.wall.count()};
+}
+
+/// The speed target, measured in one run: alternating batches of KDL steps and walk frames.
+/// Counters: CPU nanoseconds per KDL step and per frame, their ratio, the same ratio from
+/// wall time, and target_met (1 when the CPU-time ratio is below 0.1).
+void BM_FrameVsKdlRatio(benchmark::State& state) {
+  constexpr int kBatch = 2000; // large enough that the clock reads cost nothing
+  KdlLeg kdl;
+  KDL::ChainIkSolverVel_pinv solver(kdl.chain);
+  const gaitscope::solver::GaitModel model{gaitscope::params::GaitParameters{}};
+  gaitscope::solver::WalkSimulator walk = steadyWalk(model);
+  const PairedTimes times = timeAlternately(
+      state, kBatch, [&] { kdlStep(solver, kdl); }, [&] { advanceFrame(walk); });
+  const double ratio = times.secondNs / times.firstNs;
+  state.counters["kdl_step_ns"] = times.firstNs;
+  state.counters["frame_ns"] = times.secondNs;
   state.counters["ratio_vs_kdl"] = ratio;
-  state.counters["ratio_vs_kdl_wall"] = frameTotals.wall.count() / kdlTotals.wall.count();
+  state.counters["ratio_vs_kdl_wall"] = times.wallRatio;
   state.counters["target_ratio"] = kRatioTarget;
   state.counters["target_met"] = ratio < kRatioTarget ? 1.0 : 0.0;
 }
@@ -245,45 +255,18 @@ BENCHMARK(BM_FrameVsKdlRatio)->Unit(benchmark::kMillisecond);
 /// averaged), CPU time. Counters: nanoseconds per seed and per extended frame, their ratio
 /// (CPU and wall), and target_met (1 when the CPU-time ratio is at most 1.5).
 void BM_ExtendedVsSeedFrameRatio(benchmark::State& state) {
-  using Clock = std::chrono::steady_clock;
   const gaitscope::solver::GaitModel seedModel{gaitscope::params::GaitParameters{}};
   const gaitscope::solver::GaitModel extendedModel{extendedDefaults()};
   gaitscope::solver::WalkSimulator seed = steadyWalk(seedModel);
   gaitscope::solver::WalkSimulator extended = steadyWalk(extendedModel);
   const int batch = 20 * seedModel.framesPerCycle(); // the same for both models
-  struct Totals {
-    double cpuNs = 0.0;
-    std::chrono::duration<double, std::nano> wall{0};
-  };
-  Totals seedTotals, extendedTotals;
-  auto timeBatch = [batch](Totals& totals, gaitscope::solver::WalkSimulator& walk) {
-    const double cpu0 = threadCpuNs();
-    const auto wall0 = Clock::now();
-    for (int i = 0; i < batch; ++i) {
-      advanceFrame(walk);
-    }
-    totals.wall += Clock::now() - wall0;
-    totals.cpuNs += threadCpuNs() - cpu0;
-  };
-  long long batches = 0;
-  for (auto _ : state) {
-    if (batches % 2 == 0) {
-      timeBatch(seedTotals, seed);
-      timeBatch(extendedTotals, extended);
-    } else {
-      timeBatch(extendedTotals, extended);
-      timeBatch(seedTotals, seed);
-    }
-    ++batches;
-  }
-  const double samples = static_cast<double>(batches) * batch;
-  const double seedNs = seedTotals.cpuNs / samples;
-  const double extendedNs = extendedTotals.cpuNs / samples;
-  const double ratio = extendedNs / seedNs;
-  state.counters["seed_frame_ns"] = seedNs;
-  state.counters["extended_frame_ns"] = extendedNs;
+  const PairedTimes times = timeAlternately(
+      state, batch, [&] { advanceFrame(seed); }, [&] { advanceFrame(extended); });
+  const double ratio = times.secondNs / times.firstNs;
+  state.counters["seed_frame_ns"] = times.firstNs;
+  state.counters["extended_frame_ns"] = times.secondNs;
   state.counters["ratio_vs_seed"] = ratio;
-  state.counters["ratio_vs_seed_wall"] = extendedTotals.wall.count() / seedTotals.wall.count();
+  state.counters["ratio_vs_seed_wall"] = times.wallRatio;
   state.counters["target_ratio"] = kExtendedRatioTarget;
   state.counters["target_met"] = ratio <= kExtendedRatioTarget ? 1.0 : 0.0;
 }
