@@ -152,9 +152,12 @@ TEST_F(AtlasCellRecords, NothingKeptGivesTheSameValuesAndTexts) {
 }
 
 TEST_F(AtlasCellRecords, PastTheLimitTheRestIsReadAsNeededAndTheLimitHolds) {
-  // Room for three of the ten chunks.
-  const std::int64_t chunkBytes = 4 * static_cast<std::int64_t>(columns_) * 8 + 200;
-  const AtlasCellStore cells = store(3 * chunkBytes);
+  // Room for every value and half the texts: some chunks are kept, not all.
+  std::int64_t texts = 0;
+  for (std::int64_t chunk = 0; chunk < chunking_.chunks(); ++chunk)
+    texts += static_cast<std::int64_t>(textBytes(chunk));
+  const std::int64_t limit = chunking_.cells * static_cast<std::int64_t>(columns_) * 8 + texts / 2;
+  const AtlasCellStore cells = store(limit);
   expectEveryValueAndText(cells);
   std::int64_t kept = 0, bytes = 0;
   for (std::int64_t chunk = 0; chunk < chunking_.chunks(); ++chunk)
@@ -164,7 +167,16 @@ TEST_F(AtlasCellRecords, PastTheLimitTheRestIsReadAsNeededAndTheLimitHolds) {
     }
   EXPECT_GE(kept, 1);
   EXPECT_LT(kept, chunking_.chunks());
-  EXPECT_LE(bytes, 3 * chunkBytes);
+  EXPECT_LE(bytes, limit);
+}
+
+TEST_F(AtlasCellRecords, AnAtlasWhoseValuesPassTheLimitKeepsNone) {
+  // Room for all but one chunk's values: keeping part of it would save little.
+  const std::int64_t limit = (chunking_.cells - 4) * static_cast<std::int64_t>(columns_) * 8;
+  const AtlasCellStore cells = store(limit);
+  expectEveryValueAndText(cells);
+  for (std::int64_t chunk = 0; chunk < chunking_.chunks(); ++chunk)
+    EXPECT_EQ(cells.kept(chunk), nullptr);
 }
 
 TEST_F(AtlasCellRecords, AMissingChunkIsAnAtlasWriteErrorNamingIt) {

@@ -39,6 +39,11 @@ AtlasCellStore::AtlasCellStore(fs::path folder, AtlasChunking chunking,
       locations_(std::move(locations)), kept_(std::make_unique<Kept>()) {
   kept_->chunks.resize(locations_.size());
   kept_->limit = keptBytes;
+  // Keeping part of a larger atlas would save few reads for the memory: keep none when its
+  // values alone pass the limit.
+  kept_->full = static_cast<double>(chunking_.cells) *
+                    static_cast<double>(atlasValueColumns().size()) * sizeof(double) >
+                static_cast<double>(keptBytes);
   for (const std::string& name : files_) {
     const int descriptor = ::open((folder_ / name).c_str(), O_RDONLY | O_CLOEXEC);
     if (descriptor < 0)

@@ -89,11 +89,12 @@ CellScan scanCellRecords(const std::filesystem::path& folder, const AtlasChunkin
 /// The record files of a complete (or partly computed) atlas and where each chunk is.
 /// Keeps the chunks it has read whole in memory up to a byte limit, so that the many passes
 /// of the files' writers over the same cells (a VTK file passes over them once per array)
-/// read each record once.
+/// read each record once; an atlas whose values alone pass the limit keeps none (its passes
+/// read the column they need of each chunk).
 class AtlasCellStore {
 public:
   /// The most bytes of chunks kept in memory by default: every chunk of an atlas of up to
-  /// about 10^5 cells (a 10^6-cell atlas has 440 MB of values).
+  /// about 10^5 cells (a 10^6-cell atlas has 440 MB of values and keeps none).
   static constexpr std::int64_t kKeptBytes = std::int64_t(64) << 20;
   /// A chunk read whole: its values column-major (column c of cell i at c·cells + i) and its
   /// texts as the record has them (per cell: problem key, NUL, problem, NUL).
