@@ -1,8 +1,9 @@
 // What every walking model guarantees on every frame (each word of params::kModelWords, so
 // a new model is held to it by its registration): constant bones, knees that bend backward
 // only with det J = u·L·sin ζ and the singular flag from the threshold, no foot below the
-// ground, and a simulator copy that continues bit for bit through a stop and turn. Each
-// model's own structure is tested in its own file (solver_walk_test, solver_extended_walk_test).
+// ground, stance feet that stay where they landed, and a simulator copy that continues bit for bit
+// through a stop and turn. Each model's own structure is tested in its own file (solver_walk_test,
+// solver_extended_walk_test).
 #include <cmath>
 #include <string>
 #include <vector>
@@ -70,6 +71,24 @@ TEST_P(EveryModelWalk, NoFootGoesBelowTheGround) {
   for (const auto& f : frames_) {
     EXPECT_GE(f.joint(Joint::FootR).y, -1e-9) << "frame " << f.frame;
     EXPECT_GE(f.joint(Joint::FootL).y, -1e-9) << "frame " << f.frame;
+  }
+}
+
+TEST_P(EveryModelWalk, StanceFeetStartOnTheGroundAndStayWhereTheyLanded) {
+  for (int side = 0; side < 2; ++side) {
+    const Joint foot = side == 0 ? Joint::FootR : Joint::FootL;
+    glm::dvec3 planted{};
+    bool inStance = false;
+    for (const auto& f : frames_) {
+      if (f.legs[side].stance) {
+        if (!inStance) {
+          planted = f.joint(foot);
+          EXPECT_NEAR(planted.y, 0.0, 1e-12) << "a stance starts on the ground";
+        }
+        EXPECT_LE(distance(f.joint(foot), planted), 1e-9) << "frame " << f.frame;
+      }
+      inStance = f.legs[side].stance;
+    }
   }
 }
 

@@ -1,6 +1,6 @@
 // The extended model's walk: the seed's guarantees beyond those every model keeps
-// (solver_every_model_test.cpp: bones, knees, the ground, copies): no slip, solved targets
-// and both IK branches, no pop; its own structure (phases, contact facts, periodicity from
+// (solver_every_model_test.cpp: bones, knees, the ground, planted feet, copies): no slip, solved
+// targets and both IK branches, no pop; its own structure (phases, contact facts, periodicity from
 // the first cycle, mirrored legs, a pelvis that never stops, a stance knee out of the
 // singular band), the stop, the turn and the walk back, interactive reverses, and any
 // number of cycles.
@@ -93,21 +93,7 @@ TEST_F(ExtendedWalkTest, NoFootGoesBelowTheGroundAndPlantedFeetDoNotSlip) {
     EXPECT_GE(f.joint(Joint::FootR).y, -1e-12) << "frame " << f.frame;
     EXPECT_GE(f.joint(Joint::FootL).y, -1e-12) << "frame " << f.frame;
   }
-  for (int side = 0; side < 2; ++side) {
-    const Joint foot = side == 0 ? Joint::FootR : Joint::FootL;
-    glm::dvec3 planted{};
-    bool inStance = false;
-    for (const auto& f : frames()) {
-      if (f.legs[side].stance) {
-        if (!inStance) {
-          planted = f.joint(foot);
-          EXPECT_NEAR(planted.y, 0.0, 1e-12) << "a stance starts on the ground";
-        }
-        EXPECT_LE(distance(f.joint(foot), planted), 1e-9) << "frame " << f.frame;
-      }
-      inStance = f.legs[side].stance;
-    }
-  }
+  // (Planted feet stay put for every model: solver_every_model_test.cpp.)
   const GaitMetrics metrics = computeMetrics(*model_, frames());
   EXPECT_TRUE(metrics.meetsLimits());
   for (const LegMetrics& leg : metrics.legs) {

@@ -65,24 +65,6 @@ TEST_F(DefaultWalk, ProducesTheExpectedFrames) {
   }
 }
 
-TEST_F(DefaultWalk, StanceFeetStayWhereTheyLanded) {
-  for (int side = 0; side < 2; ++side) {
-    const Joint foot = side == 0 ? Joint::FootR : Joint::FootL;
-    glm::dvec3 planted{};
-    bool inStance = false;
-    for (const auto& f : frames()) {
-      if (f.legs[side].stance) {
-        if (!inStance) {
-          planted = f.joint(foot);
-          EXPECT_NEAR(planted.y, 0.0, 1e-9) << "a stance starts on the ground";
-        }
-        EXPECT_LE(distance(f.joint(foot), planted), 1e-9) << "frame " << f.frame;
-      }
-      inStance = f.legs[side].stance;
-    }
-  }
-}
-
 TEST_F(DefaultWalk, State1EndsWithTheShankVerticalAtThetaMax) {
   for (int cycle = 1; cycle <= 4; ++cycle) {
     const FrameData& end = lastFrameOf(frames(), cycle, 1);

@@ -191,7 +191,7 @@ std::optional<Finding> checkStanceKnee(const GaitParameters&, const ExtendedPlan
     }
     return std::nullopt;
   };
-  if (auto finding = bent(plan.stance, "single support", describe,
+  if (auto finding = bent(plan.single.stance, "single support", describe,
                           involving({"extended.midstance_knee_deg"}, {kStanceKeys}),
                           "a stance knee that bends backward only: more mid-stance flexion "
                           "(extended.midstance_knee_deg) or a later mid-stance "
@@ -200,7 +200,7 @@ std::optional<Finding> checkStanceKnee(const GaitParameters&, const ExtendedPlan
   // The start rises from the straight standing leg into the trailing pose of a strike at
   // the rate the strike gives it: the strike's keys shape it.
   return bent(
-      plan.startStance, "the start from rest", describe,
+      plan.start.stance, "the start from rest", describe,
       involving({"extended.strike_knee_deg", "extended.trailing_knee_deg"}, {kDoubleSupportKeys}),
       "a stance knee that bends backward only in the start from rest: a more flexed "
       "knee at foot strike (extended.strike_knee_deg) or at the other foot's strike "
@@ -210,8 +210,8 @@ std::optional<Finding> checkStanceKnee(const GaitParameters&, const ExtendedPlan
 std::optional<Finding> checkPelvisSpeed(const GaitParameters&, const ExtendedPlan& plan,
                                         bool describe) {
   const double slowest = kMinPelvisSpeedFraction * plan.meanTravelPerFrame;
-  for (std::size_t j = 0; j + 1 < plan.stanceHip.size(); ++j) {
-    const double travel = plan.stanceHip[j + 1].x - plan.stanceHip[j].x;
+  for (std::size_t j = 0; j + 1 < plan.single.hip.size(); ++j) {
+    const double travel = plan.single.hip[j + 1].x - plan.single.hip[j].x;
     if (travel >= slowest)
       continue;
     if (!describe)
@@ -222,8 +222,8 @@ std::optional<Finding> checkPelvisSpeed(const GaitParameters&, const ExtendedPla
                    "the pelvis slows to " +
                        formatDerived(100.0 * travel / plan.meanTravelPerFrame) +
                        " % of its mean speed at " +
-                       frameOf(static_cast<int>(j) + 1, static_cast<int>(plan.stanceHip.size()) - 1,
-                               "single support")};
+                       frameOf(static_cast<int>(j) + 1,
+                               static_cast<int>(plan.single.hip.size()) - 1, "single support")};
   }
   return std::nullopt;
 }
@@ -233,17 +233,13 @@ constexpr double kClearanceTolerance = 1e-9;
 
 std::optional<Finding> checkClearance(const GaitParameters&, const ExtendedPlan& plan,
                                       bool describe) {
-  struct Swing {
-    const std::vector<glm::dvec2>& hip;
-    const std::vector<glm::dvec2>& foot;
-    std::string_view phase;
-  };
-  const Swing swings[] = {{plan.stanceHip, plan.swingFoot, "single support (the swing)"},
-                          {plan.startHip, plan.startSwingFoot, "the start from rest"},
-                          {plan.stopHip, plan.stopSwingFoot, "the stop"}};
-  for (const Swing& swing : swings) {
-    for (std::size_t j = 1; j + 1 < swing.foot.size(); ++j) {
-      const double height = swing.hip[j].y + swing.foot[j].y;
+  const std::pair<const SupportPlan*, std::string_view> swings[] = {
+      {&plan.single, "single support (the swing)"},
+      {&plan.start, "the start from rest"},
+      {&plan.stop, "the stop"}};
+  for (const auto& [swing, phase] : swings) {
+    for (std::size_t j = 1; j + 1 < swing->swingFoot.size(); ++j) {
+      const double height = swing->hip[j].y + swing->swingFoot[j].y;
       if (height >= -kClearanceTolerance)
         continue;
       if (!describe)
@@ -255,7 +251,7 @@ std::optional<Finding> checkClearance(const GaitParameters&, const ExtendedPlan&
           "(extended.swing_knee_peak_percent) or a later thigh "
           "(extended.swing_thigh_percent)",
           "the swing foot goes " + formatDerived(-height * 1000.0) + " mm below the ground at " +
-              frameOf(static_cast<int>(j), static_cast<int>(swing.foot.size()) - 1, swing.phase)};
+              frameOf(static_cast<int>(j), static_cast<int>(swing->swingFoot.size()) - 1, phase)};
     }
   }
   return std::nullopt;
@@ -266,16 +262,16 @@ std::optional<Finding> checkJointRates(const GaitParameters& p, const ExtendedPl
   const double limit = plan::radians(kMaxJointRateDegPerPercent * 100.0 / plan.timing.cycle);
   // Each phase as the sequence of angles it moves through, from the frame before it.
   std::vector<LegAngles> stance, swingSeq, start, startSwing, stop, stopSwing;
-  for (const auto& q : plan.stance)
+  for (const auto& q : plan.single.stance)
     stance.push_back(q.angles);
-  for (const auto& q : plan.startStance)
+  for (const auto& q : plan.start.stance)
     start.push_back(q.angles);
-  for (const auto& q : plan.stopStance)
+  for (const auto& q : plan.stop.stance)
     stop.push_back(q.angles);
-  swingSeq = plan.swingAngles;
+  swingSeq = plan.single.swingAngles;
   swingSeq.push_back(plan.leadAngles.size() > 1 ? plan.leadAngles[1] : plan.leadAngles[0]);
-  startSwing = plan.startSwingAngles;
-  stopSwing = plan.stopSwingAngles;
+  startSwing = plan.start.swingAngles;
+  stopSwing = plan.stop.swingAngles;
   struct Sequence {
     const std::vector<LegAngles>& angles;
     std::string_view phase;

@@ -42,6 +42,22 @@ PlannedPose pose(const LegAngles& q) {
   return {q, detail::LegTrig(q)};
 }
 
+/// Appends a frame of `phase`: the stance leg at `stance`, the swing leg at `swing`.
+void append(SupportPlan& phase, const LegGeometry& leg, const LegAngles& stance,
+            const LegAngles& swing) {
+  phase.stance.push_back(pose(stance));
+  phase.hip.push_back(-footRelativeToHip(leg, stance));
+  phase.swingAngles.push_back(swing);
+  phase.swingFoot.push_back(footRelativeToHip(leg, swing));
+}
+
+/// Sets frame `j` of `phase`'s stance leg to exactly `q` (no rounding of a curve at a knot).
+void setStance(SupportPlan& phase, const LegGeometry& leg, int j, const LegAngles& q) {
+  const auto at = static_cast<std::size_t>(j);
+  phase.stance.at(at) = pose(q);
+  phase.hip.at(at) = -footRelativeToHip(leg, q);
+}
+
 /// A swing from `from` (lifting) to `to` (landing) over `frames` frames, j = 0 … frames: the
 /// knee is launched toward its peak `peakKnee` (reached `peakFrame` frames after the lift) at
 /// `kneeLaunch` times its mean rate and eases into the landing knee; the thigh is launched
@@ -162,12 +178,9 @@ ExtendedPlan makePlan(const GaitParameters& p) {
         j <= midstance ? hermite(j, 0.0, midstance, loadedPose.kneeFlexion, midstanceKnee, 0.0, 0.0)
                        : hermite(j, midstance, m, midstanceKnee, trailingPose.kneeFlexion, 0.0,
                                  trailingRates.kneeFlexion);
-    plan.stance.push_back(pose(q));
-    plan.stanceHip.push_back(-footRelativeToHip(plan.leg, q));
-    const LegAngles swing = swingAt(j, footOffPose, strikePose, swingKnee, t.swingKneePeak,
-                                    t.swingThigh, e.swingThighLaunch, kSwingKneeLaunch, m);
-    plan.swingAngles.push_back(swing);
-    plan.swingFoot.push_back(footRelativeToHip(plan.leg, swing));
+    append(plan.single, plan.leg, q,
+           swingAt(j, footOffPose, strikePose, swingKnee, t.swingKneePeak, t.swingThigh,
+                   e.swingThighLaunch, kSwingKneeLaunch, m));
   }
 
   // The start: from standing, at rest, into the trailing pose of a strike with its rates; the
@@ -193,32 +206,22 @@ ExtendedPlan makePlan(const GaitParameters& p) {
         hermite(j, 0.0, m, 0.0, trailingPose.hipAngle, 0.0, trailingRates.hipAngle),
         hermite(j, 0.0, m, 0.0, trailingPose.kneeFlexion, startKneeRate,
                 trailingRates.kneeFlexion)};
-    plan.startStance.push_back(pose(start));
-    plan.startHip.push_back(-footRelativeToHip(plan.leg, start));
-    const LegAngles startSwing = swingAt(j, standing, strikePose, swingKnee, t.swingKneePeak,
-                                         t.swingThigh, kStartStopLaunch, kStartStopLaunch, m);
-    plan.startSwingAngles.push_back(startSwing);
-    plan.startSwingFoot.push_back(footRelativeToHip(plan.leg, startSwing));
+    append(plan.start, plan.leg, start,
+           swingAt(j, standing, strikePose, swingKnee, t.swingKneePeak, t.swingThigh,
+                   kStartStopLaunch, kStartStopLaunch, m));
 
     const LegAngles stop{
         hermite(j, 0.0, m, strikePose.hipAngle, 0.0, strikeRates.hipAngle, 0.0),
         hermite(j, 0.0, m, strikePose.kneeFlexion, 0.0, strikeRates.kneeFlexion, 0.0)};
-    plan.stopStance.push_back(pose(stop));
-    plan.stopHip.push_back(-footRelativeToHip(plan.leg, stop));
-    const LegAngles stopSwing = swingAt(j, trailingPose, standing, swingKnee, t.swingKneePeak,
-                                        t.swingThigh, kStartStopLaunch, kStartStopLaunch, m);
-    plan.stopSwingAngles.push_back(stopSwing);
-    plan.stopSwingFoot.push_back(footRelativeToHip(plan.leg, stopSwing));
+    append(plan.stop, plan.leg, stop,
+           swingAt(j, trailingPose, standing, swingKnee, t.swingKneePeak, t.swingThigh,
+                   kStartStopLaunch, kStartStopLaunch, m));
   }
   // The ends are the exact poses (no rounding of the curves at their knots).
-  plan.stance.front() = pose(loadedPose);
-  plan.stance.back() = pose(trailingPose);
-  plan.stanceHip.front() = -footRelativeToHip(plan.leg, loadedPose);
-  plan.stanceHip.back() = -footRelativeToHip(plan.leg, trailingPose);
-  plan.startStance.back() = pose(trailingPose);
-  plan.startHip.back() = -footRelativeToHip(plan.leg, trailingPose);
-  plan.stopStance.back() = pose(standing);
-  plan.stopHip.back() = -footRelativeToHip(plan.leg, standing);
+  setStance(plan.single, plan.leg, 0, loadedPose);
+  setStance(plan.single, plan.leg, m, trailingPose);
+  setStance(plan.start, plan.leg, m, trailingPose);
+  setStance(plan.stop, plan.leg, m, standing);
   plan.complete = true;
   return plan;
 }

@@ -58,6 +58,16 @@ struct Timing {
 };
 Timing timingOf(const params::GaitParameters& p);
 
+/// One leg on the ground and the other in the air, frame by frame (j = 0 … S): the stance
+/// leg's planned pose and the hip over the stance foot; the swing leg's planned angles and
+/// its foot relative to the hip.
+struct SupportPlan {
+  std::vector<PlannedPose> stance;
+  std::vector<glm::dvec2> hip;
+  std::vector<LegAngles> swingAngles;
+  std::vector<glm::dvec2> swingFoot;
+};
+
 /// Everything the walk tracks, and what validation checks. Indices are frames: k = 0 … D of
 /// double support (0 = the strike), j = 0 … S of single support (0 = the end of double
 /// support = foot off of the trailing foot; S = the next strike).
@@ -79,26 +89,13 @@ struct ExtendedPlan {
   /// the rates at its ends).
   std::vector<LegAngles> leadAngles, trailAngles;
 
-  /// Single support: the stance leg's planned pose and the hip over the stance foot
-  /// (j = 0 … S); the swing leg's planned angles and its foot relative to the hip.
-  std::vector<PlannedPose> stance;
-  std::vector<glm::dvec2> stanceHip;
-  std::vector<LegAngles> swingAngles;
-  std::vector<glm::dvec2> swingFoot;
-
-  /// The start from rest (j = 0 … S): the left leg stands and the hip rides on it from the
-  /// standing pose to the trailing pose of a strike; the right foot swings to the strike.
-  std::vector<PlannedPose> startStance;
-  std::vector<glm::dvec2> startHip;
-  std::vector<LegAngles> startSwingAngles;
-  std::vector<glm::dvec2> startSwingFoot;
-
-  /// The stop after a strike (j = 0 … S): the leading leg straightens under the hip, the
-  /// trailing foot swings to beside it.
-  std::vector<PlannedPose> stopStance;
-  std::vector<glm::dvec2> stopHip;
-  std::vector<LegAngles> stopSwingAngles;
-  std::vector<glm::dvec2> stopSwingFoot;
+  SupportPlan single; ///< single support
+  /// The start from rest: the left leg stands and the hip rides on it from the standing pose
+  /// to the trailing pose of a strike; the right foot swings to the strike.
+  SupportPlan start;
+  /// The stop after a strike: the leading leg straightens under the hip, the trailing foot
+  /// swings to beside it.
+  SupportPlan stop;
 
   /// False when the geometry has no solution (the tables are then incomplete):
   /// validation reports why.

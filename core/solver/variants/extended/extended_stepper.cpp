@@ -12,9 +12,12 @@ namespace {
 constexpr int R = WalkBody::R;
 constexpr int L = WalkBody::L;
 
-/// A prescribed pose: the stance leg the hip rides on.
-void setPose(WalkBody& body, int side, const PlannedPose& pose) {
-  body.setAngles(side, pose.angles, pose.trig);
+/// Frame `j` of `phase` with `stance` on the ground: the stance leg set to its planned pose,
+/// the hip over its foot.
+void stand(WalkBody& body, const SupportPlan& phase, int stance, int j) {
+  const PlannedPose& pose = phase.stance[static_cast<std::size_t>(j)];
+  body.setAngles(stance, pose.angles, pose.trig);
+  body.hip = body.feet[stance] + phase.hip[static_cast<std::size_t>(j)];
 }
 
 /// The foot that has just struck lands at its planned place, s ahead of the other one.
@@ -59,34 +62,29 @@ void ExtendedStepper::doubleSupport(WalkBody& body, int lead, int k) const {
 
 void ExtendedStepper::singleSupport(WalkBody& body, int stance, int j) const {
   const int swing = 1 - stance;
-  const auto at = static_cast<std::size_t>(j);
-  setPose(body, stance, plan_->stance[at]);
-  body.hip = body.feet[stance] + plan_->stanceHip[at];
-  body.trackFoot(swing, plan_->swingFoot[at]);
+  stand(body, plan_->single, stance, j);
+  body.trackFoot(swing, plan_->single.swingFoot[static_cast<std::size_t>(j)]);
   if (j == plan_->timing.singleSupport)
     land(body, swing);
 }
 
 void ExtendedStepper::start(WalkBody& body, int j) {
-  const auto at = static_cast<std::size_t>(j);
-  setPose(body, L, plan_->startStance[at]);
-  body.hip = body.feet[L] + plan_->startHip[at];
-  body.trackFoot(R, plan_->startSwingFoot[at]);
+  stand(body, plan_->start, L, j);
+  body.trackFoot(R, plan_->start.swingFoot[static_cast<std::size_t>(j)]);
   if (j == plan_->timing.singleSupport)
     land(body, R);
 }
 
 void ExtendedStepper::stop(WalkBody& body, int settling, int j) {
   const int lead = 1 - settling;
-  const auto at = static_cast<std::size_t>(j);
-  setPose(body, lead, plan_->stopStance[at]);
-  body.hip = body.feet[lead] + plan_->stopHip[at];
+  stand(body, plan_->stop, lead, j);
+  const glm::dvec2 foot = plan_->stop.swingFoot[static_cast<std::size_t>(j)];
   if (j == plan_->timing.singleSupport) {
     // Standing beside the leading foot: the exact straight leg (as the seed's settle).
-    body.trackFootToStanding(settling, plan_->stopSwingFoot[at]);
+    body.trackFootToStanding(settling, foot);
     body.feet[settling] = body.feet[lead];
   } else {
-    body.trackFoot(settling, plan_->stopSwingFoot[at]);
+    body.trackFoot(settling, foot);
   }
 }
 
