@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "cli_support.h"
+#include "curve_support.h"
 #include "gaitscope/analysis/metrics.h"
 #include "gaitscope/analysis/realism.h"
 #include "gaitscope/io/data_paths.h"
@@ -23,6 +24,7 @@ using namespace gaitscope::io;
 using namespace gaitscope;
 using gaitscope::testing::CliTest;
 using gaitscope::testing::readCsvColumns;
+using gaitscope::testing::resample;
 
 namespace {
 
@@ -32,21 +34,6 @@ struct IndependentLeg {
   double footOffPercent = 0.0;      ///< mean over strides
   std::vector<std::size_t> strikes; ///< rows of the foot strikes
 };
-
-/// Linear interpolation of (t, v) at evenly spaced percents of [t.front(), t.back()].
-template <std::size_t N>
-std::array<double, N> resample(const std::vector<double>& t, const std::vector<double>& v) {
-  std::array<double, N> out{};
-  for (std::size_t k = 0; k < N; ++k) {
-    const double time = t.front() + (t.back() - t.front()) * k / (N - 1.0);
-    std::size_t i = 0;
-    while (i + 2 < t.size() && t[i + 1] < time) {
-      ++i;
-    }
-    out[k] = v[i] + (v[i + 1] - v[i]) * (time - t[i]) / (t[i + 1] - t[i]);
-  }
-  return out;
-}
 
 IndependentLeg analyseLeg(std::map<std::string, std::vector<double>>& csv, const std::string& s) {
   const auto& time = csv["time"];

@@ -15,29 +15,17 @@
 #include <vector>
 
 #include "cli_support.h"
+#include "curve_support.h"
 #include "gaitscope/io/data_paths.h"
 
 using gaitscope::testing::CliTest;
 using gaitscope::testing::readCsvColumns;
+using gaitscope::testing::resample;
 using gaitscope::testing::sourcePath;
 
 namespace {
 
 using Columns = std::map<std::string, std::vector<double>>;
-
-/// Linear interpolation of (t, v) at N evenly spaced points of [t.front(), t.back()].
-template <std::size_t N>
-std::array<double, N> resample(const std::vector<double>& t, const std::vector<double>& v) {
-  std::array<double, N> out{};
-  for (std::size_t k = 0; k < N; ++k) {
-    const double time = t.front() + (t.back() - t.front()) * k / (N - 1.0);
-    std::size_t i = 0;
-    while (i + 2 < t.size() && t[i + 1] < time)
-      ++i;
-    out[k] = v[i] + (v[i + 1] - v[i]) * (time - t[i]) / (t[i + 1] - t[i]);
-  }
-  return out;
-}
 
 /// What one stride of one leg measures.
 struct StrideMeasures {
