@@ -229,6 +229,34 @@ TEST(AtlasCsv, RowsHoldShortestNumbersEmptyFieldsAndQuotedTexts) {
     EXPECT_EQ(fields[f], "") << names[f]; // NaN: no number
 }
 
+TEST(AtlasAxisLabels, AreTheFewestDecimalsThatKeepEveryValueWithinATenthOfACell) {
+  const auto labels = [](const std::string& sweep) {
+    const SweepAxis axis = parseSweep(sweep);
+    const int decimals = atlasAxisDecimals(axis);
+    std::vector<std::string> out;
+    for (int i = 0; i < axis.count; ++i) {
+      out.push_back(atlasAxisLabel(axis, i, decimals));
+      // The label reads back within a tenth of a cell of the value it names.
+      EXPECT_LE(std::abs(std::strtod(out.back().c_str(), nullptr) - axis.value(i)),
+                0.1 * axis.step() + 1e-12)
+          << sweep << " " << out.back();
+    }
+    return out;
+  };
+  EXPECT_EQ(labels("theta_max_deg=10:40:4"), (std::vector<std::string>{"10", "20", "30", "40"}));
+  EXPECT_EQ(labels("step_length=0.5:1.25:4"),
+            (std::vector<std::string>{"0.5", "0.75", "1", "1.25"})); // exact: 0.75 stays
+  const auto theta = labels("theta_max_deg=20:40:40");               // steps of 20/39
+  EXPECT_EQ(theta[1], "20.5");
+  EXPECT_EQ(theta[37], "39");
+  EXPECT_EQ(theta.back(), "40");
+  const auto lean = labels("lean.c2=-600:-400:3");
+  EXPECT_EQ(lean, (std::vector<std::string>{"-600", "-500", "-400"}));
+  // 0.3 + 1/59 = 0.31695: two decimals may miss by 0.005, over a tenth of the 0.017 cell
+  EXPECT_EQ(labels("step_length=0.3:1.3:60")[1], "0.317");
+  EXPECT_EQ(labels("step_length=0.5:0.5:1"), (std::vector<std::string>{"0.5"}));
+}
+
 TEST(AtlasCsv, ASweptKeyThatIsAlsoACheckNumberLeavesEveryColumnNameUnique) {
   // cycles and singular_threshold are configuration keys that check also reports.
   const std::vector<std::string> texts = {"cycles=1:3:3", "singular_threshold=0.05:0.1:2"};

@@ -3,7 +3,9 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <limits>
+#include <string>
 
 #include "gaitscope/analysis/metric_table.h"
 #include "gaitscope/sweep/atlas_table.h"
@@ -119,6 +121,47 @@ std::array<double, 2> atlasColourRange(double lowest, double highest) {
     return {0.0, 1.0};
   const double pad = kFlatRangeShare * std::abs(lowest);
   return {lowest - pad, lowest + pad};
+}
+
+namespace {
+
+std::string rounded(double value, int decimals) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.*f", decimals, value);
+  std::string out(text);
+  if (out.find('.') != std::string::npos) {
+    out.erase(out.find_last_not_of('0') + 1);
+    if (out.back() == '.')
+      out.pop_back();
+  }
+  return out == "-0" ? "0" : out;
+}
+
+} // namespace
+
+int atlasAxisDecimals(const SweepAxis& axis) {
+  constexpr int kMostDecimals = 15;
+  constexpr int kChecked = 200; // the first values and a spread of them: the rounding errors
+                                // of evenly spaced values repeat
+  const double tolerance = 0.1 * axis.step();
+  std::vector<int> checked = atlasLabelIndices(axis.count, kChecked);
+  for (int i = 0; i < std::min(axis.count, kChecked); ++i)
+    checked.push_back(i);
+  checked.push_back(axis.count - 1);
+  for (int decimals = 0; decimals < kMostDecimals; ++decimals) {
+    bool close = true;
+    for (std::size_t k = 0; k < checked.size() && close; ++k) {
+      const double value = axis.value(checked[k]);
+      close = std::abs(std::strtod(rounded(value, decimals).c_str(), nullptr) - value) <= tolerance;
+    }
+    if (close)
+      return decimals;
+  }
+  return kMostDecimals;
+}
+
+std::string atlasAxisLabel(const SweepAxis& axis, int index, int decimals) {
+  return rounded(axis.value(index), decimals);
 }
 
 std::vector<int> atlasLabelIndices(int count, int maxLabels) {

@@ -64,7 +64,8 @@ struct AtlasAxes::Axis {
   vtkSmartPointer<vtkTextActor> title;
   int widest = 0;      ///< widest label, pixels
   int labelHeight = 0; ///< pixels
-  std::string text(int index) const { return forDisplay(formatAtlasNumber(key->value(index))); }
+  int decimals = 0;    ///< atlasAxisDecimals
+  std::string text(int index) const { return forDisplay(atlasAxisLabel(*key, index, decimals)); }
   /// World anchor of the label of value `index`: its cell's centre on the map's edge.
   std::array<double, 2> anchor(int index) const {
     const double centre = (index + 0.5) * cellSize;
@@ -82,6 +83,7 @@ AtlasAxes::AtlasAxes(vtkRenderer* renderer, const SweepAxis& x, const SweepAxis*
   const auto addAxis = [&](const SweepAxis& key, bool along, double length) {
     Axis axis;
     axis.key = &key;
+    axis.decimals = atlasAxisDecimals(key);
     axis.x = along;
     axis.cellSize = length / key.count;
     axis.title = makeAnchoredText();

@@ -96,6 +96,14 @@ std::array<double, 2> atlasColourRange(double lowest, double highest);
 /// grid, at a cell's centre. All of them when they fit; {0} for a single value.
 std::vector<int> atlasLabelIndices(int count, int maxLabels);
 
+/// The decimals an atlas view's axis labels `axis`'s values with: the fewest (0 to 15) that
+/// keep the values within a tenth of a cell of their labels (checked on the first 200 and a
+/// spread of 200: the rounding errors of evenly spaced values repeat), so that 0.25 stays
+/// 0.25 and steps of 20/39 degrees read 38.5, not 38.46153846153846.
+int atlasAxisDecimals(const SweepAxis& axis);
+/// Value `index` of `axis` rounded to `decimals` (atlasAxisDecimals), trailing zeros dropped.
+std::string atlasAxisLabel(const SweepAxis& axis, int index, int decimals);
+
 /// A few lines about one cell, for hovering it in the viewer: its swept values with units,
 /// the verdicts (feasible, completed, passed) with the problem, and `metric`'s value (in
 /// words, then its dotted name).
